@@ -1,0 +1,115 @@
+//! The one simulation loop, shared by the CLI, the examples and the tests.
+//!
+//! It knows nothing about Rerun: it hands frames to an [`Observer`]. The Rerun recorder is one
+//! observer ([`crate::record::Recorder`]); `()` is the no-op observer the tests use.
+
+use crate::world::{Energy, World};
+use glam::DVec2;
+
+/// One logged frame.
+#[derive(Clone, Copy, Debug)]
+pub struct Frame<'a> {
+    /// The run's label, unique within a scene (for example `verlet` or `mu_0.1`).
+    pub run: &'a str,
+    /// The world at this frame.
+    pub world: &'a World,
+    /// Its energies.
+    pub energy: Energy,
+    /// Relative drift (E − E0)/|E0| of E_kin + E_pot + E_diss; see [`Energy::drift_from`].
+    pub drift: f64,
+    /// Total momentum in kg·m/s.
+    pub momentum_kg_m_s: DVec2,
+}
+
+/// Receives the frames of a run. Every method has a do-nothing default.
+pub trait Observer {
+    /// Called once before the first frame of a run.
+    ///
+    /// # Errors
+    /// Any error stops the run and is returned by [`simulate`].
+    fn begin_run(&mut self, _run: &str, _world: &World) -> anyhow::Result<()> {
+        Ok(())
+    }
+
+    /// Called for step 0, every `log_every`-th step and the last step.
+    ///
+    /// # Errors
+    /// Any error stops the run and is returned by [`simulate`].
+    fn frame(&mut self, _frame: &Frame<'_>) -> anyhow::Result<()> {
+        Ok(())
+    }
+}
+
+/// The no-op observer.
+impl Observer for () {}
+
+/// What a finished run reports.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RunSummary {
+    /// Steps taken.
+    pub steps: u64,
+    /// Energies at step 0.
+    pub initial_energy: Energy,
+    /// Energies at the last step.
+    pub final_energy: Energy,
+    /// Relative drift at the last step.
+    pub final_drift: f64,
+    /// Largest |drift| over the reported frames (every step when `log_every` is 1).
+    pub max_abs_drift: f64,
+}
+
+/// How many steps to take and how often to report a frame.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Schedule {
+    /// Steps to take, ≥ 0.
+    pub steps: u64,
+    /// Report one frame in `log_every` steps, ≥ 1 (step 0 and the last step are always
+    /// reported). Energies are measured only at reported frames, so a larger value is cheaper.
+    pub log_every: u64,
+}
+
+/// Run `world` for `schedule.steps` steps, reporting frames to `observer`.
+///
+/// # Errors
+/// A [`crate::world::BlowUp`] when the state becomes non-finite (nothing non-finite reaches
+/// the observer), or the first error an observer returns.
+pub fn simulate(
+    run: &str,
+    world: &mut World,
+    schedule: Schedule,
+    observer: &mut impl Observer,
+) -> anyhow::Result<RunSummary> {
+    let log_every = schedule.log_every.max(1);
+    let initial_energy = world.energy();
+    let mut summary = RunSummary {
+        steps: 0,
+        initial_energy,
+        final_energy: initial_energy,
+        final_drift: 0.0,
+        max_abs_drift: 0.0,
+    };
+    observer.begin_run(run, world)?;
+    observer.frame(&frame(run, world, initial_energy, &initial_energy))?;
+    for step in 1..=schedule.steps {
+        world.step()?;
+        summary.steps = step;
+        if step % log_every == 0 || step == schedule.steps {
+            let f = frame(run, world, world.energy(), &initial_energy);
+            summary.final_energy = f.energy;
+            summary.final_drift = f.drift;
+            summary.max_abs_drift = summary.max_abs_drift.max(f.drift.abs());
+            observer.frame(&f)?;
+        }
+    }
+    Ok(summary)
+}
+
+fn frame<'a>(run: &'a str, world: &'a World, energy: Energy, initial: &Energy) -> Frame<'a> {
+    Frame {
+        run,
+        world,
+        energy,
+        drift: energy.drift_from(initial),
+        momentum_kg_m_s: world.momentum_kg_m_s(),
+    }
+}

@@ -1,0 +1,258 @@
+//! The simulated world: discs in a box under a set of forces, advanced by one integrator.
+
+use crate::forces::{Body, Force, ForceSet};
+use crate::integrators::{DiscForces, DiscState, Integrator};
+use crate::walls::Walls;
+use glam::DVec2;
+use std::fmt;
+
+/// N discs, stored as one array per property so a step streams through memory.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Discs {
+    /// Centre positions in metres (y up).
+    pub pos_m: Vec<DVec2>,
+    /// Velocities in m/s.
+    pub vel_m_s: Vec<DVec2>,
+    /// Masses in kilograms, each > 0.
+    pub mass_kg: Vec<f64>,
+    /// Radii in metres, each > 0.
+    pub radius_m: Vec<f64>,
+    /// Display colours, sRGB.
+    pub color_rgb: Vec<[u8; 3]>,
+    /// Energy each disc has lost to drag so far, in joules.
+    pub dissipated_j: Vec<f64>,
+}
+
+impl Discs {
+    /// Add one disc at rest with respect to dissipation.
+    pub fn push(&mut self, pos_m: DVec2, vel_m_s: DVec2, body: Body, color_rgb: [u8; 3]) {
+        self.pos_m.push(pos_m);
+        self.vel_m_s.push(vel_m_s);
+        self.mass_kg.push(body.mass_kg);
+        self.radius_m.push(body.radius_m);
+        self.color_rgb.push(color_rgb);
+        self.dissipated_j.push(0.0);
+    }
+
+    /// Number of discs.
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.pos_m.len()
+    }
+
+    /// Whether there are no discs.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.pos_m.is_empty()
+    }
+
+    /// The mass and radius of disc `i`.
+    #[must_use]
+    pub fn body(&self, i: usize) -> Body {
+        Body {
+            mass_kg: self.mass_kg[i],
+            radius_m: self.radius_m[i],
+        }
+    }
+}
+
+/// Energies of the whole world in joules.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Energy {
+    /// Σ ½·m·v².
+    pub kinetic_j: f64,
+    /// Gravity plus central potential energy.
+    pub potential_j: f64,
+    /// Energy taken out by drag (the accumulated drag work) and by inelastic wall bounces.
+    pub dissipated_j: f64,
+}
+
+impl Energy {
+    /// E_kin + E_pot.
+    #[must_use]
+    pub fn mechanical_j(&self) -> f64 {
+        self.kinetic_j + self.potential_j
+    }
+
+    /// E_kin + E_pot + E_diss: conserved by the exact dynamics, so its change is integrator
+    /// error.
+    #[must_use]
+    pub fn total_j(&self) -> f64 {
+        self.mechanical_j() + self.dissipated_j
+    }
+
+    /// Relative drift (E_total − E0)/|E0|. When E0 = 0 the absolute drift E_total − E0 in joules
+    /// is returned instead, since a relative value would be infinite.
+    #[must_use]
+    pub fn drift_from(&self, initial: &Energy) -> f64 {
+        let e0 = initial.total_j();
+        let de = self.total_j() - e0;
+        if e0 == 0.0 {
+            de
+        } else {
+            de / e0.abs()
+        }
+    }
+}
+
+/// A state that is no longer finite: the step, disc and integrator where it appeared.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BlowUp {
+    /// The step that produced the non-finite value (1 = the first step).
+    pub step: u64,
+    /// Index of the first disc with a non-finite position or velocity.
+    pub disc: usize,
+    /// The integrator in use.
+    pub integrator: Integrator,
+    /// The time step in seconds.
+    pub dt_s: f64,
+}
+
+impl fmt::Display for BlowUp {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "the state became non-finite at step {} (disc {}, integrator {}, dt {} s); try a smaller --dt",
+            self.step, self.disc, self.integrator, self.dt_s
+        )
+    }
+}
+
+impl std::error::Error for BlowUp {}
+
+/// Everything needed to advance the simulation.
+#[derive(Clone, Debug, PartialEq)]
+pub struct World {
+    /// The discs.
+    pub discs: Discs,
+    /// The forces acting on every disc.
+    pub forces: ForceSet,
+    /// The box.
+    pub walls: Walls,
+    /// The integration method.
+    pub integrator: Integrator,
+    /// Time step in seconds, > 0.
+    pub dt_s: f64,
+    /// Steps taken so far.
+    pub step: u64,
+    /// Kinetic energy lost in inelastic wall bounces so far, in joules.
+    pub impact_loss_j: f64,
+}
+
+impl World {
+    /// A world at step 0.
+    #[must_use]
+    pub fn new(
+        discs: Discs,
+        forces: ForceSet,
+        walls: Walls,
+        integrator: Integrator,
+        dt_s: f64,
+    ) -> Self {
+        World {
+            discs,
+            forces,
+            walls,
+            integrator,
+            dt_s,
+            step: 0,
+            impact_loss_j: 0.0,
+        }
+    }
+
+    /// Simulated time in seconds, step · dt (computed, not accumulated, so it does not drift).
+    #[must_use]
+    pub fn time_s(&self) -> f64 {
+        self.step as f64 * self.dt_s
+    }
+
+    /// Advance every disc by one step: integrate the forces, then reflect off the walls.
+    ///
+    /// # Errors
+    /// [`BlowUp`] when a position or velocity stops being finite. The world is left at the
+    /// failed step, so the caller can report it; the previous frame is the last good one.
+    pub fn step(&mut self) -> Result<(), BlowUp> {
+        self.step += 1;
+        let d = &mut self.discs;
+        let mut impact_loss_j = 0.0;
+        for i in 0..d.pos_m.len() {
+            let body = Body {
+                mass_kg: d.mass_kg[i],
+                radius_m: d.radius_m[i],
+            };
+            let rates = DiscForces {
+                forces: &self.forces,
+                body,
+            };
+            let before = DiscState {
+                pos_m: d.pos_m[i],
+                vel_m_s: d.vel_m_s[i],
+                dissipated_j: d.dissipated_j[i],
+            };
+            let after = self.integrator.step(before, self.dt_s, &rates);
+            if !(after.pos_m.is_finite() && after.vel_m_s.is_finite()) {
+                return Err(BlowUp {
+                    step: self.step,
+                    disc: i,
+                    integrator: self.integrator,
+                    dt_s: self.dt_s,
+                });
+            }
+            let (pos_m, vel_m_s) = self
+                .walls
+                .confine(after.pos_m, after.vel_m_s, body.radius_m);
+            impact_loss_j +=
+                0.5 * body.mass_kg * (after.vel_m_s.length_squared() - vel_m_s.length_squared());
+            d.pos_m[i] = pos_m;
+            d.vel_m_s[i] = vel_m_s;
+            d.dissipated_j[i] = after.dissipated_j;
+        }
+        self.impact_loss_j += impact_loss_j;
+        Ok(())
+    }
+
+    /// Energies of the current state.
+    #[must_use]
+    pub fn energy(&self) -> Energy {
+        let d = &self.discs;
+        let mut e = Energy {
+            dissipated_j: self.impact_loss_j,
+            ..Energy::default()
+        };
+        for i in 0..d.len() {
+            let body = d.body(i);
+            e.kinetic_j += 0.5 * body.mass_kg * d.vel_m_s[i].length_squared();
+            e.potential_j += self.forces.potential_energy_j(d.pos_m[i], body);
+            e.dissipated_j += d.dissipated_j[i];
+        }
+        e
+    }
+
+    /// Total momentum Σ m·v in kg·m/s.
+    #[must_use]
+    pub fn momentum_kg_m_s(&self) -> DVec2 {
+        let d = &self.discs;
+        d.vel_m_s.iter().zip(&d.mass_kg).map(|(v, m)| *v * *m).sum()
+    }
+
+    /// Mean speed |v| over all discs in m/s (0 with no discs).
+    #[must_use]
+    pub fn mean_speed_m_s(&self) -> f64 {
+        let n = self.discs.len();
+        if n == 0 {
+            return 0.0;
+        }
+        self.discs.vel_m_s.iter().map(|v| v.length()).sum::<f64>() / n as f64
+    }
+
+    /// The terminal fall speed m·g/(6πμR) shared by every disc, when the world has gravity and
+    /// drag and all discs have the same mass and radius; otherwise `None`.
+    #[must_use]
+    pub fn terminal_speed_m_s(&self) -> Option<f64> {
+        let (gravity, drag) = (self.forces.gravity?, self.forces.drag?);
+        let first = (!self.discs.is_empty()).then(|| self.discs.body(0))?;
+        let uniform = (0..self.discs.len()).all(|i| self.discs.body(i) == first);
+        (uniform && drag.viscosity_pa_s > 0.0)
+            .then(|| gravity.g_m_s2 * drag.relaxation_time_s(first))
+    }
+}
