@@ -1,0 +1,243 @@
+//! Command-line flags, and their conversion into a checked configuration before any work starts.
+//!
+//! The scene subcommands are generated from [`discs::scenes::SCENES`], so `discs --help` and
+//! `discs list` always agree with the table.
+
+use clap::{Args, Command, FromArgMatches};
+use discs::error::InputError;
+use discs::integrators::Integrator;
+use discs::record::Sink;
+use discs::scenes::{self, SceneEntry, SceneParams, MAX_STEPS};
+use std::path::PathBuf;
+
+/// Flags shared by every scene. Each is optional: an absent flag keeps the scene's default.
+#[derive(Args, Debug, Clone, Default)]
+pub struct RunArgs {
+    /// Integrator: euler, semi-implicit-euler, midpoint, rk4 or verlet [default: per scene]
+    #[arg(long, value_name = "NAME")]
+    pub integrator: Option<String>,
+    /// Time step in seconds, > 0 [default: 0.01 for ball, 0.001 otherwise]
+    #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
+    pub dt: Option<f64>,
+    /// Simulated time in seconds, > 0 [default: 10, or 20 for bounce, discs and orbit]
+    #[arg(
+        long,
+        value_name = "SECONDS",
+        allow_negative_numbers = true,
+        conflicts_with = "steps"
+    )]
+    pub duration: Option<f64>,
+    /// Number of steps instead of --duration, in [1, 10^10]
+    #[arg(long, value_name = "N")]
+    pub steps: Option<u64>,
+    /// Number of discs, ≥ 1 (per viscosity in drag) [default: per scene]
+    #[arg(long, value_name = "N")]
+    pub n: Option<u64>,
+    /// Seed of the random initial conditions [default: 1]
+    #[arg(long, value_name = "SEED")]
+    pub seed: Option<u64>,
+    /// Stokes-drag viscosities in Pa·s, comma-separated, each ≥ 0; one run per value
+    /// [default: 0.1,1,10 for drag, none otherwise]
+    #[arg(
+        long,
+        value_name = "PA_S",
+        value_delimiter = ',',
+        allow_negative_numbers = true
+    )]
+    pub viscosity: Option<Vec<f64>>,
+    /// Gravity in m/s², pointing down, ≥ 0 [default: 9.81 for ball and drag, 0 otherwise]
+    #[arg(long, value_name = "M_S2", allow_negative_numbers = true)]
+    pub gravity: Option<f64>,
+    /// Wall restitution e in [0, 1] [default: 1]
+    #[arg(long, value_name = "E", allow_negative_numbers = true)]
+    pub restitution: Option<f64>,
+    /// Box width in metres, in (0, 10^6] [default: 10]
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub width: Option<f64>,
+    /// Box height in metres, in (0, 10^6] [default: 10]
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub height: Option<f64>,
+    /// Disc radius in metres (the largest radius in random scenes) [default: per scene]
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub radius: Option<f64>,
+    /// Disc mass in kilograms (the mass of a largest disc in random scenes) [default: 1]
+    #[arg(long, value_name = "KG", allow_negative_numbers = true)]
+    pub mass: Option<f64>,
+    /// Initial speed in m/s, ≥ 0 (the largest speed in random scenes) [default: per scene]
+    #[arg(long, value_name = "M_S", allow_negative_numbers = true)]
+    pub speed: Option<f64>,
+    /// Strength k of the pull toward the box centre in m³/s², ≥ 0 [default: 50 for orbit, 0 otherwise]
+    #[arg(long, value_name = "M3_S2", allow_negative_numbers = true)]
+    pub central_strength: Option<f64>,
+    /// Softening length of the central pull in metres, > 0 [default: 0.05]
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub softening: Option<f64>,
+    /// Log one frame in K steps, ≥ 1 [default: one frame per 10 ms of simulated time]
+    #[arg(long, value_name = "K")]
+    pub log_every: Option<u64>,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+/// Where the recording goes; the same flag names as Rerun's examples (`rerun::clap::RerunArgs`).
+#[derive(Args, Debug, Clone, Default)]
+#[group(multiple = false)]
+pub struct OutputArgs {
+    /// Save the recording to this .rrd file [default: <scene>.rrd in the current folder]
+    #[arg(long, value_name = "PATH")]
+    pub save: Option<PathBuf>,
+    /// Stream to a newly spawned Rerun viewer (needs `rerun` on PATH) instead of saving
+    #[arg(long)]
+    pub spawn: bool,
+    /// Stream to a running Rerun viewer, at URL or Rerun's default address, instead of saving
+    #[arg(long, value_name = "URL", num_args = 0..=1)]
+    pub connect: Option<Option<String>>,
+}
+
+/// What the user asked for, fully checked.
+pub enum Action {
+    /// Print the scene table.
+    List,
+    /// Print what a recording holds.
+    Inspect(PathBuf),
+    /// Run a scene.
+    Run {
+        /// The scene.
+        entry: &'static SceneEntry,
+        /// Its checked parameters.
+        params: SceneParams,
+        /// Where the recording goes.
+        sink: Sink,
+    },
+}
+
+/// The whole command line, with one subcommand per scene.
+#[must_use]
+pub fn command() -> Command {
+    let mut cmd = Command::new("discs")
+        .version(env!("CARGO_PKG_VERSION"))
+        .about(
+            "2D discs from the 'Taylor series in practice' lecture, recorded to Rerun .rrd files",
+        )
+        .subcommand_required(true)
+        .arg_required_else_help(true)
+        .subcommand(Command::new("list").about("List the scenes"))
+        .subcommand(
+            Command::new("inspect")
+                .about("Print the entities, components and timelines of an .rrd recording")
+                .arg(clap::arg!(<FILE> "the .rrd file").value_parser(clap::value_parser!(PathBuf))),
+        );
+    for scene in scenes::SCENES {
+        cmd = cmd.subcommand(RunArgs::augment_args(
+            Command::new(scene.name).about(scene.about),
+        ));
+    }
+    cmd
+}
+
+/// Parse and check the command line.
+///
+/// # Errors
+/// A clap error for malformed flags, or an [`InputError`] for a value out of range.
+pub fn parse(args: impl IntoIterator<Item = std::ffi::OsString>) -> Result<Action, CliError> {
+    let matches = command()
+        .try_get_matches_from(args)
+        .map_err(CliError::Clap)?;
+    let (name, sub) = matches.subcommand().expect("subcommand_required");
+    match name {
+        "list" => Ok(Action::List),
+        "inspect" => Ok(Action::Inspect(
+            sub.get_one::<PathBuf>("FILE").expect("required").clone(),
+        )),
+        _ => {
+            let entry = scenes::find(name).expect("subcommands come from the scene table");
+            let args = RunArgs::from_arg_matches(sub).map_err(CliError::Clap)?;
+            let params = args.params(entry).map_err(CliError::Input)?;
+            let sink = args.output.sink(entry.name);
+            Ok(Action::Run {
+                entry,
+                params,
+                sink,
+            })
+        }
+    }
+}
+
+/// A command line that was rejected.
+pub enum CliError {
+    /// Malformed: unknown flag or scene, unparsable number, or a help request.
+    Clap(clap::Error),
+    /// Well-formed but out of range.
+    Input(InputError),
+}
+
+impl RunArgs {
+    /// The scene's defaults overridden by the given flags (not yet range-checked; the scene
+    /// checks them when it is built).
+    ///
+    /// # Errors
+    /// An unknown integrator or an out-of-range `--steps`.
+    pub fn params(&self, entry: &SceneEntry) -> Result<SceneParams, InputError> {
+        let mut p = (entry.defaults)();
+        if let Some(name) = &self.integrator {
+            p.integrator = name
+                .parse::<Integrator>()
+                .map_err(|e| InputError::new("--integrator", e))?;
+        }
+        set(&mut p.dt_s, self.dt);
+        set(&mut p.duration_s, self.duration);
+        if let Some(steps) = self.steps {
+            if !(1..=MAX_STEPS).contains(&steps) {
+                return Err(InputError::new(
+                    "--steps",
+                    format!("must be in [1, {MAX_STEPS}], got {steps}"),
+                ));
+            }
+            p.duration_s = steps as f64 * p.dt_s;
+        }
+        if let Some(n) = self.n {
+            p.n_discs = usize::try_from(n).unwrap_or(usize::MAX);
+        }
+        set(&mut p.seed, self.seed);
+        if let Some(v) = &self.viscosity {
+            p.viscosities_pa_s.clone_from(v);
+        }
+        set(&mut p.gravity_m_s2, self.gravity);
+        set(&mut p.restitution, self.restitution);
+        set(&mut p.width_m, self.width);
+        set(&mut p.height_m, self.height);
+        set(&mut p.radius_m, self.radius);
+        set(&mut p.mass_kg, self.mass);
+        set(&mut p.speed_m_s, self.speed);
+        set(&mut p.central_strength_m3_s2, self.central_strength);
+        set(&mut p.softening_m, self.softening);
+        if self.log_every.is_some() {
+            p.log_every = self.log_every;
+        }
+        Ok(p)
+    }
+}
+
+fn set<T: Copy>(field: &mut T, flag: Option<T>) {
+    if let Some(v) = flag {
+        *field = v;
+    }
+}
+
+impl OutputArgs {
+    /// The chosen sink; saving `<scene>.rrd` when no flag is given.
+    #[must_use]
+    pub fn sink(&self, scene: &str) -> Sink {
+        if self.spawn {
+            Sink::Spawn
+        } else if let Some(url) = &self.connect {
+            Sink::Connect(url.clone())
+        } else {
+            Sink::Save(
+                self.save
+                    .clone()
+                    .unwrap_or_else(|| PathBuf::from(format!("{scene}.rrd"))),
+            )
+        }
+    }
+}

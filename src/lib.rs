@@ -1,0 +1,21 @@
+//! `discs`: 2D discs in a box, simulated the way the computer-animation lecture "Taylor series
+//! in practice" teaches it, and recorded to Rerun `.rrd` files.
+//!
+//! The pieces, in the order a frame flows through them:
+//! - [`scenes`]: the table of named scenes, each built from plain [`scenes::SceneParams`];
+//! - [`world`]: the discs, forces, walls and integrator of one run, and one [`world::World::step`];
+//! - [`forces`] and [`integrators`]: one file per force and per method;
+//! - [`walls`]: reflection that keeps every disc inside the box;
+//! - [`simulate`]: the one loop, reporting frames to an [`simulate::Observer`];
+//! - [`record`]: the Rerun observer and the output file handling;
+//! - [`rrd`]: reading a recording back.
+
+pub mod error;
+pub mod forces;
+pub mod integrators;
+pub mod record;
+pub mod rrd;
+pub mod scenes;
+pub mod simulate;
+pub mod walls;
+pub mod world;

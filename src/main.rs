@@ -1,0 +1,176 @@
+//! The `discs` command: parse, validate, run, report.
+//!
+//! This is the only place that prints errors and picks exit codes: 0 on success, 2 for bad
+//! input (nothing is run and no file is written), 1 when a run fails after it started.
+
+mod cli;
+
+use cli::{Action, CliError};
+use discs::error::InputError;
+use discs::record::{self, PendingFile, Recorder, Sink};
+use discs::scenes::{self, Scene};
+use std::process::ExitCode;
+use std::time::Instant;
+
+fn main() -> ExitCode {
+    let failure = match cli::parse(std::env::args_os()) {
+        Ok(action) => match run(action) {
+            Ok(()) => return ExitCode::SUCCESS,
+            Err(failure) => failure,
+        },
+        Err(CliError::Input(e)) => Failure::Input(e),
+        Err(CliError::Clap(e)) => return clap_error(&e),
+    };
+    match failure {
+        Failure::Input(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(2)
+        }
+        Failure::Run(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// Why a command failed.
+enum Failure {
+    /// Bad input, found before anything ran or was written: exit code 2.
+    Input(InputError),
+    /// The run started and then failed: exit code 1.
+    Run(anyhow::Error),
+}
+
+impl From<InputError> for Failure {
+    fn from(e: InputError) -> Self {
+        Failure::Input(e)
+    }
+}
+
+impl From<anyhow::Error> for Failure {
+    fn from(e: anyhow::Error) -> Self {
+        Failure::Run(e)
+    }
+}
+
+/// Help and version go to stdout as clap prints them; every other clap error becomes one line.
+fn clap_error(e: &clap::Error) -> ExitCode {
+    use clap::error::ErrorKind;
+    match e.kind() {
+        ErrorKind::DisplayHelp
+        | ErrorKind::DisplayVersion
+        | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+            let _ = e.print();
+            ExitCode::from(if e.use_stderr() { 2 } else { 0 })
+        }
+        kind => {
+            let rendered = e.render().to_string();
+            let first = rendered.lines().next().unwrap_or("invalid command line");
+            let hint = match kind {
+                ErrorKind::InvalidSubcommand => {
+                    format!(" (scenes: {}; see `discs list`)", scenes::scene_names())
+                }
+                _ => " (see --help)".to_owned(),
+            };
+            eprintln!("{first}{hint}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn run(action: Action) -> Result<(), Failure> {
+    match action {
+        Action::List => {
+            for s in scenes::SCENES {
+                println!("{:<8} {}", s.name, s.about);
+            }
+            Ok(())
+        }
+        Action::Inspect(path) => Ok(inspect(&path)?),
+        Action::Run {
+            entry,
+            params,
+            sink,
+        } => {
+            let scene = entry.build(params)?;
+            let pending = match &sink {
+                Sink::Save(path) => Some(PendingFile::prepare(path)?),
+                _ => None,
+            };
+            Ok(run_scene(scene, &sink, pending)?)
+        }
+    }
+}
+
+fn run_scene(mut scene: Scene, sink: &Sink, pending: Option<PendingFile>) -> anyhow::Result<()> {
+    let rec = record::open_stream(sink, pending.as_ref()).map_err(|e| match sink {
+        Sink::Spawn => anyhow::anyhow!(
+            "--spawn: could not start a Rerun viewer ({e}); install one with `pip install rerun-sdk==0.36.3` or `cargo install rerun-cli@0.36.3 --locked`, or use --save to write a file"
+        ),
+        Sink::Connect(_) => anyhow::anyhow!("--connect: could not reach a Rerun viewer ({e}); start one with `rerun`, or use --save"),
+        Sink::Save(_) => e,
+    })?;
+    let started = Instant::now();
+    let mut recorder = Recorder::new(rec, &scene)?;
+    let result = scene.simulate(&mut recorder);
+    // The file sink writes its footer only when the last clone of the stream is dropped.
+    drop(recorder);
+    let wall_s = started.elapsed().as_secs_f64();
+    let saved = pending.map(PendingFile::commit).transpose()?;
+    let summaries = result?;
+    let disc_steps: f64 = scene
+        .runs
+        .iter()
+        .map(|r| r.world.discs.len() as f64 * r.world.step as f64)
+        .sum();
+    for (run, s) in scene.runs.iter().zip(&summaries) {
+        println!(
+            "{}: {} steps, {:.3} s simulated, final drift {:+.3e}",
+            run.label,
+            s.steps,
+            run.world.time_s(),
+            s.final_drift
+        );
+    }
+    println!(
+        "{} run(s) in {wall_s:.2} s wall time, {:.3e} disc-steps/s",
+        scene.runs.len(),
+        disc_steps / wall_s.max(1e-9)
+    );
+    match saved {
+        Some(path) => println!(
+            "saved {}; view it with: rerun {}",
+            path.display(),
+            path.display()
+        ),
+        None => println!("streamed to the viewer"),
+    }
+    Ok(())
+}
+
+fn inspect(path: &std::path::Path) -> anyhow::Result<()> {
+    let contents = discs::rrd::read(path)?;
+    println!(
+        "timelines: {}",
+        contents
+            .timelines
+            .iter()
+            .cloned()
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    println!("blueprint chunks: {}", contents.blueprint_chunks);
+    for (entity, components) in &contents.components {
+        let rows = contents.rows.get(entity).copied().unwrap_or(0);
+        let kind = if contents.static_entities.contains(entity) {
+            " static"
+        } else {
+            ""
+        };
+        println!(
+            "{entity}{kind} ({rows} rows): {}",
+            components.iter().cloned().collect::<Vec<_>>().join(", ")
+        );
+    }
+    Ok(())
+}

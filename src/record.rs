@@ -1,0 +1,344 @@
+//! The Rerun observer: turns frames into a `.rrd` recording (or a live viewer stream).
+//!
+//! Entity layout (the 2D view is y-down, so y is flipped to H − y when logged):
+//! - `world/box`: the walls, static line strips.
+//! - `world/<run>/discs`: `Points2D`, positions per frame, radii and colours static.
+//! - `world/<run>/velocity`: `Arrows2D` from each disc, as long as the distance it covers in
+//!   [`ARROW_TIME_S`] seconds.
+//! - `energy/<run>/{kinetic,potential,dissipated,total}` in joules, `drift/<run>`,
+//!   `momentum/<run>/{x,y}` in kg·m/s and `speed/<run>/{mean,terminal}` in m/s: scalar series.
+//! - `parameters`: a static text document listing the scene's parameters.
+//!
+//! Timelines: `step` (sequence) and `sim_time` (duration). The wall-clock `log_time`
+//! timeline is turned off, so the same run gives the same recording content.
+
+use crate::error::InputError;
+use crate::scenes::Scene;
+use crate::simulate::{Frame, Observer};
+use crate::world::World;
+use anyhow::Context as _;
+use rerun::blueprint::{Blueprint, Horizontal, Spatial2DView, TimeSeriesView, Vertical};
+use rerun::{RecordingStream, RecordingStreamBuilder};
+use std::path::{Path, PathBuf};
+
+/// Velocity arrows show the distance covered in this many seconds.
+pub const ARROW_TIME_S: f64 = 0.2;
+
+/// The application id recordings are filed under in the viewer.
+pub const APP_ID: &str = "discs";
+
+/// Logs a scene's frames to a [`RecordingStream`].
+pub struct Recorder {
+    rec: RecordingStream,
+    height_m: f64,
+}
+
+impl Recorder {
+    /// Start recording `scene`: logs the box and the parameters statically.
+    ///
+    /// # Errors
+    /// When the stream rejects the static data.
+    pub fn new(rec: RecordingStream, scene: &Scene) -> anyhow::Result<Self> {
+        let p = &scene.params;
+        let recorder = Recorder {
+            rec,
+            height_m: p.height_m,
+        };
+        if !recorder.rec.is_enabled() {
+            return Ok(recorder);
+        }
+        recorder.rec.set_log_time_enabled(false);
+        let (w, h) = (p.width_m as f32, p.height_m as f32);
+        recorder.rec.log_static(
+            "world/box",
+            &rerun::LineStrips2D::new([[[0.0, 0.0], [w, 0.0], [w, h], [0.0, h], [0.0, 0.0]]])
+                .with_colors([rerun::Color::from_rgb(200, 200, 200)]),
+        )?;
+        recorder.rec.log_static(
+            "parameters",
+            &rerun::TextDocument::from_markdown(parameters_markdown(scene)),
+        )?;
+        Ok(recorder)
+    }
+
+    fn series(&self, path: String, name: String) -> anyhow::Result<()> {
+        self.rec
+            .log_static(path, &rerun::SeriesLines::new().with_names([name]))?;
+        Ok(())
+    }
+
+    fn scalar(&self, path: String, value: f64) -> anyhow::Result<()> {
+        self.rec.log(path, &rerun::Scalars::single(value))?;
+        Ok(())
+    }
+}
+
+impl Observer for Recorder {
+    fn begin_run(&mut self, run: &str, world: &World) -> anyhow::Result<()> {
+        if !self.rec.is_enabled() {
+            return Ok(());
+        }
+        let d = &world.discs;
+        self.rec.log_static(
+            format!("world/{run}/discs"),
+            &rerun::Points2D::update_fields()
+                .with_radii(d.radius_m.iter().map(|&r| r as f32))
+                .with_colors(
+                    d.color_rgb
+                        .iter()
+                        .map(|&[r, g, b]| rerun::Color::from_rgb(r, g, b)),
+                ),
+        )?;
+        for kind in ["kinetic", "potential", "dissipated", "total"] {
+            self.series(format!("energy/{run}/{kind}"), format!("{kind} ({run})"))?;
+        }
+        self.series(format!("drift/{run}"), format!("drift ({run})"))?;
+        for axis in ["x", "y"] {
+            self.series(
+                format!("momentum/{run}/{axis}"),
+                format!("p_{axis} ({run})"),
+            )?;
+        }
+        self.series(format!("speed/{run}/mean"), format!("mean speed ({run})"))?;
+        if world.terminal_speed_m_s().is_some() {
+            self.series(
+                format!("speed/{run}/terminal"),
+                format!("terminal speed ({run})"),
+            )?;
+        }
+        Ok(())
+    }
+
+    fn frame(&mut self, f: &Frame<'_>) -> anyhow::Result<()> {
+        if !self.rec.is_enabled() {
+            return Ok(());
+        }
+        let (run, world) = (f.run, f.world);
+        self.rec.set_time_sequence("step", world.step as i64);
+        self.rec.set_duration_secs("sim_time", world.time_s());
+        let d = &world.discs;
+        let h = self.height_m;
+        let positions: Vec<[f32; 2]> = d
+            .pos_m
+            .iter()
+            .map(|p| [p.x as f32, (h - p.y) as f32])
+            .collect();
+        let arrows: Vec<[f32; 2]> = d
+            .vel_m_s
+            .iter()
+            .map(|v| [(v.x * ARROW_TIME_S) as f32, (-v.y * ARROW_TIME_S) as f32])
+            .collect();
+        self.rec.log(
+            format!("world/{run}/discs"),
+            &rerun::Points2D::update_fields().with_positions(positions.iter().copied()),
+        )?;
+        self.rec.log(
+            format!("world/{run}/velocity"),
+            &rerun::Arrows2D::from_vectors(arrows).with_origins(positions),
+        )?;
+        let e = f.energy;
+        self.scalar(format!("energy/{run}/kinetic"), e.kinetic_j)?;
+        self.scalar(format!("energy/{run}/potential"), e.potential_j)?;
+        self.scalar(format!("energy/{run}/dissipated"), e.dissipated_j)?;
+        self.scalar(format!("energy/{run}/total"), e.total_j())?;
+        self.scalar(format!("drift/{run}"), f.drift)?;
+        self.scalar(format!("momentum/{run}/x"), f.momentum_kg_m_s.x)?;
+        self.scalar(format!("momentum/{run}/y"), f.momentum_kg_m_s.y)?;
+        self.scalar(format!("speed/{run}/mean"), world.mean_speed_m_s())?;
+        if let Some(terminal) = world.terminal_speed_m_s() {
+            self.scalar(format!("speed/{run}/terminal"), terminal)?;
+        }
+        Ok(())
+    }
+}
+
+/// The scene's parameters as a Markdown table, logged into every recording.
+#[must_use]
+pub fn parameters_markdown(scene: &Scene) -> String {
+    let p = &scene.params;
+    let viscosities = if p.viscosities_pa_s.is_empty() {
+        "none".to_owned()
+    } else {
+        p.viscosities_pa_s
+            .iter()
+            .map(f64::to_string)
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let rows = [
+        ("scene", scene.name.to_owned()),
+        ("integrator", p.integrator.name().to_owned()),
+        ("dt", format!("{} s", p.dt_s)),
+        (
+            "duration",
+            format!("{} s ({} steps)", p.duration_s, p.steps()),
+        ),
+        ("log every", format!("{} steps", p.log_every())),
+        ("discs", p.n_discs.to_string()),
+        ("seed", p.seed.to_string()),
+        ("box", format!("{} × {} m", p.width_m, p.height_m)),
+        ("radius", format!("{} m", p.radius_m)),
+        ("mass", format!("{} kg", p.mass_kg)),
+        ("speed", format!("{} m/s", p.speed_m_s)),
+        ("gravity", format!("{} m/s²", p.gravity_m_s2)),
+        ("viscosity", format!("{viscosities} Pa·s")),
+        ("restitution", p.restitution.to_string()),
+        (
+            "central strength",
+            format!("{} m³/s²", p.central_strength_m3_s2),
+        ),
+        ("softening", format!("{} m", p.softening_m)),
+    ];
+    let mut md = String::from("| parameter | value |\n|---|---|\n");
+    for (k, v) in rows {
+        md.push_str(&format!("| {k} | {v} |\n"));
+    }
+    md
+}
+
+/// The default layout: the box on the left, energy, drift and speed plots on the right.
+#[must_use]
+pub fn blueprint() -> Blueprint {
+    Blueprint::new(
+        Horizontal::new([
+            Spatial2DView::new("Box").with_origin("/world").into(),
+            Vertical::new([
+                TimeSeriesView::new("Energy (J)")
+                    .with_origin("/energy")
+                    .into(),
+                TimeSeriesView::new("Relative drift (E - E0)/|E0|")
+                    .with_origin("/drift")
+                    .into(),
+                TimeSeriesView::new("Speed (m/s)")
+                    .with_origin("/speed")
+                    .into(),
+            ])
+            .into(),
+        ])
+        .with_column_shares([0.55, 0.45]),
+    )
+}
+
+/// Where a recording goes.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Sink {
+    /// An `.rrd` file, written to a temporary file beside it and renamed into place at the end.
+    Save(PathBuf),
+    /// A newly spawned viewer (needs `rerun` on PATH).
+    Spawn,
+    /// A running viewer at this URL (Rerun's default when `None`).
+    Connect(Option<String>),
+}
+
+/// An output file being written: the stream writes `temp`, and [`PendingFile::commit`] renames
+/// it to `dest`. Dropped without commit, it deletes `temp`, so `dest` is never clobbered by a
+/// run that did not start.
+#[derive(Debug)]
+pub struct PendingFile {
+    temp: PathBuf,
+    dest: PathBuf,
+    committed: bool,
+}
+
+impl PendingFile {
+    /// Check that `dest` can be written, by creating the temporary file beside it.
+    ///
+    /// # Errors
+    /// `--save` with the reason, when `dest` is a folder, its folder does not exist, or the
+    /// folder cannot be written.
+    pub fn prepare(dest: &Path) -> Result<Self, InputError> {
+        let shown = dest.display();
+        if dest.is_dir() {
+            return Err(InputError::new(
+                "--save",
+                format!("'{shown}' is a folder; give a file path such as run.rrd"),
+            ));
+        }
+        let name = dest
+            .file_name()
+            .ok_or_else(|| InputError::new("--save", format!("'{shown}' has no file name")))?;
+        let folder = match dest.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+        if !folder.is_dir() {
+            return Err(InputError::new(
+                "--save",
+                format!("folder '{}' does not exist", folder.display()),
+            ));
+        }
+        let temp = folder.join(format!(
+            ".{}.{}.partial",
+            name.to_string_lossy(),
+            std::process::id()
+        ));
+        std::fs::OpenOptions::new()
+            .write(true)
+            .create_new(true)
+            .open(&temp)
+            .map_err(|e| {
+                InputError::new(
+                    "--save",
+                    format!("cannot write in folder '{}': {e}", folder.display()),
+                )
+            })?;
+        Ok(PendingFile {
+            temp,
+            dest: dest.to_path_buf(),
+            committed: false,
+        })
+    }
+
+    /// The temporary path the stream writes to.
+    #[must_use]
+    pub fn temp_path(&self) -> &Path {
+        &self.temp
+    }
+
+    /// The final path.
+    #[must_use]
+    pub fn dest(&self) -> &Path {
+        &self.dest
+    }
+
+    /// Move the finished file into place. Call only after every clone of the stream is
+    /// dropped: the file sink writes its footer on drop.
+    ///
+    /// # Errors
+    /// When the rename fails (the temporary file is then left for inspection).
+    pub fn commit(mut self) -> anyhow::Result<PathBuf> {
+        std::fs::rename(&self.temp, &self.dest).with_context(|| {
+            format!(
+                "could not move {} to {}",
+                self.temp.display(),
+                self.dest.display()
+            )
+        })?;
+        self.committed = true;
+        Ok(self.dest.clone())
+    }
+}
+
+impl Drop for PendingFile {
+    fn drop(&mut self) {
+        if !self.committed {
+            let _ = std::fs::remove_file(&self.temp);
+        }
+    }
+}
+
+/// Open a recording stream to `sink` with the default [`blueprint`]. For [`Sink::Save`],
+/// `pending` must come from [`PendingFile::prepare`] for that path.
+///
+/// # Errors
+/// When the file cannot be created, or no viewer can be spawned or reached.
+pub fn open_stream(sink: &Sink, pending: Option<&PendingFile>) -> anyhow::Result<RecordingStream> {
+    let builder = RecordingStreamBuilder::new(APP_ID).with_default_blueprint(blueprint());
+    Ok(match (sink, pending) {
+        (Sink::Save(_), Some(file)) => builder.save(file.temp_path())?,
+        (Sink::Save(path), None) => builder.save(path)?,
+        (Sink::Spawn, _) => builder.spawn()?,
+        (Sink::Connect(None), _) => builder.connect_grpc()?,
+        (Sink::Connect(Some(url)), _) => builder.connect_grpc_opts(url.clone())?,
+    })
+}

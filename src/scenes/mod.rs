@@ -1,0 +1,218 @@
+//! The named scenes: a table that the CLI, the examples and the tests all build from.
+//!
+//! Each scene is a function from plain [`SceneParams`] to a [`Scene`]. A scene holds one run
+//! per viscosity in [`SceneParams::viscosities_pa_s`] (or a single run when the list is
+//! empty); every run starts from the same initial conditions.
+
+mod ball;
+mod bounce;
+mod drag;
+mod orbit;
+mod params;
+mod random;
+mod random_discs;
+
+pub use params::{SceneParams, MAX_BOX_SIDE_M, MAX_DISCS, MAX_STEPS, MAX_VISCOSITIES};
+
+use crate::error::InputError;
+use crate::forces::{CentralPull, ForceSet, Gravity, StokesDrag};
+use crate::simulate::{simulate, Observer, RunSummary, Schedule};
+use crate::walls::Walls;
+use crate::world::{Discs, World};
+use glam::DVec2;
+
+/// One simulation inside a scene.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Run {
+    /// Unique within the scene, safe in an entity path: the integrator's name for a single run,
+    /// `mu_<viscosity>` in a viscosity sweep.
+    pub label: String,
+    /// The world it advances.
+    pub world: World,
+}
+
+/// A scene ready to run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scene {
+    /// The scene's name from [`SCENES`].
+    pub name: &'static str,
+    /// The parameters it was built from.
+    pub params: SceneParams,
+    /// Its runs.
+    pub runs: Vec<Run>,
+}
+
+impl Scene {
+    /// How many steps each run takes and how often it reports a frame.
+    #[must_use]
+    pub fn schedule(&self) -> Schedule {
+        Schedule {
+            steps: self.params.steps(),
+            log_every: self.params.log_every(),
+        }
+    }
+
+    /// Run every run in turn through [`simulate`].
+    ///
+    /// # Errors
+    /// The first run's error ([`crate::world::BlowUp`] or an observer's).
+    pub fn simulate(&mut self, observer: &mut impl Observer) -> anyhow::Result<Vec<RunSummary>> {
+        let schedule = self.schedule();
+        self.runs
+            .iter_mut()
+            .map(|run| simulate(&run.label, &mut run.world, schedule, observer))
+            .collect()
+    }
+}
+
+/// A row of the scene table.
+pub struct SceneEntry {
+    /// The scene's name on the command line.
+    pub name: &'static str,
+    /// One line for `discs list` and `--help`.
+    pub about: &'static str,
+    /// Its default parameters.
+    pub defaults: fn() -> SceneParams,
+    /// `Some(n)` when the scene has exactly `n` discs and `--n` may not change it.
+    pub fixed_discs: Option<usize>,
+    /// Build the scene's discs from checked parameters.
+    pub discs: fn(&SceneParams) -> Result<Discs, InputError>,
+}
+
+/// Every scene, in the order of the lecture's tasks.
+pub const SCENES: &[SceneEntry] = &[
+    SceneEntry {
+        name: "ball",
+        about: "the lecture's bouncing ball: one disc dropped under gravity, explicit Euler",
+        defaults: ball::defaults,
+        fixed_discs: Some(1),
+        discs: ball::discs,
+    },
+    SceneEntry {
+        name: "bounce",
+        about: "task 1: one disc moving in both directions, bouncing off all four walls",
+        defaults: bounce::defaults,
+        fixed_discs: Some(1),
+        discs: bounce::discs,
+    },
+    SceneEntry {
+        name: "discs",
+        about: "task 2: N discs with random positions, velocities, masses, radii and colours",
+        defaults: random_discs::defaults,
+        fixed_discs: None,
+        discs: random_discs::discs,
+    },
+    SceneEntry {
+        name: "drag",
+        about: "task 3: discs falling under gravity and Stokes drag, one run per viscosity",
+        defaults: drag::defaults,
+        fixed_discs: None,
+        discs: drag::discs,
+    },
+    SceneEntry {
+        name: "orbit",
+        about: "task 5: discs pulled toward the box centre by an inverse-square force",
+        defaults: orbit::defaults,
+        fixed_discs: None,
+        discs: orbit::discs,
+    },
+];
+
+/// The names of all scenes, comma-separated, for error messages.
+#[must_use]
+pub fn scene_names() -> String {
+    SCENES.iter().map(|s| s.name).collect::<Vec<_>>().join(", ")
+}
+
+/// Look a scene up by name.
+#[must_use]
+pub fn find(name: &str) -> Option<&'static SceneEntry> {
+    SCENES.iter().find(|s| s.name == name)
+}
+
+impl SceneEntry {
+    /// Validate `params` and build the scene.
+    ///
+    /// # Errors
+    /// The first parameter out of range, or discs that do not fit in the box.
+    pub fn build(&self, params: SceneParams) -> Result<Scene, InputError> {
+        params.validate()?;
+        if let Some(n) = self.fixed_discs {
+            if params.n_discs != n {
+                return Err(InputError::new(
+                    "--n",
+                    format!(
+                        "scene '{}' has exactly {n} disc, got {}",
+                        self.name, params.n_discs
+                    ),
+                ));
+            }
+        }
+        let discs = (self.discs)(&params)?;
+        let walls = Walls {
+            width_m: params.width_m,
+            height_m: params.height_m,
+            restitution: params.restitution,
+        };
+        let world = |viscosity_pa_s: Option<f64>| {
+            World::new(
+                discs.clone(),
+                forces(&params, viscosity_pa_s),
+                walls,
+                params.integrator,
+                params.dt_s,
+            )
+        };
+        let runs = if params.viscosities_pa_s.is_empty() {
+            vec![Run {
+                label: params.integrator.name().to_owned(),
+                world: world(None),
+            }]
+        } else {
+            params
+                .viscosities_pa_s
+                .iter()
+                .map(|&mu| Run {
+                    label: viscosity_label(mu),
+                    world: world(Some(mu)),
+                })
+                .collect()
+        };
+        Ok(Scene {
+            name: self.name,
+            params,
+            runs,
+        })
+    }
+
+    /// Build the scene from its defaults.
+    ///
+    /// # Errors
+    /// Never for the shipped scenes; kept fallible like [`SceneEntry::build`].
+    pub fn build_default(&self) -> Result<Scene, InputError> {
+        self.build((self.defaults)())
+    }
+}
+
+/// The run label of a viscosity: `mu_0.1`, `mu_10`.
+#[must_use]
+pub fn viscosity_label(viscosity_pa_s: f64) -> String {
+    format!("mu_{viscosity_pa_s}")
+}
+
+/// The forces the parameters ask for: each is present only when its strength is non-zero.
+fn forces(p: &SceneParams, viscosity_pa_s: Option<f64>) -> ForceSet {
+    ForceSet {
+        gravity: (p.gravity_m_s2 > 0.0).then_some(Gravity {
+            g_m_s2: p.gravity_m_s2,
+        }),
+        drag: viscosity_pa_s
+            .filter(|&mu| mu > 0.0)
+            .map(|viscosity_pa_s| StokesDrag { viscosity_pa_s }),
+        central: (p.central_strength_m3_s2 > 0.0).then_some(CentralPull {
+            centre_m: DVec2::new(0.5 * p.width_m, 0.5 * p.height_m),
+            strength_m3_s2: p.central_strength_m3_s2,
+            softening_m: p.softening_m,
+        }),
+    }
+}

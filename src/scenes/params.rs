@@ -1,0 +1,206 @@
+//! The parameters every scene is built from, with their meanings, units and checks.
+
+use crate::error::InputError;
+use crate::integrators::Integrator;
+
+/// Largest number of steps one run may take.
+pub const MAX_STEPS: u64 = 10_000_000_000;
+/// Largest number of discs.
+pub const MAX_DISCS: usize = 10_000_000;
+/// Largest box side in metres.
+pub const MAX_BOX_SIDE_M: f64 = 1.0e6;
+/// Most entries in a `--viscosity` list.
+pub const MAX_VISCOSITIES: usize = 16;
+
+/// Scene parameters. Each scene has its own defaults ([`crate::scenes::SceneEntry::defaults`]);
+/// the CLI overrides them flag by flag, then [`SceneParams::validate`] checks every value.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SceneParams {
+    /// Integration method. Default: `euler` for `ball` (the lecture's loop), `rk4` for `drag`,
+    /// `verlet` elsewhere.
+    pub integrator: Integrator,
+    /// Time step in seconds, finite and > 0. Default 0.01 s for `ball`, 0.001 s elsewhere.
+    pub dt_s: f64,
+    /// Simulated time in seconds, finite and > 0; the run takes ⌈duration/dt⌉ steps.
+    /// Default 10 s (20 s for `bounce`, `discs` and `orbit`).
+    pub duration_s: f64,
+    /// Number of discs, ≥ 1 (per viscosity in `drag`). Default 1 for `ball` and `bounce`
+    /// (which allow only 1), 100 for `discs`, 3 for `drag`, 20 for `orbit`.
+    pub n_discs: usize,
+    /// Seed of the random initial conditions (PCG-64). Default 1.
+    pub seed: u64,
+    /// Stokes-drag viscosities μ in Pa·s, each finite and ≥ 0. One run per entry, all in one
+    /// recording; an empty list means no drag and a single run. Default `[0.1, 1, 10]` for
+    /// `drag`, empty elsewhere.
+    pub viscosities_pa_s: Vec<f64>,
+    /// Gravity g in m/s² pointing down, finite and ≥ 0 (0 means no gravity).
+    /// Default 9.81 for `ball` and `drag`, 0 elsewhere.
+    pub gravity_m_s2: f64,
+    /// Wall restitution e in [0, 1]. Default 1.
+    pub restitution: f64,
+    /// Box width W in metres, in (0, 10⁶]. Default 10.
+    pub width_m: f64,
+    /// Box height H in metres, in (0, 10⁶]. Default 10.
+    pub height_m: f64,
+    /// Disc radius R in metres, > 0 with 2R < min(W, H). Random scenes draw radii uniformly
+    /// from [R/2, R]. Default 0.25 m (0.2 m for `discs` and `orbit`, 0.1 m for `drag`).
+    pub radius_m: f64,
+    /// Disc mass in kilograms, finite and > 0. Random scenes give a disc of radius r the mass
+    /// mass·(r/R)²·u with u uniform in [0.5, 1.5]. Default 1 kg.
+    pub mass_kg: f64,
+    /// Initial speed in m/s, finite and ≥ 0: `bounce` launches at this speed, random scenes
+    /// draw speeds uniformly from [0, speed], `ball` throws downward at it. Default 0 for
+    /// `ball`, `drag` and `orbit`, 4 for `bounce`, 2 for `discs`.
+    pub speed_m_s: f64,
+    /// Central-pull strength k in m³/s², finite and ≥ 0 (0 means no central pull). Default 50
+    /// for `orbit`, 0 elsewhere.
+    pub central_strength_m3_s2: f64,
+    /// Softening length ε of the central pull in metres, finite and > 0. Default 0.05 m.
+    pub softening_m: f64,
+    /// Log one frame in this many steps, ≥ 1. `None` (the default) logs one frame per 10 ms of
+    /// simulated time: max(1, round(0.01 s / dt)).
+    pub log_every: Option<u64>,
+}
+
+impl Default for SceneParams {
+    fn default() -> Self {
+        SceneParams {
+            integrator: Integrator::Verlet,
+            dt_s: 1.0e-3,
+            duration_s: 10.0,
+            n_discs: 1,
+            seed: 1,
+            viscosities_pa_s: Vec::new(),
+            gravity_m_s2: 0.0,
+            restitution: 1.0,
+            width_m: 10.0,
+            height_m: 10.0,
+            radius_m: 0.25,
+            mass_kg: 1.0,
+            speed_m_s: 0.0,
+            central_strength_m3_s2: 0.0,
+            softening_m: 0.05,
+            log_every: None,
+        }
+    }
+}
+
+fn finite_in(
+    flag: &'static str,
+    value: f64,
+    lo: f64,
+    hi: f64,
+    lo_open: bool,
+    unit: &str,
+) -> Result<(), InputError> {
+    let ok = value.is_finite() && (if lo_open { value > lo } else { value >= lo }) && value <= hi;
+    if ok {
+        return Ok(());
+    }
+    let open = if lo_open { "(" } else { "[" };
+    Err(InputError::new(
+        flag,
+        format!("must be a finite number in {open}{lo}, {hi}]{unit}, got {value}"),
+    ))
+}
+
+impl SceneParams {
+    /// Number of steps, ⌈duration/dt⌉ (a duration that is a whole number of steps gives
+    /// exactly that number, despite round-off).
+    #[must_use]
+    pub fn steps(&self) -> u64 {
+        (self.duration_s / self.dt_s * (1.0 - 1e-12))
+            .ceil()
+            .max(0.0) as u64
+    }
+
+    /// The resolved `log_every`.
+    #[must_use]
+    pub fn log_every(&self) -> u64 {
+        self.log_every
+            .unwrap_or_else(|| ((0.01 / self.dt_s).round() as u64).max(1))
+    }
+
+    /// Check every value against its documented range. Scene-specific checks (do the discs
+    /// fit?) happen when the scene is built.
+    ///
+    /// # Errors
+    /// The first parameter out of range, named by its flag.
+    pub fn validate(&self) -> Result<(), InputError> {
+        finite_in("--dt", self.dt_s, 0.0, f64::MAX, true, " s")?;
+        finite_in("--duration", self.duration_s, 0.0, f64::MAX, true, " s")?;
+        if self.dt_s > self.duration_s {
+            return Err(InputError::new(
+                "--dt",
+                format!(
+                    "must not exceed the duration ({} s), got {} s",
+                    self.duration_s, self.dt_s
+                ),
+            ));
+        }
+        let steps = self.duration_s / self.dt_s;
+        if steps > MAX_STEPS as f64 {
+            return Err(InputError::new(
+                "--duration",
+                format!(
+                    "gives {steps:.3e} steps at dt = {} s; at most {MAX_STEPS} are allowed",
+                    self.dt_s
+                ),
+            ));
+        }
+        if !(1..=MAX_DISCS).contains(&self.n_discs) {
+            return Err(InputError::new(
+                "--n",
+                format!("must be in [1, {MAX_DISCS}], got {}", self.n_discs),
+            ));
+        }
+        if self.viscosities_pa_s.len() > MAX_VISCOSITIES {
+            return Err(InputError::new(
+                "--viscosity",
+                format!(
+                    "takes at most {MAX_VISCOSITIES} values, got {}",
+                    self.viscosities_pa_s.len()
+                ),
+            ));
+        }
+        for &mu in &self.viscosities_pa_s {
+            finite_in("--viscosity", mu, 0.0, 1.0e9, false, " Pa·s")?;
+        }
+        finite_in("--gravity", self.gravity_m_s2, 0.0, 1.0e9, false, " m/s²")?;
+        finite_in("--restitution", self.restitution, 0.0, 1.0, false, "")?;
+        finite_in("--width", self.width_m, 0.0, MAX_BOX_SIDE_M, true, " m")?;
+        finite_in("--height", self.height_m, 0.0, MAX_BOX_SIDE_M, true, " m")?;
+        let max_radius_m = 0.5 * self.width_m.min(self.height_m);
+        if !(self.radius_m.is_finite() && self.radius_m > 0.0 && self.radius_m < max_radius_m) {
+            return Err(InputError::new(
+                "--radius",
+                format!(
+                    "must be in (0, {max_radius_m}) m so a disc fits in the {} × {} m box, got {}",
+                    self.width_m, self.height_m, self.radius_m
+                ),
+            ));
+        }
+        finite_in("--mass", self.mass_kg, 0.0, 1.0e30, true, " kg")?;
+        finite_in("--speed", self.speed_m_s, 0.0, 1.0e30, false, " m/s")?;
+        finite_in(
+            "--central-strength",
+            self.central_strength_m3_s2,
+            0.0,
+            1.0e30,
+            false,
+            " m³/s²",
+        )?;
+        finite_in(
+            "--softening",
+            self.softening_m,
+            0.0,
+            MAX_BOX_SIDE_M,
+            true,
+            " m",
+        )?;
+        if self.log_every == Some(0) {
+            return Err(InputError::new("--log-every", "must be ≥ 1, got 0"));
+        }
+        Ok(())
+    }
+}
