@@ -6,7 +6,7 @@
 use clap::{Args, Command, FromArgMatches};
 use discs::error::InputError;
 use discs::integrators::Integrator;
-use discs::record::Sink;
+use discs::record::{Playback, Sink};
 use discs::scenes::{self, SceneEntry, SceneParams, MAX_STEPS};
 use std::path::PathBuf;
 
@@ -69,7 +69,7 @@ pub struct RunArgs {
     /// Strength k of the pull toward the box centre in m³/s², ≥ 0 [default: 50 for orbit, 0 otherwise]
     #[arg(long, value_name = "M3_S2", allow_negative_numbers = true)]
     pub central_strength: Option<f64>,
-    /// Softening length of the central pull in metres, > 0 [default: 0.05]
+    /// Softening length of the central pull in metres, > 0 [default: 0.25]
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub softening: Option<f64>,
     /// Log one frame in K steps, ≥ 1 [default: one frame per 10 ms of simulated time]
@@ -81,17 +81,19 @@ pub struct RunArgs {
 
 /// Where the recording goes; the same flag names as Rerun's examples (`rerun::clap::RerunArgs`).
 #[derive(Args, Debug, Clone, Default)]
-#[group(multiple = false)]
 pub struct OutputArgs {
     /// Save the recording to this .rrd file [default: <scene>.rrd in the current folder]
-    #[arg(long, value_name = "PATH")]
+    #[arg(long, value_name = "PATH", conflicts_with_all = ["spawn", "connect"])]
     pub save: Option<PathBuf>,
     /// Stream to a newly spawned Rerun viewer (needs `rerun` on PATH) instead of saving
-    #[arg(long)]
+    #[arg(long, conflicts_with = "connect")]
     pub spawn: bool,
     /// Stream to a running Rerun viewer, at URL or Rerun's default address, instead of saving
     #[arg(long, value_name = "URL", num_args = 0..=1)]
     pub connect: Option<Option<String>>,
+    /// Open the recording at its last frame, with whole curves, instead of playing it from the start
+    #[arg(long)]
+    pub open_at_end: bool,
 }
 
 /// What the user asked for, fully checked.
@@ -108,6 +110,8 @@ pub enum Action {
         params: SceneParams,
         /// Where the recording goes.
         sink: Sink,
+        /// How the viewer starts playing it.
+        playback: Playback,
     },
 }
 
@@ -154,10 +158,16 @@ pub fn parse(args: impl IntoIterator<Item = std::ffi::OsString>) -> Result<Actio
             let args = RunArgs::from_arg_matches(sub).map_err(CliError::Clap)?;
             let params = args.params(entry).map_err(CliError::Input)?;
             let sink = args.output.sink(entry.name);
+            let playback = if args.output.open_at_end {
+                Playback::AtEnd
+            } else {
+                Playback::FromStart
+            };
             Ok(Action::Run {
                 entry,
                 params,
                 sink,
+                playback,
             })
         }
     }

@@ -7,7 +7,7 @@ mod cli;
 
 use cli::{Action, CliError};
 use discs::error::InputError;
-use discs::record::{self, PendingFile, Recorder, Sink};
+use discs::record::{self, PendingFile, Playback, Recorder, Sink};
 use discs::scenes::{self, Scene};
 use std::process::ExitCode;
 use std::time::Instant;
@@ -91,19 +91,25 @@ fn run(action: Action) -> Result<(), Failure> {
             entry,
             params,
             sink,
+            playback,
         } => {
             let scene = entry.build(params)?;
             let pending = match &sink {
                 Sink::Save(path) => Some(PendingFile::prepare(path)?),
                 _ => None,
             };
-            Ok(run_scene(scene, &sink, pending)?)
+            Ok(run_scene(scene, &sink, pending, playback)?)
         }
     }
 }
 
-fn run_scene(mut scene: Scene, sink: &Sink, pending: Option<PendingFile>) -> anyhow::Result<()> {
-    let rec = record::open_stream(sink, pending.as_ref()).map_err(|e| match sink {
+fn run_scene(
+    mut scene: Scene,
+    sink: &Sink,
+    pending: Option<PendingFile>,
+    playback: Playback,
+) -> anyhow::Result<()> {
+    let rec = record::open_stream(sink, pending.as_ref(), playback).map_err(|e| match sink {
         Sink::Spawn => anyhow::anyhow!(
             "--spawn: could not start a Rerun viewer ({e}); install one with `pip install rerun-sdk==0.36.3` or `cargo install rerun-cli@0.36.3 --locked`, or use --save to write a file"
         ),

@@ -196,9 +196,33 @@ pub fn parameters_markdown(scene: &Scene) -> String {
     md
 }
 
-/// The default layout: the box on the left, energy, drift and speed plots on the right.
+/// How the viewer starts playing a recording.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Playback {
+    /// Play on the `sim_time` timeline at real speed from the start, looping. The default.
+    #[default]
+    FromStart,
+    /// Follow the newest data: a finished file opens at its last frame, with the whole
+    /// curves drawn; a live run is watched as it is computed.
+    AtEnd,
+}
+
+/// The default layout: the box on the left, energy, drift and speed plots on the right, the
+/// side panels collapsed, playing on `sim_time`.
 #[must_use]
-pub fn blueprint() -> Blueprint {
+pub fn blueprint(playback: Playback) -> Blueprint {
+    use rerun::blueprint::components::{LoopMode, PanelState, PlayState};
+    use rerun::blueprint::{BlueprintPanel, SelectionPanel, TimePanel};
+    let time_panel = TimePanel::new()
+        .with_state(PanelState::Collapsed)
+        .with_timeline("sim_time")
+        .with_playback_speed(1.0);
+    let time_panel = match playback {
+        Playback::FromStart => time_panel
+            .with_play_state(PlayState::Playing)
+            .with_loop_mode(LoopMode::All),
+        Playback::AtEnd => time_panel.with_play_state(PlayState::Following),
+    };
     Blueprint::new(
         Horizontal::new([
             Spatial2DView::new("Box").with_origin("/world").into(),
@@ -217,6 +241,9 @@ pub fn blueprint() -> Blueprint {
         ])
         .with_column_shares([0.55, 0.45]),
     )
+    .with_blueprint_panel(BlueprintPanel::new().with_state(PanelState::Collapsed))
+    .with_selection_panel(SelectionPanel::new().with_state(PanelState::Collapsed))
+    .with_time_panel(time_panel)
 }
 
 /// Where a recording goes.
@@ -332,8 +359,12 @@ impl Drop for PendingFile {
 ///
 /// # Errors
 /// When the file cannot be created, or no viewer can be spawned or reached.
-pub fn open_stream(sink: &Sink, pending: Option<&PendingFile>) -> anyhow::Result<RecordingStream> {
-    let builder = RecordingStreamBuilder::new(APP_ID).with_default_blueprint(blueprint());
+pub fn open_stream(
+    sink: &Sink,
+    pending: Option<&PendingFile>,
+    playback: Playback,
+) -> anyhow::Result<RecordingStream> {
+    let builder = RecordingStreamBuilder::new(APP_ID).with_default_blueprint(blueprint(playback));
     Ok(match (sink, pending) {
         (Sink::Save(_), Some(file)) => builder.save(file.temp_path())?,
         (Sink::Save(path), None) => builder.save(path)?,

@@ -1,16 +1,40 @@
 //! The box: walls at x = 0, x = W, y = 0 and y = H that reflect discs with restitution e.
 //!
 //! After every step each disc is confined to R ≤ x ≤ W − R and R ≤ y ≤ H − R (the lecture's
-//! task 1: a disc never sticks out past a wall). A disc that crossed a wall during the step
-//! is mirrored back: the overshoot d becomes e·d on the inside and the normal velocity becomes
-//! −e times itself. For constant velocity this is exactly where an event-driven bounce would
-//! put the disc. A disc so fast that it would cross the box several times in one step is
-//! reflected up to [`MAX_EXACT_REFLECTIONS`] times this way; past that the position is folded
-//! back into the box (modulo 2·(W − 2R)), the velocity is multiplied by (−e)^k for k wall
-//! crossings, and e no longer shortens the overshoot. A final clamp absorbs round-off, so the
-//! bound holds at any speed and any dt for every finite state.
+//! task 1: a disc never sticks out past a wall).
+//!
+//! [`Walls::advance`] locates each bounce in time. When a full step would end outside the
+//! box, the moment of impact inside the step is found by bisection on the sub-step length,
+//! using the scene's own integrator for the sub-steps, to a relative precision of
+//! [`IMPACT_TIME_PRECISION`] of the step. The normal velocity is reversed and multiplied by e
+//! there, and the rest of the step is integrated from the wall. The trajectory between bounces
+//! is then the integrator's own, so a restitution-1 ball under gravity keeps its bounce height
+//! to the integrator's accuracy (exactly, for the methods that are exact under constant
+//! acceleration). This costs about 50 extra sub-steps per bounce and nothing on steps without
+//! one.
+//!
+//! Up to [`MAX_BOUNCES_PER_STEP`] bounces are located per step. Past that (a disc crossing
+//! the box many times in one step) the rest of the step is taken whole and [`Walls::confine`]
+//! mirrors the disc back: the overshoot d becomes e·d on the inside and the normal velocity
+//! −e times itself, up to [`MAX_EXACT_REFLECTIONS`] times; beyond that the position is folded
+//! back (modulo 2·(W − 2R)), the velocity is multiplied by (−e)^k for k wall crossings, and e
+//! no longer shortens the overshoot. A final clamp absorbs round-off, so the bound holds at
+//! any speed and any dt for every finite state.
+//!
+//! A trajectory that leaves and re-enters the box within one step (possible only with a dt
+//! far too large for the scene) is not seen as a bounce: the step ends inside the box.
 
+use crate::integrators::DiscState;
 use glam::DVec2;
+
+/// Bounces located in time per disc per step before falling back to [`Walls::confine`].
+pub const MAX_BOUNCES_PER_STEP: u32 = 16;
+
+/// The moment of impact is bracketed to this fraction of the remaining step.
+pub const IMPACT_TIME_PRECISION: f64 = 1e-15;
+
+/// Bisection iterations that reach [`IMPACT_TIME_PRECISION`] (2⁻⁵⁰ ≈ 8.9e-16).
+const BISECTIONS: u32 = 50;
 
 /// Mirror reflections done one by one before falling back to folding.
 pub const MAX_EXACT_REFLECTIONS: u32 = 4;
@@ -28,8 +52,9 @@ pub struct Walls {
 }
 
 impl Walls {
-    /// Confine one disc of radius `radius_m`, reflecting it off any wall it crossed. Returns the
-    /// new position and velocity. The caller must ensure 2R < W and 2R < H and a finite state.
+    /// Mirror one disc of radius `radius_m` back off any wall it crossed during a step (the
+    /// fallback of [`Walls::advance`]). Returns the new position and velocity. The caller must
+    /// ensure 2R < W and 2R < H and a finite state.
     #[must_use]
     pub fn confine(&self, pos_m: DVec2, vel_m_s: DVec2, radius_m: f64) -> (DVec2, DVec2) {
         let (x, vx) = reflect_axis(
@@ -49,12 +74,95 @@ impl Walls {
         (DVec2::new(x, y), DVec2::new(vx, vy))
     }
 
+    /// Advance one disc by `dt_s`, bouncing off the walls at the moment of impact. `step`
+    /// advances a state by a given time with the scene's integrator. Returns the new state and
+    /// the kinetic energy lost in inelastic bounces, in joules, or `None` when a sub-step
+    /// produced a non-finite state.
+    pub fn advance(
+        &self,
+        start: DiscState,
+        dt_s: f64,
+        body: crate::forces::Body,
+        step: impl Fn(DiscState, f64) -> DiscState,
+    ) -> Option<(DiscState, f64)> {
+        let r = body.radius_m;
+        let (mut s, mut remaining_s, mut loss_j) = (start, dt_s, 0.0);
+        for _ in 0..MAX_BOUNCES_PER_STEP {
+            let end = step(s, remaining_s);
+            if !is_finite(&end) {
+                return None;
+            }
+            if self.contains(end.pos_m, r) {
+                return Some((end, loss_j));
+            }
+            // Bracket the first exit: `lo` ends inside (or on) the box, `hi` outside.
+            let (mut lo, mut hi) = (0.0, remaining_s);
+            for _ in 0..BISECTIONS {
+                let mid = 0.5 * (lo + hi);
+                if self.contains(step(s, mid).pos_m, r) {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            let contact = step(s, lo);
+            let outside = step(s, hi);
+            if !(is_finite(&contact) && is_finite(&outside)) {
+                return None;
+            }
+            let vel_m_s = self.bounce(contact.vel_m_s, outside.pos_m, r);
+            loss_j +=
+                0.5 * body.mass_kg * (contact.vel_m_s.length_squared() - vel_m_s.length_squared());
+            s = DiscState { vel_m_s, ..contact };
+            remaining_s -= lo;
+            if lo == 0.0 && vel_m_s == contact.vel_m_s {
+                break; // no progress possible; let the fallback resolve it
+            }
+        }
+        let end = step(s, remaining_s);
+        if !is_finite(&end) {
+            return None;
+        }
+        let before = end.vel_m_s;
+        let (pos_m, vel_m_s) = self.confine(end.pos_m, end.vel_m_s, r);
+        loss_j += 0.5 * body.mass_kg * (before.length_squared() - vel_m_s.length_squared());
+        Some((
+            DiscState {
+                pos_m,
+                vel_m_s,
+                ..end
+            },
+            loss_j,
+        ))
+    }
+
+    /// Reverse, and scale by e, each velocity component that carries the disc through a wall
+    /// it has crossed at `outside_m`.
+    fn bounce(&self, vel_m_s: DVec2, outside_m: DVec2, r: f64) -> DVec2 {
+        let e = self.restitution;
+        let flip = |v: f64, x: f64, hi: f64| {
+            if (x < r && v < 0.0) || (x > hi - r && v > 0.0) {
+                -e * v
+            } else {
+                v
+            }
+        };
+        DVec2::new(
+            flip(vel_m_s.x, outside_m.x, self.width_m),
+            flip(vel_m_s.y, outside_m.y, self.height_m),
+        )
+    }
+
     /// Whether a disc of this radius lies inside the box (R ≤ x ≤ W−R, R ≤ y ≤ H−R).
     #[must_use]
     pub fn contains(&self, pos_m: DVec2, radius_m: f64) -> bool {
         (radius_m..=self.width_m - radius_m).contains(&pos_m.x)
             && (radius_m..=self.height_m - radius_m).contains(&pos_m.y)
     }
+}
+
+fn is_finite(s: &DiscState) -> bool {
+    s.pos_m.is_finite() && s.vel_m_s.is_finite() && s.dissipated_j.is_finite()
 }
 
 /// Reflect a coordinate `x` moving at `v` back into [lo, hi].

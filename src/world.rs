@@ -166,7 +166,8 @@ impl World {
         self.step as f64 * self.dt_s
     }
 
-    /// Advance every disc by one step: integrate the forces, then reflect off the walls.
+    /// Advance every disc by one step: integrate the forces, bouncing off the walls at the
+    /// moment of impact ([`Walls::advance`]).
     ///
     /// # Errors
     /// [`BlowUp`] when a position or velocity stops being finite. The world is left at the
@@ -184,27 +185,26 @@ impl World {
                 forces: &self.forces,
                 body,
             };
-            let before = DiscState {
+            let start = DiscState {
                 pos_m: d.pos_m[i],
                 vel_m_s: d.vel_m_s[i],
                 dissipated_j: d.dissipated_j[i],
             };
-            let after = self.integrator.step(before, self.dt_s, &rates);
-            if !(after.pos_m.is_finite() && after.vel_m_s.is_finite()) {
+            let integrator = self.integrator;
+            let advanced = self
+                .walls
+                .advance(start, self.dt_s, body, |s, h| integrator.step(s, h, &rates));
+            let Some((after, loss_j)) = advanced else {
                 return Err(BlowUp {
                     step: self.step,
                     disc: i,
                     integrator: self.integrator,
                     dt_s: self.dt_s,
                 });
-            }
-            let (pos_m, vel_m_s) = self
-                .walls
-                .confine(after.pos_m, after.vel_m_s, body.radius_m);
-            impact_loss_j +=
-                0.5 * body.mass_kg * (after.vel_m_s.length_squared() - vel_m_s.length_squared());
-            d.pos_m[i] = pos_m;
-            d.vel_m_s[i] = vel_m_s;
+            };
+            impact_loss_j += loss_j;
+            d.pos_m[i] = after.pos_m;
+            d.vel_m_s[i] = after.vel_m_s;
             d.dissipated_j[i] = after.dissipated_j;
         }
         self.impact_loss_j += impact_loss_j;

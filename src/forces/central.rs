@@ -16,7 +16,7 @@ pub struct CentralPull {
     pub centre_m: DVec2,
     /// Strength k in m³/s², ≥ 0. A circular orbit of radius r has speed √(k/r).
     pub strength_m3_s2: f64,
-    /// Softening length ε in metres, ≥ 0. CLI default 0.05 m.
+    /// Softening length ε in metres, ≥ 0. CLI default 0.25 m.
     pub softening_m: f64,
 }
 

@@ -2,7 +2,7 @@
 //! gravity, moving vertically only, integrated by default with the lecture's explicit Euler
 //! loop and dt = 0.01 s, so the energy it gains at every bounce is visible in the drift plot.
 
-use super::SceneParams;
+use super::{Lane, SceneParams};
 use crate::error::InputError;
 use crate::forces::Body;
 use crate::integrators::Integrator;
@@ -18,7 +18,7 @@ pub(super) fn defaults() -> SceneParams {
     }
 }
 
-pub(super) fn discs(p: &SceneParams) -> Result<Discs, InputError> {
+pub(super) fn discs(p: &SceneParams, _lane: Lane) -> Result<Discs, InputError> {
     let mut discs = Discs::default();
     discs.push(
         DVec2::new(0.5 * p.width_m, 0.5 * p.height_m),

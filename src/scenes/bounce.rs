@@ -1,7 +1,7 @@
 //! `bounce`: task 1. One disc starts at (W/4, H/3) moving at `--speed` at 37° to the x axis,
 //! and bounces off all four walls without ever sticking out past them.
 
-use super::SceneParams;
+use super::{Lane, SceneParams};
 use crate::error::InputError;
 use crate::forces::Body;
 use crate::world::Discs;
@@ -15,7 +15,7 @@ pub(super) fn defaults() -> SceneParams {
     }
 }
 
-pub(super) fn discs(p: &SceneParams) -> Result<Discs, InputError> {
+pub(super) fn discs(p: &SceneParams, _lane: Lane) -> Result<Discs, InputError> {
     let mut discs = Discs::default();
     let start_m = DVec2::new(0.25 * p.width_m, p.height_m / 3.0).clamp(
         DVec2::splat(p.radius_m),

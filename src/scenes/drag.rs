@@ -1,9 +1,10 @@
 //! `drag`: task 3. N identical discs (default 3) start at rest in a row near the top of the
 //! box and fall under gravity and Stokes drag. The scene runs once per viscosity (default
-//! 0.1, 1 and 10 Pa·s); all runs share one recording, so their speed curves overlay and each
-//! approaches its terminal speed m·g/(6πμR).
+//! 0.1, 1 and 10 Pa·s); all runs share one recording, each in its own vertical lane and
+//! colour, so the falls can be compared side by side and the speed curves overlay, each
+//! approaching its terminal speed m·g/(6πμR).
 
-use super::SceneParams;
+use super::{random, Lane, SceneParams};
 use crate::error::InputError;
 use crate::forces::Body;
 use crate::integrators::Integrator;
@@ -21,17 +22,19 @@ pub(super) fn defaults() -> SceneParams {
     }
 }
 
-pub(super) fn discs(p: &SceneParams) -> Result<Discs, InputError> {
+pub(super) fn discs(p: &SceneParams, lane: Lane) -> Result<Discs, InputError> {
     let n = p.n_discs;
-    let spacing_m = p.width_m / n as f64;
+    let lane_m = p.width_m / lane.count as f64;
+    let spacing_m = lane_m / n as f64;
     if spacing_m < 2.0 * p.radius_m {
         return Err(InputError::new(
             "--n",
             format!(
-                "{n} discs of radius {} m do not fit side by side in a {} m wide box (at most {})",
+                "{n} discs of radius {} m do not fit side by side in a {lane_m} m wide lane ({} m box, {} runs); at most {}",
                 p.radius_m,
                 p.width_m,
-                (p.width_m / (2.0 * p.radius_m)).floor()
+                lane.count,
+                (lane_m / (2.0 * p.radius_m)).floor()
             ),
         ));
     }
@@ -40,16 +43,11 @@ pub(super) fn discs(p: &SceneParams) -> Result<Discs, InputError> {
         radius_m: p.radius_m,
     };
     let top_m = p.height_m - p.radius_m;
+    let color = random::hsv_to_rgb(lane.index as f64 / lane.count as f64, 0.7, 0.95);
     let mut discs = Discs::default();
     for i in 0..n {
-        let x_m = (i as f64 + 0.5) * spacing_m;
-        let shade = (200.0 * i as f64 / n.max(2) as f64) as u8;
-        discs.push(
-            DVec2::new(x_m, top_m),
-            DVec2::ZERO,
-            body,
-            [40 + shade / 2, 120 + shade / 3, 230],
-        );
+        let x_m = lane.index as f64 * lane_m + (i as f64 + 0.5) * spacing_m;
+        discs.push(DVec2::new(x_m, top_m), DVec2::ZERO, body, color);
     }
     Ok(discs)
 }

@@ -65,6 +65,17 @@ impl Scene {
     }
 }
 
+/// Where a run's discs go when a sweep draws several runs in one box: run `index` of `count`
+/// may use the vertical strip `[index, index + 1] · W/count`. Scenes whose discs roam the
+/// whole box ignore it and overlay their runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Lane {
+    /// This run's position in the sweep, from 0.
+    pub index: usize,
+    /// Runs in the sweep, ≥ 1.
+    pub count: usize,
+}
+
 /// A row of the scene table.
 pub struct SceneEntry {
     /// The scene's name on the command line.
@@ -75,8 +86,8 @@ pub struct SceneEntry {
     pub defaults: fn() -> SceneParams,
     /// `Some(n)` when the scene has exactly `n` discs and `--n` may not change it.
     pub fixed_discs: Option<usize>,
-    /// Build the scene's discs from checked parameters.
-    pub discs: fn(&SceneParams) -> Result<Discs, InputError>,
+    /// Build one run's discs from checked parameters.
+    pub discs: fn(&SceneParams, Lane) -> Result<Discs, InputError>,
 }
 
 /// Every scene, in the order of the lecture's tasks.
@@ -148,36 +159,31 @@ impl SceneEntry {
                 ));
             }
         }
-        let discs = (self.discs)(&params)?;
         let walls = Walls {
             width_m: params.width_m,
             height_m: params.height_m,
             restitution: params.restitution,
         };
-        let world = |viscosity_pa_s: Option<f64>| {
-            World::new(
-                discs.clone(),
-                forces(&params, viscosity_pa_s),
-                walls,
-                params.integrator,
-                params.dt_s,
-            )
-        };
-        let runs = if params.viscosities_pa_s.is_empty() {
-            vec![Run {
-                label: params.integrator.name().to_owned(),
-                world: world(None),
-            }]
+        let sweep: Vec<(String, Option<f64>)> = if params.viscosities_pa_s.is_empty() {
+            vec![(params.integrator.name().to_owned(), None)]
         } else {
             params
                 .viscosities_pa_s
                 .iter()
-                .map(|&mu| Run {
-                    label: viscosity_label(mu),
-                    world: world(Some(mu)),
-                })
+                .map(|&mu| (viscosity_label(mu), Some(mu)))
                 .collect()
         };
+        let count = sweep.len();
+        let runs = sweep
+            .into_iter()
+            .enumerate()
+            .map(|(index, (label, viscosity_pa_s))| {
+                let discs = (self.discs)(&params, Lane { index, count })?;
+                let forces = forces(&params, viscosity_pa_s);
+                let world = World::new(discs, forces, walls, params.integrator, params.dt_s);
+                Ok(Run { label, world })
+            })
+            .collect::<Result<_, InputError>>()?;
         Ok(Scene {
             name: self.name,
             params,

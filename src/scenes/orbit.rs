@@ -3,7 +3,7 @@
 //! counter-clockwise tangent at 70–100 % of the local circular speed, so the orbits are
 //! ellipses of various eccentricities; discs far out may still touch the walls and bounce.
 
-use super::{random, SceneParams};
+use super::{random, Lane, SceneParams};
 use crate::error::InputError;
 use crate::forces::Body;
 use crate::world::Discs;
@@ -20,7 +20,7 @@ pub(super) fn defaults() -> SceneParams {
     }
 }
 
-pub(super) fn discs(p: &SceneParams) -> Result<Discs, InputError> {
+pub(super) fn discs(p: &SceneParams, _lane: Lane) -> Result<Discs, InputError> {
     let mut rng = random::rng(p.seed);
     let box_m = DVec2::new(p.width_m, p.height_m);
     let centre_m = 0.5 * box_m;

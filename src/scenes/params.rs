@@ -55,7 +55,8 @@ pub struct SceneParams {
     /// Central-pull strength k in m³/s², finite and ≥ 0 (0 means no central pull). Default 50
     /// for `orbit`, 0 elsewhere.
     pub central_strength_m3_s2: f64,
-    /// Softening length ε of the central pull in metres, finite and > 0. Default 0.05 m.
+    /// Softening length ε of the central pull in metres, finite and > 0. Default 0.25 m, which
+    /// keeps the closest approaches of the `orbit` scene resolved at dt = 0.001 s.
     pub softening_m: f64,
     /// Log one frame in this many steps, ≥ 1. `None` (the default) logs one frame per 10 ms of
     /// simulated time: max(1, round(0.01 s / dt)).
@@ -79,7 +80,7 @@ impl Default for SceneParams {
             mass_kg: 1.0,
             speed_m_s: 0.0,
             central_strength_m3_s2: 0.0,
-            softening_m: 0.05,
+            softening_m: 0.25,
             log_every: None,
         }
     }

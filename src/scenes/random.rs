@@ -89,7 +89,7 @@ pub(super) fn color(rng: &mut Pcg64) -> [u8; 3] {
 }
 
 /// Hue, saturation, value in [0, 1] to sRGB bytes.
-fn hsv_to_rgb(h: f64, s: f64, v: f64) -> [u8; 3] {
+pub(super) fn hsv_to_rgb(h: f64, s: f64, v: f64) -> [u8; 3] {
     let h6 = (h.fract() * 6.0).min(5.999_999);
     let sector = h6.floor();
     let f = h6 - sector;

@@ -1,7 +1,7 @@
 //! `discs`: task 2. N discs (default 100) with random non-overlapping positions, random
 //! velocities, masses, radii and colours, all drawn from `--seed`.
 
-use super::{random, SceneParams};
+use super::{random, Lane, SceneParams};
 use crate::error::InputError;
 use crate::forces::Body;
 use crate::world::Discs;
@@ -17,7 +17,7 @@ pub(super) fn defaults() -> SceneParams {
     }
 }
 
-pub(super) fn discs(p: &SceneParams) -> Result<Discs, InputError> {
+pub(super) fn discs(p: &SceneParams, _lane: Lane) -> Result<Discs, InputError> {
     let mut rng = random::rng(p.seed);
     let box_m = DVec2::new(p.width_m, p.height_m);
     let mut discs = Discs::default();
