@@ -7,7 +7,7 @@ use clap::{Args, Command, FromArgMatches};
 use discs::error::InputError;
 use discs::integrators::Integrator;
 use discs::record::{Playback, Sink};
-use discs::scenes::{self, SceneEntry, SceneParams, MAX_STEPS};
+use discs::scenes::{self, SceneEntry, SceneParams, MAX_DISCS, MAX_STEPS};
 use std::path::PathBuf;
 
 /// Flags shared by every scene. Each is optional: an absent flag keeps the scene's default.
@@ -28,13 +28,13 @@ pub struct RunArgs {
     )]
     pub duration: Option<f64>,
     /// Number of steps instead of --duration, in [1, 10^10]
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", allow_negative_numbers = true, value_parser = whole(1, MAX_STEPS))]
     pub steps: Option<u64>,
-    /// Number of discs, ≥ 1 (per viscosity in drag) [default: per scene]
-    #[arg(long, value_name = "N")]
+    /// Number of discs, in [1, 10^7] (per viscosity in drag) [default: per scene]
+    #[arg(long, value_name = "N", allow_negative_numbers = true, value_parser = whole(1, MAX_DISCS as u64))]
     pub n: Option<u64>,
-    /// Seed of the random initial conditions [default: 1]
-    #[arg(long, value_name = "SEED")]
+    /// Seed of the random initial conditions, in [0, 2^64 - 1] [default: 1]
+    #[arg(long, value_name = "SEED", allow_negative_numbers = true, value_parser = whole(0, u64::MAX))]
     pub seed: Option<u64>,
     /// Stokes-drag viscosities in Pa·s, comma-separated, each ≥ 0; one run per value
     /// [default: 0.1,1,10 for drag, none otherwise]
@@ -73,7 +73,7 @@ pub struct RunArgs {
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub softening: Option<f64>,
     /// Log one frame in K steps, ≥ 1 [default: one frame per 10 ms of simulated time]
-    #[arg(long, value_name = "K")]
+    #[arg(long, value_name = "K", allow_negative_numbers = true, value_parser = whole(1, u64::MAX))]
     pub log_every: Option<u64>,
     #[command(flatten)]
     pub output: OutputArgs,
@@ -197,12 +197,6 @@ impl RunArgs {
         set(&mut p.dt_s, self.dt);
         set(&mut p.duration_s, self.duration);
         if let Some(steps) = self.steps {
-            if !(1..=MAX_STEPS).contains(&steps) {
-                return Err(InputError::new(
-                    "--steps",
-                    format!("must be in [1, {MAX_STEPS}], got {steps}"),
-                ));
-            }
             p.duration_s = steps as f64 * p.dt_s;
         }
         if let Some(n) = self.n {
@@ -225,6 +219,14 @@ impl RunArgs {
             p.log_every = self.log_every;
         }
         Ok(p)
+    }
+}
+
+/// A parser for a whole number in [lo, hi], whose error states the range.
+fn whole(lo: u64, hi: u64) -> impl Fn(&str) -> Result<u64, String> + Clone + Send + Sync + 'static {
+    move |text: &str| match text.parse::<i128>() {
+        Ok(v) if (i128::from(lo)..=i128::from(hi)).contains(&v) => Ok(v as u64),
+        _ => Err(format!("must be a whole number in [{lo}, {hi}]")),
     }
 }
 

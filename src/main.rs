@@ -61,7 +61,8 @@ fn clap_error(e: &clap::Error) -> ExitCode {
         | ErrorKind::DisplayVersion
         | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
             let _ = e.print();
-            ExitCode::from(if e.use_stderr() { 2 } else { 0 })
+            let asked = matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion);
+            ExitCode::from(if asked { 0 } else { 2 })
         }
         kind => {
             let rendered = e.render().to_string();
@@ -109,13 +110,8 @@ fn run_scene(
     pending: Option<PendingFile>,
     playback: Playback,
 ) -> anyhow::Result<()> {
-    let rec = record::open_stream(sink, pending.as_ref(), playback).map_err(|e| match sink {
-        Sink::Spawn => anyhow::anyhow!(
-            "--spawn: could not start a Rerun viewer ({e}); install one with `pip install rerun-sdk==0.36.3` or `cargo install rerun-cli@0.36.3 --locked`, or use --save to write a file"
-        ),
-        Sink::Connect(_) => anyhow::anyhow!("--connect: could not reach a Rerun viewer ({e}); start one with `rerun`, or use --save"),
-        Sink::Save(_) => e,
-    })?;
+    let rec = record::open_stream(sink, pending.as_ref(), playback)
+        .map_err(|e| viewer_error(sink, &e))?;
     let started = Instant::now();
     let mut recorder = Recorder::new(rec, &scene)?;
     let result = scene.simulate(&mut recorder);
@@ -152,6 +148,20 @@ fn run_scene(
         None => println!("streamed to the viewer"),
     }
     Ok(())
+}
+
+/// One line for a stream that could not be opened.
+fn viewer_error(sink: &Sink, e: &anyhow::Error) -> anyhow::Error {
+    let first = e.to_string().lines().next().unwrap_or_default().to_owned();
+    match sink {
+        Sink::Spawn => anyhow::anyhow!(
+            "--spawn: no Rerun viewer could be started ({first}); install one with `pip install rerun-sdk==0.36.3`, or leave out --spawn to save an .rrd file"
+        ),
+        Sink::Connect(_) => anyhow::anyhow!(
+            "--connect: no Rerun viewer answered ({first}); start one with `rerun`, or leave out --connect to save an .rrd file"
+        ),
+        Sink::Save(path) => anyhow::anyhow!("--save: cannot write {} ({first})", path.display()),
+    }
 }
 
 fn inspect(path: &std::path::Path) -> anyhow::Result<()> {

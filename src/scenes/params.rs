@@ -86,6 +86,8 @@ impl Default for SceneParams {
     }
 }
 
+/// Check that `value` is finite and in the range from `lo` (excluded when `lo_open`) to `hi`;
+/// `hi = f64::MAX` means no upper bound.
 fn finite_in(
     flag: &'static str,
     value: f64,
@@ -94,14 +96,19 @@ fn finite_in(
     lo_open: bool,
     unit: &str,
 ) -> Result<(), InputError> {
-    let ok = value.is_finite() && (if lo_open { value > lo } else { value >= lo }) && value <= hi;
-    if ok {
+    let above_lo = if lo_open { value > lo } else { value >= lo };
+    if value.is_finite() && above_lo && value <= hi {
         return Ok(());
     }
-    let open = if lo_open { "(" } else { "[" };
+    let range = match (hi == f64::MAX, lo_open) {
+        (true, true) => format!("> {lo}{unit}"),
+        (true, false) => format!("≥ {lo}{unit}"),
+        (false, true) => format!("in ({lo}, {hi}]{unit}"),
+        (false, false) => format!("in [{lo}, {hi}]{unit}"),
+    };
     Err(InputError::new(
         flag,
-        format!("must be a finite number in {open}{lo}, {hi}]{unit}, got {value}"),
+        format!("must be a finite number {range}, got {value}"),
     ))
 }
 
