@@ -1,0 +1,115 @@
+//! Bad input: every flag is checked before anything runs. A bad value exits with code 2 and
+//! one line on stderr that names the flag and the allowed range; no file is written, and an
+//! existing file at the output path is left untouched.
+
+mod common;
+
+/// Exit code for rejected input.
+const BAD_INPUT: i32 = 2;
+
+/// (scene and flags, the flag the error must name)
+const CASES: &[(&[&str], &str)] = &[
+    (&["bounce", "--dt", "0"], "--dt"),
+    (&["bounce", "--dt", "-0.1"], "--dt"),
+    (&["bounce", "--dt", "nan"], "--dt"),
+    (&["bounce", "--dt", "inf"], "--dt"),
+    (&["bounce", "--dt", "abc"], "--dt"),
+    (&["bounce", "--dt", "30"], "--dt"),
+    (&["bounce", "--duration", "-1"], "--duration"),
+    (&["bounce", "--steps", "0"], "--steps"),
+    (&["discs", "--n", "0"], "--n"),
+    (&["discs", "--n", "-5"], "--n"),
+    (&["discs", "--n", "100000"], "--n"),
+    (&["ball", "--n", "3"], "--n"),
+    (&["drag", "--n", "1000"], "--n"),
+    (&["bounce", "--radius", "0"], "--radius"),
+    (&["bounce", "--radius", "-1"], "--radius"),
+    (&["bounce", "--radius", "5"], "--radius"),
+    (&["discs", "--mass", "0"], "--mass"),
+    (&["drag", "--viscosity", "-1"], "--viscosity"),
+    (&["drag", "--viscosity", "1,-2"], "--viscosity"),
+    (&["bounce", "--restitution", "1.5"], "--restitution"),
+    (&["bounce", "--gravity", "-9.81"], "--gravity"),
+    (&["bounce", "--width", "0"], "--width"),
+    (&["orbit", "--softening", "0"], "--softening"),
+    (&["bounce", "--log-every", "0"], "--log-every"),
+    (&["bounce", "--integrator", "leapfrog"], "--integrator"),
+    (&["bounce", "--save", "missing-folder/out.rrd"], "--save"),
+    (&["bounce", "--save", "."], "--save"),
+    (&["pinball"], "pinball"),
+];
+
+#[test]
+fn each_bad_value_is_rejected_with_one_line_naming_the_flag() {
+    let dir = common::scratch("bad-input");
+    for (args, flag) in CASES {
+        let out = common::discs(&dir, args);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(
+            out.status.code(),
+            Some(BAD_INPUT),
+            "discs {args:?}: exit {:?}, stderr {stderr}",
+            out.status.code()
+        );
+        assert_eq!(
+            stderr.trim_end().lines().count(),
+            1,
+            "discs {args:?}: expected one line, got {stderr:?}"
+        );
+        assert!(
+            stderr.contains(flag),
+            "discs {args:?}: the error must name {flag}: {stderr:?}"
+        );
+        assert!(
+            !stderr.contains("panicked"),
+            "discs {args:?} panicked: {stderr}"
+        );
+        assert!(
+            common::files_in(&dir).is_empty(),
+            "discs {args:?} wrote {:?}",
+            common::files_in(&dir)
+        );
+    }
+}
+
+#[test]
+fn range_errors_state_the_allowed_range() {
+    let dir = common::scratch("bad-input-range");
+    for (args, expected) in [
+        (&["bounce", "--dt", "-1"][..], "> 0 s"),
+        (&["bounce", "--restitution", "2"][..], "[0, 1]"),
+        (&["discs", "--n", "0"][..], "[1,"),
+        (&["bounce", "--integrator", "x"][..], "rk4"),
+        (&["pinball"][..], "bounce"),
+    ] {
+        let stderr = String::from_utf8_lossy(&common::discs(&dir, args).stderr).into_owned();
+        assert!(
+            stderr.contains(expected),
+            "discs {args:?}: expected the range {expected:?} in {stderr:?}"
+        );
+    }
+}
+
+#[test]
+fn a_rejected_run_leaves_an_existing_recording_untouched() {
+    let dir = common::scratch("bad-input-keep");
+    let keep = dir.join("keep.rrd");
+    std::fs::write(&keep, b"precious").expect("write");
+    for args in [
+        &["bounce", "--dt", "0", "--save", "keep.rrd"][..],
+        &["discs", "--n", "999999", "--save", "keep.rrd"][..],
+    ] {
+        let out = common::discs(&dir, args);
+        assert_eq!(out.status.code(), Some(BAD_INPUT), "discs {args:?}");
+        assert_eq!(
+            std::fs::read(&keep).expect("still there"),
+            b"precious",
+            "discs {args:?} clobbered keep.rrd"
+        );
+        assert_eq!(
+            common::files_in(&dir),
+            ["keep.rrd"],
+            "discs {args:?} left files behind"
+        );
+    }
+}

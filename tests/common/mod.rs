@@ -1,0 +1,77 @@
+//! Helpers shared by the integration tests: building scenes from the table, one-disc worlds,
+//! and running the real `discs` binary.
+#![allow(dead_code)] // each test file uses a different subset
+
+use discs::forces::{Body, ForceSet};
+use discs::integrators::Integrator;
+use discs::scenes::{self, Scene, SceneParams};
+use discs::walls::Walls;
+use discs::world::{Discs, World};
+use glam::DVec2;
+use std::path::PathBuf;
+use std::process::Output;
+
+/// Build scene `name` from the table with its defaults changed by `edit`.
+pub fn scene(name: &str, edit: impl FnOnce(&mut SceneParams)) -> Scene {
+    let entry = scenes::find(name).unwrap_or_else(|| panic!("no scene named {name}"));
+    let mut params = (entry.defaults)();
+    edit(&mut params);
+    entry
+        .build(params)
+        .unwrap_or_else(|e| panic!("scene {name} rejected its parameters: {e}"))
+}
+
+/// Side of the box [`lone_disc`] puts its disc in, in metres: large enough that the tests'
+/// discs never reach a wall, small enough that coordinates keep round-off near 1e-12 m.
+pub const LONE_BOX_M: f64 = 1.0e4;
+
+/// A world with one disc in a [`LONE_BOX_M`]-sided box that it never reaches the walls of.
+pub fn lone_disc(
+    forces: ForceSet,
+    integrator: Integrator,
+    dt_s: f64,
+    pos_m: DVec2,
+    vel_m_s: DVec2,
+    body: Body,
+) -> World {
+    let mut discs = Discs::default();
+    discs.push(pos_m, vel_m_s, body, [255, 255, 255]);
+    let walls = Walls {
+        width_m: LONE_BOX_M,
+        height_m: LONE_BOX_M,
+        restitution: 1.0,
+    };
+    World::new(discs, forces, walls, integrator, dt_s)
+}
+
+/// A fresh, empty folder for one test.
+pub fn scratch(name: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("create scratch folder");
+    dir
+}
+
+/// Run the `discs` binary with `args` in folder `cwd`.
+pub fn discs(cwd: &std::path::Path, args: &[&str]) -> Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_discs"))
+        .args(args)
+        .current_dir(cwd)
+        .output()
+        .expect("run the discs binary")
+}
+
+/// Files in `dir`, sorted by name.
+pub fn files_in(dir: &std::path::Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .expect("read folder")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
+}
+
+/// The measured order of convergence from errors at dt and dt/2.
+pub fn observed_order(error_dt: f64, error_half_dt: f64) -> f64 {
+    (error_dt / error_half_dt).log2()
+}

@@ -1,0 +1,164 @@
+//! The recording: for every scene, the `.rrd` the CLI writes is read back with rerun's own
+//! decoder and must hold the box, the discs (positions per frame, radii and colours), the
+//! velocity arrows, the energy, drift, momentum and speed series for every run, the
+//! parameters, a default layout, and the `step` and `sim_time` timelines, with one row per
+//! logged frame. With no flags, a run saves `<scene>.rrd` in the current folder.
+
+mod common;
+
+use discs::rrd::{self, Contents};
+use discs::scenes::{self, viscosity_label};
+
+/// Steps per test run and frames logged: step 0, every 10th step, and the last.
+const STEPS: u64 = 200;
+const LOG_EVERY: u64 = 10;
+const FRAMES: usize = (STEPS / LOG_EVERY + 1) as usize;
+
+fn has(c: &Contents, entity: &str, components: &[&str]) {
+    let logged = c.components.get(entity).unwrap_or_else(|| {
+        panic!(
+            "no entity {entity}; entities: {:?}",
+            c.components.keys().collect::<Vec<_>>()
+        )
+    });
+    for component in components {
+        assert!(
+            logged.contains(*component),
+            "{entity} lacks {component}; it has {logged:?}"
+        );
+    }
+}
+
+fn rows(c: &Contents, entity: &str) -> usize {
+    c.rows.get(entity).copied().unwrap_or(0)
+}
+
+fn check_run(c: &Contents, run: &str) {
+    let discs = format!("/world/{run}/discs");
+    has(
+        c,
+        &discs,
+        &["Points2D:positions", "Points2D:radii", "Points2D:colors"],
+    );
+    assert!(
+        c.static_entities.contains(&discs),
+        "{discs}: radii and colours must be static"
+    );
+    assert_eq!(
+        rows(c, &discs),
+        FRAMES,
+        "{discs}: one row of positions per logged frame"
+    );
+    let velocity = format!("/world/{run}/velocity");
+    has(c, &velocity, &["Arrows2D:vectors", "Arrows2D:origins"]);
+    assert_eq!(rows(c, &velocity), FRAMES, "{velocity}: rows");
+    let mut series: Vec<String> = ["kinetic", "potential", "dissipated", "total"]
+        .iter()
+        .map(|k| format!("/energy/{run}/{k}"))
+        .collect();
+    series.extend([
+        format!("/drift/{run}"),
+        format!("/momentum/{run}/x"),
+        format!("/momentum/{run}/y"),
+        format!("/speed/{run}/mean"),
+    ]);
+    for path in series {
+        has(c, &path, &["Scalars:scalars", "SeriesLines:names"]);
+        assert_eq!(rows(c, &path), FRAMES, "{path}: rows");
+    }
+}
+
+#[test]
+fn every_scene_records_its_entities_components_and_timelines() {
+    let dir = common::scratch("recording-every-scene");
+    for entry in scenes::SCENES {
+        let out = dir.join(format!("{}.rrd", entry.name));
+        let steps = STEPS.to_string();
+        let log_every = LOG_EVERY.to_string();
+        let args = [
+            entry.name,
+            "--steps",
+            &steps,
+            "--log-every",
+            &log_every,
+            "--save",
+            out.to_str().unwrap(),
+        ];
+        let run = common::discs(&dir, &args);
+        assert!(
+            run.status.success(),
+            "discs {args:?} failed: {}",
+            String::from_utf8_lossy(&run.stderr)
+        );
+        let c = rrd::read(&out).unwrap_or_else(|e| panic!("{}: {e:#}", out.display()));
+        assert!(
+            c.timelines.contains("step") && c.timelines.contains("sim_time"),
+            "{}: timelines {:?}",
+            entry.name,
+            c.timelines
+        );
+        assert!(
+            !c.timelines.contains("log_time"),
+            "{}: wall-clock log_time must be off",
+            entry.name
+        );
+        assert!(
+            c.blueprint_chunks > 0,
+            "{}: no default layout (blueprint) in the file",
+            entry.name
+        );
+        has(&c, "/world/box", &["LineStrips2D:strips"]);
+        has(&c, "/parameters", &["TextDocument:text"]);
+        let scene = entry.build_default().expect("default scene builds");
+        for run in &scene.runs {
+            check_run(&c, &run.label);
+        }
+    }
+}
+
+#[test]
+fn drag_records_one_run_per_viscosity_with_its_terminal_speed() {
+    let dir = common::scratch("recording-drag");
+    let run = common::discs(&dir, &["drag", "--steps", "50", "--viscosity", "0.5,2,8"]);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let c = rrd::read(&dir.join("drag.rrd")).expect("drag.rrd saved in the current folder");
+    for mu in [0.5, 2.0, 8.0] {
+        let label = viscosity_label(mu);
+        has(
+            &c,
+            &format!("/world/{label}/discs"),
+            &["Points2D:positions"],
+        );
+        has(
+            &c,
+            &format!("/speed/{label}/terminal"),
+            &["Scalars:scalars"],
+        );
+    }
+}
+
+#[test]
+fn no_flags_saves_scene_rrd_in_the_current_folder_and_says_how_to_open_it() {
+    let dir = common::scratch("recording-default-path");
+    let run = common::discs(&dir, &["bounce", "--steps", "20"]);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let stdout = String::from_utf8_lossy(&run.stdout);
+    assert!(
+        stdout.contains("rerun bounce.rrd"),
+        "the summary must say how to open the file: {stdout}"
+    );
+    assert_eq!(
+        common::files_in(&dir),
+        ["bounce.rrd"],
+        "exactly the recording, no temporary left behind"
+    );
+    rrd::read(&dir.join("bounce.rrd")).expect("a readable recording");
+}
