@@ -10,7 +10,8 @@ use discs::record::{Playback, Sink};
 use discs::scenes::{self, SceneEntry, SceneParams, MAX_DISCS, MAX_STEPS};
 use std::path::PathBuf;
 
-/// Flags shared by every scene. Each is optional: an absent flag keeps the scene's default.
+// Flags shared by every scene. Each is optional: an absent flag keeps the scene's default.
+// (A plain comment: a doc comment here would replace each scene's own `about`.)
 #[derive(Args, Debug, Clone, Default)]
 pub struct RunArgs {
     /// Integrator: euler, semi-implicit-euler, midpoint, rk4 or verlet [default: per scene]
@@ -79,7 +80,7 @@ pub struct RunArgs {
     pub output: OutputArgs,
 }
 
-/// Where the recording goes; the same flag names as Rerun's examples (`rerun::clap::RerunArgs`).
+// Where the recording goes; the same flag names as Rerun's examples (`rerun::clap::RerunArgs`).
 #[derive(Args, Debug, Clone, Default)]
 pub struct OutputArgs {
     /// Save the recording to this .rrd file [default: <scene>.rrd in the current folder]
@@ -132,11 +133,44 @@ pub fn command() -> Command {
                 .arg(clap::arg!(<FILE> "the .rrd file").value_parser(clap::value_parser!(PathBuf))),
         );
     for scene in scenes::SCENES {
-        cmd = cmd.subcommand(RunArgs::augment_args(
-            Command::new(scene.name).about(scene.about),
-        ));
+        let sub = RunArgs::augment_args(Command::new(scene.name))
+            .about(scene.about)
+            .long_about(None)
+            .after_help(defaults_help(&(scene.defaults)()));
+        cmd = cmd.subcommand(sub);
     }
     cmd
+}
+
+/// The scene's defaults, shown under its `--help`.
+fn defaults_help(p: &SceneParams) -> String {
+    let viscosities = if p.viscosities_pa_s.is_empty() {
+        "none".to_owned()
+    } else {
+        let list: Vec<String> = p.viscosities_pa_s.iter().map(f64::to_string).collect();
+        format!("{} Pa·s", list.join(","))
+    };
+    format!(
+        "Defaults for this scene: --integrator {} --dt {} s --duration {} s --n {} --seed {} \
+         --viscosity {viscosities} --gravity {} m/s² --restitution {} --width {} m --height {} m \
+         --radius {} m --mass {} kg --speed {} m/s --central-strength {} m³/s² --softening {} m \
+         --log-every {} steps",
+        p.integrator,
+        p.dt_s,
+        p.duration_s,
+        p.n_discs,
+        p.seed,
+        p.gravity_m_s2,
+        p.restitution,
+        p.width_m,
+        p.height_m,
+        p.radius_m,
+        p.mass_kg,
+        p.speed_m_s,
+        p.central_strength_m3_s2,
+        p.softening_m,
+        p.log_every()
+    )
 }
 
 /// Parse and check the command line.
