@@ -10,7 +10,6 @@ mod common;
 
 use discs::forces::{Body, ForceSet, Gravity};
 use discs::integrators::Integrator;
-use discs::simulate::{simulate, Schedule};
 use glam::DVec2;
 
 /// Relative round-off allowed for the exact methods after 1000 steps.
@@ -34,18 +33,7 @@ fn fall(integrator: Integrator, dt_s: f64) -> DVec2 {
         mass_kg: 2.0,
         radius_m: 0.5,
     };
-    let mut world = common::lone_disc(forces, integrator, dt_s, P0_M, V0_M_S, body);
-    let steps = (T_S / dt_s).round() as u64;
-    simulate(
-        "fall",
-        &mut world,
-        Schedule {
-            steps,
-            log_every: steps,
-        },
-        &mut (),
-    )
-    .expect("no blow-up");
+    let world = common::lone_disc_after(forces, integrator, dt_s, T_S, P0_M, V0_M_S, body);
     world.discs.pos_m[0]
 }
 

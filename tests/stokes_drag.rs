@@ -11,7 +11,6 @@ mod common;
 
 use discs::forces::{Body, ForceSet, Gravity, StokesDrag};
 use discs::integrators::Integrator;
-use discs::simulate::{simulate, Schedule};
 use glam::DVec2;
 use std::f64::consts::PI;
 
@@ -56,18 +55,7 @@ fn run(integrator: Integrator, dt_s: f64, t_s: f64) -> (DVec2, DVec2) {
         }),
         ..ForceSet::default()
     };
-    let mut world = common::lone_disc(forces, integrator, dt_s, P0_M, V0_M_S, BODY);
-    let steps = (t_s / dt_s).round() as u64;
-    simulate(
-        "drag",
-        &mut world,
-        Schedule {
-            steps,
-            log_every: steps,
-        },
-        &mut (),
-    )
-    .expect("no blow-up");
+    let world = common::lone_disc_after(forces, integrator, dt_s, t_s, P0_M, V0_M_S, BODY);
     (world.discs.pos_m[0], world.discs.vel_m_s[0])
 }
 

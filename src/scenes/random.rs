@@ -10,6 +10,8 @@
 
 use super::SceneParams;
 use crate::error::InputError;
+use crate::forces::Body;
+use crate::world::Discs;
 use glam::DVec2;
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
@@ -69,6 +71,28 @@ pub(super) fn place(
         .collect())
 }
 
+/// Random discs over the whole box: place them, then draw each one's mass, its velocity from
+/// `velocity_m_s(rng, position)`, and its colour, in that order.
+pub(super) fn scatter(
+    p: &SceneParams,
+    mut velocity_m_s: impl FnMut(&mut Pcg64, DVec2) -> DVec2,
+) -> Result<Discs, InputError> {
+    let mut rng = rng(p.seed);
+    let box_m = DVec2::new(p.width_m, p.height_m);
+    let mut discs = Discs::default();
+    for placed in place(p, &mut rng, DVec2::ZERO, box_m)? {
+        let mass_kg = mass_kg(p, &mut rng, placed.radius_m);
+        let vel_m_s = velocity_m_s(&mut rng, placed.pos_m);
+        let color = color(&mut rng);
+        let body = Body {
+            mass_kg,
+            radius_m: placed.radius_m,
+        };
+        discs.push(placed.pos_m, vel_m_s, body, color);
+    }
+    Ok(discs)
+}
+
 /// A disc's mass: `mass·(r/R)²·u` with u uniform in [0.5, 1.5], so bigger discs tend to be
 /// heavier, with a random density.
 pub(super) fn mass_kg(p: &SceneParams, rng: &mut Pcg64, radius_m: f64) -> f64 {
@@ -77,7 +101,7 @@ pub(super) fn mass_kg(p: &SceneParams, rng: &mut Pcg64, radius_m: f64) -> f64 {
 }
 
 /// A velocity with a uniformly random direction and a speed uniform in [0, max].
-pub(super) fn velocity_m_s(rng: &mut Pcg64, max_speed_m_s: f64) -> DVec2 {
+pub(super) fn isotropic_velocity_m_s(rng: &mut Pcg64, max_speed_m_s: f64) -> DVec2 {
     let angle = rng.random_range(0.0..std::f64::consts::TAU);
     let speed = rng.random::<f64>() * max_speed_m_s;
     speed * DVec2::from_angle(angle)

@@ -3,9 +3,7 @@
 
 use super::{random, Lane, SceneParams};
 use crate::error::InputError;
-use crate::forces::Body;
 use crate::world::Discs;
-use glam::DVec2;
 
 pub(super) fn defaults() -> SceneParams {
     SceneParams {
@@ -18,22 +16,5 @@ pub(super) fn defaults() -> SceneParams {
 }
 
 pub(super) fn discs(p: &SceneParams, _lane: Lane) -> Result<Discs, InputError> {
-    let mut rng = random::rng(p.seed);
-    let box_m = DVec2::new(p.width_m, p.height_m);
-    let mut discs = Discs::default();
-    for placed in random::place(p, &mut rng, DVec2::ZERO, box_m)? {
-        let mass_kg = random::mass_kg(p, &mut rng, placed.radius_m);
-        let vel_m_s = random::velocity_m_s(&mut rng, p.speed_m_s);
-        let color = random::color(&mut rng);
-        discs.push(
-            placed.pos_m,
-            vel_m_s,
-            Body {
-                mass_kg,
-                radius_m: placed.radius_m,
-            },
-            color,
-        );
-    }
-    Ok(discs)
+    random::scatter(p, |rng, _| random::isotropic_velocity_m_s(rng, p.speed_m_s))
 }

@@ -5,6 +5,7 @@
 use discs::forces::{Body, ForceSet};
 use discs::integrators::Integrator;
 use discs::scenes::{self, Scene, SceneParams};
+use discs::simulate::{simulate, Schedule};
 use discs::walls::Walls;
 use discs::world::{Discs, World};
 use glam::DVec2;
@@ -42,6 +43,26 @@ pub fn lone_disc(
         restitution: 1.0,
     };
     World::new(discs, forces, walls, integrator, dt_s)
+}
+
+/// Run [`lone_disc`] for `t_s` seconds and return the final world.
+pub fn lone_disc_after(
+    forces: ForceSet,
+    integrator: Integrator,
+    dt_s: f64,
+    t_s: f64,
+    pos_m: DVec2,
+    vel_m_s: DVec2,
+    body: Body,
+) -> World {
+    let mut world = lone_disc(forces, integrator, dt_s, pos_m, vel_m_s, body);
+    let steps = (t_s / dt_s).round() as u64;
+    let schedule = Schedule {
+        steps,
+        log_every: steps,
+    };
+    simulate("lone", &mut world, schedule, &mut ()).expect("no blow-up");
+    world
 }
 
 /// A fresh, empty folder for one test.
