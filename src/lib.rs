@@ -7,6 +7,7 @@
 //! - [`forces`] and [`integrators`]: one file per force and per method;
 //! - [`walls`]: reflection that keeps every disc inside the box;
 //! - [`simulate`]: the one loop, reporting frames to an [`simulate::Observer`];
+//! - [`stability`]: each integrator's stability limits and the warning for a dt past them;
 //! - [`record`]: the Rerun observer and the output file handling;
 //! - [`rrd`]: reading a recording back.
 
@@ -17,5 +18,6 @@ pub mod record;
 pub mod rrd;
 pub mod scenes;
 pub mod simulate;
+pub mod stability;
 pub mod walls;
 pub mod world;

@@ -112,6 +112,11 @@ fn run_scene(
 ) -> anyhow::Result<()> {
     let rec = record::open_stream(sink, pending.as_ref(), playback)
         .map_err(|e| viewer_error(sink, &e))?;
+    for run in &scene.runs {
+        if let Some(warning) = discs::stability::warning(&run.world) {
+            eprintln!("warning: {}: {warning}", run.label);
+        }
+    }
     let started = Instant::now();
     let mut recorder = Recorder::new(rec, &scene)?;
     let result = scene.simulate(&mut recorder);

@@ -39,6 +39,18 @@ const BISECTIONS: u32 = 50;
 /// Mirror reflections done one by one before falling back to folding.
 pub const MAX_EXACT_REFLECTIONS: u32 = 4;
 
+/// How a bounce is handled.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum WallModel {
+    /// Locate the moment of impact inside the step and reflect there (the default).
+    #[default]
+    Exact,
+    /// The lecture's `if (y < R) v = −v`, done at the end of the step, plus a clamp of the
+    /// position to the wall so the disc never sticks out. The disc reverses wherever the step
+    /// happened to end, so every bounce gains or loses energy; kept for teaching.
+    Lecture,
+}
+
 /// A W×H box with reflecting walls.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Walls {
@@ -49,6 +61,8 @@ pub struct Walls {
     /// Coefficient of restitution e in [0, 1]: the fraction of the normal speed kept at a
     /// bounce. CLI default 1 (perfectly elastic).
     pub restitution: f64,
+    /// How bounces are handled. CLI default [`WallModel::Exact`].
+    pub model: WallModel,
 }
 
 impl Walls {
@@ -86,6 +100,27 @@ impl Walls {
         step: impl Fn(DiscState, f64) -> DiscState,
     ) -> Option<(DiscState, f64)> {
         let r = body.radius_m;
+        if self.model == WallModel::Lecture {
+            let end = step(start, dt_s);
+            if !is_finite(&end) {
+                return None;
+            }
+            let vel_m_s = self.bounce(end.vel_m_s, end.pos_m, r);
+            let pos_m = end.pos_m.clamp(
+                DVec2::splat(r),
+                DVec2::new(self.width_m - r, self.height_m - r),
+            );
+            let loss_j =
+                0.5 * body.mass_kg * (end.vel_m_s.length_squared() - vel_m_s.length_squared());
+            return Some((
+                DiscState {
+                    pos_m,
+                    vel_m_s,
+                    ..end
+                },
+                loss_j,
+            ));
+        }
         let (mut s, mut remaining_s, mut loss_j) = (start, dt_s, 0.0);
         for _ in 0..MAX_BOUNCES_PER_STEP {
             let end = step(s, remaining_s);

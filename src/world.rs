@@ -1,9 +1,10 @@
 //! The simulated world: discs in a box under a set of forces, advanced by one integrator.
 
-use crate::forces::{Body, Force, ForceSet};
-use crate::integrators::{DiscForces, DiscState, Integrator};
+use crate::forces::{Body, Force, ForceSet, StokesDrag};
+use crate::integrators::{DiscForces, DiscState, Increment, Integrator, Rate, Rates};
 use crate::walls::Walls;
 use glam::DVec2;
+use std::cell::Cell;
 use std::fmt;
 
 /// N discs, stored as one array per property so a step streams through memory.
@@ -137,10 +138,135 @@ pub struct World {
     pub step: u64,
     /// Kinetic energy lost in inelastic wall bounces so far, in joules.
     pub impact_loss_j: f64,
+    /// How drag enters a step. Default [`DragTreatment::Explicit`].
+    pub drag: DragTreatment,
+    /// Force evaluations so far, summed over discs: the cost measure of `discs accuracy`.
+    pub force_evaluations: u64,
+    /// Rounding errors carried between steps, one per disc.
+    carry: Vec<Carry>,
+}
+
+/// The rounding error of a compensated sum, to be added to the next increment.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Carry {
+    pos_m: Compensation,
+    vel_m_s: Compensation,
+}
+
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Compensation(DVec2);
+
+impl Compensation {
+    /// `sum + inc`, with the rounding error of this and earlier additions folded in and the new
+    /// rounding error kept (Knuth's TwoSum, exact for any magnitudes).
+    fn add(&mut self, sum: DVec2, inc: DVec2) -> DVec2 {
+        let y = inc + self.0;
+        let s = sum + y;
+        let y_part = s - sum;
+        self.0 = (sum - (s - y_part)) + (y - y_part);
+        s
+    }
+}
+
+/// One disc's step with the world's integrator and drag treatment.
+struct Stepper<'a> {
+    integrator: Integrator,
+    forces: &'a ForceSet,
+    /// With [`DragTreatment::Exact`]: the drag to split off and the other forces.
+    split: Option<(StokesDrag, ForceSet)>,
+    /// Force evaluations made through this stepper.
+    evaluations: Cell<u64>,
+}
+
+/// A force hook that counts its evaluations.
+struct Counted<'a, R> {
+    rates: R,
+    count: &'a Cell<u64>,
+}
+
+impl<R: Rates> Rates for Counted<'_, R> {
+    #[inline]
+    fn rate(&self, pos_m: DVec2, vel_m_s: DVec2) -> Rate {
+        self.count.set(self.count.get() + 1);
+        self.rates.rate(pos_m, vel_m_s)
+    }
+    #[inline]
+    fn depends_on_velocity(&self) -> bool {
+        self.rates.depends_on_velocity()
+    }
+}
+
+impl<'a> Stepper<'a> {
+    fn new(integrator: Integrator, forces: &'a ForceSet, treatment: DragTreatment) -> Self {
+        let split = match (treatment, forces.drag) {
+            (DragTreatment::Exact, Some(drag)) => Some((
+                drag,
+                ForceSet {
+                    drag: None,
+                    ..forces.clone()
+                },
+            )),
+            _ => None,
+        };
+        Stepper {
+            integrator,
+            forces,
+            split,
+            evaluations: Cell::new(0),
+        }
+    }
+
+    fn increment(&self, s: DiscState, h_s: f64, body: Body) -> Increment {
+        match &self.split {
+            None => {
+                let rates = DiscForces {
+                    forces: self.forces,
+                    body,
+                };
+                let counted = Counted {
+                    rates,
+                    count: &self.evaluations,
+                };
+                self.integrator.increment(s, h_s, &counted)
+            }
+            Some((drag, others)) => {
+                let rates = DiscForces {
+                    forces: others,
+                    body,
+                };
+                let counted = Counted {
+                    rates,
+                    count: &self.evaluations,
+                };
+                let half = drag.exact_decay(s, 0.5 * h_s, body);
+                let moved = self.integrator.step(half, h_s, &counted);
+                let end = drag.exact_decay(moved, 0.5 * h_s, body);
+                Increment {
+                    pos_m: end.pos_m - s.pos_m,
+                    vel_m_s: end.vel_m_s - s.vel_m_s,
+                    dissipated_j: end.dissipated_j - s.dissipated_j,
+                }
+            }
+        }
+    }
+}
+
+/// How the Stokes drag enters a step.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum DragTreatment {
+    /// Drag is one more force in the integrator's slopes (the default). Explicit methods are
+    /// then unstable for dt beyond about 2τ (2.785τ for RK4), τ = m/(6πμR).
+    #[default]
+    Explicit,
+    /// Strang splitting: half a step of exact exponential decay v·e^{−h/2τ}, the other forces
+    /// through the integrator, then the other half of the decay. Stable at any dt and exact for
+    /// drag alone; the splitting is second order, so it caps higher-order methods at order 2
+    /// when drag is present.
+    Exact,
 }
 
 impl World {
-    /// A world at step 0.
+    /// A world at step 0, with [`DragTreatment::Explicit`].
     #[must_use]
     pub fn new(
         discs: Discs,
@@ -149,14 +275,18 @@ impl World {
         integrator: Integrator,
         dt_s: f64,
     ) -> Self {
+        let carry = vec![Carry::default(); discs.len()];
         World {
             discs,
             forces,
             walls,
             integrator,
+            drag: DragTreatment::Explicit,
+            force_evaluations: 0,
             dt_s,
             step: 0,
             impact_loss_j: 0.0,
+            carry,
         }
     }
 
@@ -169,45 +299,55 @@ impl World {
     /// Advance every disc by one step: integrate the forces, bouncing off the walls at the
     /// moment of impact ([`Walls::advance`]).
     ///
+    /// On a step without a bounce the integrator's increment is added with compensated
+    /// (TwoSum) summation: the rounding error of each addition is carried to the next step, so
+    /// even dt = 1e-7 s over 10⁷ steps loses no accuracy to round-off.
+    ///
     /// # Errors
     /// [`BlowUp`] when a position or velocity stops being finite. The world is left at the
     /// failed step, so the caller can report it; the previous frame is the last good one.
     pub fn step(&mut self) -> Result<(), BlowUp> {
         self.step += 1;
+        let stepper = Stepper::new(self.integrator, &self.forces, self.drag);
         let d = &mut self.discs;
         let mut impact_loss_j = 0.0;
         for i in 0..d.pos_m.len() {
-            let body = Body {
-                mass_kg: d.mass_kg[i],
-                radius_m: d.radius_m[i],
-            };
-            let rates = DiscForces {
-                forces: &self.forces,
-                body,
-            };
+            let body = d.body(i);
             let start = DiscState {
                 pos_m: d.pos_m[i],
                 vel_m_s: d.vel_m_s[i],
                 dissipated_j: d.dissipated_j[i],
             };
-            let integrator = self.integrator;
-            let advanced = self
-                .walls
-                .advance(start, self.dt_s, body, |s, h| integrator.step(s, h, &rates));
-            let Some((after, loss_j)) = advanced else {
-                return Err(BlowUp {
-                    step: self.step,
-                    disc: i,
-                    integrator: self.integrator,
-                    dt_s: self.dt_s,
-                });
+            let inc = stepper.increment(start, self.dt_s, body);
+            let end = start.plus(inc);
+            let blow_up = || BlowUp {
+                step: self.step,
+                disc: i,
+                integrator: self.integrator,
+                dt_s: self.dt_s,
             };
+            if !(end.pos_m.is_finite() && end.vel_m_s.is_finite()) {
+                return Err(blow_up());
+            }
+            if self.walls.contains(end.pos_m, body.radius_m) {
+                let carry = &mut self.carry[i];
+                d.pos_m[i] = carry.pos_m.add(start.pos_m, inc.pos_m);
+                d.vel_m_s[i] = carry.vel_m_s.add(start.vel_m_s, inc.vel_m_s);
+                d.dissipated_j[i] = end.dissipated_j;
+                continue;
+            }
+            let advanced = self.walls.advance(start, self.dt_s, body, |s, h| {
+                s.plus(stepper.increment(s, h, body))
+            });
+            let (after, loss_j) = advanced.ok_or_else(blow_up)?;
             impact_loss_j += loss_j;
+            self.carry[i] = Carry::default();
             d.pos_m[i] = after.pos_m;
             d.vel_m_s[i] = after.vel_m_s;
             d.dissipated_j[i] = after.dissipated_j;
         }
         self.impact_loss_j += impact_loss_j;
+        self.force_evaluations += stepper.evaluations.get();
         Ok(())
     }
 

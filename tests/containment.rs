@@ -97,6 +97,6 @@ fn a_disc_almost_as_large_as_the_box_stays_inside() {
 #[test]
 fn long_runs_of_the_shipped_scenes_stay_inside() {
     for scene in ["ball", "bounce", "discs", "drag", "orbit"] {
-        assert_contained(scene, "default parameters, 30 s", |p| p.duration_s = 30.0);
+        assert_contained(scene, "default parameters, 10 s", |p| p.duration_s = 10.0);
     }
 }

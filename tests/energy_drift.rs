@@ -86,11 +86,11 @@ fn bouncing_ball_drift_stays_within_each_integrators_bound() {
 #[test]
 fn with_drag_energy_plus_dissipation_converges_at_the_integrators_order() {
     let dt_s = 0.005;
-    for integrator in Integrator::ALL {
+    for integrator in Integrator::ALL.into_iter().filter(|i| i.is_fixed_step()) {
         let d1 = max_drift("drag", integrator, Some(dt_s));
         let d2 = max_drift("drag", integrator, Some(dt_s / 2.0));
         let order = common::observed_order(d1, d2);
-        let theory = f64::from(integrator.order());
+        let theory = f64::from(integrator.order_with_drag());
         assert!(
             order >= theory - ORDER_TOL,
             "{integrator} under drag: drift {d1:.3e} at dt = {dt_s} s, {d2:.3e} at dt/2; measured order {order:.3}, expected ≥ {theory} − {ORDER_TOL}"

@@ -3,7 +3,8 @@
 //!
 //!   v(t) = v_T + (v0 − v_T)·e^{−t/τ},  x(t) = x0 + v_T·t + (v0 − v_T)·τ·(1 − e^{−t/τ}).
 //!
-//! Every integrator must converge to it at its theoretical order, RK4 must match it to 1e-9,
+//! Every fixed-step integrator must converge to it at its theoretical order (Yoshida's, which
+//! drops under drag, at least at 2), RK4 must match it to 1e-9,
 //! and every integrator must settle on exactly v_T = m·g/(6πμR) (it is the fixed point of all
 //! five schemes when dt is inside the stability limit).
 
@@ -71,15 +72,22 @@ fn error(integrator: Integrator, dt_s: f64, t_s: f64) -> f64 {
 fn every_integrator_converges_to_the_closed_form_at_its_order() {
     let t_s = 4.0 * tau_s();
     let dt_s = tau_s() / 20.0;
-    for integrator in Integrator::ALL {
+    for integrator in Integrator::ALL.into_iter().filter(|i| i.is_fixed_step()) {
         let (e1, e2) = (
             error(integrator, dt_s, t_s),
             error(integrator, dt_s / 2.0, t_s),
         );
         let order = common::observed_order(e1, e2);
-        let theory = f64::from(integrator.order());
+        let theory = f64::from(integrator.order_with_drag());
+        // A method whose order drops under drag only promises a lower bound.
+        let exact_order = integrator.order_with_drag() == integrator.order();
+        let ok = if exact_order {
+            (order - theory).abs() < ORDER_TOL
+        } else {
+            order > theory - ORDER_TOL
+        };
         assert!(
-            (order - theory).abs() < ORDER_TOL,
+            ok,
             "{integrator}: measured order {order:.3} (errors {e1:.3e}, {e2:.3e}), theory {theory} ± {ORDER_TOL}"
         );
     }

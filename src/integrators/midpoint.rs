@@ -2,23 +2,24 @@
 //!
 //! - Order 2; exact for constant acceleration (free fall), up to round-off.
 //! - 2 force evaluations per step.
-//! - Not symplectic: slow energy growth on orbits.
+//! - Not symplectic: slow energy growth on orbits (weakly unstable on a harmonic orbit at any
+//!   dt, since |1 + iz − z²/2| > 1).
 //! - Drag enters both slopes like any other force (it is part of the ODE right-hand side);
 //!   stable for dt < 2τ.
 
-use super::{drift, kick, DiscState, Rates};
+use super::{drift, kick, DiscState, Increment, Rates};
 
 /// One explicit midpoint step.
 #[inline]
-pub(super) fn step(s: DiscState, dt_s: f64, rates: &impl Rates) -> DiscState {
+pub(super) fn step(s: DiscState, dt_s: f64, rates: &impl Rates) -> Increment {
     let h = 0.5 * dt_s;
     let r1 = rates.rate(s.pos_m, s.vel_m_s);
     let mid_pos = drift(s.pos_m, s.vel_m_s, h);
     let mid_vel = kick(s.vel_m_s, r1.accel_m_s2, h);
     let r2 = rates.rate(mid_pos, mid_vel);
-    DiscState {
-        pos_m: drift(s.pos_m, mid_vel, dt_s),
-        vel_m_s: kick(s.vel_m_s, r2.accel_m_s2, dt_s),
-        dissipated_j: s.dissipated_j + r2.dissipation_w * dt_s,
+    Increment {
+        pos_m: mid_vel * dt_s,
+        vel_m_s: r2.accel_m_s2 * dt_s,
+        dissipated_j: r2.dissipation_w * dt_s,
     }
 }

@@ -16,12 +16,21 @@
 //! | [`Integrator::Midpoint`] | 2 | 2 | no |
 //! | [`Integrator::Rk4`] | 4 | 4 | no |
 //! | [`Integrator::Verlet`] | 2 | 2 | yes |
+//! | [`Integrator::Yoshida4`] | 4 | 3 | yes |
+//! | [`Integrator::Dopri5`] | 5 | 6 per accepted sub-step, adaptive | no |
+//!
+//! An integrator returns the [`Increment`] of the step rather than the new state, so the
+//! caller can add it with compensated summation (see [`crate::world::World::step`]).
 
+mod dopri5;
 mod euler;
 mod midpoint;
 mod rk4;
 mod semi_implicit_euler;
 mod verlet;
+mod yoshida4;
+
+pub use dopri5::DEFAULT_TOLERANCE;
 
 use crate::forces::{Body, Force};
 use glam::DVec2;
@@ -37,6 +46,29 @@ pub struct DiscState {
     pub vel_m_s: DVec2,
     /// Mechanical energy this disc has lost to velocity-dependent forces so far, in joules.
     pub dissipated_j: f64,
+}
+
+/// The change of a [`DiscState`] over one step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Increment {
+    /// Δx in metres.
+    pub pos_m: DVec2,
+    /// Δv in m/s.
+    pub vel_m_s: DVec2,
+    /// ΔE_diss in joules.
+    pub dissipated_j: f64,
+}
+
+impl DiscState {
+    /// This state plus `inc`, added plainly (no compensation).
+    #[must_use]
+    pub fn plus(self, inc: Increment) -> DiscState {
+        DiscState {
+            pos_m: self.pos_m + inc.pos_m,
+            vel_m_s: self.vel_m_s + inc.vel_m_s,
+            dissipated_j: self.dissipated_j + inc.dissipated_j,
+        }
+    }
 }
 
 /// The time derivative of the velocity and of the dissipated energy.
@@ -93,7 +125,7 @@ pub(crate) fn drift(pos_m: DVec2, vel_m_s: DVec2, h_s: f64) -> DVec2 {
 }
 
 /// The integration methods, chosen by name on the command line.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Integrator {
     /// Explicit (forward) Euler, the lecture's loop: `x += v·dt; v += a·dt`.
     Euler,
@@ -105,11 +137,32 @@ pub enum Integrator {
     Rk4,
     /// Velocity Verlet (kick–drift–kick leapfrog).
     Verlet,
+    /// Yoshida's fourth-order symplectic composition of Verlet steps.
+    Yoshida4,
+    /// Adaptive Dormand–Prince 5(4).
+    Dopri5 {
+        /// Allowed local error per sub-step, relative to (1 + |value|) in SI units; > 0.
+        /// Default [`DEFAULT_TOLERANCE`].
+        tolerance: f64,
+    },
 }
 
 impl Integrator {
-    /// Every integrator, in order of the lecture.
-    pub const ALL: [Integrator; 5] = [
+    /// Every integrator: the lecture's five, then the two beyond it.
+    pub const ALL: [Integrator; 7] = [
+        Integrator::Euler,
+        Integrator::SemiImplicitEuler,
+        Integrator::Midpoint,
+        Integrator::Rk4,
+        Integrator::Verlet,
+        Integrator::Yoshida4,
+        Integrator::Dopri5 {
+            tolerance: DEFAULT_TOLERANCE,
+        },
+    ];
+
+    /// The lecture's five fixed-step methods.
+    pub const LECTURE: [Integrator; 5] = [
         Integrator::Euler,
         Integrator::SemiImplicitEuler,
         Integrator::Midpoint,
@@ -126,6 +179,8 @@ impl Integrator {
             Integrator::Midpoint => "midpoint",
             Integrator::Rk4 => "rk4",
             Integrator::Verlet => "verlet",
+            Integrator::Yoshida4 => "yoshida4",
+            Integrator::Dopri5 { .. } => "dopri5",
         }
     }
 
@@ -135,37 +190,70 @@ impl Integrator {
         match self {
             Integrator::Euler | Integrator::SemiImplicitEuler => 1,
             Integrator::Midpoint | Integrator::Verlet => 2,
-            Integrator::Rk4 => 4,
+            Integrator::Rk4 | Integrator::Yoshida4 => 4,
+            Integrator::Dopri5 { .. } => 5,
         }
     }
 
-    /// Force evaluations per step.
+    /// Global order when some force depends on the velocity (drag): Yoshida's kicks become
+    /// implicit and its predictor leaves it second order; the others keep [`Integrator::order`].
+    #[must_use]
+    pub fn order_with_drag(self) -> u32 {
+        match self {
+            Integrator::Yoshida4 => 2,
+            other => other.order(),
+        }
+    }
+
+    /// Whether dt sets the accuracy. [`Integrator::Dopri5`] adapts its own sub-steps to its
+    /// tolerance, so its error does not converge with dt.
+    #[must_use]
+    pub fn is_fixed_step(self) -> bool {
+        !matches!(self, Integrator::Dopri5 { .. })
+    }
+
+    /// Force evaluations per step (per accepted sub-step for [`Integrator::Dopri5`]), for
+    /// velocity-independent forces. With drag, [`Integrator::Yoshida4`] takes 6.
     #[must_use]
     pub fn force_evaluations(self) -> u32 {
         match self {
             Integrator::Euler | Integrator::SemiImplicitEuler => 1,
             Integrator::Midpoint | Integrator::Verlet => 2,
+            Integrator::Yoshida4 => 3,
             Integrator::Rk4 => 4,
+            Integrator::Dopri5 { .. } => 6,
         }
     }
 
     /// Whether the method is symplectic for velocity-independent forces.
     #[must_use]
     pub fn is_symplectic(self) -> bool {
-        matches!(self, Integrator::SemiImplicitEuler | Integrator::Verlet)
+        matches!(
+            self,
+            Integrator::SemiImplicitEuler | Integrator::Verlet | Integrator::Yoshida4
+        )
     }
 
-    /// Advance one disc by `dt_s` seconds.
+    /// The change of one disc's state over `dt_s` seconds.
     #[inline]
     #[must_use]
-    pub fn step(self, state: DiscState, dt_s: f64, rates: &impl Rates) -> DiscState {
+    pub fn increment(self, state: DiscState, dt_s: f64, rates: &impl Rates) -> Increment {
         match self {
             Integrator::Euler => euler::step(state, dt_s, rates),
             Integrator::SemiImplicitEuler => semi_implicit_euler::step(state, dt_s, rates),
             Integrator::Midpoint => midpoint::step(state, dt_s, rates),
             Integrator::Rk4 => rk4::step(state, dt_s, rates),
             Integrator::Verlet => verlet::step(state, dt_s, rates),
+            Integrator::Yoshida4 => yoshida4::step(state, dt_s, rates),
+            Integrator::Dopri5 { tolerance } => dopri5::step(state, dt_s, rates, tolerance),
         }
+    }
+
+    /// One disc's state after `dt_s` seconds (the increment added plainly).
+    #[inline]
+    #[must_use]
+    pub fn step(self, state: DiscState, dt_s: f64, rates: &impl Rates) -> DiscState {
+        state.plus(self.increment(state, dt_s, rates))
     }
 }
 
@@ -176,7 +264,8 @@ impl fmt::Display for Integrator {
 }
 
 /// The names [`Integrator::from_str`] accepts, for error messages.
-pub const INTEGRATOR_NAMES: &str = "euler, semi-implicit-euler, midpoint, rk4, verlet";
+pub const INTEGRATOR_NAMES: &str =
+    "euler, semi-implicit-euler, midpoint, rk4, verlet, yoshida4, dopri5";
 
 impl FromStr for Integrator {
     type Err = String;
@@ -187,6 +276,10 @@ impl FromStr for Integrator {
             "midpoint" | "rk2" => Ok(Integrator::Midpoint),
             "rk4" => Ok(Integrator::Rk4),
             "verlet" | "velocity-verlet" => Ok(Integrator::Verlet),
+            "yoshida4" | "forest-ruth" => Ok(Integrator::Yoshida4),
+            "dopri5" | "dormand-prince" => Ok(Integrator::Dopri5 {
+                tolerance: DEFAULT_TOLERANCE,
+            }),
             other => Err(format!(
                 "unknown integrator '{other}' (allowed: {INTEGRATOR_NAMES})"
             )),

@@ -163,6 +163,7 @@ impl SceneEntry {
             width_m: params.width_m,
             height_m: params.height_m,
             restitution: params.restitution,
+            model: params.walls,
         };
         let sweep: Vec<(String, Option<f64>)> = if params.viscosities_pa_s.is_empty() {
             vec![(params.integrator.name().to_owned(), None)]
@@ -180,7 +181,8 @@ impl SceneEntry {
             .map(|(index, (label, viscosity_pa_s))| {
                 let discs = (self.discs)(&params, Lane { index, count })?;
                 let forces = forces(&params, viscosity_pa_s);
-                let world = World::new(discs, forces, walls, params.integrator, params.dt_s);
+                let mut world = World::new(discs, forces, walls, params.integrator, params.dt_s);
+                world.drag = params.drag;
                 Ok(Run { label, world })
             })
             .collect::<Result<_, InputError>>()?;

@@ -2,6 +2,8 @@
 
 use crate::error::InputError;
 use crate::integrators::Integrator;
+use crate::walls::WallModel;
+use crate::world::DragTreatment;
 
 /// Largest number of steps one run may take.
 pub const MAX_STEPS: u64 = 10_000_000_000;
@@ -17,7 +19,8 @@ pub const MAX_VISCOSITIES: usize = 16;
 #[derive(Clone, Debug, PartialEq)]
 pub struct SceneParams {
     /// Integration method. Default: `euler` for `ball` (the lecture's loop), `rk4` for `drag`,
-    /// `verlet` elsewhere.
+    /// `verlet` elsewhere. [`Integrator::Dopri5`] carries its `--tolerance` (default 1e-9,
+    /// allowed [1e-15, 1]).
     pub integrator: Integrator,
     /// Time step in seconds, finite and > 0. Default 0.01 s for `ball`, 0.001 s elsewhere.
     pub dt_s: f64,
@@ -58,6 +61,12 @@ pub struct SceneParams {
     /// Softening length ε of the central pull in metres, finite and > 0. Default 0.25 m, which
     /// keeps the closest approaches of the `orbit` scene resolved at dt = 0.001 s.
     pub softening_m: f64,
+    /// How drag enters a step: explicitly as a force (default) or by exact exponential decay
+    /// split around the other forces, which is stable at any dt.
+    pub drag: DragTreatment,
+    /// How wall bounces are handled: located exactly in time (default) or the lecture's flip
+    /// at the end of the step.
+    pub walls: WallModel,
     /// Log one frame in this many steps, ≥ 1. `None` (the default) logs one frame per 10 ms of
     /// simulated time: max(1, round(0.01 s / dt)).
     pub log_every: Option<u64>,
@@ -81,6 +90,8 @@ impl Default for SceneParams {
             speed_m_s: 0.0,
             central_strength_m3_s2: 0.0,
             softening_m: 0.25,
+            drag: DragTreatment::Explicit,
+            walls: WallModel::Exact,
             log_every: None,
         }
     }
@@ -206,6 +217,9 @@ impl SceneParams {
             true,
             " m",
         )?;
+        if let Integrator::Dopri5 { tolerance } = self.integrator {
+            finite_in("--tolerance", tolerance, 1e-15, 1.0, false, "")?;
+        }
         if self.log_every == Some(0) {
             return Err(InputError::new("--log-every", "must be ≥ 1, got 0"));
         }

@@ -6,7 +6,7 @@ use discs::forces::{Body, ForceSet};
 use discs::integrators::Integrator;
 use discs::scenes::{self, Scene, SceneParams};
 use discs::simulate::{simulate, Schedule};
-use discs::walls::Walls;
+use discs::walls::{WallModel, Walls};
 use discs::world::{Discs, World};
 use glam::DVec2;
 use std::path::PathBuf;
@@ -41,6 +41,7 @@ pub fn lone_disc(
         width_m: LONE_BOX_M,
         height_m: LONE_BOX_M,
         restitution: 1.0,
+        model: WallModel::Exact,
     };
     World::new(discs, forces, walls, integrator, dt_s)
 }

@@ -1,0 +1,132 @@
+//! Linear stability limits of the fixed-step integrators, and the check that warns a user
+//! whose dt is past the limit for the scene.
+//!
+//! Two model problems set the limits:
+//! - stiff Stokes drag, dv/dt = −v/τ: a method is stable while its amplification factor
+//!   R(−dt/τ) has |R| ≤ 1 (explicit Euler, midpoint, semi-implicit Euler and Verlet with its
+//!   velocity predictor: dt < 2τ; RK4: dt < 2.785τ);
+//! - an orbit, modelled by the harmonic core of the softened central pull, with angular
+//!   frequency ω = √(k/ε³), the largest of any orbit in the scene: semi-implicit Euler and
+//!   Verlet are stable for ω·dt < 2, Yoshida for ω·dt < 1.573, RK4 for ω·dt < 2√2, and explicit
+//!   Euler and midpoint are unstable at every dt (their energy grows on any orbit).
+//!
+//! `discs accuracy` measures these limits numerically and the tests hold them to 2%.
+
+use crate::integrators::Integrator;
+use crate::world::{DragTreatment, World};
+
+/// A stability limit: the largest stable dt/τ (drag) or ω·dt (orbit).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Limit {
+    /// Stable below this value.
+    Below(f64),
+    /// Unstable at every dt > 0.
+    Never,
+    /// No fixed limit: the method adapts its sub-steps ([`Integrator::Dopri5`]) or treats the
+    /// term exactly.
+    None,
+}
+
+/// The largest stable dt/τ under explicit linear drag.
+#[must_use]
+pub fn drag_limit(integrator: Integrator) -> Limit {
+    match integrator {
+        Integrator::Euler
+        | Integrator::SemiImplicitEuler
+        | Integrator::Midpoint
+        | Integrator::Verlet => Limit::Below(2.0),
+        Integrator::Rk4 => Limit::Below(RK4_DRAG_LIMIT),
+        Integrator::Yoshida4 => Limit::Below(YOSHIDA_DRAG_LIMIT),
+        Integrator::Dopri5 { .. } => Limit::None,
+    }
+}
+
+/// The largest stable ω·dt on an orbit (harmonic model).
+#[must_use]
+pub fn orbit_limit(integrator: Integrator) -> Limit {
+    match integrator {
+        Integrator::Euler | Integrator::Midpoint => Limit::Never,
+        Integrator::SemiImplicitEuler | Integrator::Verlet => Limit::Below(2.0),
+        Integrator::Yoshida4 => Limit::Below(YOSHIDA_ORBIT_LIMIT),
+        Integrator::Rk4 => Limit::Below(2.0 * std::f64::consts::SQRT_2),
+        Integrator::Dopri5 { .. } => Limit::None,
+    }
+}
+
+/// Where RK4's amplification factor on dv/dt = −v/τ, R(−z) = 1 − z + z²/2 − z³/6 + z⁴/24
+/// with z = dt/τ, reaches −1 (so |R| = 1): z = 2.7853.
+pub const RK4_DRAG_LIMIT: f64 = 2.785_293_563_405_282;
+
+/// Yoshida's harmonic limit: where |trace| of its one-step matrix
+/// D(c₁)K(d₁)D(c₂)K(d₂)D(c₂)K(d₁)D(c₁) for x″ = −x first reaches 2, at ω·dt = 1.5734.
+pub const YOSHIDA_ORBIT_LIMIT: f64 = 1.573_401_947_434_54;
+
+/// Yoshida's limit under drag: each midpoint-predicted kick of weight d multiplies v by
+/// 1 − d·z + (d·z)²/2 (z = dt/τ; drifts leave v alone), so
+/// R(z) = (1 − w₁z + w₁²z²/2)²·(1 − w₀z + w₀²z²/2), and |R| first reaches 1 at z = 0.8934.
+/// The backward middle step (w₀ < 0) amplifies, which is why the limit is below Euler's 2.
+pub const YOSHIDA_DRAG_LIMIT: f64 = 0.893_399_012_419_685;
+
+/// The scene's stiffest time scales: the smallest drag relaxation time τ and the largest
+/// orbital angular frequency ω.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Stiffness {
+    /// min over discs of m/(6πμR) in seconds, when drag is present.
+    pub tau_s: Option<f64>,
+    /// √(k/ε³) in rad/s, when the central pull is present.
+    pub omega_rad_s: Option<f64>,
+}
+
+impl Stiffness {
+    /// Measure a world.
+    #[must_use]
+    pub fn of(world: &World) -> Self {
+        let d = &world.discs;
+        let tau_s = world
+            .forces
+            .drag
+            .filter(|_| world.drag == DragTreatment::Explicit)
+            .map(|drag| {
+                (0..d.len())
+                    .map(|i| drag.relaxation_time_s(d.body(i)))
+                    .fold(f64::INFINITY, f64::min)
+            });
+        let omega_rad_s = world
+            .forces
+            .central
+            .map(|c| (c.strength_m3_s2 / c.softening_m.powi(3)).sqrt());
+        Stiffness { tau_s, omega_rad_s }
+    }
+}
+
+/// A warning for a dt past the integrator's limit in this world, with a dt that would be
+/// stable; `None` when dt is inside every limit.
+#[must_use]
+pub fn warning(world: &World) -> Option<String> {
+    let (integrator, dt_s) = (world.integrator, world.dt_s);
+    let stiff = Stiffness::of(world);
+    let mut problems = Vec::new();
+    if let (Some(tau_s), Limit::Below(limit)) = (stiff.tau_s, drag_limit(integrator)) {
+        if dt_s > limit * tau_s {
+            problems.push(format!(
+                "dt = {dt_s} s exceeds {integrator}'s drag stability limit {limit:.3}·τ = {:.3e} s (τ = m/(6πμR) = {tau_s:.3e} s); use --dt {:.2e} or --drag exact",
+                limit * tau_s,
+                0.5 * limit * tau_s
+            ));
+        }
+    }
+    if let Some(omega) = stiff.omega_rad_s {
+        match orbit_limit(integrator) {
+            Limit::Below(limit) if omega * dt_s > limit => problems.push(format!(
+                "ω·dt = {:.3} exceeds {integrator}'s orbit stability limit {limit:.3} (ω = √(k/ε³) = {omega:.3e} rad/s); use --dt {:.2e}",
+                omega * dt_s,
+                0.5 * limit / omega
+            )),
+            Limit::Never => problems.push(format!(
+                "{integrator} is unstable on orbits at any dt: expect the energy to grow; verlet, yoshida4 or rk4 stay bounded"
+            )),
+            _ => {}
+        }
+    }
+    (!problems.is_empty()).then(|| problems.join("; "))
+}
