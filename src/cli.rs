@@ -114,6 +114,13 @@ pub enum Action {
     List,
     /// Print what a recording holds.
     Inspect(PathBuf),
+    /// Run the accuracy lab for these integrators, writing into this folder.
+    Accuracy {
+        /// The output folder, checked to exist.
+        out: PathBuf,
+        /// The integrators to include.
+        integrators: Vec<Integrator>,
+    },
     /// Run a scene.
     Run {
         /// The scene.
@@ -138,6 +145,19 @@ pub fn command() -> Command {
         .subcommand_required(true)
         .arg_required_else_help(true)
         .subcommand(Command::new("list").about("List the scenes"))
+        .subcommand(
+            Command::new("accuracy")
+                .about("Run every integrator on reference problems with known answers: convergence, cost, stability limits, bounce exactness")
+                .arg(
+                    clap::arg!(--out <DIR> "folder for accuracy.csv, stability.csv, long_runs.csv, accuracy.png and accuracy.rrd")
+                        .value_parser(clap::value_parser!(PathBuf))
+                        .default_value("."),
+                )
+                .arg(
+                    clap::arg!(--integrators <LIST> "comma-separated integrators to include [default: all seven]")
+                        .value_delimiter(','),
+                ),
+        )
         .subcommand(
             Command::new("inspect")
                 .about("Print the entities, components and timelines of an .rrd recording")
@@ -195,6 +215,28 @@ pub fn parse(args: impl IntoIterator<Item = std::ffi::OsString>) -> Result<Actio
     let (name, sub) = matches.subcommand().expect("subcommand_required");
     match name {
         "list" => Ok(Action::List),
+        "accuracy" => {
+            let out = sub
+                .get_one::<PathBuf>("out")
+                .expect("has a default")
+                .clone();
+            if !out.is_dir() {
+                return Err(CliError::Input(InputError::new(
+                    "--out",
+                    format!("folder '{}' does not exist", out.display()),
+                )));
+            }
+            let integrators = match sub.get_many::<String>("integrators") {
+                None => Integrator::ALL.to_vec(),
+                Some(names) => names
+                    .map(|n| {
+                        n.parse::<Integrator>()
+                            .map_err(|e| CliError::Input(InputError::new("--integrators", e)))
+                    })
+                    .collect::<Result<_, _>>()?,
+            };
+            Ok(Action::Accuracy { out, integrators })
+        }
         "inspect" => Ok(Action::Inspect(
             sub.get_one::<PathBuf>("FILE").expect("required").clone(),
         )),

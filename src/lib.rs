@@ -9,11 +9,13 @@
 //! - [`simulate`]: the one loop, reporting frames to an [`simulate::Observer`];
 //! - [`stability`]: each integrator's stability limits and the warning for a dt past them;
 //! - [`record`]: the Rerun observer and the output file handling;
-//! - [`rrd`]: reading a recording back.
+//! - [`rrd`]: reading a recording back;
+//! - [`lab`]: the accuracy lab behind `discs accuracy`.
 
 pub mod error;
 pub mod forces;
 pub mod integrators;
+pub mod lab;
 pub mod record;
 pub mod rrd;
 pub mod scenes;

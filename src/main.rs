@@ -5,6 +5,14 @@
 
 mod cli;
 
+/// `println!` that ignores a closed stdout (`discs accuracy | head` must not panic).
+macro_rules! say {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout(), $($arg)*);
+    }};
+}
+
 use cli::{Action, CliError};
 use discs::error::InputError;
 use discs::record::{self, PendingFile, Playback, Recorder, Sink};
@@ -83,11 +91,16 @@ fn run(action: Action) -> Result<(), Failure> {
     match action {
         Action::List => {
             for s in scenes::SCENES {
-                println!("{:<8} {}", s.name, s.about);
+                say!("{:<8} {}", s.name, s.about);
             }
             Ok(())
         }
         Action::Inspect(path) => Ok(inspect(&path)?),
+        Action::Accuracy { out, integrators } => {
+            // Check the folder can be written before the lab's minute of work.
+            let rrd = PendingFile::prepare(&out.join("accuracy.rrd"))?;
+            Ok(accuracy(&out, &integrators, rrd)?)
+        }
         Action::Run {
             entry,
             params,
@@ -131,7 +144,7 @@ fn run_scene(
         .map(|r| r.world.discs.len() as f64 * r.world.step as f64)
         .sum();
     for (run, s) in scene.runs.iter().zip(&summaries) {
-        println!(
+        say!(
             "{}: {} steps, {:.3} s simulated, final drift {:+.3e}",
             run.label,
             s.steps,
@@ -139,19 +152,60 @@ fn run_scene(
             s.final_drift
         );
     }
-    println!(
+    say!(
         "{} run(s) in {wall_s:.2} s wall time, {:.3e} disc-steps/s",
         scene.runs.len(),
         disc_steps / wall_s.max(1e-9)
     );
     match saved {
-        Some(path) => println!(
+        Some(path) => say!(
             "saved {}; view it with: rerun {}",
             path.display(),
             path.display()
         ),
-        None => println!("streamed to the viewer"),
+        None => say!("streamed to the viewer"),
     }
+    Ok(())
+}
+
+fn accuracy(
+    out: &std::path::Path,
+    integrators: &[discs::integrators::Integrator],
+    rrd: PendingFile,
+) -> anyhow::Result<()> {
+    use discs::lab::{self, output};
+    let started = Instant::now();
+    let report = lab::run(integrators);
+    let tables = [
+        ("accuracy", output::convergence_table(&report)),
+        ("stability", output::stability_table(&report)),
+        ("long_runs", output::long_run_table(&report)),
+    ];
+    for (_, table) in &tables {
+        say!("{table}");
+    }
+    std::fs::write(out.join("accuracy.csv"), output::samples_csv(&report))?;
+    for (name, table) in &tables[1..] {
+        std::fs::write(out.join(format!("{name}.csv")), output::table_csv(table))?;
+    }
+    std::fs::write(
+        out.join("accuracy_table.csv"),
+        output::table_csv(&tables[0].1),
+    )?;
+    output::plot(&report, &out.join("accuracy.png"))?;
+    let rec = record::open_stream(
+        &Sink::Save(rrd.dest().to_path_buf()),
+        Some(&rrd),
+        Playback::AtEnd,
+    )?;
+    output::record(&report, &rec)?;
+    drop(rec);
+    rrd.commit()?;
+    say!(
+        "wrote accuracy.csv, accuracy_table.csv, stability.csv, long_runs.csv, accuracy.png and accuracy.rrd to {} in {:.1} s",
+        out.display(),
+        started.elapsed().as_secs_f64()
+    );
     Ok(())
 }
 
@@ -171,7 +225,7 @@ fn viewer_error(sink: &Sink, e: &anyhow::Error) -> anyhow::Error {
 
 fn inspect(path: &std::path::Path) -> anyhow::Result<()> {
     let contents = discs::rrd::read(path)?;
-    println!(
+    say!(
         "timelines: {}",
         contents
             .timelines
@@ -180,7 +234,7 @@ fn inspect(path: &std::path::Path) -> anyhow::Result<()> {
             .collect::<Vec<_>>()
             .join(", ")
     );
-    println!("blueprint chunks: {}", contents.blueprint_chunks);
+    say!("blueprint chunks: {}", contents.blueprint_chunks);
     for (entity, components) in &contents.components {
         let rows = contents.rows.get(entity).copied().unwrap_or(0);
         let kind = if contents.static_entities.contains(entity) {
@@ -188,7 +242,7 @@ fn inspect(path: &std::path::Path) -> anyhow::Result<()> {
         } else {
             ""
         };
-        println!(
+        say!(
             "{entity}{kind} ({rows} rows): {}",
             components.iter().cloned().collect::<Vec<_>>().join(", ")
         );

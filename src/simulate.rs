@@ -3,7 +3,7 @@
 //! It knows nothing about Rerun: it hands frames to an [`Observer`]. The Rerun recorder is one
 //! observer ([`crate::record::Recorder`]); `()` is the no-op observer the tests use.
 
-use crate::world::{Energy, World};
+use crate::world::{BlowUp, BlowUpKind, Energy, World, RUNAWAY_FACTOR};
 use glam::DVec2;
 
 /// One logged frame.
@@ -71,8 +71,10 @@ pub struct Schedule {
 /// Run `world` for `schedule.steps` steps, reporting frames to `observer`.
 ///
 /// # Errors
-/// A [`crate::world::BlowUp`] when the state becomes non-finite (nothing non-finite reaches
-/// the observer), or the first error an observer returns.
+/// A [`crate::world::BlowUp`] when the state becomes non-finite, or when at a reported frame
+/// the energy balance has moved by more than [`crate::world::RUNAWAY_FACTOR`] times the
+/// initial energy scale E_kin + |E_pot| (a scale of 0 disables that check). The frame that
+/// blew up never reaches the observer. Otherwise the first error an observer returns.
 pub fn simulate(
     run: &str,
     world: &mut World,
@@ -88,6 +90,7 @@ pub fn simulate(
         final_drift: 0.0,
         max_abs_drift: 0.0,
     };
+    let scale_j = initial_energy.kinetic_j + initial_energy.potential_j.abs();
     observer.begin_run(run, world)?;
     observer.frame(&frame(run, world, initial_energy, &initial_energy))?;
     for step in 1..=schedule.steps {
@@ -95,6 +98,17 @@ pub fn simulate(
         summary.steps = step;
         if step % log_every == 0 || step == schedule.steps {
             let f = frame(run, world, world.energy(), &initial_energy);
+            let moved = (f.energy.total_j() - initial_energy.total_j()).abs() / scale_j;
+            if scale_j > 0.0 && moved > RUNAWAY_FACTOR {
+                return Err(BlowUp {
+                    step,
+                    disc: world.most_energetic_disc(),
+                    integrator: world.integrator,
+                    dt_s: world.dt_s,
+                    kind: BlowUpKind::Runaway(moved),
+                }
+                .into());
+            }
             summary.final_energy = f.energy;
             summary.final_drift = f.drift;
             summary.max_abs_drift = summary.max_abs_drift.max(f.drift.abs());

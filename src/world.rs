@@ -96,24 +96,47 @@ impl Energy {
     }
 }
 
-/// A state that is no longer finite: the step, disc and integrator where it appeared.
+/// A run that blew up: the step, disc and integrator where it was detected.
 #[derive(Clone, Debug, PartialEq)]
 pub struct BlowUp {
-    /// The step that produced the non-finite value (1 = the first step).
+    /// The step where it was detected (1 = the first step).
     pub step: u64,
-    /// Index of the first disc with a non-finite position or velocity.
+    /// The first disc with a non-finite state, or the disc with the most kinetic energy.
     pub disc: usize,
     /// The integrator in use.
     pub integrator: Integrator,
     /// The time step in seconds.
     pub dt_s: f64,
+    /// What was seen.
+    pub kind: BlowUpKind,
 }
+
+/// How a run blew up.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum BlowUpKind {
+    /// A position or velocity stopped being finite.
+    NonFinite,
+    /// The energy balance E_kin + E_pot + E_diss moved by more than [`RUNAWAY_FACTOR`] times
+    /// the initial energy scale E_kin + |E_pot|; carries that ratio.
+    Runaway(f64),
+}
+
+/// The energy change, in units of the initial energy scale, that counts as a runaway. No
+/// stable run comes near it: explicit Euler on an orbit drifts by 0.45 over 20 s, while an
+/// unstable dt grows the energy by factors of 10⁴ and more within a few steps.
+pub const RUNAWAY_FACTOR: f64 = 1e3;
 
 impl fmt::Display for BlowUp {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let what = match self.kind {
+            BlowUpKind::NonFinite => "the state became non-finite".to_owned(),
+            BlowUpKind::Runaway(ratio) => {
+                format!("the energy ran away ({ratio:.2e} times its initial scale)")
+            }
+        };
         write!(
             f,
-            "the state became non-finite at step {} (disc {}, integrator {}, dt {} s); try a smaller --dt",
+            "{what} at step {} (disc {}, integrator {}, dt {} s); try a smaller --dt",
             self.step, self.disc, self.integrator, self.dt_s
         )
     }
@@ -325,6 +348,7 @@ impl World {
                 disc: i,
                 integrator: self.integrator,
                 dt_s: self.dt_s,
+                kind: BlowUpKind::NonFinite,
             };
             if !(end.pos_m.is_finite() && end.vel_m_s.is_finite()) {
                 return Err(blow_up());
@@ -366,6 +390,18 @@ impl World {
             e.dissipated_j += d.dissipated_j[i];
         }
         e
+    }
+
+    /// The disc with the most kinetic energy (0 with no discs).
+    #[must_use]
+    pub fn most_energetic_disc(&self) -> usize {
+        let d = &self.discs;
+        (0..d.len())
+            .max_by(|&a, &b| {
+                let ke = |i: usize| d.mass_kg[i] * d.vel_m_s[i].length_squared();
+                ke(a).total_cmp(&ke(b))
+            })
+            .unwrap_or(0)
     }
 
     /// Total momentum Σ m·v in kg·m/s.

@@ -8,9 +8,10 @@
 //! h·clamp(0.9·err^{−1/5}, 0.2, 5), never longer than what is left of dt.
 //!
 //! - Order 5 (local extrapolation of the 5(4) pair).
-//! - 6 force evaluations per accepted sub-step (7 stages, the last reused as the next first);
-//!   rejected sub-steps cost 6 more each. With a loose tolerance one sub-step covers the
-//!   whole dt.
+//! - 7 force evaluations for a step covered by one sub-step (the first slope of each step is
+//!   computed afresh), 6 more for every further accepted or rejected sub-step (7 stages, the
+//!   last reused as the next sub-step's first). With a loose tolerance one sub-step covers
+//!   the whole dt.
 //! - Not symplectic; its energy error follows the tolerance.
 //! - Drag enters every stage like any other force. The step-size control keeps it stable
 //!   whatever dt is: stiff drag just costs more sub-steps.

@@ -17,7 +17,7 @@
 //! | [`Integrator::Rk4`] | 4 | 4 | no |
 //! | [`Integrator::Verlet`] | 2 | 2 | yes |
 //! | [`Integrator::Yoshida4`] | 4 | 3 | yes |
-//! | [`Integrator::Dopri5`] | 5 | 6 per accepted sub-step, adaptive | no |
+//! | [`Integrator::Dopri5`] | 5 | 7, plus 6 per extra sub-step (adaptive) | no |
 //!
 //! An integrator returns the [`Increment`] of the step rather than the new state, so the
 //! caller can add it with compensated summation (see [`crate::world::World::step`]).
@@ -212,8 +212,9 @@ impl Integrator {
         !matches!(self, Integrator::Dopri5 { .. })
     }
 
-    /// Force evaluations per step (per accepted sub-step for [`Integrator::Dopri5`]), for
-    /// velocity-independent forces. With drag, [`Integrator::Yoshida4`] takes 6.
+    /// Force evaluations per step, for velocity-independent forces; the least for
+    /// [`Integrator::Dopri5`], which adds 6 per extra sub-step. With drag,
+    /// [`Integrator::Yoshida4`] takes 6.
     #[must_use]
     pub fn force_evaluations(self) -> u32 {
         match self {
@@ -221,7 +222,7 @@ impl Integrator {
             Integrator::Midpoint | Integrator::Verlet => 2,
             Integrator::Yoshida4 => 3,
             Integrator::Rk4 => 4,
-            Integrator::Dopri5 { .. } => 6,
+            Integrator::Dopri5 { .. } => 7,
         }
     }
 

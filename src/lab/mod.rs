@@ -1,0 +1,161 @@
+//! The accuracy lab behind `discs accuracy`: every integrator on reference problems with
+//! known answers, measuring the speed/accuracy trade and the stability limits.
+//!
+//! - [`problems`]: a drag fall, a Kepler ellipse (e = 0.6) and the bouncing ball, with their
+//!   exact solutions;
+//! - [`sweep`]: error, energy error and cost over more than three decades of dt, with the
+//!   fitted convergence order;
+//! - [`limits`]: measured stability limits under stiff drag and on orbits;
+//! - [`bounce`]: bounce heights against e², and the energy of 100 Kepler orbits;
+//! - [`output`]: the printed tables, the CSV files, the work-precision PNG and the `.rrd`.
+
+pub mod bounce;
+pub mod limits;
+pub mod output;
+pub mod problems;
+pub mod sweep;
+
+use crate::integrators::Integrator;
+use crate::walls::WallModel;
+use problems::Problem;
+use sweep::Sample;
+
+/// Steps per orbit and orbits of the long Kepler run.
+pub const LONG_STEPS_PER_ORBIT: u64 = 1000;
+/// See [`LONG_STEPS_PER_ORBIT`].
+pub const LONG_ORBITS: u64 = 100;
+/// The bounce check: dt, bounces for e = 1, and the restitutions for the e² check.
+pub const BOUNCE_DT_S: f64 = 1e-3;
+/// See [`BOUNCE_DT_S`].
+pub const ELASTIC_BOUNCES: usize = 1000;
+/// See [`BOUNCE_DT_S`].
+pub const RESTITUTIONS: [f64; 4] = [0.3, 0.5, 0.8, 0.95];
+/// Bounces compared between exact and lecture walls.
+pub const LECTURE_BOUNCES: usize = 100;
+
+/// One integrator's convergence on one problem.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Convergence {
+    /// The problem.
+    pub problem: Problem,
+    /// The integrator.
+    pub integrator: Integrator,
+    /// The fitted order of the position error, when at least three points lie in the
+    /// asymptotic window.
+    pub order: Option<f64>,
+    /// Every sample of the sweep.
+    pub samples: Vec<Sample>,
+}
+
+/// One integrator's stability limits: measured and theoretical.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Stability {
+    /// The integrator.
+    pub integrator: Integrator,
+    /// Largest stable dt/τ under drag, measured.
+    pub drag: limits::Measured,
+    /// Largest stable ω·dt on an orbit, measured.
+    pub orbit: limits::Measured,
+}
+
+/// One integrator's long-time and bounce behaviour.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LongRun {
+    /// The integrator.
+    pub integrator: Integrator,
+    /// Largest relative energy error within each of the 100 Kepler orbits.
+    pub kepler_energy: Vec<f64>,
+    /// Whether it grows by more than 10% from orbit 10 to 100 (explicit Euler is flagged so).
+    pub energy_grows: bool,
+    /// Worst |h_k/h_0 − 1| over the elastic bounces with exact walls.
+    pub elastic_height_error: f64,
+    /// How many of the [`ELASTIC_BOUNCES`] bounces the run reached (a first-order method's
+    /// ball gains or loses height, so its flights no longer fit the planned time).
+    pub elastic_bounces: usize,
+    /// Worst |h_{k+1}/h_k − e²| for each of [`RESTITUTIONS`].
+    pub restitution_ratio_error: Vec<f64>,
+    /// Relative energy change after [`LECTURE_BOUNCES`] elastic bounces with the lecture's
+    /// end-of-step flip, h_100/h_0 − 1.
+    pub lecture_energy_change: f64,
+}
+
+/// Everything `discs accuracy` measures.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Report {
+    /// Per problem and integrator.
+    pub convergence: Vec<Convergence>,
+    /// Per integrator.
+    pub stability: Vec<Stability>,
+    /// Per integrator.
+    pub long_runs: Vec<LongRun>,
+}
+
+/// One integrator on one problem, over the problem's whole dt sweep.
+#[must_use]
+pub fn convergence(problem: Problem, integrator: Integrator) -> Convergence {
+    let samples = sweep::sweep(problem, integrator);
+    Convergence {
+        problem,
+        integrator,
+        order: sweep::fitted_order(&samples),
+        samples,
+    }
+}
+
+/// One integrator's long Kepler run and bounce checks.
+#[must_use]
+pub fn long_run(integrator: Integrator) -> LongRun {
+    let kepler_energy =
+        bounce::kepler_energy_by_orbit(integrator, LONG_STEPS_PER_ORBIT, LONG_ORBITS);
+    let elastic = bounce::bounce_heights(
+        integrator,
+        1.0,
+        BOUNCE_DT_S,
+        ELASTIC_BOUNCES,
+        WallModel::Exact,
+    );
+    let lecture = bounce::bounce_heights(
+        integrator,
+        1.0,
+        BOUNCE_DT_S,
+        LECTURE_BOUNCES,
+        WallModel::Lecture,
+    );
+    LongRun {
+        integrator,
+        energy_grows: bounce::energy_grows(&kepler_energy),
+        kepler_energy,
+        elastic_height_error: bounce::worst_height_error(&elastic),
+        elastic_bounces: elastic.len() - 1,
+        restitution_ratio_error: RESTITUTIONS
+            .iter()
+            .map(|&e| {
+                bounce::worst_ratio_error(
+                    &bounce::bounce_heights(integrator, e, BOUNCE_DT_S, 50, WallModel::Exact),
+                    e,
+                )
+            })
+            .collect(),
+        lecture_energy_change: lecture.last().map_or(f64::NAN, |h| h / lecture[0] - 1.0),
+    }
+}
+
+/// Run the whole lab for `integrators`.
+#[must_use]
+pub fn run(integrators: &[Integrator]) -> Report {
+    Report {
+        convergence: Problem::ALL
+            .iter()
+            .flat_map(|&p| integrators.iter().map(move |&i| convergence(p, i)))
+            .collect(),
+        stability: integrators
+            .iter()
+            .map(|&integrator| Stability {
+                integrator,
+                drag: limits::drag_limit(integrator),
+                orbit: limits::orbit_limit(integrator),
+            })
+            .collect(),
+        long_runs: integrators.iter().map(|&i| long_run(i)).collect(),
+    }
+}

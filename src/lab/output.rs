@@ -1,0 +1,323 @@
+//! The lab's outputs: Markdown tables for the terminal and the README, CSV files, the
+//! work-precision plot (PNG) and a Rerun recording of the same curves.
+
+use super::limits::Measured;
+use super::problems::Problem;
+use super::{Report, LECTURE_BOUNCES, LONG_ORBITS, RESTITUTIONS};
+use crate::integrators::Integrator;
+use crate::stability::{self, Limit};
+use anyhow::Context as _;
+use plotters::prelude::*;
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// The theoretical order on a problem: Yoshida drops under drag; Dopri5 follows its tolerance.
+fn theory_order(problem: Problem, integrator: Integrator) -> String {
+    if !integrator.is_fixed_step() {
+        return "adaptive".to_owned();
+    }
+    match problem {
+        Problem::DragFall if integrator.order_with_drag() != integrator.order() => {
+            format!("≥ {}", integrator.order_with_drag())
+        }
+        // Conjugate to Verlet by a half kick, whose O(h) shifts cancel over a closed orbit.
+        Problem::Kepler if integrator == Integrator::SemiImplicitEuler => {
+            "1 (2 at whole periods)".to_owned()
+        }
+        _ => integrator.order().to_string(),
+    }
+}
+
+fn measured(m: Measured) -> String {
+    match m {
+        Measured::Below(z) => format!("{z:.4}"),
+        Measured::Never => "unstable at any dt".to_owned(),
+        Measured::Unlimited => "none found up to 6".to_owned(),
+    }
+}
+
+fn theory_limit(l: Limit) -> String {
+    match l {
+        Limit::Below(z) => format!("{z:.4}"),
+        Limit::Never => "unstable at any dt".to_owned(),
+        Limit::None => "none (adaptive)".to_owned(),
+    }
+}
+
+fn opt(v: Option<f64>) -> String {
+    v.map_or("–".to_owned(), |o| format!("{o:.2}"))
+}
+
+/// The convergence table: one row per problem and integrator.
+#[must_use]
+pub fn convergence_table(report: &Report) -> String {
+    let mut t = String::from(
+        "| problem | integrator | theory order | fitted order | state error at finest dt | energy error at finest dt | force evaluations per step | ns per disc-step |\n|---|---|---|---|---|---|---|---|\n",
+    );
+    for c in &report.convergence {
+        let finest = c.samples.last().expect("a sweep has samples");
+        let _ = writeln!(
+            t,
+            "| {} | {} | {} | {} | {:.2e} | {:.2e} | {:.1} | {:.0} |",
+            c.problem.name(),
+            c.integrator,
+            theory_order(c.problem, c.integrator),
+            opt(c.order),
+            finest.state_error(),
+            finest.energy_error,
+            finest.force_evaluations as f64 / finest.steps as f64,
+            finest.ns_per_disc_step
+        );
+    }
+    t
+}
+
+/// The stability table: measured and theoretical limits.
+#[must_use]
+pub fn stability_table(report: &Report) -> String {
+    let mut t = String::from(
+        "| integrator | drag: largest stable dt/τ, measured | theory | orbit: largest stable ω·dt, measured | theory |\n|---|---|---|---|---|\n",
+    );
+    for s in &report.stability {
+        let _ = writeln!(
+            t,
+            "| {} | {} | {} | {} | {} |",
+            s.integrator,
+            measured(s.drag),
+            theory_limit(stability::drag_limit(s.integrator)),
+            measured(s.orbit),
+            theory_limit(stability::orbit_limit(s.integrator))
+        );
+    }
+    t
+}
+
+/// The long-run table: Kepler energy over 100 orbits and the bounce checks.
+#[must_use]
+pub fn long_run_table(report: &Report) -> String {
+    let restitutions: Vec<String> = RESTITUTIONS.iter().map(f64::to_string).collect();
+    let mut t = format!(
+        "| integrator | Kepler energy error, max over orbit 10 | over orbit {LONG_ORBITS} | verdict | e = 1: worst height error (bounces) | e = {}: worst error of h'/h against e² | lecture walls: energy change after {LECTURE_BOUNCES} bounces |\n|---|---|---|---|---|---|---|\n",
+        restitutions.join(", ")
+    );
+    for r in &report.long_runs {
+        let at = |k: usize| {
+            r.kepler_energy
+                .get(k)
+                .map_or("blew up".to_owned(), |e| format!("{e:.2e}"))
+        };
+        let ratios: Vec<String> = r
+            .restitution_ratio_error
+            .iter()
+            .map(|e| format!("{e:.0e}"))
+            .collect();
+        let verdict = if r.energy_grows {
+            "**grows**"
+        } else {
+            "bounded"
+        };
+        let _ = writeln!(
+            t,
+            "| {} | {} | {} | {verdict} | {:.1e} ({} bounces) | {} | {:+.2e} |",
+            r.integrator,
+            at(9),
+            at(LONG_ORBITS as usize - 1),
+            r.elastic_height_error,
+            r.elastic_bounces,
+            ratios.join(", "),
+            r.lecture_energy_change
+        );
+    }
+    t
+}
+
+/// Every sample as CSV.
+#[must_use]
+pub fn samples_csv(report: &Report) -> String {
+    let mut csv = String::from(
+        "problem,integrator,steps,dt_s,tolerance,position_error,velocity_error,energy_error,angular_momentum_error,force_evaluations,ns_per_disc_step\n",
+    );
+    for s in report.convergence.iter().flat_map(|c| &c.samples) {
+        let l = s
+            .angular_momentum_error
+            .map_or(String::new(), |l| format!("{l:e}"));
+        let tol = s.tolerance.map_or(String::new(), |t| format!("{t:e}"));
+        let _ = writeln!(
+            csv,
+            "{},{},{},{:e},{tol},{:e},{:e},{:e},{l},{},{:.1}",
+            s.problem.name(),
+            s.integrator,
+            s.steps,
+            s.dt_s,
+            s.position_error,
+            s.velocity_error,
+            s.energy_error,
+            s.force_evaluations,
+            s.ns_per_disc_step
+        );
+    }
+    csv
+}
+
+/// A Markdown table as CSV (the same cells, comma-separated).
+#[must_use]
+pub fn table_csv(markdown: &str) -> String {
+    markdown
+        .lines()
+        .filter(|l| !l.starts_with("|---"))
+        .map(|l| {
+            let cells: Vec<String> = l
+                .trim_matches('|')
+                .split('|')
+                .map(|c| c.trim().replace("**", "").replace(',', ";"))
+                .collect();
+            cells.join(",") + "\n"
+        })
+        .collect()
+}
+
+const PALETTE: [RGBColor; 7] = [
+    RGBColor(230, 85, 60),
+    RGBColor(240, 170, 40),
+    RGBColor(120, 190, 70),
+    RGBColor(60, 140, 230),
+    RGBColor(150, 90, 220),
+    RGBColor(40, 180, 170),
+    RGBColor(90, 90, 90),
+];
+
+/// Draw the work-precision plot: state error against force evaluations, one panel per
+/// problem, one curve per integrator (over dt, or over tolerance for dopri5), log-log.
+///
+/// # Errors
+/// When the PNG cannot be written.
+pub fn plot(report: &Report, path: &Path) -> anyhow::Result<()> {
+    static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
+    let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
+    let root = BitMapBackend::new(path, (1800, 640)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let panels = root.split_evenly((1, Problem::ALL.len()));
+    for (panel, problem) in panels.iter().zip(Problem::ALL) {
+        let curves: Vec<_> = report
+            .convergence
+            .iter()
+            .filter(|c| c.problem == problem)
+            .collect();
+        let points = |c: &super::Convergence| -> Vec<(f64, f64)> {
+            c.samples
+                .iter()
+                .filter(|s| s.state_error().is_finite())
+                .map(|s| {
+                    (
+                        s.force_evaluations.max(1) as f64,
+                        s.state_error().max(1e-16),
+                    )
+                })
+                .collect()
+        };
+        let all: Vec<(f64, f64)> = curves.iter().flat_map(|c| points(c)).collect();
+        let x_max = all.iter().map(|p| p.0).fold(10.0, f64::max) * 2.0;
+        let y_max = all.iter().map(|p| p.1).fold(1e-15, f64::max).min(1e3) * 5.0;
+        let mut chart = ChartBuilder::on(panel)
+            .caption(
+                format!("{} (t = {:.3} s)", problem.name(), problem.end_time_s()),
+                ("sans-serif", 26),
+            )
+            .margin(16)
+            .x_label_area_size(50)
+            .y_label_area_size(80)
+            .build_cartesian_2d((1f64..x_max).log_scale(), (1e-16f64..y_max).log_scale())
+            .map_err(|e| anyhow::anyhow!("{e}"))?;
+        chart
+            .configure_mesh()
+            .x_desc("force evaluations")
+            .y_desc("relative error of (x, v) at the end time")
+            .x_label_formatter(&|x| format!("{x:.0e}"))
+            .y_label_formatter(&|y| format!("{y:.0e}"))
+            .label_style(("sans-serif", 16))
+            .draw()
+            .map_err(|e| anyhow::anyhow!("{e}"))?;
+        for (k, c) in curves.iter().enumerate() {
+            let color = PALETTE[k % PALETTE.len()];
+            let pts = points(c);
+            chart
+                .draw_series(LineSeries::new(pts.clone(), color.stroke_width(2)))
+                .map_err(|e| anyhow::anyhow!("{e}"))?
+                .label(c.integrator.name())
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(3))
+                });
+            // Alternate marker shapes: several methods share exactly the same errors (midpoint
+            // and Verlet under constant or linear forces, the two Euler methods on the ball).
+            let style = color.filled();
+            let drawn = match k % 3 {
+                0 => chart.draw_series(pts.into_iter().map(|p| Circle::new(p, 4, style))),
+                1 => chart.draw_series(pts.into_iter().map(|p| TriangleMarker::new(p, 6, style))),
+                _ => chart.draw_series(
+                    pts.into_iter()
+                        .map(|p| Cross::new(p, 6, color.stroke_width(2))),
+                ),
+            };
+            drawn.map_err(|e| anyhow::anyhow!("{e}"))?;
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 16))
+            .position(SeriesLabelPosition::LowerLeft)
+            .draw()
+            .map_err(|e| anyhow::anyhow!("{e}"))?;
+    }
+    root.present()
+        .with_context(|| format!("cannot write {}", path.display()))?;
+    Ok(())
+}
+
+/// Log the same curves to a recording: per problem and integrator, log₁₀ of the state and
+/// energy errors on a `force_evaluations` timeline, and the work-precision curve as a 2D line strip
+/// (x = log₁₀ force evaluations, y = log₁₀ error; the 2D view is y-down, so lower error is
+/// higher on screen).
+///
+/// # Errors
+/// When the stream rejects the data.
+pub fn record(report: &Report, rec: &rerun::RecordingStream) -> anyhow::Result<()> {
+    rec.set_log_time_enabled(false);
+    for c in &report.convergence {
+        let base = format!("{}/{}", c.problem.name(), c.integrator);
+        let mut strip = Vec::new();
+        for s in c
+            .samples
+            .iter()
+            .filter(|s| s.state_error().is_finite() && s.state_error() > 0.0)
+        {
+            rec.set_time_sequence("force_evaluations", s.force_evaluations as i64);
+            rec.log(
+                format!("error/{base}/log10_state"),
+                &rerun::Scalars::single(s.state_error().log10()),
+            )?;
+            if s.energy_error > 0.0 && s.energy_error.is_finite() {
+                rec.log(
+                    format!("error/{base}/log10_energy"),
+                    &rerun::Scalars::single(s.energy_error.log10()),
+                )?;
+            }
+            let x = (s.force_evaluations.max(1) as f64).log10() as f32;
+            strip.push([x, s.state_error().log10() as f32]);
+        }
+        rec.log_static(
+            format!("work_precision/{base}"),
+            &rerun::LineStrips2D::new([strip]),
+        )?;
+    }
+    rec.log_static(
+        "tables",
+        &rerun::TextDocument::from_markdown(format!(
+            "{}\n\n{}\n\n{}",
+            convergence_table(report),
+            stability_table(report),
+            long_run_table(report)
+        )),
+    )?;
+    Ok(())
+}
