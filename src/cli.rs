@@ -9,22 +9,18 @@ use discs::integrators::Integrator;
 use discs::record::{Playback, Sink};
 use discs::scenes::{self, SceneEntry, SceneParams, MAX_DISCS, MAX_STEPS};
 use discs::walls::WallModel;
-use discs::world::DragTreatment;
 use std::path::PathBuf;
 
 // Flags shared by every scene. Each is optional: an absent flag keeps the scene's default.
 // (A plain comment: a doc comment here would replace each scene's own `about`.)
 #[derive(Args, Debug, Clone, Default)]
 pub struct RunArgs {
-    /// Integrator: euler, semi-implicit-euler, midpoint, rk4, verlet, yoshida4 or dopri5 [default: per scene]
+    /// Integrator: euler, semi-implicit-euler, midpoint, rk4, verlet, yoshida4, exp-leapfrog (stiff drag) or dopri5 [default: per scene]
     #[arg(long, value_name = "NAME")]
     pub integrator: Option<String>,
     /// Local error tolerance of the adaptive dopri5 integrator, in [1e-15, 1] [default: 1e-9]
     #[arg(long, value_name = "TOL", allow_negative_numbers = true)]
     pub tolerance: Option<f64>,
-    /// Drag treatment: explicit (a force in the integrator) or exact (exponential decay split around the other forces; stable at any dt) [default: explicit]
-    #[arg(long, value_name = "HOW")]
-    pub drag: Option<String>,
     /// Wall bounces: exact (located in time inside the step) or lecture (flip the velocity at the end of the step, as the lecture does) [default: exact]
     #[arg(long, value_name = "HOW")]
     pub walls: Option<String>,
@@ -291,18 +287,6 @@ impl RunArgs {
                     ))
                 }
             }
-        }
-        if let Some(how) = &self.drag {
-            p.drag = match how.as_str() {
-                "explicit" => DragTreatment::Explicit,
-                "exact" => DragTreatment::Exact,
-                other => {
-                    return Err(InputError::new(
-                        "--drag",
-                        format!("unknown treatment '{other}' (allowed: explicit, exact)"),
-                    ))
-                }
-            };
         }
         if let Some(how) = &self.walls {
             p.walls = match how.as_str() {

@@ -13,7 +13,7 @@
 //! `discs accuracy` measures these limits numerically and the tests hold them to 2%.
 
 use crate::integrators::Integrator;
-use crate::world::{DragTreatment, World};
+use crate::world::World;
 
 /// A stability limit: the largest stable dt/τ (drag) or ω·dt (orbit).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -23,7 +23,7 @@ pub enum Limit {
     /// Unstable at every dt > 0.
     Never,
     /// No fixed limit: the method adapts its sub-steps ([`Integrator::Dopri5`]) or treats the
-    /// term exactly.
+    /// term exactly ([`Integrator::ExpLeapfrog`] under drag).
     None,
 }
 
@@ -37,7 +37,7 @@ pub fn drag_limit(integrator: Integrator) -> Limit {
         | Integrator::Verlet => Limit::Below(2.0),
         Integrator::Rk4 => Limit::Below(RK4_DRAG_LIMIT),
         Integrator::Yoshida4 => Limit::Below(YOSHIDA_DRAG_LIMIT),
-        Integrator::Dopri5 { .. } => Limit::None,
+        Integrator::ExpLeapfrog | Integrator::Dopri5 { .. } => Limit::None,
     }
 }
 
@@ -46,7 +46,9 @@ pub fn drag_limit(integrator: Integrator) -> Limit {
 pub fn orbit_limit(integrator: Integrator) -> Limit {
     match integrator {
         Integrator::Euler | Integrator::Midpoint => Limit::Never,
-        Integrator::SemiImplicitEuler | Integrator::Verlet => Limit::Below(2.0),
+        Integrator::SemiImplicitEuler | Integrator::Verlet | Integrator::ExpLeapfrog => {
+            Limit::Below(2.0)
+        }
         Integrator::Yoshida4 => Limit::Below(YOSHIDA_ORBIT_LIMIT),
         Integrator::Rk4 => Limit::Below(2.0 * std::f64::consts::SQRT_2),
         Integrator::Dopri5 { .. } => Limit::None,
@@ -82,15 +84,11 @@ impl Stiffness {
     #[must_use]
     pub fn of(world: &World) -> Self {
         let d = &world.discs;
-        let tau_s = world
-            .forces
-            .drag
-            .filter(|_| world.drag == DragTreatment::Explicit)
-            .map(|drag| {
-                (0..d.len())
-                    .map(|i| drag.relaxation_time_s(d.body(i)))
-                    .fold(f64::INFINITY, f64::min)
-            });
+        let tau_s = world.forces.drag.map(|drag| {
+            (0..d.len())
+                .map(|i| drag.relaxation_time_s(d.body(i)))
+                .fold(f64::INFINITY, f64::min)
+        });
         let omega_rad_s = world
             .forces
             .central
@@ -109,7 +107,7 @@ pub fn warning(world: &World) -> Option<String> {
     if let (Some(tau_s), Limit::Below(limit)) = (stiff.tau_s, drag_limit(integrator)) {
         if dt_s > limit * tau_s {
             problems.push(format!(
-                "dt = {dt_s} s exceeds {integrator}'s drag stability limit {limit:.3}·τ = {:.3e} s (τ = m/(6πμR) = {tau_s:.3e} s); use --dt {:.2e} or --drag exact",
+                "dt = {dt_s} s exceeds {integrator}'s drag stability limit {limit:.3}·τ = {:.3e} s (τ = m/(6πμR) = {tau_s:.3e} s); use --dt {:.2e} or --integrator exp-leapfrog (exact for drag at any dt)",
                 limit * tau_s,
                 0.5 * limit * tau_s
             ));

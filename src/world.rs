@@ -1,7 +1,7 @@
 //! The simulated world: discs in a box under a set of forces, advanced by one integrator.
 
-use crate::forces::{Body, Force, ForceSet, StokesDrag};
-use crate::integrators::{DiscForces, DiscState, Increment, Integrator, Rate, Rates};
+use crate::forces::{Body, Force, ForceSet};
+use crate::integrators::{DiscForces, DiscState, Increment, Integrator, LinearSplit, Rate, Rates};
 use crate::walls::Walls;
 use glam::DVec2;
 use std::cell::Cell;
@@ -161,8 +161,6 @@ pub struct World {
     pub step: u64,
     /// Kinetic energy lost in inelastic wall bounces so far, in joules.
     pub impact_loss_j: f64,
-    /// How drag enters a step. Default [`DragTreatment::Explicit`].
-    pub drag: DragTreatment,
     /// Force evaluations so far, summed over discs: the cost measure of `discs accuracy`.
     pub force_evaluations: u64,
     /// Rounding errors carried between steps, one per disc.
@@ -191,14 +189,34 @@ impl Compensation {
     }
 }
 
-/// One disc's step with the world's integrator and drag treatment.
+/// One disc's step with the world's integrator, counting force evaluations.
 struct Stepper<'a> {
     integrator: Integrator,
     forces: &'a ForceSet,
-    /// With [`DragTreatment::Exact`]: the drag to split off and the other forces.
-    split: Option<(StokesDrag, ForceSet)>,
     /// Force evaluations made through this stepper.
     evaluations: Cell<u64>,
+}
+
+impl<'a> Stepper<'a> {
+    fn new(integrator: Integrator, forces: &'a ForceSet) -> Self {
+        Stepper {
+            integrator,
+            forces,
+            evaluations: Cell::new(0),
+        }
+    }
+
+    fn increment(&self, s: DiscState, h_s: f64, body: Body) -> Increment {
+        let rates = DiscForces {
+            forces: self.forces,
+            body,
+        };
+        let counted = Counted {
+            rates,
+            count: &self.evaluations,
+        };
+        self.integrator.increment(s, h_s, &counted)
+    }
 }
 
 /// A force hook that counts its evaluations.
@@ -217,79 +235,19 @@ impl<R: Rates> Rates for Counted<'_, R> {
     fn depends_on_velocity(&self) -> bool {
         self.rates.depends_on_velocity()
     }
-}
-
-impl<'a> Stepper<'a> {
-    fn new(integrator: Integrator, forces: &'a ForceSet, treatment: DragTreatment) -> Self {
-        let split = match (treatment, forces.drag) {
-            (DragTreatment::Exact, Some(drag)) => Some((
-                drag,
-                ForceSet {
-                    drag: None,
-                    ..forces.clone()
-                },
-            )),
-            _ => None,
-        };
-        Stepper {
-            integrator,
-            forces,
-            split,
-            evaluations: Cell::new(0),
-        }
+    #[inline]
+    fn split(&self) -> LinearSplit {
+        self.rates.split()
     }
-
-    fn increment(&self, s: DiscState, h_s: f64, body: Body) -> Increment {
-        match &self.split {
-            None => {
-                let rates = DiscForces {
-                    forces: self.forces,
-                    body,
-                };
-                let counted = Counted {
-                    rates,
-                    count: &self.evaluations,
-                };
-                self.integrator.increment(s, h_s, &counted)
-            }
-            Some((drag, others)) => {
-                let rates = DiscForces {
-                    forces: others,
-                    body,
-                };
-                let counted = Counted {
-                    rates,
-                    count: &self.evaluations,
-                };
-                let half = drag.exact_decay(s, 0.5 * h_s, body);
-                let moved = self.integrator.step(half, h_s, &counted);
-                let end = drag.exact_decay(moved, 0.5 * h_s, body);
-                Increment {
-                    pos_m: end.pos_m - s.pos_m,
-                    vel_m_s: end.vel_m_s - s.vel_m_s,
-                    dissipated_j: end.dissipated_j - s.dissipated_j,
-                }
-            }
-        }
+    #[inline]
+    fn rest_m_s2(&self, pos_m: DVec2) -> DVec2 {
+        self.count.set(self.count.get() + 1);
+        self.rates.rest_m_s2(pos_m)
     }
-}
-
-/// How the Stokes drag enters a step.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum DragTreatment {
-    /// Drag is one more force in the integrator's slopes (the default). Explicit methods are
-    /// then unstable for dt beyond about 2τ (2.785τ for RK4), τ = m/(6πμR).
-    #[default]
-    Explicit,
-    /// Strang splitting: half a step of exact exponential decay v·e^{−h/2τ}, the other forces
-    /// through the integrator, then the other half of the decay. Stable at any dt and exact for
-    /// drag alone; the splitting is second order, so it caps higher-order methods at order 2
-    /// when drag is present.
-    Exact,
 }
 
 impl World {
-    /// A world at step 0, with [`DragTreatment::Explicit`].
+    /// A world at step 0.
     #[must_use]
     pub fn new(
         discs: Discs,
@@ -304,7 +262,6 @@ impl World {
             forces,
             walls,
             integrator,
-            drag: DragTreatment::Explicit,
             force_evaluations: 0,
             dt_s,
             step: 0,
@@ -331,7 +288,7 @@ impl World {
     /// failed step, so the caller can report it; the previous frame is the last good one.
     pub fn step(&mut self) -> Result<(), BlowUp> {
         self.step += 1;
-        let stepper = Stepper::new(self.integrator, &self.forces, self.drag);
+        let stepper = Stepper::new(self.integrator, &self.forces);
         let d = &mut self.discs;
         let mut impact_loss_j = 0.0;
         for i in 0..d.pos_m.len() {

@@ -5,7 +5,8 @@
 //!   every step of the scene's default run. Scenes without forces (`bounce`, `discs`) must
 //!   conserve kinetic energy to round-off, since elastic wall bounces only flip signs.
 //! - With drag, E + E_diss is conserved to the integrator's accuracy: the drift shrinks at
-//!   least as fast as dt^order when dt is halved, however much energy the drag takes.
+//!   least as fast as dt^order when dt is halved, however much energy the drag takes; a
+//!   method that solves gravity plus drag exactly (exp-leapfrog) must hold it to round-off.
 
 mod common;
 
@@ -36,6 +37,9 @@ const BALL_BOUND: [(Integrator, f64); 5] = [
     (Rk4, ROUND_OFF),
     (Verlet, ROUND_OFF),
 ];
+
+/// Drift allowed to a method that solves gravity plus drag exactly: round-off over 10⁴ steps.
+const EXACT_DRAG_ROUND_OFF: f64 = 1e-11;
 
 /// Allowed shortfall of the measured drift convergence order under drag.
 const ORDER_TOL: f64 = 0.2;
@@ -89,6 +93,13 @@ fn with_drag_energy_plus_dissipation_converges_at_the_integrators_order() {
     for integrator in Integrator::ALL.into_iter().filter(|i| i.is_fixed_step()) {
         let d1 = max_drift("drag", integrator, Some(dt_s));
         let d2 = max_drift("drag", integrator, Some(dt_s / 2.0));
+        if integrator.is_exact_for_linear_drag() {
+            assert!(
+                d1.max(d2) < EXACT_DRAG_ROUND_OFF,
+                "{integrator} solves gravity + drag exactly, yet drifted by {d1:.3e} and {d2:.3e}"
+            );
+            continue;
+        }
         let order = common::observed_order(d1, d2);
         let theory = f64::from(integrator.order_with_drag());
         assert!(

@@ -4,7 +4,8 @@
 //!   v(t) = v_T + (v0 − v_T)·e^{−t/τ},  x(t) = x0 + v_T·t + (v0 − v_T)·τ·(1 − e^{−t/τ}).
 //!
 //! Every fixed-step integrator must converge to it at its theoretical order (Yoshida's, which
-//! drops under drag, at least at 2), RK4 must match it to 1e-9,
+//! drops under drag, at least at 2; exp-leapfrog, which solves it exactly, to round-off), RK4
+//! must match it to 1e-9,
 //! and every integrator must settle on exactly v_T = m·g/(6πμR) (it is the fixed point of all
 //! five schemes when dt is inside the stability limit).
 
@@ -17,6 +18,8 @@ use std::f64::consts::PI;
 
 /// Allowed deviation of the measured convergence order from theory.
 const ORDER_TOL: f64 = 0.15;
+/// Allowed relative error of a method that solves gravity plus drag exactly (round-off).
+const EXACT_REL: f64 = 1e-12;
 /// RK4's allowed relative error against the closed form at dt = τ/100.
 const RK4_REL: f64 = 1e-9;
 /// Allowed relative distance from the terminal velocity after 40 τ.
@@ -77,6 +80,13 @@ fn every_integrator_converges_to_the_closed_form_at_its_order() {
             error(integrator, dt_s, t_s),
             error(integrator, dt_s / 2.0, t_s),
         );
+        if integrator.is_exact_for_linear_drag() {
+            assert!(
+                e1.max(e2) < EXACT_REL,
+                "{integrator} solves gravity + drag exactly, yet errs by {e1:.3e} and {e2:.3e}"
+            );
+            continue;
+        }
         let order = common::observed_order(e1, e2);
         let theory = f64::from(integrator.order_with_drag());
         // A method whose order drops under drag only promises a lower bound.

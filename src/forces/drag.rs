@@ -6,7 +6,6 @@
 //! g·τ = m·g/(6πμR).
 
 use super::{Body, Force};
-use crate::integrators::DiscState;
 use glam::DVec2;
 use std::f64::consts::PI;
 
@@ -28,26 +27,6 @@ impl StokesDrag {
     #[must_use]
     pub fn relaxation_time_s(&self, body: Body) -> f64 {
         body.mass_kg / self.coefficient_kg_s(body)
-    }
-}
-
-impl StokesDrag {
-    /// The exact flow of the drag term alone, dv/dt = −v/τ, over `h_s` seconds: the velocity
-    /// becomes v·e^{−h/τ}, the position does not move (the drift belongs to the other half of
-    /// the split), and the kinetic energy lost, ½·m·|v|²·(1 − e^{−2h/τ}), is added to E_diss.
-    /// Stable for any h ≥ 0 (used by [`crate::world::DragTreatment::Exact`]).
-    #[must_use]
-    pub fn exact_decay(&self, s: DiscState, h_s: f64, body: Body) -> DiscState {
-        let decay = (-h_s / self.relaxation_time_s(body)).exp();
-        DiscState {
-            pos_m: s.pos_m,
-            vel_m_s: s.vel_m_s * decay,
-            dissipated_j: s.dissipated_j
-                - 0.5
-                    * body.mass_kg
-                    * s.vel_m_s.length_squared()
-                    * (-2.0 * h_s / self.relaxation_time_s(body)).exp_m1(),
-        }
     }
 }
 

@@ -80,6 +80,28 @@ pub struct ForceSet {
     pub central: Option<CentralPull>,
 }
 
+impl ForceSet {
+    /// The constant part of the acceleration (gravity), in m/s².
+    #[must_use]
+    pub fn constant_acceleration_m_s2(&self) -> DVec2 {
+        self.gravity
+            .map_or(DVec2::ZERO, |g| DVec2::new(0.0, -g.g_m_s2))
+    }
+
+    /// The linear drag rate γ = 6πμR/m = 1/τ of this disc, in 1/s (0 without drag).
+    #[must_use]
+    pub fn drag_rate_per_s(&self, body: Body) -> f64 {
+        self.drag
+            .map_or(0.0, |d| d.coefficient_kg_s(body) / body.mass_kg)
+    }
+
+    /// The position-dependent rest of the acceleration (the central pull), in m/s².
+    #[must_use]
+    pub fn position_acceleration_m_s2(&self, pos_m: DVec2, body: Body) -> DVec2 {
+        self.central.acceleration_m_s2(pos_m, DVec2::ZERO, body)
+    }
+}
+
 impl Force for ForceSet {
     fn depends_on_velocity(&self) -> bool {
         self.gravity.depends_on_velocity()

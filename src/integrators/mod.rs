@@ -17,6 +17,7 @@
 //! | [`Integrator::Rk4`] | 4 | 4 | no |
 //! | [`Integrator::Verlet`] | 2 | 2 | yes |
 //! | [`Integrator::Yoshida4`] | 4 | 3 | yes |
+//! | [`Integrator::ExpLeapfrog`] | 2 | 1 | yes (without drag) |
 //! | [`Integrator::Dopri5`] | 5 | 7, plus 6 per extra sub-step (adaptive) | no |
 //!
 //! An integrator returns the [`Increment`] of the step rather than the new state, so the
@@ -24,6 +25,7 @@
 
 mod dopri5;
 mod euler;
+mod exp_leapfrog;
 mod midpoint;
 mod rk4;
 mod semi_implicit_euler;
@@ -32,7 +34,7 @@ mod yoshida4;
 
 pub use dopri5::DEFAULT_TOLERANCE;
 
-use crate::forces::{Body, Force};
+use crate::forces::{Body, Force, ForceSet};
 use glam::DVec2;
 use std::fmt;
 use std::str::FromStr;
@@ -80,23 +82,39 @@ pub struct Rate {
     pub dissipation_w: f64,
 }
 
+/// The forces split as a = c − γ·v + a_rest(x): a constant acceleration c (gravity), a linear
+/// drag rate γ = 6πμR/m (Stokes drag), and the rest, which depends on position only.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LinearSplit {
+    /// c in m/s².
+    pub constant_m_s2: DVec2,
+    /// γ = 1/τ in 1/s, ≥ 0.
+    pub drag_rate_per_s: f64,
+    /// The disc's mass in kg, for the dissipated energy.
+    pub mass_kg: f64,
+}
+
 /// The force hook an integrator calls.
 pub trait Rates {
     /// Acceleration and dissipated power at this position and velocity.
     fn rate(&self, pos_m: DVec2, vel_m_s: DVec2) -> Rate;
     /// Whether [`Rates::rate`] depends on the velocity.
     fn depends_on_velocity(&self) -> bool;
+    /// The linear part of the forces, for [`Integrator::ExpLeapfrog`].
+    fn split(&self) -> LinearSplit;
+    /// The position-dependent rest a_rest(x) of the forces, in m/s².
+    fn rest_m_s2(&self, pos_m: DVec2) -> DVec2;
 }
 
 /// The forces of a scene acting on one particular disc.
-pub struct DiscForces<'a, F: Force> {
+pub struct DiscForces<'a> {
     /// The forces.
-    pub forces: &'a F,
+    pub forces: &'a ForceSet,
     /// The disc they act on.
     pub body: Body,
 }
 
-impl<F: Force> Rates for DiscForces<'_, F> {
+impl Rates for DiscForces<'_> {
     #[inline]
     fn rate(&self, pos_m: DVec2, vel_m_s: DVec2) -> Rate {
         Rate {
@@ -107,6 +125,18 @@ impl<F: Force> Rates for DiscForces<'_, F> {
     #[inline]
     fn depends_on_velocity(&self) -> bool {
         self.forces.depends_on_velocity()
+    }
+    #[inline]
+    fn split(&self) -> LinearSplit {
+        LinearSplit {
+            constant_m_s2: self.forces.constant_acceleration_m_s2(),
+            drag_rate_per_s: self.forces.drag_rate_per_s(self.body),
+            mass_kg: self.body.mass_kg,
+        }
+    }
+    #[inline]
+    fn rest_m_s2(&self, pos_m: DVec2) -> DVec2 {
+        self.forces.position_acceleration_m_s2(pos_m, self.body)
     }
 }
 
@@ -139,6 +169,8 @@ pub enum Integrator {
     Verlet,
     /// Yoshida's fourth-order symplectic composition of Verlet steps.
     Yoshida4,
+    /// Exponential leapfrog: gravity and Stokes drag exactly, the other forces as kicks.
+    ExpLeapfrog,
     /// Adaptive Dormand–Prince 5(4).
     Dopri5 {
         /// Allowed local error per sub-step, relative to (1 + |value|) in SI units; > 0.
@@ -149,13 +181,14 @@ pub enum Integrator {
 
 impl Integrator {
     /// Every integrator: the lecture's five, then the two beyond it.
-    pub const ALL: [Integrator; 7] = [
+    pub const ALL: [Integrator; 8] = [
         Integrator::Euler,
         Integrator::SemiImplicitEuler,
         Integrator::Midpoint,
         Integrator::Rk4,
         Integrator::Verlet,
         Integrator::Yoshida4,
+        Integrator::ExpLeapfrog,
         Integrator::Dopri5 {
             tolerance: DEFAULT_TOLERANCE,
         },
@@ -180,6 +213,7 @@ impl Integrator {
             Integrator::Rk4 => "rk4",
             Integrator::Verlet => "verlet",
             Integrator::Yoshida4 => "yoshida4",
+            Integrator::ExpLeapfrog => "exp-leapfrog",
             Integrator::Dopri5 { .. } => "dopri5",
         }
     }
@@ -189,7 +223,7 @@ impl Integrator {
     pub fn order(self) -> u32 {
         match self {
             Integrator::Euler | Integrator::SemiImplicitEuler => 1,
-            Integrator::Midpoint | Integrator::Verlet => 2,
+            Integrator::Midpoint | Integrator::Verlet | Integrator::ExpLeapfrog => 2,
             Integrator::Rk4 | Integrator::Yoshida4 => 4,
             Integrator::Dopri5 { .. } => 5,
         }
@@ -205,6 +239,13 @@ impl Integrator {
         }
     }
 
+    /// Whether the method solves gravity plus Stokes drag exactly at any dt
+    /// ([`Integrator::ExpLeapfrog`]): its error there is round-off, not dt^order.
+    #[must_use]
+    pub fn is_exact_for_linear_drag(self) -> bool {
+        matches!(self, Integrator::ExpLeapfrog)
+    }
+
     /// Whether dt sets the accuracy. [`Integrator::Dopri5`] adapts its own sub-steps to its
     /// tolerance, so its error does not converge with dt.
     #[must_use]
@@ -218,7 +259,7 @@ impl Integrator {
     #[must_use]
     pub fn force_evaluations(self) -> u32 {
         match self {
-            Integrator::Euler | Integrator::SemiImplicitEuler => 1,
+            Integrator::Euler | Integrator::SemiImplicitEuler | Integrator::ExpLeapfrog => 1,
             Integrator::Midpoint | Integrator::Verlet => 2,
             Integrator::Yoshida4 => 3,
             Integrator::Rk4 => 4,
@@ -231,7 +272,10 @@ impl Integrator {
     pub fn is_symplectic(self) -> bool {
         matches!(
             self,
-            Integrator::SemiImplicitEuler | Integrator::Verlet | Integrator::Yoshida4
+            Integrator::SemiImplicitEuler
+                | Integrator::Verlet
+                | Integrator::Yoshida4
+                | Integrator::ExpLeapfrog
         )
     }
 
@@ -246,6 +290,7 @@ impl Integrator {
             Integrator::Rk4 => rk4::step(state, dt_s, rates),
             Integrator::Verlet => verlet::step(state, dt_s, rates),
             Integrator::Yoshida4 => yoshida4::step(state, dt_s, rates),
+            Integrator::ExpLeapfrog => exp_leapfrog::step(state, dt_s, rates),
             Integrator::Dopri5 { tolerance } => dopri5::step(state, dt_s, rates, tolerance),
         }
     }
@@ -266,7 +311,7 @@ impl fmt::Display for Integrator {
 
 /// The names [`Integrator::from_str`] accepts, for error messages.
 pub const INTEGRATOR_NAMES: &str =
-    "euler, semi-implicit-euler, midpoint, rk4, verlet, yoshida4, dopri5";
+    "euler, semi-implicit-euler, midpoint, rk4, verlet, yoshida4, exp-leapfrog, dopri5";
 
 impl FromStr for Integrator {
     type Err = String;
@@ -278,6 +323,7 @@ impl FromStr for Integrator {
             "rk4" => Ok(Integrator::Rk4),
             "verlet" | "velocity-verlet" => Ok(Integrator::Verlet),
             "yoshida4" | "forest-ruth" => Ok(Integrator::Yoshida4),
+            "exp-leapfrog" | "exponential" => Ok(Integrator::ExpLeapfrog),
             "dopri5" | "dormand-prince" => Ok(Integrator::Dopri5 {
                 tolerance: DEFAULT_TOLERANCE,
             }),

@@ -163,7 +163,10 @@ pub const ENERGY_NOISE_FLOOR: f64 = 1e-12;
 #[must_use]
 pub fn energy_grows(errors_by_orbit: &[f64]) -> bool {
     match (errors_by_orbit.get(9), errors_by_orbit.last()) {
-        (Some(&at_10), Some(&last)) => !(last <= 1.1 * at_10 + ENERGY_NOISE_FLOOR),
+        // Written so that a NaN error counts as growing.
+        (Some(&at_10), Some(&last)) => {
+            last.partial_cmp(&(1.1 * at_10 + ENERGY_NOISE_FLOOR)) != Some(std::cmp::Ordering::Less)
+        }
         _ => true,
     }
 }

@@ -181,8 +181,7 @@ impl SceneEntry {
             .map(|(index, (label, viscosity_pa_s))| {
                 let discs = (self.discs)(&params, Lane { index, count })?;
                 let forces = forces(&params, viscosity_pa_s);
-                let mut world = World::new(discs, forces, walls, params.integrator, params.dt_s);
-                world.drag = params.drag;
+                let world = World::new(discs, forces, walls, params.integrator, params.dt_s);
                 Ok(Run { label, world })
             })
             .collect::<Result<_, InputError>>()?;

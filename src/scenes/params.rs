@@ -3,7 +3,6 @@
 use crate::error::InputError;
 use crate::integrators::Integrator;
 use crate::walls::WallModel;
-use crate::world::DragTreatment;
 
 /// Largest number of steps one run may take.
 pub const MAX_STEPS: u64 = 10_000_000_000;
@@ -61,9 +60,6 @@ pub struct SceneParams {
     /// Softening length ε of the central pull in metres, finite and > 0. Default 0.25 m, which
     /// keeps the closest approaches of the `orbit` scene resolved at dt = 0.001 s.
     pub softening_m: f64,
-    /// How drag enters a step: explicitly as a force (default) or by exact exponential decay
-    /// split around the other forces, which is stable at any dt.
-    pub drag: DragTreatment,
     /// How wall bounces are handled: located exactly in time (default) or the lecture's flip
     /// at the end of the step.
     pub walls: WallModel,
@@ -90,7 +86,6 @@ impl Default for SceneParams {
             speed_m_s: 0.0,
             central_strength_m3_s2: 0.0,
             softening_m: 0.25,
-            drag: DragTreatment::Explicit,
             walls: WallModel::Exact,
             log_every: None,
         }
