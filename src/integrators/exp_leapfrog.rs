@@ -19,33 +19,39 @@
 use super::{DiscState, Increment, LinearSplit, Rates};
 use glam::DVec2;
 
-/// Below this γ·t the affine flow uses its Taylor form, which has no cancellation.
-const SMALL_RATE_TIME: f64 = 1e-8;
+/// Below this z the φ-functions use their Taylor series, which has no cancellation.
+const SERIES_BELOW: f64 = 1e-3;
 
-/// The exact flow of x′ = v, v′ = c − γ·v for `t_s` seconds: the displacement (not the new
-/// position, so no precision is lost to large coordinates), the new velocity, and the energy
-/// the drag takes, m·γ·∫|v|² dt.
-fn affine(v: DVec2, t_s: f64, split: LinearSplit) -> (DVec2, DVec2, f64) {
-    let (c, gamma) = (split.constant_m_s2, split.drag_rate_per_s);
-    if gamma * t_s < SMALL_RATE_TIME {
-        let dx = v * t_s + c * (0.5 * t_s * t_s);
-        let v1 = v + c * t_s;
-        // ∫|v|² dt ≈ t·(|v0|² + |v1|²)/2, times m·γ: negligible, but kept consistent.
-        let work = split.mass_kg * gamma * 0.5 * t_s * (v.length_squared() + v1.length_squared());
-        return (dx, v1, work);
+/// φ₁(z) = (1 − e^{−z})/z, tending to 1 as z → 0.
+fn phi1(z: f64) -> f64 {
+    if z < SERIES_BELOW {
+        1.0 - z / 2.0 + z * z / 6.0 - z * z * z / 24.0
+    } else {
+        -(-z).exp_m1() / z
     }
-    let vt = c / gamma;
-    let decay = (-gamma * t_s).exp();
-    let one_minus = -(-gamma * t_s).exp_m1();
-    let u = v - vt;
-    let dx = vt * t_s + u * (one_minus / gamma);
-    let v1 = vt + u * decay;
-    // ∫|v_T + u·e^{−γt}|² dt = |v_T|²·t + 2·v_T·u·(1 − e^{−γt})/γ + |u|²·(1 − e^{−2γt})/(2γ).
-    let one_minus_2 = -(-2.0 * gamma * t_s).exp_m1();
-    let integral = vt.length_squared() * t_s
-        + 2.0 * vt.dot(u) * one_minus / gamma
-        + u.length_squared() * one_minus_2 / (2.0 * gamma);
-    (dx, v1, split.mass_kg * gamma * integral)
+}
+
+/// φ₂(z) = (z − 1 + e^{−z})/z², tending to ½ as z → 0.
+fn phi2(z: f64) -> f64 {
+    if z < SERIES_BELOW {
+        0.5 - z / 6.0 + z * z / 24.0 - z * z * z / 120.0
+    } else {
+        (z + (-z).exp_m1()) / (z * z)
+    }
+}
+
+/// The exact flow of x′ = v, v′ = c − γ·v for `t_s` seconds, as increments (Δx, Δv) so no
+/// precision is lost to large coordinates or speeds, with the energy the drag takes. That
+/// energy follows from the flow's own energy theorem, d(½m|v|²)/dt = m·c·v − m·γ·|v|²:
+/// ΔE_diss = m·c·Δx − ½m·(|v + Δv|² − |v|²).
+fn affine(v: DVec2, t_s: f64, split: LinearSplit) -> (DVec2, DVec2, f64) {
+    let (c, z) = (split.constant_m_s2, split.drag_rate_per_s * t_s);
+    let p1 = phi1(z);
+    let dv = c * (t_s * p1) - v * (z * p1);
+    let dx = v * (t_s * p1) + c * (t_s * t_s * phi2(z));
+    let m = split.mass_kg;
+    let work = m * c.dot(dx) - 0.5 * m * (2.0 * v.dot(dv) + dv.length_squared());
+    (dx, dv, work)
 }
 
 /// One exponential-leapfrog step.
@@ -53,12 +59,12 @@ fn affine(v: DVec2, t_s: f64, split: LinearSplit) -> (DVec2, DVec2, f64) {
 pub(super) fn step(s: DiscState, dt_s: f64, rates: &impl Rates) -> Increment {
     let split = rates.split();
     let h = 0.5 * dt_s;
-    let (dx1, v, w1) = affine(s.vel_m_s, h, split);
-    let v = v + rates.rest_m_s2(s.pos_m + dx1) * dt_s;
-    let (dx2, v, w2) = affine(v, h, split);
+    let (dx1, dv1, w1) = affine(s.vel_m_s, h, split);
+    let kick = rates.rest_m_s2(s.pos_m + dx1) * dt_s;
+    let (dx2, dv2, w2) = affine(s.vel_m_s + dv1 + kick, h, split);
     Increment {
         pos_m: dx1 + dx2,
-        vel_m_s: v - s.vel_m_s,
+        vel_m_s: dv1 + kick + dv2,
         dissipated_j: w1 + w2,
     }
 }
