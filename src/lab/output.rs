@@ -17,6 +17,7 @@ fn theory_order(problem: Problem, integrator: Integrator) -> String {
         return "adaptive".to_owned();
     }
     match problem {
+        Problem::DragFall if integrator.is_exact_for_linear_drag() => "exact".to_owned(),
         Problem::DragFall if integrator.order_with_drag() != integrator.order() => {
             format!("≥ {}", integrator.order_with_drag())
         }
@@ -40,7 +41,7 @@ fn theory_limit(l: Limit) -> String {
     match l {
         Limit::Below(z) => format!("{z:.4}"),
         Limit::Never => "unstable at any dt".to_owned(),
-        Limit::None => "none (adaptive)".to_owned(),
+        Limit::None => "none".to_owned(),
     }
 }
 
@@ -176,7 +177,7 @@ pub fn table_csv(markdown: &str) -> String {
         .collect()
 }
 
-const PALETTE: [RGBColor; 7] = [
+const PALETTE: [RGBColor; 8] = [
     RGBColor(230, 85, 60),
     RGBColor(240, 170, 40),
     RGBColor(120, 190, 70),
@@ -184,6 +185,7 @@ const PALETTE: [RGBColor; 7] = [
     RGBColor(150, 90, 220),
     RGBColor(40, 180, 170),
     RGBColor(90, 90, 90),
+    RGBColor(210, 60, 160),
 ];
 
 /// Draw the work-precision plot: state error against force evaluations, one panel per
