@@ -2,7 +2,7 @@
 
 use crate::forces::{Body, Force, ForceSet};
 use crate::integrators::{DiscForces, DiscState, Increment, Integrator, LinearSplit, Rate, Rates};
-use crate::walls::Walls;
+use crate::walls::{WallModel, Walls};
 use glam::DVec2;
 use std::cell::Cell;
 use std::fmt;
@@ -268,6 +268,28 @@ impl World {
             impact_loss_j: 0.0,
             carry,
         }
+    }
+
+    /// A world with one white disc in a `box_side_m`-sided square box with elastic exact
+    /// walls: the reference worlds of the accuracy lab and the tests.
+    #[must_use]
+    pub fn one_disc(
+        forces: ForceSet,
+        integrator: Integrator,
+        dt_s: f64,
+        box_side_m: f64,
+        start: (DVec2, DVec2),
+        body: Body,
+    ) -> Self {
+        let mut discs = Discs::default();
+        discs.push(start.0, start.1, body, [255, 255, 255]);
+        let walls = Walls {
+            width_m: box_side_m,
+            height_m: box_side_m,
+            restitution: 1.0,
+            model: WallModel::Exact,
+        };
+        World::new(discs, forces, walls, integrator, dt_s)
     }
 
     /// Simulated time in seconds, step · dt (computed, not accumulated, so it does not drift).

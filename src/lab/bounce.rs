@@ -5,8 +5,8 @@ use super::problems::{Problem, G_M_S2};
 use crate::forces::{Body, ForceSet, Gravity};
 use crate::integrators::Integrator;
 use crate::simulate::{simulate, Frame, Observer, Schedule};
-use crate::walls::{WallModel, Walls};
-use crate::world::{Discs, World};
+use crate::walls::WallModel;
+use crate::world::World;
 use glam::DVec2;
 use std::f64::consts::TAU;
 
@@ -49,28 +49,18 @@ pub fn bounce_heights(
         .count();
     let total_s: f64 = 0.5 * flight_s(0) + (1..=bounces as i32).map(flight_s).sum::<f64>()
         - 0.25 * flight_s(bounces as i32);
-    let mut discs = Discs::default();
     let body = Body {
         mass_kg: 1.0,
         radius_m: RADIUS_M,
     };
-    discs.push(
-        DVec2::new(5.0, RADIUS_M + DROP_HEIGHT_M),
-        DVec2::ZERO,
-        body,
-        [255, 255, 255],
-    );
     let forces = ForceSet {
         gravity: Some(Gravity { g_m_s2: G_M_S2 }),
         ..ForceSet::default()
     };
-    let walls = Walls {
-        width_m: 10.0,
-        height_m: 10.0,
-        restitution: e,
-        model,
-    };
-    let mut world = World::new(discs, forces, walls, integrator, dt_s);
+    let start = (DVec2::new(5.0, RADIUS_M + DROP_HEIGHT_M), DVec2::ZERO);
+    let mut world = World::one_disc(forces, integrator, dt_s, 10.0, start, body);
+    world.walls.restitution = e;
+    world.walls.model = model;
     let mut apexes = Apexes {
         last_vy: 0.0,
         heights_m: vec![DROP_HEIGHT_M],

@@ -3,8 +3,7 @@
 use crate::forces::{Body, CentralPull, ForceSet, StokesDrag};
 use crate::integrators::Integrator;
 use crate::simulate::{simulate, Frame, Observer, Schedule};
-use crate::walls::{WallModel, Walls};
-use crate::world::{Discs, World};
+use crate::world::World;
 use glam::DVec2;
 use std::f64::consts::PI;
 
@@ -41,23 +40,11 @@ fn lone(
     pos_m: DVec2,
     vel_m_s: DVec2,
 ) -> World {
-    let mut discs = Discs::default();
-    discs.push(
-        pos_m,
-        vel_m_s,
-        Body {
-            mass_kg: 1.0,
-            radius_m: 0.1,
-        },
-        [255, 255, 255],
-    );
-    let walls = Walls {
-        width_m: 1e4,
-        height_m: 1e4,
-        restitution: 1.0,
-        model: WallModel::Exact,
+    let body = Body {
+        mass_kg: 1.0,
+        radius_m: 0.1,
     };
-    World::new(discs, forces, walls, integrator, dt_s)
+    World::one_disc(forces, integrator, dt_s, 1e4, (pos_m, vel_m_s), body)
 }
 
 /// Whether dt = z·τ keeps |v| decaying under drag alone (τ = 1 s).

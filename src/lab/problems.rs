@@ -5,8 +5,7 @@
 
 use crate::forces::{Body, CentralPull, ForceSet, Gravity, StokesDrag};
 use crate::integrators::Integrator;
-use crate::walls::{WallModel, Walls};
-use crate::world::{Discs, World};
+use crate::world::World;
 use glam::DVec2;
 use std::f64::consts::{PI, TAU};
 
@@ -131,15 +130,7 @@ impl Problem {
                 (forces, 10.0, DVec2::new(5.0, BALL_Y0_M), DVec2::ZERO, body)
             }
         };
-        let mut discs = Discs::default();
-        discs.push(pos_m, vel_m_s, body, [255, 255, 255]);
-        let walls = Walls {
-            width_m: box_m,
-            height_m: box_m,
-            restitution: 1.0,
-            model: WallModel::Exact,
-        };
-        World::new(discs, forces, walls, integrator, dt_s)
+        World::one_disc(forces, integrator, dt_s, box_m, (pos_m, vel_m_s), body)
     }
 
     /// The velocity scale the velocity error is divided by, in m/s: the final exact speed

@@ -6,8 +6,7 @@ use discs::forces::{Body, ForceSet};
 use discs::integrators::Integrator;
 use discs::scenes::{self, Scene, SceneParams};
 use discs::simulate::{simulate, Schedule};
-use discs::walls::{WallModel, Walls};
-use discs::world::{Discs, World};
+use discs::world::World;
 use glam::DVec2;
 use std::path::PathBuf;
 use std::process::Output;
@@ -35,15 +34,7 @@ pub fn lone_disc(
     vel_m_s: DVec2,
     body: Body,
 ) -> World {
-    let mut discs = Discs::default();
-    discs.push(pos_m, vel_m_s, body, [255, 255, 255]);
-    let walls = Walls {
-        width_m: LONE_BOX_M,
-        height_m: LONE_BOX_M,
-        restitution: 1.0,
-        model: WallModel::Exact,
-    };
-    World::new(discs, forces, walls, integrator, dt_s)
+    World::one_disc(forces, integrator, dt_s, LONE_BOX_M, (pos_m, vel_m_s), body)
 }
 
 /// Run [`lone_disc`] for `t_s` seconds and return the final world.
