@@ -80,6 +80,12 @@ pub struct RunArgs {
     /// Softening length of the central pull in metres, > 0 [default: 0.25]
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub softening: Option<f64>,
+    /// Make the discs collide with each other (with --restitution) [default: on for gas and collisions]
+    #[arg(long)]
+    pub collide: bool,
+    /// Fraction of the box covered by discs, in (0, 0.45]; sets the largest radius from --n (overrides --radius) [default: 0.15 for gas, 0.25 for collisions]
+    #[arg(long, value_name = "PHI", allow_negative_numbers = true)]
+    pub area_fraction: Option<f64>,
     /// Log one frame in K steps, ≥ 1 [default: one frame per 10 ms of simulated time]
     #[arg(long, value_name = "K", allow_negative_numbers = true, value_parser = whole(1, u64::MAX))]
     pub log_every: Option<u64>,
@@ -317,6 +323,13 @@ impl RunArgs {
         set(&mut p.width_m, self.width);
         set(&mut p.height_m, self.height);
         set(&mut p.radius_m, self.radius);
+        if self.radius.is_some() {
+            p.area_fraction = None;
+        }
+        if self.area_fraction.is_some() {
+            p.area_fraction = self.area_fraction;
+        }
+        p.collide |= self.collide;
         set(&mut p.mass_kg, self.mass);
         set(&mut p.speed_m_s, self.speed);
         set(&mut p.central_strength_m3_s2, self.central_strength);

@@ -4,9 +4,10 @@
 //! - `world/box`: the walls, static line strips.
 //! - `world/<run>/discs`: `Points2D`, positions per frame, radii and colours static.
 //! - `world/<run>/velocity`: `Arrows2D` from each disc, as long as the distance it covers in
-//!   [`ARROW_TIME_S`] seconds.
+//!   [`ARROW_TIME_S`] seconds (only up to [`MAX_ARROW_DISCS`] discs).
 //! - `energy/<run>/{kinetic,potential,dissipated,total}` in joules, `drift/<run>`,
-//!   `momentum/<run>/{x,y}` in kg·m/s and `speed/<run>/{mean,terminal}` in m/s: scalar series.
+//!   `momentum/<run>/{x,y}` in kg·m/s, `speed/<run>/{mean,terminal}` in m/s and, with
+//!   collisions, `contacts/<run>` (contacts found in the step): scalar series.
 //! - `parameters`: a static text document listing the scene's parameters.
 //!
 //! Timelines: `step` (sequence) and `sim_time` (duration). The wall-clock `log_time`
@@ -20,6 +21,10 @@ use anyhow::Context as _;
 use rerun::blueprint::{Blueprint, Horizontal, Spatial2DView, TimeSeriesView, Vertical};
 use rerun::{RecordingStream, RecordingStreamBuilder};
 use std::path::{Path, PathBuf};
+
+/// Above this many discs no velocity arrows are logged: they would hide the discs and double
+/// the recording.
+pub const MAX_ARROW_DISCS: usize = 10_000;
 
 /// Velocity arrows show the distance covered in this many seconds.
 pub const ARROW_TIME_S: f64 = 0.2;
@@ -106,6 +111,12 @@ impl Observer for Recorder {
                 format!("terminal speed ({run})"),
             )?;
         }
+        if world.collisions.is_some() {
+            self.series(
+                format!("contacts/{run}"),
+                format!("contacts per step ({run})"),
+            )?;
+        }
         Ok(())
     }
 
@@ -123,19 +134,20 @@ impl Observer for Recorder {
             .iter()
             .map(|p| [p.x as f32, (h - p.y) as f32])
             .collect();
-        let arrows: Vec<[f32; 2]> = d
-            .vel_m_s
-            .iter()
-            .map(|v| [(v.x * ARROW_TIME_S) as f32, (-v.y * ARROW_TIME_S) as f32])
-            .collect();
         self.rec.log(
             format!("world/{run}/discs"),
             &rerun::Points2D::update_fields().with_positions(positions.iter().copied()),
         )?;
-        self.rec.log(
-            format!("world/{run}/velocity"),
-            &rerun::Arrows2D::from_vectors(arrows).with_origins(positions),
-        )?;
+        if d.len() <= MAX_ARROW_DISCS {
+            let arrows = d
+                .vel_m_s
+                .iter()
+                .map(|v| [(v.x * ARROW_TIME_S) as f32, (-v.y * ARROW_TIME_S) as f32]);
+            self.rec.log(
+                format!("world/{run}/velocity"),
+                &rerun::Arrows2D::from_vectors(arrows).with_origins(positions),
+            )?;
+        }
         let e = f.energy;
         self.scalar(format!("energy/{run}/kinetic"), e.kinetic_j)?;
         self.scalar(format!("energy/{run}/potential"), e.potential_j)?;
@@ -147,6 +159,9 @@ impl Observer for Recorder {
         self.scalar(format!("speed/{run}/mean"), world.mean_speed_m_s())?;
         if let Some(terminal) = world.terminal_speed_m_s() {
             self.scalar(format!("speed/{run}/terminal"), terminal)?;
+        }
+        if let Some(c) = &world.collisions {
+            self.scalar(format!("contacts/{run}"), c.contacts as f64)?;
         }
         Ok(())
     }

@@ -1,11 +1,14 @@
 //! The simulated world: discs in a box under a set of forces, advanced by one integrator.
 
+use crate::collide::Collisions;
 use crate::forces::{Body, Force, ForceSet};
 use crate::integrators::{DiscForces, DiscState, Increment, Integrator, LinearSplit, Rate, Rates};
 use crate::walls::{WallModel, Walls};
 use glam::DVec2;
+use rayon::prelude::*;
 use std::cell::Cell;
 use std::fmt;
+use std::time::{Duration, Instant};
 
 /// N discs, stored as one array per property so a step streams through memory.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -163,6 +166,12 @@ pub struct World {
     pub impact_loss_j: f64,
     /// Force evaluations so far, summed over discs: the cost measure of `discs accuracy`.
     pub force_evaluations: u64,
+    /// Disc–disc collisions, when the scene has them (`None`: no grid, no pair tests).
+    pub collisions: Option<Collisions>,
+    /// Time spent per phase so far.
+    pub timings: PhaseTimes,
+    /// Positions at the start of the step, kept only when there are collisions.
+    start_m: Vec<DVec2>,
     /// Rounding errors carried between steps, one per disc.
     carry: Vec<Carry>,
 }
@@ -219,6 +228,87 @@ impl<'a> Stepper<'a> {
     }
 }
 
+/// Discs per integration chunk: the unit of parallel work.
+pub const CHUNK: usize = 4096;
+
+/// What every chunk of one step shares.
+struct ChunkContext<'a> {
+    integrator: Integrator,
+    forces: &'a ForceSet,
+    walls: &'a Walls,
+    dt_s: f64,
+    step: u64,
+}
+
+impl ChunkContext<'_> {
+    /// Advance the discs of one chunk (disc indices from `first`): integrate, bounce off the
+    /// walls at the moment of impact, and add plain steps with compensated summation. Returns
+    /// the impact loss and the force evaluations, or the first blow-up.
+    #[allow(clippy::too_many_arguments)]
+    fn advance(
+        &self,
+        first: usize,
+        pos: &mut [DVec2],
+        vel: &mut [DVec2],
+        diss: &mut [f64],
+        carry: &mut [Carry],
+        mass_kg: &[f64],
+        radius_m: &[f64],
+    ) -> Result<(f64, u64), BlowUp> {
+        let stepper = Stepper::new(self.integrator, self.forces);
+        let mut impact_loss_j = 0.0;
+        for k in 0..pos.len() {
+            let i = first + k;
+            let body = Body {
+                mass_kg: mass_kg[i],
+                radius_m: radius_m[i],
+            };
+            let start = DiscState {
+                pos_m: pos[k],
+                vel_m_s: vel[k],
+                dissipated_j: diss[k],
+            };
+            let inc = stepper.increment(start, self.dt_s, body);
+            let end = start.plus(inc);
+            let blow_up = || BlowUp {
+                step: self.step,
+                disc: i,
+                integrator: self.integrator,
+                dt_s: self.dt_s,
+                kind: BlowUpKind::NonFinite,
+            };
+            if !(end.pos_m.is_finite() && end.vel_m_s.is_finite()) {
+                return Err(blow_up());
+            }
+            if self.walls.contains(end.pos_m, body.radius_m) {
+                pos[k] = carry[k].pos_m.add(start.pos_m, inc.pos_m);
+                vel[k] = carry[k].vel_m_s.add(start.vel_m_s, inc.vel_m_s);
+                diss[k] = end.dissipated_j;
+                continue;
+            }
+            let advanced = self.walls.advance(start, self.dt_s, body, |s, h| {
+                s.plus(stepper.increment(s, h, body))
+            });
+            let (after, loss_j) = advanced.ok_or_else(blow_up)?;
+            impact_loss_j += loss_j;
+            carry[k] = Carry::default();
+            pos[k] = after.pos_m;
+            vel[k] = after.vel_m_s;
+            diss[k] = after.dissipated_j;
+        }
+        Ok((impact_loss_j, stepper.evaluations.get()))
+    }
+}
+
+/// Wall-clock time spent in each phase of [`World::step`], for `discs bench`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PhaseTimes {
+    /// Integrating forces and wall bounces.
+    pub integrate: Duration,
+    /// Finding and resolving disc–disc contacts.
+    pub collide: Duration,
+}
+
 /// A force hook that counts its evaluations.
 struct Counted<'a, R> {
     rates: R,
@@ -263,6 +353,9 @@ impl World {
             walls,
             integrator,
             force_evaluations: 0,
+            collisions: None,
+            timings: PhaseTimes::default(),
+            start_m: Vec::new(),
             dt_s,
             step: 0,
             impact_loss_j: 0.0,
@@ -310,48 +403,74 @@ impl World {
     /// failed step, so the caller can report it; the previous frame is the last good one.
     pub fn step(&mut self) -> Result<(), BlowUp> {
         self.step += 1;
-        let stepper = Stepper::new(self.integrator, &self.forces);
-        let d = &mut self.discs;
-        let mut impact_loss_j = 0.0;
-        for i in 0..d.pos_m.len() {
-            let body = d.body(i);
-            let start = DiscState {
-                pos_m: d.pos_m[i],
-                vel_m_s: d.vel_m_s[i],
-                dissipated_j: d.dissipated_j[i],
-            };
-            let inc = stepper.increment(start, self.dt_s, body);
-            let end = start.plus(inc);
-            let blow_up = || BlowUp {
-                step: self.step,
-                disc: i,
-                integrator: self.integrator,
-                dt_s: self.dt_s,
-                kind: BlowUpKind::NonFinite,
-            };
-            if !(end.pos_m.is_finite() && end.vel_m_s.is_finite()) {
-                return Err(blow_up());
-            }
-            if self.walls.contains(end.pos_m, body.radius_m) {
-                let carry = &mut self.carry[i];
-                d.pos_m[i] = carry.pos_m.add(start.pos_m, inc.pos_m);
-                d.vel_m_s[i] = carry.vel_m_s.add(start.vel_m_s, inc.vel_m_s);
-                d.dissipated_j[i] = end.dissipated_j;
-                continue;
-            }
-            let advanced = self.walls.advance(start, self.dt_s, body, |s, h| {
-                s.plus(stepper.increment(s, h, body))
-            });
-            let (after, loss_j) = advanced.ok_or_else(blow_up)?;
-            impact_loss_j += loss_j;
-            self.carry[i] = Carry::default();
-            d.pos_m[i] = after.pos_m;
-            d.vel_m_s[i] = after.vel_m_s;
-            d.dissipated_j[i] = after.dissipated_j;
+        let started = Instant::now();
+        if self.collisions.is_some() {
+            self.start_m.clear();
+            self.start_m.extend_from_slice(&self.discs.pos_m);
         }
-        self.impact_loss_j += impact_loss_j;
-        self.force_evaluations += stepper.evaluations.get();
+        let (loss_j, evaluations) = self.integrate()?;
+        self.impact_loss_j += loss_j;
+        self.force_evaluations += evaluations;
+        let integrated = Instant::now();
+        self.timings.integrate += integrated - started;
+        if let Some(c) = &mut self.collisions {
+            let (w, h) = (self.walls.width_m, self.walls.height_m);
+            self.impact_loss_j += c.resolve(&self.start_m, &mut self.discs, w, h, self.dt_s);
+            self.timings.collide += integrated.elapsed();
+        }
         Ok(())
+    }
+
+    /// Integrate every disc, in chunks of [`CHUNK`] discs: in parallel (rayon) when there is
+    /// more than one chunk, inline otherwise. Each chunk's sums are combined in chunk order, so
+    /// the result is bit-identical whatever the number of threads.
+    fn integrate(&mut self) -> Result<(f64, u64), BlowUp> {
+        let ctx = ChunkContext {
+            integrator: self.integrator,
+            forces: &self.forces,
+            walls: &self.walls,
+            dt_s: self.dt_s,
+            step: self.step,
+        };
+        let Discs {
+            pos_m,
+            vel_m_s,
+            mass_kg,
+            radius_m,
+            dissipated_j,
+            ..
+        } = &mut self.discs;
+        let (mass_kg, radius_m) = (&mass_kg[..], &radius_m[..]);
+        let run = |(c, (((pos, vel), diss), carry)): (
+            usize,
+            (((&mut [DVec2], &mut [DVec2]), &mut [f64]), &mut [Carry]),
+        )| { ctx.advance(c * CHUNK, pos, vel, diss, carry, mass_kg, radius_m) };
+        let results: Vec<Result<(f64, u64), BlowUp>> = if pos_m.len() <= CHUNK {
+            pos_m
+                .chunks_mut(CHUNK)
+                .zip(vel_m_s.chunks_mut(CHUNK))
+                .zip(dissipated_j.chunks_mut(CHUNK))
+                .zip(self.carry.chunks_mut(CHUNK))
+                .enumerate()
+                .map(run)
+                .collect()
+        } else {
+            pos_m
+                .par_chunks_mut(CHUNK)
+                .zip(vel_m_s.par_chunks_mut(CHUNK))
+                .zip(dissipated_j.par_chunks_mut(CHUNK))
+                .zip(self.carry.par_chunks_mut(CHUNK))
+                .enumerate()
+                .map(run)
+                .collect()
+        };
+        let (mut loss_j, mut evaluations) = (0.0, 0);
+        for r in results {
+            let (l, e) = r?;
+            loss_j += l;
+            evaluations += e;
+        }
+        Ok((loss_j, evaluations))
     }
 
     /// Energies of the current state.

@@ -7,13 +7,17 @@
 mod ball;
 mod bounce;
 mod drag;
+mod gas;
 mod orbit;
 mod params;
 mod random;
 mod random_discs;
 
-pub use params::{SceneParams, MAX_BOX_SIDE_M, MAX_DISCS, MAX_STEPS, MAX_VISCOSITIES};
+pub use params::{
+    SceneParams, MAX_AREA_FRACTION, MAX_BOX_SIDE_M, MAX_DISCS, MAX_STEPS, MAX_VISCOSITIES,
+};
 
+use crate::collide::Collisions;
 use crate::error::InputError;
 use crate::forces::{CentralPull, ForceSet, Gravity, StokesDrag};
 use crate::simulate::{simulate, Observer, RunSummary, Schedule};
@@ -121,6 +125,20 @@ pub const SCENES: &[SceneEntry] = &[
         discs: drag::discs,
     },
     SceneEntry {
+        name: "collisions",
+        about: "task 4: N random discs colliding with each other under gravity (--gravity)",
+        defaults: gas::collisions_defaults,
+        fixed_discs: None,
+        discs: random_discs::discs,
+    },
+    SceneEntry {
+        name: "gas",
+        about: "task 4: a hard-disc ideal gas, elastic collisions, no gravity or drag",
+        defaults: gas::gas_defaults,
+        fixed_discs: None,
+        discs: random_discs::discs,
+    },
+    SceneEntry {
         name: "orbit",
         about: "task 5: discs pulled toward the box centre by an inverse-square force",
         defaults: orbit::defaults,
@@ -146,8 +164,12 @@ impl SceneEntry {
     ///
     /// # Errors
     /// The first parameter out of range, or discs that do not fit in the box.
-    pub fn build(&self, params: SceneParams) -> Result<Scene, InputError> {
+    pub fn build(&self, mut params: SceneParams) -> Result<Scene, InputError> {
         params.validate()?;
+        if let Some(phi) = params.area_fraction {
+            params.radius_m = params.radius_for_area_fraction(phi);
+            params.validate()?;
+        }
         if let Some(n) = self.fixed_discs {
             if params.n_discs != n {
                 return Err(InputError::new(
@@ -181,7 +203,10 @@ impl SceneEntry {
             .map(|(index, (label, viscosity_pa_s))| {
                 let discs = (self.discs)(&params, Lane { index, count })?;
                 let forces = forces(&params, viscosity_pa_s);
-                let world = World::new(discs, forces, walls, params.integrator, params.dt_s);
+                let mut world = World::new(discs, forces, walls, params.integrator, params.dt_s);
+                if params.collide {
+                    world.collisions = Some(Collisions::new(params.restitution));
+                }
                 Ok(Run { label, world })
             })
             .collect::<Result<_, InputError>>()?;

@@ -10,6 +10,9 @@ pub const MAX_STEPS: u64 = 10_000_000_000;
 pub const MAX_DISCS: usize = 10_000_000;
 /// Largest box side in metres.
 pub const MAX_BOX_SIDE_M: f64 = 1.0e6;
+/// The densest `--area-fraction` the jittered-lattice placement can reach with radii in
+/// [R/2, R]: π/4 · 7/12 ≈ 0.458.
+pub const MAX_AREA_FRACTION: f64 = 0.45;
 /// Most entries in a `--viscosity` list.
 pub const MAX_VISCOSITIES: usize = 16;
 
@@ -63,6 +66,14 @@ pub struct SceneParams {
     /// How wall bounces are handled: located exactly in time (default) or the lecture's flip
     /// at the end of the step.
     pub walls: WallModel,
+    /// Whether discs collide with each other (restitution [`SceneParams::restitution`]).
+    /// Default true for `gas` and `collisions`, false elsewhere; `--collide` turns it on.
+    pub collide: bool,
+    /// When set, random scenes choose the largest radius R so that the discs cover this
+    /// fraction of the box (radii uniform in [R/2, R], so E[r²] = 7R²/12), overriding
+    /// `radius_m`; in (0, 0.45], the densest a jittered lattice can place. Default 0.15 for
+    /// `gas` and 0.25 for `collisions`, unset elsewhere.
+    pub area_fraction: Option<f64>,
     /// Log one frame in this many steps, ≥ 1. `None` (the default) logs one frame per 10 ms of
     /// simulated time: max(1, round(0.01 s / dt)).
     pub log_every: Option<u64>,
@@ -87,6 +98,8 @@ impl Default for SceneParams {
             central_strength_m3_s2: 0.0,
             softening_m: 0.25,
             walls: WallModel::Exact,
+            collide: false,
+            area_fraction: None,
             log_every: None,
         }
     }
@@ -119,6 +132,13 @@ fn finite_in(
 }
 
 impl SceneParams {
+    /// The largest radius that makes `n_discs` discs cover `area_fraction` of the box.
+    #[must_use]
+    pub fn radius_for_area_fraction(&self, area_fraction: f64) -> f64 {
+        let box_m2 = self.width_m * self.height_m;
+        (area_fraction * box_m2 / (self.n_discs as f64 * std::f64::consts::PI * 7.0 / 12.0)).sqrt()
+    }
+
     /// Number of steps, ⌈duration/dt⌉ (a duration that is a whole number of steps gives
     /// exactly that number, despite round-off).
     #[must_use]
@@ -212,6 +232,9 @@ impl SceneParams {
             true,
             " m",
         )?;
+        if let Some(phi) = self.area_fraction {
+            finite_in("--area-fraction", phi, 0.0, MAX_AREA_FRACTION, true, "")?;
+        }
         if let Integrator::Dopri5 { tolerance } = self.integrator {
             finite_in("--tolerance", tolerance, 1e-15, 1.0, false, "")?;
         }
