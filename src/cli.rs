@@ -116,6 +116,8 @@ pub enum Action {
     List,
     /// Print what a recording holds.
     Inspect(PathBuf),
+    /// Run the benchmark at these sizes.
+    Bench(Vec<usize>),
     /// Run the accuracy lab for these integrators, writing into this folder.
     Accuracy {
         /// The output folder, checked to exist.
@@ -158,6 +160,15 @@ pub fn command() -> Command {
                 .arg(
                     clap::arg!(--integrators <LIST> "comma-separated integrators to include [default: all seven]")
                         .value_delimiter(','),
+                ),
+        )
+        .subcommand(
+            Command::new("bench")
+                .about("Benchmark the gas scene at growing N with logging off: speed, time split, memory, logging cost")
+                .arg(
+                    clap::arg!(--sizes <LIST> "comma-separated disc counts [default: 1000,10000,100000,1000000]")
+                        .value_delimiter(',')
+                        .value_parser(whole(1, MAX_DISCS as u64)),
                 ),
         )
         .subcommand(
@@ -239,6 +250,10 @@ pub fn parse(args: impl IntoIterator<Item = std::ffi::OsString>) -> Result<Actio
             };
             Ok(Action::Accuracy { out, integrators })
         }
+        "bench" => Ok(Action::Bench(match sub.get_many::<u64>("sizes") {
+            None => vec![1_000, 10_000, 100_000, 1_000_000],
+            Some(sizes) => sizes.map(|&n| n as usize).collect(),
+        })),
         "inspect" => Ok(Action::Inspect(
             sub.get_one::<PathBuf>("FILE").expect("required").clone(),
         )),

@@ -11,8 +11,10 @@
 //! - [`stability`]: each integrator's stability limits and the warning for a dt past them;
 //! - [`record`]: the Rerun observer and the output file handling;
 //! - [`rrd`]: reading a recording back;
-//! - [`lab`]: the accuracy lab behind `discs accuracy`.
+//! - [`lab`]: the accuracy lab behind `discs accuracy`;
+//! - [`bench`]: the speed and memory benchmark behind `discs bench`.
 
+pub mod bench;
 pub mod collide;
 pub mod error;
 pub mod forces;

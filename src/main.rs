@@ -96,6 +96,7 @@ fn run(action: Action) -> Result<(), Failure> {
             Ok(())
         }
         Action::Inspect(path) => Ok(inspect(&path)?),
+        Action::Bench(sizes) => Ok(bench(&sizes)?),
         Action::Accuracy { out, integrators } => {
             // Check the folder can be written before the lab's minute of work.
             let rrd = PendingFile::prepare(&out.join("accuracy.rrd"))?;
@@ -206,6 +207,21 @@ fn accuracy(
         out.display(),
         started.elapsed().as_secs_f64()
     );
+    Ok(())
+}
+
+fn bench(sizes: &[usize]) -> anyhow::Result<()> {
+    use discs::bench;
+    let mut rows = Vec::new();
+    for &n in sizes {
+        let row = bench::measure(n)?;
+        eprintln!("N = {n}: {:.2e} disc-steps/s", row.disc_steps_per_s);
+        rows.push(row);
+    }
+    say!("{}", bench::table(&rows));
+    let n = 100_000.min(*sizes.iter().max().unwrap_or(&100_000));
+    let (slowdown, bytes) = bench::logging_cost(n, 200, &std::env::temp_dir())?;
+    say!("logging gas at N = {n} every 10 steps: {slowdown:.2}× the unlogged time, {bytes:.1} bytes of .rrd per disc per logged frame");
     Ok(())
 }
 

@@ -1,6 +1,18 @@
 //! The broadphase: a uniform grid built by counting sort, O(N) per step.
+//!
+//! Positions, start positions and radii are copied into cell order when the grid is built, so
+//! the pair tests read contiguous memory rather than jumping through the disc arrays. Pairs
+//! are enumerated in bands of cell rows, in parallel; each band's contacts are kept in band
+//! order, so the result does not depend on the number of threads.
 
+use super::{swept_contact, Contact};
 use glam::DVec2;
+use rayon::prelude::*;
+
+/// The most cells along one side; coarser cells only cost more pair tests.
+const MAX_CELLS_PER_SIDE: f64 = 65_536.0;
+/// Cell rows per parallel band.
+const ROWS_PER_BAND: usize = 16;
 
 /// Discs bucketed into square cells of side `cell_m`, in row-major cell order.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -8,19 +20,28 @@ pub struct Grid {
     cell_m: f64,
     cols: usize,
     rows: usize,
-    /// `start[c]..start[c + 1]` indexes `order` for cell c.
+    /// `start[c]..start[c + 1]` are the sorted slots of cell c.
     start: Vec<u32>,
-    /// Disc indices sorted by cell.
-    order: Vec<u32>,
+    fill: Vec<u32>,
     cell_of: Vec<u32>,
+    /// Per sorted slot: the disc index, its end and start positions and its radius.
+    index: Vec<u32>,
+    end_m: Vec<DVec2>,
+    start_m: Vec<DVec2>,
+    radius_m: Vec<f64>,
 }
 
-/// The most cells along one side; coarser cells only cost more pair tests.
-const MAX_CELLS_PER_SIDE: f64 = 65_536.0;
-
 impl Grid {
-    /// Rebuild for `pos_m` in a `width × height` box with cells at least `min_cell_m` wide.
-    pub fn build(&mut self, pos_m: &[DVec2], width_m: f64, height_m: f64, min_cell_m: f64) {
+    /// Rebuild for discs at `end_m` (starting the step at `start_m`, radii `radius_m`) in a
+    /// `width × height` box with cells at least `min_cell_m` wide.
+    pub fn build(
+        &mut self,
+        end_m: &[DVec2],
+        start_m: &[DVec2],
+        radius_m: &[f64],
+        (width_m, height_m): (f64, f64),
+        min_cell_m: f64,
+    ) {
         let side = width_m.max(height_m);
         self.cell_m = min_cell_m
             .max(side / MAX_CELLS_PER_SIDE)
@@ -28,48 +49,76 @@ impl Grid {
         self.cols = ((width_m / self.cell_m).floor() as usize).max(1);
         self.rows = ((height_m / self.cell_m).floor() as usize).max(1);
         let cells = self.cols * self.rows;
+        let (cell_m, cols, rows) = (self.cell_m, self.cols, self.rows);
+        let cell = |p: DVec2| {
+            let cx = ((p.x / cell_m) as usize).min(cols - 1);
+            let cy = ((p.y / cell_m) as usize).min(rows - 1);
+            (cy * cols + cx) as u32
+        };
+        self.cell_of.clear();
+        self.cell_of.extend(end_m.iter().map(|p| cell(*p)));
         self.start.clear();
         self.start.resize(cells + 1, 0);
-        let mut cell_of = std::mem::take(&mut self.cell_of);
-        cell_of.clear();
-        cell_of.extend(pos_m.iter().map(|p| self.cell(*p) as u32));
-        self.cell_of = cell_of;
         for &c in &self.cell_of {
             self.start[c as usize + 1] += 1;
         }
         for c in 0..cells {
             self.start[c + 1] += self.start[c];
         }
-        self.order.clear();
-        self.order.resize(pos_m.len(), 0);
-        let mut fill = self.start.clone();
+        self.fill.clear();
+        self.fill.extend_from_slice(&self.start[..cells]);
+        let n = end_m.len();
+        self.index.resize(n, 0);
+        self.end_m.resize(n, DVec2::ZERO);
+        self.start_m.resize(n, DVec2::ZERO);
+        self.radius_m.resize(n, 0.0);
         for (i, &c) in self.cell_of.iter().enumerate() {
-            self.order[fill[c as usize] as usize] = i as u32;
-            fill[c as usize] += 1;
+            let slot = self.fill[c as usize] as usize;
+            self.fill[c as usize] += 1;
+            self.index[slot] = i as u32;
+            self.end_m[slot] = end_m[i];
+            self.start_m[slot] = start_m[i];
+            self.radius_m[slot] = radius_m[i];
         }
     }
 
-    fn cell(&self, p: DVec2) -> usize {
-        let cx = ((p.x / self.cell_m) as usize).min(self.cols - 1);
-        let cy = ((p.y / self.cell_m) as usize).min(self.rows - 1);
-        cy * self.cols + cx
+    fn slots(&self, c: usize) -> std::ops::Range<usize> {
+        self.start[c] as usize..self.start[c + 1] as usize
     }
 
-    fn members(&self, c: usize) -> &[u32] {
-        &self.order[self.start[c] as usize..self.start[c + 1] as usize]
+    /// Test one pair of sorted slots.
+    fn test(&self, a: usize, b: usize, max_move_m: f64) -> Option<Contact> {
+        let (ia, ib) = (self.index[a] as usize, self.index[b] as usize);
+        let (lo, hi) = if ia < ib { (a, b) } else { (b, a) };
+        let reach = self.radius_m[lo] + self.radius_m[hi];
+        let d1 = self.end_m[hi] - self.end_m[lo];
+        // Cheap rejection: too far apart at the end to have touched during the step.
+        let bound = reach * (1.0 + super::CONTACT_SLOP) + 2.0 * max_move_m;
+        if d1.length_squared() > bound * bound {
+            return None;
+        }
+        let d0 = self.start_m[hi] - self.start_m[lo];
+        swept_contact(d0, d1, reach).map(|(normal, at)| Contact {
+            i: self.index[lo] as usize,
+            j: self.index[hi] as usize,
+            normal,
+            at,
+        })
     }
 
-    /// Call `visit(i, j)` once for every pair of discs in the same or adjacent cells (the
-    /// 3×3 neighbourhood), in a fixed order: by cell, then by position within the cell.
-    pub fn for_each_pair(&self, mut visit: impl FnMut(usize, usize)) {
-        // Each pair once: the same cell, then the four "forward" neighbours.
+    /// Contacts of the cell rows `rows`: pairs in the same cell and in the four "forward"
+    /// neighbours (so each pair of the 3×3 neighbourhood once).
+    fn band(&self, rows: std::ops::Range<usize>, max_move_m: f64, out: &mut Vec<Contact>) {
         const FORWARD: [(isize, isize); 4] = [(1, 0), (-1, 1), (0, 1), (1, 1)];
-        for cy in 0..self.rows {
+        for cy in rows {
             for cx in 0..self.cols {
-                let here = self.members(cy * self.cols + cx);
-                for (k, &i) in here.iter().enumerate() {
-                    for &j in &here[k + 1..] {
-                        visit(i as usize, j as usize);
+                let here = self.slots(cy * self.cols + cx);
+                if here.is_empty() {
+                    continue;
+                }
+                for a in here.clone() {
+                    for b in a + 1..here.end {
+                        out.extend(self.test(a, b, max_move_m));
                     }
                 }
                 for (dx, dy) in FORWARD {
@@ -77,10 +126,10 @@ impl Grid {
                     if nx < 0 || nx >= self.cols as isize || ny >= self.rows as isize {
                         continue;
                     }
-                    let there = self.members(ny as usize * self.cols + nx as usize);
-                    for &i in here {
-                        for &j in there {
-                            visit(i as usize, j as usize);
+                    let there = self.slots(ny as usize * self.cols + nx as usize);
+                    for a in here.clone() {
+                        for b in there.clone() {
+                            out.extend(self.test(a, b, max_move_m));
                         }
                     }
                 }
@@ -88,9 +137,37 @@ impl Grid {
         }
     }
 
+    /// Every contact, in a fixed order (by band, then cell, then slot). `max_move_m` is the
+    /// largest displacement of any disc in the step.
+    pub fn contacts(&self, max_move_m: f64, out: &mut Vec<Contact>) {
+        out.clear();
+        let bands = self.rows.div_ceil(ROWS_PER_BAND);
+        let band_rows = |b: usize| b * ROWS_PER_BAND..((b + 1) * ROWS_PER_BAND).min(self.rows);
+        if bands <= 1 {
+            self.band(0..self.rows, max_move_m, out);
+            return;
+        }
+        let found: Vec<Vec<Contact>> = (0..bands)
+            .into_par_iter()
+            .map(|b| {
+                let mut v = Vec::new();
+                self.band(band_rows(b), max_move_m, &mut v);
+                v
+            })
+            .collect();
+        for v in found {
+            out.extend(v);
+        }
+    }
+
     /// Bytes held, for the benchmark's memory report.
     #[must_use]
     pub fn bytes(&self) -> usize {
-        4 * (self.start.capacity() + self.order.capacity() + self.cell_of.capacity())
+        4 * (self.start.capacity()
+            + self.fill.capacity()
+            + self.cell_of.capacity()
+            + self.index.capacity())
+            + 16 * (self.end_m.capacity() + self.start_m.capacity())
+            + 8 * self.radius_m.capacity()
     }
 }

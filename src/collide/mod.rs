@@ -42,6 +42,15 @@ pub struct Collisions {
     pub iterations: u32,
     /// Contacts found in the last step.
     pub contacts: usize,
+    /// Contacts found over all steps so far.
+    pub total_contacts: u64,
+    /// The change of total momentum made by the contact stage, summed over all steps, in
+    /// kg·m/s: zero up to round-off, since every impulse is equal and opposite.
+    pub momentum_change_kg_m_s: DVec2,
+    /// Time spent building the grid and testing pairs, so far.
+    pub broadphase: std::time::Duration,
+    /// Time spent on impulses and position corrections, so far.
+    pub response: std::time::Duration,
     grid: grid::Grid,
     found: Vec<Contact>,
 }
@@ -54,6 +63,10 @@ impl Collisions {
             restitution,
             iterations: 4,
             contacts: 0,
+            total_contacts: 0,
+            momentum_change_kg_m_s: DVec2::ZERO,
+            broadphase: std::time::Duration::ZERO,
+            response: std::time::Duration::ZERO,
             grid: grid::Grid::default(),
             found: Vec::new(),
         }
@@ -83,40 +96,38 @@ pub struct Contact {
 /// The swept contact test of discs i and j, given their start and end positions.
 #[must_use]
 pub fn contact(i: usize, j: usize, start_m: &[DVec2], d: &Discs) -> Option<Contact> {
+    let (d0, d1) = (start_m[j] - start_m[i], d.pos_m[j] - d.pos_m[i]);
     let reach = d.radius_m[i] + d.radius_m[j];
-    let d1 = d.pos_m[j] - d.pos_m[i];
+    swept_contact(d0, d1, reach).map(|(normal, at)| Contact { i, j, normal, at })
+}
+
+/// The swept test on the separation d0 (start) → d1 (end) of two discs with radii summing
+/// to `reach`: the contact normal and the fraction of the step at which they touch.
+///
+/// A pair that started apart is in contact when its centres came within `reach` during the
+/// step; the normal and time are those of first contact, so an impact is resolved with the
+/// geometry it had, however far the discs moved into each other by the end of the step. A
+/// pair already touching at the start (within [`CONTACT_SLOP`]) stays in contact while it is
+/// still touching at the end, with the end normal: resting and chained contacts.
+#[must_use]
+pub fn swept_contact(d0: DVec2, d1: DVec2, reach: f64) -> Option<(DVec2, f64)> {
     let touch = reach * (1.0 + CONTACT_SLOP);
-    if d1.length_squared() <= touch * touch {
-        let normal = d1.try_normalize().unwrap_or(DVec2::X);
-        return Some(Contact {
-            i,
-            j,
-            normal,
-            at: 1.0,
-        });
+    let touching_at_end = d1.length_squared() <= touch * touch;
+    let end_normal = || d1.try_normalize().unwrap_or(DVec2::X);
+    if d0.length_squared() <= touch * touch {
+        return touching_at_end.then(|| (end_normal(), 1.0));
     }
-    let d0 = start_m[j] - start_m[i];
-    if d0.length_squared() <= reach * reach {
-        return None; // started in contact and separated: nothing crossed
-    }
-    // Did the centres come within `reach` during the step? Solve |d0 + m·t| = reach.
+    // Started apart: did the centres come within `reach`? Solve |d0 + m·t| = reach.
     let m = d1 - d0;
-    let (a, b, c) = (
-        m.length_squared(),
-        d0.dot(m),
-        d0.length_squared() - reach * reach,
-    );
+    let (a, b, c) = (m.length_squared(), d0.dot(m), d0.length_squared() - reach * reach);
     let disc = b * b - a * c;
-    if a == 0.0 || b >= 0.0 || disc < 0.0 {
-        return None;
+    if a > 0.0 && b < 0.0 && disc >= 0.0 {
+        let t = (-b - disc.sqrt()) / a;
+        if t <= 1.0 {
+            return Some(((d0 + m * t).normalize(), t.max(0.0)));
+        }
     }
-    let t = (-b - disc.sqrt()) / a;
-    (t <= 1.0).then(|| Contact {
-        i,
-        j,
-        normal: (d0 + m * t).normalize(),
-        at: t.max(0.0),
-    })
+    touching_at_end.then(|| (end_normal(), 1.0))
 }
 
 /// Every contact among all pairs, O(N²): the reference the grid is tested against.
@@ -148,22 +159,13 @@ impl Collisions {
         let moved = start_m
             .iter()
             .zip(&d.pos_m)
-            .map(|(a, b)| (*b - *a).length())
-            .fold(0.0, f64::max);
-        self.grid.build(
-            &d.pos_m,
-            width_m,
-            height_m,
-            (2.0 * r_max + 2.0 * moved) * (1.0 + 2.0 * CONTACT_SLOP),
-        );
-        let found = &mut self.found;
-        found.clear();
-        self.grid.for_each_pair(|a, b| {
-            let (i, j) = if a < b { (a, b) } else { (b, a) };
-            if let Some(k) = contact(i, j, start_m, d) {
-                found.push(k);
-            }
-        });
+            .map(|(a, b)| (*b - *a).length_squared())
+            .fold(0.0, f64::max)
+            .sqrt();
+        let cell_m = (2.0 * r_max + 2.0 * moved) * (1.0 + 2.0 * CONTACT_SLOP);
+        self.grid
+            .build(&d.pos_m, start_m, &d.radius_m, (width_m, height_m), cell_m);
+        self.grid.contacts(moved, &mut self.found);
     }
 
     /// Find and resolve the contacts of one step. `start_m` holds the positions at the start
@@ -177,8 +179,40 @@ impl Collisions {
         height_m: f64,
         dt_s: f64,
     ) -> f64 {
+        let started = std::time::Instant::now();
         self.detect(start_m, d, width_m, height_m);
+        let detected = std::time::Instant::now();
+        self.broadphase += detected - started;
         self.contacts = self.found.len();
+        self.total_contacts += self.found.len() as u64;
+        let momentum = |d: &Discs| {
+            d.vel_m_s
+                .iter()
+                .zip(&d.mass_kg)
+                .map(|(v, m)| *v * *m)
+                .sum::<DVec2>()
+        };
+        let before = if self.found.is_empty() {
+            DVec2::ZERO
+        } else {
+            momentum(d)
+        };
+        let loss_j = self.respond(start_m, d, width_m, height_m, dt_s);
+        if !self.found.is_empty() {
+            self.momentum_change_kg_m_s += momentum(d) - before;
+        }
+        self.response += detected.elapsed();
+        loss_j
+    }
+
+    fn respond(
+        &mut self,
+        start_m: &[DVec2],
+        d: &mut Discs,
+        width_m: f64,
+        height_m: f64,
+        dt_s: f64,
+    ) -> f64 {
         if self.found.is_empty() {
             return 0.0;
         }

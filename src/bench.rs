@@ -1,0 +1,163 @@
+//! `discs bench`: the speed and memory of the `gas` scene at growing N, with logging off,
+//! and the cost of logging. A benchmark, not a test: it measures and reports.
+
+use crate::record::{self, Playback, Recorder, Sink};
+use crate::scenes::{self, Scene};
+use crate::world::World;
+use std::fmt::Write as _;
+use std::path::Path;
+use std::time::{Duration, Instant};
+
+/// Disc-steps timed per size (steps = this / N, at least [`MIN_STEPS`]).
+pub const DISC_STEPS_PER_SIZE: u64 = 20_000_000;
+/// Fewest timed steps per size.
+pub const MIN_STEPS: u64 = 10;
+
+/// One size's measurement.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Row {
+    /// Discs.
+    pub n: usize,
+    /// Timed steps.
+    pub steps: u64,
+    /// Disc-steps per second, all threads.
+    pub disc_steps_per_s: f64,
+    /// Disc-steps per second on one thread.
+    pub one_thread_disc_steps_per_s: f64,
+    /// Whether the one-thread and the parallel run ended in bit-identical states.
+    pub identical: bool,
+    /// Fractions of the step time: integration, broadphase, contact response.
+    pub split: [f64; 3],
+    /// Mean contacts per step.
+    pub contacts_per_step: f64,
+    /// The process's peak resident memory after this size, in MiB (VmHWM).
+    pub peak_mib: f64,
+}
+
+fn gas(n: usize) -> anyhow::Result<Scene> {
+    let entry = scenes::find("gas").expect("gas is in the scene table");
+    let mut p = (entry.defaults)();
+    p.n_discs = n;
+    Ok(entry.build(p)?)
+}
+
+/// Run `steps` steps of `world`, returning the wall time.
+fn time_steps(world: &mut World, steps: u64) -> anyhow::Result<Duration> {
+    let started = Instant::now();
+    for _ in 0..steps {
+        world.step()?;
+    }
+    Ok(started.elapsed())
+}
+
+fn state_bits(w: &World) -> Vec<u64> {
+    let d = &w.discs;
+    d.pos_m
+        .iter()
+        .chain(&d.vel_m_s)
+        .flat_map(|v| [v.x.to_bits(), v.y.to_bits()])
+        .collect()
+}
+
+/// The peak resident memory of this process in MiB, from /proc (0 where unavailable).
+#[must_use]
+pub fn peak_mib() -> f64 {
+    let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
+    status
+        .lines()
+        .find_map(|l| l.strip_prefix("VmHWM:"))
+        .and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<f64>().ok())
+        .map_or(0.0, |kb| kb / 1024.0)
+}
+
+/// Measure one size.
+///
+/// # Errors
+/// When the scene cannot be built or a run blows up.
+pub fn measure(n: usize) -> anyhow::Result<Row> {
+    let steps = (DISC_STEPS_PER_SIZE / n as u64).max(MIN_STEPS);
+    let mut parallel = gas(n)?.runs.remove(0).world;
+    parallel.step()?; // warm-up: allocate the grid
+    let one_thread_start = parallel.clone();
+    let before = (
+        parallel.timings,
+        parallel.collisions.clone().expect("gas collides"),
+    );
+    let wall = time_steps(&mut parallel, steps)?;
+    let c = parallel.collisions.as_ref().expect("gas collides");
+    let integrate = (parallel.timings.integrate - before.0.integrate).as_secs_f64();
+    let broadphase = (c.broadphase - before.1.broadphase).as_secs_f64();
+    let response = (c.response - before.1.response).as_secs_f64();
+    let total = integrate + broadphase + response;
+    let contacts_per_step = c.contacts as f64;
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build()?;
+    let mut serial = one_thread_start;
+    let serial_wall = pool.install(|| time_steps(&mut serial, steps))?;
+    let disc_steps = n as f64 * steps as f64;
+    Ok(Row {
+        n,
+        steps,
+        disc_steps_per_s: disc_steps / wall.as_secs_f64(),
+        one_thread_disc_steps_per_s: disc_steps / serial_wall.as_secs_f64(),
+        identical: state_bits(&serial) == state_bits(&parallel),
+        split: [integrate / total, broadphase / total, response / total],
+        contacts_per_step,
+        peak_mib: peak_mib(),
+    })
+}
+
+/// The cost of logging: `gas` at `n` discs for `steps` steps, logged every 10 steps to an
+/// `.rrd` in `folder`, against the same run unlogged. Returns (slowdown factor, bytes per disc
+/// per logged frame).
+///
+/// # Errors
+/// When the file cannot be written or a run blows up.
+pub fn logging_cost(n: usize, steps: u64, folder: &Path) -> anyhow::Result<(f64, f64)> {
+    let log_every = 10;
+    let mut quiet = gas(n)?;
+    quiet.params.log_every = Some(log_every);
+    quiet.params.duration_s = steps as f64 * quiet.params.dt_s;
+    let mut logged = quiet.clone();
+    let started = Instant::now();
+    quiet.simulate(&mut ())?;
+    let quiet_s = started.elapsed().as_secs_f64();
+    let path = folder.join(format!("bench-gas-{n}.rrd"));
+    let started = Instant::now();
+    let rec = record::open_stream(&Sink::Save(path.clone()), None, Playback::FromStart)?;
+    let mut recorder = Recorder::new(rec, &logged)?;
+    logged.simulate(&mut recorder)?;
+    drop(recorder);
+    let logged_s = started.elapsed().as_secs_f64();
+    let bytes = std::fs::metadata(&path)?.len() as f64;
+    let _ = std::fs::remove_file(&path);
+    let frames = (steps / log_every + 1) as f64;
+    Ok((logged_s / quiet_s, bytes / (n as f64 * frames)))
+}
+
+/// The benchmark table, Markdown.
+#[must_use]
+pub fn table(rows: &[Row]) -> String {
+    let mut t = format!(
+        "| N | steps timed | disc-steps/s ({} threads) | disc-steps/s (1 thread) | same result | ns per disc-step | integrate / broadphase / contacts | contacts per step | peak memory (MiB) |\n|---|---|---|---|---|---|---|---|---|\n",
+        rayon::current_num_threads()
+    );
+    for r in rows {
+        let _ =
+            writeln!(
+            t,
+            "| {} | {} | {:.2e} | {:.2e} | {} | {:.0} | {:.0}% / {:.0}% / {:.0}% | {:.0} | {:.0} |",
+            r.n,
+            r.steps,
+            r.disc_steps_per_s,
+            r.one_thread_disc_steps_per_s,
+            if r.identical { "bit-identical" } else { "**differs**" },
+            1e9 / r.disc_steps_per_s,
+            100.0 * r.split[0],
+            100.0 * r.split[1],
+            100.0 * r.split[2],
+            r.contacts_per_step,
+            r.peak_mib
+        );
+    }
+    t
+}

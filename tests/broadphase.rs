@@ -1,0 +1,75 @@
+//! The broadphase: the uniform grid must find exactly the pairs the brute-force O(N²) search
+//! finds, on random configurations with slow and fast discs and mixed radii, so that the
+//! grid's speed costs no contact. A scene without collisions must build no grid at all.
+
+mod common;
+
+use discs::collide::{brute_force_pairs, grid_pairs};
+use discs::forces::Body;
+use discs::world::Discs;
+use glam::DVec2;
+use rand::{Rng, SeedableRng};
+use rand_pcg::Pcg64;
+
+fn random_configuration(seed: u64, n: usize, max_move_m: f64) -> (Vec<DVec2>, Discs) {
+    let mut rng = Pcg64::seed_from_u64(seed);
+    let mut discs = Discs::default();
+    let mut start = Vec::new();
+    for _ in 0..n {
+        let r = rng.random_range(0.02..0.2);
+        let p = DVec2::new(rng.random_range(r..10.0 - r), rng.random_range(r..10.0 - r));
+        let step =
+            DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0)) * max_move_m;
+        let end = (p + step).clamp(DVec2::splat(r), DVec2::splat(10.0 - r));
+        start.push(p);
+        discs.push(
+            end,
+            DVec2::ZERO,
+            Body {
+                mass_kg: 1.0,
+                radius_m: r,
+            },
+            [0, 0, 0],
+        );
+    }
+    (start, discs)
+}
+
+#[test]
+fn grid_and_brute_force_find_the_same_pairs() {
+    let mut total = 0;
+    for seed in 0..40 {
+        for (n, max_move_m) in [(50, 0.0), (300, 0.01), (300, 0.5), (1000, 0.05), (200, 3.0)] {
+            let (start, discs) = random_configuration(seed, n, max_move_m);
+            let mut grid = grid_pairs(&start, &discs, 10.0, 10.0);
+            grid.sort_unstable();
+            let brute = brute_force_pairs(&start, &discs);
+            assert_eq!(
+                grid,
+                brute,
+                "seed {seed}, {n} discs moving up to {max_move_m} m: grid {} pairs, brute force {}",
+                grid.len(),
+                brute.len()
+            );
+            total += brute.len();
+        }
+    }
+    assert!(
+        total > 10_000,
+        "the configurations produced only {total} contacts; the test would prove little"
+    );
+}
+
+#[test]
+fn a_scene_without_collisions_builds_no_grid() {
+    let s = common::scene("discs", |_| {});
+    assert!(
+        s.runs.iter().all(|r| r.world.collisions.is_none()),
+        "discs without --collide must carry no collision stage"
+    );
+    let g = common::scene("gas", |_| {});
+    assert!(
+        g.runs.iter().all(|r| r.world.collisions.is_some()),
+        "gas must collide"
+    );
+}
