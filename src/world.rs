@@ -231,6 +231,12 @@ impl<'a> Stepper<'a> {
 /// Discs per integration chunk: the unit of parallel work.
 pub const CHUNK: usize = 4096;
 
+/// One chunk's mutable slices: positions, velocities, dissipated energies, carries.
+type ChunkSlices<'a> = (
+    ((&'a mut [DVec2], &'a mut [DVec2]), &'a mut [f64]),
+    &'a mut [Carry],
+);
+
 /// What every chunk of one step shares.
 struct ChunkContext<'a> {
     integrator: Integrator,
@@ -441,10 +447,9 @@ impl World {
             ..
         } = &mut self.discs;
         let (mass_kg, radius_m) = (&mass_kg[..], &radius_m[..]);
-        let run = |(c, (((pos, vel), diss), carry)): (
-            usize,
-            (((&mut [DVec2], &mut [DVec2]), &mut [f64]), &mut [Carry]),
-        )| { ctx.advance(c * CHUNK, pos, vel, diss, carry, mass_kg, radius_m) };
+        let run = |(c, (((pos, vel), diss), carry)): (usize, ChunkSlices<'_>)| {
+            ctx.advance(c * CHUNK, pos, vel, diss, carry, mass_kg, radius_m)
+        };
         let results: Vec<Result<(f64, u64), BlowUp>> = if pos_m.len() <= CHUNK {
             pos_m
                 .chunks_mut(CHUNK)

@@ -119,7 +119,11 @@ pub fn swept_contact(d0: DVec2, d1: DVec2, reach: f64) -> Option<(DVec2, f64)> {
     }
     // Started apart: did the centres come within `reach`? Solve |d0 + m·t| = reach.
     let m = d1 - d0;
-    let (a, b, c) = (m.length_squared(), d0.dot(m), d0.length_squared() - reach * reach);
+    let (a, b, c) = (
+        m.length_squared(),
+        d0.dot(m),
+        d0.length_squared() - reach * reach,
+    );
     let disc = b * b - a * c;
     if a > 0.0 && b < 0.0 && disc >= 0.0 {
         let t = (-b - disc.sqrt()) / a;
