@@ -89,13 +89,11 @@ fn check_outcome(m: [f64; 2], e: f64, impact_parameter_m: f64) {
     )
     .expect("no blow-up");
     let expected = textbook(m, v, n, e);
-    for k in 0..2 {
-        let got = w.discs.vel_m_s[k];
-        let rel_err = (got - expected[k]).length() / v[0].length();
+    for (k, (got, want)) in w.discs.vel_m_s.iter().zip(expected).enumerate() {
+        let rel_err = (*got - want).length() / v[0].length();
         assert!(
             rel_err < OUTCOME_REL,
-            "masses {m:?}, e = {e}, impact parameter {impact_parameter_m} m: disc {k} moves at {got:?}, textbook {:?} (off by {rel_err:.2e})",
-            expected[k]
+            "masses {m:?}, e = {e}, impact parameter {impact_parameter_m} m: disc {k} moves at {got:?}, textbook {want:?} (off by {rel_err:.2e})"
         );
     }
 }
