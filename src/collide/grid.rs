@@ -11,6 +11,8 @@ use rayon::prelude::*;
 
 /// The most cells along one side; coarser cells only cost more pair tests.
 const MAX_CELLS_PER_SIDE: f64 = 65_536.0;
+/// Fewer discs than this are bucketed on one thread.
+const PARALLEL_BELOW: usize = 16_384;
 /// Cell rows per parallel band.
 const ROWS_PER_BAND: usize = 16;
 
@@ -56,7 +58,14 @@ impl Grid {
             (cy * cols + cx) as u32
         };
         self.cell_of.clear();
-        self.cell_of.extend(end_m.iter().map(|p| cell(*p)));
+        if end_m.len() > PARALLEL_BELOW {
+            end_m
+                .par_iter()
+                .map(|p| cell(*p))
+                .collect_into_vec(&mut self.cell_of);
+        } else {
+            self.cell_of.extend(end_m.iter().map(|p| cell(*p)));
+        }
         self.start.clear();
         self.start.resize(cells + 1, 0);
         for &c in &self.cell_of {
