@@ -11,7 +11,8 @@ use rayon::prelude::*;
 
 /// The most cells along one side; coarser cells only cost more pair tests.
 const MAX_CELLS_PER_SIDE: f64 = 65_536.0;
-/// Fewer discs than this are bucketed on one thread.
+/// Fewer discs than this are bucketed and paired on one thread: below it, handing work to
+/// the thread pool costs more than it saves (measured by `discs bench`).
 const PARALLEL_BELOW: usize = 16_384;
 /// Cell rows per parallel band.
 const ROWS_PER_BAND: usize = 16;
@@ -152,7 +153,7 @@ impl Grid {
         out.clear();
         let bands = self.rows.div_ceil(ROWS_PER_BAND);
         let band_rows = |b: usize| b * ROWS_PER_BAND..((b + 1) * ROWS_PER_BAND).min(self.rows);
-        if bands <= 1 {
+        if bands <= 1 || self.index.len() <= PARALLEL_BELOW {
             self.band(0..self.rows, max_move_m, out);
             return;
         }
