@@ -77,7 +77,11 @@ pub fn peak_mib() -> f64 {
 pub fn measure(n: usize) -> anyhow::Result<Row> {
     let steps = (DISC_STEPS_PER_SIZE / n as u64).max(MIN_STEPS);
     let mut parallel = gas(n)?.runs.remove(0).world;
-    parallel.step()?; // warm-up: allocate the grid
+    // Warm up past the first reordering into cell order, so the timed steps are the steady
+    // state of a long run.
+    for _ in 0..=crate::world::REORDER_EVERY {
+        parallel.step()?;
+    }
     let one_thread_start = parallel.clone();
     let before = (
         parallel.timings,

@@ -87,11 +87,11 @@ impl Observer for Recorder {
         self.rec.log_static(
             format!("world/{run}/discs"),
             &rerun::Points2D::update_fields()
-                .with_radii(d.radius_m.iter().map(|&r| r as f32))
+                .with_radii(d.by_id(d.radius_m.iter().map(|&r| r as f32)))
                 .with_colors(
-                    d.color_rgb
-                        .iter()
-                        .map(|&[r, g, b]| rerun::Color::from_rgb(r, g, b)),
+                    d.by_id(d.color_rgb.iter().copied())
+                        .into_iter()
+                        .map(|[r, g, b]| rerun::Color::from_rgb(r, g, b)),
                 ),
         )?;
         for kind in ["kinetic", "potential", "dissipated", "total"] {
@@ -129,20 +129,19 @@ impl Observer for Recorder {
         self.rec.set_duration_secs("sim_time", world.time_s());
         let d = &world.discs;
         let h = self.height_m;
-        let positions: Vec<[f32; 2]> = d
-            .pos_m
-            .iter()
-            .map(|p| [p.x as f32, (h - p.y) as f32])
-            .collect();
+        // In identity order: the static radii and colours are, and storage order may change.
+        let positions: Vec<[f32; 2]> =
+            d.by_id(d.pos_m.iter().map(|p| [p.x as f32, (h - p.y) as f32]));
         self.rec.log(
             format!("world/{run}/discs"),
             &rerun::Points2D::update_fields().with_positions(positions.iter().copied()),
         )?;
         if d.len() <= MAX_ARROW_DISCS {
-            let arrows = d
-                .vel_m_s
-                .iter()
-                .map(|v| [(v.x * ARROW_TIME_S) as f32, (-v.y * ARROW_TIME_S) as f32]);
+            let arrows = d.by_id(
+                d.vel_m_s
+                    .iter()
+                    .map(|v| [(v.x * ARROW_TIME_S) as f32, (-v.y * ARROW_TIME_S) as f32]),
+            );
             self.rec.log(
                 format!("world/{run}/velocity"),
                 &rerun::Arrows2D::from_vectors(arrows).with_origins(positions),

@@ -25,6 +25,10 @@ pub struct Discs {
     pub color_rgb: Vec<[u8; 3]>,
     /// Energy each disc has lost to drag so far, in joules.
     pub dissipated_j: Vec<f64>,
+    /// Each disc's identity: its index when it was added. A large world with collisions keeps
+    /// its discs in the grid's cell order for speed ([`REORDER_ABOVE`]), so the storage index
+    /// of a disc may change between steps; its `id` never does.
+    pub id: Vec<u32>,
 }
 
 impl Discs {
@@ -36,6 +40,32 @@ impl Discs {
         self.radius_m.push(body.radius_m);
         self.color_rgb.push(color_rgb);
         self.dissipated_j.push(0.0);
+        self.id.push(self.id.len() as u32);
+    }
+
+    /// Rearrange the storage so that slot k holds the disc now at `order[k]`.
+    pub fn permute(&mut self, order: &[u32]) {
+        fn gather<T: Copy>(v: &mut Vec<T>, order: &[u32]) {
+            let moved: Vec<T> = order.iter().map(|&i| v[i as usize]).collect();
+            *v = moved;
+        }
+        gather(&mut self.pos_m, order);
+        gather(&mut self.vel_m_s, order);
+        gather(&mut self.mass_kg, order);
+        gather(&mut self.radius_m, order);
+        gather(&mut self.color_rgb, order);
+        gather(&mut self.dissipated_j, order);
+        gather(&mut self.id, order);
+    }
+
+    /// `values`, given in storage order, rearranged into identity order.
+    #[must_use]
+    pub fn by_id<T: Copy + Default>(&self, values: impl IntoIterator<Item = T>) -> Vec<T> {
+        let mut out = vec![T::default(); self.len()];
+        for (value, &id) in values.into_iter().zip(&self.id) {
+            out[id as usize] = value;
+        }
+        out
     }
 
     /// Number of discs.
@@ -104,7 +134,8 @@ impl Energy {
 pub struct BlowUp {
     /// The step where it was detected (1 = the first step).
     pub step: u64,
-    /// The first disc with a non-finite state, or the disc with the most kinetic energy.
+    /// The id of the first disc with a non-finite state, or of the disc with the most kinetic
+    /// energy.
     pub disc: usize,
     /// The integrator in use.
     pub integrator: Integrator,
@@ -227,6 +258,16 @@ impl<'a> Stepper<'a> {
         self.integrator.increment(s, h_s, &counted)
     }
 }
+
+/// Worlds with collisions and more discs than this keep their discs in cell order.
+pub const REORDER_ABOVE: usize = 16_384;
+/// Steps between two reorderings.
+pub const REORDER_EVERY: u64 = 16;
+
+/// Worlds with more discs than this integrate their chunks in parallel; smaller ones run the
+/// same chunks inline, where handing work to the thread pool costs more than it saves
+/// (measured by `discs bench`).
+pub const PARALLEL_ABOVE: usize = 16_384;
 
 /// Discs per integration chunk: the unit of parallel work.
 pub const CHUNK: usize = 4096;
@@ -414,7 +455,10 @@ impl World {
             self.start_m.clear();
             self.start_m.extend_from_slice(&self.discs.pos_m);
         }
-        let (loss_j, evaluations) = self.integrate()?;
+        let (loss_j, evaluations) = self.integrate().map_err(|mut e| {
+            e.disc = self.discs.id[e.disc] as usize;
+            e
+        })?;
         self.impact_loss_j += loss_j;
         self.force_evaluations += evaluations;
         let integrated = Instant::now();
@@ -422,13 +466,21 @@ impl World {
         if let Some(c) = &mut self.collisions {
             let (w, h) = (self.walls.width_m, self.walls.height_m);
             self.impact_loss_j += c.resolve(&self.start_m, &mut self.discs, w, h, self.dt_s);
+            if self.discs.len() > REORDER_ABOVE && self.step.is_multiple_of(REORDER_EVERY) {
+                // Keep the discs in cell order, so that grid build and pair tests read memory
+                // nearly in sequence.
+                let order = c.cell_order().to_vec();
+                self.discs.permute(&order);
+                let carry: Vec<Carry> = order.iter().map(|&i| self.carry[i as usize]).collect();
+                self.carry = carry;
+            }
             self.timings.collide += integrated.elapsed();
         }
         Ok(())
     }
 
-    /// Integrate every disc, in chunks of [`CHUNK`] discs: in parallel (rayon) when there is
-    /// more than one chunk, inline otherwise. Each chunk's sums are combined in chunk order, so
+    /// Integrate every disc, in chunks of [`CHUNK`] discs: in parallel (rayon) above
+    /// [`PARALLEL_ABOVE`] discs, inline otherwise. Each chunk's sums are combined in chunk order, so
     /// the result is bit-identical whatever the number of threads.
     fn integrate(&mut self) -> Result<(f64, u64), BlowUp> {
         let ctx = ChunkContext {
@@ -450,7 +502,7 @@ impl World {
         let run = |(c, (((pos, vel), diss), carry)): (usize, ChunkSlices<'_>)| {
             ctx.advance(c * CHUNK, pos, vel, diss, carry, mass_kg, radius_m)
         };
-        let results: Vec<Result<(f64, u64), BlowUp>> = if pos_m.len() <= CHUNK {
+        let results: Vec<Result<(f64, u64), BlowUp>> = if pos_m.len() <= PARALLEL_ABOVE {
             pos_m
                 .chunks_mut(CHUNK)
                 .zip(vel_m_s.chunks_mut(CHUNK))
@@ -495,7 +547,7 @@ impl World {
         e
     }
 
-    /// The disc with the most kinetic energy (0 with no discs).
+    /// The id of the disc with the most kinetic energy (0 with no discs).
     #[must_use]
     pub fn most_energetic_disc(&self) -> usize {
         let d = &self.discs;
@@ -504,7 +556,7 @@ impl World {
                 let ke = |i: usize| d.mass_kg[i] * d.vel_m_s[i].length_squared();
                 ke(a).total_cmp(&ke(b))
             })
-            .unwrap_or(0)
+            .map_or(0, |i| d.id[i] as usize)
     }
 
     /// Total momentum Σ m·v in kg·m/s.

@@ -1,6 +1,7 @@
 //! The broadphase: the uniform grid must find exactly the pairs the brute-force O(N²) search
 //! finds, on random configurations with slow and fast discs and mixed radii, so that the
-//! grid's speed costs no contact. A scene without collisions must build no grid at all.
+//! grid's speed costs no contact. A scene without collisions must build no grid at all, and
+//! keeping a large world's discs in cell order must not change which disc is which.
 
 mod common;
 
@@ -71,5 +72,50 @@ fn a_scene_without_collisions_builds_no_grid() {
     assert!(
         g.runs.iter().all(|r| r.world.collisions.is_some()),
         "gas must collide"
+    );
+}
+
+#[test]
+fn cell_order_storage_keeps_every_discs_identity() {
+    // Above REORDER_ABOVE discs the storage is permuted into cell order every REORDER_EVERY
+    // steps. Identity must survive: the ids stay a permutation, each id keeps its mass,
+    // radius and colour, and the recorder's identity-order view matches the storage.
+    let n = discs::world::REORDER_ABOVE + 1000;
+    let mut scene = common::scene("gas", |p| {
+        p.n_discs = n;
+        p.duration_s = 3.0 * discs::world::REORDER_EVERY as f64 * p.dt_s;
+    });
+    let before = scene.runs[0].world.discs.clone();
+    scene.simulate(&mut ()).expect("no blow-up");
+    let after = &scene.runs[0].world.discs;
+    assert_ne!(
+        after.id, before.id,
+        "the storage was never reordered; the test proves nothing"
+    );
+    let mut ids: Vec<u32> = after.id.clone();
+    ids.sort_unstable();
+    assert!(
+        ids.iter().enumerate().all(|(k, &id)| id as usize == k),
+        "ids are no longer a permutation"
+    );
+    for (slot, &id) in after.id.iter().enumerate() {
+        let id = id as usize;
+        assert_eq!(
+            after.mass_kg[slot], before.mass_kg[id],
+            "disc {id} changed mass"
+        );
+        assert_eq!(
+            after.radius_m[slot], before.radius_m[id],
+            "disc {id} changed radius"
+        );
+        assert_eq!(
+            after.color_rgb[slot], before.color_rgb[id],
+            "disc {id} changed colour"
+        );
+    }
+    let masses_by_id = after.by_id(after.mass_kg.iter().copied());
+    assert_eq!(
+        masses_by_id, before.mass_kg,
+        "by_id does not restore identity order"
     );
 }

@@ -32,6 +32,8 @@ pub struct Grid {
     end_m: Vec<DVec2>,
     start_m: Vec<DVec2>,
     radius_m: Vec<f64>,
+    /// The largest radius, for the cheap rejection bound.
+    r_max_m: f64,
 }
 
 impl Grid {
@@ -46,6 +48,7 @@ impl Grid {
         min_cell_m: f64,
     ) {
         let side = width_m.max(height_m);
+        self.r_max_m = radius_m.iter().copied().fold(0.0, f64::max);
         self.cell_m = min_cell_m
             .max(side / MAX_CELLS_PER_SIDE)
             .max(f64::MIN_POSITIVE);
@@ -92,54 +95,68 @@ impl Grid {
         }
     }
 
-    fn slots(&self, c: usize) -> std::ops::Range<usize> {
-        self.start[c] as usize..self.start[c + 1] as usize
-    }
-
-    /// Test one pair of sorted slots.
-    fn test(&self, a: usize, b: usize, max_move_m: f64) -> Option<Contact> {
-        let (ia, ib) = (self.index[a] as usize, self.index[b] as usize);
-        let (lo, hi) = if ia < ib { (a, b) } else { (b, a) };
-        let reach = self.radius_m[lo] + self.radius_m[hi];
-        let d1 = self.end_m[hi] - self.end_m[lo];
+    /// Test one pair of sorted slots. `bound` is the farthest end-of-step separation at which
+    /// the pair can have touched during the step.
+    #[inline]
+    fn test(&self, a: usize, b: usize, bound: f64) -> Option<Contact> {
+        let d1 = self.end_m[b] - self.end_m[a];
         // Cheap rejection: too far apart at the end to have touched during the step.
-        let bound = reach * (1.0 + super::CONTACT_SLOP) + 2.0 * max_move_m;
         if d1.length_squared() > bound * bound {
             return None;
         }
-        let d0 = self.start_m[hi] - self.start_m[lo];
-        swept_contact(d0, d1, reach).map(|(normal, at)| Contact {
-            i: self.index[lo] as usize,
-            j: self.index[hi] as usize,
-            normal,
-            at,
+        let reach = self.radius_m[a] + self.radius_m[b];
+        let d0 = self.start_m[b] - self.start_m[a];
+        // The test is symmetric; orient the contact from the lower disc index only on a hit.
+        swept_contact(d0, d1, reach).map(|(normal, at)| {
+            let (ia, ib) = (self.index[a] as usize, self.index[b] as usize);
+            if ia < ib {
+                Contact {
+                    i: ia,
+                    j: ib,
+                    normal,
+                    at,
+                }
+            } else {
+                Contact {
+                    i: ib,
+                    j: ia,
+                    normal: -normal,
+                    at,
+                }
+            }
         })
     }
 
-    /// Contacts of the cell rows `rows`: pairs in the same cell and in the four "forward"
-    /// neighbours (so each pair of the 3×3 neighbourhood once).
+    /// Contacts of the cell rows `rows`: each pair of the 3×3 neighbourhood once. Cells are
+    /// row-major, so "this cell and the one to its right" and "the three cells above" are each
+    /// one contiguous range of slots.
     fn band(&self, rows: std::ops::Range<usize>, max_move_m: f64, out: &mut Vec<Contact>) {
-        const FORWARD: [(isize, isize); 4] = [(1, 0), (-1, 1), (0, 1), (1, 1)];
+        let bound = 2.0 * self.r_max_m * (1.0 + super::CONTACT_SLOP) + 2.0 * max_move_m;
+        let s = &self.start;
         for cy in rows {
             for cx in 0..self.cols {
-                let here = self.slots(cy * self.cols + cx);
-                if here.is_empty() {
+                let c = cy * self.cols + cx;
+                let (lo, hi) = (s[c] as usize, s[c + 1] as usize);
+                if lo == hi {
                     continue;
                 }
-                for a in here.clone() {
-                    for b in a + 1..here.end {
-                        out.extend(self.test(a, b, max_move_m));
+                let right_end = if cx + 1 < self.cols {
+                    s[c + 2]
+                } else {
+                    s[c + 1]
+                } as usize;
+                for a in lo..hi {
+                    for b in a + 1..right_end {
+                        out.extend(self.test(a, b, bound));
                     }
                 }
-                for (dx, dy) in FORWARD {
-                    let (nx, ny) = (cx as isize + dx, cy as isize + dy);
-                    if nx < 0 || nx >= self.cols as isize || ny >= self.rows as isize {
-                        continue;
-                    }
-                    let there = self.slots(ny as usize * self.cols + nx as usize);
-                    for a in here.clone() {
-                        for b in there.clone() {
-                            out.extend(self.test(a, b, max_move_m));
+                if cy + 1 < self.rows {
+                    let row = (cy + 1) * self.cols;
+                    let first = s[row + cx.saturating_sub(1)] as usize;
+                    let last = s[row + (cx + 1).min(self.cols - 1) + 1] as usize;
+                    for a in lo..hi {
+                        for b in first..last {
+                            out.extend(self.test(a, b, bound));
                         }
                     }
                 }
@@ -168,6 +185,12 @@ impl Grid {
         for v in found {
             out.extend(v);
         }
+    }
+
+    /// The disc index of every sorted slot: the discs in cell order.
+    #[must_use]
+    pub fn order(&self) -> &[u32] {
+        &self.index
     }
 
     /// Bytes held, for the benchmark's memory report.

@@ -72,6 +72,12 @@ impl Collisions {
         }
     }
 
+    /// The disc indices in the grid's cell order, as of the last step's grid.
+    #[must_use]
+    pub fn cell_order(&self) -> &[u32] {
+        self.grid.order()
+    }
+
     /// Bytes of scratch space held.
     #[must_use]
     pub fn bytes(&self) -> usize {
