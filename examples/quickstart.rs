@@ -4,20 +4,12 @@
 //! Run with `cargo run --release --example quickstart`, then open the file with
 //! `rerun quickstart.rrd`.
 
-use discs::record::{self, Playback, Recorder, Sink};
-
 fn main() -> anyhow::Result<()> {
     let entry = discs::scenes::find("drag").expect("drag is in the scene table");
     let mut params = (entry.defaults)();
     params.viscosities_pa_s = vec![0.5, 5.0];
     let mut scene = entry.build(params)?;
-
-    let sink = Sink::Save("quickstart.rrd".into());
-    let rec = record::open_stream(&sink, None, Playback::FromStart)?;
-    let mut recorder = Recorder::new(rec, &scene)?;
-    let summaries = scene.simulate(&mut recorder)?;
-    drop(recorder); // the file is complete only once the stream is dropped
-
+    let summaries = discs::record::save_scene(&mut scene, "quickstart.rrd".as_ref())?;
     for (run, summary) in scene.runs.iter().zip(&summaries) {
         let terminal = run.world.terminal_speed_m_s().unwrap_or(f64::NAN);
         println!(

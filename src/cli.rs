@@ -7,7 +7,7 @@ use clap::{Args, Command, FromArgMatches};
 use discs::error::InputError;
 use discs::integrators::Integrator;
 use discs::record::{Playback, Sink};
-use discs::scenes::{self, SceneEntry, SceneParams, MAX_DISCS, MAX_STEPS};
+use discs::scenes::{self, Scene, SceneEntry, SceneParams, MAX_DISCS, MAX_STEPS};
 use discs::walls::WallModel;
 use std::path::PathBuf;
 
@@ -89,6 +89,9 @@ pub struct RunArgs {
     /// Log one frame in K steps, ≥ 1 [default: one frame per 10 ms of simulated time]
     #[arg(long, value_name = "K", allow_negative_numbers = true, value_parser = whole(1, u64::MAX))]
     pub log_every: Option<u64>,
+    /// Print no progress bar and no summary (warnings and errors still go to stderr)
+    #[arg(long)]
+    pub quiet: bool,
     #[command(flatten)]
     pub output: OutputArgs,
 }
@@ -127,14 +130,15 @@ pub enum Action {
     },
     /// Run a scene.
     Run {
-        /// The scene.
-        entry: &'static SceneEntry,
-        /// Its checked parameters.
-        params: SceneParams,
+        /// The scene, built from checked parameters (boxed: it is far larger than the other
+        /// actions).
+        scene: Box<Scene>,
         /// Where the recording goes.
         sink: Sink,
         /// How the viewer starts playing it.
         playback: Playback,
+        /// Whether to print progress and the summary.
+        quiet: bool,
     },
 }
 
@@ -161,6 +165,18 @@ pub fn command() -> Command {
                     clap::arg!(--integrators <LIST> "comma-separated integrators to include [default: all seven]")
                         .value_delimiter(','),
                 ),
+        )
+        .subcommand(
+            RunArgs::augment_args(
+                Command::new("compare")
+                    .about("Run one scene through several integrators from the same start, in one recording")
+                    .arg(clap::arg!(<SCENE> "the scene to compare on (see `discs list`)"))
+                    .arg(
+                        clap::arg!(--integrators <LIST> "comma-separated integrators [default: euler,semi-implicit-euler,midpoint,rk4,verlet]")
+                            .value_delimiter(','),
+                    ),
+            )
+            .long_about(None),
         )
         .subcommand(
             Command::new("bench")
@@ -254,6 +270,37 @@ pub fn parse(args: impl IntoIterator<Item = std::ffi::OsString>) -> Result<Actio
             None => vec![1_000, 10_000, 100_000, 1_000_000],
             Some(sizes) => sizes.map(|&n| n as usize).collect(),
         })),
+        "compare" => {
+            let scene_name = sub.get_one::<String>("SCENE").expect("required");
+            let entry = scenes::find(scene_name).ok_or_else(|| {
+                CliError::Input(InputError::new(
+                    "compare",
+                    format!(
+                        "unknown scene '{scene_name}' (scenes: {})",
+                        scenes::scene_names()
+                    ),
+                ))
+            })?;
+            let args = RunArgs::from_arg_matches(sub).map_err(CliError::Clap)?;
+            if args.integrator.is_some() {
+                return Err(CliError::Input(InputError::new(
+                    "--integrator",
+                    "compare takes a list: --integrators euler,rk4,…",
+                )));
+            }
+            let integrators: Vec<Integrator> = match sub.get_many::<String>("integrators") {
+                None => Integrator::LECTURE.to_vec(),
+                Some(names) => names
+                    .map(|n| {
+                        n.parse::<Integrator>()
+                            .map_err(|e| CliError::Input(InputError::new("--integrators", e)))
+                    })
+                    .collect::<Result<_, _>>()?,
+            };
+            let params = args.params(entry).map_err(CliError::Input)?;
+            let scene = scenes::compare(entry, &params, &integrators).map_err(CliError::Input)?;
+            Ok(args.run_action(scene, format!("compare-{}", entry.name)))
+        }
         "inspect" => Ok(Action::Inspect(
             sub.get_one::<PathBuf>("FILE").expect("required").clone(),
         )),
@@ -261,18 +308,8 @@ pub fn parse(args: impl IntoIterator<Item = std::ffi::OsString>) -> Result<Actio
             let entry = scenes::find(name).expect("subcommands come from the scene table");
             let args = RunArgs::from_arg_matches(sub).map_err(CliError::Clap)?;
             let params = args.params(entry).map_err(CliError::Input)?;
-            let sink = args.output.sink(entry.name);
-            let playback = if args.output.open_at_end {
-                Playback::AtEnd
-            } else {
-                Playback::FromStart
-            };
-            Ok(Action::Run {
-                entry,
-                params,
-                sink,
-                playback,
-            })
+            let scene = entry.build(params).map_err(CliError::Input)?;
+            Ok(args.run_action(scene, entry.name.to_owned()))
         }
     }
 }
@@ -286,6 +323,20 @@ pub enum CliError {
 }
 
 impl RunArgs {
+    /// The run of an already built scene, saved by default to `<default_name>.rrd`.
+    fn run_action(&self, scene: Scene, default_name: String) -> Action {
+        Action::Run {
+            scene: Box::new(scene),
+            sink: self.output.sink(&default_name),
+            playback: if self.output.open_at_end {
+                Playback::AtEnd
+            } else {
+                Playback::FromStart
+            },
+            quiet: self.quiet,
+        }
+    }
+
     /// The scene's defaults overridden by the given flags (not yet range-checked; the scene
     /// checks them when it is built).
     ///

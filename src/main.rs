@@ -17,6 +17,7 @@ use cli::{Action, CliError};
 use discs::error::InputError;
 use discs::record::{self, PendingFile, Playback, Recorder, Sink};
 use discs::scenes::{self, Scene};
+use discs::simulate::{Frame, Observer};
 use std::process::ExitCode;
 use std::time::Instant;
 
@@ -103,18 +104,79 @@ fn run(action: Action) -> Result<(), Failure> {
             Ok(accuracy(&out, &integrators, rrd)?)
         }
         Action::Run {
-            entry,
-            params,
+            scene,
             sink,
             playback,
+            quiet,
         } => {
-            let scene = entry.build(params)?;
             let pending = match &sink {
                 Sink::Save(path) => Some(PendingFile::prepare(path)?),
-                _ => None,
+                Sink::Connect(url) => {
+                    record::check_viewer(url.as_deref()).map_err(|why| {
+                        anyhow::anyhow!("--connect: {why}; start one with `rerun`, or leave out --connect to save an .rrd file")
+                    })?;
+                    None
+                }
+                Sink::Spawn => None,
             };
-            Ok(run_scene(scene, &sink, pending, playback)?)
+            Ok(run_scene(*scene, &sink, pending, playback, quiet)?)
         }
+    }
+}
+
+/// A progress bar on stderr, shown only once a run has taken more than a second and only
+/// when stderr is a terminal.
+struct Progress {
+    bar: indicatif::ProgressBar,
+    started: Instant,
+    shown: bool,
+    runs_done: u64,
+    steps_per_run: u64,
+}
+
+impl Progress {
+    fn new(scene: &Scene) -> Self {
+        let steps_per_run = scene.schedule().steps;
+        let total = steps_per_run * scene.runs.len() as u64;
+        let bar = indicatif::ProgressBar::with_draw_target(
+            Some(total),
+            indicatif::ProgressDrawTarget::hidden(),
+        );
+        if let Ok(style) =
+            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} steps, {eta} left")
+        {
+            bar.set_style(style);
+        }
+        Progress {
+            bar,
+            started: Instant::now(),
+            shown: false,
+            runs_done: 0,
+            steps_per_run,
+        }
+    }
+}
+
+impl Observer for Progress {
+    fn begin_run(&mut self, _run: &str, world: &discs::world::World) -> anyhow::Result<()> {
+        if world.step == 0 && self.bar.position() > 0 {
+            self.runs_done += 1;
+        }
+        Ok(())
+    }
+    fn frame(&mut self, f: &Frame<'_>) -> anyhow::Result<()> {
+        use std::io::IsTerminal as _;
+        if !self.shown
+            && self.started.elapsed().as_secs_f64() > 1.0
+            && std::io::stderr().is_terminal()
+        {
+            self.bar
+                .set_draw_target(indicatif::ProgressDrawTarget::stderr());
+            self.shown = true;
+        }
+        self.bar
+            .set_position(self.runs_done * self.steps_per_run + f.world.step);
+        Ok(())
     }
 }
 
@@ -123,6 +185,7 @@ fn run_scene(
     sink: &Sink,
     pending: Option<PendingFile>,
     playback: Playback,
+    quiet: bool,
 ) -> anyhow::Result<()> {
     let rec = record::open_stream(sink, pending.as_ref(), playback)
         .map_err(|e| viewer_error(sink, &e))?;
@@ -132,40 +195,52 @@ fn run_scene(
         }
     }
     let started = Instant::now();
-    let mut recorder = Recorder::new(rec, &scene)?;
-    let result = scene.simulate(&mut recorder);
+    let progress = Progress::new(&scene);
+    let mut observers = (Recorder::new(rec, &scene)?, progress);
+    let result = scene.simulate(&mut observers);
+    let (recorder, progress) = observers;
+    progress.bar.finish_and_clear();
     // The file sink writes its footer only when the last clone of the stream is dropped.
     drop(recorder);
     let wall_s = started.elapsed().as_secs_f64();
     let saved = pending.map(PendingFile::commit).transpose()?;
     let summaries = result?;
+    if quiet {
+        return Ok(());
+    }
     let disc_steps: f64 = scene
         .runs
         .iter()
         .map(|r| r.world.discs.len() as f64 * r.world.step as f64)
         .sum();
-    for (run, s) in scene.runs.iter().zip(&summaries) {
-        say!(
-            "{}: {} steps, {:.3} s simulated, final drift {:+.3e}",
-            run.label,
-            s.steps,
-            run.world.time_s(),
-            s.final_drift
-        );
-    }
+    let runs = scene.runs.len();
+    let steps = summaries.first().map_or(0, |s| s.steps);
+    let drift = if runs == 1 {
+        format!("{:+.3e}", summaries[0].final_drift)
+    } else {
+        let each: Vec<String> = scene
+            .runs
+            .iter()
+            .zip(&summaries)
+            .map(|(r, s)| format!("{} {:+.2e}", r.label, s.final_drift))
+            .collect();
+        each.join(", ")
+    };
+    let counted = if runs == 1 {
+        format!("{steps} steps")
+    } else {
+        format!("{runs} runs × {steps} steps")
+    };
+    let output = match saved {
+        Some(path) => format!("saved {} (view: rerun {})", path.display(), path.display()),
+        None => "streamed to the viewer".to_owned(),
+    };
+    let simulated_s = scene.runs.first().map_or(0.0, |r| r.world.time_s());
     say!(
-        "{} run(s) in {wall_s:.2} s wall time, {:.3e} disc-steps/s",
-        scene.runs.len(),
+        "{}: {counted}, {simulated_s:.3} s simulated in {wall_s:.2} s ({:.2e} disc-steps/s), final drift {drift}; {output}",
+        scene.name,
         disc_steps / wall_s.max(1e-9)
     );
-    match saved {
-        Some(path) => say!(
-            "saved {}; view it with: rerun {}",
-            path.display(),
-            path.display()
-        ),
-        None => say!("streamed to the viewer"),
-    }
     Ok(())
 }
 

@@ -72,6 +72,21 @@ impl Recorder {
         Ok(())
     }
 
+    /// A series drawn in the run's disc colour, when all its discs share one (the lanes of a
+    /// viscosity sweep, the integrators of `discs compare`), so curve and discs match.
+    fn run_series(&self, path: String, name: String, world: &World) -> anyhow::Result<()> {
+        let colors = &world.discs.color_rgb;
+        let lines = rerun::SeriesLines::new().with_names([name]);
+        let lines = match colors.first() {
+            Some(&[r, g, b]) if colors.iter().all(|c| *c == colors[0]) => {
+                lines.with_colors([rerun::Color::from_rgb(r, g, b)])
+            }
+            _ => lines,
+        };
+        self.rec.log_static(path, &lines)?;
+        Ok(())
+    }
+
     fn scalar(&self, path: String, value: f64) -> anyhow::Result<()> {
         self.rec.log(path, &rerun::Scalars::single(value))?;
         Ok(())
@@ -97,14 +112,18 @@ impl Observer for Recorder {
         for kind in ["kinetic", "potential", "dissipated", "total"] {
             self.series(format!("energy/{run}/{kind}"), format!("{kind} ({run})"))?;
         }
-        self.series(format!("drift/{run}"), format!("drift ({run})"))?;
+        self.run_series(format!("drift/{run}"), format!("drift ({run})"), world)?;
         for axis in ["x", "y"] {
             self.series(
                 format!("momentum/{run}/{axis}"),
                 format!("p_{axis} ({run})"),
             )?;
         }
-        self.series(format!("speed/{run}/mean"), format!("mean speed ({run})"))?;
+        self.run_series(
+            format!("speed/{run}/mean"),
+            format!("mean speed ({run})"),
+            world,
+        )?;
         if world.terminal_speed_m_s().is_some() {
             self.series(
                 format!("speed/{run}/terminal"),
@@ -365,6 +384,58 @@ impl Drop for PendingFile {
         if !self.committed {
             let _ = std::fs::remove_file(&self.temp);
         }
+    }
+}
+
+/// Run `scene` and save it to the `.rrd` file at `path` with the default layout: written
+/// beside `path` and moved into place once the stream is closed, so a failed start leaves an
+/// existing file untouched. Returns each run's summary.
+///
+/// # Errors
+/// An unwritable path, or the first error of a run (the frames before it are kept).
+pub fn save_scene(
+    scene: &mut Scene,
+    path: &Path,
+) -> anyhow::Result<Vec<crate::simulate::RunSummary>> {
+    let pending = PendingFile::prepare(path)?;
+    let rec = open_stream(
+        &Sink::Save(path.to_path_buf()),
+        Some(&pending),
+        Playback::FromStart,
+    )?;
+    let mut recorder = Recorder::new(rec, scene)?;
+    let result = scene.simulate(&mut recorder);
+    drop(recorder); // the file is complete only once the stream is dropped
+    pending.commit()?;
+    result
+}
+
+/// Rerun's default viewer address for `--connect` without a URL.
+pub const DEFAULT_VIEWER_URL: &str = "rerun+http://127.0.0.1:9876/proxy";
+
+/// Check that a viewer listens at `url` (Rerun's default when `None`), with a one-second TCP
+/// connection. Rerun's gRPC sink connects lazily and would otherwise drop the whole run
+/// silently when nothing listens.
+///
+/// # Errors
+/// One line naming the address, when nothing answers or the URL has no host:port.
+pub fn check_viewer(url: Option<&str>) -> Result<(), String> {
+    use std::net::ToSocketAddrs as _;
+    let url = url.unwrap_or(DEFAULT_VIEWER_URL);
+    let after_scheme = url.split_once("://").map_or(url, |(_, rest)| rest);
+    let host_port = after_scheme.split('/').next().unwrap_or_default();
+    let addrs: Vec<_> = host_port
+        .to_socket_addrs()
+        .map_err(|e| format!("cannot read host:port from '{url}' ({e})"))?
+        .collect();
+    let timeout = std::time::Duration::from_secs(1);
+    if addrs
+        .iter()
+        .any(|a| std::net::TcpStream::connect_timeout(a, timeout).is_ok())
+    {
+        Ok(())
+    } else {
+        Err(format!("no Rerun viewer answered at {host_port}"))
     }
 }
 

@@ -43,6 +43,18 @@ pub trait Observer {
 /// The no-op observer.
 impl Observer for () {}
 
+/// Two observers, each told everything in turn (the recorder and a progress bar, say).
+impl<A: Observer, B: Observer> Observer for (A, B) {
+    fn begin_run(&mut self, run: &str, world: &World) -> anyhow::Result<()> {
+        self.0.begin_run(run, world)?;
+        self.1.begin_run(run, world)
+    }
+    fn frame(&mut self, frame: &Frame<'_>) -> anyhow::Result<()> {
+        self.0.frame(frame)?;
+        self.1.frame(frame)
+    }
+}
+
 /// What a finished run reports.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RunSummary {

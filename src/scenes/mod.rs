@@ -20,6 +20,7 @@ pub use params::{
 use crate::collide::Collisions;
 use crate::error::InputError;
 use crate::forces::{CentralPull, ForceSet, Gravity, StokesDrag};
+use crate::integrators::Integrator;
 use crate::simulate::{simulate, Observer, RunSummary, Schedule};
 use crate::walls::Walls;
 use crate::world::{Discs, World};
@@ -224,6 +225,50 @@ impl SceneEntry {
     pub fn build_default(&self) -> Result<Scene, InputError> {
         self.build((self.defaults)())
     }
+}
+
+/// The same scene through several integrators, from the same initial conditions, as one
+/// scene: each run is labelled by its integrator (`rk4`, or `rk4/mu_0.1` in a viscosity
+/// sweep) and its discs are drawn in that integrator's colour, so their drift curves share one
+/// plot and their discs one box.
+///
+/// # Errors
+/// The scene's own input errors, or an empty integrator list.
+pub fn compare(
+    entry: &SceneEntry,
+    params: &SceneParams,
+    integrators: &[Integrator],
+) -> Result<Scene, InputError> {
+    if integrators.is_empty() {
+        return Err(InputError::new(
+            "--integrators",
+            "needs at least one integrator",
+        ));
+    }
+    let mut runs = Vec::new();
+    let mut built_params = params.clone();
+    for (k, &integrator) in integrators.iter().enumerate() {
+        let mut p = params.clone();
+        p.integrator = integrator;
+        let scene = entry.build(p)?;
+        built_params = scene.params.clone();
+        let color = random::hsv_to_rgb(k as f64 / integrators.len() as f64, 0.75, 0.95);
+        let sweep = scene.runs.len() > 1;
+        for mut run in scene.runs {
+            run.label = if sweep {
+                format!("{integrator}/{}", run.label)
+            } else {
+                integrator.name().to_owned()
+            };
+            run.world.discs.color_rgb.fill(color);
+            runs.push(run);
+        }
+    }
+    Ok(Scene {
+        name: entry.name,
+        params: built_params,
+        runs,
+    })
 }
 
 /// The run label of a viscosity: `mu_0.1`, `mu_10`.

@@ -1,0 +1,178 @@
+//! What a run tells its user, through the real binary: `discs compare` puts every integrator
+//! of one scene in one recording, each under its own entity path with its own drift curve;
+//! every run ends with one summary line (steps, simulated time, wall time, disc-steps per
+//! second, final drift, output path) that `--quiet` silences; and a viewer that cannot be
+//! started or reached is reported in one line with a non-zero exit, never a panic.
+
+mod common;
+
+use discs::rrd;
+
+#[test]
+fn compare_records_each_integrator_under_its_own_path() {
+    let dir = common::scratch("run-compare");
+    let out = common::discs(
+        &dir,
+        &[
+            "compare",
+            "orbit",
+            "--integrators",
+            "euler,verlet,rk4",
+            "--steps",
+            "100",
+        ],
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let c = rrd::read(&dir.join("compare-orbit.rrd"))
+        .expect("compare-orbit.rrd saved in the current folder");
+    for integrator in ["euler", "verlet", "rk4"] {
+        for path in [
+            format!("/world/{integrator}/discs"),
+            format!("/drift/{integrator}"),
+        ] {
+            assert!(
+                c.components.contains_key(&path),
+                "no {path}; entities {:?}",
+                c.components.keys().collect::<Vec<_>>()
+            );
+        }
+    }
+    assert!(
+        c.blueprint_chunks > 0,
+        "the comparison has no default layout"
+    );
+}
+
+#[test]
+fn compare_over_a_viscosity_sweep_labels_runs_by_integrator_and_viscosity() {
+    let dir = common::scratch("run-compare-drag");
+    let out = common::discs(
+        &dir,
+        &[
+            "compare",
+            "drag",
+            "--integrators",
+            "rk4,exp-leapfrog",
+            "--viscosity",
+            "1,5",
+            "--steps",
+            "50",
+        ],
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let c = rrd::read(&dir.join("compare-drag.rrd")).expect("saved");
+    for run in [
+        "rk4/mu_1",
+        "rk4/mu_5",
+        "exp-leapfrog/mu_1",
+        "exp-leapfrog/mu_5",
+    ] {
+        assert!(
+            c.components.contains_key(&format!("/drift/{run}")),
+            "no drift curve for {run}"
+        );
+    }
+}
+
+#[test]
+fn a_run_ends_with_one_summary_line_that_quiet_silences() {
+    let dir = common::scratch("run-summary");
+    let out = common::discs(&dir, &["bounce", "--steps", "300"]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(
+        stdout.trim_end().lines().count(),
+        1,
+        "expected one summary line, got {stdout:?}"
+    );
+    for part in [
+        "300 steps",
+        "s simulated in",
+        "disc-steps/s",
+        "final drift",
+        "rerun bounce.rrd",
+    ] {
+        assert!(
+            stdout.contains(part),
+            "the summary lacks {part:?}: {stdout:?}"
+        );
+    }
+    let quiet = common::discs(
+        &dir,
+        &["bounce", "--steps", "300", "--quiet", "--save", "q.rrd"],
+    );
+    assert!(
+        quiet.status.success() && quiet.stdout.is_empty(),
+        "--quiet printed {:?}",
+        String::from_utf8_lossy(&quiet.stdout)
+    );
+    assert!(
+        dir.join("q.rrd").exists(),
+        "--quiet must still save the recording"
+    );
+}
+
+#[test]
+fn an_unreachable_or_missing_viewer_is_one_line_and_a_non_zero_exit() {
+    let dir = common::scratch("run-viewer");
+    // Port 1 on loopback: nothing listens there.
+    let connect = common::discs(
+        &dir,
+        &[
+            "bounce",
+            "--steps",
+            "10",
+            "--connect",
+            "rerun+http://127.0.0.1:1/proxy",
+        ],
+    );
+    let stderr = String::from_utf8_lossy(&connect.stderr);
+    assert_eq!(
+        connect.status.code(),
+        Some(1),
+        "--connect to nothing: {stderr}"
+    );
+    assert_eq!(
+        stderr.trim_end().lines().count(),
+        1,
+        "--connect: one line expected, got {stderr:?}"
+    );
+    assert!(
+        stderr.contains("--connect") && !stderr.contains("panicked"),
+        "{stderr}"
+    );
+    // An empty PATH: no `rerun` executable can be found to spawn.
+    let spawn = std::process::Command::new(env!("CARGO_BIN_EXE_discs"))
+        .args(["bounce", "--steps", "10", "--spawn"])
+        .current_dir(&dir)
+        .env("PATH", dir.join("no-such-folder"))
+        .output()
+        .expect("run discs");
+    let stderr = String::from_utf8_lossy(&spawn.stderr);
+    assert_eq!(
+        spawn.status.code(),
+        Some(1),
+        "--spawn without a viewer: {stderr}"
+    );
+    assert_eq!(
+        stderr.trim_end().lines().count(),
+        1,
+        "--spawn: one line expected, got {stderr:?}"
+    );
+    assert!(
+        stderr.contains("pip install rerun-sdk"),
+        "--spawn should say how to install a viewer: {stderr}"
+    );
+    assert!(
+        common::files_in(&dir).is_empty(),
+        "no recording should be written: {:?}",
+        common::files_in(&dir)
+    );
+}
