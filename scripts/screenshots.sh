@@ -15,7 +15,11 @@ cargo build --release --quiet
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 for scene in $(target/release/discs list | cut -d' ' -f1); do
-  target/release/discs "$scene" --open-at-end --save "$work/$scene.rrd" >/dev/null
+  target/release/discs "$scene" --open-at-end --quiet --save "$work/$scene.rrd" 2>/dev/null
   "$viewer" "$work/$scene.rrd" --headless --window-size 1280x720 --screenshot-to "docs/$scene.png" >/dev/null 2>&1
   echo "docs/$scene.png"
 done
+# The integrator comparison, the natural view of energy drift.
+target/release/discs compare orbit --open-at-end --quiet --save "$work/compare-orbit.rrd" 2>/dev/null
+"$viewer" "$work/compare-orbit.rrd" --headless --window-size 1280x720 --screenshot-to docs/compare-orbit.png >/dev/null 2>&1
+echo docs/compare-orbit.png
