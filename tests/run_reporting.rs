@@ -2,7 +2,8 @@
 //! of one scene in one recording, each under its own entity path with its own drift curve;
 //! every run ends with one summary line (steps, simulated time, wall time, disc-steps per
 //! second, final drift, output path) that `--quiet` silences; and a viewer that cannot be
-//! started or reached is reported in one line with a non-zero exit, never a panic.
+//! started or reached is reported in one line with a non-zero exit, never a panic. `compare`
+//! works for every scene, and every example runs and writes a readable recording.
 
 mod common;
 
@@ -175,4 +176,68 @@ fn an_unreachable_or_missing_viewer_is_one_line_and_a_non_zero_exit() {
         "no recording should be written: {:?}",
         common::files_in(&dir)
     );
+}
+
+#[test]
+fn compare_works_for_every_scene() {
+    let dir = common::scratch("run-compare-all");
+    for entry in discs::scenes::SCENES {
+        let out = common::discs(
+            &dir,
+            &[
+                "compare",
+                entry.name,
+                "--integrators",
+                "verlet,rk4",
+                "--steps",
+                "20",
+                "--quiet",
+            ],
+        );
+        assert!(
+            out.status.success(),
+            "compare {}: {}",
+            entry.name,
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let c = rrd::read(&dir.join(format!("compare-{}.rrd", entry.name))).expect("saved");
+        assert!(
+            c.components.keys().any(|k| k.starts_with("/world/rk4")),
+            "compare {}: no rk4 run",
+            entry.name
+        );
+    }
+}
+
+#[test]
+fn every_example_runs_and_writes_its_recording() {
+    // `cargo test` builds the examples next to the binary.
+    let examples = std::path::Path::new(env!("CARGO_BIN_EXE_discs"))
+        .parent()
+        .expect("target folder")
+        .join("examples");
+    let dir = common::scratch("run-examples");
+    let names = [
+        "quickstart",
+        "taylor_series",
+        "bouncing_ball",
+        "task1_bounce",
+        "task2_random_discs",
+        "task3_drag",
+        "task4_collisions",
+        "task5_orbit",
+    ];
+    for name in names {
+        let out = std::process::Command::new(examples.join(name))
+            .current_dir(&dir)
+            .output()
+            .unwrap_or_else(|e| panic!("run example {name}: {e}"));
+        assert!(
+            out.status.success(),
+            "example {name} failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        rrd::read(&dir.join(format!("{name}.rrd")))
+            .unwrap_or_else(|e| panic!("example {name}: {e:#}"));
+    }
 }
