@@ -89,6 +89,9 @@ pub struct RunArgs {
     /// Log one frame in K steps, ≥ 1 [default: one frame per 10 ms of simulated time]
     #[arg(long, value_name = "K", allow_negative_numbers = true, value_parser = whole(1, u64::MAX))]
     pub log_every: Option<u64>,
+    /// Keep recording when the energy runs away, to show an explosion on purpose (a non-finite state still stops the run)
+    #[arg(long)]
+    pub allow_blowup: bool,
     /// Print no progress bar and no summary (warnings and errors still go to stderr)
     #[arg(long)]
     pub quiet: bool,
@@ -396,6 +399,7 @@ impl RunArgs {
             p.area_fraction = self.area_fraction;
         }
         p.collide |= self.collide;
+        p.allow_blowup |= self.allow_blowup;
         set(&mut p.mass_kg, self.mass);
         set(&mut p.speed_m_s, self.speed);
         set(&mut p.central_strength_m3_s2, self.central_strength);

@@ -19,6 +19,7 @@ pub mod collide;
 pub mod error;
 pub mod forces;
 pub mod integrators;
+pub mod interrupt;
 pub mod lab;
 pub mod record;
 pub mod rrd;

@@ -22,6 +22,7 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 fn main() -> ExitCode {
+    discs::interrupt::install();
     let failure = match cli::parse(std::env::args_os()) {
         Ok(action) => match run(action) {
             Ok(()) => return ExitCode::SUCCESS,
@@ -37,7 +38,7 @@ fn main() -> ExitCode {
         }
         Failure::Run(e) => {
             eprintln!("error: {e:#}");
-            ExitCode::FAILURE
+            run_exit_code(&e)
         }
     }
 }
@@ -48,6 +49,14 @@ enum Failure {
     Input(InputError),
     /// The run started and then failed: exit code 1.
     Run(anyhow::Error),
+}
+
+/// The exit code of a failed run: 128 + signal when interrupted, else 1.
+fn run_exit_code(e: &anyhow::Error) -> ExitCode {
+    match e.downcast_ref::<discs::interrupt::Interrupted>() {
+        Some(i) => ExitCode::from(i.exit_code()),
+        None => ExitCode::FAILURE,
+    }
 }
 
 impl From<InputError> for Failure {
@@ -158,6 +167,9 @@ impl Progress {
 }
 
 impl Observer for Progress {
+    fn stop_signal(&mut self) -> Option<i32> {
+        discs::interrupt::received()
+    }
     fn begin_run(&mut self, _run: &str, world: &discs::world::World) -> anyhow::Result<()> {
         if world.step == 0 && self.bar.position() > 0 {
             self.runs_done += 1;
@@ -204,7 +216,15 @@ fn run_scene(
     drop(recorder);
     let wall_s = started.elapsed().as_secs_f64();
     let saved = pending.map(PendingFile::commit).transpose()?;
-    let summaries = result?;
+    let summaries = match (result, &saved) {
+        (Err(e), Some(path)) => {
+            return Err(e.context(format!(
+                "{} keeps every frame recorded before",
+                path.display()
+            )));
+        }
+        (result, _) => result?,
+    };
     if quiet {
         return Ok(());
     }

@@ -38,6 +38,12 @@ pub trait Observer {
     fn frame(&mut self, _frame: &Frame<'_>) -> anyhow::Result<()> {
         Ok(())
     }
+
+    /// Asked before every step; `Some(signal)` stops the run there with
+    /// [`crate::interrupt::Interrupted`]. Default: never stop.
+    fn stop_signal(&mut self) -> Option<i32> {
+        None
+    }
 }
 
 /// The no-op observer.
@@ -52,6 +58,9 @@ impl<A: Observer, B: Observer> Observer for (A, B) {
     fn frame(&mut self, frame: &Frame<'_>) -> anyhow::Result<()> {
         self.0.frame(frame)?;
         self.1.frame(frame)
+    }
+    fn stop_signal(&mut self) -> Option<i32> {
+        self.0.stop_signal().or_else(|| self.1.stop_signal())
     }
 }
 
@@ -106,18 +115,23 @@ pub fn simulate(
     observer.begin_run(run, world)?;
     observer.frame(&frame(run, world, initial_energy, &initial_energy))?;
     for step in 1..=schedule.steps {
+        if let Some(signal) = observer.stop_signal() {
+            let done = step - 1;
+            return Err(crate::interrupt::Interrupted { signal, step: done }.into());
+        }
         world.step()?;
         summary.steps = step;
         if step % log_every == 0 || step == schedule.steps {
             let f = frame(run, world, world.energy(), &initial_energy);
             let moved = (f.energy.total_j() - initial_energy.total_j()).abs() / scale_j;
-            if scale_j > 0.0 && moved > RUNAWAY_FACTOR {
+            if !world.allow_blowup && scale_j > 0.0 && moved > RUNAWAY_FACTOR {
                 return Err(BlowUp {
                     step,
                     disc: world.most_energetic_disc(),
                     integrator: world.integrator,
                     dt_s: world.dt_s,
                     kind: BlowUpKind::Runaway(moved),
+                    suggested_dt_s: crate::stability::stable_dt_s(world),
                 }
                 .into());
             }

@@ -97,6 +97,25 @@ impl Stiffness {
     }
 }
 
+/// A dt that is stable for this world: half of the integrator's tightest limit for the
+/// scene's drag and orbits, or a tenth of the current dt when no limit applies.
+#[must_use]
+pub fn stable_dt_s(world: &World) -> f64 {
+    let stiff = Stiffness::of(world);
+    let mut dt_s = f64::INFINITY;
+    if let (Some(tau_s), Limit::Below(z)) = (stiff.tau_s, drag_limit(world.integrator)) {
+        dt_s = dt_s.min(0.5 * z * tau_s);
+    }
+    if let (Some(omega), Limit::Below(z)) = (stiff.omega_rad_s, orbit_limit(world.integrator)) {
+        dt_s = dt_s.min(0.5 * z / omega);
+    }
+    if dt_s.is_finite() && dt_s < world.dt_s {
+        dt_s
+    } else {
+        0.1 * world.dt_s
+    }
+}
+
 /// A warning for a dt past the integrator's limit in this world, with a dt that would be
 /// stable; `None` when dt is inside every limit.
 #[must_use]

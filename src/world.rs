@@ -143,6 +143,8 @@ pub struct BlowUp {
     pub dt_s: f64,
     /// What was seen.
     pub kind: BlowUpKind,
+    /// A dt that would be stable for the scene ([`crate::stability::stable_dt_s`]).
+    pub suggested_dt_s: f64,
 }
 
 /// How a run blew up.
@@ -170,8 +172,8 @@ impl fmt::Display for BlowUp {
         };
         write!(
             f,
-            "{what} at step {} (disc {}, integrator {}, dt {} s); try a smaller --dt",
-            self.step, self.disc, self.integrator, self.dt_s
+            "{what} at step {} (disc {}, integrator {}, dt {} s); try --dt {:.2e}, or --allow-blowup to record it anyway",
+            self.step, self.disc, self.integrator, self.dt_s, self.suggested_dt_s
         )
     }
 }
@@ -197,6 +199,9 @@ pub struct World {
     pub impact_loss_j: f64,
     /// Force evaluations so far, summed over discs: the cost measure of `discs accuracy`.
     pub force_evaluations: u64,
+    /// Keep running when the energy runs away (`--allow-blowup`), to record an explosion on
+    /// purpose. A non-finite state still stops the run: NaN cannot be drawn. Default false.
+    pub allow_blowup: bool,
     /// Disc–disc collisions, when the scene has them (`None`: no grid, no pair tests).
     pub collisions: Option<Collisions>,
     /// Time spent per phase so far.
@@ -323,6 +328,7 @@ impl ChunkContext<'_> {
                 integrator: self.integrator,
                 dt_s: self.dt_s,
                 kind: BlowUpKind::NonFinite,
+                suggested_dt_s: self.dt_s,
             };
             if !(end.pos_m.is_finite() && end.vel_m_s.is_finite()) {
                 return Err(blow_up());
@@ -400,6 +406,7 @@ impl World {
             walls,
             integrator,
             force_evaluations: 0,
+            allow_blowup: false,
             collisions: None,
             timings: PhaseTimes::default(),
             start_m: Vec::new(),
@@ -455,14 +462,16 @@ impl World {
             self.start_m.clear();
             self.start_m.extend_from_slice(&self.discs.pos_m);
         }
-        let (loss_j, evaluations) = self.integrate().map_err(|mut e| {
+        let integrated = self.integrate();
+        let (loss_j, evaluations) = integrated.map_err(|mut e| {
             e.disc = self.discs.id[e.disc] as usize;
+            e.suggested_dt_s = crate::stability::stable_dt_s(self);
             e
         })?;
         self.impact_loss_j += loss_j;
         self.force_evaluations += evaluations;
-        let integrated = Instant::now();
-        self.timings.integrate += integrated - started;
+        let integrated_at = Instant::now();
+        self.timings.integrate += integrated_at - started;
         if let Some(c) = &mut self.collisions {
             let (w, h) = (self.walls.width_m, self.walls.height_m);
             self.impact_loss_j += c.resolve(&self.start_m, &mut self.discs, w, h, self.dt_s);
@@ -474,7 +483,7 @@ impl World {
                 let carry: Vec<Carry> = order.iter().map(|&i| self.carry[i as usize]).collect();
                 self.carry = carry;
             }
-            self.timings.collide += integrated.elapsed();
+            self.timings.collide += integrated_at.elapsed();
         }
         Ok(())
     }

@@ -205,6 +205,7 @@ impl SceneEntry {
                 let discs = (self.discs)(&params, Lane { index, count })?;
                 let forces = forces(&params, viscosity_pa_s);
                 let mut world = World::new(discs, forces, walls, params.integrator, params.dt_s);
+                world.allow_blowup = params.allow_blowup;
                 if params.collide {
                     world.collisions = Some(Collisions::new(params.restitution));
                 }

@@ -74,6 +74,8 @@ pub struct SceneParams {
     /// `radius_m`; in (0, 0.45], the densest a jittered lattice can place. Default 0.15 for
     /// `gas` and 0.25 for `collisions`, unset elsewhere.
     pub area_fraction: Option<f64>,
+    /// Record a runaway instead of stopping at it (`--allow-blowup`). Default false.
+    pub allow_blowup: bool,
     /// Log one frame in this many steps, ≥ 1. `None` (the default) logs one frame per 10 ms of
     /// simulated time: max(1, round(0.01 s / dt)).
     pub log_every: Option<u64>,
@@ -100,6 +102,7 @@ impl Default for SceneParams {
             walls: WallModel::Exact,
             collide: false,
             area_fraction: None,
+            allow_blowup: false,
             log_every: None,
         }
     }

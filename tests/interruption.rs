@@ -1,0 +1,86 @@
+//! Interruption: SIGINT or SIGTERM during a run stops it at a step boundary. The recording is
+//! closed properly (the stream is dropped, so the file has its footer) and moved into place,
+//! holding every frame logged before the signal, and the exit code is 130 for SIGINT and 143
+//! for SIGTERM. Exiting without dropping the stream was seen to keep 1 KB of 31 KB logged.
+
+mod common;
+
+use std::time::{Duration, Instant};
+
+/// Steps per logged frame in the runs below.
+const LOG_EVERY: u64 = 10;
+
+fn interrupt(signal: i32, expected_code: i32) {
+    let dir = common::scratch(&format!("interrupt-{signal}"));
+    let every = LOG_EVERY.to_string();
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_discs"))
+        .args([
+            "gas",
+            "--n",
+            "2000",
+            "--duration",
+            "100000",
+            "--log-every",
+            &every,
+            "--save",
+            "run.rrd",
+        ])
+        .current_dir(&dir)
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("start discs");
+    // Wait until the run is under way (the temporary recording is growing).
+    let started = Instant::now();
+    let growing = || {
+        common::files_in(&dir).iter().any(|f| {
+            f.ends_with(".partial")
+                && std::fs::metadata(dir.join(f)).map_or(0, |m| m.len()) > 100_000
+        })
+    };
+    while !growing() {
+        assert!(
+            started.elapsed() < Duration::from_secs(60),
+            "the run never started recording"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    // SAFETY: sending a signal to our own child process.
+    let sent = unsafe { libc::kill(child.id() as i32, signal) };
+    assert_eq!(sent, 0, "could not signal the child");
+    let out = child.wait_with_output().expect("wait for discs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(
+        out.status.code(),
+        Some(expected_code),
+        "signal {signal}: {stderr}"
+    );
+    let step: u64 = stderr
+        .split("after step ")
+        .nth(1)
+        .and_then(|rest| rest.split(|c: char| !c.is_ascii_digit()).next())
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("the error should name the last step: {stderr:?}"));
+    assert_eq!(
+        common::files_in(&dir),
+        ["run.rrd"],
+        "the recording must be moved into place"
+    );
+    let c =
+        discs::rrd::read(&dir.join("run.rrd")).expect("an interrupted recording is still readable");
+    let rows = c.rows.get("/world/verlet/discs").copied().unwrap_or(0) as u64;
+    assert_eq!(
+        rows,
+        step / LOG_EVERY + 1,
+        "signal {signal}: {rows} frames recorded for {step} steps"
+    );
+}
+
+#[test]
+fn sigint_stops_at_a_step_keeps_every_frame_and_exits_130() {
+    interrupt(libc::SIGINT, 130);
+}
+
+#[test]
+fn sigterm_stops_at_a_step_keeps_every_frame_and_exits_143() {
+    interrupt(libc::SIGTERM, 143);
+}
