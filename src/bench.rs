@@ -138,6 +138,27 @@ pub fn logging_cost(n: usize, steps: u64, folder: &Path) -> anyhow::Result<(f64,
     Ok((logged_s / quiet_s, bytes / (n as f64 * frames)))
 }
 
+/// Long runs: `bounce` for `steps` steps, logged every `log_every` steps to an `.rrd` in
+/// `folder`. Returns (wall seconds, file bytes, peak resident MiB after the run). Run sizes in
+/// ascending order: the peak (VmHWM) only ever grows, so equal values mean flat memory.
+///
+/// # Errors
+/// When the file cannot be written or the run fails.
+pub fn long_run(steps: u64, log_every: u64, folder: &Path) -> anyhow::Result<(f64, u64, f64)> {
+    let entry = scenes::find("bounce").expect("bounce is in the scene table");
+    let mut p = (entry.defaults)();
+    p.duration_s = steps as f64 * p.dt_s;
+    p.log_every = Some(log_every);
+    let mut scene = entry.build(p)?;
+    let path = folder.join(format!("bench-long-{steps}.rrd"));
+    let started = Instant::now();
+    record::save_scene(&mut scene, &path)?;
+    let wall_s = started.elapsed().as_secs_f64();
+    let bytes = std::fs::metadata(&path)?.len();
+    let _ = std::fs::remove_file(&path);
+    Ok((wall_s, bytes, peak_mib()))
+}
+
 /// The benchmark table, Markdown.
 #[must_use]
 pub fn table(rows: &[Row]) -> String {

@@ -124,6 +124,8 @@ pub enum Action {
     Inspect(PathBuf),
     /// Run the benchmark at these sizes.
     Bench(Vec<usize>),
+    /// Run the long-run memory benchmark.
+    BenchLongRuns,
     /// Run the accuracy lab for these integrators, writing into this folder.
     Accuracy {
         /// The output folder, checked to exist.
@@ -188,7 +190,8 @@ pub fn command() -> Command {
                     clap::arg!(--sizes <LIST> "comma-separated disc counts [default: 1000,10000,100000,1000000]")
                         .value_delimiter(',')
                         .value_parser(whole(1, MAX_DISCS as u64)),
-                ),
+                )
+                .arg(clap::arg!(--"long-runs" "instead: peak memory of 10^5, 10^6 and 10^7 logged steps of bounce")),
         )
         .subcommand(
             Command::new("inspect")
@@ -269,6 +272,7 @@ pub fn parse(args: impl IntoIterator<Item = std::ffi::OsString>) -> Result<Actio
             };
             Ok(Action::Accuracy { out, integrators })
         }
+        "bench" if sub.get_flag("long-runs") => Ok(Action::BenchLongRuns),
         "bench" => Ok(Action::Bench(match sub.get_many::<u64>("sizes") {
             None => vec![1_000, 10_000, 100_000, 1_000_000],
             Some(sizes) => sizes.map(|&n| n as usize).collect(),

@@ -107,6 +107,7 @@ fn run(action: Action) -> Result<(), Failure> {
         }
         Action::Inspect(path) => Ok(inspect(&path)?),
         Action::Bench(sizes) => Ok(bench(&sizes)?),
+        Action::BenchLongRuns => Ok(bench_long_runs()?),
         Action::Accuracy { out, integrators } => {
             // Check the folder can be written before the lab's minute of work.
             let rrd = PendingFile::prepare(&out.join("accuracy.rrd"))?;
@@ -317,6 +318,21 @@ fn bench(sizes: &[usize]) -> anyhow::Result<()> {
     let n = 100_000.min(*sizes.iter().max().unwrap_or(&100_000));
     let (slowdown, bytes) = bench::logging_cost(n, 200, &std::env::temp_dir())?;
     say!("logging gas at N = {n} every 10 steps: {slowdown:.2}× the unlogged time, {bytes:.1} bytes of .rrd per disc per logged frame");
+    Ok(())
+}
+
+fn bench_long_runs() -> anyhow::Result<()> {
+    let log_every = 100;
+    say!("| steps | logged frames | wall time (s) | .rrd size (MB) | peak memory after the run (MiB) |\n|---|---|---|---|---|");
+    for steps in [100_000, 1_000_000, 10_000_000] {
+        let (wall_s, bytes, peak) =
+            discs::bench::long_run(steps, log_every, &std::env::temp_dir())?;
+        say!(
+            "| {steps} | {} | {wall_s:.1} | {:.1} | {peak:.0} |",
+            steps / log_every + 1,
+            bytes as f64 / 1e6
+        );
+    }
     Ok(())
 }
 
