@@ -13,7 +13,7 @@ const LOG_EVERY: u64 = 10;
 fn interrupt(signal: i32, expected_code: i32) {
     let dir = common::scratch(&format!("interrupt-{signal}"));
     let every = LOG_EVERY.to_string();
-    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_discs"))
+    let child = std::process::Command::new(env!("CARGO_BIN_EXE_discs"))
         .args([
             "gas",
             "--n",
