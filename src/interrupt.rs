@@ -1,7 +1,7 @@
 //! SIGINT and SIGTERM: remembered, so the run can stop at a step boundary and keep its file.
 //!
 //! The handler only stores the signal number in an atomic, which is async-signal-safe; the
-//! simulation loop polls it between steps (see [`crate::simulate::Observer::keep_going`]).
+//! simulation loop polls it between steps (see [`crate::simulate::Observer::stop_signal`]).
 
 use std::sync::atomic::{AtomicI32, Ordering};
 

@@ -12,7 +12,7 @@
 //! - [`record`]: the Rerun observer and the output file handling;
 //! - [`rrd`]: reading a recording back;
 //! - [`lab`]: the accuracy lab behind `discs accuracy`;
-//! - [`bench`]: the speed and memory benchmark behind `discs bench`.
+//! - [`mod@bench`]: the speed and memory benchmark behind `discs bench`.
 
 pub mod bench;
 pub mod collide;

@@ -57,6 +57,25 @@ impl Scene {
         }
     }
 
+    /// One line per run: its label, discs, steps and final energy drift.
+    #[must_use]
+    pub fn report(&self, summaries: &[RunSummary]) -> String {
+        self.runs
+            .iter()
+            .zip(summaries)
+            .map(|(run, s)| {
+                format!(
+                    "{}: {} discs, {} steps, energy drift {:+.2e}",
+                    run.label,
+                    run.world.discs.len(),
+                    s.steps,
+                    s.final_drift
+                )
+            })
+            .collect::<Vec<_>>()
+            .join("\n")
+    }
+
     /// Run every run in turn through [`simulate`].
     ///
     /// # Errors

@@ -70,7 +70,7 @@ pub struct SceneParams {
     /// Default true for `gas` and `collisions`, false elsewhere; `--collide` turns it on.
     pub collide: bool,
     /// When set, random scenes choose the largest radius R so that the discs cover this
-    /// fraction of the box (radii uniform in [R/2, R], so E[r²] = 7R²/12), overriding
+    /// fraction of the box (radii uniform in [R/2, R], so `E[r²] = 7R²/12`), overriding
     /// `radius_m`; in (0, 0.45], the densest a jittered lattice can place. Default 0.15 for
     /// `gas` and 0.25 for `collisions`, unset elsewhere.
     pub area_fraction: Option<f64>,
