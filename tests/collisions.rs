@@ -41,6 +41,11 @@ fn two_discs(m: [f64; 2], r: [f64; 2], pos: [DVec2; 2], vel: [DVec2; 2], e: f64)
             [255, 255, 255],
         );
     }
+    colliding(discs, e)
+}
+
+/// Force-free discs colliding with restitution `e` in a 100 m box, with Verlet at dt = 1 ms.
+fn colliding(discs: Discs, e: f64) -> World {
     let walls = Walls {
         width_m: 100.0,
         height_m: 100.0,
@@ -132,14 +137,7 @@ fn newtons_cradle_passes_the_motion_down_the_line() {
             [255, 255, 255],
         );
     }
-    let walls = Walls {
-        width_m: 100.0,
-        height_m: 100.0,
-        restitution: 1.0,
-        model: WallModel::Exact,
-    };
-    let mut w = World::new(discs, ForceSet::default(), walls, Integrator::Verlet, 1e-3);
-    w.collisions = Some(Collisions::new(1.0));
+    let mut w = colliding(discs, 1.0);
     simulate(
         "cradle",
         &mut w,
