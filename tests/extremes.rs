@@ -9,8 +9,8 @@
 //! - Extreme mass ratios: gravity gives every mass the same motion, so discs of 1e-9 and 1e9 kg
 //!   must fall identically; under drag each must reach its own terminal velocity.
 //! - Zero gravity and zero drag: a force-free scene conserves energy exactly.
-//! - A blow-up is detected and reported with its disc, step and integrator, and no
-//!   non-finite or runaway frame reaches the recording.
+//! - A blow-up is detected and reported with its disc, step and integrator and a stable dt
+//!   to try, and no non-finite or runaway frame reaches the recording.
 
 mod common;
 
@@ -243,6 +243,10 @@ fn a_blow_up_is_reported_and_never_recorded() {
                 && message.contains(integrator.name())
                 && message.contains("disc"),
             "{integrator}: the message must name step, disc and integrator: {message}"
+        );
+        assert!(
+            message.contains("try --dt") && blow_up.suggested_dt_s < blow_up.dt_s,
+            "{integrator}: the error should suggest a smaller, stable dt: {message}"
         );
         assert!(
             matches!(blow_up.kind, BlowUpKind::Runaway(_) | BlowUpKind::NonFinite),
