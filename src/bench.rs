@@ -1,7 +1,7 @@
 //! `discs bench`: the speed and memory of the `gas` scene at growing N, with logging off,
 //! and the cost of logging. A benchmark, not a test: it measures and reports.
 
-use crate::record::{self, Playback, Recorder, Sink};
+use crate::record;
 use crate::scenes::{self, Scene};
 use crate::world::World;
 use std::fmt::Write as _;
@@ -127,10 +127,7 @@ pub fn logging_cost(n: usize, steps: u64, folder: &Path) -> anyhow::Result<(f64,
     let quiet_s = started.elapsed().as_secs_f64();
     let path = folder.join(format!("bench-gas-{n}.rrd"));
     let started = Instant::now();
-    let rec = record::open_stream(&Sink::Save(path.clone()), None, Playback::FromStart)?;
-    let mut recorder = Recorder::new(rec, &logged)?;
-    logged.simulate(&mut recorder)?;
-    drop(recorder);
+    record::save_scene(&mut logged, &path)?;
     let logged_s = started.elapsed().as_secs_f64();
     let bytes = std::fs::metadata(&path)?.len() as f64;
     let _ = std::fs::remove_file(&path);
