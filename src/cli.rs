@@ -261,15 +261,7 @@ pub fn parse(args: impl IntoIterator<Item = std::ffi::OsString>) -> Result<Actio
                     format!("folder '{}' does not exist", out.display()),
                 )));
             }
-            let integrators = match sub.get_many::<String>("integrators") {
-                None => Integrator::ALL.to_vec(),
-                Some(names) => names
-                    .map(|n| {
-                        n.parse::<Integrator>()
-                            .map_err(|e| CliError::Input(InputError::new("--integrators", e)))
-                    })
-                    .collect::<Result<_, _>>()?,
-            };
+            let integrators = integrator_list(sub, &Integrator::ALL)?;
             Ok(Action::Accuracy { out, integrators })
         }
         "bench" if sub.get_flag("long-runs") => Ok(Action::BenchLongRuns),
@@ -295,15 +287,7 @@ pub fn parse(args: impl IntoIterator<Item = std::ffi::OsString>) -> Result<Actio
                     "compare takes a list: --integrators euler,rk4,…",
                 )));
             }
-            let integrators: Vec<Integrator> = match sub.get_many::<String>("integrators") {
-                None => Integrator::LECTURE.to_vec(),
-                Some(names) => names
-                    .map(|n| {
-                        n.parse::<Integrator>()
-                            .map_err(|e| CliError::Input(InputError::new("--integrators", e)))
-                    })
-                    .collect::<Result<_, _>>()?,
-            };
+            let integrators = integrator_list(sub, &Integrator::LECTURE)?;
             let params = args.params(entry).map_err(CliError::Input)?;
             let scene = scenes::compare(entry, &params, &integrators).map_err(CliError::Input)?;
             Ok(args.run_action(scene, format!("compare-{}", entry.name)))
@@ -412,6 +396,22 @@ impl RunArgs {
             p.log_every = self.log_every;
         }
         Ok(p)
+    }
+}
+
+/// The `--integrators` list of a subcommand, or `default` when it is absent.
+fn integrator_list(
+    sub: &clap::ArgMatches,
+    default: &[Integrator],
+) -> Result<Vec<Integrator>, CliError> {
+    match sub.get_many::<String>("integrators") {
+        None => Ok(default.to_vec()),
+        Some(names) => names
+            .map(|n| {
+                n.parse::<Integrator>()
+                    .map_err(|e| CliError::Input(InputError::new("--integrators", e)))
+            })
+            .collect(),
     }
 }
 
