@@ -116,28 +116,27 @@ pub fn stable_dt_s(world: &World) -> f64 {
     }
 }
 
-/// A warning for a dt past the integrator's limit in this world, with a dt that would be
-/// stable; `None` when dt is inside every limit.
+/// A warning for a dt past the integrator's limit in this world, suggesting
+/// [`stable_dt_s`]; `None` when dt is inside every limit.
 #[must_use]
 pub fn warning(world: &World) -> Option<String> {
     let (integrator, dt_s) = (world.integrator, world.dt_s);
     let stiff = Stiffness::of(world);
+    let suggested_s = stable_dt_s(world);
     let mut problems = Vec::new();
     if let (Some(tau_s), Limit::Below(limit)) = (stiff.tau_s, drag_limit(integrator)) {
         if dt_s > limit * tau_s {
             problems.push(format!(
-                "dt = {dt_s} s exceeds {integrator}'s drag stability limit {limit:.3}·τ = {:.3e} s (τ = m/(6πμR) = {tau_s:.3e} s); use --dt {:.2e} or --integrator exp-leapfrog (exact for drag at any dt)",
-                limit * tau_s,
-                0.5 * limit * tau_s
+                "dt = {dt_s} s exceeds {integrator}'s drag stability limit {limit:.3}·τ = {:.3e} s (τ = m/(6πμR) = {tau_s:.3e} s); use --dt {suggested_s:.2e} or --integrator exp-leapfrog (exact for drag at any dt)",
+                limit * tau_s
             ));
         }
     }
     if let Some(omega) = stiff.omega_rad_s {
         match orbit_limit(integrator) {
             Limit::Below(limit) if omega * dt_s > limit => problems.push(format!(
-                "ω·dt = {:.3} exceeds {integrator}'s orbit stability limit {limit:.3} (ω = √(k/ε³) = {omega:.3e} rad/s); use --dt {:.2e}",
-                omega * dt_s,
-                0.5 * limit / omega
+                "ω·dt = {:.3} exceeds {integrator}'s orbit stability limit {limit:.3} (ω = √(k/ε³) = {omega:.3e} rad/s); use --dt {suggested_s:.2e}",
+                omega * dt_s
             )),
             Limit::Never => problems.push(format!(
                 "{integrator} is unstable on orbits at any dt: expect the energy to grow; verlet, yoshida4 or rk4 stay bounded"
