@@ -3,6 +3,7 @@
 
 use crate::record;
 use crate::scenes::{self, Scene};
+use crate::simulate::{Frame, Observer};
 use crate::world::World;
 use std::fmt::Write as _;
 use std::path::Path;
@@ -62,12 +63,7 @@ fn state_bits(w: &World) -> Vec<u64> {
 /// The peak resident memory of this process in MiB, from /proc (0 where unavailable).
 #[must_use]
 pub fn peak_mib() -> f64 {
-    let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
-    status
-        .lines()
-        .find_map(|l| l.strip_prefix("VmHWM:"))
-        .and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<f64>().ok())
-        .map_or(0.0, |kb| kb / 1024.0)
+    proc_status_mib("VmHWM:")
 }
 
 /// Measure one size.
@@ -135,25 +131,105 @@ pub fn logging_cost(n: usize, steps: u64, folder: &Path) -> anyhow::Result<(f64,
     Ok((logged_s / quiet_s, bytes / (n as f64 * frames)))
 }
 
-/// Long runs: `bounce` for `steps` steps, logged every `log_every` steps to an `.rrd` in
-/// `folder`. Returns (wall seconds, file bytes, peak resident MiB after the run). Run sizes in
-/// ascending order: the peak (VmHWM) only ever grows, so equal values mean flat memory.
+/// The resident memory of this process now, in MiB, from /proc (0 where unavailable).
+#[must_use]
+pub fn resident_mib() -> f64 {
+    proc_status_mib("VmRSS:")
+}
+
+fn proc_status_mib(field: &str) -> f64 {
+    let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
+    status
+        .lines()
+        .find_map(|l| l.strip_prefix(field))
+        .and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<f64>().ok())
+        .map_or(0.0, |kb| kb / 1024.0)
+}
+
+/// One checkpoint of a long recorded run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MemorySample {
+    /// Steps done.
+    pub step: u64,
+    /// Wall time since the run started, in seconds.
+    pub wall_s: f64,
+    /// Resident memory at this step, in MiB (VmRSS).
+    pub resident_mib: f64,
+    /// The highest resident memory so far, in MiB (VmHWM).
+    pub peak_mib: f64,
+}
+
+/// Samples the process's memory at chosen steps of a run.
+struct MemoryProbe {
+    at_steps: Vec<u64>,
+    started: Instant,
+    samples: Vec<MemorySample>,
+}
+
+impl Observer for MemoryProbe {
+    fn frame(&mut self, f: &Frame<'_>) -> anyhow::Result<()> {
+        if self.at_steps.contains(&f.world.step) {
+            self.samples.push(MemorySample {
+                step: f.world.step,
+                wall_s: self.started.elapsed().as_secs_f64(),
+                resident_mib: resident_mib(),
+                peak_mib: peak_mib(),
+            });
+        }
+        Ok(())
+    }
+}
+
+/// One long recorded run: `bounce` for the largest of `at_steps` steps, logged every
+/// `log_every` steps to an `.rrd` in `folder`, with the process's memory sampled when the run
+/// reaches each of `at_steps` (each a multiple of `log_every`). Flat memory means the resident
+/// size at 10⁷ steps is that at 10⁵. Returns the samples and the file's size in bytes.
 ///
 /// # Errors
 /// When the file cannot be written or the run fails.
-pub fn long_run(steps: u64, log_every: u64, folder: &Path) -> anyhow::Result<(f64, u64, f64)> {
+pub fn long_run(
+    at_steps: &[u64],
+    log_every: u64,
+    folder: &Path,
+) -> anyhow::Result<(Vec<MemorySample>, u64)> {
+    let steps = at_steps.iter().copied().max().unwrap_or(0);
     let entry = scenes::find("bounce").expect("bounce is in the scene table");
     let mut p = (entry.defaults)();
     p.duration_s = steps as f64 * p.dt_s;
     p.log_every = Some(log_every);
     let mut scene = entry.build(p)?;
-    let path = folder.join(format!("bench-long-{steps}.rrd"));
-    let started = Instant::now();
-    record::save_scene(&mut scene, &path)?;
-    let wall_s = started.elapsed().as_secs_f64();
+    let path = folder.join(format!("bench-long-{}.rrd", std::process::id()));
+    let mut probe = MemoryProbe {
+        at_steps: at_steps.to_vec(),
+        started: Instant::now(),
+        samples: Vec::new(),
+    };
+    record::save_scene_watched(&mut scene, &path, &mut probe)?;
     let bytes = std::fs::metadata(&path)?.len();
     let _ = std::fs::remove_file(&path);
-    Ok((wall_s, bytes, peak_mib()))
+    Ok((probe.samples, bytes))
+}
+
+/// The peak memory of recording a large scene: `gas` at `n` discs for `steps` steps, logged
+/// every `log_every` steps to an `.rrd` in `folder`. Returns (VmHWM in MiB after the run, file
+/// bytes). VmHWM covers the whole process, so run this first or it reports an earlier peak.
+///
+/// # Errors
+/// When the file cannot be written or the run fails.
+pub fn large_scene_peak(
+    n: usize,
+    steps: u64,
+    log_every: u64,
+    folder: &Path,
+) -> anyhow::Result<(f64, u64)> {
+    let mut scene = gas(n)?;
+    scene.params.log_every = Some(log_every);
+    scene.params.duration_s = steps as f64 * scene.params.dt_s;
+    let path = folder.join(format!("bench-large-{}.rrd", std::process::id()));
+    record::save_scene(&mut scene, &path)?;
+    let bytes = std::fs::metadata(&path)?.len();
+    let _ = std::fs::remove_file(&path);
+    Ok((peak_mib(), bytes))
 }
 
 /// The benchmark table, Markdown.

@@ -209,14 +209,23 @@ fn run_scene(
     }
     let started = Instant::now();
     let progress = Progress::new(&scene);
-    let mut observers = (Recorder::new(rec, &scene)?, progress);
+    let mut recorder = Recorder::new(rec, &scene)?;
+    if pending.is_some() {
+        recorder = recorder.checking_writes();
+    }
+    let mut observers = (recorder, progress);
     let result = scene.simulate(&mut observers);
     let (recorder, progress) = observers;
     progress.bar.finish_and_clear();
     // The file sink writes its footer only when the last clone of the stream is dropped.
     drop(recorder);
     let wall_s = started.elapsed().as_secs_f64();
-    let saved = pending.map(PendingFile::commit).transpose()?;
+    let saved = match (pending.map(PendingFile::commit).transpose(), &result) {
+        (Ok(saved), _) => saved,
+        // A write failure stops the run: say where, then what became of the file.
+        (Err(e), Err(run)) => return Err(e.context(format!("{run:#}"))),
+        (Err(e), Ok(_)) => return Err(e),
+    };
     let summaries = match (result, &saved) {
         (Err(e), Some(path)) => {
             return Err(e.context(format!(
@@ -322,17 +331,36 @@ fn bench(sizes: &[usize]) -> anyhow::Result<()> {
 }
 
 fn bench_long_runs() -> anyhow::Result<()> {
+    let folder = std::env::temp_dir();
     let log_every = 100;
-    say!("| steps | logged frames | wall time (s) | .rrd size (MB) | peak memory after the run (MiB) |\n|---|---|---|---|---|");
-    for steps in [100_000, 1_000_000, 10_000_000] {
-        let (wall_s, bytes, peak) =
-            discs::bench::long_run(steps, log_every, &std::env::temp_dir())?;
+    let at = [
+        10_000, 100_000, 200_000, 500_000, 1_000_000, 2_000_000, 5_000_000, 10_000_000,
+    ];
+    let (samples, bytes) = discs::bench::long_run(&at, log_every, &folder)?;
+    say!(
+        "One `bounce` run of {} steps, logged every {log_every} steps ({:.1} MB of .rrd):\n",
+        at[at.len() - 1],
+        bytes as f64 / 1e6
+    );
+    say!("| steps so far | logged frames | wall time (s) | resident memory (MiB) | peak so far (MiB) |\n|---|---|---|---|---|");
+    for s in samples {
         say!(
-            "| {steps} | {} | {wall_s:.1} | {:.1} | {peak:.0} |",
-            steps / log_every + 1,
-            bytes as f64 / 1e6
+            "| {} | {} | {:.1} | {:.0} | {:.0} |",
+            s.step,
+            s.step / log_every + 1,
+            s.wall_s,
+            s.resident_mib,
+            s.peak_mib
         );
     }
+    // Then a 10⁶-disc scene, recorded: its peak is far above the long run's, so the
+    // process's peak after it is its own.
+    let (n, steps, every) = (1_000_000, 100, 10);
+    let (peak, bytes) = discs::bench::large_scene_peak(n, steps, every, &folder)?;
+    say!(
+        "\n`gas` at N = {n}, {steps} steps logged every {every}: peak memory {peak:.0} MiB, {:.1} MB of .rrd",
+        bytes as f64 / 1e6
+    );
     Ok(())
 }
 

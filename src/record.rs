@@ -32,10 +32,16 @@ pub const ARROW_TIME_S: f64 = 0.2;
 /// The application id recordings are filed under in the viewer.
 pub const APP_ID: &str = "discs";
 
+/// How often, in wall-clock time, a recorder saving to a file checks that the file writer is
+/// still writing (see [`Recorder::checking_writes`]).
+pub const WRITE_CHECK_EVERY: std::time::Duration = std::time::Duration::from_secs(1);
+
 /// Logs a scene's frames to a [`RecordingStream`].
 pub struct Recorder {
     rec: RecordingStream,
     height_m: f64,
+    /// When the file writer was last checked; `None` when writes are not checked.
+    write_checked: Option<std::time::Instant>,
 }
 
 impl Recorder {
@@ -48,6 +54,7 @@ impl Recorder {
         let recorder = Recorder {
             rec,
             height_m: p.height_m,
+            write_checked: None,
         };
         if !recorder.rec.is_enabled() {
             return Ok(recorder);
@@ -64,6 +71,30 @@ impl Recorder {
             &rerun::TextDocument::from_markdown(parameters_markdown(scene)),
         )?;
         Ok(recorder)
+    }
+
+    /// Check, every [`WRITE_CHECK_EVERY`] of wall time, that the stream's file writer is still
+    /// alive, so a run whose disk fills up stops with an error within about a second instead
+    /// of computing frames that can no longer be saved. Rerun's file writer stops at its first
+    /// write error and only logs it; a flush then fails. For file sinks only: a live viewer
+    /// that is closed would fail the check too.
+    #[must_use]
+    pub fn checking_writes(mut self) -> Self {
+        self.write_checked = Some(std::time::Instant::now());
+        self
+    }
+
+    fn check_writes(&mut self, step: u64) -> anyhow::Result<()> {
+        let Some(checked) = self.write_checked else {
+            return Ok(());
+        };
+        if checked.elapsed() < WRITE_CHECK_EVERY {
+            return Ok(());
+        }
+        self.write_checked = Some(std::time::Instant::now());
+        self.rec
+            .flush_blocking()
+            .map_err(|e| anyhow::anyhow!("the file writer stopped by step {step} ({e})"))
     }
 
     fn series(&self, path: String, name: String) -> anyhow::Result<()> {
@@ -144,6 +175,7 @@ impl Observer for Recorder {
             return Ok(());
         }
         let (run, world) = (f.run, f.world);
+        self.check_writes(world.step)?;
         self.rec.set_time_sequence("step", world.step as i64);
         self.rec.set_duration_secs("sim_time", world.time_s());
         let d = &world.discs;
@@ -365,8 +397,18 @@ impl PendingFile {
     /// dropped: the file sink writes its footer on drop.
     ///
     /// # Errors
-    /// When the rename fails (the temporary file is then left for inspection).
+    /// When the recording is incomplete, because the disk filled up or a write failed: the
+    /// temporary file is then removed and `dest` is left as it was. When the rename fails
+    /// (the temporary file is then left for inspection).
     pub fn commit(mut self) -> anyhow::Result<PathBuf> {
+        if !crate::rrd::is_complete(&self.temp)? {
+            anyhow::bail!(
+                "could not write the recording {} completely (disk full or a write error); \
+                 the incomplete file was removed and {} was left as it was",
+                self.dest.display(),
+                self.dest.display()
+            );
+        }
         std::fs::rename(&self.temp, &self.dest).with_context(|| {
             format!(
                 "could not move {} to {}",
@@ -397,15 +439,29 @@ pub fn save_scene(
     scene: &mut Scene,
     path: &Path,
 ) -> anyhow::Result<Vec<crate::simulate::RunSummary>> {
+    save_scene_watched(scene, path, &mut ())
+}
+
+/// [`save_scene`], with `watcher` also told every frame, after the recorder (the long-run
+/// benchmark samples the process's memory this way).
+///
+/// # Errors
+/// As [`save_scene`].
+pub fn save_scene_watched(
+    scene: &mut Scene,
+    path: &Path,
+    watcher: &mut impl Observer,
+) -> anyhow::Result<Vec<crate::simulate::RunSummary>> {
     let pending = PendingFile::prepare(path)?;
     let rec = open_stream(
         &Sink::Save(path.to_path_buf()),
         Some(&pending),
         Playback::FromStart,
     )?;
-    let mut recorder = Recorder::new(rec, scene)?;
-    let result = scene.simulate(&mut recorder);
-    drop(recorder); // the file is complete only once the stream is dropped
+    let recorder = Recorder::new(rec, scene)?.checking_writes();
+    let mut observers = (recorder, watcher);
+    let result = scene.simulate(&mut observers);
+    drop(observers); // the file is complete only once the stream is dropped
     pending.commit()?;
     result
 }

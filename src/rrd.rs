@@ -59,3 +59,25 @@ pub fn read(path: &Path) -> anyhow::Result<Contents> {
     }
     Ok(contents)
 }
+
+/// Whether the file at `path` ends with a complete RRD stream footer: the last thing rerun's
+/// file sink writes when its stream is dropped. A recording cut short by a full disk or a
+/// write error has none. Reads only the last few bytes, so it is cheap for any file size.
+///
+/// # Errors
+/// When the file cannot be opened or read.
+pub fn is_complete(path: &Path) -> anyhow::Result<bool> {
+    use rerun::external::re_log_encoding::rrd::{Decodable as _, StreamFooter};
+    use std::io::{Read as _, Seek as _, SeekFrom};
+    let mut file =
+        std::fs::File::open(path).with_context(|| format!("cannot open {}", path.display()))?;
+    let len = file.metadata()?.len();
+    let tail = StreamFooter::ENCODED_SIZE_BYTES as u64;
+    if len < tail {
+        return Ok(false);
+    }
+    file.seek(SeekFrom::Start(len - tail))?;
+    let mut bytes = vec![0; StreamFooter::ENCODED_SIZE_BYTES];
+    file.read_exact(&mut bytes)?;
+    Ok(StreamFooter::from_rrd_bytes(&bytes).is_ok())
+}

@@ -64,6 +64,19 @@ impl<A: Observer, B: Observer> Observer for (A, B) {
     }
 }
 
+/// An observer lent for one run, so its caller can read what it gathered afterwards.
+impl<T: Observer> Observer for &mut T {
+    fn begin_run(&mut self, run: &str, world: &World) -> anyhow::Result<()> {
+        (**self).begin_run(run, world)
+    }
+    fn frame(&mut self, frame: &Frame<'_>) -> anyhow::Result<()> {
+        (**self).frame(frame)
+    }
+    fn stop_signal(&mut self) -> Option<i32> {
+        (**self).stop_signal()
+    }
+}
+
 /// What a finished run reports.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RunSummary {
