@@ -290,6 +290,9 @@ struct ChunkContext<'a> {
     walls: &'a Walls,
     dt_s: f64,
     step: u64,
+    /// No forces act ([`ForceSet::is_empty`]): the step is x + v·dt for every integrator,
+    /// without calling it. Bounces still go through the integrator.
+    free_flight: bool,
 }
 
 impl ChunkContext<'_> {
@@ -320,7 +323,15 @@ impl ChunkContext<'_> {
                 vel_m_s: vel[k],
                 dissipated_j: diss[k],
             };
-            let inc = stepper.increment(start, self.dt_s, body);
+            let inc = if self.free_flight {
+                Increment {
+                    pos_m: start.vel_m_s * self.dt_s,
+                    vel_m_s: DVec2::ZERO,
+                    dissipated_j: 0.0,
+                }
+            } else {
+                stepper.increment(start, self.dt_s, body)
+            };
             let end = start.plus(inc);
             let blow_up = || BlowUp {
                 step: self.step,
@@ -480,6 +491,7 @@ impl World {
                 // nearly in sequence.
                 let order = c.cell_order().to_vec();
                 self.discs.permute(&order);
+                c.renumber(&order);
                 let carry: Vec<Carry> = order.iter().map(|&i| self.carry[i as usize]).collect();
                 self.carry = carry;
             }
@@ -498,6 +510,7 @@ impl World {
             walls: &self.walls,
             dt_s: self.dt_s,
             step: self.step,
+            free_flight: self.forces.is_empty(),
         };
         let Discs {
             pos_m,

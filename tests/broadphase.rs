@@ -1,11 +1,12 @@
-//! The broadphase: the uniform grid must find exactly the pairs the brute-force O(N²) search
-//! finds, on random configurations with slow and fast discs and mixed radii, so that the
-//! grid's speed costs no contact. A scene without collisions must build no grid at all, and
-//! keeping a large world's discs in cell order must not change which disc is which.
+//! The broadphase: the neighbour list must find exactly the pairs the brute-force O(N²) search
+//! finds, on random configurations with slow and fast discs and mixed radii, both when it is
+//! new and step after step while it is reused, rebuilt and renumbered, so that its speed costs
+//! no contact. A scene without collisions must build no grid at all, and keeping a large
+//! world's discs in cell order must not change which disc is which.
 
 mod common;
 
-use discs::collide::{brute_force_pairs, grid_pairs};
+use discs::collide::{brute_force_pairs, grid_pairs, listed_pairs, Collisions};
 use discs::forces::Body;
 use discs::world::Discs;
 use glam::DVec2;
@@ -58,6 +59,70 @@ fn grid_and_brute_force_find_the_same_pairs() {
     assert!(
         total > 10_000,
         "the configurations produced only {total} contacts; the test would prove little"
+    );
+}
+
+/// Steps of the moving-discs test below, and its time step in seconds.
+const LIST_STEPS: usize = 400;
+const LIST_DT_S: f64 = 0.01;
+
+#[test]
+fn the_neighbour_list_stays_exact_step_after_step() {
+    // Discs fly freely (no response: they pass through each other, which is harmless here),
+    // bounce off the walls, get random kicks, and are renumbered now and then. Every step the
+    // reused list must find exactly the brute-force pairs.
+    let mut rng = Pcg64::seed_from_u64(7);
+    let (_, mut d) = random_configuration(3, 400, 0.0);
+    for v in &mut d.vel_m_s {
+        *v = DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
+    }
+    let mut c = Collisions::new(1.0);
+    let mut total = 0;
+    for step in 0..LIST_STEPS {
+        let start = d.pos_m.clone();
+        if step % 50 == 25 {
+            // A burst of speed for a few discs: the list must notice and rebuild.
+            for k in 0..5 {
+                d.vel_m_s[k * 7] *= 40.0;
+            }
+        }
+        for k in 0..d.len() {
+            let r = d.radius_m[k];
+            let mut p = d.pos_m[k] + d.vel_m_s[k] * LIST_DT_S;
+            for axis in 0..2 {
+                if p[axis] < r || p[axis] > 10.0 - r {
+                    d.vel_m_s[k][axis] = -d.vel_m_s[k][axis];
+                    p[axis] = p[axis].clamp(r, 10.0 - r);
+                }
+            }
+            d.pos_m[k] = p;
+        }
+        let mut listed = listed_pairs(&mut c, &start, &d, 10.0, 10.0);
+        listed.sort_unstable();
+        let brute = brute_force_pairs(&start, &d);
+        assert_eq!(
+            listed,
+            brute,
+            "step {step}: the list found {} pairs, brute force {}",
+            listed.len(),
+            brute.len()
+        );
+        total += brute.len();
+        if step % 60 == 59 {
+            // Renumber into cell order, as large worlds do.
+            let order = c.cell_order().to_vec();
+            d.permute(&order);
+            c.renumber(&order);
+        }
+    }
+    let builds = c.neighbours.builds;
+    assert!(
+        builds >= 8 && builds <= LIST_STEPS as u64 / 3,
+        "the list was built {builds} times in {LIST_STEPS} steps: the test must see it both reused and rebuilt"
+    );
+    assert!(
+        total > 2000,
+        "only {total} contacts over the run; the test would prove little"
     );
 }
 

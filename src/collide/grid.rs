@@ -1,11 +1,11 @@
-//! The broadphase: a uniform grid built by counting sort, O(N) per step.
+//! The broadphase's uniform grid, built by counting sort in O(N): it lists every pair of discs
+//! within a cutoff of touching, for the neighbour list ([`super::Neighbours`]).
 //!
-//! Positions, start positions and radii are copied into cell order when the grid is built, so
-//! the pair tests read contiguous memory rather than jumping through the disc arrays. Pairs
-//! are enumerated in bands of cell rows, in parallel; each band's contacts are kept in band
-//! order, so the result does not depend on the number of threads.
+//! Positions and radii are copied into cell order when the grid is built, so the pair tests
+//! read contiguous memory rather than jumping through the disc arrays. Pairs are enumerated in
+//! bands of cell rows, in parallel; each band's pairs are kept in band order, so the result
+//! does not depend on the number of threads.
 
-use super::{swept_contact, Contact};
 use glam::DVec2;
 use rayon::prelude::*;
 
@@ -27,28 +27,29 @@ pub struct Grid {
     start: Vec<u32>,
     fill: Vec<u32>,
     cell_of: Vec<u32>,
-    /// Per sorted slot: the disc index, its end and start positions and its radius.
+    /// Per sorted slot: the disc index, and its position and radius.
     index: Vec<u32>,
-    end_m: Vec<DVec2>,
-    start_m: Vec<DVec2>,
-    radius_m: Vec<f64>,
-    /// The largest radius, for the cheap rejection bound.
-    r_max_m: f64,
+    slot: Vec<Slot>,
+}
+
+/// What a pair test reads of one disc, kept together so it is one load.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Slot {
+    pos_m: DVec2,
+    radius_m: f64,
 }
 
 impl Grid {
-    /// Rebuild for discs at `end_m` (starting the step at `start_m`, radii `radius_m`) in a
-    /// `width × height` box with cells at least `min_cell_m` wide.
+    /// Rebuild for discs at `pos_m` with radii `radius_m` in a `width × height` box, with
+    /// cells at least `min_cell_m` wide.
     pub fn build(
         &mut self,
-        end_m: &[DVec2],
-        start_m: &[DVec2],
+        pos_m: &[DVec2],
         radius_m: &[f64],
         (width_m, height_m): (f64, f64),
         min_cell_m: f64,
     ) {
         let side = width_m.max(height_m);
-        self.r_max_m = radius_m.iter().copied().fold(0.0, f64::max);
         self.cell_m = min_cell_m
             .max(side / MAX_CELLS_PER_SIDE)
             .max(f64::MIN_POSITIVE);
@@ -62,13 +63,13 @@ impl Grid {
             (cy * cols + cx) as u32
         };
         self.cell_of.clear();
-        if end_m.len() > PARALLEL_BELOW {
-            end_m
+        if pos_m.len() > PARALLEL_BELOW {
+            pos_m
                 .par_iter()
                 .map(|p| cell(*p))
                 .collect_into_vec(&mut self.cell_of);
         } else {
-            self.cell_of.extend(end_m.iter().map(|p| cell(*p)));
+            self.cell_of.extend(pos_m.iter().map(|p| cell(*p)));
         }
         self.start.clear();
         self.start.resize(cells + 1, 0);
@@ -80,58 +81,35 @@ impl Grid {
         }
         self.fill.clear();
         self.fill.extend_from_slice(&self.start[..cells]);
-        let n = end_m.len();
+        let n = pos_m.len();
         self.index.resize(n, 0);
-        self.end_m.resize(n, DVec2::ZERO);
-        self.start_m.resize(n, DVec2::ZERO);
-        self.radius_m.resize(n, 0.0);
+        self.slot.resize(n, Slot::default());
         for (i, &c) in self.cell_of.iter().enumerate() {
-            let slot = self.fill[c as usize] as usize;
+            let s = self.fill[c as usize] as usize;
             self.fill[c as usize] += 1;
-            self.index[slot] = i as u32;
-            self.end_m[slot] = end_m[i];
-            self.start_m[slot] = start_m[i];
-            self.radius_m[slot] = radius_m[i];
+            self.index[s] = i as u32;
+            self.slot[s] = Slot {
+                pos_m: pos_m[i],
+                radius_m: radius_m[i],
+            };
         }
     }
 
-    /// Test one pair of sorted slots. `bound` is the farthest end-of-step separation at which
-    /// the pair can have touched during the step.
+    /// Keep the pair of sorted slots a and b when their gap is at most `skin_m`.
     #[inline]
-    fn test(&self, a: usize, b: usize, bound: f64) -> Option<Contact> {
-        let d1 = self.end_m[b] - self.end_m[a];
-        // Cheap rejection: too far apart at the end to have touched during the step.
-        if d1.length_squared() > bound * bound {
-            return None;
+    fn keep(&self, a: usize, b: usize, skin_m: f64, out: &mut Vec<[u32; 2]>) {
+        let (sa, sb) = (self.slot[a], self.slot[b]);
+        let cutoff = (sa.radius_m + sb.radius_m) * (1.0 + super::CONTACT_SLOP) + skin_m;
+        if (sb.pos_m - sa.pos_m).length_squared() <= cutoff * cutoff {
+            let (i, j) = (self.index[a], self.index[b]);
+            out.push([i.min(j), i.max(j)]);
         }
-        let reach = self.radius_m[a] + self.radius_m[b];
-        let d0 = self.start_m[b] - self.start_m[a];
-        // The test is symmetric; orient the contact from the lower disc index only on a hit.
-        swept_contact(d0, d1, reach).map(|(normal, at)| {
-            let (ia, ib) = (self.index[a] as usize, self.index[b] as usize);
-            if ia < ib {
-                Contact {
-                    i: ia,
-                    j: ib,
-                    normal,
-                    at,
-                }
-            } else {
-                Contact {
-                    i: ib,
-                    j: ia,
-                    normal: -normal,
-                    at,
-                }
-            }
-        })
     }
 
-    /// Contacts of the cell rows `rows`: each pair of the 3×3 neighbourhood once. Cells are
+    /// The pairs of the cell rows `rows`: each pair of the 3×3 neighbourhood once. Cells are
     /// row-major, so "this cell and the one to its right" and "the three cells above" are each
     /// one contiguous range of slots.
-    fn band(&self, rows: std::ops::Range<usize>, max_move_m: f64, out: &mut Vec<Contact>) {
-        let bound = 2.0 * self.r_max_m * (1.0 + super::CONTACT_SLOP) + 2.0 * max_move_m;
+    fn band(&self, rows: std::ops::Range<usize>, skin_m: f64, out: &mut Vec<[u32; 2]>) {
         let s = &self.start;
         for cy in rows {
             for cx in 0..self.cols {
@@ -147,7 +125,7 @@ impl Grid {
                 } as usize;
                 for a in lo..hi {
                     for b in a + 1..right_end {
-                        out.extend(self.test(a, b, bound));
+                        self.keep(a, b, skin_m, out);
                     }
                 }
                 if cy + 1 < self.rows {
@@ -156,7 +134,7 @@ impl Grid {
                     let last = s[row + (cx + 1).min(self.cols - 1) + 1] as usize;
                     for a in lo..hi {
                         for b in first..last {
-                            out.extend(self.test(a, b, bound));
+                            self.keep(a, b, skin_m, out);
                         }
                     }
                 }
@@ -164,21 +142,22 @@ impl Grid {
         }
     }
 
-    /// Every contact, in a fixed order (by band, then cell, then slot). `max_move_m` is the
-    /// largest displacement of any disc in the step.
-    pub fn contacts(&self, max_move_m: f64, out: &mut Vec<Contact>) {
+    /// Every pair (lower disc index first) whose gap |x_j − x_i| − (R_i + R_j)(1 + slop) is at
+    /// most `skin_m`, in a fixed order (by band, then cell, then slot). The cells must be at
+    /// least 2·R_max·(1 + slop) + `skin_m` wide for none to be missed.
+    pub fn pairs_within(&self, skin_m: f64, out: &mut Vec<[u32; 2]>) {
         out.clear();
         let bands = self.rows.div_ceil(ROWS_PER_BAND);
         let band_rows = |b: usize| b * ROWS_PER_BAND..((b + 1) * ROWS_PER_BAND).min(self.rows);
         if bands <= 1 || self.index.len() <= PARALLEL_BELOW {
-            self.band(0..self.rows, max_move_m, out);
+            self.band(0..self.rows, skin_m, out);
             return;
         }
-        let found: Vec<Vec<Contact>> = (0..bands)
+        let found: Vec<Vec<[u32; 2]>> = (0..bands)
             .into_par_iter()
             .map(|b| {
                 let mut v = Vec::new();
-                self.band(band_rows(b), max_move_m, &mut v);
+                self.band(band_rows(b), skin_m, &mut v);
                 v
             })
             .collect();
@@ -193,6 +172,13 @@ impl Grid {
         &self.index
     }
 
+    /// Follow a renumbering of the discs: old disc i is now disc `new_index[i]`.
+    pub fn renumber(&mut self, new_index: &[u32]) {
+        for i in &mut self.index {
+            *i = new_index[*i as usize];
+        }
+    }
+
     /// Bytes held, for the benchmark's memory report.
     #[must_use]
     pub fn bytes(&self) -> usize {
@@ -200,7 +186,6 @@ impl Grid {
             + self.fill.capacity()
             + self.cell_of.capacity()
             + self.index.capacity())
-            + 16 * (self.end_m.capacity() + self.start_m.capacity())
-            + 8 * self.radius_m.capacity()
+            + std::mem::size_of::<Slot>() * self.slot.capacity()
     }
 }

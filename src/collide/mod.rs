@@ -4,10 +4,14 @@
 //! step: a pair is in contact when its centres come within R₁ + R₂ at any time in the step
 //! (so a fast disc cannot pass through another inside one step), or are within
 //! [`CONTACT_SLOP`] of touching at its end (so resting and chained contacts, as in Newton's
-//! cradle, transmit impulses). Candidates come from a uniform [`grid::Grid`] whose cells are at
-//! least 2·R_max + 2·(largest displacement in the step) wide, so every pair that can touch is
-//! in neighbouring cells and a step costs O(N) for a uniform gas. [`brute_force_pairs`] tests
-//! every pair and exists for the tests, which prove the grid finds exactly the same pairs.
+//! cradle, transmit impulses). Candidates come from a neighbour list with a skin (as in
+//! LAMMPS or GROMACS): a uniform [`grid::Grid`] lists every pair within `skin` of touching,
+//! and the list serves every step until some disc has moved more than skin/2 from where it
+//! was when the list was built. Until then no pair that can touch is missing from it, since
+//! two discs each within skin/2 of their listed positions have closed a gap of at most skin.
+//! A step then costs O(N) for a uniform gas, and the grid is built only every few steps
+//! ([`Neighbours`]). [`brute_force_pairs`] tests every pair and exists for the tests, which
+//! prove the list finds exactly the same pairs, step after step.
 //!
 //! **Response.** For each contact, in the grid's fixed order, an impulse along the contact
 //! normal n, J = −(1 + e)·(v_rel·n)/(1/m₁ + 1/m₂), applied only while the pair approaches;
@@ -29,9 +33,45 @@ pub mod grid;
 
 use crate::world::Discs;
 use glam::DVec2;
+use rayon::prelude::*;
 
 /// Pairs within this fraction of R₁ + R₂ of touching count as in contact.
 pub const CONTACT_SLOP: f64 = 1e-9;
+
+/// The neighbour list's skin is at least this many times the largest radius R_max. A wider
+/// skin lists more pairs and is rebuilt less often (tuned with `discs bench`).
+pub const SKIN_PER_RADIUS: f64 = 1.0;
+/// …and at least this many times the largest displacement in the step that builds it, so
+/// that even fast discs keep a list for a few steps. Must be at least 2.
+pub const SKIN_PER_MOVE: f64 = 4.0;
+/// More discs (or pairs) than this are scanned in parallel chunks of this size.
+const PARALLEL_CHUNK: usize = 8192;
+
+/// The neighbour list: candidate pairs, and where the discs were when it was built.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Neighbours {
+    /// Pairs of disc indices (lower first) within `skin_m` of touching at `anchor_m`.
+    pairs: Vec<[u32; 2]>,
+    /// Disc positions when the list was built.
+    anchor_m: Vec<DVec2>,
+    /// The list is good while every disc is within `skin_m / 2` of its anchor.
+    skin_m: f64,
+    /// The box the list was built in.
+    box_m: (f64, f64),
+    /// Lists built so far: one per step would mean the skin buys nothing.
+    pub builds: u64,
+    grid: grid::Grid,
+}
+
+/// What the cheap rejection of a pair reads of one disc, kept together so it is one load.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Near {
+    /// Position at the end of the step.
+    end_m: DVec2,
+    /// (radius + distance moved in the step)·(1 + [`CONTACT_SLOP`]): two discs whose end
+    /// positions are farther apart than the sum of their reaches cannot have touched.
+    reach_m: f64,
+}
 
 /// Settings and scratch space of the contact stage.
 #[derive(Clone, Debug, PartialEq)]
@@ -51,7 +91,9 @@ pub struct Collisions {
     pub broadphase: std::time::Duration,
     /// Time spent on impulses and position corrections, so far.
     pub response: std::time::Duration,
-    grid: grid::Grid,
+    /// The neighbour list and its grid.
+    pub neighbours: Neighbours,
+    near: Vec<Near>,
     found: Vec<Contact>,
 }
 
@@ -67,21 +109,45 @@ impl Collisions {
             momentum_change_kg_m_s: DVec2::ZERO,
             broadphase: std::time::Duration::ZERO,
             response: std::time::Duration::ZERO,
-            grid: grid::Grid::default(),
+            neighbours: Neighbours::default(),
+            near: Vec::new(),
             found: Vec::new(),
         }
     }
 
-    /// The disc indices in the grid's cell order, as of the last step's grid.
+    /// The disc indices in the grid's cell order, as of the last grid built.
     #[must_use]
     pub fn cell_order(&self) -> &[u32] {
-        self.grid.order()
+        self.neighbours.grid.order()
+    }
+
+    /// Follow a renumbering of the discs: disc `order[k]` is now disc k (see
+    /// [`Discs::permute`]), so the list, its anchors and the cell order stay right.
+    pub fn renumber(&mut self, order: &[u32]) {
+        let nb = &mut self.neighbours;
+        let mut new_index = vec![0_u32; order.len()];
+        for (k, &old) in order.iter().enumerate() {
+            new_index[old as usize] = k as u32;
+        }
+        for p in &mut nb.pairs {
+            let (i, j) = (new_index[p[0] as usize], new_index[p[1] as usize]);
+            *p = [i.min(j), i.max(j)];
+        }
+        if nb.anchor_m.len() == order.len() {
+            nb.anchor_m = order.iter().map(|&old| nb.anchor_m[old as usize]).collect();
+        }
+        nb.grid.renumber(&new_index);
     }
 
     /// Bytes of scratch space held.
     #[must_use]
     pub fn bytes(&self) -> usize {
-        self.grid.bytes() + self.found.capacity() * std::mem::size_of::<Contact>()
+        let nb = &self.neighbours;
+        nb.grid.bytes()
+            + 8 * nb.pairs.capacity()
+            + 16 * nb.anchor_m.capacity()
+            + std::mem::size_of::<Near>() * self.near.capacity()
+            + self.found.capacity() * std::mem::size_of::<Contact>()
     }
 }
 
@@ -150,7 +216,7 @@ pub fn brute_force_pairs(start_m: &[DVec2], d: &Discs) -> Vec<(usize, usize)> {
         .collect()
 }
 
-/// Every contact the grid finds, as (lower, higher) index pairs in the grid's order.
+/// Every contact a new neighbour list finds, as (lower, higher) index pairs in the grid's order.
 #[must_use]
 pub fn grid_pairs(
     start_m: &[DVec2],
@@ -158,26 +224,154 @@ pub fn grid_pairs(
     width_m: f64,
     height_m: f64,
 ) -> Vec<(usize, usize)> {
-    let mut c = Collisions::new(1.0);
+    listed_pairs(&mut Collisions::new(1.0), start_m, d, width_m, height_m)
+}
+
+/// The contacts the neighbour list finds in one step of `c` from `start_m` to `d`'s
+/// positions, as (lower, higher) index pairs in the list's order. The list is kept in `c`, so
+/// calling this step after step exercises its reuse exactly as a run does.
+#[must_use]
+pub fn listed_pairs(
+    c: &mut Collisions,
+    start_m: &[DVec2],
+    d: &Discs,
+    width_m: f64,
+    height_m: f64,
+) -> Vec<(usize, usize)> {
     c.detect(start_m, d, width_m, height_m);
     c.found.iter().map(|k| (k.i, k.j)).collect()
 }
 
+/// Per-chunk results of the per-disc pass: largest displacement in the step, largest
+/// distance from the list's anchor.
+fn scan_chunk(
+    start_m: &[DVec2],
+    end_m: &[DVec2],
+    radius_m: &[f64],
+    anchor_m: Option<&[DVec2]>,
+    near: &mut [Near],
+) -> (f64, f64) {
+    let (mut moved2, mut drift2) = (0.0_f64, 0.0_f64);
+    for k in 0..near.len() {
+        let m2 = (end_m[k] - start_m[k]).length_squared();
+        moved2 = moved2.max(m2);
+        near[k] = Near {
+            end_m: end_m[k],
+            reach_m: (radius_m[k] + m2.sqrt()) * (1.0 + CONTACT_SLOP),
+        };
+        if let Some(a) = anchor_m {
+            drift2 = drift2
+                .max((end_m[k] - a[k]).length_squared())
+                .max((start_m[k] - a[k]).length_squared());
+        }
+    }
+    (moved2.sqrt(), drift2.sqrt())
+}
+
 impl Collisions {
     fn detect(&mut self, start_m: &[DVec2], d: &Discs, width_m: f64, height_m: f64) {
-        let r_max = d.radius_m.iter().copied().fold(0.0, f64::max);
-        let moved = start_m
-            .iter()
-            .zip(&d.pos_m)
-            .map(|(a, b)| (*b - *a).length_squared())
-            .fold(0.0, f64::max)
-            .sqrt();
-        let cell_m = (2.0 * r_max + 2.0 * moved) * (1.0 + 2.0 * CONTACT_SLOP);
-        self.grid
-            .build(&d.pos_m, start_m, &d.radius_m, (width_m, height_m), cell_m);
-        self.grid.contacts(moved, &mut self.found);
+        let n = d.len();
+        let nb = &mut self.neighbours;
+        let anchored = nb.anchor_m.len() == n && nb.box_m == (width_m, height_m);
+        let anchor = anchored.then_some(&nb.anchor_m[..]);
+        self.near.resize(n, Near::default());
+        let (moved_m, drift_m) = if n > 2 * PARALLEL_CHUNK {
+            let parts: Vec<(f64, f64)> = self
+                .near
+                .par_chunks_mut(PARALLEL_CHUNK)
+                .enumerate()
+                .map(|(c, near)| {
+                    let r = c * PARALLEL_CHUNK..c * PARALLEL_CHUNK + near.len();
+                    scan_chunk(
+                        &start_m[r.clone()],
+                        &d.pos_m[r.clone()],
+                        &d.radius_m[r.clone()],
+                        anchor.map(|a| &a[r]),
+                        near,
+                    )
+                })
+                .collect();
+            parts
+                .into_iter()
+                .fold((0.0_f64, 0.0_f64), |(m, r), (pm, pr)| {
+                    (m.max(pm), r.max(pr))
+                })
+        } else {
+            scan_chunk(start_m, &d.pos_m, &d.radius_m, anchor, &mut self.near)
+        };
+        if !anchored || 2.0 * drift_m > nb.skin_m {
+            nb.rebuild(start_m, &d.radius_m, (width_m, height_m), moved_m);
+        }
+        self.test_listed(start_m, d);
     }
 
+    /// The swept test of every listed pair, in list order (parallel chunks, concatenated in
+    /// order, for large lists).
+    fn test_listed(&mut self, start_m: &[DVec2], d: &Discs) {
+        let near = &self.near[..];
+        let test = |pairs: &[[u32; 2]], out: &mut Vec<Contact>| {
+            for &[i, j] in pairs {
+                let (i, j) = (i as usize, j as usize);
+                let (ni, nj) = (near[i], near[j]);
+                let d1 = nj.end_m - ni.end_m;
+                let bound = ni.reach_m + nj.reach_m;
+                if d1.length_squared() > bound * bound {
+                    continue;
+                }
+                out.extend(contact(i, j, start_m, d));
+            }
+        };
+        let pairs = &self.neighbours.pairs;
+        self.found.clear();
+        if pairs.len() > 2 * PARALLEL_CHUNK {
+            let parts: Vec<Vec<Contact>> = pairs
+                .par_chunks(PARALLEL_CHUNK)
+                .map(|chunk| {
+                    let mut v = Vec::new();
+                    test(chunk, &mut v);
+                    v
+                })
+                .collect();
+            for v in parts {
+                self.found.extend(v);
+            }
+        } else {
+            test(pairs, &mut self.found);
+        }
+    }
+}
+
+impl Neighbours {
+    /// List the pairs within the skin of touching at `anchor_m`, the start of a step in which
+    /// no disc moves more than `moved_m`.
+    fn rebuild(&mut self, anchor_m: &[DVec2], radius_m: &[f64], box_m: (f64, f64), moved_m: f64) {
+        let r_max = radius_m.iter().copied().fold(0.0, f64::max);
+        self.skin_m = (SKIN_PER_RADIUS * r_max).max(SKIN_PER_MOVE * moved_m);
+        // Listed a hair wider than the validity test, so rounding never drops a pair.
+        let listed_skin_m = self.skin_m * (1.0 + 1e-9) + f64::MIN_POSITIVE;
+        let cell_m = (2.0 * r_max * (1.0 + CONTACT_SLOP) + listed_skin_m) * (1.0 + 1e-9);
+        self.grid.build(anchor_m, radius_m, box_m, cell_m);
+        self.grid.pairs_within(listed_skin_m, &mut self.pairs);
+        self.anchor_m.clear();
+        self.anchor_m.extend_from_slice(anchor_m);
+        self.box_m = box_m;
+        self.builds += 1;
+    }
+
+    /// Pairs in the list now.
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.pairs.len()
+    }
+
+    /// Whether the list is empty.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.pairs.is_empty()
+    }
+}
+
+impl Collisions {
     /// Find and resolve the contacts of one step. `start_m` holds the positions at the start
     /// of the step, `dt_s` its length. Returns the kinetic energy lost (0 for e = 1, up to
     /// round-off).
@@ -195,22 +389,7 @@ impl Collisions {
         self.broadphase += detected - started;
         self.contacts = self.found.len();
         self.total_contacts += self.found.len() as u64;
-        let momentum = |d: &Discs| {
-            d.vel_m_s
-                .iter()
-                .zip(&d.mass_kg)
-                .map(|(v, m)| *v * *m)
-                .sum::<DVec2>()
-        };
-        let before = if self.found.is_empty() {
-            DVec2::ZERO
-        } else {
-            momentum(d)
-        };
         let loss_j = self.respond(start_m, d, width_m, height_m, dt_s);
-        if !self.found.is_empty() {
-            self.momentum_change_kg_m_s += momentum(d) - before;
-        }
         self.response += detected.elapsed();
         loss_j
     }
@@ -243,8 +422,13 @@ impl Collisions {
                 any = true;
                 let before = ke(d, k);
                 let impulse = -(1.0 + e) * vn / (wi + wj);
+                let (vi, vj) = (d.vel_m_s[k.i], d.vel_m_s[k.j]);
                 d.vel_m_s[k.i] -= k.normal * (impulse * wi);
                 d.vel_m_s[k.j] += k.normal * (impulse * wj);
+                // The ledger: what this impulse did to the total momentum, which is only the
+                // round-off of the two updates.
+                self.momentum_change_kg_m_s +=
+                    (d.vel_m_s[k.i] - vi) * d.mass_kg[k.i] + (d.vel_m_s[k.j] - vj) * d.mass_kg[k.j];
                 loss_j += before - ke(d, k);
             }
             if !any {

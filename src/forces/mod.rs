@@ -81,6 +81,13 @@ pub struct ForceSet {
 }
 
 impl ForceSet {
+    /// Whether no force acts: every disc then flies in a straight line, x + v·dt, which every
+    /// integrator gives exactly, so a step need evaluate nothing (the `gas` scene).
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.gravity.is_none() && self.drag.is_none() && self.central.is_none()
+    }
+
     /// The constant part of the acceleration (gravity), in m/s².
     #[must_use]
     pub fn constant_acceleration_m_s2(&self) -> DVec2 {
