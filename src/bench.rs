@@ -29,16 +29,54 @@ pub struct Row {
     pub identical: bool,
     /// Fractions of the step time: integration, broadphase, contact response.
     pub split: [f64; 3],
-    /// Mean contacts per step.
+    /// Contacts found in the last timed step.
     pub contacts_per_step: f64,
+    /// Timed steps per neighbour-list build.
+    pub steps_per_build: f64,
+    /// Pairs in the neighbour list at the end, per disc.
+    pub pairs_per_disc: f64,
     /// The process's peak resident memory after this size, in MiB (VmHWM).
     pub peak_mib: f64,
 }
 
-fn gas(n: usize) -> anyhow::Result<Scene> {
+/// How the benchmark's `gas` grows with N.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Layout {
+    /// The same gas, more of it: the box side grows as √N from 10 m at N = 10³, so the disc
+    /// sizes, the density and each disc's collisions per step stay those of N = 10³. Cost per
+    /// disc-step is then flat exactly when the algorithm is O(N).
+    SameDensity,
+    /// `discs gas --n N` as it runs: the 10 m box, with radii shrinking as 1/√N to keep 15%
+    /// of it covered. Each disc then collides √N times more often per step and moves further
+    /// relative to its size, so a disc-step is more work at larger N.
+    SameBox,
+}
+
+impl Layout {
+    /// Both layouts, in the order the benchmark reports them.
+    pub const ALL: [Layout; 2] = [Layout::SameDensity, Layout::SameBox];
+
+    /// A heading for the benchmark's table.
+    #[must_use]
+    pub fn title(self) -> &'static str {
+        match self {
+            Layout::SameDensity => {
+                "the same gas, more of it: box side 10 m · √(N/1000), disc radii as at N = 1000"
+            }
+            Layout::SameBox => "`discs gas --n N`: the 10 m box, radii shrinking as 1/√N",
+        }
+    }
+}
+
+fn gas(n: usize, layout: Layout) -> anyhow::Result<Scene> {
     let entry = scenes::find("gas").expect("gas is in the scene table");
     let mut p = (entry.defaults)();
     p.n_discs = n;
+    if layout == Layout::SameDensity {
+        let side_m = p.width_m * (n as f64 / 1000.0).sqrt();
+        p.width_m = side_m;
+        p.height_m = side_m;
+    }
     Ok(entry.build(p)?)
 }
 
@@ -70,9 +108,9 @@ pub fn peak_mib() -> f64 {
 ///
 /// # Errors
 /// When the scene cannot be built or a run blows up.
-pub fn measure(n: usize) -> anyhow::Result<Row> {
+pub fn measure(n: usize, layout: Layout) -> anyhow::Result<Row> {
     let steps = (DISC_STEPS_PER_SIZE / n as u64).max(MIN_STEPS);
-    let mut parallel = gas(n)?.runs.remove(0).world;
+    let mut parallel = gas(n, layout)?.runs.remove(0).world;
     // Warm up past the first reordering into cell order, so the timed steps are the steady
     // state of a long run.
     for _ in 0..=crate::world::REORDER_EVERY {
@@ -90,6 +128,9 @@ pub fn measure(n: usize) -> anyhow::Result<Row> {
     let response = (c.response - before.1.response).as_secs_f64();
     let total = integrate + broadphase + response;
     let contacts_per_step = c.contacts as f64;
+    let builds = c.neighbours.builds - before.1.neighbours.builds;
+    let steps_per_build = steps as f64 / builds.max(1) as f64;
+    let pairs_per_disc = c.neighbours.len() as f64 / n as f64;
     let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build()?;
     let mut serial = one_thread_start;
     let serial_wall = pool.install(|| time_steps(&mut serial, steps))?;
@@ -102,6 +143,8 @@ pub fn measure(n: usize) -> anyhow::Result<Row> {
         identical: state_bits(&serial) == state_bits(&parallel),
         split: [integrate / total, broadphase / total, response / total],
         contacts_per_step,
+        steps_per_build,
+        pairs_per_disc,
         peak_mib: peak_mib(),
     })
 }
@@ -114,7 +157,7 @@ pub fn measure(n: usize) -> anyhow::Result<Row> {
 /// When the file cannot be written or a run blows up.
 pub fn logging_cost(n: usize, steps: u64, folder: &Path) -> anyhow::Result<(f64, f64)> {
     let log_every = 10;
-    let mut quiet = gas(n)?;
+    let mut quiet = gas(n, Layout::SameBox)?;
     quiet.params.log_every = Some(log_every);
     quiet.params.duration_s = steps as f64 * quiet.params.dt_s;
     let mut logged = quiet.clone();
@@ -222,7 +265,7 @@ pub fn large_scene_peak(
     log_every: u64,
     folder: &Path,
 ) -> anyhow::Result<(f64, u64)> {
-    let mut scene = gas(n)?;
+    let mut scene = gas(n, Layout::SameBox)?;
     scene.params.log_every = Some(log_every);
     scene.params.duration_s = steps as f64 * scene.params.dt_s;
     let path = folder.join(format!("bench-large-{}.rrd", std::process::id()));
@@ -236,14 +279,14 @@ pub fn large_scene_peak(
 #[must_use]
 pub fn table(rows: &[Row]) -> String {
     let mut t = format!(
-        "| N | steps timed | disc-steps/s ({} threads) | disc-steps/s (1 thread) | same result | ns per disc-step | integrate / broadphase / contacts | contacts per step | peak memory (MiB) |\n|---|---|---|---|---|---|---|---|---|\n",
+        "| N | steps timed | disc-steps/s ({} threads) | disc-steps/s (1 thread) | same result | ns per disc-step | integrate / broadphase / contacts | contacts per step | steps per list build | listed pairs per disc | peak memory (MiB) |\n|---|---|---|---|---|---|---|---|---|---|---|\n",
         rayon::current_num_threads()
     );
     for r in rows {
         let _ =
             writeln!(
             t,
-            "| {} | {} | {:.2e} | {:.2e} | {} | {:.0} | {:.0}% / {:.0}% / {:.0}% | {:.0} | {:.0} |",
+            "| {} | {} | {:.2e} | {:.2e} | {} | {:.0} | {:.0}% / {:.0}% / {:.0}% | {:.0} | {:.1} | {:.2} | {:.0} |",
             r.n,
             r.steps,
             r.disc_steps_per_s,
@@ -254,6 +297,8 @@ pub fn table(rows: &[Row]) -> String {
             100.0 * r.split[1],
             100.0 * r.split[2],
             r.contacts_per_step,
+            r.steps_per_build,
+            r.pairs_per_disc,
             r.peak_mib
         );
     }

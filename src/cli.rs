@@ -191,7 +191,7 @@ pub fn command() -> Command {
                         .value_delimiter(',')
                         .value_parser(whole(1, MAX_DISCS as u64)),
                 )
-                .arg(clap::arg!(--"long-runs" "instead: peak memory of 10^5, 10^6 and 10^7 logged steps of bounce")),
+                .arg(clap::arg!(--"long-runs" "instead: memory through one logged 10^7-step run of bounce, and of recording gas at N = 10^6")),
         )
         .subcommand(
             Command::new("inspect")

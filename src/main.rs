@@ -317,13 +317,15 @@ fn accuracy(
 
 fn bench(sizes: &[usize]) -> anyhow::Result<()> {
     use discs::bench;
-    let mut rows = Vec::new();
-    for &n in sizes {
-        let row = bench::measure(n)?;
-        eprintln!("N = {n}: {:.2e} disc-steps/s", row.disc_steps_per_s);
-        rows.push(row);
+    for layout in bench::Layout::ALL {
+        let mut rows = Vec::new();
+        for &n in sizes {
+            let row = bench::measure(n, layout)?;
+            eprintln!("N = {n}: {:.2e} disc-steps/s", row.disc_steps_per_s);
+            rows.push(row);
+        }
+        say!("`gas`, {}:\n\n{}", layout.title(), bench::table(&rows));
     }
-    say!("{}", bench::table(&rows));
     let n = 100_000.min(*sizes.iter().max().unwrap_or(&100_000));
     let (slowdown, bytes) = bench::logging_cost(n, 200, &std::env::temp_dir())?;
     say!("logging gas at N = {n} every 10 steps: {slowdown:.2}× the unlogged time, {bytes:.1} bytes of .rrd per disc per logged frame");

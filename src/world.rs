@@ -346,8 +346,11 @@ impl ChunkContext<'_> {
             }
             if self.walls.contains(end.pos_m, body.radius_m) {
                 pos[k] = carry[k].pos_m.add(start.pos_m, inc.pos_m);
-                vel[k] = carry[k].vel_m_s.add(start.vel_m_s, inc.vel_m_s);
-                diss[k] = end.dissipated_j;
+                if !self.free_flight {
+                    // (In free flight neither changes, and the velocity's carry stays zero.)
+                    vel[k] = carry[k].vel_m_s.add(start.vel_m_s, inc.vel_m_s);
+                    diss[k] = end.dissipated_j;
+                }
                 continue;
             }
             let advanced = self.walls.advance(start, self.dt_s, body, |s, h| {

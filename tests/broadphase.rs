@@ -80,10 +80,17 @@ fn the_neighbour_list_stays_exact_step_after_step() {
     let mut total = 0;
     for step in 0..LIST_STEPS {
         let start = d.pos_m.clone();
-        if step % 50 == 25 {
-            // A burst of speed for a few discs: the list must notice and rebuild.
-            for k in 0..5 {
-                d.vel_m_s[k * 7] *= 40.0;
+        // Bursts of speed for a few discs (0.3 m per step, more than the radii): the list must
+        // notice and rebuild, then serve again once they slow down.
+        let burst_m_s = match step % 50 {
+            25 => Some(30.0),
+            35 => Some(0.5),
+            _ => None,
+        };
+        if let Some(speed) = burst_m_s {
+            // By identity, since renumbering moves discs around in storage.
+            for k in (0..d.len()).filter(|&k| d.id[k] % 80 == 0) {
+                d.vel_m_s[k] = d.vel_m_s[k].normalize_or(DVec2::X) * speed;
             }
         }
         for k in 0..d.len() {

@@ -39,12 +39,19 @@ use rayon::prelude::*;
 pub const CONTACT_SLOP: f64 = 1e-9;
 
 /// The neighbour list's skin is at least this many times the largest radius R_max. A wider
-/// skin lists more pairs and is rebuilt less often (tuned with `discs bench`).
-pub const SKIN_PER_RADIUS: f64 = 1.0;
+/// skin lists more pairs and is rebuilt less often. Tuned with `discs bench` on `gas`: 1, 2
+/// and 3 gave 1.7, 2.4 and 4.0 steps per build and 0.9, 1.4 and 2.4 listed pairs per disc at
+/// N = 10⁵, and 3 was fastest.
+pub const SKIN_PER_RADIUS: f64 = 3.0;
 /// …and at least this many times the largest displacement in the step that builds it, so
-/// that even fast discs keep a list for a few steps. Must be at least 2.
-pub const SKIN_PER_MOVE: f64 = 4.0;
-/// More discs (or pairs) than this are scanned in parallel chunks of this size.
+/// the list is good for that step (a disc may stray skin/2 from where it was listed). Must be
+/// more than 2. Larger values keep the list longer when discs move more than R_max per step,
+/// but list many more pairs (13 per disc at 6, against 3 at 2.5, for `gas` at N = 10⁶).
+pub const SKIN_PER_MOVE: f64 = 2.5;
+/// Worlds with more discs than this scan discs and pairs in parallel; below it, waking the
+/// thread pool costs more than it saves (measured with `discs bench`).
+const PARALLEL_ABOVE: usize = 16_384;
+/// Discs or pairs per parallel chunk.
 const PARALLEL_CHUNK: usize = 8192;
 
 /// The neighbour list: candidate pairs, and where the discs were when it was built.
@@ -275,7 +282,7 @@ impl Collisions {
         let anchored = nb.anchor_m.len() == n && nb.box_m == (width_m, height_m);
         let anchor = anchored.then_some(&nb.anchor_m[..]);
         self.near.resize(n, Near::default());
-        let (moved_m, drift_m) = if n > 2 * PARALLEL_CHUNK {
+        let (moved_m, drift_m) = if n > PARALLEL_ABOVE {
             let parts: Vec<(f64, f64)> = self
                 .near
                 .par_chunks_mut(PARALLEL_CHUNK)
@@ -323,7 +330,7 @@ impl Collisions {
         };
         let pairs = &self.neighbours.pairs;
         self.found.clear();
-        if pairs.len() > 2 * PARALLEL_CHUNK {
+        if near.len() > PARALLEL_ABOVE {
             let parts: Vec<Vec<Contact>> = pairs
                 .par_chunks(PARALLEL_CHUNK)
                 .map(|chunk| {
