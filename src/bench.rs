@@ -9,10 +9,13 @@ use std::fmt::Write as _;
 use std::path::Path;
 use std::time::{Duration, Instant};
 
-/// Disc-steps timed per size (steps = this / N, at least [`MIN_STEPS`]).
-pub const DISC_STEPS_PER_SIZE: u64 = 20_000_000;
-/// Fewest timed steps per size.
-pub const MIN_STEPS: u64 = 10;
+/// Disc-steps timed per run (steps = this / N, at least [`MIN_STEPS`]).
+pub const DISC_STEPS_PER_SIZE: u64 = 10_000_000;
+/// Timed runs per size and thread count, from the same state; the fastest is reported, since
+/// on a shared machine noise only ever slows a run down.
+pub const REPEATS: usize = 3;
+/// Fewest timed steps per run: enough to span several neighbour-list builds even at 10⁶.
+pub const MIN_STEPS: u64 = 50;
 
 /// One size's measurement.
 #[derive(Clone, Debug, PartialEq)]
@@ -25,7 +28,7 @@ pub struct Row {
     pub disc_steps_per_s: f64,
     /// Disc-steps per second on one thread.
     pub one_thread_disc_steps_per_s: f64,
-    /// Whether the one-thread and the parallel run ended in bit-identical states.
+    /// Whether every run, on one thread and on all, ended in the same state, bit for bit.
     pub identical: bool,
     /// Fractions of the step time: integration, broadphase, contact response.
     pub split: [f64; 3],
@@ -35,7 +38,9 @@ pub struct Row {
     pub steps_per_build: f64,
     /// Pairs in the neighbour list at the end, per disc.
     pub pairs_per_disc: f64,
-    /// The process's peak resident memory after this size, in MiB (VmHWM).
+    /// Peak resident memory while measuring this size, in MiB (VmHWM after [`reset_peak`]):
+    /// the world, its one-thread copy and the collision scratch space, plus the process's
+    /// baseline of a few MiB.
     pub peak_mib: f64,
 }
 
@@ -104,11 +109,58 @@ pub fn peak_mib() -> f64 {
     proc_status_mib("VmHWM:")
 }
 
-/// Measure one size.
+/// Start a fresh peak-memory measurement: hand freed memory back to the system and reset the
+/// process's VmHWM to its current resident size (Linux's `clear_refs`), so the next
+/// [`peak_mib`] is the peak of what runs after this. Returns whether the reset worked; where
+/// it does not, [`peak_mib`] stays the peak of the whole process.
+pub fn reset_peak() -> bool {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    // SAFETY: malloc_trim only returns free heap pages to the system.
+    unsafe {
+        libc::malloc_trim(0);
+    }
+    std::fs::write("/proc/self/clear_refs", "5").is_ok()
+}
+
+/// What one timed run of a world reports besides its wall time.
+struct Timed {
+    split: [f64; 3],
+    contacts_per_step: f64,
+    steps_per_build: f64,
+    pairs_per_disc: f64,
+}
+
+/// Time `steps` steps of `world` with its phase split and neighbour-list figures.
+fn timed_run(world: &mut World, steps: u64) -> anyhow::Result<(Duration, Timed)> {
+    let before = (
+        world.timings,
+        world.collisions.clone().expect("gas collides"),
+    );
+    let wall = time_steps(world, steps)?;
+    let c = world.collisions.as_ref().expect("gas collides");
+    let integrate = (world.timings.integrate - before.0.integrate).as_secs_f64();
+    let broadphase = (c.broadphase - before.1.broadphase).as_secs_f64();
+    let response = (c.response - before.1.response).as_secs_f64();
+    let total = integrate + broadphase + response;
+    let builds = c.neighbours.builds - before.1.neighbours.builds;
+    let n = world.discs.len().max(1) as f64;
+    Ok((
+        wall,
+        Timed {
+            split: [integrate / total, broadphase / total, response / total],
+            contacts_per_step: c.contacts as f64,
+            steps_per_build: steps as f64 / builds.max(1) as f64,
+            pairs_per_disc: c.neighbours.len() as f64 / n,
+        },
+    ))
+}
+
+/// Measure one size. Its peak memory is its own when [`reset_peak`] works (Linux).
 ///
 /// # Errors
 /// When the scene cannot be built or a run blows up.
 pub fn measure(n: usize, layout: Layout) -> anyhow::Result<Row> {
+    reset_peak();
     let steps = (DISC_STEPS_PER_SIZE / n as u64).max(MIN_STEPS);
     let mut parallel = gas(n, layout)?.runs.remove(0).world;
     // Warm up past the first reordering into cell order, so the timed steps are the steady
@@ -116,32 +168,42 @@ pub fn measure(n: usize, layout: Layout) -> anyhow::Result<Row> {
     for _ in 0..=crate::world::REORDER_EVERY {
         parallel.step()?;
     }
-    let one_thread_start = parallel.clone();
-    let before = (
-        parallel.timings,
-        parallel.collisions.clone().expect("gas collides"),
-    );
-    let wall = time_steps(&mut parallel, steps)?;
-    let c = parallel.collisions.as_ref().expect("gas collides");
-    let integrate = (parallel.timings.integrate - before.0.integrate).as_secs_f64();
-    let broadphase = (c.broadphase - before.1.broadphase).as_secs_f64();
-    let response = (c.response - before.1.response).as_secs_f64();
-    let total = integrate + broadphase + response;
-    let contacts_per_step = c.contacts as f64;
-    let builds = c.neighbours.builds - before.1.neighbours.builds;
-    let steps_per_build = steps as f64 / builds.max(1) as f64;
-    let pairs_per_disc = c.neighbours.len() as f64 / n as f64;
+    let warmed = parallel;
+    let mut fastest: Option<(Duration, Timed)> = None;
+    let mut bits = None;
+    let mut identical = true;
+    for _ in 0..REPEATS {
+        let mut w = warmed.clone();
+        let (wall, timed) = timed_run(&mut w, steps)?;
+        let end = state_bits(&w);
+        identical &= bits.as_ref().is_none_or(|b| *b == end);
+        bits.get_or_insert(end);
+        if fastest.as_ref().is_none_or(|(best, _)| wall < *best) {
+            fastest = Some((wall, timed));
+        }
+    }
+    let (wall, timed) = fastest.expect("REPEATS > 0");
     let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build()?;
-    let mut serial = one_thread_start;
-    let serial_wall = pool.install(|| time_steps(&mut serial, steps))?;
+    let mut serial_wall = Duration::MAX;
+    for _ in 0..REPEATS {
+        let mut w = warmed.clone();
+        serial_wall = serial_wall.min(pool.install(|| time_steps(&mut w, steps))?);
+        identical &= bits.as_ref() == Some(&state_bits(&w));
+    }
+    let Timed {
+        split,
+        contacts_per_step,
+        steps_per_build,
+        pairs_per_disc,
+    } = timed;
     let disc_steps = n as f64 * steps as f64;
     Ok(Row {
         n,
         steps,
         disc_steps_per_s: disc_steps / wall.as_secs_f64(),
         one_thread_disc_steps_per_s: disc_steps / serial_wall.as_secs_f64(),
-        identical: state_bits(&serial) == state_bits(&parallel),
-        split: [integrate / total, broadphase / total, response / total],
+        identical,
+        split,
         contacts_per_step,
         steps_per_build,
         pairs_per_disc,
