@@ -6,7 +6,7 @@
 //! - [`world`]: the discs, forces, walls and integrator of one run, and one [`world::World::step`];
 //! - [`forces`] and [`integrators`]: one file per force and per method;
 //! - [`walls`]: reflection that keeps every disc inside the box;
-//! - [`collide`]: disc–disc contacts, with a uniform-grid broadphase;
+//! - [`collide`]: disc–disc contacts, with a neighbour-list broadphase built on a uniform grid;
 //! - [`simulate`]: the one loop, reporting frames to an [`simulate::Observer`];
 //! - [`stability`]: each integrator's stability limits and the warning for a dt past them;
 //! - [`record`]: the Rerun observer and the output file handling;

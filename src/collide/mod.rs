@@ -13,7 +13,7 @@
 //! ([`Neighbours`]). [`brute_force_pairs`] tests every pair and exists for the tests, which
 //! prove the list finds exactly the same pairs, step after step.
 //!
-//! **Response.** For each contact, in the grid's fixed order, an impulse along the contact
+//! **Response.** For each contact, in the list's fixed order, an impulse along the contact
 //! normal n, J = −(1 + e)·(v_rel·n)/(1/m₁ + 1/m₂), applied only while the pair approaches;
 //! [`Collisions::iterations`] sweeps over all contacts let chains settle. The impulse is equal
 //! and opposite, so momentum is conserved to round-off; with e = 1 kinetic energy is conserved
@@ -94,7 +94,7 @@ pub struct Collisions {
     /// The change of total momentum made by the contact stage, summed over all steps, in
     /// kg·m/s: zero up to round-off, since every impulse is equal and opposite.
     pub momentum_change_kg_m_s: DVec2,
-    /// Time spent building the grid and testing pairs, so far.
+    /// Time spent keeping the neighbour list (scans and builds) and testing pairs, so far.
     pub broadphase: std::time::Duration,
     /// Time spent on impulses and position corrections, so far.
     pub response: std::time::Duration,
@@ -223,7 +223,7 @@ pub fn brute_force_pairs(start_m: &[DVec2], d: &Discs) -> Vec<(usize, usize)> {
         .collect()
 }
 
-/// Every contact a new neighbour list finds, as (lower, higher) index pairs in the grid's order.
+/// Every contact a new neighbour list finds, as (lower, higher) index pairs in the list's order.
 #[must_use]
 pub fn grid_pairs(
     start_m: &[DVec2],
