@@ -316,8 +316,8 @@ pub fn long_run(
 }
 
 /// The peak memory of recording a large scene: `gas` at `n` discs for `steps` steps, logged
-/// every `log_every` steps to an `.rrd` in `folder`. Returns (VmHWM in MiB after the run, file
-/// bytes). VmHWM covers the whole process, so run this first or it reports an earlier peak.
+/// every `log_every` steps to an `.rrd` in `folder`. Returns (peak resident MiB of this run,
+/// file bytes); the peak is its own where [`reset_peak`] works (Linux).
 ///
 /// # Errors
 /// When the file cannot be written or the run fails.
@@ -327,6 +327,7 @@ pub fn large_scene_peak(
     log_every: u64,
     folder: &Path,
 ) -> anyhow::Result<(f64, u64)> {
+    reset_peak();
     let mut scene = gas(n, Layout::SameBox)?;
     scene.params.log_every = Some(log_every);
     scene.params.duration_s = steps as f64 * scene.params.dt_s;

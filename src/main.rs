@@ -355,8 +355,7 @@ fn bench_long_runs() -> anyhow::Result<()> {
             s.peak_mib
         );
     }
-    // Then a 10⁶-disc scene, recorded: its peak is far above the long run's, so the
-    // process's peak after it is its own.
+    // Then a 10⁶-disc scene, recorded, with its own peak.
     let (n, steps, every) = (1_000_000, 100, 10);
     let (peak, bytes) = discs::bench::large_scene_peak(n, steps, every, &folder)?;
     say!(

@@ -269,9 +269,9 @@ pub const REORDER_ABOVE: usize = 16_384;
 /// Steps between two reorderings.
 pub const REORDER_EVERY: u64 = 16;
 
-/// Worlds with more discs than this integrate their chunks in parallel; smaller ones run the
-/// same chunks inline, where handing work to the thread pool costs more than it saves
-/// (measured by `discs bench`).
+/// Worlds with more discs than this integrate their chunks, build their neighbour list and
+/// test its pairs in parallel; smaller ones do the same work inline, where waking the thread
+/// pool costs more than it saves (measured by `discs bench`).
 pub const PARALLEL_ABOVE: usize = 16_384;
 
 /// Discs per integration chunk: the unit of parallel work.

@@ -6,14 +6,12 @@
 //! bands of cell rows, in parallel; each band's pairs are kept in band order, so the result
 //! does not depend on the number of threads.
 
+use crate::world::PARALLEL_ABOVE;
 use glam::DVec2;
 use rayon::prelude::*;
 
 /// The most cells along one side; coarser cells only cost more pair tests.
 const MAX_CELLS_PER_SIDE: f64 = 65_536.0;
-/// Fewer discs than this are bucketed and paired on one thread: below it, handing work to
-/// the thread pool costs more than it saves (measured by `discs bench`).
-const PARALLEL_BELOW: usize = 16_384;
 /// Cell rows per parallel band.
 const ROWS_PER_BAND: usize = 16;
 
@@ -63,7 +61,7 @@ impl Grid {
             (cy * cols + cx) as u32
         };
         self.cell_of.clear();
-        if pos_m.len() > PARALLEL_BELOW {
+        if pos_m.len() > PARALLEL_ABOVE {
             pos_m
                 .par_iter()
                 .map(|p| cell(*p))
@@ -149,7 +147,7 @@ impl Grid {
         out.clear();
         let bands = self.rows.div_ceil(ROWS_PER_BAND);
         let band_rows = |b: usize| b * ROWS_PER_BAND..((b + 1) * ROWS_PER_BAND).min(self.rows);
-        if bands <= 1 || self.index.len() <= PARALLEL_BELOW {
+        if bands <= 1 || self.index.len() <= PARALLEL_ABOVE {
             self.band(0..self.rows, skin_m, out);
             return;
         }

@@ -31,7 +31,7 @@
 
 pub mod grid;
 
-use crate::world::Discs;
+use crate::world::{Discs, PARALLEL_ABOVE};
 use glam::DVec2;
 use rayon::prelude::*;
 
@@ -48,9 +48,6 @@ pub const SKIN_PER_RADIUS: f64 = 3.0;
 /// more than 2. Larger values keep the list longer when discs move more than R_max per step,
 /// but list many more pairs (13 per disc at 6, against 3 at 2.5, for `gas` at N = 10⁶).
 pub const SKIN_PER_MOVE: f64 = 2.5;
-/// Worlds with more discs than this scan discs and pairs in parallel; below it, waking the
-/// thread pool costs more than it saves (measured with `discs bench`).
-const PARALLEL_ABOVE: usize = 16_384;
 /// Discs or pairs per parallel chunk.
 const PARALLEL_CHUNK: usize = 8192;
 
