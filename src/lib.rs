@@ -3,7 +3,11 @@
 //!
 //! The pieces, in the order a frame flows through them:
 //! - [`scenes`]: the table of named scenes, each built from plain [`scenes::SceneParams`];
+//! - [`store`]: the discs, one array per property;
 //! - [`world`]: the discs, forces, walls and integrator of one run, and one [`world::World::step`];
+//! - [`energy`]: the energy ledger (kinetic, potential, dissipated) and the drift;
+//! - [`parallel`]: when work runs on every core, and the ordered chunk map that keeps results
+//!   bit-identical whatever the number of threads;
 //! - [`forces`] and [`integrators`]: one file per force and per method;
 //! - [`walls`]: reflection that keeps every disc inside the box;
 //! - [`collide`]: disc–disc contacts, with a neighbour-list broadphase built on a uniform grid;
@@ -16,15 +20,18 @@
 
 pub mod bench;
 pub mod collide;
+pub mod energy;
 pub mod error;
 pub mod forces;
 pub mod integrators;
 pub mod interrupt;
 pub mod lab;
+pub mod parallel;
 pub mod record;
 pub mod rrd;
 pub mod scenes;
 pub mod simulate;
 pub mod stability;
+pub mod store;
 pub mod walls;
 pub mod world;

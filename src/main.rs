@@ -203,7 +203,7 @@ fn run_scene(
     let rec = record::open_stream(sink, pending.as_ref(), playback)
         .map_err(|e| viewer_error(sink, &e))?;
     for run in &scene.runs {
-        if let Some(warning) = discs::stability::warning(&run.world) {
+        if let Some(warning) = run.world.stability_warning() {
             eprintln!("warning: {}: {warning}", run.label);
         }
     }

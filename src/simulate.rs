@@ -3,7 +3,8 @@
 //! It knows nothing about Rerun: it hands frames to an [`Observer`]. The Rerun recorder is one
 //! observer ([`crate::record::Recorder`]); `()` is the no-op observer the tests use.
 
-use crate::world::{BlowUp, BlowUpKind, Energy, World, RUNAWAY_FACTOR};
+use crate::energy::Energy;
+use crate::world::{BlowUp, BlowUpKind, World, RUNAWAY_FACTOR};
 use glam::DVec2;
 
 /// One logged frame.
@@ -138,15 +139,8 @@ pub fn simulate(
             let f = frame(run, world, world.energy(), &initial_energy);
             let moved = (f.energy.total_j() - initial_energy.total_j()).abs() / scale_j;
             if !world.allow_blowup && scale_j > 0.0 && moved > RUNAWAY_FACTOR {
-                return Err(BlowUp {
-                    step,
-                    disc: world.most_energetic_disc(),
-                    integrator: world.integrator,
-                    dt_s: world.dt_s,
-                    kind: BlowUpKind::Runaway(moved),
-                    suggested_dt_s: crate::stability::stable_dt_s(world),
-                }
-                .into());
+                let disc = world.most_energetic_disc();
+                return Err(BlowUp::new(world, disc, BlowUpKind::Runaway(moved)).into());
             }
             summary.final_energy = f.energy;
             summary.final_drift = f.drift;

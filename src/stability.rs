@@ -12,8 +12,9 @@
 //!
 //! `discs accuracy` measures these limits numerically and the tests hold them to 2%.
 
+use crate::forces::ForceSet;
 use crate::integrators::Integrator;
-use crate::world::World;
+use crate::store::Discs;
 
 /// A stability limit: the largest stable dt/τ (drag) or ω·dt (orbit).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -80,49 +81,44 @@ pub struct Stiffness {
 }
 
 impl Stiffness {
-    /// Measure a world.
+    /// Measure the discs `d` under `forces`.
     #[must_use]
-    pub fn of(world: &World) -> Self {
-        let d = &world.discs;
-        let tau_s = world.forces.drag.map(|drag| {
+    pub fn of(d: &Discs, forces: &ForceSet) -> Self {
+        let tau_s = forces.drag.map(|drag| {
             (0..d.len())
                 .map(|i| drag.relaxation_time_s(d.body(i)))
                 .fold(f64::INFINITY, f64::min)
         });
-        let omega_rad_s = world
-            .forces
+        let omega_rad_s = forces
             .central
             .map(|c| (c.strength_m3_s2 / c.softening_m.powi(3)).sqrt());
         Stiffness { tau_s, omega_rad_s }
     }
 }
 
-/// A dt that is stable for this world: half of the integrator's tightest limit for the
-/// scene's drag and orbits, or a tenth of the current dt when no limit applies.
+/// A dt that is stable for `integrator` at these stiffnesses: half of its tightest limit for
+/// the scene's drag and orbits, or a tenth of the current `dt_s` when no limit applies.
 #[must_use]
-pub fn stable_dt_s(world: &World) -> f64 {
-    let stiff = Stiffness::of(world);
-    let mut dt_s = f64::INFINITY;
-    if let (Some(tau_s), Limit::Below(z)) = (stiff.tau_s, drag_limit(world.integrator)) {
-        dt_s = dt_s.min(0.5 * z * tau_s);
+pub fn stable_dt_s(stiff: &Stiffness, integrator: Integrator, dt_s: f64) -> f64 {
+    let mut stable_s = f64::INFINITY;
+    if let (Some(tau_s), Limit::Below(z)) = (stiff.tau_s, drag_limit(integrator)) {
+        stable_s = stable_s.min(0.5 * z * tau_s);
     }
-    if let (Some(omega), Limit::Below(z)) = (stiff.omega_rad_s, orbit_limit(world.integrator)) {
-        dt_s = dt_s.min(0.5 * z / omega);
+    if let (Some(omega), Limit::Below(z)) = (stiff.omega_rad_s, orbit_limit(integrator)) {
+        stable_s = stable_s.min(0.5 * z / omega);
     }
-    if dt_s.is_finite() && dt_s < world.dt_s {
-        dt_s
+    if stable_s.is_finite() && stable_s < dt_s {
+        stable_s
     } else {
-        0.1 * world.dt_s
+        0.1 * dt_s
     }
 }
 
-/// A warning for a dt past the integrator's limit in this world, suggesting
+/// A warning for a `dt_s` past `integrator`'s limit at these stiffnesses, suggesting
 /// [`stable_dt_s`]; `None` when dt is inside every limit.
 #[must_use]
-pub fn warning(world: &World) -> Option<String> {
-    let (integrator, dt_s) = (world.integrator, world.dt_s);
-    let stiff = Stiffness::of(world);
-    let suggested_s = stable_dt_s(world);
+pub fn warning(stiff: &Stiffness, integrator: Integrator, dt_s: f64) -> Option<String> {
+    let suggested_s = stable_dt_s(stiff, integrator, dt_s);
     let mut problems = Vec::new();
     if let (Some(tau_s), Limit::Below(limit)) = (stiff.tau_s, drag_limit(integrator)) {
         if dt_s > limit * tau_s {

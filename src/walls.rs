@@ -24,6 +24,7 @@
 //! A trajectory that leaves and re-enters the box within one step (possible only with a dt
 //! far too large for the scene) is not seen as a bounce: the step ends inside the box.
 
+use crate::energy::kinetic_loss_j;
 use crate::integrators::DiscState;
 use glam::DVec2;
 
@@ -110,8 +111,7 @@ impl Walls {
                 DVec2::splat(r),
                 DVec2::new(self.width_m - r, self.height_m - r),
             );
-            let loss_j =
-                0.5 * body.mass_kg * (end.vel_m_s.length_squared() - vel_m_s.length_squared());
+            let loss_j = kinetic_loss_j(body.mass_kg, end.vel_m_s, vel_m_s);
             return Some((
                 DiscState {
                     pos_m,
@@ -146,8 +146,7 @@ impl Walls {
                 return None;
             }
             let vel_m_s = self.bounce(contact.vel_m_s, outside.pos_m, r);
-            loss_j +=
-                0.5 * body.mass_kg * (contact.vel_m_s.length_squared() - vel_m_s.length_squared());
+            loss_j += kinetic_loss_j(body.mass_kg, contact.vel_m_s, vel_m_s);
             s = DiscState { vel_m_s, ..contact };
             remaining_s -= lo;
             if lo == 0.0 && vel_m_s == contact.vel_m_s {
@@ -160,7 +159,7 @@ impl Walls {
         }
         let before = end.vel_m_s;
         let (pos_m, vel_m_s) = self.confine(end.pos_m, end.vel_m_s, r);
-        loss_j += 0.5 * body.mass_kg * (before.length_squared() - vel_m_s.length_squared());
+        loss_j += kinetic_loss_j(body.mass_kg, before, vel_m_s);
         Some((
             DiscState {
                 pos_m,

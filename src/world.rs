@@ -1,133 +1,17 @@
 //! The simulated world: discs in a box under a set of forces, advanced by one integrator.
 
 use crate::collide::Collisions;
+use crate::energy::kinetic_j;
+pub use crate::energy::Energy;
 use crate::forces::{Body, Force, ForceSet};
 use crate::integrators::{DiscForces, DiscState, Increment, Integrator, LinearSplit, Rate, Rates};
+use crate::parallel::{self, CHUNK};
+pub use crate::store::Discs;
 use crate::walls::{WallModel, Walls};
 use glam::DVec2;
-use rayon::prelude::*;
 use std::cell::Cell;
 use std::fmt;
 use std::time::{Duration, Instant};
-
-/// N discs, stored as one array per property so a step streams through memory.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct Discs {
-    /// Centre positions in metres (y up).
-    pub pos_m: Vec<DVec2>,
-    /// Velocities in m/s.
-    pub vel_m_s: Vec<DVec2>,
-    /// Masses in kilograms, each > 0.
-    pub mass_kg: Vec<f64>,
-    /// Radii in metres, each > 0.
-    pub radius_m: Vec<f64>,
-    /// Display colours, sRGB.
-    pub color_rgb: Vec<[u8; 3]>,
-    /// Energy each disc has lost to drag so far, in joules.
-    pub dissipated_j: Vec<f64>,
-    /// Each disc's identity: its index when it was added. A large world with collisions keeps
-    /// its discs in the grid's cell order for speed ([`REORDER_ABOVE`]), so the storage index
-    /// of a disc may change between steps; its `id` never does.
-    pub id: Vec<u32>,
-}
-
-impl Discs {
-    /// Add one disc at rest with respect to dissipation.
-    pub fn push(&mut self, pos_m: DVec2, vel_m_s: DVec2, body: Body, color_rgb: [u8; 3]) {
-        self.pos_m.push(pos_m);
-        self.vel_m_s.push(vel_m_s);
-        self.mass_kg.push(body.mass_kg);
-        self.radius_m.push(body.radius_m);
-        self.color_rgb.push(color_rgb);
-        self.dissipated_j.push(0.0);
-        self.id.push(self.id.len() as u32);
-    }
-
-    /// Rearrange the storage so that slot k holds the disc now at `order[k]`.
-    pub fn permute(&mut self, order: &[u32]) {
-        fn gather<T: Copy>(v: &mut Vec<T>, order: &[u32]) {
-            let moved: Vec<T> = order.iter().map(|&i| v[i as usize]).collect();
-            *v = moved;
-        }
-        gather(&mut self.pos_m, order);
-        gather(&mut self.vel_m_s, order);
-        gather(&mut self.mass_kg, order);
-        gather(&mut self.radius_m, order);
-        gather(&mut self.color_rgb, order);
-        gather(&mut self.dissipated_j, order);
-        gather(&mut self.id, order);
-    }
-
-    /// `values`, given in storage order, rearranged into identity order.
-    #[must_use]
-    pub fn by_id<T: Copy + Default>(&self, values: impl IntoIterator<Item = T>) -> Vec<T> {
-        let mut out = vec![T::default(); self.len()];
-        for (value, &id) in values.into_iter().zip(&self.id) {
-            out[id as usize] = value;
-        }
-        out
-    }
-
-    /// Number of discs.
-    #[must_use]
-    pub fn len(&self) -> usize {
-        self.pos_m.len()
-    }
-
-    /// Whether there are no discs.
-    #[must_use]
-    pub fn is_empty(&self) -> bool {
-        self.pos_m.is_empty()
-    }
-
-    /// The mass and radius of disc `i`.
-    #[must_use]
-    pub fn body(&self, i: usize) -> Body {
-        Body {
-            mass_kg: self.mass_kg[i],
-            radius_m: self.radius_m[i],
-        }
-    }
-}
-
-/// Energies of the whole world in joules.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Energy {
-    /// Σ ½·m·v².
-    pub kinetic_j: f64,
-    /// Gravity plus central potential energy.
-    pub potential_j: f64,
-    /// Energy taken out by drag (the accumulated drag work) and by inelastic wall bounces.
-    pub dissipated_j: f64,
-}
-
-impl Energy {
-    /// E_kin + E_pot.
-    #[must_use]
-    pub fn mechanical_j(&self) -> f64 {
-        self.kinetic_j + self.potential_j
-    }
-
-    /// E_kin + E_pot + E_diss: conserved by the exact dynamics, so its change is integrator
-    /// error.
-    #[must_use]
-    pub fn total_j(&self) -> f64 {
-        self.mechanical_j() + self.dissipated_j
-    }
-
-    /// Relative drift (E_total − E0)/|E0|. When E0 = 0 the absolute drift E_total − E0 in joules
-    /// is returned instead, since a relative value would be infinite.
-    #[must_use]
-    pub fn drift_from(&self, initial: &Energy) -> f64 {
-        let e0 = initial.total_j();
-        let de = self.total_j() - e0;
-        if e0 == 0.0 {
-            de
-        } else {
-            de / e0.abs()
-        }
-    }
-}
 
 /// A run that blew up: the step, disc and integrator where it was detected.
 #[derive(Clone, Debug, PartialEq)]
@@ -179,6 +63,27 @@ impl fmt::Display for BlowUp {
 }
 
 impl std::error::Error for BlowUp {}
+
+impl BlowUp {
+    /// The whole report for a blow-up of `world` at its current step: the disc at storage
+    /// index `index`, named by its id, and a dt that would be stable for the scene. Every
+    /// blow-up, non-finite or runaway, is built here.
+    #[must_use]
+    pub fn new(world: &World, index: usize, kind: BlowUpKind) -> Self {
+        BlowUp {
+            step: world.step,
+            disc: world.discs.id.get(index).map_or(index, |&id| id as usize),
+            integrator: world.integrator,
+            dt_s: world.dt_s,
+            kind,
+            suggested_dt_s: world.stable_dt_s(),
+        }
+    }
+}
+
+/// A disc, by storage index, whose state stopped being finite within a step.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct NonFinite(usize);
 
 /// Everything needed to advance the simulation.
 #[derive(Clone, Debug, PartialEq)]
@@ -264,18 +169,10 @@ impl<'a> Stepper<'a> {
     }
 }
 
-/// Worlds with collisions and more discs than this keep their discs in cell order.
-pub const REORDER_ABOVE: usize = 16_384;
-/// Steps between two reorderings.
+/// Worlds with collisions that work in parallel ([`parallel::is_parallel`]) keep their discs
+/// in cell order, reordering every this many steps, so that grid build and pair tests read
+/// memory nearly in sequence.
 pub const REORDER_EVERY: u64 = 16;
-
-/// Worlds with more discs than this integrate their chunks, build their neighbour list and
-/// test its pairs in parallel; smaller ones do the same work inline, where waking the thread
-/// pool costs more than it saves (measured by `discs bench`).
-pub const PARALLEL_ABOVE: usize = 16_384;
-
-/// Discs per integration chunk: the unit of parallel work.
-pub const CHUNK: usize = 4096;
 
 /// One chunk's mutable slices: positions, velocities, dissipated energies, carries.
 type ChunkSlices<'a> = (
@@ -289,7 +186,6 @@ struct ChunkContext<'a> {
     forces: &'a ForceSet,
     walls: &'a Walls,
     dt_s: f64,
-    step: u64,
     /// No forces act ([`ForceSet::is_empty`]): the step is x + v·dt for every integrator,
     /// without calling it. Bounces still go through the integrator.
     free_flight: bool,
@@ -298,7 +194,8 @@ struct ChunkContext<'a> {
 impl ChunkContext<'_> {
     /// Advance the discs of one chunk (disc indices from `first`): integrate, bounce off the
     /// walls at the moment of impact, and add plain steps with compensated summation. Returns
-    /// the impact loss and the force evaluations, or the first blow-up.
+    /// the impact loss and the force evaluations, or the storage index of the first disc whose
+    /// state stopped being finite.
     #[allow(clippy::too_many_arguments)]
     fn advance(
         &self,
@@ -309,7 +206,7 @@ impl ChunkContext<'_> {
         carry: &mut [Carry],
         mass_kg: &[f64],
         radius_m: &[f64],
-    ) -> Result<(f64, u64), BlowUp> {
+    ) -> Result<(f64, u64), NonFinite> {
         let stepper = Stepper::new(self.integrator, self.forces);
         let mut impact_loss_j = 0.0;
         for k in 0..pos.len() {
@@ -333,16 +230,8 @@ impl ChunkContext<'_> {
                 stepper.increment(start, self.dt_s, body)
             };
             let end = start.plus(inc);
-            let blow_up = || BlowUp {
-                step: self.step,
-                disc: i,
-                integrator: self.integrator,
-                dt_s: self.dt_s,
-                kind: BlowUpKind::NonFinite,
-                suggested_dt_s: self.dt_s,
-            };
             if !(end.pos_m.is_finite() && end.vel_m_s.is_finite()) {
-                return Err(blow_up());
+                return Err(NonFinite(i));
             }
             if self.walls.contains(end.pos_m, body.radius_m) {
                 pos[k] = carry[k].pos_m.add(start.pos_m, inc.pos_m);
@@ -356,7 +245,7 @@ impl ChunkContext<'_> {
             let advanced = self.walls.advance(start, self.dt_s, body, |s, h| {
                 s.plus(stepper.increment(s, h, body))
             });
-            let (after, loss_j) = advanced.ok_or_else(blow_up)?;
+            let (after, loss_j) = advanced.ok_or(NonFinite(i))?;
             impact_loss_j += loss_j;
             carry[k] = Carry::default();
             pos[k] = after.pos_m;
@@ -476,12 +365,9 @@ impl World {
             self.start_m.clear();
             self.start_m.extend_from_slice(&self.discs.pos_m);
         }
-        let integrated = self.integrate();
-        let (loss_j, evaluations) = integrated.map_err(|mut e| {
-            e.disc = self.discs.id[e.disc] as usize;
-            e.suggested_dt_s = crate::stability::stable_dt_s(self);
-            e
-        })?;
+        let (loss_j, evaluations) = self
+            .integrate()
+            .map_err(|NonFinite(index)| BlowUp::new(self, index, BlowUpKind::NonFinite))?;
         self.impact_loss_j += loss_j;
         self.force_evaluations += evaluations;
         let integrated_at = Instant::now();
@@ -489,9 +375,7 @@ impl World {
         if let Some(c) = &mut self.collisions {
             let (w, h) = (self.walls.width_m, self.walls.height_m);
             self.impact_loss_j += c.resolve(&self.start_m, &mut self.discs, w, h, self.dt_s);
-            if self.discs.len() > REORDER_ABOVE && self.step.is_multiple_of(REORDER_EVERY) {
-                // Keep the discs in cell order, so that grid build and pair tests read memory
-                // nearly in sequence.
+            if parallel::is_parallel(self.discs.len()) && self.step.is_multiple_of(REORDER_EVERY) {
                 let order = c.cell_order().to_vec();
                 self.discs.permute(&order);
                 c.renumber(&order);
@@ -503,16 +387,15 @@ impl World {
         Ok(())
     }
 
-    /// Integrate every disc, in chunks of [`CHUNK`] discs: in parallel (rayon) above
-    /// [`PARALLEL_ABOVE`] discs, inline otherwise. Each chunk's sums are combined in chunk order, so
-    /// the result is bit-identical whatever the number of threads.
-    fn integrate(&mut self) -> Result<(f64, u64), BlowUp> {
+    /// Integrate every disc, in chunks of [`CHUNK`] discs through [`parallel::map_ordered`].
+    /// Each chunk's sums are combined in chunk order, so the result is bit-identical whatever
+    /// the number of threads.
+    fn integrate(&mut self) -> Result<(f64, u64), NonFinite> {
         let ctx = ChunkContext {
             integrator: self.integrator,
             forces: &self.forces,
             walls: &self.walls,
             dt_s: self.dt_s,
-            step: self.step,
             free_flight: self.forces.is_empty(),
         };
         let Discs {
@@ -524,28 +407,19 @@ impl World {
             ..
         } = &mut self.discs;
         let (mass_kg, radius_m) = (&mass_kg[..], &radius_m[..]);
-        let run = |(c, (((pos, vel), diss), carry)): (usize, ChunkSlices<'_>)| {
-            ctx.advance(c * CHUNK, pos, vel, diss, carry, mass_kg, radius_m)
-        };
-        let results: Vec<Result<(f64, u64), BlowUp>> = if pos_m.len() <= PARALLEL_ABOVE {
-            pos_m
-                .chunks_mut(CHUNK)
-                .zip(vel_m_s.chunks_mut(CHUNK))
-                .zip(dissipated_j.chunks_mut(CHUNK))
-                .zip(self.carry.chunks_mut(CHUNK))
-                .enumerate()
-                .map(run)
-                .collect()
-        } else {
-            pos_m
-                .par_chunks_mut(CHUNK)
-                .zip(vel_m_s.par_chunks_mut(CHUNK))
-                .zip(dissipated_j.par_chunks_mut(CHUNK))
-                .zip(self.carry.par_chunks_mut(CHUNK))
-                .enumerate()
-                .map(run)
-                .collect()
-        };
+        let chunks = pos_m
+            .chunks_mut(CHUNK)
+            .zip(vel_m_s.chunks_mut(CHUNK))
+            .zip(dissipated_j.chunks_mut(CHUNK))
+            .zip(self.carry.chunks_mut(CHUNK))
+            .enumerate();
+        let results = parallel::map_ordered(
+            mass_kg.len(),
+            chunks,
+            |(c, (((pos, vel), diss), carry)): (usize, ChunkSlices<'_>)| {
+                ctx.advance(c * CHUNK, pos, vel, diss, carry, mass_kg, radius_m)
+            },
+        );
         let (mut loss_j, mut evaluations) = (0.0, 0);
         for r in results {
             let (l, e) = r?;
@@ -553,6 +427,21 @@ impl World {
             evaluations += e;
         }
         Ok((loss_j, evaluations))
+    }
+
+    /// A dt that would be stable for this world ([`crate::stability::stable_dt_s`]).
+    #[must_use]
+    pub fn stable_dt_s(&self) -> f64 {
+        let stiff = crate::stability::Stiffness::of(&self.discs, &self.forces);
+        crate::stability::stable_dt_s(&stiff, self.integrator, self.dt_s)
+    }
+
+    /// A warning when this world's dt is past its integrator's stability limit
+    /// ([`crate::stability::warning`]).
+    #[must_use]
+    pub fn stability_warning(&self) -> Option<String> {
+        let stiff = crate::stability::Stiffness::of(&self.discs, &self.forces);
+        crate::stability::warning(&stiff, self.integrator, self.dt_s)
     }
 
     /// Energies of the current state.
@@ -565,14 +454,14 @@ impl World {
         };
         for i in 0..d.len() {
             let body = d.body(i);
-            e.kinetic_j += 0.5 * body.mass_kg * d.vel_m_s[i].length_squared();
+            e.kinetic_j += kinetic_j(body.mass_kg, d.vel_m_s[i]);
             e.potential_j += self.forces.potential_energy_j(d.pos_m[i], body);
             e.dissipated_j += d.dissipated_j[i];
         }
         e
     }
 
-    /// The id of the disc with the most kinetic energy (0 with no discs).
+    /// The storage index of the disc with the most kinetic energy (0 with no discs).
     #[must_use]
     pub fn most_energetic_disc(&self) -> usize {
         let d = &self.discs;
@@ -581,7 +470,7 @@ impl World {
                 let ke = |i: usize| d.mass_kg[i] * d.vel_m_s[i].length_squared();
                 ke(a).total_cmp(&ke(b))
             })
-            .map_or(0, |i| d.id[i] as usize)
+            .unwrap_or(0)
     }
 
     /// Total momentum Σ m·v in kg·m/s.

@@ -149,10 +149,10 @@ fn a_scene_without_collisions_builds_no_grid() {
 
 #[test]
 fn cell_order_storage_keeps_every_discs_identity() {
-    // Above REORDER_ABOVE discs the storage is permuted into cell order every REORDER_EVERY
+    // Above PARALLEL_ABOVE discs the storage is permuted into cell order every REORDER_EVERY
     // steps. Identity must survive: the ids stay a permutation, each id keeps its mass,
     // radius and colour, and the recorder's identity-order view matches the storage.
-    let n = discs::world::REORDER_ABOVE + 1000;
+    let n = discs::parallel::PARALLEL_ABOVE + 1000;
     let mut scene = common::scene("gas", |p| {
         p.n_discs = n;
         p.duration_s = 3.0 * discs::world::REORDER_EVERY as f64 * p.dt_s;

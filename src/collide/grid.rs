@@ -6,9 +6,8 @@
 //! bands of cell rows, in parallel; each band's pairs are kept in band order, so the result
 //! does not depend on the number of threads.
 
-use crate::world::PARALLEL_ABOVE;
+use crate::parallel::{self, CHUNK};
 use glam::DVec2;
-use rayon::prelude::*;
 
 /// The most cells along one side; coarser cells only cost more pair tests.
 const MAX_CELLS_PER_SIDE: f64 = 65_536.0;
@@ -61,14 +60,16 @@ impl Grid {
             (cy * cols + cx) as u32
         };
         self.cell_of.clear();
-        if pos_m.len() > PARALLEL_ABOVE {
-            pos_m
-                .par_iter()
-                .map(|p| cell(*p))
-                .collect_into_vec(&mut self.cell_of);
-        } else {
-            self.cell_of.extend(pos_m.iter().map(|p| cell(*p)));
-        }
+        self.cell_of.resize(pos_m.len(), 0);
+        parallel::map_ordered(
+            pos_m.len(),
+            self.cell_of.chunks_mut(CHUNK).zip(pos_m.chunks(CHUNK)),
+            |(out, pos)| {
+                for (c, p) in out.iter_mut().zip(pos) {
+                    *c = cell(*p);
+                }
+            },
+        );
         self.start.clear();
         self.start.resize(cells + 1, 0);
         for &c in &self.cell_of {
@@ -147,18 +148,11 @@ impl Grid {
         out.clear();
         let bands = self.rows.div_ceil(ROWS_PER_BAND);
         let band_rows = |b: usize| b * ROWS_PER_BAND..((b + 1) * ROWS_PER_BAND).min(self.rows);
-        if bands <= 1 || self.index.len() <= PARALLEL_ABOVE {
-            self.band(0..self.rows, skin_m, out);
-            return;
-        }
-        let found: Vec<Vec<[u32; 2]>> = (0..bands)
-            .into_par_iter()
-            .map(|b| {
-                let mut v = Vec::new();
-                self.band(band_rows(b), skin_m, &mut v);
-                v
-            })
-            .collect();
+        let found = parallel::map_ordered(self.index.len(), 0..bands, |b| {
+            let mut v = Vec::new();
+            self.band(band_rows(b), skin_m, &mut v);
+            v
+        });
         for v in found {
             out.extend(v);
         }

@@ -31,9 +31,10 @@
 
 pub mod grid;
 
-use crate::world::{Discs, PARALLEL_ABOVE};
+use crate::energy::kinetic_j;
+use crate::parallel::{self, CHUNK};
+use crate::store::Discs;
 use glam::DVec2;
-use rayon::prelude::*;
 
 /// Pairs within this fraction of R₁ + R₂ of touching count as in contact.
 pub const CONTACT_SLOP: f64 = 1e-9;
@@ -48,8 +49,6 @@ pub const SKIN_PER_RADIUS: f64 = 3.0;
 /// more than 2. Larger values keep the list longer when discs move more than R_max per step,
 /// but list many more pairs (13 per disc at 6, against 3 at 2.5, for `gas` at N = 10⁶).
 pub const SKIN_PER_MOVE: f64 = 2.5;
-/// Discs or pairs per parallel chunk.
-const PARALLEL_CHUNK: usize = 8192;
 
 /// The neighbour list: candidate pairs, and where the discs were when it was built.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -279,30 +278,22 @@ impl Collisions {
         let anchored = nb.anchor_m.len() == n && nb.box_m == (width_m, height_m);
         let anchor = anchored.then_some(&nb.anchor_m[..]);
         self.near.resize(n, Near::default());
-        let (moved_m, drift_m) = if n > PARALLEL_ABOVE {
-            let parts: Vec<(f64, f64)> = self
-                .near
-                .par_chunks_mut(PARALLEL_CHUNK)
-                .enumerate()
-                .map(|(c, near)| {
-                    let r = c * PARALLEL_CHUNK..c * PARALLEL_CHUNK + near.len();
-                    scan_chunk(
-                        &start_m[r.clone()],
-                        &d.pos_m[r.clone()],
-                        &d.radius_m[r.clone()],
-                        anchor.map(|a| &a[r]),
-                        near,
-                    )
-                })
-                .collect();
-            parts
-                .into_iter()
-                .fold((0.0_f64, 0.0_f64), |(m, r), (pm, pr)| {
-                    (m.max(pm), r.max(pr))
-                })
-        } else {
-            scan_chunk(start_m, &d.pos_m, &d.radius_m, anchor, &mut self.near)
-        };
+        let parts =
+            parallel::map_ordered(n, self.near.chunks_mut(CHUNK).enumerate(), |(c, near)| {
+                let r = c * CHUNK..c * CHUNK + near.len();
+                scan_chunk(
+                    &start_m[r.clone()],
+                    &d.pos_m[r.clone()],
+                    &d.radius_m[r.clone()],
+                    anchor.map(|a| &a[r]),
+                    near,
+                )
+            });
+        let (moved_m, drift_m) = parts
+            .into_iter()
+            .fold((0.0_f64, 0.0_f64), |(m, r), (pm, pr)| {
+                (m.max(pm), r.max(pr))
+            });
         if !anchored || 2.0 * drift_m > nb.skin_m {
             nb.rebuild(start_m, &d.radius_m, (width_m, height_m), moved_m);
         }
@@ -325,22 +316,15 @@ impl Collisions {
                 out.extend(contact(i, j, start_m, d));
             }
         };
-        let pairs = &self.neighbours.pairs;
+        let parts =
+            parallel::map_ordered(near.len(), self.neighbours.pairs.chunks(CHUNK), |chunk| {
+                let mut v = Vec::new();
+                test(chunk, &mut v);
+                v
+            });
         self.found.clear();
-        if near.len() > PARALLEL_ABOVE {
-            let parts: Vec<Vec<Contact>> = pairs
-                .par_chunks(PARALLEL_CHUNK)
-                .map(|chunk| {
-                    let mut v = Vec::new();
-                    test(chunk, &mut v);
-                    v
-                })
-                .collect();
-            for v in parts {
-                self.found.extend(v);
-            }
-        } else {
-            test(pairs, &mut self.found);
+        for v in parts {
+            self.found.extend(v);
         }
     }
 }
@@ -410,8 +394,7 @@ impl Collisions {
             return 0.0;
         }
         let ke = |d: &Discs, k: &Contact| {
-            0.5 * (d.mass_kg[k.i] * d.vel_m_s[k.i].length_squared()
-                + d.mass_kg[k.j] * d.vel_m_s[k.j].length_squared())
+            kinetic_j(d.mass_kg[k.i], d.vel_m_s[k.i]) + kinetic_j(d.mass_kg[k.j], d.vel_m_s[k.j])
         };
         let mut loss_j = 0.0;
         let e = self.restitution;

@@ -1,0 +1,86 @@
+//! Not a lecture topic: a bit-level fingerprint of every scene's final state, for checking that
+//! a reshaping of the code changes no result.
+//!
+//! For each scene of the table at its defaults (durations shortened to keep it quick), and for
+//! a `gas` large enough to run in parallel, it prints one line: the final energies and a hash
+//! of every position, velocity and dissipated-energy bit. Run it before and after a change
+//! and diff the output:
+//!
+//! ```sh
+//! cargo run --release --example fingerprint > before.txt   # on the old commit
+//! cargo run --release --example fingerprint > after.txt    # on the new one
+//! diff before.txt after.txt                                # empty: nothing moved
+//! ```
+
+use discs::scenes::{self, SCENES};
+
+/// FNV-1a over 64-bit words.
+fn hash(words: impl IntoIterator<Item = u64>) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for w in words {
+        for b in w.to_le_bytes() {
+            h ^= u64::from(b);
+            h = h.wrapping_mul(0x0100_0000_01b3);
+        }
+    }
+    h
+}
+
+fn fingerprint(label: &str, scene: &mut discs::scenes::Scene) -> anyhow::Result<()> {
+    let summaries = scene.simulate(&mut ())?;
+    for (run, s) in scene.runs.iter().zip(&summaries) {
+        let d = &run.world.discs;
+        let by_id = |v: &[glam::DVec2]| -> Vec<u64> {
+            d.by_id(v.iter().copied())
+                .iter()
+                .flat_map(|p| [p.x.to_bits(), p.y.to_bits()])
+                .collect()
+        };
+        let state = hash(
+            by_id(&d.pos_m)
+                .into_iter()
+                .chain(by_id(&d.vel_m_s))
+                .chain(d.by_id(d.dissipated_j.iter().map(|e| e.to_bits()))),
+        );
+        let e = run.world.energy();
+        let contacts = run
+            .world
+            .collisions
+            .as_ref()
+            .map_or(0, |c| c.total_contacts);
+        println!(
+            "{label}/{}: steps {} drift {:e} max {:e} E {:e} {:e} {:e} contacts {contacts} evals {} state {state:016x}",
+            run.label,
+            s.steps,
+            s.final_drift,
+            s.max_abs_drift,
+            e.kinetic_j,
+            e.potential_j,
+            e.dissipated_j,
+            run.world.force_evaluations,
+        );
+    }
+    Ok(())
+}
+
+fn main() -> anyhow::Result<()> {
+    for entry in SCENES {
+        let mut p = (entry.defaults)();
+        p.duration_s = p.duration_s.min(3.0);
+        let mut scene = entry.build(p)?;
+        fingerprint(entry.name, &mut scene)?;
+    }
+    // Above the parallel threshold, with collisions, reorderings and list rebuilds.
+    let gas = scenes::find("gas").expect("gas is in the table");
+    let mut p = (gas.defaults)();
+    p.n_discs = 40_000;
+    p.duration_s = 40.0 * p.dt_s;
+    fingerprint("gas-40000", &mut gas.build(p)?)?;
+    // Every integrator on the orbit scene.
+    let orbit = scenes::find("orbit").expect("orbit is in the table");
+    let mut p = (orbit.defaults)();
+    p.duration_s = 2.0;
+    let mut all = scenes::compare(orbit, &p, &discs::integrators::Integrator::ALL)?;
+    fingerprint("compare-orbit", &mut all)?;
+    Ok(())
+}

@@ -1,0 +1,84 @@
+//! The disc store: N discs, one array per property, in an order that may change.
+
+use crate::forces::Body;
+use glam::DVec2;
+
+/// N discs, stored as one array per property so a step streams through memory.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Discs {
+    /// Centre positions in metres (y up).
+    pub pos_m: Vec<DVec2>,
+    /// Velocities in m/s.
+    pub vel_m_s: Vec<DVec2>,
+    /// Masses in kilograms, each > 0.
+    pub mass_kg: Vec<f64>,
+    /// Radii in metres, each > 0.
+    pub radius_m: Vec<f64>,
+    /// Display colours, sRGB.
+    pub color_rgb: Vec<[u8; 3]>,
+    /// Energy each disc has lost to drag so far, in joules.
+    pub dissipated_j: Vec<f64>,
+    /// Each disc's identity: its index when it was added. A large world with collisions keeps
+    /// its discs in the grid's cell order for speed ([`crate::world::REORDER_EVERY`]), so the storage index
+    /// of a disc may change between steps; its `id` never does.
+    pub id: Vec<u32>,
+}
+
+impl Discs {
+    /// Add one disc at rest with respect to dissipation.
+    pub fn push(&mut self, pos_m: DVec2, vel_m_s: DVec2, body: Body, color_rgb: [u8; 3]) {
+        self.pos_m.push(pos_m);
+        self.vel_m_s.push(vel_m_s);
+        self.mass_kg.push(body.mass_kg);
+        self.radius_m.push(body.radius_m);
+        self.color_rgb.push(color_rgb);
+        self.dissipated_j.push(0.0);
+        self.id.push(self.id.len() as u32);
+    }
+
+    /// Rearrange the storage so that slot k holds the disc now at `order[k]`.
+    pub fn permute(&mut self, order: &[u32]) {
+        fn gather<T: Copy>(v: &mut Vec<T>, order: &[u32]) {
+            let moved: Vec<T> = order.iter().map(|&i| v[i as usize]).collect();
+            *v = moved;
+        }
+        gather(&mut self.pos_m, order);
+        gather(&mut self.vel_m_s, order);
+        gather(&mut self.mass_kg, order);
+        gather(&mut self.radius_m, order);
+        gather(&mut self.color_rgb, order);
+        gather(&mut self.dissipated_j, order);
+        gather(&mut self.id, order);
+    }
+
+    /// `values`, given in storage order, rearranged into identity order.
+    #[must_use]
+    pub fn by_id<T: Copy + Default>(&self, values: impl IntoIterator<Item = T>) -> Vec<T> {
+        let mut out = vec![T::default(); self.len()];
+        for (value, &id) in values.into_iter().zip(&self.id) {
+            out[id as usize] = value;
+        }
+        out
+    }
+
+    /// Number of discs.
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.pos_m.len()
+    }
+
+    /// Whether there are no discs.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.pos_m.is_empty()
+    }
+
+    /// The mass and radius of disc `i`.
+    #[must_use]
+    pub fn body(&self, i: usize) -> Body {
+        Body {
+            mass_kg: self.mass_kg[i],
+            radius_m: self.radius_m[i],
+        }
+    }
+}
