@@ -2,7 +2,7 @@
 //! and the cost of logging. A benchmark, not a test: it measures and reports.
 
 use crate::record;
-use crate::scenes::{self, Scene};
+use crate::scenes::{self, Scene, SceneParams};
 use crate::simulate::{Frame, Observer};
 use crate::world::World;
 use std::fmt::Write as _;
@@ -73,7 +73,9 @@ impl Layout {
     }
 }
 
-fn gas(n: usize, layout: Layout) -> anyhow::Result<Scene> {
+/// The benchmark's `gas` of `n` discs, with its parameters changed by `edit` before they are
+/// checked.
+fn gas(n: usize, layout: Layout, edit: impl FnOnce(&mut SceneParams)) -> anyhow::Result<Scene> {
     let entry = scenes::find("gas").expect("gas is in the scene table");
     let mut p = (entry.defaults)();
     p.n_discs = n;
@@ -82,7 +84,16 @@ fn gas(n: usize, layout: Layout) -> anyhow::Result<Scene> {
         p.width_m = side_m;
         p.height_m = side_m;
     }
+    edit(&mut p);
     Ok(entry.build(p)?)
+}
+
+/// Log one frame in `log_every` steps, for `steps` steps.
+fn logged_for(steps: u64, log_every: u64) -> impl FnOnce(&mut SceneParams) {
+    move |p| {
+        p.log_every = Some(log_every);
+        p.duration_s = steps as f64 * p.dt_s;
+    }
 }
 
 /// Run `steps` steps of `world`, returning the wall time.
@@ -162,7 +173,7 @@ fn timed_run(world: &mut World, steps: u64) -> anyhow::Result<(Duration, Timed)>
 pub fn measure(n: usize, layout: Layout) -> anyhow::Result<Row> {
     reset_peak();
     let steps = (DISC_STEPS_PER_SIZE / n as u64).max(MIN_STEPS);
-    let mut parallel = gas(n, layout)?.runs.remove(0).world;
+    let mut parallel = gas(n, layout, |_| ())?.runs.remove(0).world;
     // Warm up past the first reordering into cell order, so the timed steps are the steady
     // state of a long run.
     for _ in 0..=crate::world::REORDER_EVERY {
@@ -219,9 +230,7 @@ pub fn measure(n: usize, layout: Layout) -> anyhow::Result<Row> {
 /// When the file cannot be written or a run blows up.
 pub fn logging_cost(n: usize, steps: u64, folder: &Path) -> anyhow::Result<(f64, f64)> {
     let log_every = 10;
-    let mut quiet = gas(n, Layout::SameBox)?;
-    quiet.params.log_every = Some(log_every);
-    quiet.params.duration_s = steps as f64 * quiet.params.dt_s;
+    let mut quiet = gas(n, Layout::SameBox, logged_for(steps, log_every))?;
     let mut logged = quiet.clone();
     let started = Instant::now();
     quiet.simulate(&mut ())?;
@@ -300,8 +309,7 @@ pub fn long_run(
     let steps = at_steps.iter().copied().max().unwrap_or(0);
     let entry = scenes::find("bounce").expect("bounce is in the scene table");
     let mut p = (entry.defaults)();
-    p.duration_s = steps as f64 * p.dt_s;
-    p.log_every = Some(log_every);
+    logged_for(steps, log_every)(&mut p);
     let mut scene = entry.build(p)?;
     let path = folder.join(format!("bench-long-{}.rrd", std::process::id()));
     let mut probe = MemoryProbe {
@@ -328,9 +336,7 @@ pub fn large_scene_peak(
     folder: &Path,
 ) -> anyhow::Result<(f64, u64)> {
     reset_peak();
-    let mut scene = gas(n, Layout::SameBox)?;
-    scene.params.log_every = Some(log_every);
-    scene.params.duration_s = steps as f64 * scene.params.dt_s;
+    let mut scene = gas(n, Layout::SameBox, logged_for(steps, log_every))?;
     let path = folder.join(format!("bench-large-{}.rrd", std::process::id()));
     record::save_scene(&mut scene, &path)?;
     let bytes = std::fs::metadata(&path)?.len();

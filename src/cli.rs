@@ -6,24 +6,33 @@
 use clap::{Args, Command, FromArgMatches};
 use discs::error::InputError;
 use discs::integrators::Integrator;
-use discs::record::{Playback, Sink};
+use discs::output::{Destination, Output};
+use discs::record::Playback;
 use discs::scenes::{self, Scene, SceneEntry, SceneParams, MAX_DISCS, MAX_STEPS};
 use discs::walls::WallModel;
 use std::path::PathBuf;
 
-// Flags shared by every scene. Each is optional: an absent flag keeps the scene's default.
+// The flags of a scene run: the integrator, then the flags `compare` shares.
 // (A plain comment: a doc comment here would replace each scene's own `about`.)
 #[derive(Args, Debug, Clone, Default)]
 pub struct RunArgs {
-    /// Integrator: euler, semi-implicit-euler, midpoint, rk4, verlet, yoshida4, exp-leapfrog (stiff drag) or dopri5 [default: per scene]
-    #[arg(long, value_name = "NAME")]
-    pub integrator: Option<String>,
+    /// Integrator [default: per scene]
+    #[arg(long, value_name = "NAME", value_enum)]
+    pub integrator: Option<Integrator>,
+    #[command(flatten)]
+    pub scene: SceneArgs,
+}
+
+// Flags shared by every scene and by `compare`. Each is optional: an absent flag keeps the
+// scene's default.
+#[derive(Args, Debug, Clone, Default)]
+pub struct SceneArgs {
     /// Local error tolerance of the adaptive dopri5 integrator, in [1e-15, 1] [default: 1e-9]
     #[arg(long, value_name = "TOL", allow_negative_numbers = true)]
     pub tolerance: Option<f64>,
-    /// Wall bounces: exact (located in time inside the step) or lecture (flip the velocity at the end of the step, as the lecture does) [default: exact]
-    #[arg(long, value_name = "HOW")]
-    pub walls: Option<String>,
+    /// Wall bounces [default: exact]
+    #[arg(long, value_name = "HOW", value_enum)]
+    pub walls: Option<WallModel>,
     /// Time step in seconds, > 0 [default: 0.01 for ball, 0.001 otherwise]
     #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
     pub dt: Option<f64>,
@@ -53,10 +62,10 @@ pub struct RunArgs {
         allow_negative_numbers = true
     )]
     pub viscosity: Option<Vec<f64>>,
-    /// Gravity in m/s², pointing down, ≥ 0 [default: 9.81 for ball and drag, 0 otherwise]
+    /// Gravity in m/s², pointing down, ≥ 0 [default: 9.81 for ball, drag and collisions, 0 otherwise]
     #[arg(long, value_name = "M_S2", allow_negative_numbers = true)]
     pub gravity: Option<f64>,
-    /// Wall restitution e in [0, 1] [default: 1]
+    /// Restitution e of wall bounces and disc contacts, in [0, 1] [default: 1]
     #[arg(long, value_name = "E", allow_negative_numbers = true)]
     pub restitution: Option<f64>,
     /// Box width in metres, in (0, 10^6] [default: 10]
@@ -102,13 +111,16 @@ pub struct RunArgs {
 // Where the recording goes; the same flag names as Rerun's examples (`rerun::clap::RerunArgs`).
 #[derive(Args, Debug, Clone, Default)]
 pub struct OutputArgs {
-    /// Save the recording to this .rrd file [default: <scene>.rrd in the current folder]
-    #[arg(long, value_name = "PATH", conflicts_with_all = ["spawn", "connect"])]
+    /// Save the recording to this .rrd file; a device such as /dev/null or a FIFO is written in place, a link is followed, and - means stdout [default: <scene>.rrd in the current folder]
+    #[arg(long, value_name = "PATH", conflicts_with_all = ["spawn", "connect", "stdout"])]
     pub save: Option<PathBuf>,
+    /// Write the recording to standard output, for `discs bounce --stdout | rerun -` (the summary goes to stderr)
+    #[arg(long, short = 'o', conflicts_with_all = ["spawn", "connect"])]
+    pub stdout: bool,
     /// Stream to a newly spawned Rerun viewer (needs `rerun` on PATH) instead of saving
     #[arg(long, conflicts_with = "connect")]
     pub spawn: bool,
-    /// Stream to a running Rerun viewer, at URL or Rerun's default address, instead of saving
+    /// Stream to a running Rerun viewer at URL (rerun+http://HOST:PORT/proxy) [default: rerun+http://127.0.0.1:9876/proxy]
     #[arg(long, value_name = "URL", num_args = 0..=1)]
     pub connect: Option<Option<String>>,
     /// Open the recording at its last frame, with whole curves, instead of playing it from the start
@@ -128,28 +140,51 @@ pub enum Action {
     BenchLongRuns,
     /// Run the accuracy lab for these integrators, writing into this folder.
     Accuracy {
-        /// The output folder, checked to exist.
+        /// The output folder: an existing folder, or a path where nothing is yet.
         out: PathBuf,
         /// The integrators to include.
         integrators: Vec<Integrator>,
     },
     /// Run a scene.
-    Run {
-        /// The scene, built from checked parameters (boxed: it is far larger than the other
-        /// actions).
-        scene: Box<Scene>,
-        /// Where the recording goes.
-        sink: Sink,
-        /// How the viewer starts playing it.
-        playback: Playback,
-        /// Whether to print progress and the summary.
-        quiet: bool,
-    },
+    Run(Job),
+    /// Run one scene through several integrators.
+    Compare(Comparison),
+}
+
+/// A scene run, fully checked: its scene, where its recording goes and how it is shown.
+pub struct Job {
+    /// The scene, built from checked parameters (boxed: it is far larger than the other
+    /// actions).
+    pub scene: Box<Scene>,
+    /// Where the recording goes, checked.
+    pub output: Output,
+    /// How the viewer starts playing it.
+    pub playback: Playback,
+    /// Whether to print progress and the summary.
+    pub quiet: bool,
+}
+
+/// `discs compare`: the scene's checked parameters, the integrators, and the run settings.
+pub struct Comparison {
+    /// The scene to compare on.
+    pub entry: &'static SceneEntry,
+    /// Its parameters, the scene's defaults overridden by the flags.
+    pub params: SceneParams,
+    /// The integrators, in the order given.
+    pub integrators: Vec<Integrator>,
+    /// Where the recording goes, checked.
+    pub output: Output,
+    /// How the viewer starts playing it.
+    pub playback: Playback,
+    /// Whether to print progress and the summary.
+    pub quiet: bool,
 }
 
 /// The whole command line, with one subcommand per scene.
 #[must_use]
 pub fn command() -> Command {
+    let all = Integrator::ALL.len();
+    let lecture: Vec<&str> = Integrator::LECTURE.iter().map(|i| i.name()).collect();
     let mut cmd = Command::new("discs")
         .version(env!("CARGO_PKG_VERSION"))
         .about(
@@ -162,22 +197,27 @@ pub fn command() -> Command {
             Command::new("accuracy")
                 .about("Run every integrator on reference problems with known answers: convergence, cost, stability limits, bounce exactness")
                 .arg(
-                    clap::arg!(--out <DIR> "folder for accuracy.csv, stability.csv, long_runs.csv, accuracy.png and accuracy.rrd")
+                    clap::arg!(--out <DIR> "folder for accuracy.csv, stability.csv, long_runs.csv, accuracy.png and accuracy.rrd; created if missing")
                         .value_parser(clap::value_parser!(PathBuf))
                         .default_value("."),
                 )
                 .arg(
-                    clap::arg!(--integrators <LIST> "comma-separated integrators to include [default: all seven]")
+                    clap::arg!(--integrators <LIST>)
+                        .help(format!("comma-separated integrators to include [default: all {all}]"))
+                        .value_parser(clap::value_parser!(Integrator))
                         .value_delimiter(','),
                 ),
         )
         .subcommand(
-            RunArgs::augment_args(
+            SceneArgs::augment_args(
                 Command::new("compare")
                     .about("Run one scene through several integrators from the same start, in one recording")
                     .arg(clap::arg!(<SCENE> "the scene to compare on (see `discs list`)"))
                     .arg(
-                        clap::arg!(--integrators <LIST> "comma-separated integrators [default: euler,semi-implicit-euler,midpoint,rk4,verlet]")
+                        clap::arg!(--integrators <LIST>)
+                            .help(format!("comma-separated integrators [default: {}]", lecture.join(",")))
+                            .visible_alias("integrator")
+                            .value_parser(clap::value_parser!(Integrator))
                             .value_delimiter(','),
                     ),
             )
@@ -208,45 +248,82 @@ pub fn command() -> Command {
     cmd
 }
 
-/// The scene's defaults, shown under its `--help`.
+/// The scene's defaults, shown under its `--help`: the same listing as a recording's
+/// `parameters` document.
 fn defaults_help(p: &SceneParams) -> String {
-    let viscosities = if p.viscosities_pa_s.is_empty() {
-        "none".to_owned()
+    let flags: Vec<String> = p
+        .settings()
+        .into_iter()
+        .map(|s| format!("{} {}", s.flag, s.value))
+        .collect();
+    format!("Defaults for this scene: {}", flags.join(", "))
+}
+
+/// A command line that was rejected.
+pub enum CliError {
+    /// Help or version was asked for (exit 0), or nothing was given (exit 2): clap prints it.
+    Shown(clap::Error),
+    /// Malformed: unknown flag or scene, unparsable number. One line, with clap's tips.
+    Usage(String),
+    /// Well-formed but out of range.
+    Input(InputError),
+}
+
+impl From<InputError> for CliError {
+    fn from(e: InputError) -> Self {
+        CliError::Input(e)
+    }
+}
+
+impl From<clap::Error> for CliError {
+    fn from(e: clap::Error) -> Self {
+        use clap::error::ErrorKind;
+        match e.kind() {
+            ErrorKind::DisplayHelp
+            | ErrorKind::DisplayVersion
+            | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => CliError::Shown(e),
+            kind => {
+                let hint = match kind {
+                    ErrorKind::InvalidSubcommand => {
+                        format!(" (scenes: {}; see `discs list`)", scenes::scene_names())
+                    }
+                    _ => " (see --help)".to_owned(),
+                };
+                CliError::Usage(format!("{}{hint}", one_line(&e.render().to_string())))
+            }
+        }
+    }
+}
+
+/// Clap's error as one line: its first line, with what follows it up to the usage (the
+/// missing arguments, the possible values, "a similar argument exists") folded in.
+fn one_line(rendered: &str) -> String {
+    let mut line = String::new();
+    for part in rendered.lines().map(str::trim) {
+        if part.starts_with("Usage:") || part.starts_with("For more information") {
+            break;
+        }
+        if part.is_empty() {
+            continue;
+        }
+        if !line.is_empty() {
+            line.push_str(if line.ends_with(':') { " " } else { "; " });
+        }
+        line.push_str(part);
+    }
+    if line.is_empty() {
+        "invalid command line".to_owned()
     } else {
-        let list: Vec<String> = p.viscosities_pa_s.iter().map(f64::to_string).collect();
-        format!("{} Pa·s", list.join(","))
-    };
-    format!(
-        "Defaults for this scene: --integrator {} --dt {} s --duration {} s --n {} --seed {} \
-         --viscosity {viscosities} --gravity {} m/s² --restitution {} --width {} m --height {} m \
-         --radius {} m --mass {} kg --speed {} m/s --central-strength {} m³/s² --softening {} m \
-         --log-every {} steps",
-        p.integrator,
-        p.dt_s,
-        p.duration_s,
-        p.n_discs,
-        p.seed,
-        p.gravity_m_s2,
-        p.restitution,
-        p.width_m,
-        p.height_m,
-        p.radius_m,
-        p.mass_kg,
-        p.speed_m_s,
-        p.central_strength_m3_s2,
-        p.softening_m,
-        p.log_every()
-    )
+        line
+    }
 }
 
 /// Parse and check the command line.
 ///
 /// # Errors
-/// A clap error for malformed flags, or an [`InputError`] for a value out of range.
+/// A usage error for malformed flags, or an [`InputError`] for a value out of range.
 pub fn parse(args: impl IntoIterator<Item = std::ffi::OsString>) -> Result<Action, CliError> {
-    let matches = command()
-        .try_get_matches_from(args)
-        .map_err(CliError::Clap)?;
+    let matches = command().try_get_matches_from(args)?;
     let (name, sub) = matches.subcommand().expect("subcommand_required");
     match name {
         "list" => Ok(Action::List),
@@ -255,13 +332,14 @@ pub fn parse(args: impl IntoIterator<Item = std::ffi::OsString>) -> Result<Actio
                 .get_one::<PathBuf>("out")
                 .expect("has a default")
                 .clone();
-            if !out.is_dir() {
-                return Err(CliError::Input(InputError::new(
+            if out.exists() && !out.is_dir() {
+                return Err(InputError::new(
                     "--out",
-                    format!("folder '{}' does not exist", out.display()),
-                )));
+                    format!("'{}' is not a folder", out.display()),
+                )
+                .into());
             }
-            let integrators = integrator_list(sub, &Integrator::ALL)?;
+            let integrators = integrator_list(sub, &Integrator::ALL);
             Ok(Action::Accuracy { out, integrators })
         }
         "bench" if sub.get_flag("long-runs") => Ok(Action::BenchLongRuns),
@@ -272,74 +350,57 @@ pub fn parse(args: impl IntoIterator<Item = std::ffi::OsString>) -> Result<Actio
         "compare" => {
             let scene_name = sub.get_one::<String>("SCENE").expect("required");
             let entry = scenes::find(scene_name).ok_or_else(|| {
-                CliError::Input(InputError::new(
+                InputError::new(
                     "compare",
                     format!(
                         "unknown scene '{scene_name}' (scenes: {})",
                         scenes::scene_names()
                     ),
-                ))
+                )
             })?;
-            let args = RunArgs::from_arg_matches(sub).map_err(CliError::Clap)?;
-            if args.integrator.is_some() {
-                return Err(CliError::Input(InputError::new(
-                    "--integrator",
-                    "compare takes a list: --integrators euler,rk4,…",
-                )));
-            }
-            let integrators = integrator_list(sub, &Integrator::LECTURE)?;
-            let params = args.params(entry).map_err(CliError::Input)?;
-            let scene = scenes::compare(entry, &params, &integrators).map_err(CliError::Input)?;
-            Ok(args.run_action(scene, format!("compare-{}", entry.name)))
+            let args = SceneArgs::from_arg_matches(sub)?;
+            let params = args.params(entry, None)?;
+            let output = args.output.prepare(&format!("compare-{}", entry.name))?;
+            Ok(Action::Compare(Comparison {
+                entry,
+                params,
+                integrators: integrator_list(sub, &Integrator::LECTURE),
+                output,
+                playback: args.output.playback(),
+                quiet: args.quiet,
+            }))
         }
         "inspect" => Ok(Action::Inspect(
             sub.get_one::<PathBuf>("FILE").expect("required").clone(),
         )),
         _ => {
             let entry = scenes::find(name).expect("subcommands come from the scene table");
-            let args = RunArgs::from_arg_matches(sub).map_err(CliError::Clap)?;
-            let params = args.params(entry).map_err(CliError::Input)?;
-            let scene = entry.build(params).map_err(CliError::Input)?;
-            Ok(args.run_action(scene, entry.name.to_owned()))
+            let args = RunArgs::from_arg_matches(sub)?;
+            let scene = entry.build(args.scene.params(entry, args.integrator)?)?;
+            let output = args.scene.output.prepare(entry.name)?;
+            Ok(Action::Run(Job {
+                scene: Box::new(scene),
+                output,
+                playback: args.scene.output.playback(),
+                quiet: args.scene.quiet,
+            }))
         }
     }
 }
 
-/// A command line that was rejected.
-pub enum CliError {
-    /// Malformed: unknown flag or scene, unparsable number, or a help request.
-    Clap(clap::Error),
-    /// Well-formed but out of range.
-    Input(InputError),
-}
-
-impl RunArgs {
-    /// The run of an already built scene, saved by default to `<default_name>.rrd`.
-    fn run_action(&self, scene: Scene, default_name: String) -> Action {
-        Action::Run {
-            scene: Box::new(scene),
-            sink: self.output.sink(&default_name),
-            playback: if self.output.open_at_end {
-                Playback::AtEnd
-            } else {
-                Playback::FromStart
-            },
-            quiet: self.quiet,
-        }
-    }
-
-    /// The scene's defaults overridden by the given flags (not yet range-checked; the scene
-    /// checks them when it is built).
+impl SceneArgs {
+    /// The scene's defaults overridden by the given flags and `integrator` (not yet
+    /// range-checked; the scene checks them when it is built).
     ///
     /// # Errors
-    /// An unknown integrator or an out-of-range `--steps`.
-    pub fn params(&self, entry: &SceneEntry) -> Result<SceneParams, InputError> {
+    /// `--tolerance` for an integrator other than dopri5.
+    pub fn params(
+        &self,
+        entry: &SceneEntry,
+        integrator: Option<Integrator>,
+    ) -> Result<SceneParams, InputError> {
         let mut p = (entry.defaults)();
-        if let Some(name) = &self.integrator {
-            p.integrator = name
-                .parse::<Integrator>()
-                .map_err(|e| InputError::new("--integrator", e))?;
-        }
+        set(&mut p.integrator, integrator);
         if let Some(tol) = self.tolerance {
             match &mut p.integrator {
                 Integrator::Dopri5 { tolerance } => *tolerance = tol,
@@ -351,18 +412,7 @@ impl RunArgs {
                 }
             }
         }
-        if let Some(how) = &self.walls {
-            p.walls = match how.as_str() {
-                "exact" => WallModel::Exact,
-                "lecture" => WallModel::Lecture,
-                other => {
-                    return Err(InputError::new(
-                        "--walls",
-                        format!("unknown model '{other}' (allowed: exact, lecture)"),
-                    ))
-                }
-            };
-        }
+        set(&mut p.walls, self.walls);
         set(&mut p.dt_s, self.dt);
         set(&mut p.duration_s, self.duration);
         if let Some(steps) = self.steps {
@@ -400,18 +450,10 @@ impl RunArgs {
 }
 
 /// The `--integrators` list of a subcommand, or `default` when it is absent.
-fn integrator_list(
-    sub: &clap::ArgMatches,
-    default: &[Integrator],
-) -> Result<Vec<Integrator>, CliError> {
-    match sub.get_many::<String>("integrators") {
-        None => Ok(default.to_vec()),
-        Some(names) => names
-            .map(|n| {
-                n.parse::<Integrator>()
-                    .map_err(|e| CliError::Input(InputError::new("--integrators", e)))
-            })
-            .collect(),
+fn integrator_list(sub: &clap::ArgMatches, default: &[Integrator]) -> Vec<Integrator> {
+    match sub.get_many::<Integrator>("integrators") {
+        None => default.to_vec(),
+        Some(list) => list.copied().collect(),
     }
 }
 
@@ -430,19 +472,34 @@ fn set<T: Copy>(field: &mut T, flag: Option<T>) {
 }
 
 impl OutputArgs {
-    /// The chosen sink; saving `<scene>.rrd` when no flag is given.
-    #[must_use]
-    pub fn sink(&self, scene: &str) -> Sink {
-        if self.spawn {
-            Sink::Spawn
+    /// The chosen destination, checked; `<default_name>.rrd` when no flag is given.
+    ///
+    /// # Errors
+    /// As [`Output::prepare`].
+    pub fn prepare(&self, default_name: &str) -> Result<Output, InputError> {
+        let dest = if self.spawn {
+            Destination::Spawn
         } else if let Some(url) = &self.connect {
-            Sink::Connect(url.clone())
+            Destination::Connect(url.clone())
+        } else if self.stdout {
+            Destination::Stdout
         } else {
-            Sink::Save(
+            Destination::File(
                 self.save
                     .clone()
-                    .unwrap_or_else(|| PathBuf::from(format!("{scene}.rrd"))),
+                    .unwrap_or_else(|| PathBuf::from(format!("{default_name}.rrd"))),
             )
+        };
+        Output::prepare(&dest)
+    }
+
+    /// How the viewer starts playing the recording.
+    #[must_use]
+    pub fn playback(&self) -> Playback {
+        if self.open_at_end {
+            Playback::AtEnd
+        } else {
+            Playback::FromStart
         }
     }
 }

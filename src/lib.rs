@@ -13,7 +13,9 @@
 //! - [`collide`]: disc–disc contacts, with a neighbour-list broadphase built on a uniform grid;
 //! - [`simulate`]: the one loop, reporting frames to an [`simulate::Observer`];
 //! - [`stability`]: each integrator's stability limits and the warning for a dt past them;
-//! - [`record`]: the Rerun observer and the output file handling;
+//! - [`record`]: the Rerun observer, the default layout and the parameters document;
+//! - [`output`]: where a recording goes (file, device, FIFO, stdout, viewer), owned from open
+//!   to finish;
 //! - [`rrd`]: reading a recording back;
 //! - [`lab`]: the accuracy lab behind `discs accuracy`;
 //! - [`mod@bench`]: the speed and memory benchmark behind `discs bench`.
@@ -26,6 +28,7 @@ pub mod forces;
 pub mod integrators;
 pub mod interrupt;
 pub mod lab;
+pub mod output;
 pub mod parallel;
 pub mod record;
 pub mod rrd;

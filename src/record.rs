@@ -12,15 +12,16 @@
 //!
 //! Timelines: `step` (sequence) and `sim_time` (duration). The wall-clock `log_time`
 //! timeline is turned off, so the same run gives the same recording content.
+//!
+//! Where the recording goes, and how it is finished, is [`crate::output`]'s job.
 
-use crate::error::InputError;
+use crate::output::{Destination, Output};
 use crate::scenes::Scene;
 use crate::simulate::{Frame, Observer};
 use crate::world::World;
-use anyhow::Context as _;
 use rerun::blueprint::{Blueprint, Horizontal, Spatial2DView, TimeSeriesView, Vertical};
-use rerun::{RecordingStream, RecordingStreamBuilder};
-use std::path::{Path, PathBuf};
+use rerun::RecordingStream;
+use std::path::Path;
 
 /// Above this many discs no velocity arrows are logged: they would hide the discs and double
 /// the recording.
@@ -29,9 +30,6 @@ pub const MAX_ARROW_DISCS: usize = 10_000;
 /// Velocity arrows show the distance covered in this many seconds.
 pub const ARROW_TIME_S: f64 = 0.2;
 
-/// The application id recordings are filed under in the viewer.
-pub const APP_ID: &str = "discs";
-
 /// How often, in wall-clock time, a recorder saving to a file checks that the file writer is
 /// still writing (see [`Recorder::checking_writes`]).
 pub const WRITE_CHECK_EVERY: std::time::Duration = std::time::Duration::from_secs(1);
@@ -39,7 +37,6 @@ pub const WRITE_CHECK_EVERY: std::time::Duration = std::time::Duration::from_sec
 /// Logs a scene's frames to a [`RecordingStream`].
 pub struct Recorder {
     rec: RecordingStream,
-    height_m: f64,
     /// When the file writer was last checked; `None` when writes are not checked.
     write_checked: Option<std::time::Instant>,
 }
@@ -50,17 +47,17 @@ impl Recorder {
     /// # Errors
     /// When the stream rejects the static data.
     pub fn new(rec: RecordingStream, scene: &Scene) -> anyhow::Result<Self> {
-        let p = &scene.params;
         let recorder = Recorder {
             rec,
-            height_m: p.height_m,
             write_checked: None,
         };
         if !recorder.rec.is_enabled() {
             return Ok(recorder);
         }
         recorder.rec.set_log_time_enabled(false);
-        let (w, h) = (p.width_m as f32, p.height_m as f32);
+        // Every run of a scene shares one box; draw the walls the physics uses.
+        let walls = scene.runs.first().map(|r| r.world.walls);
+        let (w, h) = walls.map_or((0.0, 0.0), |b| (b.width_m as f32, b.height_m as f32));
         recorder.rec.log_static(
             "world/box",
             &rerun::LineStrips2D::new([[[0.0, 0.0], [w, 0.0], [w, h], [0.0, h], [0.0, 0.0]]])
@@ -179,7 +176,7 @@ impl Observer for Recorder {
         self.rec.set_time_sequence("step", world.step as i64);
         self.rec.set_duration_secs("sim_time", world.time_s());
         let d = &world.discs;
-        let h = self.height_m;
+        let h = world.walls.height_m;
         // In identity order: the static radii and colours are, and storage order may change.
         let positions: Vec<[f32; 2]> =
             d.by_id(d.pos_m.iter().map(|p| [p.x as f32, (h - p.y) as f32]));
@@ -217,46 +214,45 @@ impl Observer for Recorder {
     }
 }
 
-/// The scene's parameters as a Markdown table, logged into every recording.
+/// The scene's parameters as Markdown, logged into every recording: one row per flag (from
+/// [`crate::scenes::CheckedParams::settings`], the listing `--help` shows too), then one row
+/// per run with its own integrator, dt, viscosity and discs. Settings that differ between runs
+/// (the integrators of `discs compare`) appear only in the runs table.
 #[must_use]
 pub fn parameters_markdown(scene: &Scene) -> String {
-    let p = &scene.params;
-    let viscosities = if p.viscosities_pa_s.is_empty() {
-        "none".to_owned()
-    } else {
-        p.viscosities_pa_s
-            .iter()
-            .map(f64::to_string)
-            .collect::<Vec<_>>()
-            .join(", ")
-    };
-    let rows = [
-        ("scene", scene.name.to_owned()),
-        ("integrator", p.integrator.name().to_owned()),
-        ("dt", format!("{} s", p.dt_s)),
-        (
-            "duration",
-            format!("{} s ({} steps)", p.duration_s, p.steps()),
-        ),
-        ("log every", format!("{} steps", p.log_every())),
-        ("discs", p.n_discs.to_string()),
-        ("seed", p.seed.to_string()),
-        ("box", format!("{} × {} m", p.width_m, p.height_m)),
-        ("radius", format!("{} m", p.radius_m)),
-        ("mass", format!("{} kg", p.mass_kg)),
-        ("speed", format!("{} m/s", p.speed_m_s)),
-        ("gravity", format!("{} m/s²", p.gravity_m_s2)),
-        ("viscosity", format!("{viscosities} Pa·s")),
-        ("restitution", p.restitution.to_string()),
-        (
-            "central strength",
-            format!("{} m³/s²", p.central_strength_m3_s2),
-        ),
-        ("softening", format!("{} m", p.softening_m)),
-    ];
-    let mut md = String::from("| parameter | value |\n|---|---|\n");
-    for (k, v) in rows {
-        md.push_str(&format!("| {k} | {v} |\n"));
+    let mixed = scene
+        .runs
+        .windows(2)
+        .any(|w| w[0].world.integrator != w[1].world.integrator);
+    let mut md = format!(
+        "| parameter | value |\n|---|---|\n| scene | {} |\n",
+        scene.name
+    );
+    for s in scene.params.settings() {
+        if mixed && matches!(s.flag, "--integrator" | "--tolerance") {
+            continue;
+        }
+        md.push_str(&format!("| {} | {} |\n", s.flag, s.value));
+    }
+    md.push_str("\n| run | integrator | dt | viscosity | discs |\n|---|---|---|---|---|\n");
+    for run in &scene.runs {
+        let w = &run.world;
+        let integrator = match w.integrator {
+            crate::integrators::Integrator::Dopri5 { tolerance } => {
+                format!("dopri5 (tolerance {tolerance})")
+            }
+            other => other.name().to_owned(),
+        };
+        let viscosity = w
+            .forces
+            .drag
+            .map_or("none".to_owned(), |d| format!("{} Pa·s", d.viscosity_pa_s));
+        md.push_str(&format!(
+            "| {} | {integrator} | {} s | {viscosity} | {} |\n",
+            run.label,
+            w.dt_s,
+            w.discs.len()
+        ));
     }
     md
 }
@@ -311,124 +307,6 @@ pub fn blueprint(playback: Playback) -> Blueprint {
     .with_time_panel(time_panel)
 }
 
-/// Where a recording goes.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub enum Sink {
-    /// An `.rrd` file, written to a temporary file beside it and renamed into place at the end.
-    Save(PathBuf),
-    /// A newly spawned viewer (needs `rerun` on PATH).
-    Spawn,
-    /// A running viewer at this URL (Rerun's default when `None`).
-    Connect(Option<String>),
-}
-
-/// An output file being written: the stream writes `temp`, and [`PendingFile::commit`] renames
-/// it to `dest`. Dropped without commit, it deletes `temp`, so `dest` is never clobbered by a
-/// run that did not start.
-#[derive(Debug)]
-pub struct PendingFile {
-    temp: PathBuf,
-    dest: PathBuf,
-    committed: bool,
-}
-
-impl PendingFile {
-    /// Check that `dest` can be written, by creating the temporary file beside it.
-    ///
-    /// # Errors
-    /// `--save` with the reason, when `dest` is a folder, its folder does not exist, or the
-    /// folder cannot be written.
-    pub fn prepare(dest: &Path) -> Result<Self, InputError> {
-        let shown = dest.display();
-        if dest.is_dir() {
-            return Err(InputError::new(
-                "--save",
-                format!("'{shown}' is a folder; give a file path such as run.rrd"),
-            ));
-        }
-        let name = dest
-            .file_name()
-            .ok_or_else(|| InputError::new("--save", format!("'{shown}' has no file name")))?;
-        let folder = match dest.parent() {
-            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-            _ => PathBuf::from("."),
-        };
-        if !folder.is_dir() {
-            return Err(InputError::new(
-                "--save",
-                format!("folder '{}' does not exist", folder.display()),
-            ));
-        }
-        let temp = folder.join(format!(
-            ".{}.{}.partial",
-            name.to_string_lossy(),
-            std::process::id()
-        ));
-        std::fs::OpenOptions::new()
-            .write(true)
-            .create_new(true)
-            .open(&temp)
-            .map_err(|e| {
-                InputError::new(
-                    "--save",
-                    format!("cannot write in folder '{}': {e}", folder.display()),
-                )
-            })?;
-        Ok(PendingFile {
-            temp,
-            dest: dest.to_path_buf(),
-            committed: false,
-        })
-    }
-
-    /// The temporary path the stream writes to.
-    #[must_use]
-    pub fn temp_path(&self) -> &Path {
-        &self.temp
-    }
-
-    /// The final path.
-    #[must_use]
-    pub fn dest(&self) -> &Path {
-        &self.dest
-    }
-
-    /// Move the finished file into place. Call only after every clone of the stream is
-    /// dropped: the file sink writes its footer on drop.
-    ///
-    /// # Errors
-    /// When the recording is incomplete, because the disk filled up or a write failed: the
-    /// temporary file is then removed and `dest` is left as it was. When the rename fails
-    /// (the temporary file is then left for inspection).
-    pub fn commit(mut self) -> anyhow::Result<PathBuf> {
-        if !crate::rrd::is_complete(&self.temp)? {
-            anyhow::bail!(
-                "could not write the recording {} completely (disk full or a write error); \
-                 the incomplete file was removed and {} was left as it was",
-                self.dest.display(),
-                self.dest.display()
-            );
-        }
-        std::fs::rename(&self.temp, &self.dest).with_context(|| {
-            format!(
-                "could not move {} to {}",
-                self.temp.display(),
-                self.dest.display()
-            )
-        })?;
-        self.committed = true;
-        Ok(self.dest.clone())
-    }
-}
-
-impl Drop for PendingFile {
-    fn drop(&mut self) {
-        if !self.committed {
-            let _ = std::fs::remove_file(&self.temp);
-        }
-    }
-}
-
 /// Run `scene` and save it to the `.rrd` file at `path` with the default layout: written
 /// beside `path` and moved into place once the stream is closed, so a failed start leaves an
 /// existing file untouched. Returns each run's summary.
@@ -452,65 +330,10 @@ pub fn save_scene_watched(
     path: &Path,
     watcher: &mut impl Observer,
 ) -> anyhow::Result<Vec<crate::simulate::RunSummary>> {
-    let pending = PendingFile::prepare(path)?;
-    let rec = open_stream(
-        &Sink::Save(path.to_path_buf()),
-        Some(&pending),
-        Playback::FromStart,
-    )?;
-    let recorder = Recorder::new(rec, scene)?.checking_writes();
-    let mut observers = (recorder, watcher);
-    let result = scene.simulate(&mut observers);
-    drop(observers); // the file is complete only once the stream is dropped
-    pending.commit()?;
-    result
-}
-
-/// Rerun's default viewer address for `--connect` without a URL.
-pub const DEFAULT_VIEWER_URL: &str = "rerun+http://127.0.0.1:9876/proxy";
-
-/// Check that a viewer listens at `url` (Rerun's default when `None`), with a one-second TCP
-/// connection. Rerun's gRPC sink connects lazily and would otherwise drop the whole run
-/// silently when nothing listens.
-///
-/// # Errors
-/// One line naming the address, when nothing answers or the URL has no host:port.
-pub fn check_viewer(url: Option<&str>) -> Result<(), String> {
-    use std::net::ToSocketAddrs as _;
-    let url = url.unwrap_or(DEFAULT_VIEWER_URL);
-    let after_scheme = url.split_once("://").map_or(url, |(_, rest)| rest);
-    let host_port = after_scheme.split('/').next().unwrap_or_default();
-    let addrs: Vec<_> = host_port
-        .to_socket_addrs()
-        .map_err(|e| format!("cannot read host:port from '{url}' ({e})"))?
-        .collect();
-    let timeout = std::time::Duration::from_secs(1);
-    if addrs
-        .iter()
-        .any(|a| std::net::TcpStream::connect_timeout(a, timeout).is_ok())
-    {
-        Ok(())
-    } else {
-        Err(format!("no Rerun viewer answered at {host_port}"))
-    }
-}
-
-/// Open a recording stream to `sink` with the default [`blueprint`]. For [`Sink::Save`],
-/// `pending` must come from [`PendingFile::prepare`] for that path.
-///
-/// # Errors
-/// When the file cannot be created, or no viewer can be spawned or reached.
-pub fn open_stream(
-    sink: &Sink,
-    pending: Option<&PendingFile>,
-    playback: Playback,
-) -> anyhow::Result<RecordingStream> {
-    let builder = RecordingStreamBuilder::new(APP_ID).with_default_blueprint(blueprint(playback));
-    Ok(match (sink, pending) {
-        (Sink::Save(_), Some(file)) => builder.save(file.temp_path())?,
-        (Sink::Save(path), None) => builder.save(path)?,
-        (Sink::Spawn, _) => builder.spawn()?,
-        (Sink::Connect(None), _) => builder.connect_grpc()?,
-        (Sink::Connect(Some(url)), _) => builder.connect_grpc_opts(url.clone())?,
-    })
+    let output = Output::prepare(&Destination::File(path.to_path_buf()))?;
+    let recorded = output.record(blueprint(Playback::FromStart), |rec| {
+        let recorder = Recorder::new(rec, scene)?.checking_writes();
+        scene.simulate(&mut (recorder, watcher))
+    })?;
+    Ok(recorded.value)
 }

@@ -40,16 +40,26 @@ const BISECTIONS: u32 = 50;
 /// Mirror reflections done one by one before falling back to folding.
 pub const MAX_EXACT_REFLECTIONS: u32 = 4;
 
-/// How a bounce is handled.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+/// How a bounce is handled. The command line's `--walls` names and help come from here.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
 pub enum WallModel {
-    /// Locate the moment of impact inside the step and reflect there (the default).
+    /// Locate the moment of impact inside the step and reflect there (the default)
     #[default]
     Exact,
-    /// The lecture's `if (y < R) v = −v`, done at the end of the step, plus a clamp of the
-    /// position to the wall so the disc never sticks out. The disc reverses wherever the step
-    /// happened to end, so every bounce gains or loses energy; kept for teaching.
+    /// The lecture's `if (y < R) v = -v` at the end of the step, with the position clamped to
+    /// the wall: every bounce gains or loses energy; kept for teaching
     Lecture,
+}
+
+impl WallModel {
+    /// The name used on the command line.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            WallModel::Exact => "exact",
+            WallModel::Lecture => "lecture",
+        }
+    }
 }
 
 /// A W×H box with reflecting walls.

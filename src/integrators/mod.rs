@@ -309,27 +309,61 @@ impl fmt::Display for Integrator {
     }
 }
 
-/// The names [`Integrator::from_str`] accepts, for error messages.
-pub const INTEGRATOR_NAMES: &str =
-    "euler, semi-implicit-euler, midpoint, rk4, verlet, yoshida4, exp-leapfrog, dopri5";
+impl Integrator {
+    /// Other names accepted on the command line.
+    #[must_use]
+    pub fn aliases(self) -> &'static [&'static str] {
+        match self {
+            Integrator::Euler => &["explicit-euler"],
+            Integrator::SemiImplicitEuler => &["symplectic-euler"],
+            Integrator::Midpoint => &["rk2"],
+            Integrator::Rk4 => &[],
+            Integrator::Verlet => &["velocity-verlet"],
+            Integrator::Yoshida4 => &["forest-ruth"],
+            Integrator::ExpLeapfrog => &["exponential"],
+            Integrator::Dopri5 { .. } => &["dormand-prince"],
+        }
+    }
+
+    /// One line for `--help`: what the method is and when to use it.
+    #[must_use]
+    pub fn summary(self) -> &'static str {
+        match self {
+            Integrator::Euler => "explicit Euler, the lecture's loop (order 1)",
+            Integrator::SemiImplicitEuler => "semi-implicit Euler (order 1, symplectic)",
+            Integrator::Midpoint => "explicit midpoint (order 2)",
+            Integrator::Rk4 => "classical Runge-Kutta (order 4)",
+            Integrator::Verlet => "velocity Verlet (order 2, symplectic)",
+            Integrator::Yoshida4 => "Forest-Ruth/Yoshida composition (order 4, symplectic)",
+            Integrator::ExpLeapfrog => {
+                "gravity and Stokes drag solved exactly, for stiff drag (order 2)"
+            }
+            Integrator::Dopri5 { .. } => "adaptive Dormand-Prince 5(4), with --tolerance",
+        }
+    }
+}
+
+/// The command line's names, help and "possible values" all come from here.
+impl clap::ValueEnum for Integrator {
+    fn value_variants<'a>() -> &'a [Self] {
+        &Integrator::ALL
+    }
+
+    fn to_possible_value(&self) -> Option<clap::builder::PossibleValue> {
+        Some(
+            clap::builder::PossibleValue::new(self.name())
+                .aliases(self.aliases().iter().copied())
+                .help(self.summary()),
+        )
+    }
+}
 
 impl FromStr for Integrator {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, Self::Err> {
-        match s {
-            "euler" | "explicit-euler" => Ok(Integrator::Euler),
-            "semi-implicit-euler" | "symplectic-euler" => Ok(Integrator::SemiImplicitEuler),
-            "midpoint" | "rk2" => Ok(Integrator::Midpoint),
-            "rk4" => Ok(Integrator::Rk4),
-            "verlet" | "velocity-verlet" => Ok(Integrator::Verlet),
-            "yoshida4" | "forest-ruth" => Ok(Integrator::Yoshida4),
-            "exp-leapfrog" | "exponential" => Ok(Integrator::ExpLeapfrog),
-            "dopri5" | "dormand-prince" => Ok(Integrator::Dopri5 {
-                tolerance: DEFAULT_TOLERANCE,
-            }),
-            other => Err(format!(
-                "unknown integrator '{other}' (allowed: {INTEGRATOR_NAMES})"
-            )),
-        }
+        <Integrator as clap::ValueEnum>::from_str(s, false).map_err(|_| {
+            let names: Vec<&str> = Integrator::ALL.iter().map(|i| i.name()).collect();
+            format!("unknown integrator '{s}' (allowed: {})", names.join(", "))
+        })
     }
 }

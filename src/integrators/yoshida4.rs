@@ -11,7 +11,7 @@
 //! - Velocity-dependent forces (drag) make the kicks implicit; each kick is taken with a
 //!   midpoint predictor for the velocity, v + d·h·a(x, v + d·h·a(x, v)/2), costing 6
 //!   evaluations per step; the method is then guaranteed only second order (the tests measure
-//!   3 on linear drag). For stiff drag use `--drag exact`, for accurate drag `rk4` or
+//!   3 on linear drag). For stiff drag use `--integrator exp-leapfrog`, for accurate drag `rk4` or
 //!   `dopri5`.
 
 use super::{DiscState, Increment, Rates};

@@ -14,7 +14,8 @@ mod random;
 mod random_discs;
 
 pub use params::{
-    SceneParams, MAX_AREA_FRACTION, MAX_BOX_SIDE_M, MAX_DISCS, MAX_STEPS, MAX_VISCOSITIES,
+    CheckedParams, SceneParams, Setting, MAX_AREA_FRACTION, MAX_BOX_SIDE_M, MAX_DISCS, MAX_STEPS,
+    MAX_VISCOSITIES,
 };
 
 use crate::collide::Collisions;
@@ -41,8 +42,8 @@ pub struct Run {
 pub struct Scene {
     /// The scene's name from [`SCENES`].
     pub name: &'static str,
-    /// The parameters it was built from.
-    pub params: SceneParams,
+    /// The checked parameters it was built from.
+    pub params: CheckedParams,
     /// Its runs.
     pub runs: Vec<Run>,
 }
@@ -184,12 +185,8 @@ impl SceneEntry {
     ///
     /// # Errors
     /// The first parameter out of range, or discs that do not fit in the box.
-    pub fn build(&self, mut params: SceneParams) -> Result<Scene, InputError> {
-        params.validate()?;
-        if let Some(phi) = params.area_fraction {
-            params.radius_m = params.radius_for_area_fraction(phi);
-            params.validate()?;
-        }
+    pub fn build(&self, params: SceneParams) -> Result<Scene, InputError> {
+        let params = params.check()?;
         if let Some(n) = self.fixed_discs {
             if params.n_discs != n {
                 return Err(InputError::new(
@@ -266,12 +263,12 @@ pub fn compare(
         ));
     }
     let mut runs = Vec::new();
-    let mut built_params = params.clone();
+    let mut built_params = None;
     for (k, &integrator) in integrators.iter().enumerate() {
         let mut p = params.clone();
         p.integrator = integrator;
         let scene = entry.build(p)?;
-        built_params = scene.params.clone();
+        built_params = Some(scene.params.clone());
         let color = random::hsv_to_rgb(k as f64 / integrators.len() as f64, 0.75, 0.95);
         let sweep = scene.runs.len() > 1;
         for mut run in scene.runs {
@@ -286,7 +283,7 @@ pub fn compare(
     }
     Ok(Scene {
         name: entry.name,
-        params: built_params,
+        params: built_params.expect("at least one integrator"),
         runs,
     })
 }

@@ -134,7 +134,122 @@ fn finite_in(
     ))
 }
 
+/// Scene parameters that passed [`SceneParams::check`]. Read-only: to change one, take the
+/// parameters out with [`CheckedParams::into_inner`] and check them again.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CheckedParams(SceneParams);
+
+impl std::ops::Deref for CheckedParams {
+    type Target = SceneParams;
+    fn deref(&self) -> &SceneParams {
+        &self.0
+    }
+}
+
+impl CheckedParams {
+    /// The plain parameters, to edit and [`SceneParams::check`] again.
+    #[must_use]
+    pub fn into_inner(self) -> SceneParams {
+        self.0
+    }
+}
+
+/// One parameter as the command line names it, and its value with its unit: one row of the
+/// `--help` defaults footer and of a recording's `parameters` document.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Setting {
+    /// The flag, such as `--dt`.
+    pub flag: &'static str,
+    /// The value as shown, such as `0.001 s`.
+    pub value: String,
+}
+
+impl CheckedParams {
+    /// Every parameter, with the radius that `--area-fraction` resolved to.
+    #[must_use]
+    pub fn settings(&self) -> Vec<Setting> {
+        let radius = match self.area_fraction {
+            Some(_) => format!("{} m (from --area-fraction)", self.radius_m),
+            None => format!("{} m", self.radius_m),
+        };
+        self.0.settings_with(radius)
+    }
+}
+
 impl SceneParams {
+    /// Every parameter, in `--help` order. Unchecked, so a radius that `--area-fraction` will
+    /// set is shown as such.
+    #[must_use]
+    pub fn settings(&self) -> Vec<Setting> {
+        let radius = match self.area_fraction {
+            Some(_) => "set by --area-fraction".to_owned(),
+            None => format!("{} m", self.radius_m),
+        };
+        self.settings_with(radius)
+    }
+
+    fn settings_with(&self, radius: String) -> Vec<Setting> {
+        let on_off = |b: bool| if b { "on" } else { "off" }.to_owned();
+        let viscosities = if self.viscosities_pa_s.is_empty() {
+            "none".to_owned()
+        } else {
+            let list: Vec<String> = self.viscosities_pa_s.iter().map(f64::to_string).collect();
+            format!("{} Pa·s", list.join(","))
+        };
+        let mut rows = vec![("--integrator", self.integrator.name().to_owned())];
+        if let Integrator::Dopri5 { tolerance } = self.integrator {
+            rows.push(("--tolerance", tolerance.to_string()));
+        }
+        rows.extend([
+            ("--walls", self.walls.name().to_owned()),
+            ("--dt", format!("{} s", self.dt_s)),
+            (
+                "--duration",
+                format!("{} s ({} steps)", self.duration_s, self.steps()),
+            ),
+            ("--n", self.n_discs.to_string()),
+            ("--seed", self.seed.to_string()),
+            ("--viscosity", viscosities),
+            ("--gravity", format!("{} m/s²", self.gravity_m_s2)),
+            ("--restitution", self.restitution.to_string()),
+            ("--collide", on_off(self.collide)),
+            ("--width", format!("{} m", self.width_m)),
+            ("--height", format!("{} m", self.height_m)),
+            ("--radius", radius),
+            (
+                "--area-fraction",
+                self.area_fraction
+                    .map_or("off".to_owned(), |phi| phi.to_string()),
+            ),
+            ("--mass", format!("{} kg", self.mass_kg)),
+            ("--speed", format!("{} m/s", self.speed_m_s)),
+            (
+                "--central-strength",
+                format!("{} m³/s²", self.central_strength_m3_s2),
+            ),
+            ("--softening", format!("{} m", self.softening_m)),
+            ("--log-every", format!("{} steps", self.log_every())),
+            ("--allow-blowup", on_off(self.allow_blowup)),
+        ]);
+        rows.into_iter()
+            .map(|(flag, value)| Setting { flag, value })
+            .collect()
+    }
+
+    /// Check every value ([`SceneParams::validate`]) and resolve `--area-fraction` into the
+    /// radius it implies, then check again.
+    ///
+    /// # Errors
+    /// The first parameter out of range, named by its flag.
+    pub fn check(mut self) -> Result<CheckedParams, InputError> {
+        self.validate()?;
+        if let Some(phi) = self.area_fraction {
+            self.radius_m = self.radius_for_area_fraction(phi);
+            self.validate()?;
+        }
+        Ok(CheckedParams(self))
+    }
+
     /// The largest radius that makes `n_discs` discs cover `area_fraction` of the box.
     #[must_use]
     pub fn radius_for_area_fraction(&self, area_fraction: f64) -> f64 {

@@ -1,0 +1,55 @@
+//! `discs accuracy`: the accuracy lab, written as tables, CSV, a PNG and a recording.
+
+use super::Failure;
+use discs::error::InputError;
+use discs::integrators::Integrator;
+use discs::lab::{self, output};
+use discs::output::{Destination, Output};
+use discs::record::{self, Playback};
+use std::path::Path;
+use std::time::Instant;
+
+/// Run the lab for `integrators` and write its outputs into `out`, creating the folder if it
+/// does not exist yet. The folder is checked to be writable before the lab's work starts.
+///
+/// # Errors
+/// [`Failure::Input`] when the folder cannot be created or written; [`Failure::Run`] when an
+/// output cannot be written.
+pub fn accuracy(out: &Path, integrators: &[Integrator]) -> Result<(), Failure> {
+    std::fs::create_dir_all(out).map_err(|e| {
+        InputError::new(
+            "--out",
+            format!("cannot create folder '{}': {e}", out.display()),
+        )
+    })?;
+    let rrd = Output::prepare(&Destination::File(out.join("accuracy.rrd")))?;
+    let started = Instant::now();
+    let report = lab::run(integrators);
+    let tables = [
+        ("accuracy", output::convergence_table(&report)),
+        ("stability", output::stability_table(&report)),
+        ("long_runs", output::long_run_table(&report)),
+    ];
+    for (_, table) in &tables {
+        say!("{table}");
+    }
+    let write = |name: &str, text: String| -> anyhow::Result<()> {
+        std::fs::write(out.join(name), text)
+            .map_err(|e| anyhow::anyhow!("cannot write {}: {e}", out.join(name).display()))
+    };
+    write("accuracy.csv", output::samples_csv(&report))?;
+    for (name, table) in &tables[1..] {
+        write(&format!("{name}.csv"), output::table_csv(table))?;
+    }
+    write("accuracy_table.csv", output::table_csv(&tables[0].1))?;
+    output::plot(&report, &out.join("accuracy.png"))?;
+    rrd.record(record::blueprint(Playback::AtEnd), |rec| {
+        output::record(&report, &rec)
+    })?;
+    say!(
+        "wrote accuracy.csv, accuracy_table.csv, stability.csv, long_runs.csv, accuracy.png and accuracy.rrd to {} in {:.1} s",
+        out.display(),
+        started.elapsed().as_secs_f64()
+    );
+    Ok(())
+}

@@ -1,0 +1,21 @@
+//! `discs compare <scene>`: one scene through several integrators, from the same start, in
+//! one recording.
+
+use super::Failure;
+use crate::cli::{Comparison, Job};
+
+/// Build the comparison from its checked parameters and run it like a scene.
+///
+/// # Errors
+/// [`Failure::Input`] when the scene rejects its parameters or the list is empty; otherwise
+/// as [`super::run::run`].
+pub fn compare(c: Comparison) -> Result<(), Failure> {
+    let scene = discs::scenes::compare(c.entry, &c.params, &c.integrators)?;
+    super::run::run(Job {
+        scene: Box::new(scene),
+        output: c.output,
+        playback: c.playback,
+        quiet: c.quiet,
+    })?;
+    Ok(())
+}

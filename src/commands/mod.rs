@@ -1,0 +1,51 @@
+//! One module per subcommand, each with one entry function, and [`dispatch`] to pick it.
+
+mod accuracy;
+mod bench;
+mod compare;
+mod inspect;
+mod run;
+
+use crate::cli::Action;
+use discs::error::InputError;
+
+/// Why a command failed.
+pub enum Failure {
+    /// Bad input, found before anything ran or was written: exit code 2.
+    Input(InputError),
+    /// The run started and then failed: exit code 1 (128 + signal when interrupted).
+    Run(anyhow::Error),
+}
+
+impl From<InputError> for Failure {
+    fn from(e: InputError) -> Self {
+        Failure::Input(e)
+    }
+}
+
+impl From<anyhow::Error> for Failure {
+    fn from(e: anyhow::Error) -> Self {
+        Failure::Run(e)
+    }
+}
+
+/// Run the checked action.
+///
+/// # Errors
+/// As each command's entry function.
+pub fn dispatch(action: Action) -> Result<(), Failure> {
+    match action {
+        Action::List => {
+            for s in discs::scenes::SCENES {
+                say!("{:<10} {}", s.name, s.about);
+            }
+            Ok(())
+        }
+        Action::Inspect(path) => Ok(inspect::inspect(&path)?),
+        Action::Bench(sizes) => Ok(bench::bench(&sizes)?),
+        Action::BenchLongRuns => Ok(bench::long_runs()?),
+        Action::Accuracy { out, integrators } => accuracy::accuracy(&out, &integrators),
+        Action::Run(job) => Ok(run::run(job)?),
+        Action::Compare(comparison) => compare::compare(comparison),
+    }
+}

@@ -1,0 +1,149 @@
+//! `discs <scene>`: run a scene into its recording and print the summary line.
+
+use crate::cli::Job;
+use discs::record::{self, Recorder};
+use discs::scenes::Scene;
+use discs::simulate::{Frame, Observer, RunSummary};
+use std::time::Instant;
+
+/// Run the job: warnings first, then the scene into its output, then one summary line (on
+/// stderr when the recording goes to stdout).
+///
+/// # Errors
+/// The stream could not be opened, a run failed, or the recording could not be written.
+pub fn run(job: Job) -> anyhow::Result<()> {
+    let Job {
+        mut scene,
+        output,
+        playback,
+        quiet,
+    } = job;
+    if let Some(warning) = output.warning() {
+        eprintln!("warning: {warning}");
+    }
+    for run in &scene.runs {
+        if let Some(warning) = run.world.stability_warning() {
+            eprintln!("warning: {}: {warning}", run.label);
+        }
+    }
+    let to_stderr = output.is_stdout();
+    let checks_writes = output.checks_writes();
+    let started = Instant::now();
+    let recorded = output.record(record::blueprint(playback), |rec| {
+        let mut recorder = Recorder::new(rec, &scene)?;
+        if checks_writes {
+            recorder = recorder.checking_writes();
+        }
+        let mut observers = (recorder, Progress::new(&scene));
+        let result = scene.simulate(&mut observers);
+        observers.1.bar.finish_and_clear();
+        result
+    })?;
+    if quiet {
+        return Ok(());
+    }
+    let line = summary_line(
+        &scene,
+        &recorded.value,
+        started.elapsed().as_secs_f64(),
+        &recorded.place,
+    );
+    if to_stderr {
+        eprintln!("{line}");
+    } else {
+        say!("{line}");
+    }
+    Ok(())
+}
+
+/// `ball: 1000 steps, 10.000 s simulated in 0.01 s (1.0e5 disc-steps/s), final drift …; saved …`
+fn summary_line(scene: &Scene, summaries: &[RunSummary], wall_s: f64, place: &str) -> String {
+    let disc_steps: f64 = scene
+        .runs
+        .iter()
+        .map(|r| r.world.discs.len() as f64 * r.world.step as f64)
+        .sum();
+    let runs = scene.runs.len();
+    let steps = summaries.first().map_or(0, |s| s.steps);
+    let drift = if runs == 1 {
+        format!("{:+.3e}", summaries[0].final_drift)
+    } else {
+        let each: Vec<String> = scene
+            .runs
+            .iter()
+            .zip(summaries)
+            .map(|(r, s)| format!("{} {:+.2e}", r.label, s.final_drift))
+            .collect();
+        each.join(", ")
+    };
+    let counted = if runs == 1 {
+        format!("{steps} steps")
+    } else {
+        format!("{runs} runs × {steps} steps")
+    };
+    let simulated_s = scene.runs.first().map_or(0.0, |r| r.world.time_s());
+    format!(
+        "{}: {counted}, {simulated_s:.3} s simulated in {wall_s:.2} s ({:.2e} disc-steps/s), final drift {drift}; {place}",
+        scene.name,
+        disc_steps / wall_s.max(1e-9)
+    )
+}
+
+/// A progress bar on stderr, shown only once a run has taken more than a second and only
+/// when stderr is a terminal.
+struct Progress {
+    bar: indicatif::ProgressBar,
+    started: Instant,
+    shown: bool,
+    runs_done: u64,
+    steps_per_run: u64,
+}
+
+impl Progress {
+    fn new(scene: &Scene) -> Self {
+        let steps_per_run = scene.schedule().steps;
+        let total = steps_per_run * scene.runs.len() as u64;
+        let bar = indicatif::ProgressBar::with_draw_target(
+            Some(total),
+            indicatif::ProgressDrawTarget::hidden(),
+        );
+        if let Ok(style) =
+            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} steps, {eta} left")
+        {
+            bar.set_style(style);
+        }
+        Progress {
+            bar,
+            started: Instant::now(),
+            shown: false,
+            runs_done: 0,
+            steps_per_run,
+        }
+    }
+}
+
+impl Observer for Progress {
+    fn stop_signal(&mut self) -> Option<i32> {
+        discs::interrupt::received()
+    }
+    fn begin_run(&mut self, _run: &str, world: &discs::world::World) -> anyhow::Result<()> {
+        if world.step == 0 && self.bar.position() > 0 {
+            self.runs_done += 1;
+        }
+        Ok(())
+    }
+    fn frame(&mut self, f: &Frame<'_>) -> anyhow::Result<()> {
+        use std::io::IsTerminal as _;
+        if !self.shown
+            && self.started.elapsed().as_secs_f64() > 1.0
+            && std::io::stderr().is_terminal()
+        {
+            self.bar
+                .set_draw_target(indicatif::ProgressDrawTarget::stderr());
+            self.shown = true;
+        }
+        self.bar
+            .set_position(self.runs_done * self.steps_per_run + f.world.step);
+        Ok(())
+    }
+}
