@@ -147,8 +147,8 @@ pub enum Action {
     },
     /// Run a scene.
     Run(Job),
-    /// Run one scene through several integrators.
-    Compare(Comparison),
+    /// Run one scene through several integrators (boxed: it carries the scene's parameters).
+    Compare(Box<Comparison>),
 }
 
 /// A scene run, fully checked: its scene, where its recording goes and how it is shown.
@@ -347,45 +347,51 @@ pub fn parse(args: impl IntoIterator<Item = std::ffi::OsString>) -> Result<Actio
             None => vec![1_000, 10_000, 100_000, 1_000_000],
             Some(sizes) => sizes.map(|&n| n as usize).collect(),
         })),
-        "compare" => {
-            let scene_name = sub.get_one::<String>("SCENE").expect("required");
-            let entry = scenes::find(scene_name).ok_or_else(|| {
-                InputError::new(
-                    "compare",
-                    format!(
-                        "unknown scene '{scene_name}' (scenes: {})",
-                        scenes::scene_names()
-                    ),
-                )
-            })?;
-            let args = SceneArgs::from_arg_matches(sub)?;
-            let params = args.params(entry, None)?;
-            let output = args.output.prepare(&format!("compare-{}", entry.name))?;
-            Ok(Action::Compare(Comparison {
-                entry,
-                params,
-                integrators: integrator_list(sub, &Integrator::LECTURE),
-                output,
-                playback: args.output.playback(),
-                quiet: args.quiet,
-            }))
-        }
+        "compare" => compare_action(sub),
         "inspect" => Ok(Action::Inspect(
             sub.get_one::<PathBuf>("FILE").expect("required").clone(),
         )),
-        _ => {
-            let entry = scenes::find(name).expect("subcommands come from the scene table");
-            let args = RunArgs::from_arg_matches(sub)?;
-            let scene = entry.build(args.scene.params(entry, args.integrator)?)?;
-            let output = args.scene.output.prepare(entry.name)?;
-            Ok(Action::Run(Job {
-                scene: Box::new(scene),
-                output,
-                playback: args.scene.output.playback(),
-                quiet: args.scene.quiet,
-            }))
-        }
+        _ => scene_action(name, sub),
     }
+}
+
+/// `discs <scene> …`: the scene built from checked parameters, and its output.
+fn scene_action(name: &str, sub: &clap::ArgMatches) -> Result<Action, CliError> {
+    let entry = scenes::find(name).expect("subcommands come from the scene table");
+    let args = RunArgs::from_arg_matches(sub)?;
+    let scene = entry.build(args.scene.params(entry, args.integrator)?)?;
+    let output = args.scene.output.prepare(entry.name)?;
+    Ok(Action::Run(Job {
+        scene: Box::new(scene),
+        output,
+        playback: args.scene.output.playback(),
+        quiet: args.scene.quiet,
+    }))
+}
+
+/// `discs compare <scene> …`: the scene, its parameters, the integrators and the output.
+fn compare_action(sub: &clap::ArgMatches) -> Result<Action, CliError> {
+    let scene_name = sub.get_one::<String>("SCENE").expect("required");
+    let entry = scenes::find(scene_name).ok_or_else(|| {
+        InputError::new(
+            "compare",
+            format!(
+                "unknown scene '{scene_name}' (scenes: {})",
+                scenes::scene_names()
+            ),
+        )
+    })?;
+    let args = SceneArgs::from_arg_matches(sub)?;
+    let params = args.params(entry, None)?;
+    let output = args.output.prepare(&format!("compare-{}", entry.name))?;
+    Ok(Action::Compare(Box::new(Comparison {
+        entry,
+        params,
+        integrators: integrator_list(sub, &Integrator::LECTURE),
+        output,
+        playback: args.output.playback(),
+        quiet: args.quiet,
+    })))
 }
 
 impl SceneArgs {

@@ -110,27 +110,10 @@ impl Walls {
         body: crate::forces::Body,
         step: impl Fn(DiscState, f64) -> DiscState,
     ) -> Option<(DiscState, f64)> {
-        let r = body.radius_m;
         if self.model == WallModel::Lecture {
-            let end = step(start, dt_s);
-            if !is_finite(&end) {
-                return None;
-            }
-            let vel_m_s = self.bounce(end.vel_m_s, end.pos_m, r);
-            let pos_m = end.pos_m.clamp(
-                DVec2::splat(r),
-                DVec2::new(self.width_m - r, self.height_m - r),
-            );
-            let loss_j = kinetic_loss_j(body.mass_kg, end.vel_m_s, vel_m_s);
-            return Some((
-                DiscState {
-                    pos_m,
-                    vel_m_s,
-                    ..end
-                },
-                loss_j,
-            ));
+            return self.advance_lecture(start, dt_s, body, step);
         }
+        let r = body.radius_m;
         let (mut s, mut remaining_s, mut loss_j) = (start, dt_s, 0.0);
         for _ in 0..MAX_BOUNCES_PER_STEP {
             let end = step(s, remaining_s);
@@ -140,21 +123,7 @@ impl Walls {
             if self.contains(end.pos_m, r) {
                 return Some((end, loss_j));
             }
-            // Bracket the first exit: `lo` ends inside (or on) the box, `hi` outside.
-            let (mut lo, mut hi) = (0.0, remaining_s);
-            for _ in 0..BISECTIONS {
-                let mid = 0.5 * (lo + hi);
-                if self.contains(step(s, mid).pos_m, r) {
-                    lo = mid;
-                } else {
-                    hi = mid;
-                }
-            }
-            let contact = step(s, lo);
-            let outside = step(s, hi);
-            if !(is_finite(&contact) && is_finite(&outside)) {
-                return None;
-            }
+            let (lo, contact, outside) = self.first_exit(s, remaining_s, r, &step)?;
             let vel_m_s = self.bounce(contact.vel_m_s, outside.pos_m, r);
             loss_j += kinetic_loss_j(body.mass_kg, contact.vel_m_s, vel_m_s);
             s = DiscState { vel_m_s, ..contact };
@@ -163,6 +132,7 @@ impl Walls {
                 break; // no progress possible; let the fallback resolve it
             }
         }
+        // Too many bounces in one step: take the rest whole and mirror back.
         let end = step(s, remaining_s);
         if !is_finite(&end) {
             return None;
@@ -170,6 +140,59 @@ impl Walls {
         let before = end.vel_m_s;
         let (pos_m, vel_m_s) = self.confine(end.pos_m, end.vel_m_s, r);
         loss_j += kinetic_loss_j(body.mass_kg, before, vel_m_s);
+        Some((
+            DiscState {
+                pos_m,
+                vel_m_s,
+                ..end
+            },
+            loss_j,
+        ))
+    }
+
+    /// Bracket the first exit from the box within `remaining_s` of `s` by bisection on the
+    /// sub-step length: the length `lo` that still ends inside (or on) the box, the state
+    /// there, and the state a hair later, outside. `None` when a sub-step is non-finite.
+    fn first_exit(
+        &self,
+        s: DiscState,
+        remaining_s: f64,
+        r: f64,
+        step: &impl Fn(DiscState, f64) -> DiscState,
+    ) -> Option<(f64, DiscState, DiscState)> {
+        let (mut lo, mut hi) = (0.0, remaining_s);
+        for _ in 0..BISECTIONS {
+            let mid = 0.5 * (lo + hi);
+            if self.contains(step(s, mid).pos_m, r) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        let contact = step(s, lo);
+        let outside = step(s, hi);
+        (is_finite(&contact) && is_finite(&outside)).then_some((lo, contact, outside))
+    }
+
+    /// The lecture's model: the whole step, then a velocity flip and a clamp to the wall.
+    fn advance_lecture(
+        &self,
+        start: DiscState,
+        dt_s: f64,
+        body: crate::forces::Body,
+        step: impl Fn(DiscState, f64) -> DiscState,
+    ) -> Option<(DiscState, f64)> {
+        let r = body.radius_m;
+        let end = step(start, dt_s);
+        if !is_finite(&end) {
+            return None;
+        }
+        let vel_m_s = self.bounce(end.vel_m_s, end.pos_m, r);
+        let pos_m = end.pos_m.clamp(
+            DVec2::splat(r),
+            DVec2::new(self.width_m - r, self.height_m - r),
+        );
+        let loss_j = kinetic_loss_j(body.mass_kg, end.vel_m_s, vel_m_s);
         Some((
             DiscState {
                 pos_m,

@@ -17,10 +17,13 @@ mod common;
 use discs::forces::{Body, CentralPull, ForceSet, Gravity, StokesDrag};
 use discs::integrators::Integrator;
 use discs::simulate::{simulate, Frame, Observer, Schedule};
-use discs::world::{BlowUp, BlowUpKind};
+use discs::world::{BlowUp, BlowUpKind, RUNAWAY_FACTOR};
 use glam::DVec2;
 use std::f64::consts::{PI, TAU};
 
+/// A force-free run bounces off elastic walls with exactly reversed velocities, so its drift
+/// is exactly zero.
+const FORCE_FREE_DRIFT: f64 = 0.0;
 /// Allowed relative error after 10⁶ steps of 1e-7 s with an exact method.
 const TINY_STEP_REL: f64 = 1e-13;
 /// Allowed relative energy error over one e = 0.99 orbit for the adaptive method.
@@ -197,9 +200,15 @@ fn zero_gravity_and_zero_drag_conserve_energy_exactly() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
+    let drift: f64 = stdout
+        .split("final drift ")
+        .nth(1)
+        .and_then(|rest| rest.split(';').next())
+        .and_then(|number| number.trim().parse().ok())
+        .unwrap_or_else(|| panic!("no final drift in the summary: {stdout}"));
     assert!(
-        stdout.contains("final drift +0.000e0"),
-        "a force-free run should not drift: {stdout}"
+        drift.abs() <= FORCE_FREE_DRIFT,
+        "a force-free run should not drift: {drift:e} (summary: {stdout})"
     );
 }
 
@@ -207,16 +216,19 @@ fn zero_gravity_and_zero_drag_conserve_energy_exactly() {
 #[derive(Default)]
 struct Finite {
     frames: u64,
+    /// A non-finite or runaway frame was seen.
     bad: bool,
+    /// A non-finite frame was seen.
+    non_finite: bool,
 }
 
 impl Observer for Finite {
     fn frame(&mut self, f: &Frame<'_>) -> anyhow::Result<()> {
         self.frames += 1;
         let d = &f.world.discs;
-        self.bad |=
+        self.non_finite |=
             !(d.pos_m.iter().all(|p| p.is_finite()) && d.vel_m_s.iter().all(|v| v.is_finite()));
-        self.bad |= f.drift.abs() > 1e3;
+        self.bad |= self.non_finite || f.drift.abs() > 1e3;
         Ok(())
     }
 }
@@ -248,10 +260,17 @@ fn a_blow_up_is_reported_and_never_recorded() {
             message.contains("try --dt") && blow_up.suggested_dt_s < blow_up.dt_s,
             "{integrator}: the error should suggest a smaller, stable dt: {message}"
         );
-        assert!(
-            matches!(blow_up.kind, BlowUpKind::Runaway(_) | BlowUpKind::NonFinite),
-            "{integrator}: {blow_up:?}"
-        );
+        // Energies are checked every logged step, so the runaway is caught before the state
+        // overflows.
+        match blow_up.kind {
+            BlowUpKind::Runaway(ratio) => assert!(
+                ratio > RUNAWAY_FACTOR,
+                "{integrator}: a runaway of only {ratio:e} × the energy scale was reported"
+            ),
+            BlowUpKind::NonFinite => {
+                panic!("{integrator}: expected the runaway check to stop it first: {blow_up:?}")
+            }
+        }
         assert!(
             !seen.bad,
             "{integrator}: a non-finite or runaway frame reached the observer"
@@ -259,6 +278,45 @@ fn a_blow_up_is_reported_and_never_recorded() {
         assert!(
             seen.frames >= 1,
             "{integrator}: the frames before the blow-up must be recorded"
+        );
+    }
+}
+
+#[test]
+fn a_recorded_blow_up_ends_at_the_first_non_finite_state() {
+    // With --allow-blowup the runaway is recorded on purpose, until the state overflows.
+    // (Explicit Euler is left out: there its bounces off the floor, located with stable
+    // sub-steps, keep the state finite, so it records the runaway to the end.)
+    for integrator in [Integrator::Rk4, Integrator::Verlet, Integrator::Midpoint] {
+        let mut scene = common::scene("drag", |p| {
+            p.integrator = integrator;
+            p.viscosities_pa_s = vec![1e9];
+            p.log_every = Some(1);
+            p.allow_blowup = true;
+        });
+        let mut seen = Finite::default();
+        let err = scene
+            .simulate(&mut seen)
+            .expect_err("the state overflows within the run");
+        let blow_up = err
+            .downcast_ref::<BlowUp>()
+            .unwrap_or_else(|| panic!("{integrator}: not a BlowUp: {err:#}"));
+        assert_eq!(
+            blow_up.kind,
+            BlowUpKind::NonFinite,
+            "{integrator}: {blow_up:?}"
+        );
+        assert_eq!(
+            blow_up.step, scene.runs[0].world.step,
+            "{integrator}: the report names the step that failed"
+        );
+        assert!(
+            !seen.non_finite,
+            "{integrator}: a non-finite frame reached the observer"
+        );
+        assert!(
+            seen.frames >= 2,
+            "{integrator}: frames before it are recorded"
         );
     }
 }

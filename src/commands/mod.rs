@@ -46,6 +46,6 @@ pub fn dispatch(action: Action) -> Result<(), Failure> {
         Action::BenchLongRuns => Ok(bench::long_runs()?),
         Action::Accuracy { out, integrators } => accuracy::accuracy(&out, &integrators),
         Action::Run(job) => Ok(run::run(job)?),
-        Action::Compare(comparison) => compare::compare(comparison),
+        Action::Compare(comparison) => compare::compare(*comparison),
     }
 }

@@ -200,79 +200,93 @@ pub fn plot(report: &Report, path: &Path) -> anyhow::Result<()> {
     root.fill(&WHITE).map_err(|e| anyhow::anyhow!("{e}"))?;
     let panels = root.split_evenly((1, Problem::ALL.len()));
     for (panel, problem) in panels.iter().zip(Problem::ALL) {
-        let curves: Vec<_> = report
-            .convergence
-            .iter()
-            .filter(|c| c.problem == problem)
-            .collect();
-        let points = |c: &super::Convergence| -> Vec<(f64, f64)> {
-            c.samples
-                .iter()
-                .filter(|s| s.state_error().is_finite())
-                .map(|s| {
-                    (
-                        s.force_evaluations.max(1) as f64,
-                        s.state_error().max(1e-16),
-                    )
-                })
-                .collect()
-        };
-        let all: Vec<(f64, f64)> = curves.iter().flat_map(|c| points(c)).collect();
-        let x_max = all.iter().map(|p| p.0).fold(10.0, f64::max) * 2.0;
-        let y_max = all.iter().map(|p| p.1).fold(1e-15, f64::max).min(1e3) * 5.0;
-        let mut chart = ChartBuilder::on(panel)
-            .caption(
-                format!("{} (t = {:.3} s)", problem.name(), problem.end_time_s()),
-                ("sans-serif", 26),
-            )
-            .margin(16)
-            .x_label_area_size(50)
-            .y_label_area_size(80)
-            .build_cartesian_2d((1f64..x_max).log_scale(), (1e-16f64..y_max).log_scale())
-            .map_err(|e| anyhow::anyhow!("{e}"))?;
-        chart
-            .configure_mesh()
-            .x_desc("force evaluations")
-            .y_desc("relative error of (x, v) at the end time")
-            .x_label_formatter(&|x| format!("{x:.0e}"))
-            .y_label_formatter(&|y| format!("{y:.0e}"))
-            .label_style(("sans-serif", 16))
-            .draw()
-            .map_err(|e| anyhow::anyhow!("{e}"))?;
-        for (k, c) in curves.iter().enumerate() {
-            let color = PALETTE[k % PALETTE.len()];
-            let pts = points(c);
-            chart
-                .draw_series(LineSeries::new(pts.clone(), color.stroke_width(2)))
-                .map_err(|e| anyhow::anyhow!("{e}"))?
-                .label(c.integrator.name())
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(3))
-                });
-            // Alternate marker shapes: several methods share exactly the same errors (midpoint
-            // and Verlet under constant or linear forces, the two Euler methods on the ball).
-            let style = color.filled();
-            let drawn = match k % 3 {
-                0 => chart.draw_series(pts.into_iter().map(|p| Circle::new(p, 4, style))),
-                1 => chart.draw_series(pts.into_iter().map(|p| TriangleMarker::new(p, 6, style))),
-                _ => chart.draw_series(
-                    pts.into_iter()
-                        .map(|p| Cross::new(p, 6, color.stroke_width(2))),
-                ),
-            };
-            drawn.map_err(|e| anyhow::anyhow!("{e}"))?;
-        }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 16))
-            .position(SeriesLabelPosition::LowerLeft)
-            .draw()
-            .map_err(|e| anyhow::anyhow!("{e}"))?;
+        plot_problem(report, problem, panel)?;
     }
     root.present()
         .with_context(|| format!("cannot write {}", path.display()))?;
+    Ok(())
+}
+
+/// One problem's work-precision panel: error against force evaluations, one curve and marker
+/// shape per integrator, log-log.
+fn plot_problem<DB: DrawingBackend>(
+    report: &Report,
+    problem: Problem,
+    panel: &DrawingArea<DB, plotters::coord::Shift>,
+) -> anyhow::Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    let curves: Vec<_> = report
+        .convergence
+        .iter()
+        .filter(|c| c.problem == problem)
+        .collect();
+    let points = |c: &super::Convergence| -> Vec<(f64, f64)> {
+        c.samples
+            .iter()
+            .filter(|s| s.state_error().is_finite())
+            .map(|s| {
+                (
+                    s.force_evaluations.max(1) as f64,
+                    s.state_error().max(1e-16),
+                )
+            })
+            .collect()
+    };
+    let all: Vec<(f64, f64)> = curves.iter().flat_map(|c| points(c)).collect();
+    let x_max = all.iter().map(|p| p.0).fold(10.0, f64::max) * 2.0;
+    let y_max = all.iter().map(|p| p.1).fold(1e-15, f64::max).min(1e3) * 5.0;
+    let mut chart = ChartBuilder::on(panel)
+        .caption(
+            format!("{} (t = {:.3} s)", problem.name(), problem.end_time_s()),
+            ("sans-serif", 26),
+        )
+        .margin(16)
+        .x_label_area_size(50)
+        .y_label_area_size(80)
+        .build_cartesian_2d((1f64..x_max).log_scale(), (1e-16f64..y_max).log_scale())
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    chart
+        .configure_mesh()
+        .x_desc("force evaluations")
+        .y_desc("relative error of (x, v) at the end time")
+        .x_label_formatter(&|x| format!("{x:.0e}"))
+        .y_label_formatter(&|y| format!("{y:.0e}"))
+        .label_style(("sans-serif", 16))
+        .draw()
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    for (k, c) in curves.iter().enumerate() {
+        let color = PALETTE[k % PALETTE.len()];
+        let pts = points(c);
+        chart
+            .draw_series(LineSeries::new(pts.clone(), color.stroke_width(2)))
+            .map_err(|e| anyhow::anyhow!("{e}"))?
+            .label(c.integrator.name())
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(3))
+            });
+        // Alternate marker shapes: several methods share exactly the same errors (midpoint
+        // and Verlet under constant or linear forces, the two Euler methods on the ball).
+        let style = color.filled();
+        let drawn = match k % 3 {
+            0 => chart.draw_series(pts.into_iter().map(|p| Circle::new(p, 4, style))),
+            1 => chart.draw_series(pts.into_iter().map(|p| TriangleMarker::new(p, 6, style))),
+            _ => chart.draw_series(
+                pts.into_iter()
+                    .map(|p| Cross::new(p, 6, color.stroke_width(2))),
+            ),
+        };
+        drawn.map_err(|e| anyhow::anyhow!("{e}"))?;
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 16))
+        .position(SeriesLabelPosition::LowerLeft)
+        .draw()
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
     Ok(())
 }
 

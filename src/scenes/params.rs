@@ -279,6 +279,23 @@ impl SceneParams {
     /// # Errors
     /// The first parameter out of range, named by its flag.
     pub fn validate(&self) -> Result<(), InputError> {
+        self.validate_schedule()?;
+        self.validate_counts()?;
+        finite_in("--gravity", self.gravity_m_s2, 0.0, 1.0e9, false, " m/s²")?;
+        finite_in("--restitution", self.restitution, 0.0, 1.0, false, "")?;
+        self.validate_box_and_discs()?;
+        self.validate_pull()?;
+        if let Some(phi) = self.area_fraction {
+            finite_in("--area-fraction", phi, 0.0, MAX_AREA_FRACTION, true, "")?;
+        }
+        if let Integrator::Dopri5 { tolerance } = self.integrator {
+            finite_in("--tolerance", tolerance, 1e-15, 1.0, false, "")?;
+        }
+        Ok(())
+    }
+
+    /// dt, the duration, the number of steps they give, and the log interval.
+    fn validate_schedule(&self) -> Result<(), InputError> {
         finite_in("--dt", self.dt_s, 0.0, f64::MAX, true, " s")?;
         finite_in("--duration", self.duration_s, 0.0, f64::MAX, true, " s")?;
         if self.dt_s > self.duration_s {
@@ -300,6 +317,14 @@ impl SceneParams {
                 ),
             ));
         }
+        if self.log_every == Some(0) {
+            return Err(InputError::new("--log-every", "must be ≥ 1, got 0"));
+        }
+        Ok(())
+    }
+
+    /// The number of discs and of viscosities, and each viscosity.
+    fn validate_counts(&self) -> Result<(), InputError> {
         if !(1..=MAX_DISCS).contains(&self.n_discs) {
             return Err(InputError::new(
                 "--n",
@@ -318,8 +343,11 @@ impl SceneParams {
         for &mu in &self.viscosities_pa_s {
             finite_in("--viscosity", mu, 0.0, 1.0e9, false, " Pa·s")?;
         }
-        finite_in("--gravity", self.gravity_m_s2, 0.0, 1.0e9, false, " m/s²")?;
-        finite_in("--restitution", self.restitution, 0.0, 1.0, false, "")?;
+        Ok(())
+    }
+
+    /// The box, and a disc that fits in it.
+    fn validate_box_and_discs(&self) -> Result<(), InputError> {
         finite_in("--width", self.width_m, 0.0, MAX_BOX_SIDE_M, true, " m")?;
         finite_in("--height", self.height_m, 0.0, MAX_BOX_SIDE_M, true, " m")?;
         let max_radius_m = 0.5 * self.width_m.min(self.height_m);
@@ -333,7 +361,11 @@ impl SceneParams {
             ));
         }
         finite_in("--mass", self.mass_kg, 0.0, 1.0e30, true, " kg")?;
-        finite_in("--speed", self.speed_m_s, 0.0, 1.0e30, false, " m/s")?;
+        finite_in("--speed", self.speed_m_s, 0.0, 1.0e30, false, " m/s")
+    }
+
+    /// The central pull's strength and softening.
+    fn validate_pull(&self) -> Result<(), InputError> {
         finite_in(
             "--central-strength",
             self.central_strength_m3_s2,
@@ -349,16 +381,6 @@ impl SceneParams {
             MAX_BOX_SIDE_M,
             true,
             " m",
-        )?;
-        if let Some(phi) = self.area_fraction {
-            finite_in("--area-fraction", phi, 0.0, MAX_AREA_FRACTION, true, "")?;
-        }
-        if let Integrator::Dopri5 { tolerance } = self.integrator {
-            finite_in("--tolerance", tolerance, 1e-15, 1.0, false, "")?;
-        }
-        if self.log_every == Some(0) {
-            return Err(InputError::new("--log-every", "must be ≥ 1, got 0"));
-        }
-        Ok(())
+        )
     }
 }
