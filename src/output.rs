@@ -15,6 +15,25 @@
 //! [`Output::record`] is then the one place that opens the stream, hands it to the caller's
 //! work, drops it (the file sink writes its footer only when the last clone is dropped) and
 //! moves the file into place.
+//!
+//! ```no_run
+//! use discs::output::{Destination, Output};
+//! use discs::record::{blueprint, Playback, Recorder};
+//!
+//! # fn main() -> anyhow::Result<()> {
+//! let entry = discs::scenes::find("orbit").expect("in the table");
+//! let mut params = (entry.defaults)();
+//! params.n_discs = 5;
+//! let mut scene = entry.build(params)?; // checked here, once
+//! let output = Output::prepare(&Destination::File("orbit.rrd".into()))?;
+//! let recorded = output.record(blueprint(Playback::FromStart), |rec| {
+//!     let recorder = Recorder::new(rec, &scene)?.checking_writes();
+//!     scene.simulate(&mut (recorder, ())) // the stream is dropped here: the file is complete
+//! })?;
+//! println!("final drift {:+e}; {}", recorded.value[0].final_drift, recorded.place);
+//! # Ok(())
+//! # }
+//! ```
 
 use crate::error::InputError;
 use anyhow::Context as _;
