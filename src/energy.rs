@@ -30,8 +30,14 @@ pub struct Energy {
     pub kinetic_j: f64,
     /// Gravity plus central potential energy.
     pub potential_j: f64,
-    /// Energy taken out by drag (the accumulated drag work) and by inelastic wall bounces.
+    /// Energy taken out by drag (the accumulated drag work), by inelastic wall bounces and by
+    /// inelastic disc contacts.
     pub dissipated_j: f64,
+    /// Potential energy changed by the contact stage's end-of-step overlap corrections: not
+    /// part of [`Energy::total_j`], so the drift shows it; logged on its own so that a drift it
+    /// causes can be told from integrator error. Zero when every contact is resolved at its
+    /// moment.
+    pub correction_j: f64,
 }
 
 impl Energy {

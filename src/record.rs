@@ -7,7 +7,9 @@
 //!   [`ARROW_TIME_S`] seconds (only up to [`MAX_ARROW_DISCS`] discs).
 //! - `energy/<run>/{kinetic,potential,dissipated,total}` in joules, `drift/<run>`,
 //!   `momentum/<run>/{x,y}` in kg·m/s, `speed/<run>/{mean,terminal}` in m/s and, with
-//!   collisions, `contacts/<run>` (contacts found in the step): scalar series.
+//!   collisions, `contacts/<run>` (contacts resolved in the step) and `drift/<run>/correction`, drawn in
+//!   the drift plot (the potential energy moved by end-of-step overlap pushes, relative to |E0|: the part of the
+//!   drift that is the contact model's, not the integrator's): scalar series.
 //! - `parameters`: a static text document listing the scene's parameters.
 //!
 //! Timelines: `step` (sequence) and `sim_time` (duration). The wall-clock `log_time`
@@ -163,6 +165,10 @@ impl Observer for Recorder {
                 format!("contacts/{run}"),
                 format!("contacts per step ({run})"),
             )?;
+            self.series(
+                format!("drift/{run}/correction"),
+                format!("contact correction ΔE_pot/|E0| ({run})"),
+            )?;
         }
         Ok(())
     }
@@ -209,6 +215,7 @@ impl Observer for Recorder {
         }
         if let Some(c) = &world.collisions {
             self.scalar(format!("contacts/{run}"), c.contacts as f64)?;
+            self.scalar(format!("drift/{run}/correction"), f.correction)?;
         }
         Ok(())
     }

@@ -20,6 +20,10 @@ pub struct Frame<'a> {
     pub drift: f64,
     /// Total momentum in kg·m/s.
     pub momentum_kg_m_s: DVec2,
+    /// The contact stage's overlap corrections so far, ΔE_pot relative to |E0| (absolute
+    /// when E0 = 0), like [`Frame::drift`]: the share of the drift that is not integrator
+    /// error ([`Energy::correction_j`]).
+    pub correction: f64,
 }
 
 /// Receives the frames of a run. Every method has a do-nothing default.
@@ -152,11 +156,18 @@ pub fn simulate(
 }
 
 fn frame<'a>(run: &'a str, world: &'a World, energy: Energy, initial: &Energy) -> Frame<'a> {
+    let e0 = initial.total_j().abs();
+    let correction_j = energy.correction_j - initial.correction_j;
     Frame {
         run,
         world,
         energy,
         drift: energy.drift_from(initial),
         momentum_kg_m_s: world.momentum_kg_m_s(),
+        correction: if e0 == 0.0 {
+            correction_j
+        } else {
+            correction_j / e0
+        },
     }
 }

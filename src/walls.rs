@@ -74,6 +74,11 @@ pub struct Walls {
     pub restitution: f64,
     /// How bounces are handled. CLI default [`WallModel::Exact`].
     pub model: WallModel,
+    /// Rest speed v_rest in m/s, ≥ 0: an exact bounce never returns slower than
+    /// min(v_in, v_rest), so a disc settling on the floor keeps hopping instead of coming to an
+    /// exact, degenerate rest (see [`crate::collide`]). Default 0 (off); scenes with gravity
+    /// and e < 1 set [`crate::collide::REST_SPEED_PER_G_DT`]·g·dt.
+    pub rest_speed_m_s: f64,
 }
 
 impl Walls {
@@ -153,7 +158,7 @@ impl Walls {
     /// Bracket the first exit from the box within `remaining_s` of `s` by bisection on the
     /// sub-step length: the length `lo` that still ends inside (or on) the box, the state
     /// there, and the state a hair later, outside. `None` when a sub-step is non-finite.
-    fn first_exit(
+    pub(crate) fn first_exit(
         &self,
         s: DiscState,
         remaining_s: f64,
@@ -205,11 +210,16 @@ impl Walls {
 
     /// Reverse, and scale by e, each velocity component that carries the disc through a wall
     /// it has crossed at `outside_m`.
-    fn bounce(&self, vel_m_s: DVec2, outside_m: DVec2, r: f64) -> DVec2 {
+    pub(crate) fn bounce(&self, vel_m_s: DVec2, outside_m: DVec2, r: f64) -> DVec2 {
         let e = self.restitution;
+        let rest = self.rest_speed_m_s;
         let flip = |v: f64, x: f64, hi: f64| {
             if (x < r && v < 0.0) || (x > hi - r && v > 0.0) {
-                -e * v
+                if rest > 0.0 {
+                    -v.signum() * (e * v.abs()).max(v.abs().min(rest))
+                } else {
+                    -e * v
+                }
             } else {
                 v
             }

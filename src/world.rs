@@ -113,6 +113,13 @@ pub struct World {
     pub timings: PhaseTimes,
     /// Positions at the start of the step, kept only when there are collisions.
     start_m: Vec<DVec2>,
+    /// Velocities and dissipated energies at the start of the step, likewise.
+    start_v: Vec<DVec2>,
+    start_diss: Vec<f64>,
+    /// Potential energy changed by end-of-step overlap corrections of the contact stage so
+    /// far, in joules: not counted as dissipated, so the drift shows it
+    /// ([`Energy::correction_j`]).
+    pub correction_j: f64,
     /// Rounding errors carried between steps, one per disc.
     carry: Vec<Carry>,
 }
@@ -256,6 +263,69 @@ impl ChunkContext<'_> {
     }
 }
 
+/// How a disc moves in this world, for the contact stage: the integrator's sub-steps with
+/// the walls' located bounces, exactly as [`ChunkContext::advance`] takes a whole step.
+struct Motion<'a> {
+    stepper: Stepper<'a>,
+    forces: &'a ForceSet,
+    walls: &'a Walls,
+    dt_s: f64,
+    free_flight: bool,
+}
+
+impl Motion<'_> {
+    fn free_step(&self, s: DiscState, h_s: f64, body: Body) -> DiscState {
+        if self.free_flight {
+            DiscState {
+                pos_m: s.pos_m + s.vel_m_s * h_s,
+                ..s
+            }
+        } else {
+            s.plus(self.stepper.increment(s, h_s, body))
+        }
+    }
+}
+
+impl crate::collide::Dynamics for Motion<'_> {
+    fn free(&self, s: DiscState, h_s: f64, body: Body) -> Option<DiscState> {
+        let end = self.free_step(s, h_s, body);
+        (end.pos_m.is_finite() && end.vel_m_s.is_finite()).then_some(end)
+    }
+    fn wall_hit(&self, s: DiscState, h_s: f64, body: Body) -> Option<crate::collide::WallHit> {
+        let end = self.free(s, h_s, body)?;
+        if self.walls.contains(end.pos_m, body.radius_m) {
+            return None;
+        }
+        let step = |s: DiscState, h: f64| self.free_step(s, h, body);
+        let (at_s, contact, outside) = self.walls.first_exit(s, h_s, body.radius_m, &step)?;
+        Some(crate::collide::WallHit {
+            at_s,
+            contact,
+            outside_m: outside.pos_m,
+        })
+    }
+    fn bounce(&self, hit: &crate::collide::WallHit, body: Body) -> DVec2 {
+        self.walls
+            .bounce(hit.contact.vel_m_s, hit.outside_m, body.radius_m)
+    }
+    fn advance(&self, s: DiscState, h_s: f64, body: Body) -> Option<(DiscState, f64)> {
+        self.walls
+            .advance(s, h_s, body, |s, h| self.free_step(s, h, body))
+    }
+    fn uniform(&self) -> bool {
+        self.forces.drag.is_none() && self.forces.central.is_none()
+    }
+    fn potential_j(&self, pos_m: DVec2, body: Body) -> f64 {
+        self.forces.potential_energy_j(pos_m, body)
+    }
+    fn dt_s(&self) -> f64 {
+        self.dt_s
+    }
+    fn box_m(&self) -> (f64, f64) {
+        (self.walls.width_m, self.walls.height_m)
+    }
+}
+
 /// Wall-clock time spent in each phase of [`World::step`], for `discs bench`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct PhaseTimes {
@@ -313,6 +383,9 @@ impl World {
             collisions: None,
             timings: PhaseTimes::default(),
             start_m: Vec::new(),
+            start_v: Vec::new(),
+            start_diss: Vec::new(),
+            correction_j: 0.0,
             dt_s,
             step: 0,
             impact_loss_j: 0.0,
@@ -338,6 +411,7 @@ impl World {
             height_m: box_side_m,
             restitution: 1.0,
             model: WallModel::Exact,
+            rest_speed_m_s: 0.0,
         };
         World::new(discs, forces, walls, integrator, dt_s)
     }
@@ -362,8 +436,9 @@ impl World {
         self.step += 1;
         let started = Instant::now();
         if self.collisions.is_some() {
-            self.start_m.clear();
-            self.start_m.extend_from_slice(&self.discs.pos_m);
+            self.start_m.clone_from(&self.discs.pos_m);
+            self.start_v.clone_from(&self.discs.vel_m_s);
+            self.start_diss.clone_from(&self.discs.dissipated_j);
         }
         let (loss_j, evaluations) = self
             .integrate()
@@ -372,9 +447,33 @@ impl World {
         self.force_evaluations += evaluations;
         let integrated_at = Instant::now();
         self.timings.integrate += integrated_at - started;
-        if let Some(c) = &mut self.collisions {
+        if let Some(c) = self.collisions.as_mut().filter(|_| self.forces.is_empty()) {
+            // Straight lines: the contact stage needs no events and no integrator.
             let (w, h) = (self.walls.width_m, self.walls.height_m);
             self.impact_loss_j += c.resolve(&self.start_m, &mut self.discs, w, h, self.dt_s);
+        } else if let Some(c) = &mut self.collisions {
+            let motion = Motion {
+                stepper: Stepper::new(self.integrator, &self.forces),
+                forces: &self.forces,
+                walls: &self.walls,
+                dt_s: self.dt_s,
+                free_flight: self.forces.is_empty(),
+            };
+            let start = crate::collide::StepStart {
+                pos_m: &self.start_m,
+                vel_m_s: &self.start_v,
+                dissipated_j: &self.start_diss,
+            };
+            let r = c.resolve_events(&start, &mut self.discs, &motion);
+            self.impact_loss_j += r.loss_j;
+            self.correction_j += r.correction_j;
+            self.force_evaluations += motion.stepper.evaluations.get();
+            for &k in c.cut_discs() {
+                // A cut segment's end is a fresh state: its rounding carry no longer applies.
+                self.carry[k as usize] = Carry::default();
+            }
+        }
+        if let Some(c) = &mut self.collisions {
             if parallel::is_parallel(self.discs.len()) && self.step.is_multiple_of(REORDER_EVERY) {
                 let order = c.cell_order().to_vec();
                 self.discs.permute(&order);
@@ -450,6 +549,7 @@ impl World {
         let d = &self.discs;
         let mut e = Energy {
             dissipated_j: self.impact_loss_j,
+            correction_j: self.correction_j,
             ..Energy::default()
         };
         for i in 0..d.len() {

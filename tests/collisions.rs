@@ -51,6 +51,7 @@ fn colliding(discs: Discs, e: f64) -> World {
         height_m: 100.0,
         restitution: 1.0,
         model: WallModel::Exact,
+        rest_speed_m_s: 0.0,
     };
     let mut w = World::new(discs, ForceSet::default(), walls, Integrator::Verlet, 1e-3);
     w.collisions = Some(Collisions::new(e));
@@ -292,14 +293,19 @@ fn a_dense_packing_settles_under_gravity_without_exploding() {
         gravity: Some(Gravity { g_m_s2: 9.81 }),
         ..ForceSet::default()
     };
+    // The rest speed the scenes use under gravity with e < 1, against inelastic collapse.
+    let rest_speed_m_s = discs::collide::REST_SPEED_PER_G_DT * 9.81 * 1e-3;
     let walls = Walls {
         width_m: w_m,
         height_m: h_m,
         restitution: 0.5,
         model: WallModel::Exact,
+        rest_speed_m_s,
     };
     let mut world = World::new(discs, forces, walls, Integrator::Verlet, 1e-3);
-    world.collisions = Some(Collisions::new(0.5));
+    let mut c = Collisions::new(0.5);
+    c.rest_speed_m_s = rest_speed_m_s;
+    world.collisions = Some(c);
     let e0 = world.energy().mechanical_j();
     let mut watch = Watch::default();
     simulate(

@@ -169,6 +169,45 @@ impl Grid {
         for i in &mut self.index {
             *i = new_index[*i as usize];
         }
+        if self.cell_of.len() == new_index.len() {
+            let mut cell_of = vec![0; self.cell_of.len()];
+            for (old, &c) in self.cell_of.iter().enumerate() {
+                cell_of[new_index[old] as usize] = c;
+            }
+            self.cell_of = cell_of;
+        }
+    }
+
+    /// Every disc j ≠ `i` whose gap to disc `i`, at the positions the grid was built from, is
+    /// at most `skin_m`: exactly `i`'s partners in [`Grid::pairs_within`] with the same skin.
+    pub fn neighbours_of(&self, i: usize, skin_m: f64, out: &mut Vec<u32>) {
+        out.clear();
+        let Some(&c) = self.cell_of.get(i) else {
+            return;
+        };
+        let (cx, cy) = (c as usize % self.cols, c as usize / self.cols);
+        let me = self.start[c as usize] as usize
+            + self.index[self.start[c as usize] as usize..self.start[c as usize + 1] as usize]
+                .iter()
+                .position(|&k| k as usize == i)
+                .unwrap_or(0);
+        let (pi, ri) = (self.slot[me].pos_m, self.slot[me].radius_m);
+        for y in cy.saturating_sub(1)..=(cy + 1).min(self.rows - 1) {
+            let row = y * self.cols;
+            let first = self.start[row + cx.saturating_sub(1)] as usize;
+            let last = self.start[row + (cx + 1).min(self.cols - 1) + 1] as usize;
+            for b in first..last {
+                let j = self.index[b];
+                if j as usize == i {
+                    continue;
+                }
+                let sb = self.slot[b];
+                let cutoff = (ri + sb.radius_m) * (1.0 + super::CONTACT_SLOP) + skin_m;
+                if (sb.pos_m - pi).length_squared() <= cutoff * cutoff {
+                    out.push(j);
+                }
+            }
+        }
     }
 
     /// Bytes held, for the benchmark's memory report.

@@ -13,23 +13,31 @@
 //! ([`Neighbours`]). [`brute_force_pairs`] tests every pair and exists for the tests, which
 //! prove the list finds exactly the same pairs, step after step.
 //!
-//! **Response.** For each contact, in the list's fixed order, an impulse along the contact
-//! normal n, J = −(1 + e)·(v_rel·n)/(1/m₁ + 1/m₂), applied only while the pair approaches;
-//! [`Collisions::iterations`] sweeps over all contacts let chains settle. The impulse is equal
-//! and opposite, so momentum is conserved to round-off; with e = 1 kinetic energy is conserved
-//! too, and any loss for e < 1 is counted as dissipated.
+//! **Response** ([`events`]): contacts are resolved one by one in time order, each at its own
+//! moment on the integrator's trajectories, with an impulse along the contact normal n,
+//! J = (v_in + v_out)/(1/m₁ + 1/m₂) for the approach speed v_in = −v_rel·n and the rebound
+//! speed v_out = max(e·v_in, min(v_in, v_rest)). The impulse is equal and opposite, so momentum
+//! is conserved to round-off; with e = 1 kinetic energy is conserved too, and any loss for
+//! e < 1 is counted as dissipated at the contact time.
 //!
-//! **Positions.** A pair that crossed during the step is put back at its moment of contact and
-//! moved on with its new velocities for the rest of the step (exact for free flight). A pair
-//! still overlapping is pushed apart along n by its overlap, shared by inverse mass, which
-//! moves no centre of mass and changes no velocity, so it injects no kinetic energy.
+//! **Resting contact and inelastic collapse.** An e < 1 pile under gravity would take
+//! infinitely many contacts in finite time, each one slower. The rest speed v_rest
+//! ([`Collisions::rest_speed_m_s`]) ends that, as DynamO's `ElasticV` model does: a contact
+//! never rebounds slower than min(v_in, v_rest), so a contact slower than v_rest is elastic and
+//! discs never come to an exact, degenerate rest. Scenes set v_rest to
+//! [`REST_SPEED_PER_G_DT`]·g·dt under gravity with e < 1 (a settled disc then hops by about
+//! 8 g·dt² each few steps), and 0 otherwise. The wall bounces use the same rule.
 //!
-//! **Limits.** Contacts found in one step are resolved in that step; a push that creates a new
-//! overlap with a third disc is resolved in the next step. Motion within a step is assumed
-//! linear for detection, so a disc whose path curves strongly within one step (dt far past the
-//! stability limit) can still miss a contact.
+//! **Limits.** Detection assumes the chord between the start and end of a segment bounds it,
+//! which holds exactly for linear relative motion and to O(a·dt²) otherwise. A pair still
+//! overlapping at the end of a step (a graze missed on a strongly curved path, or more than
+//! [`events::MAX_EVENTS_PER_DISC_STEP`] contacts per disc in one step) is pushed apart, and the
+//! potential energy that changes is logged as a correction, never counted as dissipation.
 
+pub mod events;
 pub mod grid;
+
+pub use events::{Dynamics, Resolution, StepStart, WallHit};
 
 use crate::energy::kinetic_j;
 use crate::parallel::{self, CHUNK};
@@ -76,17 +84,24 @@ struct Near {
     reach_m: f64,
 }
 
+/// The rest speed is this many times g·dt under gravity with e < 1 (see the module docs).
+pub const REST_SPEED_PER_G_DT: f64 = 4.0;
+
 /// Settings and scratch space of the contact stage.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct Collisions {
     /// Restitution e of disc–disc impacts, in [0, 1]. CLI: `--restitution` (default 1).
     pub restitution: f64,
-    /// Sweeps of impulses over the contacts of a step, ≥ 1. Default 4.
-    pub iterations: u32,
-    /// Contacts found in the last step.
+    /// Rest speed v_rest in m/s, ≥ 0: no contact rebounds slower than min(v_in, v_rest).
+    /// Default 0; scenes set [`REST_SPEED_PER_G_DT`]·g·dt under gravity with e < 1.
+    pub rest_speed_m_s: f64,
+    /// Contacts resolved in the last step.
     pub contacts: usize,
-    /// Contacts found over all steps so far.
+    /// Contacts resolved over all steps so far.
     pub total_contacts: u64,
+    /// Discs pushed apart at the end of a step so far (their energy change is logged as a
+    /// correction): zero when every contact was resolved at its moment.
+    pub overlap_pushes: u64,
     /// The change of total momentum made by the contact stage, summed over all steps, in
     /// kg·m/s: zero up to round-off, since every impulse is equal and opposite.
     pub momentum_change_kg_m_s: DVec2,
@@ -98,6 +113,27 @@ pub struct Collisions {
     pub neighbours: Neighbours,
     near: Vec<Near>,
     found: Vec<Contact>,
+    /// Each disc's cut segment in the current step (`None`: uncut).
+    segments: Vec<Option<events::Segment>>,
+    /// The discs cut in the current step.
+    cut: Vec<u32>,
+    /// The contacts resolved in the current step.
+    events_log: Vec<Contact>,
+    /// Scratch for neighbourhood queries.
+    partners: Vec<u32>,
+    /// Per disc, whether it may have met a wall in the step (worlds with forces only).
+    kinked: Vec<bool>,
+}
+
+impl PartialEq for Collisions {
+    /// Settings, counters and the neighbour list; scratch space is not compared.
+    fn eq(&self, other: &Self) -> bool {
+        self.restitution == other.restitution
+            && self.rest_speed_m_s == other.rest_speed_m_s
+            && self.total_contacts == other.total_contacts
+            && self.momentum_change_kg_m_s == other.momentum_change_kg_m_s
+            && self.neighbours == other.neighbours
+    }
 }
 
 impl Collisions {
@@ -106,15 +142,21 @@ impl Collisions {
     pub fn new(restitution: f64) -> Self {
         Collisions {
             restitution,
-            iterations: 4,
+            rest_speed_m_s: 0.0,
             contacts: 0,
             total_contacts: 0,
+            overlap_pushes: 0,
             momentum_change_kg_m_s: DVec2::ZERO,
             broadphase: std::time::Duration::ZERO,
             response: std::time::Duration::ZERO,
             neighbours: Neighbours::default(),
             near: Vec::new(),
             found: Vec::new(),
+            segments: Vec::new(),
+            cut: Vec::new(),
+            events_log: Vec::new(),
+            partners: Vec::new(),
+            kinked: Vec::new(),
         }
     }
 
@@ -252,6 +294,7 @@ fn scan_chunk(
     end_m: &[DVec2],
     radius_m: &[f64],
     anchor_m: Option<&[DVec2]>,
+    curve_m: impl Fn(usize) -> f64,
     near: &mut [Near],
 ) -> (f64, f64) {
     let (mut moved2, mut drift2) = (0.0_f64, 0.0_f64);
@@ -260,7 +303,7 @@ fn scan_chunk(
         moved2 = moved2.max(m2);
         near[k] = Near {
             end_m: end_m[k],
-            reach_m: (radius_m[k] + m2.sqrt()) * (1.0 + CONTACT_SLOP),
+            reach_m: (radius_m[k] + m2.sqrt() + curve_m(k)) * (1.0 + CONTACT_SLOP),
         };
         if let Some(a) = anchor_m {
             drift2 = drift2
@@ -271,8 +314,25 @@ fn scan_chunk(
     (moved2.sqrt(), drift2.sqrt())
 }
 
+/// A path whose velocity changes by Δv over a step of h strays from its chord by at most
+/// |Δv|·h/8 under constant acceleration; the reach of the cheap rejection adds twice that.
+const BULGE_PER_DV_DT: f64 = 0.25;
+
 impl Collisions {
     fn detect(&mut self, start_m: &[DVec2], d: &Discs, width_m: f64, height_m: f64) {
+        self.detect_curved(start_m, None, d, width_m, height_m);
+    }
+
+    /// [`Collisions::detect`], with the reach of each disc widened for the curvature of its
+    /// path when its start velocities `start_v` and the step `dt_s` are given.
+    fn detect_curved(
+        &mut self,
+        start_m: &[DVec2],
+        start_v: Option<(&[DVec2], f64)>,
+        d: &Discs,
+        width_m: f64,
+        height_m: f64,
+    ) {
         let n = d.len();
         let nb = &mut self.neighbours;
         let anchored = nb.anchor_m.len() == n && nb.box_m == (width_m, height_m);
@@ -281,19 +341,34 @@ impl Collisions {
         let parts =
             parallel::map_ordered(n, self.near.chunks_mut(CHUNK).enumerate(), |(c, near)| {
                 let r = c * CHUNK..c * CHUNK + near.len();
-                scan_chunk(
-                    &start_m[r.clone()],
-                    &d.pos_m[r.clone()],
-                    &d.radius_m[r.clone()],
-                    anchor.map(|a| &a[r]),
-                    near,
-                )
+                let (start_k, end_k) = (&start_m[r.clone()], &d.pos_m[r.clone()]);
+                let (radius_k, anchor_k) = (&d.radius_m[r.clone()], anchor.map(|a| &a[r.clone()]));
+                match start_v {
+                    // Straight paths (the force-free gas): nothing to add, and no branch.
+                    None => scan_chunk(start_k, end_k, radius_k, anchor_k, |_| 0.0, near),
+                    Some((v, dt_s)) => {
+                        let (v0, v1) = (&v[r.clone()], &d.vel_m_s[r]);
+                        let curve = |k: usize| (v1[k] - v0[k]).length() * (BULGE_PER_DV_DT * dt_s);
+                        scan_chunk(start_k, end_k, radius_k, anchor_k, curve, near)
+                    }
+                }
             });
         let (moved_m, drift_m) = parts
             .into_iter()
             .fold((0.0_f64, 0.0_f64), |(m, r), (pm, pr)| {
                 (m.max(pm), r.max(pr))
             });
+        self.kinked.clear();
+        if let Some((_, dt_s)) = start_v {
+            // Which discs may have met a wall: their paths are not the swept test's chords.
+            let near = &self.near;
+            self.kinked.extend((0..n).map(|k| {
+                let margin = near[k].reach_m + d.vel_m_s[k].length() * dt_s;
+                let p = near[k].end_m;
+                p.x < margin || p.y < margin || p.x > width_m - margin || p.y > height_m - margin
+            }));
+        }
+        let nb = &mut self.neighbours;
         if !anchored || 2.0 * drift_m > nb.skin_m {
             nb.rebuild(start_m, &d.radius_m, (width_m, height_m), moved_m);
         }
@@ -304,6 +379,8 @@ impl Collisions {
     /// order, for large lists).
     fn test_listed(&mut self, start_m: &[DVec2], d: &Discs) {
         let near = &self.near[..];
+        let kinked = &self.kinked[..];
+        let bent = |k: usize| kinked.get(k).copied().unwrap_or(false);
         let test = |pairs: &[[u32; 2]], out: &mut Vec<Contact>| {
             for &[i, j] in pairs {
                 let (i, j) = (i as usize, j as usize);
@@ -313,7 +390,17 @@ impl Collisions {
                 if d1.length_squared() > bound * bound {
                     continue;
                 }
-                out.extend(contact(i, j, start_m, d));
+                match contact(i, j, start_m, d) {
+                    Some(c) => out.push(c),
+                    // A bounce off a wall bends the path: let the contact stage look closer.
+                    None if bent(i) || bent(j) => out.push(Contact {
+                        i,
+                        j,
+                        normal: DVec2::ZERO,
+                        at: f64::NAN,
+                    }),
+                    None => {}
+                }
             }
         };
         let parts =
@@ -359,10 +446,18 @@ impl Neighbours {
     }
 }
 
+/// Sweeps of impulses over a force-free step's contacts ([`Collisions::resolve`]).
+pub const FREE_FLIGHT_SWEEPS: u32 = 4;
+
 impl Collisions {
-    /// Find and resolve the contacts of one step. `start_m` holds the positions at the start
-    /// of the step, `dt_s` its length. Returns the kinetic energy lost (0 for e = 1, up to
-    /// round-off).
+    /// Find and resolve the contacts of one step in a world without forces, where every disc
+    /// moves on a straight line: impulses over the step's contacts in the list's order
+    /// ([`FREE_FLIGHT_SWEEPS`] sweeps, so chains settle), crossed pairs put back to their moment
+    /// of contact and moved on with their new velocities (exact for free flight), and any
+    /// remaining overlap pushed apart, which changes no energy since there is no potential.
+    /// `start_m` holds the positions at the start of the step, `dt_s` its length. Returns the
+    /// kinetic energy lost (0 for e = 1, up to round-off). Worlds with forces use
+    /// [`Collisions::resolve_events`].
     pub fn resolve(
         &mut self,
         start_m: &[DVec2],
@@ -398,7 +493,7 @@ impl Collisions {
         };
         let mut loss_j = 0.0;
         let e = self.restitution;
-        for _ in 0..self.iterations {
+        for _ in 0..FREE_FLIGHT_SWEEPS {
             let mut any = false;
             for k in &self.found {
                 let (wi, wj) = (1.0 / d.mass_kg[k.i], 1.0 / d.mass_kg[k.j]);

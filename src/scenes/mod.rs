@@ -203,6 +203,7 @@ impl SceneEntry {
             height_m: params.height_m,
             restitution: params.restitution,
             model: params.walls,
+            rest_speed_m_s: rest_speed_m_s(&params),
         };
         let sweep: Vec<(String, Option<f64>)> = if params.viscosities_pa_s.is_empty() {
             vec![(params.integrator.name().to_owned(), None)]
@@ -223,7 +224,9 @@ impl SceneEntry {
                 let mut world = World::new(discs, forces, walls, params.integrator, params.dt_s);
                 world.allow_blowup = params.allow_blowup;
                 if params.collide {
-                    world.collisions = Some(Collisions::new(params.restitution));
+                    let mut c = Collisions::new(params.restitution);
+                    c.rest_speed_m_s = rest_speed_m_s(&params);
+                    world.collisions = Some(c);
                 }
                 Ok(Run { label, world })
             })
@@ -286,6 +289,16 @@ pub fn compare(
         params: built_params.expect("at least one integrator"),
         runs,
     })
+}
+
+/// The rest speed of contacts and wall bounces: [`crate::collide::REST_SPEED_PER_G_DT`]·g·dt
+/// under gravity with e < 1, where an inelastic pile would otherwise collapse; 0 otherwise.
+fn rest_speed_m_s(p: &SceneParams) -> f64 {
+    if p.restitution < 1.0 && p.gravity_m_s2 > 0.0 {
+        crate::collide::REST_SPEED_PER_G_DT * p.gravity_m_s2 * p.dt_s
+    } else {
+        0.0
+    }
 }
 
 /// The run label of a viscosity: `mu_0.1`, `mu_10`.

@@ -1,0 +1,735 @@
+//! Contacts resolved event by event inside the step, in time order, on the scene's own motion.
+//!
+//! After the integrator has taken every disc through the step, each candidate pair from the
+//! neighbour list is given its first contact time on the discs' real trajectories
+//! ([`Collisions::contact_time`]). A disc that may meet a wall in the step is followed
+//! explicitly: its path is cut into free *segments* (the integrator's own sub-steps, no walls)
+//! at each wall bounce, and the bounces are events too, located by bisection as
+//! [`crate::walls`] does. Between events every path is free flight, so under uniform gravity
+//! (or no force) the relative motion of two discs is a straight line and the contact time is
+//! the exact root of a quadratic; under drag or the central pull the gap is sampled and the
+//! touch bisected. The earliest event is resolved at its own moment: the impulse (or the
+//! bounce) changes the velocities there, the segments are cut and continue from the new state,
+//! every listed neighbour is tested again, and the next event in time is taken, until none is
+//! left in the step (as event-driven molecular dynamics does; DynamO, Bannerman, Sargant and
+//! Lue 2011).
+//!
+//! Positions therefore never need pushing: discs touch at the contact time and leave it on
+//! the integrator's trajectory. The kinetic energy an impulse removes (e < 1) is counted into
+//! E_diss at the contact time, and the wall losses of a cut segment are counted again for the
+//! part that is kept, so E_kin + E_pot + E_diss holds to the integrator's order.
+
+use super::{Collisions, Contact, CONTACT_SLOP};
+use crate::energy::{kinetic_j, kinetic_loss_j};
+use crate::forces::Body;
+use crate::integrators::DiscState;
+use crate::store::Discs;
+use glam::DVec2;
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+/// Times at which the gap of a pair on curved relative motion (drag, the central pull) is
+/// sampled within a segment window, to find the first touch that follows a moment apart.
+pub const GAP_SAMPLES: u32 = 8;
+
+/// Bisection iterations for a contact time on curved relative motion: 2⁻⁵⁰ ≈ 8.9e-16 of the
+/// window.
+const BISECTIONS: u32 = 50;
+
+/// Events (contacts and bounces) resolved per disc in one step, at most; past it the rest of
+/// the step's contacts are left for the end-of-step overlap correction, whose energy is logged
+/// ([`Resolution::correction_j`]).
+pub const MAX_EVENTS_PER_DISC_STEP: usize = 64;
+
+/// Wall bounces followed as events per disc per step; past it the disc finishes the step with
+/// [`crate::walls::Walls::advance`], as a disc without contacts does.
+pub const MAX_WALL_EVENTS_PER_DISC_STEP: u32 = 16;
+
+/// Contacts a disc may have in one step before a resting contact (touching, closing slower
+/// than the rest speed) is no longer an event but left to the end-of-step push: this bounds
+/// the cascade of ever slower impulses through a touching cluster (inelastic collapse).
+pub const MAX_RESTING_CASCADE: u32 = 4;
+
+/// An overlap deeper than this fraction of the smaller radius at the end of a step is pushed
+/// apart, and the potential energy the push changes is logged as a correction.
+pub const OVERLAP_TOLERANCE: f64 = 1e-9;
+
+/// A disc's first contact with a wall within a sub-step.
+#[derive(Clone, Copy, Debug)]
+pub struct WallHit {
+    /// The sub-step length at which the disc is still inside (or on) the box.
+    pub at_s: f64,
+    /// The state there.
+    pub contact: DiscState,
+    /// The position a hair later, outside: which wall was crossed.
+    pub outside_m: DVec2,
+}
+
+/// How each disc moves under the scene's forces and walls, for the contact stage.
+pub trait Dynamics {
+    /// `s` advanced by `h_s` ≥ 0 seconds with the scene's integrator, ignoring the walls;
+    /// `None` when the result is not finite.
+    fn free(&self, s: DiscState, h_s: f64, body: Body) -> Option<DiscState>;
+    /// The first wall contact within the free sub-step of `h_s` from `s`, or `None` when that
+    /// sub-step ends inside the box.
+    fn wall_hit(&self, s: DiscState, h_s: f64, body: Body) -> Option<WallHit>;
+    /// The velocity after bouncing off the wall of `hit` (restitution and rest speed).
+    fn bounce(&self, hit: &WallHit, body: Body) -> DVec2;
+    /// `s` advanced by `h_s` with the walls' own located bounces ([`crate::walls::Walls::advance`]):
+    /// the state and the kinetic energy inelastic bounces took.
+    fn advance(&self, s: DiscState, h_s: f64, body: Body) -> Option<(DiscState, f64)>;
+    /// Whether two free discs move linearly relative to each other: true under uniform
+    /// gravity or no force, false with drag or the central pull.
+    fn uniform(&self) -> bool;
+    /// The disc's potential energy at `pos_m`, in joules.
+    fn potential_j(&self, pos_m: DVec2, body: Body) -> f64;
+    /// The step length in seconds.
+    fn dt_s(&self) -> f64;
+    /// The box, (W, H) in metres.
+    fn box_m(&self) -> (f64, f64);
+}
+
+/// What the contact stage did to the energy ledger in one step.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Resolution {
+    /// Kinetic energy removed by inelastic impacts and wall bounces, joules: goes into
+    /// E_diss (it replaces the integrate stage's wall losses of the discs followed here).
+    pub loss_j: f64,
+    /// Potential energy changed by end-of-step overlap pushes and wall clamps, joules: not
+    /// counted into E_diss, so the drift shows it.
+    pub correction_j: f64,
+}
+
+/// A free segment of one disc's path through the current step.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Segment {
+    /// When it starts, seconds into the step.
+    t_s: f64,
+    /// The state then.
+    state: DiscState,
+    /// Its first wall contact before the end of the step, if any (an event).
+    hit: Option<WallHit>,
+    /// Wall bounces this disc has had as events in this step.
+    bounces: u32,
+    /// Contacts with other discs it has had in this step.
+    contacts: u32,
+    /// Bumped each time the segment is cut, so queued events that predate it are dropped.
+    generation: u32,
+    /// Past [`MAX_WALL_EVENTS_PER_DISC_STEP`]: the rest of the step is taken with the walls'
+    /// own bounces, and no longer tested for contacts.
+    given_up: bool,
+}
+
+impl Segment {
+    /// When the segment ends: at its wall contact, or at the end of the step.
+    fn end_s(&self, dt_s: f64) -> f64 {
+        self.hit.map_or(dt_s, |h| self.t_s + h.at_s)
+    }
+}
+
+/// A queued event: time, the disc (or pair), and the generations of the segments it was found
+/// on. `j == WALL` marks a wall bounce of disc `i`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Event {
+    t_s: f64,
+    i: u32,
+    j: u32,
+    gen_i: u32,
+    gen_j: u32,
+}
+
+/// The `j` of a wall event.
+const WALL: u32 = u32::MAX;
+
+impl Eq for Event {}
+
+impl Ord for Event {
+    /// Earliest first in a max-heap; ties broken by the discs, so the order is deterministic.
+    fn cmp(&self, other: &Self) -> Ordering {
+        other
+            .t_s
+            .total_cmp(&self.t_s)
+            .then_with(|| other.i.cmp(&self.i))
+            .then_with(|| other.j.cmp(&self.j))
+    }
+}
+
+impl PartialOrd for Event {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+/// The step's start state of every disc.
+pub struct StepStart<'a> {
+    /// Positions at the start of the step.
+    pub pos_m: &'a [DVec2],
+    /// Velocities at the start of the step.
+    pub vel_m_s: &'a [DVec2],
+    /// Dissipated energies at the start of the step.
+    pub dissipated_j: &'a [f64],
+}
+
+/// Everything one step's event loop reads.
+struct Ctx<'a, 'b, D: Dynamics> {
+    start: &'a StepStart<'b>,
+    dynamics: &'a D,
+    dt_s: f64,
+}
+
+impl Collisions {
+    /// Find and resolve the contacts of one step, event by event in time order. `start` is
+    /// the state at the start of the step, `d` holds the integrator's end states and is
+    /// updated to the end states after every contact. Returns what the stage did to the energy
+    /// ledger; [`Collisions::cut_discs`] lists the discs whose end state it changed.
+    pub fn resolve_events(
+        &mut self,
+        start: &StepStart<'_>,
+        d: &mut Discs,
+        dynamics: &impl Dynamics,
+    ) -> Resolution {
+        let started = std::time::Instant::now();
+        let (w, h) = dynamics.box_m();
+        let dt_s = dynamics.dt_s();
+        self.detect_curved(start.pos_m, Some((start.vel_m_s, dt_s)), d, w, h);
+        let detected = std::time::Instant::now();
+        self.broadphase += detected - started;
+        let cx = Ctx {
+            start,
+            dynamics,
+            dt_s,
+        };
+        let mut res = Resolution::default();
+        self.reset_segments(d.len());
+        let mut queue = BinaryHeap::new();
+        let found = std::mem::take(&mut self.found);
+        for k in &found {
+            for disc in [k.i, k.j] {
+                if self.kinked[disc] && self.segments[disc].is_none() {
+                    self.follow(disc, &cx, d, &mut res, &mut queue);
+                }
+            }
+            self.queue_pair(k.i, k.j, 0.0, &cx, d, &mut queue);
+        }
+        let mut events = 0;
+        let limit = MAX_EVENTS_PER_DISC_STEP * d.len().max(1);
+        while let Some(ev) = queue.pop() {
+            if events >= limit {
+                break;
+            }
+            let i = ev.i as usize;
+            if self.generation(i) != ev.gen_i {
+                continue;
+            }
+            let resolved = if ev.j == WALL {
+                self.resolve_wall(i, ev.t_s, &cx, d, &mut res, &mut queue)
+            } else {
+                let j = ev.j as usize;
+                if self.generation(j) != ev.gen_j {
+                    continue;
+                }
+                self.resolve_pair(ev, &cx, d, &mut res, &mut queue)
+            };
+            if !resolved {
+                continue;
+            }
+            events += 1;
+            let discs: &[usize] = if ev.j == WALL {
+                &[i]
+            } else {
+                &[i, ev.j as usize]
+            };
+            for &a in discs {
+                self.retest_partners(a, ev.t_s, &cx, d, &mut res, &mut queue);
+            }
+        }
+        self.finish_segments(&cx, d, &mut res);
+        self.contacts = self.events_log.len();
+        self.total_contacts += self.events_log.len() as u64;
+        res.correction_j += self.correct_overlaps(&found, d, dynamics);
+        self.found = found;
+        self.check_list_still_valid(d);
+        self.response += detected.elapsed();
+        res
+    }
+
+    /// The discs whose end state the last [`Collisions::resolve_events`] changed.
+    #[must_use]
+    pub fn cut_discs(&self) -> &[u32] {
+        &self.cut
+    }
+
+    fn reset_segments(&mut self, n: usize) {
+        for &i in &self.cut {
+            self.segments[i as usize] = None;
+        }
+        self.cut.clear();
+        self.segments.resize(n, None);
+        self.events_log.clear();
+    }
+
+    fn generation(&self, i: usize) -> u32 {
+        self.segments[i].map_or(0, |s| s.generation)
+    }
+
+    /// The neighbour list's skin as listed, for neighbourhood queries.
+    fn listed_skin_m(&self) -> f64 {
+        self.neighbours.skin_m * (1.0 + 1e-9) + f64::MIN_POSITIVE
+    }
+
+    fn retest_partners<D: Dynamics>(
+        &mut self,
+        a: usize,
+        t_s: f64,
+        cx: &Ctx<'_, '_, D>,
+        d: &mut Discs,
+        res: &mut Resolution,
+        queue: &mut BinaryHeap<Event>,
+    ) {
+        let mut partners = std::mem::take(&mut self.partners);
+        self.neighbours
+            .grid
+            .neighbours_of(a, self.listed_skin_m(), &mut partners);
+        for &b in &partners {
+            let b = b as usize;
+            if self.kinked[b] && self.segments[b].is_none() {
+                self.follow(b, cx, d, res, queue);
+            }
+            self.queue_pair(a.min(b), a.max(b), t_s, cx, d, queue);
+        }
+        self.partners = partners;
+    }
+
+    /// Start following disc `k` explicitly from the start of the step: its first free segment
+    /// and, if it meets a wall in the step, that bounce as an event. The wall losses the
+    /// integrate stage counted for it are taken back; its bounces are counted as they happen.
+    fn follow<D: Dynamics>(
+        &mut self,
+        k: usize,
+        cx: &Ctx<'_, '_, D>,
+        d: &mut Discs,
+        res: &mut Resolution,
+        queue: &mut BinaryHeap<Event>,
+    ) {
+        let state = start_state(cx.start, k);
+        let body = d.body(k);
+        let Some(hit) = cx.dynamics.wall_hit(state, cx.dt_s, body) else {
+            // No wall in the step: its end state stands, and its path is free already.
+            return;
+        };
+        let old_loss = cx
+            .dynamics
+            .advance(state, cx.dt_s, body)
+            .map_or(0.0, |(_, l)| l);
+        res.loss_j -= old_loss;
+        self.set_segment(k, 0.0, state, Some(hit), (0, 0), cx, d, queue);
+    }
+
+    /// Disc `k`'s segment: as stored once followed, else free from the step's start.
+    fn segment(&self, k: usize, start: &StepStart<'_>) -> Segment {
+        self.segments[k].unwrap_or(Segment {
+            t_s: 0.0,
+            state: start_state(start, k),
+            hit: None,
+            bounces: 0,
+            contacts: 0,
+            generation: 0,
+            given_up: false,
+        })
+    }
+
+    /// Disc `k`'s state at `t_s` within its current segment.
+    fn state_at<D: Dynamics>(
+        &self,
+        k: usize,
+        t_s: f64,
+        cx: &Ctx<'_, '_, D>,
+        d: &Discs,
+    ) -> Option<DiscState> {
+        let seg = self.segment(k, cx.start);
+        if self.segments[k].is_none() && t_s >= cx.dt_s {
+            // Never followed: its end state is the integrate stage's (compensated) one.
+            return Some(DiscState {
+                pos_m: d.pos_m[k],
+                vel_m_s: d.vel_m_s[k],
+                dissipated_j: d.dissipated_j[k],
+            });
+        }
+        if t_s <= seg.t_s {
+            return Some(seg.state);
+        }
+        cx.dynamics.free(seg.state, t_s - seg.t_s, d.body(k))
+    }
+
+    /// Replace disc `k`'s segment by a free one from `state` at `t_s`, queue its wall contact
+    /// (given as `hit`, or found here), and update what the cheap rejection reads of it.
+    #[allow(clippy::too_many_arguments)]
+    fn set_segment<D: Dynamics>(
+        &mut self,
+        k: usize,
+        t_s: f64,
+        state: DiscState,
+        hit: Option<WallHit>,
+        (bounces, contacts): (u32, u32),
+        cx: &Ctx<'_, '_, D>,
+        d: &Discs,
+        queue: &mut BinaryHeap<Event>,
+    ) {
+        let body = d.body(k);
+        let hit = hit.or_else(|| cx.dynamics.wall_hit(state, cx.dt_s - t_s, body));
+        if self.segments[k].is_none() {
+            self.cut.push(k as u32);
+        }
+        let generation = self.generation(k) + 1;
+        let seg = Segment {
+            t_s,
+            state,
+            hit,
+            bounces,
+            contacts,
+            generation,
+            given_up: false,
+        };
+        self.segments[k] = Some(seg);
+        if let Some(h) = hit {
+            queue.push(Event {
+                t_s: t_s + h.at_s,
+                i: k as u32,
+                j: WALL,
+                gen_i: generation,
+                gen_j: 0,
+            });
+        }
+        // The free path to the segment's end bounds where it can meet another disc.
+        let end_s = seg.end_s(cx.dt_s);
+        let end = cx.dynamics.free(state, end_s - t_s, body).unwrap_or(state);
+        let moved = (end.pos_m - state.pos_m).length();
+        let curve_m =
+            (end.vel_m_s - state.vel_m_s).length() * (super::BULGE_PER_DV_DT * (end_s - t_s));
+        self.near[k] = super::Near {
+            end_m: end.pos_m,
+            reach_m: (d.radius_m[k] + moved + curve_m) * (1.0 + CONTACT_SLOP),
+        };
+        self.kinked[k] = false;
+    }
+
+    /// Find the first contact of discs `i < j` after `t_min` on their current segments and
+    /// queue it.
+    fn queue_pair<D: Dynamics>(
+        &self,
+        i: usize,
+        j: usize,
+        t_min: f64,
+        cx: &Ctx<'_, '_, D>,
+        d: &Discs,
+        queue: &mut BinaryHeap<Event>,
+    ) {
+        let (ni, nj) = (self.near[i], self.near[j]);
+        let gap = nj.end_m - ni.end_m;
+        let bound = ni.reach_m + nj.reach_m;
+        if gap.length_squared() > bound * bound {
+            return;
+        }
+        if let Some(t_s) = self.contact_time(i, j, t_min, cx, d) {
+            queue.push(Event {
+                t_s,
+                i: i as u32,
+                j: j as u32,
+                gen_i: self.generation(i),
+                gen_j: self.generation(j),
+            });
+        }
+    }
+
+    /// The first time in [t0, t1] at which discs i and j touch while approaching: t0 is the
+    /// later of `t_min` and the two segments' starts, t1 the earlier of their ends. A contact
+    /// after t1 is found when the segment that ends there is replaced.
+    fn contact_time<D: Dynamics>(
+        &self,
+        i: usize,
+        j: usize,
+        t_min: f64,
+        cx: &Ctx<'_, '_, D>,
+        d: &Discs,
+    ) -> Option<f64> {
+        let (si, sj) = (self.segment(i, cx.start), self.segment(j, cx.start));
+        if si.given_up || sj.given_up {
+            return None;
+        }
+        let t0 = t_min.max(si.t_s).max(sj.t_s);
+        let t1 = si.end_s(cx.dt_s).min(sj.end_s(cx.dt_s));
+        if t0 >= t1 {
+            return None;
+        }
+        let (a0, b0) = (self.state_at(i, t0, cx, d)?, self.state_at(j, t0, cx, d)?);
+        let (a1, b1) = (self.state_at(i, t1, cx, d)?, self.state_at(j, t1, cx, d)?);
+        let reach = d.radius_m[i] + d.radius_m[j];
+        let (d0, d1) = (b0.pos_m - a0.pos_m, b1.pos_m - a1.pos_m);
+        let approaching = |sep: DVec2, rel_v: DVec2| sep.dot(rel_v) < 0.0;
+        let touch = reach * (1.0 + CONTACT_SLOP);
+        let touching = d0.length_squared() <= touch * touch;
+        if touching && approaching(d0, b0.vel_m_s - a0.vel_m_s) {
+            // Resting contact: touching and closing slower than the rest speed. An event here
+            // would start a cascade of ever slower impulses through the touching cluster
+            // (inelastic collapse); it is left to the end-of-step push, whose energy is logged.
+            let closing = -(b0.vel_m_s - a0.vel_m_s).dot(d0.normalize_or_zero());
+            let cascade = si.contacts.max(sj.contacts) >= MAX_RESTING_CASCADE;
+            return (!cascade || closing >= self.rest_speed_m_s).then_some(t0);
+        }
+        if cx.dynamics.uniform() {
+            if touching {
+                return None; // parting on a straight line: they do not meet again
+            }
+            // Exact: the relative motion is the straight line from d0 to d1.
+            let (_, frac) = super::swept_contact(d0, d1, reach)?;
+            if frac >= 1.0 {
+                // Touching only at t1, within the slop: a contact if approaching.
+                return approaching(d1, b1.vel_m_s - a1.vel_m_s).then_some(t1);
+            }
+            return Some(t0 + frac * (t1 - t0));
+        }
+        self.curved_contact_time(i, j, t0, t1, cx, d)
+    }
+
+    /// [`Collisions::contact_time`] on curved relative motion (drag, the central pull): the
+    /// gap is sampled at [`GAP_SAMPLES`] times in (t0, t1], and the first touch after a sample
+    /// where the pair is apart is bracketed by bisection.
+    fn curved_contact_time<D: Dynamics>(
+        &self,
+        i: usize,
+        j: usize,
+        t0: f64,
+        t1: f64,
+        cx: &Ctx<'_, '_, D>,
+        d: &Discs,
+    ) -> Option<f64> {
+        let reach = d.radius_m[i] + d.radius_m[j];
+        let gap_at = |t: f64| -> Option<f64> {
+            let (a, b) = (self.state_at(i, t, cx, d)?, self.state_at(j, t, cx, d)?);
+            Some((b.pos_m - a.pos_m).length() - reach)
+        };
+        let mut lo = t0;
+        let mut apart = gap_at(t0)? > 0.0;
+        let mut hi = None;
+        for k in 1..=GAP_SAMPLES {
+            let t = t0 + (t1 - t0) * f64::from(k) / f64::from(GAP_SAMPLES);
+            if gap_at(t)? > 0.0 {
+                (lo, apart) = (t, true);
+            } else if apart {
+                hi = Some(t);
+                break;
+            }
+        }
+        let mut hi = hi?;
+        for _ in 0..BISECTIONS {
+            let mid = 0.5 * (lo + hi);
+            if gap_at(mid)? > 0.0 {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        Some(lo)
+    }
+
+    /// Resolve one queued contact: both discs to its moment, the impulse, and their segments
+    /// cut there. False when the pair was no longer approaching (a graze), so nothing changed.
+    fn resolve_pair<D: Dynamics>(
+        &mut self,
+        ev: Event,
+        cx: &Ctx<'_, '_, D>,
+        d: &Discs,
+        res: &mut Resolution,
+        queue: &mut BinaryHeap<Event>,
+    ) -> bool {
+        let (i, j, t) = (ev.i as usize, ev.j as usize, ev.t_s);
+        let (Some(mut a), Some(mut b)) = (self.state_at(i, t, cx, d), self.state_at(j, t, cx, d))
+        else {
+            return false;
+        };
+        let Some(n) = (b.pos_m - a.pos_m).try_normalize() else {
+            return false;
+        };
+        let vn = (b.vel_m_s - a.vel_m_s).dot(n);
+        // Not approaching, or approaching only by the round-off of the two velocities (a pair
+        // left exactly at rest against each other by an e = 0 contact).
+        let round_off = 4.0 * f64::EPSILON * (a.vel_m_s.length() + b.vel_m_s.length());
+        if vn >= -round_off {
+            return false;
+        }
+        let (wi, wj) = (1.0 / d.mass_kg[i], 1.0 / d.mass_kg[j]);
+        let approach = -vn;
+        let rebound = (self.restitution * approach).max(approach.min(self.rest_speed_m_s));
+        let impulse = (approach + rebound) / (wi + wj);
+        let before = kinetic_j(d.mass_kg[i], a.vel_m_s) + kinetic_j(d.mass_kg[j], b.vel_m_s);
+        let (vi, vj) = (a.vel_m_s, b.vel_m_s);
+        a.vel_m_s -= n * (impulse * wi);
+        b.vel_m_s += n * (impulse * wj);
+        self.momentum_change_kg_m_s +=
+            (a.vel_m_s - vi) * d.mass_kg[i] + (b.vel_m_s - vj) * d.mass_kg[j];
+        res.loss_j +=
+            before - (kinetic_j(d.mass_kg[i], a.vel_m_s) + kinetic_j(d.mass_kg[j], b.vel_m_s));
+        for (k, state) in [(i, a), (j, b)] {
+            let seg = self.segment(k, cx.start);
+            self.set_segment(
+                k,
+                t,
+                state,
+                None,
+                (seg.bounces, seg.contacts + 1),
+                cx,
+                d,
+                queue,
+            );
+        }
+        self.events_log.push(Contact {
+            i,
+            j,
+            normal: n,
+            at: t / cx.dt_s,
+        });
+        true
+    }
+
+    /// Resolve a queued wall bounce of disc `k` at `t_s`.
+    fn resolve_wall<D: Dynamics>(
+        &mut self,
+        k: usize,
+        t_s: f64,
+        cx: &Ctx<'_, '_, D>,
+        d: &Discs,
+        res: &mut Resolution,
+        queue: &mut BinaryHeap<Event>,
+    ) -> bool {
+        let seg = self.segment(k, cx.start);
+        let Some(hit) = seg.hit else {
+            return false;
+        };
+        let body = d.body(k);
+        let vel_m_s = cx.dynamics.bounce(&hit, body);
+        let stuck = hit.at_s == 0.0 && vel_m_s == hit.contact.vel_m_s;
+        if stuck || seg.bounces >= MAX_WALL_EVENTS_PER_DISC_STEP {
+            // No progress possible (resting exactly on a wall) or too many bounces: finish
+            // the step with the walls' own fallback.
+            if let Some(s) = self.segments[k].as_mut() {
+                s.given_up = true;
+                s.hit = None;
+                s.generation += 1;
+            }
+            return false;
+        }
+        res.loss_j += kinetic_loss_j(body.mass_kg, hit.contact.vel_m_s, vel_m_s);
+        let state = DiscState {
+            vel_m_s,
+            ..hit.contact
+        };
+        self.set_segment(
+            k,
+            t_s,
+            state,
+            None,
+            (seg.bounces + 1, seg.contacts),
+            cx,
+            d,
+            queue,
+        );
+        true
+    }
+
+    /// The end state of every followed disc: its last segment taken to the end of the step.
+    fn finish_segments<D: Dynamics>(
+        &mut self,
+        cx: &Ctx<'_, '_, D>,
+        d: &mut Discs,
+        res: &mut Resolution,
+    ) {
+        for idx in 0..self.cut.len() {
+            let k = self.cut[idx] as usize;
+            let Some(seg) = self.segments[k] else {
+                continue;
+            };
+            let body = d.body(k);
+            let h_s = cx.dt_s - seg.t_s;
+            let end = if seg.given_up || seg.hit.is_some() {
+                // Left with a bounce still ahead (the event limit) or given up: the walls'
+                // own located bounces take it to the end.
+                cx.dynamics.advance(seg.state, h_s, body).map(|(s, loss)| {
+                    res.loss_j += loss;
+                    s
+                })
+            } else {
+                cx.dynamics.free(seg.state, h_s, body)
+            };
+            if let Some(end) = end {
+                d.pos_m[k] = end.pos_m;
+                d.vel_m_s[k] = end.vel_m_s;
+                d.dissipated_j[k] = end.dissipated_j;
+            }
+        }
+    }
+
+    /// Push apart any pair still overlapping by more than [`OVERLAP_TOLERANCE`] of its smaller
+    /// radius (a graze missed on a strongly curved path, or the step's event limit), and clamp
+    /// the pushed discs into the box. Returns the potential energy the pushes changed.
+    fn correct_overlaps(
+        &mut self,
+        found: &[Contact],
+        d: &mut Discs,
+        dynamics: &impl Dynamics,
+    ) -> f64 {
+        let (w, h) = dynamics.box_m();
+        let mut correction_j = 0.0;
+        let pairs = found
+            .iter()
+            .chain(&self.events_log)
+            .map(|k| (k.i, k.j))
+            .collect::<Vec<_>>();
+        for (i, j) in pairs {
+            let gap = d.pos_m[j] - d.pos_m[i];
+            let (ri, rj) = (d.radius_m[i], d.radius_m[j]);
+            let overlap = ri + rj - gap.length();
+            if overlap <= OVERLAP_TOLERANCE * ri.min(rj) {
+                continue;
+            }
+            let n = gap.try_normalize().unwrap_or(DVec2::X);
+            let (wi, wj) = (1.0 / d.mass_kg[i], 1.0 / d.mass_kg[j]);
+            for (k, shift) in [
+                (i, -n * (overlap * wi / (wi + wj))),
+                (j, n * (overlap * wj / (wi + wj))),
+            ] {
+                let body = d.body(k);
+                let before = dynamics.potential_j(d.pos_m[k], body);
+                let r = body.radius_m;
+                d.pos_m[k] = (d.pos_m[k] + shift).clamp(DVec2::splat(r), DVec2::new(w - r, h - r));
+                correction_j += dynamics.potential_j(d.pos_m[k], body) - before;
+                self.overlap_pushes += 1;
+            }
+        }
+        correction_j
+    }
+
+    /// A disc whose new segment ends more than half the skin from where the list saw it may
+    /// meet discs the list does not hold: make the next step rebuild the list.
+    fn check_list_still_valid(&mut self, d: &Discs) {
+        let nb = &mut self.neighbours;
+        let half = 0.5 * nb.skin_m;
+        let strayed = self.cut.iter().any(|&k| {
+            let k = k as usize;
+            nb.anchor_m
+                .get(k)
+                .is_some_and(|a| (d.pos_m[k] - *a).length() > half)
+        });
+        if strayed {
+            nb.anchor_m.clear();
+        }
+    }
+}
+
+/// Disc `k`'s state at the start of the step.
+fn start_state(start: &StepStart<'_>, k: usize) -> DiscState {
+    DiscState {
+        pos_m: start.pos_m[k],
+        vel_m_s: start.vel_m_s[k],
+        dissipated_j: start.dissipated_j[k],
+    }
+}
