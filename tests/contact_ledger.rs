@@ -1,0 +1,167 @@
+//! Contacts under gravity keep the energy ledger: with e = 1 the `collisions` scene's drift
+//! stays at round-off over its whole default run (N = 200, Verlet, dt 1 ms, 10 s) with no
+//! overlap push and no overlap deeper than 1e-9 of a radius; two discs dropped onto each other
+//! collide at the closed-form time; and with e < 1 every part of the drift that is not
+//! integrator error is in the logged correction series, never hidden in E_diss.
+
+mod common;
+
+use discs::simulate::{Frame, Observer};
+
+/// The goal for the elastic pile's |final drift| (Verlet is exact under constant gravity, so
+/// anything above round-off would be the contact stage's).
+const ELASTIC_DRIFT: f64 = 1e-10;
+/// Deepest overlap allowed after any step with e = 1, as a fraction of the smaller radius.
+const ELASTIC_OVERLAP: f64 = 1e-9;
+/// With e < 1, the part of the drift the correction series does not explain, relative to
+/// |E0|: measured 1e-5 at e = 0.8 over 2.5 s.
+const UNEXPLAINED_DRIFT: f64 = 1e-4;
+
+/// Watches the deepest overlap at every frame, and the last drift and correction.
+#[derive(Default)]
+struct Watch {
+    deepest: f64,
+    drift: f64,
+    correction: f64,
+    frames: u64,
+}
+
+impl Observer for Watch {
+    fn frame(&mut self, f: &Frame<'_>) -> anyhow::Result<()> {
+        let d = &f.world.discs;
+        for i in 0..d.len() {
+            for j in i + 1..d.len() {
+                let gap = (d.pos_m[j] - d.pos_m[i]).length();
+                let overlap = d.radius_m[i] + d.radius_m[j] - gap;
+                self.deepest = self.deepest.max(overlap / d.radius_m[i].min(d.radius_m[j]));
+            }
+        }
+        self.drift = f.drift;
+        self.correction = f.correction;
+        self.frames += 1;
+        Ok(())
+    }
+}
+
+#[test]
+fn the_elastic_pile_under_gravity_keeps_its_energy_to_round_off() {
+    let mut scene = common::scene("collisions", |p| p.log_every = Some(1));
+    assert!(scene.params.gravity_m_s2 > 0.0 && scene.params.restitution == 1.0);
+    let mut watch = Watch::default();
+    let summaries = scene.simulate(&mut watch).expect("no blow-up");
+    let c = scene.runs[0].world.collisions.as_ref().expect("collides");
+    assert!(
+        c.total_contacts > 10_000,
+        "only {} contacts: the test proves nothing",
+        c.total_contacts
+    );
+    let drift = summaries[0].final_drift;
+    assert!(
+        drift.abs() <= ELASTIC_DRIFT,
+        "final drift {drift:e} (goal {ELASTIC_DRIFT:e}) over {} contacts",
+        c.total_contacts
+    );
+    assert!(
+        watch.deepest <= ELASTIC_OVERLAP,
+        "an overlap of {:e} of a radius (goal {ELASTIC_OVERLAP:e})",
+        watch.deepest
+    );
+    assert_eq!(
+        c.overlap_pushes, 0,
+        "every contact must be resolved at its moment"
+    );
+}
+
+#[test]
+fn two_discs_dropped_onto_each_other_collide_at_the_closed_form_time() {
+    // Disc A at rest on nothing (it falls), disc B below it falling faster: under uniform
+    // gravity their separation closes linearly, so they touch at t = gap / closing speed.
+    use discs::collide::Collisions;
+    use discs::forces::{Body, ForceSet, Gravity};
+    use discs::integrators::Integrator;
+    use discs::walls::{WallModel, Walls};
+    use discs::world::{Discs, World};
+    use glam::DVec2;
+    let body = Body {
+        mass_kg: 1.0,
+        radius_m: 0.1,
+    };
+    let (gap_m, closing_m_s) = (0.31, 2.0);
+    for e in [1.0, 0.5] {
+        let mut discs = Discs::default();
+        discs.push(DVec2::new(5.0, 5.0), DVec2::ZERO, body, [255, 0, 0]);
+        discs.push(
+            DVec2::new(5.0, 5.0 + 2.0 * body.radius_m + gap_m),
+            DVec2::new(0.0, -closing_m_s),
+            body,
+            [0, 0, 255],
+        );
+        let forces = ForceSet {
+            gravity: Some(Gravity { g_m_s2: 9.81 }),
+            ..ForceSet::default()
+        };
+        let walls = Walls {
+            width_m: 10.0,
+            height_m: 100.0,
+            restitution: 1.0,
+            model: WallModel::Exact,
+            rest_speed_m_s: 0.0,
+        };
+        let dt_s = 0.01;
+        let mut w = World::new(discs, forces, walls, Integrator::Verlet, dt_s);
+        w.collisions = Some(Collisions::new(e));
+        let contact_s = gap_m / closing_m_s; // 0.155 s: mid-step, not on a boundary
+        let steps = 20;
+        let e0 = w.energy();
+        for _ in 0..steps {
+            w.step().expect("finite");
+        }
+        // After the impact the relative velocity along the line is −e times the closing one,
+        // and the centre of mass falls freely.
+        let t = steps as f64 * dt_s;
+        let rel_v = (w.discs.vel_m_s[1] - w.discs.vel_m_s[0]).y;
+        assert!(
+            (rel_v - e * closing_m_s).abs() < 1e-12,
+            "e = {e}: relative velocity {rel_v} after the impact, expected {}",
+            e * closing_m_s
+        );
+        // Relative position: the gap closes until contact_s, then opens at e·closing.
+        let sep = (w.discs.pos_m[1] - w.discs.pos_m[0]).y - 2.0 * body.radius_m;
+        let expected = e * closing_m_s * (t - contact_s);
+        assert!(
+            (sep - expected).abs() < 1e-12,
+            "e = {e}: gap {sep} m at t = {t} s, expected {expected} m (contact at {contact_s} s)"
+        );
+        // The ledger: the kinetic energy the impact took is in E_diss exactly.
+        let lost_j = 0.5 * 0.5 * closing_m_s * closing_m_s * (1.0 - e * e);
+        let e1 = w.energy();
+        assert!(
+            (e1.dissipated_j - lost_j).abs() < 1e-12 && e1.drift_from(&e0).abs() < 1e-14,
+            "e = {e}: dissipated {} J (expected {lost_j} J), drift {:e}",
+            e1.dissipated_j,
+            e1.drift_from(&e0)
+        );
+    }
+}
+
+#[test]
+fn an_inelastic_pile_logs_every_correction_it_makes() {
+    let mut scene = common::scene("collisions", |p| {
+        p.restitution = 0.8;
+        p.duration_s = 2.5;
+        p.log_every = Some(100);
+    });
+    let mut watch = Watch::default();
+    scene.simulate(&mut watch).expect("no blow-up");
+    assert!(
+        watch.correction.abs() > 0.0,
+        "the pile needed no correction: the test proves nothing"
+    );
+    let unexplained = (watch.drift - watch.correction).abs();
+    assert!(
+        unexplained <= UNEXPLAINED_DRIFT,
+        "drift {:e}, of which the correction series explains {:e}: {unexplained:e} unexplained",
+        watch.drift,
+        watch.correction
+    );
+}
