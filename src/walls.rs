@@ -130,12 +130,15 @@ impl Walls {
             }
             let (lo, contact, outside) = self.first_exit(s, remaining_s, r, &step)?;
             let vel_m_s = self.bounce(contact.vel_m_s, outside.pos_m, r);
+            if lo == 0.0 && vel_m_s == contact.vel_m_s {
+                // Resting on the wall, pressed into it with no normal speed: the wall holds it.
+                return self
+                    .rest_on_wall(contact, remaining_s, r, &step)
+                    .map(|s| (s, loss_j));
+            }
             loss_j += kinetic_loss_j(body.mass_kg, contact.vel_m_s, vel_m_s);
             s = DiscState { vel_m_s, ..contact };
             remaining_s -= lo;
-            if lo == 0.0 && vel_m_s == contact.vel_m_s {
-                break; // no progress possible; let the fallback resolve it
-            }
         }
         // Too many bounces in one step: take the rest whole and mirror back.
         let end = step(s, remaining_s);
@@ -153,6 +156,41 @@ impl Walls {
             },
             loss_j,
         ))
+    }
+
+    /// A disc resting on a wall with no normal speed, pressed into it by the forces, over
+    /// `h_s`: the wall's normal force holds it, so it moves along the wall only. The free
+    /// sub-step is taken and its normal part undone: position back on the wall, normal
+    /// velocity zero. The normal force does no work, so nothing is dissipated: the potential
+    /// energy the step's sinking gave up and the kinetic energy it gave are the same (exactly,
+    /// for the integrators exact under constant forces) and both are handed back.
+    fn rest_on_wall(
+        &self,
+        s: DiscState,
+        h_s: f64,
+        r: f64,
+        step: &impl Fn(DiscState, f64) -> DiscState,
+    ) -> Option<DiscState> {
+        let end = step(s, h_s);
+        if !is_finite(&end) {
+            return None;
+        }
+        let hold = |x: f64, v: f64, hi: f64| {
+            if x < r {
+                (r, 0.0)
+            } else if x > hi - r {
+                (hi - r, 0.0)
+            } else {
+                (x, v)
+            }
+        };
+        let (x, vx) = hold(end.pos_m.x, end.vel_m_s.x, self.width_m);
+        let (y, vy) = hold(end.pos_m.y, end.vel_m_s.y, self.height_m);
+        Some(DiscState {
+            pos_m: DVec2::new(x, y),
+            vel_m_s: DVec2::new(vx, vy),
+            ..end
+        })
     }
 
     /// Bracket the first exit from the box within `remaining_s` of `s` by bisection on the

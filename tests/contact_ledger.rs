@@ -165,3 +165,95 @@ fn an_inelastic_pile_logs_every_correction_it_makes() {
         watch.correction
     );
 }
+
+/// The long elastic pile's |drift| bound over 10⁵ steps.
+const LONG_PILE_DRIFT: f64 = 1e-9;
+
+#[test]
+fn a_long_elastic_pile_keeps_its_energy_over_a_hundred_thousand_steps() {
+    let mut scene = common::scene("collisions", |p| {
+        p.duration_s = 100.0; // 10⁵ steps of 1 ms
+        p.log_every = Some(1000);
+    });
+    assert_eq!(scene.params.steps(), 100_000);
+    let mut watch = Watch::default();
+    let summaries = scene.simulate(&mut watch).expect("no blow-up");
+    let worst = summaries[0].max_abs_drift;
+    let c = scene.runs[0].world.collisions.as_ref().expect("collides");
+    assert!(
+        worst <= LONG_PILE_DRIFT,
+        "largest |drift| {worst:e} over 10⁵ steps and {} contacts (goal {LONG_PILE_DRIFT:e})",
+        c.total_contacts
+    );
+    assert_eq!(c.overlap_pushes, 0, "no contact may be left to a push");
+}
+
+#[test]
+fn a_vertical_newtons_cradle_under_gravity_passes_the_blow_down_and_keeps_its_energy() {
+    // A column of five equal discs touching in mid-air, all falling, struck from above by a
+    // sixth moving 2 m/s faster: the impact runs down the chain within one step, and the
+    // bottom disc leaves with the striker's relative speed while the rest fall on together.
+    // (A column resting on the floor is resting contact, which the contact model does not
+    // resolve exactly yet; see the README.)
+    use discs::collide::Collisions;
+    use discs::forces::{Body, ForceSet, Gravity};
+    use discs::integrators::Integrator;
+    use discs::walls::{WallModel, Walls};
+    use discs::world::{Discs, World};
+    use glam::DVec2;
+    let body = Body {
+        mass_kg: 1.0,
+        radius_m: 0.1,
+    };
+    let (strike_m_s, base_m) = (2.0, 1.0);
+    let mut discs = Discs::default();
+    for k in 0..5 {
+        let y = base_m + body.radius_m * 2.0 * f64::from(k);
+        discs.push(DVec2::new(1.0, y), DVec2::ZERO, body, [255, 255, 255]);
+    }
+    let top_y = base_m + 0.8 + 2.0 * body.radius_m + 0.0505;
+    discs.push(
+        DVec2::new(1.0, top_y),
+        DVec2::new(0.0, -strike_m_s),
+        body,
+        [255, 0, 0],
+    );
+    let forces = ForceSet {
+        gravity: Some(Gravity { g_m_s2: 9.81 }),
+        ..ForceSet::default()
+    };
+    let walls = Walls {
+        width_m: 2.0,
+        height_m: 5.0,
+        restitution: 1.0,
+        model: WallModel::Exact,
+        rest_speed_m_s: 0.0,
+    };
+    let mut w = World::new(discs, forces, walls, Integrator::Verlet, 1e-3);
+    w.collisions = Some(Collisions::new(1.0));
+    let e0 = w.energy();
+    let mut worst: f64 = 0.0;
+    for _ in 0..200 {
+        w.step().expect("finite");
+        worst = worst.max(w.energy().drift_from(&e0).abs());
+    }
+    let c = w.collisions.as_ref().expect("collides");
+    assert!(
+        c.total_contacts >= 5,
+        "only {} contacts: the blow never ran down the chain",
+        c.total_contacts
+    );
+    assert!(
+        worst <= LONG_PILE_DRIFT,
+        "largest |drift| {worst:e} over {} contacts (goal {LONG_PILE_DRIFT:e})",
+        c.total_contacts
+    );
+    assert_eq!(c.overlap_pushes, 0, "no contact may be left to a push");
+    // Relative to the free fall every disc shares, the bottom disc carries the blow.
+    let v: Vec<f64> = w.discs.vel_m_s.iter().map(|v| v.y).collect();
+    let rel: Vec<f64> = v.iter().map(|vy| vy - v[1]).collect();
+    assert!(
+        (rel[0] + strike_m_s).abs() < 1e-9 && rel[1..].iter().all(|r| r.abs() < 1e-9),
+        "velocities relative to the column: {rel:?}; expected the bottom disc at -{strike_m_s}"
+    );
+}

@@ -24,6 +24,8 @@ pub struct Grid {
     start: Vec<u32>,
     fill: Vec<u32>,
     cell_of: Vec<u32>,
+    /// The sorted slot of each disc: the inverse of `index`.
+    slot_of: Vec<u32>,
     /// Per sorted slot: the disc index, and its position and radius.
     index: Vec<u32>,
     slot: Vec<Slot>,
@@ -82,11 +84,13 @@ impl Grid {
         self.fill.extend_from_slice(&self.start[..cells]);
         let n = pos_m.len();
         self.index.resize(n, 0);
+        self.slot_of.resize(n, 0);
         self.slot.resize(n, Slot::default());
         for (i, &c) in self.cell_of.iter().enumerate() {
             let s = self.fill[c as usize] as usize;
             self.fill[c as usize] += 1;
             self.index[s] = i as u32;
+            self.slot_of[i] = s as u32;
             self.slot[s] = Slot {
                 pos_m: pos_m[i],
                 radius_m: radius_m[i],
@@ -171,10 +175,13 @@ impl Grid {
         }
         if self.cell_of.len() == new_index.len() {
             let mut cell_of = vec![0; self.cell_of.len()];
-            for (old, &c) in self.cell_of.iter().enumerate() {
+            let mut slot_of = vec![0; self.slot_of.len()];
+            for (old, (&c, &s)) in self.cell_of.iter().zip(&self.slot_of).enumerate() {
                 cell_of[new_index[old] as usize] = c;
+                slot_of[new_index[old] as usize] = s;
             }
             self.cell_of = cell_of;
+            self.slot_of = slot_of;
         }
     }
 
@@ -186,11 +193,7 @@ impl Grid {
             return;
         };
         let (cx, cy) = (c as usize % self.cols, c as usize / self.cols);
-        let me = self.start[c as usize] as usize
-            + self.index[self.start[c as usize] as usize..self.start[c as usize + 1] as usize]
-                .iter()
-                .position(|&k| k as usize == i)
-                .unwrap_or(0);
+        let me = self.slot_of[i] as usize;
         let (pi, ri) = (self.slot[me].pos_m, self.slot[me].radius_m);
         for y in cy.saturating_sub(1)..=(cy + 1).min(self.rows - 1) {
             let row = y * self.cols;
@@ -216,7 +219,8 @@ impl Grid {
         4 * (self.start.capacity()
             + self.fill.capacity()
             + self.cell_of.capacity()
-            + self.index.capacity())
+            + self.index.capacity()
+            + self.slot_of.capacity())
             + std::mem::size_of::<Slot>() * self.slot.capacity()
     }
 }

@@ -291,11 +291,15 @@ pub fn compare(
     })
 }
 
-/// The rest speed of contacts and wall bounces: [`crate::collide::REST_SPEED_PER_G_DT`]·g·dt
-/// under gravity with e < 1, where an inelastic pile would otherwise collapse; 0 otherwise.
+/// The rest speed of contacts and wall bounces with e < 1, where a pile held together by a
+/// force would otherwise collapse inelastically: [`crate::collide::REST_SPEED_PER_G_DT`]·a·dt,
+/// with a the scene's characteristic acceleration, g plus the central pull k/(L/2)² at half
+/// the box's shorter side L. 0 for e = 1 or without forces.
 fn rest_speed_m_s(p: &SceneParams) -> f64 {
-    if p.restitution < 1.0 && p.gravity_m_s2 > 0.0 {
-        crate::collide::REST_SPEED_PER_G_DT * p.gravity_m_s2 * p.dt_s
+    let half_side_m = 0.5 * p.width_m.min(p.height_m);
+    let accel_m_s2 = p.gravity_m_s2 + p.central_strength_m3_s2 / (half_side_m * half_side_m);
+    if p.restitution < 1.0 && accel_m_s2 > 0.0 {
+        crate::collide::REST_SPEED_PER_G_DT * accel_m_s2 * p.dt_s
     } else {
         0.0
     }
