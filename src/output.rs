@@ -142,6 +142,13 @@ impl Output {
         matches!(self.target, Target::Stdout)
     }
 
+    /// Whether the recording is written out (a file, a device, a FIFO or standard output)
+    /// rather than streamed to a viewer, so its size matters.
+    #[must_use]
+    pub fn records_to_a_file(&self) -> bool {
+        !matches!(self.target, Target::Spawn | Target::Connect(_))
+    }
+
     /// Whether a run should check, every second, that the recording is still being written
     /// ([`crate::record::Recorder::checking_writes`]): true for files, devices, FIFOs and
     /// standard output, false for a live viewer, which may be closed on purpose.

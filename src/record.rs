@@ -6,6 +6,7 @@
 //! - `world/<run>/velocity`: `Arrows2D` from each disc, as long as the distance it covers in
 //!   [`ARROW_TIME_S`] seconds (only up to [`MAX_ARROW_DISCS`] discs).
 //! - `energy/<run>/{kinetic,potential,dissipated,total}` in joules, `drift/<run>`,
+//!   `log_drift/<run>` (log₁₀ max(|drift|, [`DRIFT_FLOOR`]), so 1e-8 and 1e-4 read apart),
 //!   `momentum/<run>/{x,y}` in kg·m/s, `speed/<run>/{mean,terminal}` in m/s and, with
 //!   collisions, `contacts/<run>` (contacts resolved in the step) and `drift/<run>/correction`, drawn in
 //!   the drift plot (the potential energy moved by end-of-step overlap pushes, relative to |E0|: the part of the
@@ -25,9 +26,11 @@ use rerun::blueprint::{Blueprint, Horizontal, Spatial2DView, TimeSeriesView, Ver
 use rerun::RecordingStream;
 use std::path::Path;
 
-/// Above this many discs no velocity arrows are logged: they would hide the discs and double
-/// the recording.
-pub const MAX_ARROW_DISCS: usize = 10_000;
+pub use crate::scenes::MAX_ARROW_DISCS;
+
+/// The floor of the log-scale drift view: a run whose |drift| is below it (an exact run, or
+/// round-off) is drawn as a flat line at log₁₀ of it.
+pub const DRIFT_FLOOR: f64 = 1e-17;
 
 /// Velocity arrows show the distance covered in this many seconds.
 pub const ARROW_TIME_S: f64 = 0.2;
@@ -139,10 +142,31 @@ impl Observer for Recorder {
                         .map(|[r, g, b]| rerun::Color::from_rgb(r, g, b)),
                 ),
         )?;
-        for kind in ["kinetic", "potential", "dissipated", "total"] {
+        if d.len() <= MAX_ARROW_DISCS {
+            // Each arrow in its disc's colour, so a run's arrows share its discs' colour.
+            self.rec.log_static(
+                format!("world/{run}/velocity"),
+                &rerun::Arrows2D::update_fields().with_colors(
+                    d.by_id(d.color_rgb.iter().copied())
+                        .into_iter()
+                        .map(|[r, g, b]| rerun::Color::from_rgb(r, g, b)),
+                ),
+            )?;
+        }
+        for kind in ["kinetic", "potential", "dissipated"] {
             self.series(format!("energy/{run}/{kind}"), format!("{kind} ({run})"))?;
         }
+        self.run_series(
+            format!("energy/{run}/total"),
+            format!("total ({run})"),
+            world,
+        )?;
         self.run_series(format!("drift/{run}"), format!("drift ({run})"), world)?;
+        self.run_series(
+            format!("log_drift/{run}"),
+            format!("log₁₀|drift| ({run})"),
+            world,
+        )?;
         for axis in ["x", "y"] {
             self.series(
                 format!("momentum/{run}/{axis}"),
@@ -198,7 +222,9 @@ impl Observer for Recorder {
             );
             self.rec.log(
                 format!("world/{run}/velocity"),
-                &rerun::Arrows2D::from_vectors(arrows).with_origins(positions),
+                &rerun::Arrows2D::update_fields()
+                    .with_vectors(arrows)
+                    .with_origins(positions),
             )?;
         }
         let e = f.energy;
@@ -207,6 +233,10 @@ impl Observer for Recorder {
         self.scalar(format!("energy/{run}/dissipated"), e.dissipated_j)?;
         self.scalar(format!("energy/{run}/total"), e.total_j())?;
         self.scalar(format!("drift/{run}"), f.drift)?;
+        self.scalar(
+            format!("log_drift/{run}"),
+            f.drift.abs().max(DRIFT_FLOOR).log10(),
+        )?;
         self.scalar(format!("momentum/{run}/x"), f.momentum_kg_m_s.x)?;
         self.scalar(format!("momentum/{run}/y"), f.momentum_kg_m_s.y)?;
         self.scalar(format!("speed/{run}/mean"), world.mean_speed_m_s())?;
@@ -297,6 +327,9 @@ pub fn blueprint(playback: Playback) -> Blueprint {
             Vertical::new([
                 TimeSeriesView::new("Energy (J)")
                     .with_origin("/energy")
+                    .into(),
+                TimeSeriesView::new("log₁₀ |drift| (floor 1e-17: exact)")
+                    .with_origin("/log_drift")
                     .into(),
                 TimeSeriesView::new("Relative drift (E - E0)/|E0|")
                     .with_origin("/drift")

@@ -2,7 +2,9 @@
 //! decoder and must hold the box, the discs (positions per frame, radii and colours), the
 //! velocity arrows, the energy, drift, momentum and speed series for every run, the
 //! parameters, a default layout, and the `step` and `sim_time` timelines, with one row per
-//! logged frame. With no flags, a run saves `<scene>.rrd` in the current folder.
+//! logged frame; the log-scale drift view for every run, with the contact correction under
+//! forces; and in `compare`, one colour per run on its arrows and its drift, log-drift, total
+//! energy and speed series. With no flags, a run saves `<scene>.rrd` in the current folder.
 
 mod common;
 
@@ -50,7 +52,11 @@ fn check_run(c: &Contents, run: &str) {
         "{discs}: one row of positions per logged frame"
     );
     let velocity = format!("/world/{run}/velocity");
-    has(c, &velocity, &["Arrows2D:vectors", "Arrows2D:origins"]);
+    has(
+        c,
+        &velocity,
+        &["Arrows2D:vectors", "Arrows2D:origins", "Arrows2D:colors"],
+    );
     assert_eq!(rows(c, &velocity), FRAMES, "{velocity}: rows");
     let mut series: Vec<String> = ["kinetic", "potential", "dissipated", "total"]
         .iter()
@@ -58,6 +64,7 @@ fn check_run(c: &Contents, run: &str) {
         .collect();
     series.extend([
         format!("/drift/{run}"),
+        format!("/log_drift/{run}"),
         format!("/momentum/{run}/x"),
         format!("/momentum/{run}/y"),
         format!("/speed/{run}/mean"),
@@ -161,4 +168,33 @@ fn no_flags_saves_scene_rrd_in_the_current_folder_and_says_how_to_open_it() {
         "exactly the recording, no temporary left behind"
     );
     rrd::read(&dir.join("bounce.rrd")).expect("a readable recording");
+}
+
+#[test]
+fn compare_draws_each_run_in_one_colour_and_logs_its_log_drift() {
+    let dir = common::scratch("recording-compare-colours");
+    let run = common::discs(&dir, &["compare", "orbit", "--steps", "50"]);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let c = rrd::read(&dir.join("compare-orbit.rrd")).expect("saved");
+    for integrator in discs::integrators::Integrator::LECTURE {
+        let run = integrator.name();
+        for series in [
+            format!("/drift/{run}"),
+            format!("/log_drift/{run}"),
+            format!("/energy/{run}/total"),
+            format!("/speed/{run}/mean"),
+        ] {
+            has(&c, &series, &["Scalars:scalars", "SeriesLines:colors"]);
+        }
+        has(&c, &format!("/world/{run}/velocity"), &["Arrows2D:colors"]);
+    }
+    // Under a force with collisions, the contact correction sits in the drift plot.
+    let run = common::discs(&dir, &["collisions", "--steps", "20", "--save", "c.rrd"]);
+    assert!(run.status.success());
+    let c = rrd::read(&dir.join("c.rrd")).expect("saved");
+    has(&c, "/drift/verlet/correction", &["Scalars:scalars"]);
 }

@@ -3,7 +3,8 @@
 //! every run ends with one summary line (steps, simulated time, wall time, disc-steps per
 //! second, final drift, output path) that `--quiet` silences; and a viewer that cannot be
 //! started or reached is reported in one line with a non-zero exit, never a panic. `compare`
-//! works for every scene, and every example runs and writes a readable recording.
+//! works for every scene, and every example runs and writes a readable recording. A run that
+//! would take over a minute or write over a gigabyte is announced first, with its estimate.
 
 mod common;
 
@@ -240,4 +241,42 @@ fn every_example_runs_and_writes_its_recording() {
         rrd::read(&dir.join(format!("{name}.rrd")))
             .unwrap_or_else(|e| panic!("example {name}: {e:#}"));
     }
+}
+
+#[test]
+fn a_long_run_is_announced_with_its_estimate_before_it_starts() {
+    // 2·10⁹ steps of one disc, one frame in 10 steps: minutes of work and gigabytes of file.
+    use std::io::BufRead as _;
+    let dir = common::scratch("run-reporting-estimate");
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_discs"))
+        .args([
+            "bounce",
+            "--steps",
+            "2000000000",
+            "--log-every",
+            "10",
+            "--save",
+            "big.rrd",
+        ])
+        .current_dir(&dir)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("start discs");
+    let mut first = String::new();
+    std::io::BufReader::new(child.stderr.take().expect("stderr"))
+        .read_line(&mut first)
+        .expect("read stderr");
+    let _ = child.kill();
+    let _ = child.wait();
+    assert!(
+        first.starts_with("warning: this run will take about") && first.contains("--log-every"),
+        "expected the estimate with the flag that shrinks the file, got {first:?}"
+    );
+    // And an ordinary run says nothing of the kind.
+    let out = common::discs(&dir, &["bounce", "--steps", "100", "--save", "small.rrd"]);
+    assert!(
+        !String::from_utf8_lossy(&out.stderr).contains("this run will take"),
+        "a short run must not be announced"
+    );
 }

@@ -2,7 +2,7 @@
 //!
 //! After the integrator has taken every disc through the step, each candidate pair from the
 //! neighbour list is given its first contact time on the discs' real trajectories
-//! ([`Collisions::contact_time`]). A disc that may meet a wall in the step is followed
+//! (`Collisions::contact_time`). A disc that may meet a wall in the step is followed
 //! explicitly: its path is cut into free *segments* (the integrator's own sub-steps, no walls)
 //! at each wall bounce, and the bounces are events too, located by bisection as
 //! [`crate::walls`] does. Between events every path is free flight, so under uniform gravity

@@ -26,6 +26,9 @@ pub fn run(job: Job) -> anyhow::Result<()> {
             eprintln!("warning: {}: {warning}", run.label);
         }
     }
+    if let Some(warning) = size_warning(&scene, output.records_to_a_file()) {
+        eprintln!("warning: {warning}");
+    }
     let to_stderr = output.is_stdout();
     let checks_writes = output.checks_writes();
     let started = Instant::now();
@@ -54,6 +57,53 @@ pub fn run(job: Job) -> anyhow::Result<()> {
         say!("{line}");
     }
     Ok(())
+}
+
+/// Above this many bytes of recording, or seconds of run, the run is announced.
+const WARN_ABOVE: (f64, f64) = (1e9, 60.0);
+
+/// One line before a run that would write more than [`WARN_ABOVE`] or take longer, with the
+/// estimate and the `--log-every` that keeps the file near the default size.
+fn size_warning(scene: &Scene, to_file: bool) -> Option<String> {
+    let e = scene.estimate();
+    let big = to_file && e.bytes > WARN_ABOVE.0;
+    if !big && e.seconds <= WARN_ABOVE.1 {
+        return None;
+    }
+    let every = scene.schedule().log_every;
+    let k = (every as f64 * e.bytes / discs::scenes::DEFAULT_RECORDING_BYTES).ceil() as u64;
+    let size = if big {
+        format!(
+            " and write about {} of recording (--log-every {} would write about {})",
+            human_bytes(e.bytes),
+            k.max(every + 1),
+            human_bytes(e.bytes * every as f64 / k.max(every + 1) as f64)
+        )
+    } else if to_file {
+        format!(" and write about {} of recording", human_bytes(e.bytes))
+    } else {
+        String::new()
+    };
+    Some(format!(
+        "this run will take about {}{size}; lower --n, --duration or --steps to shorten it",
+        human_seconds(e.seconds)
+    ))
+}
+
+fn human_bytes(b: f64) -> String {
+    match b {
+        b if b >= 1e9 => format!("{:.1} GB", b / 1e9),
+        b if b >= 1e6 => format!("{:.0} MB", b / 1e6),
+        b => format!("{:.0} kB", b / 1e3),
+    }
+}
+
+fn human_seconds(s: f64) -> String {
+    match s {
+        s if s >= 3600.0 => format!("{:.1} h", s / 3600.0),
+        s if s >= 60.0 => format!("{:.0} min", s / 60.0),
+        s => format!("{s:.0} s"),
+    }
 }
 
 /// `ball: 1000 steps, 10.000 s simulated in 0.01 s (1.0e5 disc-steps/s), final drift …; saved …`

@@ -14,8 +14,8 @@ mod random;
 mod random_discs;
 
 pub use params::{
-    CheckedParams, SceneParams, Setting, MAX_AREA_FRACTION, MAX_BOX_SIDE_M, MAX_DISCS, MAX_STEPS,
-    MAX_VISCOSITIES,
+    CheckedParams, SceneParams, Setting, BYTES_PER_DISC_FRAME, DEFAULT_RECORDING_BYTES,
+    MAX_AREA_FRACTION, MAX_ARROW_DISCS, MAX_BOX_SIDE_M, MAX_DISCS, MAX_STEPS, MAX_VISCOSITIES,
 };
 
 use crate::collide::Collisions;
@@ -58,6 +58,38 @@ impl Scene {
         }
     }
 
+    /// How large the recording and how long the run will be, roughly, before it starts: the
+    /// frames times [`BYTES_PER_DISC_FRAME`], and the disc-steps at
+    /// [`ASSUMED_DISC_STEPS_PER_S`].
+    #[must_use]
+    pub fn estimate(&self) -> Estimate {
+        let s = self.schedule();
+        let frames = (s.steps / s.log_every.max(1) + 1) as f64;
+        let discs: usize = self.runs.iter().map(|r| r.world.discs.len()).sum();
+        let per_disc = BYTES_PER_DISC_FRAME[usize::from(
+            self.runs
+                .iter()
+                .any(|r| r.world.discs.len() > MAX_ARROW_DISCS),
+        )];
+        let rate = |r: &Run| {
+            let k = match (r.world.collisions.is_some(), r.world.forces.is_empty()) {
+                (true, true) => 0,
+                (false, _) => 1,
+                (true, false) => 2,
+            };
+            ASSUMED_DISC_STEPS_PER_S[k]
+        };
+        let seconds = self
+            .runs
+            .iter()
+            .map(|r| r.world.discs.len() as f64 * s.steps as f64 / rate(r))
+            .sum();
+        Estimate {
+            bytes: frames * discs as f64 * per_disc,
+            seconds,
+        }
+    }
+
     /// One line per run: its label, discs, steps and final energy drift.
     #[must_use]
     pub fn report(&self, summaries: &[RunSummary]) -> String {
@@ -88,6 +120,20 @@ impl Scene {
             .map(|run| simulate(&run.label, &mut run.world, schedule, observer))
             .collect()
     }
+}
+
+/// Disc-steps per second that [`Scene::estimate`] assumes on 2 cores, from `discs bench` and the
+/// README's runs: a force-free colliding gas, discs without collisions, and colliding discs
+/// under forces (an inelastic pile runs slower still).
+pub const ASSUMED_DISC_STEPS_PER_S: [f64; 3] = [2e7, 1e7, 3e6];
+
+/// A run's rough size and duration, for the warning before a large run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Estimate {
+    /// Bytes of recording.
+    pub bytes: f64,
+    /// Seconds of wall time.
+    pub seconds: f64,
 }
 
 /// Where a run's discs go when a sweep draws several runs in one box: run `index` of `count`

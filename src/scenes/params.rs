@@ -15,6 +15,15 @@ pub const MAX_BOX_SIDE_M: f64 = 1.0e6;
 pub const MAX_AREA_FRACTION: f64 = 0.45;
 /// Most entries in a `--viscosity` list.
 pub const MAX_VISCOSITIES: usize = 16;
+/// Above this many discs no velocity arrows are recorded: they would hide the discs and double
+/// the recording.
+pub const MAX_ARROW_DISCS: usize = 10_000;
+/// Bytes of `.rrd` per disc per recorded frame, measured on `gas`: 17 with velocity arrows
+/// (N = 1000), 8.2 without (N = 20,000).
+pub const BYTES_PER_DISC_FRAME: [f64; 2] = [17.0, 8.2];
+/// The default log interval grows so that a recording stays below about this many bytes
+/// (`gas --n 100000` then writes about 250 MB instead of 800 MB). `--log-every` overrides it.
+pub const DEFAULT_RECORDING_BYTES: f64 = 2.5e8;
 
 /// Scene parameters. Each scene has its own defaults ([`crate::scenes::SceneEntry::defaults`]);
 /// the CLI overrides them flag by flag, then [`SceneParams::validate`] checks every value.
@@ -266,11 +275,30 @@ impl SceneParams {
             .max(0.0) as u64
     }
 
-    /// The resolved `log_every`.
+    /// The resolved `log_every`: as given, or one frame per 10 ms of simulated time, fewer
+    /// when that would record more than [`DEFAULT_RECORDING_BYTES`].
     #[must_use]
     pub fn log_every(&self) -> u64 {
-        self.log_every
-            .unwrap_or_else(|| ((0.01 / self.dt_s).round() as u64).max(1))
+        self.log_every.unwrap_or_else(|| {
+            let per_10_ms = ((0.01 / self.dt_s).round() as u64).max(1);
+            let frame_bytes = self.frame_bytes();
+            let max_frames = (DEFAULT_RECORDING_BYTES / frame_bytes).max(2.0);
+            let by_size = (self.steps() as f64 / max_frames).ceil() as u64;
+            per_10_ms.max(by_size)
+        })
+    }
+
+    /// Runs in the scene: one per viscosity, or one.
+    #[must_use]
+    pub fn runs(&self) -> usize {
+        self.viscosities_pa_s.len().max(1)
+    }
+
+    /// Estimated bytes of one recorded frame of every run ([`BYTES_PER_DISC_FRAME`]).
+    #[must_use]
+    pub fn frame_bytes(&self) -> f64 {
+        let per_disc = BYTES_PER_DISC_FRAME[usize::from(self.n_discs > MAX_ARROW_DISCS)];
+        (self.n_discs * self.runs()) as f64 * per_disc
     }
 
     /// Check every value against its documented range. Scene-specific checks (do the discs
