@@ -199,7 +199,8 @@ impl Output {
     }
 
     fn open(&self, blueprint: rerun::blueprint::Blueprint) -> anyhow::Result<RecordingStream> {
-        let builder = RecordingStreamBuilder::new(APP_ID).with_default_blueprint(blueprint);
+        // Active, not only default: the viewer shows this layout on every load, never its own.
+        let builder = RecordingStreamBuilder::new(APP_ID).with_blueprint(blueprint);
         let first_line =
             |e: &dyn std::fmt::Display| e.to_string().lines().next().unwrap_or_default().to_owned();
         match &self.target {
