@@ -309,6 +309,25 @@ pub enum Playback {
 /// side panels collapsed, playing on `sim_time`.
 #[must_use]
 pub fn blueprint(playback: Playback) -> Blueprint {
+    layout(playback, None)
+}
+
+/// [`blueprint`] for `scene`: with several runs (a viscosity sweep, `discs compare`), the
+/// energy plot shows each run's total only, in the run's colour, so the legend stays readable;
+/// the kinetic, potential and dissipated series stay in the recording (`energy/<run>/…`, one
+/// click away in the viewer's entity tree).
+#[must_use]
+pub fn scene_blueprint(playback: Playback, scene: &Scene) -> Blueprint {
+    let totals: Vec<String> = scene
+        .runs
+        .iter()
+        .map(|r| format!("+ /energy/{}/total", r.label))
+        .collect();
+    layout(playback, (scene.runs.len() > 1).then_some(totals))
+}
+
+/// The layout, with the energy plot limited to `energy_contents` when given.
+fn layout(playback: Playback, energy_contents: Option<Vec<String>>) -> Blueprint {
     use rerun::blueprint::components::{LoopMode, PanelState, PlayState};
     use rerun::blueprint::{BlueprintPanel, SelectionPanel, TimePanel};
     let time_panel = TimePanel::new()
@@ -325,9 +344,15 @@ pub fn blueprint(playback: Playback) -> Blueprint {
         Horizontal::new([
             Spatial2DView::new("Box").with_origin("/world").into(),
             Vertical::new([
-                TimeSeriesView::new("Energy (J)")
-                    .with_origin("/energy")
-                    .into(),
+                match energy_contents {
+                    Some(totals) => TimeSeriesView::new("Total energy per run (J)")
+                        .with_origin("/energy")
+                        .with_contents(totals)
+                        .into(),
+                    None => TimeSeriesView::new("Energy (J)")
+                        .with_origin("/energy")
+                        .into(),
+                },
                 TimeSeriesView::new("log₁₀ |drift| (floor 1e-17: exact)")
                     .with_origin("/log_drift")
                     .into(),
@@ -371,7 +396,7 @@ pub fn save_scene_watched(
     watcher: &mut impl Observer,
 ) -> anyhow::Result<Vec<crate::simulate::RunSummary>> {
     let output = Output::prepare(&Destination::File(path.to_path_buf()))?;
-    let recorded = output.record(blueprint(Playback::FromStart), |rec| {
+    let recorded = output.record(scene_blueprint(Playback::FromStart, scene), |rec| {
         let recorder = Recorder::new(rec, scene)?.checking_writes();
         scene.simulate(&mut (recorder, watcher))
     })?;

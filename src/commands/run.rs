@@ -32,7 +32,7 @@ pub fn run(job: Job) -> anyhow::Result<()> {
     let to_stderr = output.is_stdout();
     let checks_writes = output.checks_writes();
     let started = Instant::now();
-    let recorded = output.record(record::blueprint(playback), |rec| {
+    let recorded = output.record(record::scene_blueprint(playback, &scene), |rec| {
         let mut recorder = Recorder::new(rec, &scene)?;
         if checks_writes {
             recorder = recorder.checking_writes();
