@@ -54,7 +54,7 @@ pub struct SceneArgs {
     #[arg(long, value_name = "SEED", allow_negative_numbers = true, value_parser = whole(0, u64::MAX))]
     pub seed: Option<u64>,
     /// Stokes-drag viscosities in Pa·s, comma-separated, each ≥ 0; one run per value
-    /// [default: 0.1,1,10 for drag, none otherwise]
+    /// [default: 1,3,10 for drag, none otherwise]
     #[arg(
         long,
         value_name = "PA_S",

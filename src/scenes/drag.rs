@@ -1,8 +1,12 @@
 //! `drag`: task 3. N identical discs (default 3) start at rest in a row near the top of the
 //! box and fall under gravity and Stokes drag. The scene runs once per viscosity (default
-//! 0.1, 1 and 10 Pa·s); all runs share one recording, each in its own vertical lane and
+//! 1, 3 and 10 Pa·s); all runs share one recording, each in its own vertical lane and
 //! colour, so the falls can be compared side by side and the speed curves overlay, each
-//! approaching its terminal speed m·g/(6πμR).
+//! approaching its terminal speed m·g/(6πμR): 5.2, 1.7 and 0.52 m/s for the default 1 kg
+//! discs of radius 0.1 m. The relaxation times τ = m/(6πμR), 0.53, 0.18 and 0.053 s, are all
+//! short enough that every run reaches its terminal speed within the box's 10 m (the fastest,
+//! at 1 Pa·s, is at 95% of it after 3τ and 5.7 m), so the plot shows the lecture's story: faster in thinner fluids,
+//! each levelling off at its own limit.
 
 use super::{random, Lane, SceneParams};
 use crate::error::InputError;
@@ -17,7 +21,7 @@ pub(super) fn defaults() -> SceneParams {
         n_discs: 3,
         radius_m: 0.1,
         gravity_m_s2: 9.81,
-        viscosities_pa_s: vec![0.1, 1.0, 10.0],
+        viscosities_pa_s: vec![1.0, 3.0, 10.0],
         ..SceneParams::default()
     }
 }

@@ -44,7 +44,7 @@ pub struct SceneParams {
     /// Seed of the random initial conditions (PCG-64). Default 1.
     pub seed: u64,
     /// Stokes-drag viscosities μ in Pa·s, each finite and ≥ 0. One run per entry, all in one
-    /// recording; an empty list means no drag and a single run. Default `[0.1, 1, 10]` for
+    /// recording; an empty list means no drag and a single run. Default `[1, 3, 10]` for
     /// `drag`, empty elsewhere.
     pub viscosities_pa_s: Vec<f64>,
     /// Gravity g in m/s² pointing down, finite and ≥ 0 (0 means no gravity).
