@@ -12,6 +12,14 @@ macro_rules! say {
     }};
 }
 
+/// `eprintln!` that ignores a closed stderr (`discs bench 2>&1 | head` must not panic).
+macro_rules! tell {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stderr(), $($arg)*);
+    }};
+}
+
 mod cli;
 mod commands;
 
@@ -32,18 +40,18 @@ fn main() -> ExitCode {
             return ExitCode::from(if asked { 0 } else { 2 });
         }
         Err(cli::CliError::Usage(line)) => {
-            eprintln!("{line}");
+            tell!("{line}");
             return ExitCode::from(2);
         }
         Err(cli::CliError::Input(e)) => Failure::Input(e),
     };
     match failure {
         Failure::Input(e) => {
-            eprintln!("error: {e}");
+            tell!("error: {e}");
             ExitCode::from(2)
         }
         Failure::Run(e) => {
-            eprintln!("error: {e:#}");
+            tell!("error: {e:#}");
             match e.downcast_ref::<discs::interrupt::Interrupted>() {
                 Some(i) => ExitCode::from(i.exit_code()),
                 None => ExitCode::FAILURE,

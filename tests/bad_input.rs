@@ -113,3 +113,34 @@ fn a_rejected_run_leaves_an_existing_recording_untouched() {
         );
     }
 }
+
+#[test]
+fn a_closed_stderr_is_not_a_panic() {
+    // stderr is a pipe whose reader has gone, as in `discs … 2>&1 | head`: writing the error
+    // line fails, and the exit code must still be the one for bad input, not a panic's 101.
+    let mut fds = [0; 2];
+    // SAFETY: a valid two-element array for pipe(2) to fill.
+    assert_eq!(unsafe { libc::pipe(fds.as_mut_ptr()) }, 0, "pipe");
+    // SAFETY: both descriptors were just opened by pipe(2) and are owned here.
+    let (read_end, write_end) = unsafe {
+        use std::os::fd::FromRawFd as _;
+        (
+            std::os::fd::OwnedFd::from_raw_fd(fds[0]),
+            std::os::fd::OwnedFd::from_raw_fd(fds[1]),
+        )
+    };
+    drop(read_end);
+    let dir = common::scratch("bad-input-closed-stderr");
+    let status = std::process::Command::new(env!("CARGO_BIN_EXE_discs"))
+        .args(["bounce", "--dt", "0"])
+        .current_dir(&dir)
+        .stderr(std::process::Stdio::from(write_end))
+        .status()
+        .expect("run discs");
+    assert_eq!(
+        status.code(),
+        Some(BAD_INPUT),
+        "with stderr closed, discs exited {:?} (101 is a panic)",
+        status.code()
+    );
+}

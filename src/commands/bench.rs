@@ -12,7 +12,7 @@ pub fn bench(sizes: &[usize]) -> anyhow::Result<()> {
         let mut rows = Vec::new();
         for &n in sizes {
             let row = bench::measure(n, layout)?;
-            eprintln!("N = {n}: {:.2e} disc-steps/s", row.disc_steps_per_s);
+            tell!("N = {n}: {:.2e} disc-steps/s", row.disc_steps_per_s);
             rows.push(row);
         }
         say!("`gas`, {}:\n\n{}", layout.title(), bench::table(&rows));

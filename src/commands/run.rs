@@ -19,15 +19,15 @@ pub fn run(job: Job) -> anyhow::Result<()> {
         quiet,
     } = job;
     if let Some(warning) = output.warning() {
-        eprintln!("warning: {warning}");
+        tell!("warning: {warning}");
     }
     for run in &scene.runs {
         if let Some(warning) = run.world.stability_warning() {
-            eprintln!("warning: {}: {warning}", run.label);
+            tell!("warning: {}: {warning}", run.label);
         }
     }
     if let Some(warning) = size_warning(&scene, output.records_to_a_file()) {
-        eprintln!("warning: {warning}");
+        tell!("warning: {warning}");
     }
     let to_stderr = output.is_stdout();
     let checks_writes = output.checks_writes();
@@ -52,7 +52,7 @@ pub fn run(job: Job) -> anyhow::Result<()> {
         &recorded.place,
     );
     if to_stderr {
-        eprintln!("{line}");
+        tell!("{line}");
     } else {
         say!("{line}");
     }
