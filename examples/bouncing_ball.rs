@@ -9,8 +9,12 @@ use discs::integrators::Integrator;
 fn main() -> anyhow::Result<()> {
     let entry = discs::scenes::find("ball").expect("ball is in the scene table");
     let params = (entry.defaults)();
-    let mut scene =
-        discs::scenes::compare(entry, &params, &[Integrator::Euler, Integrator::Verlet])?;
+    let mut scene = discs::scenes::compare(
+        entry,
+        &params,
+        &[Integrator::Euler, Integrator::Verlet],
+        &[],
+    )?;
     let summaries = discs::record::save_scene(&mut scene, "bouncing_ball.rrd".as_ref())?;
     for (run, s) in scene.runs.iter().zip(&summaries) {
         println!(

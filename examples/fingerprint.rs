@@ -80,7 +80,7 @@ fn main() -> anyhow::Result<()> {
     let orbit = scenes::find("orbit").expect("orbit is in the table");
     let mut p = (orbit.defaults)();
     p.duration_s = 2.0;
-    let mut all = scenes::compare(orbit, &p, &discs::integrators::Integrator::ALL)?;
+    let mut all = scenes::compare(orbit, &p, &discs::integrators::Integrator::ALL, &[])?;
     fingerprint("compare-orbit", &mut all)?;
     Ok(())
 }

@@ -33,9 +33,14 @@ pub struct SceneArgs {
     /// Wall bounces [default: exact]
     #[arg(long, value_name = "HOW", value_enum)]
     pub walls: Option<WallModel>,
-    /// Time step in seconds, > 0 [default: 0.01 for ball, 0.001 otherwise]
-    #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
-    pub dt: Option<f64>,
+    /// Time step in seconds, > 0; `compare` takes a comma-separated list and runs each (a dt sweep) [default: 0.01 for ball, 0.001 otherwise]
+    #[arg(
+        long,
+        value_name = "SECONDS",
+        allow_negative_numbers = true,
+        value_delimiter = ','
+    )]
+    pub dt: Option<Vec<f64>>,
     /// Simulated time in seconds, > 0 [default: 10, or 20 for bounce, discs and orbit]
     #[arg(
         long,
@@ -162,6 +167,8 @@ pub struct Job {
     pub playback: Playback,
     /// Whether to print progress and the summary.
     pub quiet: bool,
+    /// Whether the summary gives each run's measured cost (for comparisons).
+    pub costs: bool,
 }
 
 /// `discs compare`: the scene's checked parameters, the integrators, and the run settings.
@@ -172,6 +179,8 @@ pub struct Comparison {
     pub params: SceneParams,
     /// The integrators, in the order given.
     pub integrators: Vec<Integrator>,
+    /// The time steps of a dt sweep, in seconds (empty: the scene's dt).
+    pub dts_s: Vec<f64>,
     /// Where the recording goes, checked.
     pub output: Output,
     /// How the viewer starts playing it.
@@ -359,6 +368,13 @@ pub fn parse(args: impl IntoIterator<Item = std::ffi::OsString>) -> Result<Actio
 fn scene_action(name: &str, sub: &clap::ArgMatches) -> Result<Action, CliError> {
     let entry = scenes::find(name).expect("subcommands come from the scene table");
     let args = RunArgs::from_arg_matches(sub)?;
+    if args.scene.dt.as_ref().is_some_and(|d| d.len() > 1) {
+        return Err(InputError::new(
+            "--dt",
+            format!("takes one value here; `discs compare {name} --dt 0.01,0.005` sweeps dt"),
+        )
+        .into());
+    }
     let scene = entry.build(args.scene.params(entry, args.integrator)?)?;
     let output = args.scene.output.prepare(entry.name)?;
     Ok(Action::Run(Job {
@@ -366,6 +382,7 @@ fn scene_action(name: &str, sub: &clap::ArgMatches) -> Result<Action, CliError> 
         output,
         playback: args.scene.output.playback(),
         quiet: args.scene.quiet,
+        costs: false,
     }))
 }
 
@@ -387,6 +404,7 @@ fn compare_action(sub: &clap::ArgMatches) -> Result<Action, CliError> {
     Ok(Action::Compare(Box::new(Comparison {
         entry,
         params,
+        dts_s: args.dt.clone().unwrap_or_default(),
         integrators: integrator_list(sub, &Integrator::LECTURE),
         output,
         playback: args.output.playback(),
@@ -419,7 +437,9 @@ impl SceneArgs {
             }
         }
         set(&mut p.walls, self.walls);
-        set(&mut p.dt_s, self.dt);
+        if let Some(dts) = &self.dt {
+            p.dt_s = dts[0];
+        }
         set(&mut p.duration_s, self.duration);
         if let Some(steps) = self.steps {
             p.duration_s = steps as f64 * p.dt_s;

@@ -198,3 +198,51 @@ fn compare_draws_each_run_in_one_colour_and_logs_its_log_drift() {
     let c = rrd::read(&dir.join("c.rrd")).expect("saved");
     has(&c, "/drift/verlet/correction", &["Scalars:scalars"]);
 }
+
+#[test]
+fn a_dt_sweep_records_one_labelled_run_per_time_step_with_its_cost() {
+    let dir = common::scratch("recording-dt-sweep");
+    let out = common::discs(
+        &dir,
+        &[
+            "compare",
+            "orbit",
+            "--integrators",
+            "rk4",
+            "--dt",
+            "0.004,0.002",
+            "--duration",
+            "0.2",
+        ],
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let c = rrd::read(&dir.join("compare-orbit.rrd")).expect("saved");
+    // Each dt takes its own steps for the same 0.2 s, logged every round(10 ms / dt) steps:
+    // 50 steps every 3 (frames 0, 3, …, 48 and the last, 18) and 100 steps every 5 (21).
+    for (label, frames) in [("dt_0.004", 18), ("dt_0.002", 21)] {
+        has(
+            &c,
+            &format!("/world/{label}/discs"),
+            &["Points2D:positions"],
+        );
+        has(
+            &c,
+            &format!("/log_drift/{label}"),
+            &["Scalars:scalars", "SeriesLines:colors"],
+        );
+        assert_eq!(
+            rows(&c, &format!("/drift/{label}")),
+            frames,
+            "{label}: frames of its own schedule"
+        );
+        assert!(
+            stdout.contains(&format!("{label} ")) && stdout.contains("force evaluations"),
+            "the summary names {label} and its cost: {stdout}"
+        );
+    }
+}

@@ -10,12 +10,13 @@ use crate::cli::{Comparison, Job};
 /// [`Failure::Input`] when the scene rejects its parameters or the list is empty; otherwise
 /// as [`super::run::run`].
 pub fn compare(c: Comparison) -> Result<(), Failure> {
-    let scene = discs::scenes::compare(c.entry, &c.params, &c.integrators)?;
+    let scene = discs::scenes::compare(c.entry, &c.params, &c.integrators, &c.dts_s)?;
     super::run::run(Job {
         scene: Box::new(scene),
         output: c.output,
         playback: c.playback,
         quiet: c.quiet,
+        costs: true,
     })?;
     Ok(())
 }

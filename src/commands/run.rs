@@ -17,6 +17,7 @@ pub fn run(job: Job) -> anyhow::Result<()> {
         output,
         playback,
         quiet,
+        costs,
     } = job;
     if let Some(warning) = output.warning() {
         tell!("warning: {warning}");
@@ -37,17 +38,22 @@ pub fn run(job: Job) -> anyhow::Result<()> {
         if checks_writes {
             recorder = recorder.checking_writes();
         }
-        let mut observers = (recorder, Progress::new(&scene));
+        let mut observers = (recorder, (Progress::new(&scene), RunClock::default()));
         let result = scene.simulate(&mut observers);
-        observers.1.bar.finish_and_clear();
-        result
+        let (_, (progress, mut clock)) = observers;
+        progress.bar.finish_and_clear();
+        clock.stop();
+        result.map(|summaries| (summaries, clock.walls_s))
     })?;
+    let (summaries, walls_s) = recorded.value;
     if quiet {
         return Ok(());
     }
+    let costs = costs.then_some(&walls_s[..]);
     let line = summary_line(
         &scene,
-        &recorded.value,
+        &summaries,
+        costs,
         started.elapsed().as_secs_f64(),
         &recorded.place,
     );
@@ -107,7 +113,13 @@ fn human_seconds(s: f64) -> String {
 }
 
 /// `ball: 1000 steps, 10.000 s simulated in 0.01 s (1.0e5 disc-steps/s), final drift …; saved …`
-fn summary_line(scene: &Scene, summaries: &[RunSummary], wall_s: f64, place: &str) -> String {
+fn summary_line(
+    scene: &Scene,
+    summaries: &[RunSummary],
+    costs: Option<&[f64]>,
+    wall_s: f64,
+    place: &str,
+) -> String {
     let disc_steps: f64 = scene
         .runs
         .iter()
@@ -122,14 +134,28 @@ fn summary_line(scene: &Scene, summaries: &[RunSummary], wall_s: f64, place: &st
             .runs
             .iter()
             .zip(summaries)
-            .map(|(r, s)| format!("{} {:+.2e}", r.label, s.final_drift))
+            .enumerate()
+            .map(|(k, (r, s))| {
+                let cost = costs
+                    .and_then(|walls| walls.get(k))
+                    .map_or(String::new(), |w| {
+                        let disc_steps = r.world.discs.len() as f64 * r.world.step as f64;
+                        format!(
+                            " ({:.2e} force evaluations, {:.2e} disc-steps/s)",
+                            r.world.force_evaluations as f64,
+                            disc_steps / w.max(1e-9)
+                        )
+                    });
+                format!("{} {:+.2e}{cost}", r.label, s.final_drift)
+            })
             .collect();
         each.join(", ")
     };
-    let counted = if runs == 1 {
-        format!("{steps} steps")
-    } else {
-        format!("{runs} runs × {steps} steps")
+    let same_steps = summaries.iter().all(|s| s.steps == steps);
+    let counted = match (runs, same_steps) {
+        (1, _) => format!("{steps} steps"),
+        (_, true) => format!("{runs} runs × {steps} steps"),
+        (_, false) => format!("{runs} runs, {} steps", scene.total_steps()),
     };
     let simulated_s = scene.runs.first().map_or(0.0, |r| r.world.time_s());
     format!(
@@ -145,14 +171,13 @@ struct Progress {
     bar: indicatif::ProgressBar,
     started: Instant,
     shown: bool,
-    runs_done: u64,
-    steps_per_run: u64,
+    /// Steps of the runs already done.
+    offset: u64,
 }
 
 impl Progress {
     fn new(scene: &Scene) -> Self {
-        let steps_per_run = scene.schedule().steps;
-        let total = steps_per_run * scene.runs.len() as u64;
+        let total = scene.total_steps();
         let bar = indicatif::ProgressBar::with_draw_target(
             Some(total),
             indicatif::ProgressDrawTarget::hidden(),
@@ -166,8 +191,7 @@ impl Progress {
             bar,
             started: Instant::now(),
             shown: false,
-            runs_done: 0,
-            steps_per_run,
+            offset: 0,
         }
     }
 }
@@ -176,10 +200,8 @@ impl Observer for Progress {
     fn stop_signal(&mut self) -> Option<i32> {
         discs::interrupt::received()
     }
-    fn begin_run(&mut self, _run: &str, world: &discs::world::World) -> anyhow::Result<()> {
-        if world.step == 0 && self.bar.position() > 0 {
-            self.runs_done += 1;
-        }
+    fn begin_run(&mut self, _run: &str, _world: &discs::world::World) -> anyhow::Result<()> {
+        self.offset = self.bar.position();
         Ok(())
     }
     fn frame(&mut self, f: &Frame<'_>) -> anyhow::Result<()> {
@@ -192,8 +214,30 @@ impl Observer for Progress {
                 .set_draw_target(indicatif::ProgressDrawTarget::stderr());
             self.shown = true;
         }
-        self.bar
-            .set_position(self.runs_done * self.steps_per_run + f.world.step);
+        self.bar.set_position(self.offset + f.world.step);
+        Ok(())
+    }
+}
+
+/// The wall time of each run, from its first frame to the next run's.
+#[derive(Default)]
+struct RunClock {
+    started: Option<Instant>,
+    walls_s: Vec<f64>,
+}
+
+impl RunClock {
+    fn stop(&mut self) {
+        if let Some(s) = self.started.take() {
+            self.walls_s.push(s.elapsed().as_secs_f64());
+        }
+    }
+}
+
+impl Observer for RunClock {
+    fn begin_run(&mut self, _run: &str, _world: &discs::world::World) -> anyhow::Result<()> {
+        self.stop();
+        self.started = Some(Instant::now());
         Ok(())
     }
 }

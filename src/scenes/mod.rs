@@ -58,14 +58,40 @@ impl Scene {
         }
     }
 
+    /// The schedule of one run: the scene's, or for a run of a dt sweep (`discs compare
+    /// --dt …`), the same duration at that run's dt, with its own default log interval.
+    #[must_use]
+    pub fn schedule_of(&self, run: &Run) -> Schedule {
+        if run.world.dt_s == self.params.dt_s {
+            return self.schedule();
+        }
+        let mut p = (*self.params).clone();
+        p.dt_s = run.world.dt_s;
+        Schedule {
+            steps: p.steps(),
+            log_every: p.log_every(),
+        }
+    }
+
+    /// Steps over all runs.
+    #[must_use]
+    pub fn total_steps(&self) -> u64 {
+        self.runs.iter().map(|r| self.schedule_of(r).steps).sum()
+    }
+
     /// How large the recording and how long the run will be, roughly, before it starts: the
     /// frames times [`BYTES_PER_DISC_FRAME`], and the disc-steps at
     /// [`ASSUMED_DISC_STEPS_PER_S`].
     #[must_use]
     pub fn estimate(&self) -> Estimate {
-        let s = self.schedule();
-        let frames = (s.steps / s.log_every.max(1) + 1) as f64;
-        let discs: usize = self.runs.iter().map(|r| r.world.discs.len()).sum();
+        let frames: f64 = self
+            .runs
+            .iter()
+            .map(|r| {
+                let s = self.schedule_of(r);
+                (s.steps / s.log_every.max(1) + 1) as f64 * r.world.discs.len() as f64
+            })
+            .sum();
         let per_disc = BYTES_PER_DISC_FRAME[usize::from(
             self.runs
                 .iter()
@@ -82,10 +108,10 @@ impl Scene {
         let seconds = self
             .runs
             .iter()
-            .map(|r| r.world.discs.len() as f64 * s.steps as f64 / rate(r))
+            .map(|r| r.world.discs.len() as f64 * self.schedule_of(r).steps as f64 / rate(r))
             .sum();
         Estimate {
-            bytes: frames * discs as f64 * per_disc,
+            bytes: frames * per_disc,
             seconds,
         }
     }
@@ -114,10 +140,11 @@ impl Scene {
     /// # Errors
     /// The first run's error ([`crate::world::BlowUp`] or an observer's).
     pub fn simulate(&mut self, observer: &mut impl Observer) -> anyhow::Result<Vec<RunSummary>> {
-        let schedule = self.schedule();
+        let schedules: Vec<Schedule> = self.runs.iter().map(|r| self.schedule_of(r)).collect();
         self.runs
             .iter_mut()
-            .map(|run| simulate(&run.label, &mut run.world, schedule, observer))
+            .zip(schedules)
+            .map(|(run, schedule)| simulate(&run.label, &mut run.world, schedule, observer))
             .collect()
     }
 }
@@ -293,17 +320,21 @@ impl SceneEntry {
     }
 }
 
-/// The same scene through several integrators, from the same initial conditions, as one
-/// scene: each run is labelled by its integrator (`rk4`, or `rk4/mu_0.1` in a viscosity
-/// sweep) and its discs are drawn in that integrator's colour, so their drift curves share one
-/// plot and their discs one box.
+/// The same scene through several integrators, and optionally several time steps, from the
+/// same initial conditions, as one scene. Each run is labelled by its integrator (`rk4`, or
+/// `rk4/mu_0.1` in a viscosity sweep); with more than one dt in `dts_s`, by its dt too
+/// (`rk4/dt_0.005`, or `dt_0.005` for a single integrator). Each run's discs are drawn in the
+/// run's own colour, so their curves share one plot and their discs one box. An empty `dts_s`
+/// keeps the parameters' dt.
 ///
 /// # Errors
-/// The scene's own input errors, or an empty integrator list.
+/// The scene's own input errors (each dt is checked as `--dt` is), an empty integrator list,
+/// or a dt listed twice.
 pub fn compare(
     entry: &SceneEntry,
     params: &SceneParams,
     integrators: &[Integrator],
+    dts_s: &[f64],
 ) -> Result<Scene, InputError> {
     if integrators.is_empty() {
         return Err(InputError::new(
@@ -311,21 +342,48 @@ pub fn compare(
             "needs at least one integrator",
         ));
     }
+    let dts: Vec<f64> = if dts_s.is_empty() {
+        vec![params.dt_s]
+    } else {
+        dts_s.to_vec()
+    };
+    if let Some(dup) = dts
+        .iter()
+        .enumerate()
+        .find(|(k, dt)| dts[..*k].contains(dt))
+    {
+        return Err(InputError::new(
+            "--dt",
+            format!("lists {} s twice; give each time step once", dup.1),
+        ));
+    }
+    let total = integrators.len() * dts.len();
     let mut runs = Vec::new();
     let mut built_params = None;
-    for (k, &integrator) in integrators.iter().enumerate() {
+    for (k, (integrator, dt_s)) in integrators
+        .iter()
+        .flat_map(|&i| dts.iter().map(move |&dt| (i, dt)))
+        .enumerate()
+    {
         let mut p = params.clone();
         p.integrator = integrator;
+        p.dt_s = dt_s;
         let scene = entry.build(p)?;
         built_params = Some(scene.params.clone());
-        let color = random::hsv_to_rgb(k as f64 / integrators.len() as f64, 0.75, 0.95);
+        let color = random::hsv_to_rgb(k as f64 / total as f64, 0.75, 0.95);
         let sweep = scene.runs.len() > 1;
         for mut run in scene.runs {
-            run.label = if sweep {
-                format!("{integrator}/{}", run.label)
-            } else {
-                integrator.name().to_owned()
-            };
+            let mut parts = Vec::new();
+            if integrators.len() > 1 || dts.len() == 1 {
+                parts.push(integrator.name().to_owned());
+            }
+            if dts.len() > 1 {
+                parts.push(dt_label(dt_s));
+            }
+            if sweep {
+                parts.push(run.label.clone());
+            }
+            run.label = parts.join("/");
             run.world.discs.color_rgb.fill(color);
             runs.push(run);
         }
@@ -335,6 +393,12 @@ pub fn compare(
         params: built_params.expect("at least one integrator"),
         runs,
     })
+}
+
+/// The run label of a time step in a dt sweep: `dt_0.005`.
+#[must_use]
+pub fn dt_label(dt_s: f64) -> String {
+    format!("dt_{dt_s}")
 }
 
 /// The rest speed of contacts and wall bounces with e < 1, where a pile held together by a
