@@ -1,7 +1,9 @@
 //! The Rerun observer: turns frames into a `.rrd` recording (or a live viewer stream).
 //!
 //! Entity layout (the 2D view is y-down, so y is flipped to H − y when logged):
-//! - `world/box`: the walls, static line strips.
+//! - `world/box`: the walls, static line strips. In a comparison ([`Scene::tiled`]) each run
+//!   has its own, `world/<run>/box`, and `world/<run>` a static translation that puts its
+//!   box beside the others in a grid ([`tile_offset_m`]).
 //! - `world/<run>/discs`: `Points2D`, positions per frame, radii and colours static.
 //! - `world/<run>/velocity`: `Arrows2D` from each disc, as long as the distance it covers in
 //!   [`ARROW_TIME_S`] seconds (only up to [`MAX_ARROW_DISCS`] discs).
@@ -63,11 +65,26 @@ impl Recorder {
         // Every run of a scene shares one box; draw the walls the physics uses.
         let walls = scene.runs.first().map(|r| r.world.walls);
         let (w, h) = walls.map_or((0.0, 0.0), |b| (b.width_m as f32, b.height_m as f32));
-        recorder.rec.log_static(
-            "world/box",
-            &rerun::LineStrips2D::new([[[0.0, 0.0], [w, 0.0], [w, h], [0.0, h], [0.0, 0.0]]])
-                .with_colors([rerun::Color::from_rgb(200, 200, 200)]),
-        )?;
+        let walls_strip = || {
+            rerun::LineStrips2D::new([[[0.0, 0.0], [w, 0.0], [w, h], [0.0, h], [0.0, 0.0]]])
+                .with_colors([rerun::Color::from_rgb(200, 200, 200)])
+        };
+        if scene.tiled {
+            // One box per run, in a grid, so that no run hides another.
+            let n = scene.runs.len();
+            for (k, run) in scene.runs.iter().enumerate() {
+                let [x, y] = tile_offset_m(k, n, w, h);
+                recorder.rec.log_static(
+                    format!("world/{}", run.label),
+                    &rerun::Transform3D::from_translation([x, y, 0.0]),
+                )?;
+                recorder
+                    .rec
+                    .log_static(format!("world/{}/box", run.label), &walls_strip())?;
+            }
+        } else {
+            recorder.rec.log_static("world/box", &walls_strip())?;
+        }
         recorder.rec.log_static(
             "parameters",
             &rerun::TextDocument::from_markdown(parameters_markdown(scene)),
@@ -249,6 +266,16 @@ impl Observer for Recorder {
         }
         Ok(())
     }
+}
+
+/// Where run `k` of `n` is drawn in a tiled recording ([`Scene::tiled`]): a grid of
+/// ⌈√n⌉ columns of W×H boxes with a gap of 5% of the larger side, in the view's y-down
+/// coordinates.
+#[must_use]
+pub fn tile_offset_m(k: usize, n: usize, w: f32, h: f32) -> [f32; 2] {
+    let cols = (n as f64).sqrt().ceil().max(1.0) as usize;
+    let gap = 0.05 * w.max(h);
+    [(k % cols) as f32 * (w + gap), (k / cols) as f32 * (h + gap)]
 }
 
 /// The scene's parameters as Markdown, logged into every recording: one row per flag (from

@@ -4,7 +4,7 @@
 //! parameters, a default layout, and the `step` and `sim_time` timelines, with one row per
 //! logged frame; the log-scale drift view for every run, with the contact correction under
 //! forces; and in `compare`, one colour per run on its arrows and its drift, log-drift, total
-//! energy and speed series. With no flags, a run saves `<scene>.rrd` in the current folder.
+//! energy and speed series, and one box per run, side by side. With no flags, a run saves `<scene>.rrd` in the current folder.
 
 mod common;
 
@@ -191,7 +191,14 @@ fn compare_draws_each_run_in_one_colour_and_logs_its_log_drift() {
             has(&c, &series, &["Scalars:scalars", "SeriesLines:colors"]);
         }
         has(&c, &format!("/world/{run}/velocity"), &["Arrows2D:colors"]);
+        // Each run in a box of its own, placed beside the others, so that none hides another.
+        has(&c, &format!("/world/{run}/box"), &["LineStrips2D:strips"]);
+        has(&c, &format!("/world/{run}"), &["Transform3D:translation"]);
     }
+    assert!(
+        !c.components.contains_key("/world/box"),
+        "a comparison draws no shared box over its runs"
+    );
     // Under a force with collisions, the contact correction sits in the drift plot.
     let run = common::discs(&dir, &["collisions", "--steps", "20", "--save", "c.rrd"]);
     assert!(run.status.success());

@@ -46,6 +46,10 @@ pub struct Scene {
     pub params: CheckedParams,
     /// Its runs.
     pub runs: Vec<Run>,
+    /// Whether the recording draws each run in a box of its own, side by side (`discs
+    /// compare`, whose runs start alike and would hide each other in one box), instead of
+    /// all runs in one box (a single run, or the lanes of `drag`).
+    pub tiled: bool,
 }
 
 impl Scene {
@@ -308,6 +312,7 @@ impl SceneEntry {
             name: self.name,
             params,
             runs,
+            tiled: false,
         })
     }
 
@@ -388,10 +393,12 @@ pub fn compare(
             runs.push(run);
         }
     }
+    let tiled = runs.len() > 1;
     Ok(Scene {
         name: entry.name,
         params: built_params.expect("at least one integrator"),
         runs,
+        tiled,
     })
 }
 
