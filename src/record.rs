@@ -149,25 +149,23 @@ impl Observer for Recorder {
             return Ok(());
         }
         let d = &world.discs;
+        // In identity order, as the positions are logged.
+        let colors: Vec<rerun::Color> = d
+            .by_id(d.color_rgb.iter().copied())
+            .into_iter()
+            .map(|[r, g, b]| rerun::Color::from_rgb(r, g, b))
+            .collect();
         self.rec.log_static(
             format!("world/{run}/discs"),
             &rerun::Points2D::update_fields()
                 .with_radii(d.by_id(d.radius_m.iter().map(|&r| r as f32)))
-                .with_colors(
-                    d.by_id(d.color_rgb.iter().copied())
-                        .into_iter()
-                        .map(|[r, g, b]| rerun::Color::from_rgb(r, g, b)),
-                ),
+                .with_colors(colors.iter().copied()),
         )?;
         if d.len() <= MAX_ARROW_DISCS {
             // Each arrow in its disc's colour, so a run's arrows share its discs' colour.
             self.rec.log_static(
                 format!("world/{run}/velocity"),
-                &rerun::Arrows2D::update_fields().with_colors(
-                    d.by_id(d.color_rgb.iter().copied())
-                        .into_iter()
-                        .map(|[r, g, b]| rerun::Color::from_rgb(r, g, b)),
-                ),
+                &rerun::Arrows2D::update_fields().with_colors(colors),
             )?;
         }
         for kind in ["kinetic", "potential", "dissipated"] {

@@ -263,26 +263,20 @@ impl ChunkContext<'_> {
     }
 }
 
-/// How a disc moves in this world, for the contact stage: the integrator's sub-steps with
-/// the walls' located bounces, exactly as [`ChunkContext::advance`] takes a whole step.
+/// How a disc moves in a world with forces, for the event-driven contact stage: the
+/// integrator's sub-steps with the walls' located bounces, exactly as
+/// [`ChunkContext::advance`] takes a whole step. (Force-free worlds use the straight-line
+/// contact stage and need none of this.)
 struct Motion<'a> {
     stepper: Stepper<'a>,
     forces: &'a ForceSet,
     walls: &'a Walls,
     dt_s: f64,
-    free_flight: bool,
 }
 
 impl Motion<'_> {
     fn free_step(&self, s: DiscState, h_s: f64, body: Body) -> DiscState {
-        if self.free_flight {
-            DiscState {
-                pos_m: s.pos_m + s.vel_m_s * h_s,
-                ..s
-            }
-        } else {
-            s.plus(self.stepper.increment(s, h_s, body))
-        }
+        s.plus(self.stepper.increment(s, h_s, body))
     }
 }
 
@@ -437,8 +431,11 @@ impl World {
         let started = Instant::now();
         if self.collisions.is_some() {
             self.start_m.clone_from(&self.discs.pos_m);
-            self.start_v.clone_from(&self.discs.vel_m_s);
-            self.start_diss.clone_from(&self.discs.dissipated_j);
+            if !self.forces.is_empty() {
+                // Only the event-driven contact stage re-integrates from the step's start.
+                self.start_v.clone_from(&self.discs.vel_m_s);
+                self.start_diss.clone_from(&self.discs.dissipated_j);
+            }
         }
         let (loss_j, evaluations) = self
             .integrate()
@@ -457,7 +454,6 @@ impl World {
                 forces: &self.forces,
                 walls: &self.walls,
                 dt_s: self.dt_s,
-                free_flight: self.forces.is_empty(),
             };
             let start = crate::collide::StepStart {
                 pos_m: &self.start_m,

@@ -272,11 +272,6 @@ impl Collisions {
         self.segments[i].map_or(0, |s| s.generation)
     }
 
-    /// The neighbour list's skin as listed, for neighbourhood queries.
-    fn listed_skin_m(&self) -> f64 {
-        self.neighbours.skin_m * (1.0 + 1e-9) + f64::MIN_POSITIVE
-    }
-
     fn retest_partners<D: Dynamics>(
         &mut self,
         a: usize,
@@ -289,7 +284,7 @@ impl Collisions {
         let mut partners = std::mem::take(&mut self.partners);
         self.neighbours
             .grid
-            .neighbours_of(a, self.listed_skin_m(), &mut partners);
+            .neighbours_of(a, self.neighbours.listed_skin_m(), &mut partners);
         for &b in &partners {
             let b = b as usize;
             if self.kinked[b] && self.segments[b].is_none() {
@@ -314,7 +309,9 @@ impl Collisions {
         let state = start_state(cx.start, k);
         let body = d.body(k);
         let Some(hit) = cx.dynamics.wall_hit(state, cx.dt_s, body) else {
-            // No wall in the step: its end state stands, and its path is free already.
+            // No wall in the step: its end state stands and its path is free already; say so,
+            // so the next pair that reaches this disc does not look again.
+            self.kinked[k] = false;
             return;
         };
         let old_loss = cx

@@ -422,8 +422,7 @@ impl Neighbours {
     fn rebuild(&mut self, anchor_m: &[DVec2], radius_m: &[f64], box_m: (f64, f64), moved_m: f64) {
         let r_max = radius_m.iter().copied().fold(0.0, f64::max);
         self.skin_m = (SKIN_PER_RADIUS * r_max).max(SKIN_PER_MOVE * moved_m);
-        // Listed a hair wider than the validity test, so rounding never drops a pair.
-        let listed_skin_m = self.skin_m * (1.0 + 1e-9) + f64::MIN_POSITIVE;
+        let listed_skin_m = self.listed_skin_m();
         let cell_m = (2.0 * r_max * (1.0 + CONTACT_SLOP) + listed_skin_m) * (1.0 + 1e-9);
         self.grid.build(anchor_m, radius_m, box_m, cell_m);
         self.grid.pairs_within(listed_skin_m, &mut self.pairs);
@@ -431,6 +430,12 @@ impl Neighbours {
         self.anchor_m.extend_from_slice(anchor_m);
         self.box_m = box_m;
         self.builds += 1;
+    }
+
+    /// The skin the pairs are listed with: a hair wider than the validity test, so rounding
+    /// never drops a pair. Neighbourhood queries use it too, to find exactly the listed pairs.
+    fn listed_skin_m(&self) -> f64 {
+        self.skin_m * (1.0 + 1e-9) + f64::MIN_POSITIVE
     }
 
     /// Pairs in the list now.

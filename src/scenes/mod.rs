@@ -14,8 +14,9 @@ mod random;
 mod random_discs;
 
 pub use params::{
-    CheckedParams, SceneParams, Setting, BYTES_PER_DISC_FRAME, DEFAULT_RECORDING_BYTES,
-    MAX_AREA_FRACTION, MAX_ARROW_DISCS, MAX_BOX_SIDE_M, MAX_DISCS, MAX_STEPS, MAX_VISCOSITIES,
+    bytes_per_disc_frame, CheckedParams, SceneParams, Setting, BYTES_PER_DISC_FRAME,
+    DEFAULT_RECORDING_BYTES, MAX_AREA_FRACTION, MAX_ARROW_DISCS, MAX_BOX_SIDE_M, MAX_DISCS,
+    MAX_STEPS, MAX_VISCOSITIES,
 };
 
 use crate::collide::Collisions;
@@ -88,19 +89,6 @@ impl Scene {
     /// [`ASSUMED_DISC_STEPS_PER_S`].
     #[must_use]
     pub fn estimate(&self) -> Estimate {
-        let frames: f64 = self
-            .runs
-            .iter()
-            .map(|r| {
-                let s = self.schedule_of(r);
-                (s.steps / s.log_every.max(1) + 1) as f64 * r.world.discs.len() as f64
-            })
-            .sum();
-        let per_disc = BYTES_PER_DISC_FRAME[usize::from(
-            self.runs
-                .iter()
-                .any(|r| r.world.discs.len() > MAX_ARROW_DISCS),
-        )];
         let rate = |r: &Run| {
             let k = match (r.world.collisions.is_some(), r.world.forces.is_empty()) {
                 (true, true) => 0,
@@ -109,15 +97,18 @@ impl Scene {
             };
             ASSUMED_DISC_STEPS_PER_S[k]
         };
-        let seconds = self
-            .runs
-            .iter()
-            .map(|r| r.world.discs.len() as f64 * self.schedule_of(r).steps as f64 / rate(r))
-            .sum();
-        Estimate {
-            bytes: frames * per_disc,
-            seconds,
+        let mut e = Estimate {
+            bytes: 0.0,
+            seconds: 0.0,
+        };
+        for r in &self.runs {
+            let s = self.schedule_of(r);
+            let discs = r.world.discs.len();
+            let frames = (s.steps / s.log_every.max(1) + 1) as f64;
+            e.bytes += frames * discs as f64 * bytes_per_disc_frame(discs);
+            e.seconds += discs as f64 * s.steps as f64 / rate(r);
         }
+        e
     }
 
     /// One line per run: its label, discs, steps and final energy drift.

@@ -21,6 +21,13 @@ pub const MAX_ARROW_DISCS: usize = 10_000;
 /// Bytes of `.rrd` per disc per recorded frame, measured on `gas`: 17 with velocity arrows
 /// (N = 1000), 8.2 without (N = 20,000).
 pub const BYTES_PER_DISC_FRAME: [f64; 2] = [17.0, 8.2];
+/// Estimated bytes of `.rrd` per disc per frame of a run of `n_discs` discs: with velocity
+/// arrows up to [`MAX_ARROW_DISCS`], without above.
+#[must_use]
+pub fn bytes_per_disc_frame(n_discs: usize) -> f64 {
+    BYTES_PER_DISC_FRAME[usize::from(n_discs > MAX_ARROW_DISCS)]
+}
+
 /// The default log interval grows so that a recording stays below about this many bytes
 /// (`gas --n 100000` then writes about 250 MB instead of 800 MB). `--log-every` overrides it.
 pub const DEFAULT_RECORDING_BYTES: f64 = 2.5e8;
@@ -297,8 +304,7 @@ impl SceneParams {
     /// Estimated bytes of one recorded frame of every run ([`BYTES_PER_DISC_FRAME`]).
     #[must_use]
     pub fn frame_bytes(&self) -> f64 {
-        let per_disc = BYTES_PER_DISC_FRAME[usize::from(self.n_discs > MAX_ARROW_DISCS)];
-        (self.n_discs * self.runs()) as f64 * per_disc
+        (self.n_discs * self.runs()) as f64 * bytes_per_disc_frame(self.n_discs)
     }
 
     /// Check every value against its documented range. Scene-specific checks (do the discs
