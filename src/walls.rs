@@ -74,10 +74,11 @@ pub struct Walls {
     pub restitution: f64,
     /// How bounces are handled. CLI default [`WallModel::Exact`].
     pub model: WallModel,
-    /// Rest speed v_rest in m/s, ≥ 0: an exact bounce never returns slower than
-    /// min(v_in, v_rest), so a disc settling on the floor keeps hopping instead of coming to an
-    /// exact, degenerate rest (see [`crate::collide`]). Default 0 (off); scenes with gravity
-    /// and e < 1 set [`crate::collide::REST_SPEED_PER_G_DT`]·g·dt.
+    /// Rest speed v_rest in m/s, ≥ 0: an exact bounce never returns slower than v_rest, so a
+    /// disc settling on the floor keeps hopping instead of coming to an exact, degenerate
+    /// rest (see [`crate::collide`]); the kinetic energy a bounce changes, gain or loss, is
+    /// counted in E_diss. Default 0 (off); scenes with a force and e < 1 set
+    /// [`crate::collide::REST_SPEED_PER_G_DT`]·a·dt.
     pub rest_speed_m_s: f64,
 }
 
@@ -249,12 +250,17 @@ impl Walls {
     /// Reverse, and scale by e, each velocity component that carries the disc through a wall
     /// it has crossed at `outside_m`.
     pub(crate) fn bounce(&self, vel_m_s: DVec2, outside_m: DVec2, r: f64) -> DVec2 {
-        let e = self.restitution;
+        self.bounce_with(vel_m_s, outside_m, r, self.restitution)
+    }
+
+    /// [`Walls::bounce`] with restitution `e` in place of the walls' own: each reversed
+    /// component leaves at e·|v|, or at the rest speed if that is faster.
+    pub(crate) fn bounce_with(&self, vel_m_s: DVec2, outside_m: DVec2, r: f64, e: f64) -> DVec2 {
         let rest = self.rest_speed_m_s;
         let flip = |v: f64, x: f64, hi: f64| {
             if (x < r && v < 0.0) || (x > hi - r && v > 0.0) {
                 if rest > 0.0 {
-                    -v.signum() * (e * v.abs()).max(v.abs().min(rest))
+                    -v.signum() * (e * v.abs()).max(rest)
                 } else {
                     -e * v
                 }

@@ -298,9 +298,10 @@ impl crate::collide::Dynamics for Motion<'_> {
             outside_m: outside.pos_m,
         })
     }
-    fn bounce(&self, hit: &crate::collide::WallHit, body: Body) -> DVec2 {
+    fn bounce(&self, hit: &crate::collide::WallHit, body: Body, elastic: bool) -> DVec2 {
+        let e = if elastic { 1.0 } else { self.walls.restitution };
         self.walls
-            .bounce(hit.contact.vel_m_s, hit.outside_m, body.radius_m)
+            .bounce_with(hit.contact.vel_m_s, hit.outside_m, body.radius_m, e)
     }
     fn advance(&self, s: DiscState, h_s: f64, body: Body) -> Option<(DiscState, f64)> {
         self.walls
@@ -308,6 +309,9 @@ impl crate::collide::Dynamics for Motion<'_> {
     }
     fn uniform(&self) -> bool {
         self.forces.drag.is_none() && self.forces.central.is_none()
+    }
+    fn pull_m_s2(&self, pos_m: DVec2, body: Body) -> f64 {
+        self.forces.position_acceleration_m_s2(pos_m, body).length()
     }
     fn potential_j(&self, pos_m: DVec2, body: Body) -> f64 {
         self.forces.potential_energy_j(pos_m, body)

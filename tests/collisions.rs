@@ -5,7 +5,8 @@
 //! (up to 10⁶ : 1), e = 1 and e < 1. A Newton's cradle must pass the motion down the line;
 //! momentum must be conserved to 1e-12 over 10⁵ collisions; the e = 1 gas must keep its
 //! energy; a fast disc must not pass through another; overlaps after a step must stay shallow;
-//! and a dense packing must settle under gravity without exploding.
+//! and a dense packing must settle under gravity without exploding, its lost energy all in
+//! E_diss (the ledger closes to 1e-9).
 
 mod common;
 
@@ -27,6 +28,9 @@ const GAS_ENERGY_REL: f64 = 1e-10;
 /// stage removes every overlap it finds; what remains comes from pushes into third discs and
 /// is resolved in the next step.
 const MAX_OVERLAP_FRACTION: f64 = 0.05;
+/// |drift| of E_kin + E_pot + E_diss allowed for the settling e = 0.5 packing: Verlet is exact
+/// under gravity, so the ledger closes to round-off when every contact is resolved at its time.
+const PACKING_LEDGER: f64 = 1e-9;
 
 fn two_discs(m: [f64; 2], r: [f64; 2], pos: [DVec2; 2], vel: [DVec2; 2], e: f64) -> World {
     let mut discs = Discs::default();
@@ -307,6 +311,7 @@ fn a_dense_packing_settles_under_gravity_without_exploding() {
     c.rest_speed_m_s = rest_speed_m_s;
     world.collisions = Some(c);
     let e0 = world.energy().mechanical_j();
+    let ledger0 = world.energy();
     let mut watch = Watch::default();
     simulate(
         "packing",
@@ -322,6 +327,27 @@ fn a_dense_packing_settles_under_gravity_without_exploding() {
     assert!(
         e <= e0 * (1.0 + 1e-3),
         "{n} packed discs gained energy: {e0:.3} J → {e:.3} J"
+    );
+    // The ledger: what the pile lost is all in E_diss, with no push left to hide anything.
+    let drift = world.energy().drift_from(&ledger0);
+    let c = world.collisions.as_ref().expect("collides");
+    assert!(
+        drift.abs() <= PACKING_LEDGER,
+        "{n} packed discs: drift {drift:e} (goal {PACKING_LEDGER:e}) after losing {:.3} of E0, \
+         with {} overlaps left to the next step (deepest {:e} of a radius)",
+        1.0 - e / e0,
+        c.overlaps_left,
+        c.deepest_overlap
+    );
+    assert!(
+        1.0 - e / e0 > 0.01,
+        "the packing lost only {:e} of its energy: the test proves nothing",
+        1.0 - e / e0
+    );
+    let correction = world.energy().correction_j / ledger0.total_j();
+    assert!(
+        correction.abs() <= PACKING_LEDGER,
+        "{n} packed discs: pushes changed E_pot by {correction:e} of E0 (goal {PACKING_LEDGER:e})"
     );
     let fastest = world
         .discs

@@ -1,8 +1,9 @@
 //! Contacts under gravity keep the energy ledger: with e = 1 the `collisions` scene's drift
 //! stays at round-off over its whole default run (N = 200, Verlet, dt 1 ms, 10 s) with no
 //! overlap push and no overlap deeper than 1e-9 of a radius; two discs dropped onto each other
-//! collide at the closed-form time; and with e < 1 every part of the drift that is not
-//! integrator error is in the logged correction series, never hidden in E_diss.
+//! collide at the closed-form time; and with e = 0.8 and e = 0 the pile's drift and its
+//! correction series stay below 1e-9 of E0 over the whole default run, with no push: every
+//! joule an inelastic contact takes is in E_diss at that contact.
 
 mod common;
 
@@ -13,9 +14,12 @@ use discs::simulate::{Frame, Observer};
 const ELASTIC_DRIFT: f64 = 1e-10;
 /// Deepest overlap allowed after any step with e = 1, as a fraction of the smaller radius.
 const ELASTIC_OVERLAP: f64 = 1e-9;
-/// With e < 1, the part of the drift the correction series does not explain, relative to
-/// |E0|: measured 1e-5 at e = 0.8 over 2.5 s.
-const UNEXPLAINED_DRIFT: f64 = 1e-4;
+/// The goal for the inelastic piles' |drift| and correction series (e = 0.8 and 0), relative to
+/// |E0|: measured below 1e-14.
+const INELASTIC_DRIFT: f64 = 1e-9;
+/// The deepest overlap an inelastic pile may leave to the next step, as a fraction of the
+/// smaller radius: measured 4.1e-3 at e = 0 and 1.7e-4 at e = 0.8.
+const INELASTIC_OVERLAP: f64 = 1e-2;
 
 /// Watches the deepest overlap at every frame, and the last drift and correction.
 #[derive(Default)]
@@ -145,23 +149,73 @@ fn two_discs_dropped_onto_each_other_collide_at_the_closed_form_time() {
 }
 
 #[test]
-fn an_inelastic_pile_logs_every_correction_it_makes() {
+fn inelastic_piles_keep_the_ledger_exact_with_no_push() {
+    // The whole default run (N = 200, Verlet, dt 1 ms, 10 s): the discs fall, collide, lose
+    // most of their energy and settle into a hopping pile. Every joule lost is in E_diss at
+    // its contact, so the drift stays at round-off.
+    for e in [0.8, 0.0] {
+        let mut scene = common::scene("collisions", |p| {
+            p.restitution = e;
+            p.log_every = Some(100);
+        });
+        let mut watch = Watch::default();
+        let summaries = scene.simulate(&mut watch).expect("no blow-up");
+        let w = &scene.runs[0].world;
+        let c = w.collisions.as_ref().expect("collides");
+        let lost = w.energy().dissipated_j / w.energy().total_j();
+        assert!(
+            lost > 0.1,
+            "e = {e}: only {lost:e} of the energy was dissipated: the test proves nothing"
+        );
+        let drift = summaries[0].final_drift;
+        assert!(
+            drift.abs() <= INELASTIC_DRIFT && summaries[0].max_abs_drift <= INELASTIC_DRIFT,
+            "e = {e}: final drift {drift:e}, largest {:e} (goal {INELASTIC_DRIFT:e}) over {} \
+             contacts",
+            summaries[0].max_abs_drift,
+            c.total_contacts
+        );
+        assert!(
+            watch.correction.abs() <= INELASTIC_DRIFT,
+            "e = {e}: correction series at {:e} (goal {INELASTIC_DRIFT:e})",
+            watch.correction
+        );
+        assert_eq!(
+            c.overlap_pushes, 0,
+            "e = {e}: no contact may be left to a push"
+        );
+        // Overlaps left to the next step are documented for e < 1 (README, Limits).
+        println!(
+            "e = {e}: {} overlaps left, the deepest {:e} of a radius",
+            c.overlaps_left, c.deepest_overlap
+        );
+        assert!(
+            c.deepest_overlap <= INELASTIC_OVERLAP,
+            "e = {e}: an overlap of {:e} of a radius was left (goal {INELASTIC_OVERLAP:e})",
+            c.deepest_overlap
+        );
+    }
+}
+
+#[test]
+fn without_the_tc_rule_an_inelastic_pile_collapses_into_pushes() {
+    // The guard for the test above: the same e = 0 pile with the TC rule off takes ever more
+    // impulses at one instant where a falling cluster meets the floor, runs out of events and
+    // must push. So the pile above does exercise inelastic collapse.
     let mut scene = common::scene("collisions", |p| {
-        p.restitution = 0.8;
-        p.duration_s = 2.5;
+        p.restitution = 0.0;
+        p.duration_s = 1.5;
         p.log_every = Some(100);
     });
+    let c = scene.runs[0].world.collisions.as_mut().expect("collides");
+    c.elastic_after_events = u32::MAX;
     let mut watch = Watch::default();
     scene.simulate(&mut watch).expect("no blow-up");
+    let c = scene.runs[0].world.collisions.as_ref().expect("collides");
     assert!(
-        watch.correction.abs() > 0.0,
-        "the pile needed no correction: the test proves nothing"
-    );
-    let unexplained = (watch.drift - watch.correction).abs();
-    assert!(
-        unexplained <= UNEXPLAINED_DRIFT,
-        "drift {:e}, of which the correction series explains {:e}: {unexplained:e} unexplained",
-        watch.drift,
+        c.overlap_pushes > 0 && watch.correction.abs() > INELASTIC_DRIFT,
+        "without the TC rule: {} pushes, correction {:e}",
+        c.overlap_pushes,
         watch.correction
     );
 }

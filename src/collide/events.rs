@@ -15,9 +15,11 @@
 //! Lue 2011).
 //!
 //! Positions therefore never need pushing: discs touch at the contact time and leave it on
-//! the integrator's trajectory. The kinetic energy an impulse removes (e < 1) is counted into
-//! E_diss at the contact time, and the wall losses of a cut segment are counted again for the
-//! part that is kept, so E_kin + E_pot + E_diss holds to the integrator's order.
+//! the integrator's trajectory. The kinetic energy an impulse changes is counted into E_diss
+//! at the contact time, and the wall losses of a cut segment are counted again for the part
+//! that is kept, so E_kin + E_pot + E_diss holds to the integrator's order. The rest speed
+//! and the TC rule ([`ELASTIC_AFTER_EVENTS`]) keep an inelastic pile from collapsing; see
+//! [`crate::collide`].
 
 use super::{Collisions, Contact, CONTACT_SLOP};
 use crate::energy::{kinetic_j, kinetic_loss_j};
@@ -36,23 +38,30 @@ pub const GAP_SAMPLES: u32 = 8;
 /// window.
 const BISECTIONS: u32 = 50;
 
-/// Events (contacts and bounces) resolved per disc in one step, at most; past it the rest of
-/// the step's contacts are left for the end-of-step overlap correction, whose energy is logged
-/// ([`Resolution::correction_j`]).
-pub const MAX_EVENTS_PER_DISC_STEP: usize = 64;
+/// Events (contacts and wall bounces) followed per disc in one step, at most. Past it the disc
+/// finishes the step on its own free path, with the walls' own located bounces
+/// ([`crate::walls::Walls::advance`]), and its remaining contacts in the step are left: a pair
+/// that ends the step overlapping is parted by its contact at the start of the next one, by
+/// velocity alone. This bounds the cost of a jammed crystal, where one contact after another
+/// falls at the same instant (sequential impulses through a stack converge slowly).
+pub const MAX_EVENTS_PER_DISC_STEP: u32 = 64;
 
-/// Wall bounces followed as events per disc per step; past it the disc finishes the step with
-/// [`crate::walls::Walls::advance`], as a disc without contacts does.
-pub const MAX_WALL_EVENTS_PER_DISC_STEP: u32 = 16;
+/// The TC rule against inelastic collapse (DynamO's TC model, with tc one step counted in
+/// events): once a disc has had this many events (contacts and wall bounces) within the
+/// current step, its further contacts and bounces in that step are elastic. A cluster pressed
+/// into a wall or the floor with e < 1 would otherwise take ever more impulses at one instant,
+/// each returning only the rest speed; elastic, the push passes through it as through Newton's
+/// cradle. The elastic contacts lose nothing, so the ledger stays exact.
+pub const ELASTIC_AFTER_EVENTS: u32 = 8;
 
-/// Contacts a disc may have in one step before a resting contact (touching, closing slower
-/// than the rest speed) is no longer an event but left to the end-of-step push: this bounds
-/// the cascade of ever slower impulses through a touching cluster (inelastic collapse).
-pub const MAX_RESTING_CASCADE: u32 = 4;
-
-/// An overlap deeper than this fraction of the smaller radius at the end of a step is pushed
-/// apart, and the potential energy the push changes is logged as a correction.
+/// An overlap deeper than this fraction of the smaller radius at the end of a step is counted
+/// ([`Collisions::overlaps_left`]) and left to the next step's contact to part, by velocity.
 pub const OVERLAP_TOLERANCE: f64 = 1e-9;
+
+/// An overlap deeper than this fraction of the smaller radius at the end of a step would be
+/// visible, and is pushed apart; the potential energy the push changes is logged as a
+/// correction ([`Resolution::correction_j`]), never as dissipation.
+pub const PUSH_TOLERANCE: f64 = 1e-2;
 
 /// A disc's first contact with a wall within a sub-step.
 #[derive(Clone, Copy, Debug)]
@@ -73,8 +82,9 @@ pub trait Dynamics {
     /// The first wall contact within the free sub-step of `h_s` from `s`, or `None` when that
     /// sub-step ends inside the box.
     fn wall_hit(&self, s: DiscState, h_s: f64, body: Body) -> Option<WallHit>;
-    /// The velocity after bouncing off the wall of `hit` (restitution and rest speed).
-    fn bounce(&self, hit: &WallHit, body: Body) -> DVec2;
+    /// The velocity after bouncing off the wall of `hit`: with the walls' restitution, or with
+    /// e = 1 when `elastic`, and never slower than the rest speed.
+    fn bounce(&self, hit: &WallHit, body: Body, elastic: bool) -> DVec2;
     /// `s` advanced by `h_s` with the walls' own located bounces ([`crate::walls::Walls::advance`]):
     /// the state and the kinetic energy inelastic bounces took.
     fn advance(&self, s: DiscState, h_s: f64, body: Body) -> Option<(DiscState, f64)>;
@@ -83,6 +93,10 @@ pub trait Dynamics {
     fn uniform(&self) -> bool;
     /// The disc's potential energy at `pos_m`, in joules.
     fn potential_j(&self, pos_m: DVec2, body: Body) -> f64;
+    /// |a| of the position-dependent force (the central pull) at `pos_m`, in m/s²: what
+    /// presses a pile together there beyond uniform gravity, which the scene's rest speed
+    /// already holds.
+    fn pull_m_s2(&self, pos_m: DVec2, body: Body) -> f64;
     /// The step length in seconds.
     fn dt_s(&self) -> f64;
     /// The box, (W, H) in metres.
@@ -115,12 +129,17 @@ pub(super) struct Segment {
     contacts: u32,
     /// Bumped each time the segment is cut, so queued events that predate it are dropped.
     generation: u32,
-    /// Past [`MAX_WALL_EVENTS_PER_DISC_STEP`]: the rest of the step is taken with the walls'
-    /// own bounces, and no longer tested for contacts.
+    /// Past [`MAX_EVENTS_PER_DISC_STEP`] (or resting exactly on a wall): the rest of the step
+    /// is taken with the walls' own bounces, and no longer tested for contacts.
     given_up: bool,
 }
 
 impl Segment {
+    /// Contacts and wall bounces of this disc so far in the step.
+    fn events(&self) -> u32 {
+        self.contacts + self.bounces
+    }
+
     /// When the segment ends: at its wall contact, or at the end of the step.
     fn end_s(&self, dt_s: f64) -> f64 {
         self.hit.map_or(dt_s, |h| self.t_s + h.at_s)
@@ -211,12 +230,7 @@ impl Collisions {
             }
             self.queue_pair(k.i, k.j, 0.0, &cx, d, &mut queue);
         }
-        let mut events = 0;
-        let limit = MAX_EVENTS_PER_DISC_STEP * d.len().max(1);
         while let Some(ev) = queue.pop() {
-            if events >= limit {
-                break;
-            }
             let i = ev.i as usize;
             if self.generation(i) != ev.gen_i {
                 continue;
@@ -233,7 +247,6 @@ impl Collisions {
             if !resolved {
                 continue;
             }
-            events += 1;
             let discs: &[usize] = if ev.j == WALL {
                 &[i]
             } else {
@@ -373,7 +386,12 @@ impl Collisions {
         queue: &mut BinaryHeap<Event>,
     ) {
         let body = d.body(k);
-        let hit = hit.or_else(|| cx.dynamics.wall_hit(state, cx.dt_s - t_s, body));
+        let given_up = bounces + contacts >= MAX_EVENTS_PER_DISC_STEP;
+        let hit = if given_up {
+            None
+        } else {
+            hit.or_else(|| cx.dynamics.wall_hit(state, cx.dt_s - t_s, body))
+        };
         if self.segments[k].is_none() {
             self.cut.push(k as u32);
         }
@@ -385,7 +403,7 @@ impl Collisions {
             bounces,
             contacts,
             generation,
-            given_up: false,
+            given_up,
         };
         self.segments[k] = Some(seg);
         if let Some(h) = hit {
@@ -466,12 +484,9 @@ impl Collisions {
         let touch = reach * (1.0 + CONTACT_SLOP);
         let touching = d0.length_squared() <= touch * touch;
         if touching && approaching(d0, b0.vel_m_s - a0.vel_m_s) {
-            // Resting contact: touching and closing slower than the rest speed. An event here
-            // would start a cascade of ever slower impulses through the touching cluster
-            // (inelastic collapse); it is left to the end-of-step push, whose energy is logged.
-            let closing = -(b0.vel_m_s - a0.vel_m_s).dot(d0.normalize_or_zero());
-            let cascade = si.contacts.max(sj.contacts) >= MAX_RESTING_CASCADE;
-            return (!cascade || closing >= self.rest_speed_m_s).then_some(t0);
+            // Touching and closing: a contact now (it leaves at least the rest speed, or
+            // elastic after ELASTIC_AFTER_EVENTS, so a touching cluster takes finitely many).
+            return Some(t0);
         }
         if cx.dynamics.uniform() {
             if touching {
@@ -507,6 +522,11 @@ impl Collisions {
         };
         let mut lo = t0;
         let mut apart = gap_at(t0)? > 0.0;
+        if !apart {
+            // Overlapping at t0 and parting (the touching-and-closing case is an event at t0
+            // already): on a curved path the pair can turn back while still overlapping.
+            return self.turning_time(i, j, t0, t1, cx, d);
+        }
         let mut hi = None;
         for k in 1..=GAP_SAMPLES {
             let t = t0 + (t1 - t0) * f64::from(k) / f64::from(GAP_SAMPLES);
@@ -527,6 +547,56 @@ impl Collisions {
             }
         }
         Some(lo)
+    }
+
+    /// For a pair overlapping and parting at `t0` on curved relative motion: the first time
+    /// in (t0, t1] at which it closes again while still overlapping, bracketed by bisection on
+    /// the closing speed at [`GAP_SAMPLES`] samples. A contact there keeps an overlap left by
+    /// an earlier step from deepening.
+    fn turning_time<D: Dynamics>(
+        &self,
+        i: usize,
+        j: usize,
+        t0: f64,
+        t1: f64,
+        cx: &Ctx<'_, '_, D>,
+        d: &Discs,
+    ) -> Option<f64> {
+        let reach = d.radius_m[i] + d.radius_m[j];
+        // Some(true) when overlapping and closing at t, Some(false) when not; None when the
+        // pair has come apart (a later touch is then an ordinary contact, found once the
+        // segments are cut).
+        let closing_at = |t: f64| -> Option<Option<bool>> {
+            let (a, b) = (self.state_at(i, t, cx, d)?, self.state_at(j, t, cx, d)?);
+            let sep = b.pos_m - a.pos_m;
+            if sep.length() > reach {
+                return Some(None);
+            }
+            Some(Some(sep.dot(b.vel_m_s - a.vel_m_s) < 0.0))
+        };
+        let mut lo = t0;
+        let mut hi = None;
+        for k in 1..=GAP_SAMPLES {
+            let t = t0 + (t1 - t0) * f64::from(k) / f64::from(GAP_SAMPLES);
+            match closing_at(t)? {
+                None => return None,
+                Some(true) => {
+                    hi = Some(t);
+                    break;
+                }
+                Some(false) => lo = t,
+            }
+        }
+        let mut hi = hi?;
+        for _ in 0..BISECTIONS {
+            let mid = 0.5 * (lo + hi);
+            if closing_at(mid)? == Some(true) {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        Some(hi)
     }
 
     /// Resolve one queued contact: both discs to its moment, the impulse, and their segments
@@ -556,7 +626,13 @@ impl Collisions {
         }
         let (wi, wj) = (1.0 / d.mass_kg[i], 1.0 / d.mass_kg[j]);
         let approach = -vn;
-        let rebound = (self.restitution * approach).max(approach.min(self.rest_speed_m_s));
+        let (si, sj) = (self.segment(i, cx.start), self.segment(j, cx.start));
+        let e = if si.events().max(sj.events()) >= self.elastic_after_events {
+            1.0
+        } else {
+            self.restitution
+        };
+        let rebound = (e * approach).max(self.rest_speed_at(a.pos_m, b.pos_m, i, j, cx, d));
         let impulse = (approach + rebound) / (wi + wj);
         let before = kinetic_j(d.mass_kg[i], a.vel_m_s) + kinetic_j(d.mass_kg[j], b.vel_m_s);
         let (vi, vj) = (a.vel_m_s, b.vel_m_s);
@@ -588,6 +664,31 @@ impl Collisions {
         true
     }
 
+    /// The rest speed of a contact at these positions: [`Collisions::rest_speed_m_s`], raised
+    /// where the central pull that presses the pair together is stronger than the scene's
+    /// characteristic one (near the centre) to
+    /// [`super::REST_SPEED_PER_G_DT`]·|a|·dt for the larger |a| of the two discs. 0 when the
+    /// rest speed is off.
+    fn rest_speed_at<D: Dynamics>(
+        &self,
+        pos_i_m: DVec2,
+        pos_j_m: DVec2,
+        i: usize,
+        j: usize,
+        cx: &Ctx<'_, '_, D>,
+        d: &Discs,
+    ) -> f64 {
+        if self.rest_speed_m_s == 0.0 {
+            return 0.0;
+        }
+        let pull_m_s2 = cx
+            .dynamics
+            .pull_m_s2(pos_i_m, d.body(i))
+            .max(cx.dynamics.pull_m_s2(pos_j_m, d.body(j)));
+        self.rest_speed_m_s
+            .max(super::REST_SPEED_PER_G_DT * pull_m_s2 * cx.dt_s)
+    }
+
     /// Resolve a queued wall bounce of disc `k` at `t_s`.
     fn resolve_wall<D: Dynamics>(
         &mut self,
@@ -603,11 +704,12 @@ impl Collisions {
             return false;
         };
         let body = d.body(k);
-        let vel_m_s = cx.dynamics.bounce(&hit, body);
-        let stuck = hit.at_s == 0.0 && vel_m_s == hit.contact.vel_m_s;
-        if stuck || seg.bounces >= MAX_WALL_EVENTS_PER_DISC_STEP {
-            // No progress possible (resting exactly on a wall) or too many bounces: finish
-            // the step with the walls' own fallback.
+        let vel_m_s = cx
+            .dynamics
+            .bounce(&hit, body, seg.events() >= self.elastic_after_events);
+        if hit.at_s == 0.0 && vel_m_s == hit.contact.vel_m_s {
+            // No progress possible (resting exactly on a wall, no rest speed): finish the step
+            // with the walls' own fallback.
             if let Some(s) = self.segments[k].as_mut() {
                 s.given_up = true;
                 s.hit = None;
@@ -665,9 +767,11 @@ impl Collisions {
         }
     }
 
-    /// Push apart any pair still overlapping by more than [`OVERLAP_TOLERANCE`] of its smaller
-    /// radius (a graze missed on a strongly curved path, or the step's event limit), and clamp
-    /// the pushed discs into the box. Returns the potential energy the pushes changed.
+    /// Count the pairs left overlapping by more than [`OVERLAP_TOLERANCE`] of the smaller
+    /// radius (a disc past [`MAX_EVENTS_PER_DISC_STEP`], or a graze missed on a strongly curved
+    /// path): the next step's contact parts them by velocity. Only an overlap deeper than
+    /// [`PUSH_TOLERANCE`] is pushed apart, the pushed discs clamped into the box. Returns the
+    /// potential energy the pushes changed.
     fn correct_overlaps(
         &mut self,
         found: &[Contact],
@@ -676,18 +780,26 @@ impl Collisions {
     ) -> f64 {
         let (w, h) = dynamics.box_m();
         let mut correction_j = 0.0;
-        let pairs = found
+        let mut pairs = found
             .iter()
             .chain(&self.events_log)
             .map(|k| (k.i, k.j))
             .collect::<Vec<_>>();
+        pairs.sort_unstable();
+        pairs.dedup();
         for (i, j) in pairs {
             let gap = d.pos_m[j] - d.pos_m[i];
             let (ri, rj) = (d.radius_m[i], d.radius_m[j]);
-            let overlap = ri + rj - gap.length();
-            if overlap <= OVERLAP_TOLERANCE * ri.min(rj) {
+            let depth = (ri + rj - gap.length()) / ri.min(rj);
+            if depth <= OVERLAP_TOLERANCE {
                 continue;
             }
+            self.overlaps_left += 1;
+            self.deepest_overlap = self.deepest_overlap.max(depth);
+            if depth <= PUSH_TOLERANCE {
+                continue;
+            }
+            let overlap = depth * ri.min(rj);
             let n = gap.try_normalize().unwrap_or(DVec2::X);
             let (wi, wj) = (1.0 / d.mass_kg[i], 1.0 / d.mass_kg[j]);
             for (k, shift) in [

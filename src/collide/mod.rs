@@ -16,23 +16,33 @@
 //! **Response** ([`events`]): contacts are resolved one by one in time order, each at its own
 //! moment on the integrator's trajectories, with an impulse along the contact normal n,
 //! J = (v_in + v_out)/(1/m₁ + 1/m₂) for the approach speed v_in = −v_rel·n and the rebound
-//! speed v_out = max(e·v_in, min(v_in, v_rest)). The impulse is equal and opposite, so momentum
-//! is conserved to round-off; with e = 1 kinetic energy is conserved too, and any loss for
-//! e < 1 is counted as dissipated at the contact time.
+//! speed v_out = max(e·v_in, v_rest). The impulse is equal and opposite, so momentum is
+//! conserved to round-off. The kinetic energy it changes, ½μ(v_in² − v_out²) with μ the
+//! reduced mass, goes into E_diss at the contact time: a loss for a fast inelastic contact, a
+//! small gain for one slower than v_rest. So E_kin + E_pot + E_diss is conserved by the
+//! contact stage exactly, and the drift is the integrator's alone.
 //!
 //! **Resting contact and inelastic collapse.** An e < 1 pile under gravity would take
-//! infinitely many contacts in finite time, each one slower. The rest speed v_rest
-//! ([`Collisions::rest_speed_m_s`]) ends that, as DynamO's `ElasticV` model does: a contact
-//! never rebounds slower than min(v_in, v_rest), so a contact slower than v_rest is elastic and
-//! discs never come to an exact, degenerate rest. Scenes set v_rest to
-//! [`REST_SPEED_PER_G_DT`]·g·dt under gravity with e < 1 (a settled disc then hops by about
-//! 8 g·dt² each few steps), and 0 otherwise. The wall bounces use the same rule.
+//! infinitely many contacts in finite time, each one slower, and a cluster pressed into the
+//! floor would take ever more impulses at one instant. Two rules end that, both from DynamO:
+//! - *A rest speed*, as in `ElasticV`: no contact or wall bounce returns slower than v_rest
+//!   ([`Collisions::rest_speed_m_s`]), so discs never come to an exact, degenerate rest and a
+//!   settled pile stays a hopping one, its gaps open. Scenes set v_rest to
+//!   [`REST_SPEED_PER_G_DT`]·a·dt under a force with e < 1 (a settled disc hops by about
+//!   8·g·dt² every few steps), and 0 otherwise.
+//! - *The TC rule*: once a disc has had [`events::ELASTIC_AFTER_EVENTS`] events in one step,
+//!   its further contacts and bounces in that step are elastic
+//!   ([`Collisions::elastic_after_events`]), so a blow passes through a touching cluster as
+//!   through Newton's cradle, in a few events.
 //!
 //! **Limits.** Detection assumes the chord between the start and end of a segment bounds it,
-//! which holds exactly for linear relative motion and to O(a·dt²) otherwise. A pair still
-//! overlapping at the end of a step (a graze missed on a strongly curved path, or more than
-//! [`events::MAX_EVENTS_PER_DISC_STEP`] contacts per disc in one step) is pushed apart, and the
-//! potential energy that changes is logged as a correction, never counted as dissipation.
+//! which holds exactly for linear relative motion and to O(a·dt²) otherwise. A disc is
+//! followed for at most [`events::MAX_EVENTS_PER_DISC_STEP`] events per step (a jammed
+//! crystal can ask for more); it then finishes the step on its own path, and a pair that ends
+//! the step overlapping is counted ([`Collisions::overlaps_left`]) and parted by velocity at
+//! the next step's contact. Positions are never moved, unless an overlap is deeper than
+//! [`events::PUSH_TOLERANCE`] of a radius; such a push's ΔE_pot is logged as a correction,
+//! never counted as dissipation.
 
 pub mod events;
 pub mod grid;
@@ -92,16 +102,26 @@ pub const REST_SPEED_PER_G_DT: f64 = 4.0;
 pub struct Collisions {
     /// Restitution e of disc–disc impacts, in [0, 1]. CLI: `--restitution` (default 1).
     pub restitution: f64,
-    /// Rest speed v_rest in m/s, ≥ 0: no contact rebounds slower than min(v_in, v_rest).
-    /// Default 0; scenes set [`REST_SPEED_PER_G_DT`]·g·dt under gravity with e < 1.
+    /// Rest speed v_rest in m/s, ≥ 0: no contact or bounce of the event stage rebounds slower
+    /// than v_rest. Default 0; scenes set [`REST_SPEED_PER_G_DT`]·a·dt under a force with
+    /// e < 1.
     pub rest_speed_m_s: f64,
+    /// The TC rule: a disc's contacts and bounces after this many events within one step are
+    /// elastic. Default [`events::ELASTIC_AFTER_EVENTS`]; `u32::MAX` turns the rule off.
+    pub elastic_after_events: u32,
     /// Contacts resolved in the last step.
     pub contacts: usize,
     /// Contacts resolved over all steps so far.
     pub total_contacts: u64,
-    /// Discs pushed apart at the end of a step so far (their energy change is logged as a
-    /// correction): zero when every contact was resolved at its moment.
+    /// Discs pushed apart at the end of a step so far, for an overlap deeper than
+    /// [`events::PUSH_TOLERANCE`] of a radius (their energy change is logged as a correction).
     pub overlap_pushes: u64,
+    /// Pairs that ended a step overlapping by more than [`events::OVERLAP_TOLERANCE`] of the
+    /// smaller radius, so far: zero when every contact was resolved at its moment. The next
+    /// step's contact parts them, by velocity alone.
+    pub overlaps_left: u64,
+    /// The deepest of those overlaps, as a fraction of the smaller radius.
+    pub deepest_overlap: f64,
     /// The change of total momentum made by the contact stage, summed over all steps, in
     /// kg·m/s: zero up to round-off, since every impulse is equal and opposite.
     pub momentum_change_kg_m_s: DVec2,
@@ -130,6 +150,7 @@ impl PartialEq for Collisions {
     fn eq(&self, other: &Self) -> bool {
         self.restitution == other.restitution
             && self.rest_speed_m_s == other.rest_speed_m_s
+            && self.elastic_after_events == other.elastic_after_events
             && self.total_contacts == other.total_contacts
             && self.momentum_change_kg_m_s == other.momentum_change_kg_m_s
             && self.neighbours == other.neighbours
@@ -143,9 +164,12 @@ impl Collisions {
         Collisions {
             restitution,
             rest_speed_m_s: 0.0,
+            elastic_after_events: events::ELASTIC_AFTER_EVENTS,
             contacts: 0,
             total_contacts: 0,
             overlap_pushes: 0,
+            overlaps_left: 0,
+            deepest_overlap: 0.0,
             momentum_change_kg_m_s: DVec2::ZERO,
             broadphase: std::time::Duration::ZERO,
             response: std::time::Duration::ZERO,

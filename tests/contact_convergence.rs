@@ -1,0 +1,82 @@
+//! Contacts under drag and the central pull do not spoil the integrator's order: with e = 0.5,
+//! the `collisions` pile's largest |energy drift| over the run (E_kin + E_pot + E_diss against
+//! E0; the final value can pass through zero) falls by at least 2^(p − 0.3) as dt halves, p = 2 for velocity Verlet, both with Stokes drag (`--viscosity 1`) and
+//! with the central pull (`--central-strength 50`). A contact stage that pushed discs, or
+//! located contacts to a fixed tolerance, would leave a floor that does not shrink with dt.
+
+mod common;
+
+/// Verlet's order.
+const VERLET_ORDER: f64 = 2.0;
+/// How far below the order a measured rate may fall (the pile's contacts reorder as dt
+/// changes, so the drift is not exactly a power of dt).
+const ORDER_SLACK: f64 = 0.3;
+/// Simulated seconds per run: long enough for the pile to form and take thousands of contacts.
+const DURATION_S: f64 = 2.0;
+
+/// The largest |drift| over the run of the e = 0.5 pile with `force` at each dt in turn, with its contacts.
+fn drifts(force: impl Fn(&mut discs::scenes::SceneParams), dts_s: &[f64]) -> Vec<(f64, u64)> {
+    dts_s
+        .iter()
+        .map(|&dt_s| {
+            let mut scene = common::scene("collisions", |p| {
+                p.restitution = 0.5;
+                p.dt_s = dt_s;
+                p.duration_s = DURATION_S;
+                p.log_every = Some(u64::MAX);
+                force(p);
+            });
+            let summaries = scene.simulate(&mut ()).expect("no blow-up");
+            let c = scene.runs[0].world.collisions.as_ref().expect("collides");
+            (summaries[0].max_abs_drift, c.total_contacts)
+        })
+        .collect()
+}
+
+/// The time steps of a sweep, in seconds.
+const DTS_S: [f64; 3] = [2e-3, 1e-3, 5e-4];
+/// Finer ones, for the central pull with gravity: at 2 ms the few discs that fall close past
+/// the centre dominate the drift, and where they pass changes with dt.
+const FINE_DTS_S: [f64; 3] = [1e-3, 5e-4, 2.5e-4];
+
+fn assert_converges(name: &str, dts_s: [f64; 3], force: impl Fn(&mut discs::scenes::SceneParams)) {
+    let d = drifts(force, &dts_s);
+    assert!(
+        d.iter().all(|&(_, contacts)| contacts > 5_000),
+        "{name}: contacts {d:?}: the pile never formed, the test proves nothing"
+    );
+    for k in 1..d.len() {
+        let rate = (d[k - 1].0 / d[k].0).log2();
+        assert!(
+            rate >= VERLET_ORDER - ORDER_SLACK,
+            "{name}: largest |drift| {:e} at dt {} s, {:e} at dt {} s: rate {rate:.2}, expected ≥ {}",
+            d[k - 1].0,
+            dts_s[k - 1],
+            d[k].0,
+            dts_s[k],
+            VERLET_ORDER - ORDER_SLACK
+        );
+    }
+}
+
+#[test]
+fn the_inelastic_pile_under_drag_converges_at_verlets_order() {
+    assert_converges("drag 1 Pa·s", DTS_S, |p| p.viscosities_pa_s = vec![1.0]);
+}
+
+#[test]
+fn the_inelastic_pile_under_the_central_pull_converges_at_verlets_order() {
+    assert_converges("central pull 50 m³/s²", FINE_DTS_S, |p| {
+        p.central_strength_m3_s2 = 50.0
+    });
+}
+
+#[test]
+fn the_inelastic_pile_under_the_central_pull_alone_converges_at_verlets_order() {
+    // No gravity: the pile forms at the centre, where the pull is hundreds of times the one at
+    // the box's edge, so the rest speed must follow the local pull to keep its gaps open.
+    assert_converges("central pull 50 m³/s², no gravity", DTS_S, |p| {
+        p.central_strength_m3_s2 = 50.0;
+        p.gravity_m_s2 = 0.0;
+    });
+}
