@@ -157,7 +157,7 @@ impl Output {
         !matches!(self.target, Target::Spawn | Target::Connect(_))
     }
 
-    /// Open the stream with `blueprint` as its default layout, hand it to `work`, close it and
+    /// Open the stream with `layout` as its active layout, hand it to `work`, close it and
     /// move the file into place. `work` takes the stream by value and must drop every clone of
     /// it before it returns: the file is complete only then.
     ///
@@ -168,10 +168,11 @@ impl Output {
     /// destination is left as it was).
     pub fn record<T>(
         self,
-        blueprint: rerun::blueprint::Blueprint,
+        layout: impl Into<Layout>,
         work: impl FnOnce(RecordingStream) -> anyhow::Result<T>,
     ) -> anyhow::Result<Recorded<T>> {
-        let rec = self.open(blueprint)?;
+        let rec = self.open()?;
+        send_layout(&rec, &layout.into())?;
         let result = work(rec);
         let place = self.place();
         let saved = match self.target {
@@ -198,9 +199,8 @@ impl Output {
         })
     }
 
-    fn open(&self, blueprint: rerun::blueprint::Blueprint) -> anyhow::Result<RecordingStream> {
-        // Active, not only default: the viewer shows this layout on every load, never its own.
-        let builder = RecordingStreamBuilder::new(APP_ID).with_blueprint(blueprint);
+    fn open(&self) -> anyhow::Result<RecordingStream> {
+        let builder = RecordingStreamBuilder::new(APP_ID);
         let first_line =
             |e: &dyn std::fmt::Display| e.to_string().lines().next().unwrap_or_default().to_owned();
         match &self.target {
@@ -434,6 +434,107 @@ impl Drop for PendingFile {
             let _ = std::fs::remove_file(&self.temp);
         }
     }
+}
+
+/// A recording's layout: a blueprint, and the visual bounds its 2D views open with.
+pub struct Layout {
+    /// The views and panels.
+    pub blueprint: rerun::blueprint::Blueprint,
+    /// Per 2D view, named by its origin (`/world`), the rectangle it shows:
+    /// [x_min, x_max, y_min, y_max] in the view's units.
+    pub bounds: Vec<(String, [f64; 4])>,
+}
+
+impl From<rerun::blueprint::Blueprint> for Layout {
+    fn from(blueprint: rerun::blueprint::Blueprint) -> Self {
+        Layout {
+            blueprint,
+            bounds: Vec::new(),
+        }
+    }
+}
+
+/// Send `layout` on `rec` as the active (and default) blueprint, so the viewer shows it on
+/// every load, never its own. rerun 0.36.3's Rust views have no visual-bounds setter (its
+/// Python views do), so the blueprint is rendered to messages first, each 2D view is found by
+/// its origin, and its `VisualBounds2D` property is logged into the same blueprint store, at
+/// the path the viewer reads it from (`view/<id>/VisualBounds2D`), before the activation.
+fn send_layout(rec: &RecordingStream, layout: &Layout) -> anyhow::Result<()> {
+    use rerun::datatypes::{Range1D, Range2D};
+    use rerun::external::re_log_types::LogMsg;
+    use rerun::external::re_sdk_types::blueprint::archetypes::VisualBounds2D;
+    let activation = rerun::blueprint::BlueprintActivation {
+        make_active: true,
+        make_default: true,
+    };
+    let (staging, storage) = RecordingStreamBuilder::new(APP_ID).memory()?;
+    layout.blueprint.send(&staging, activation)?;
+    staging.flush_blocking()?;
+    let mut msgs = storage.take();
+    let Some(LogMsg::BlueprintActivationCommand(command)) = msgs.pop() else {
+        anyhow::bail!("the layout could not be prepared (no activation)");
+    };
+    msgs.retain(|m| *m.store_id() == command.blueprint_id);
+    if !layout.bounds.is_empty() {
+        let (props, props_storage) = RecordingStreamBuilder::new(APP_ID)
+            .recording_id(command.blueprint_id.recording_id().clone())
+            .blueprint()
+            .memory()?;
+        props.set_time_sequence("blueprint", 0);
+        let views = view_origins(&msgs);
+        for (origin, [x0, x1, y0, y1]) in &layout.bounds {
+            let Some((view, _)) = views.iter().find(|(_, o)| o == origin) else {
+                continue;
+            };
+            let range = Range2D {
+                x_range: Range1D([*x0, *x1]),
+                y_range: Range1D([*y0, *y1]),
+            };
+            props.log(
+                format!("{view}/VisualBounds2D"),
+                &VisualBounds2D::new(range),
+            )?;
+        }
+        props.flush_blocking()?;
+        msgs.extend(
+            props_storage
+                .take()
+                .into_iter()
+                .filter(|m| !matches!(m, LogMsg::SetStoreInfo(_))),
+        );
+    }
+    rec.send_blueprint(msgs, command);
+    Ok(())
+}
+
+/// Each view's blueprint path (`/view/<id>`) and origin, read back from rendered blueprint
+/// messages.
+fn view_origins(msgs: &[rerun::external::re_log_types::LogMsg]) -> Vec<(String, String)> {
+    use rerun::external::arrow::array::{Array as _, StringArray};
+    use rerun::external::re_log_types::LogMsg;
+    let origin = "ViewBlueprint:space_origin".into();
+    let mut views = Vec::new();
+    for msg in msgs {
+        let LogMsg::ArrowMsg(_, arrow) = msg else {
+            continue;
+        };
+        let Ok(chunk) = rerun::log::Chunk::from_arrow_msg(arrow) else {
+            continue;
+        };
+        let Some(list) = chunk.components().get_array(origin) else {
+            continue;
+        };
+        if list.is_empty() || !list.is_valid(0) {
+            continue;
+        }
+        let values = list.value(0);
+        if let Some(text) = values.as_any().downcast_ref::<StringArray>() {
+            if !text.is_empty() {
+                views.push((chunk.entity_path().to_string(), text.value(0).to_owned()));
+            }
+        }
+    }
+    views
 }
 
 #[cfg(test)]

@@ -13,6 +13,10 @@
 //!   collisions, `contacts/<run>` (contacts resolved in the step) and `drift/<run>/correction`, drawn in
 //!   the drift plot (the potential energy moved by end-of-step overlap pushes, relative to |E0|: the part of the
 //!   drift that is the contact model's, not the integrator's): scalar series.
+//! - `phase/<run>`: `LineStrips2D`, disc 0's phase-space trail, the last
+//!   [`PHASE_TRAIL_POINTS`] frames of (coordinate, velocity) as the scene's [`Phase`] chooses
+//!   (y against v_y, x against v_x, or r against v_r), velocity drawn upward. The whole trail
+//!   is logged again at each frame, so a frame costs at most that many points.
 //! - `parameters`: a static text document listing the scene's parameters.
 //!
 //! Timelines: `step` (sequence) and `sim_time` (duration). The wall-clock `log_time`
@@ -20,15 +24,18 @@
 //!
 //! Where the recording goes, and how it is finished, is [`crate::output`]'s job.
 
-use crate::output::{Destination, Output};
-use crate::scenes::Scene;
+use crate::output::{Destination, Layout, Output};
+use crate::scenes::{Phase, Scene};
 use crate::simulate::{Frame, Observer};
 use crate::world::World;
-use rerun::blueprint::{Blueprint, Horizontal, Spatial2DView, TimeSeriesView, Vertical};
+use rerun::blueprint::{
+    Blueprint, ContainerLike, Horizontal, Spatial2DView, Tabs, TextDocumentView, TimeSeriesView,
+    Vertical,
+};
 use rerun::RecordingStream;
 use std::path::Path;
 
-pub use crate::scenes::MAX_ARROW_DISCS;
+pub use crate::scenes::{MAX_ARROW_DISCS, PHASE_TRAIL_POINTS};
 
 /// The floor of the log-scale drift view: a run whose |drift| is below it (an exact run, or
 /// round-off) is drawn as a flat line at log₁₀ of it.
@@ -46,6 +53,10 @@ pub struct Recorder {
     rec: RecordingStream,
     /// When the file writer was last checked; `None` when writes are not checked.
     write_checked: Option<std::time::Instant>,
+    /// What the phase-space view plots.
+    phase: Phase,
+    /// Each run's phase-space trail, oldest first, in the view's coordinates.
+    trails: std::collections::HashMap<String, std::collections::VecDeque<[f32; 2]>>,
 }
 
 impl Recorder {
@@ -57,6 +68,8 @@ impl Recorder {
         let recorder = Recorder {
             rec,
             write_checked: None,
+            phase: scene.phase(),
+            trails: std::collections::HashMap::new(),
         };
         if !recorder.rec.is_enabled() {
             return Ok(recorder);
@@ -87,9 +100,24 @@ impl Recorder {
         }
         recorder.rec.log_static(
             "parameters",
-            &rerun::TextDocument::from_markdown(parameters_markdown(scene)),
+            &rerun::TextDocument::from_markdown(parameters_markdown(scene, None)),
         )?;
         Ok(recorder)
+    }
+
+    /// Log the parameters document again, now with each run's final drift and measured cost
+    /// (`results`, in run order), so the recording carries the speed/accuracy trade.
+    ///
+    /// # Errors
+    /// When the stream rejects the document.
+    pub fn log_results(&self, scene: &Scene, results: &[(f64, RunCost)]) -> anyhow::Result<()> {
+        if self.rec.is_enabled() {
+            self.rec.log_static(
+                "parameters",
+                &rerun::TextDocument::from_markdown(parameters_markdown(scene, Some(results))),
+            )?;
+        }
+        Ok(())
     }
 
     /// Check, every [`WRITE_CHECK_EVERY`] of wall time, that the stream's file writer is still
@@ -137,6 +165,25 @@ impl Recorder {
         Ok(())
     }
 
+    /// Add disc 0's phase-space point to the run's trail, drop the oldest past
+    /// [`PHASE_TRAIL_POINTS`], and log the trail.
+    fn log_phase(&mut self, run: &str, world: &World) -> anyhow::Result<()> {
+        let d = &world.discs;
+        let Some(k) = d.id.iter().position(|&id| id == 0) else {
+            return Ok(());
+        };
+        let centre_m = 0.5 * glam::DVec2::new(world.walls.width_m, world.walls.height_m);
+        let [q, p] = self.phase.point(d.pos_m[k], d.vel_m_s[k], centre_m);
+        let trail = self.trails.entry(run.to_owned()).or_default();
+        // The view is y-down: velocity is drawn upward.
+        push_bounded(trail, [q as f32, -p as f32], PHASE_TRAIL_POINTS);
+        self.rec.log(
+            format!("phase/{run}"),
+            &rerun::LineStrips2D::update_fields().with_strips([trail.iter().copied()]),
+        )?;
+        Ok(())
+    }
+
     fn scalar(&self, path: String, value: f64) -> anyhow::Result<()> {
         self.rec.log(path, &rerun::Scalars::single(value))?;
         Ok(())
@@ -161,6 +208,15 @@ impl Observer for Recorder {
                 .with_radii(d.by_id(d.radius_m.iter().map(|&r| r as f32)))
                 .with_colors(colors.iter().copied()),
         )?;
+        if let Some(&color) = d.id.iter().position(|&id| id == 0).map(|k| &d.color_rgb[k]) {
+            let [r, g, b] = color;
+            self.rec.log_static(
+                format!("phase/{run}"),
+                &rerun::LineStrips2D::update_fields()
+                    .with_colors([rerun::Color::from_rgb(r, g, b)]),
+            )?;
+        }
+        self.trails.insert(run.to_owned(), Default::default());
         if d.len() <= MAX_ARROW_DISCS {
             // Each arrow in its disc's colour, so a run's arrows share its discs' colour.
             self.rec.log_static(
@@ -242,6 +298,7 @@ impl Observer for Recorder {
                     .with_origins(positions),
             )?;
         }
+        self.log_phase(run, world)?;
         let e = f.energy;
         self.scalar(format!("energy/{run}/kinetic"), e.kinetic_j)?;
         self.scalar(format!("energy/{run}/potential"), e.potential_j)?;
@@ -266,6 +323,14 @@ impl Observer for Recorder {
     }
 }
 
+/// Append `point` to `trail`, dropping the oldest points beyond `cap`.
+fn push_bounded(trail: &mut std::collections::VecDeque<[f32; 2]>, point: [f32; 2], cap: usize) {
+    while trail.len() >= cap.max(1) {
+        trail.pop_front();
+    }
+    trail.push_back(point);
+}
+
 /// Where run `k` of `n` is drawn in a tiled recording ([`Scene::tiled`]): a grid of
 /// ⌈√n⌉ columns of W×H boxes with a gap of 5% of the larger side, in the view's y-down
 /// coordinates.
@@ -276,12 +341,34 @@ pub fn tile_offset_m(k: usize, n: usize, w: f32, h: f32) -> [f32; 2] {
     [(k % cols) as f32 * (w + gap), (k / cols) as f32 * (h + gap)]
 }
 
+/// What one run cost: measured by the caller's clock around the run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RunCost {
+    /// Force evaluations the integrator made.
+    pub force_evaluations: u64,
+    /// Disc-steps per second of wall-clock time.
+    pub disc_steps_per_s: f64,
+}
+
+impl RunCost {
+    /// The cost of `run`, which took `wall_s` seconds.
+    #[must_use]
+    pub fn of(run: &crate::scenes::Run, wall_s: f64) -> Self {
+        let w = &run.world;
+        RunCost {
+            force_evaluations: w.force_evaluations,
+            disc_steps_per_s: w.discs.len() as f64 * w.step as f64 / wall_s.max(1e-9),
+        }
+    }
+}
+
 /// The scene's parameters as Markdown, logged into every recording: one row per flag (from
 /// [`crate::scenes::CheckedParams::settings`], the listing `--help` shows too), then one row
-/// per run with its own integrator, dt, viscosity and discs. Settings that differ between runs
+/// per run with its own integrator, dt, viscosity and discs, and, once the runs are done
+/// (`results`), each run's final drift and measured cost. Settings that differ between runs
 /// (the integrators of `discs compare`) appear only in the runs table.
 #[must_use]
-pub fn parameters_markdown(scene: &Scene) -> String {
+pub fn parameters_markdown(scene: &Scene, results: Option<&[(f64, RunCost)]>) -> String {
     let mixed = scene
         .runs
         .windows(2)
@@ -296,8 +383,12 @@ pub fn parameters_markdown(scene: &Scene) -> String {
         }
         md.push_str(&format!("| {} | {} |\n", s.flag, s.value));
     }
-    md.push_str("\n| run | integrator | dt | viscosity | discs |\n|---|---|---|---|---|\n");
-    for run in &scene.runs {
+    md.push_str(if results.is_some() {
+        "\n| run | integrator | dt | viscosity | discs | final drift | force evaluations | disc-steps/s |\n|---|---|---|---|---|---|---|---|\n"
+    } else {
+        "\n| run | integrator | dt | viscosity | discs |\n|---|---|---|---|---|\n"
+    });
+    for (k, run) in scene.runs.iter().enumerate() {
         let w = &run.world;
         let integrator = match w.integrator {
             crate::integrators::Integrator::Dopri5 { tolerance } => {
@@ -310,11 +401,18 @@ pub fn parameters_markdown(scene: &Scene) -> String {
             .drag
             .map_or("none".to_owned(), |d| format!("{} Pa·s", d.viscosity_pa_s));
         md.push_str(&format!(
-            "| {} | {integrator} | {} s | {viscosity} | {} |\n",
+            "| {} | {integrator} | {} s | {viscosity} | {} |",
             run.label,
             w.dt_s,
             w.discs.len()
         ));
+        if let Some((drift, cost)) = results.and_then(|r| r.get(k)) {
+            md.push_str(&format!(
+                " {drift:+.3e} | {} | {:.2e} |",
+                cost.force_evaluations, cost.disc_steps_per_s
+            ));
+        }
+        md.push('\n');
     }
     md
 }
@@ -334,25 +432,66 @@ pub enum Playback {
 /// side panels collapsed, playing on `sim_time`.
 #[must_use]
 pub fn blueprint(playback: Playback) -> Blueprint {
-    layout(playback, None)
+    layout(playback, None, None, false)
 }
 
-/// [`blueprint`] for `scene`: with several runs (a viscosity sweep, `discs compare`), the
+/// [`blueprint`] for `scene`, with its phase-space view below the box, and the box view
+/// pinned to the box (or the grid of boxes) plus a margin of [`BOX_MARGIN`], so its framing
+/// never changes between loads. With several runs (a viscosity sweep, `discs compare`), the
 /// energy plot shows each run's total only, in the run's colour, so the legend stays readable;
 /// the kinetic, potential and dissipated series stay in the recording (`energy/<run>/…`, one
 /// click away in the viewer's entity tree).
 #[must_use]
-pub fn scene_blueprint(playback: Playback, scene: &Scene) -> Blueprint {
+pub fn scene_blueprint(playback: Playback, scene: &Scene) -> Layout {
     let totals: Vec<String> = scene
         .runs
         .iter()
         .map(|r| format!("+ /energy/{}/total", r.label))
         .collect();
-    layout(playback, (scene.runs.len() > 1).then_some(totals))
+    let contacts = scene.runs.iter().any(|r| r.world.collisions.is_some());
+    let blueprint = layout(
+        playback,
+        (scene.runs.len() > 1).then_some(totals),
+        Some(scene.phase()),
+        contacts,
+    );
+    Layout {
+        blueprint,
+        bounds: vec![("/world".to_owned(), box_bounds_m(scene))],
+    }
 }
 
-/// The layout, with the energy plot limited to `energy_contents` when given.
-fn layout(playback: Playback, energy_contents: Option<Vec<String>>) -> Blueprint {
+/// The box view's margin around the walls, as a fraction of the larger extent: room for the
+/// velocity arrows of discs at the walls.
+pub const BOX_MARGIN: f64 = 0.08;
+
+/// What the box view shows: [x_min, x_max, y_min, y_max] in the view's coordinates, the box
+/// (or, in a tiled recording, the grid of boxes) plus [`BOX_MARGIN`].
+#[must_use]
+pub fn box_bounds_m(scene: &Scene) -> [f64; 4] {
+    let Some(walls) = scene.runs.first().map(|r| r.world.walls) else {
+        return [0.0, 1.0, 0.0, 1.0];
+    };
+    let (w, h) = (walls.width_m as f32, walls.height_m as f32);
+    let n = if scene.tiled { scene.runs.len() } else { 1 };
+    let (mut x1, mut y1) = (w, h);
+    for k in 0..n {
+        let [x, y] = tile_offset_m(k, n, w, h);
+        (x1, y1) = (x1.max(x + w), y1.max(y + h));
+    }
+    let m = BOX_MARGIN * f64::from(x1.max(y1));
+    [-m, f64::from(x1) + m, -m, f64::from(y1) + m]
+}
+
+/// The layout, with the energy plot limited to `energy_contents` when given. With `phase`
+/// (a scene's recording), a phase-space view below the box, and the speed plot shares tabs
+/// with momentum, the contact counts (when `contacts`) and the parameters document.
+fn layout(
+    playback: Playback,
+    energy_contents: Option<Vec<String>>,
+    phase: Option<Phase>,
+    contacts: bool,
+) -> Blueprint {
     use rerun::blueprint::components::{LoopMode, PanelState, PlayState};
     use rerun::blueprint::{BlueprintPanel, SelectionPanel, TimePanel};
     let time_panel = TimePanel::new()
@@ -367,7 +506,17 @@ fn layout(playback: Playback, energy_contents: Option<Vec<String>>) -> Blueprint
     };
     Blueprint::new(
         Horizontal::new([
-            Spatial2DView::new("Box").with_origin("/world").into(),
+            match phase {
+                Some(phase) => Vertical::new([
+                    Spatial2DView::new("Box").with_origin("/world").into(),
+                    Spatial2DView::new(phase.title())
+                        .with_origin("/phase")
+                        .into(),
+                ])
+                .with_row_shares([0.65, 0.35])
+                .into(),
+                None => Spatial2DView::new("Box").with_origin("/world").into(),
+            },
             Vertical::new([
                 match energy_contents {
                     Some(totals) => TimeSeriesView::new("Total energy per run (J)")
@@ -384,9 +533,35 @@ fn layout(playback: Playback, energy_contents: Option<Vec<String>>) -> Blueprint
                 TimeSeriesView::new("Relative drift (E - E0)/|E0|")
                     .with_origin("/drift")
                     .into(),
-                TimeSeriesView::new("Speed (m/s)")
-                    .with_origin("/speed")
-                    .into(),
+                match phase {
+                    // A scene's recording: the other series and the parameters, one tab away.
+                    Some(_) => {
+                        let mut tabs: Vec<ContainerLike> = vec![
+                            TimeSeriesView::new("Speed (m/s)")
+                                .with_origin("/speed")
+                                .into(),
+                            TimeSeriesView::new("Momentum (kg·m/s)")
+                                .with_origin("/momentum")
+                                .into(),
+                        ];
+                        if contacts {
+                            tabs.push(
+                                TimeSeriesView::new("Contacts per step")
+                                    .with_origin("/contacts")
+                                    .into(),
+                            );
+                        }
+                        tabs.push(
+                            TextDocumentView::new("Parameters")
+                                .with_origin("/parameters")
+                                .into(),
+                        );
+                        Tabs::new(tabs).into()
+                    }
+                    None => TimeSeriesView::new("Speed (m/s)")
+                        .with_origin("/speed")
+                        .into(),
+                },
             ])
             .into(),
         ])
@@ -426,4 +601,27 @@ pub fn save_scene_watched(
         scene.simulate(&mut (recorder, watcher))
     })?;
     Ok(recorded.value)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_phase_trail_keeps_only_its_newest_points() {
+        let mut trail = std::collections::VecDeque::new();
+        for k in 0..(PHASE_TRAIL_POINTS + 10) {
+            push_bounded(&mut trail, [k as f32, 0.0], PHASE_TRAIL_POINTS);
+        }
+        assert_eq!(
+            trail.len(),
+            PHASE_TRAIL_POINTS,
+            "the trail must stay bounded"
+        );
+        assert_eq!(
+            trail.front().map(|p| p[0]),
+            Some(10.0),
+            "the oldest must go first"
+        );
+    }
 }

@@ -20,6 +20,9 @@ pub struct Contents {
     pub timelines: BTreeSet<String>,
     /// Chunks in the blueprint store (the default layout); 0 means none was sent.
     pub blueprint_chunks: usize,
+    /// Entity paths of the blueprint store (`/view/<id>/VisualBounds2D`, …), with the
+    /// components logged to each.
+    pub blueprint_components: BTreeMap<String, BTreeSet<String>>,
 }
 
 /// Decode every message of the file at `path`.
@@ -36,11 +39,20 @@ pub fn read(path: &Path) -> anyhow::Result<Contents> {
         let LogMsg::ArrowMsg(store, arrow) = msg? else {
             continue;
         };
+        let chunk = Chunk::from_arrow_msg(&arrow)?;
         if store.kind() == StoreKind::Blueprint {
             contents.blueprint_chunks += 1;
+            contents
+                .blueprint_components
+                .entry(chunk.entity_path().to_string())
+                .or_default()
+                .extend(
+                    chunk
+                        .component_descriptors()
+                        .map(|d| d.component.to_string()),
+                );
             continue;
         }
-        let chunk = Chunk::from_arrow_msg(&arrow)?;
         let entity = chunk.entity_path().to_string();
         let names = contents.components.entry(entity.clone()).or_default();
         names.extend(

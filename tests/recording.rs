@@ -1,8 +1,8 @@
 //! The recording: for every scene, the `.rrd` the CLI writes is read back with rerun's own
 //! decoder and must hold the box, the discs (positions per frame, radii and colours), the
 //! velocity arrows, the energy, drift, momentum and speed series for every run, the
-//! parameters, a default layout, and the `step` and `sim_time` timelines, with one row per
-//! logged frame; the log-scale drift view for every run, with the contact correction under
+//! parameters, a default layout, disc 0's phase-space trail, and the `step` and `sim_time`
+//! timelines, with one row per logged frame; the log-scale drift view for every run, with the contact correction under
 //! forces; and in `compare`, one colour per run on its arrows and its drift, log-drift, total
 //! energy and speed series, and one box per run, side by side. With no flags, a run saves `<scene>.rrd` in the current folder.
 
@@ -58,6 +58,13 @@ fn check_run(c: &Contents, run: &str) {
         &["Arrows2D:vectors", "Arrows2D:origins", "Arrows2D:colors"],
     );
     assert_eq!(rows(c, &velocity), FRAMES, "{velocity}: rows");
+    let phase = format!("/phase/{run}");
+    has(c, &phase, &["LineStrips2D:strips", "LineStrips2D:colors"]);
+    assert_eq!(
+        rows(c, &phase),
+        FRAMES,
+        "{phase}: one trail per logged frame"
+    );
     let mut series: Vec<String> = ["kinetic", "potential", "dissipated", "total"]
         .iter()
         .map(|k| format!("/energy/{run}/{k}"))
@@ -115,6 +122,19 @@ fn every_scene_records_its_entities_components_and_timelines() {
             entry.name
         );
         has(&c, "/world/box", &["LineStrips2D:strips"]);
+        // The box view is pinned to the box: one 2D view carries visual bounds.
+        let pinned = c
+            .blueprint_components
+            .iter()
+            .filter(|(path, components)| {
+                path.ends_with("/VisualBounds2D") && components.iter().any(|k| k.contains("range"))
+            })
+            .count();
+        assert_eq!(
+            pinned, 1,
+            "{}: {pinned} pinned views; blueprint entities: {:?}",
+            entry.name, c.blueprint_components
+        );
         has(&c, "/parameters", &["TextDocument:text"]);
         let scene = entry.build_default().expect("default scene builds");
         for run in &scene.runs {

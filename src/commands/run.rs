@@ -1,7 +1,7 @@
 //! `discs <scene>`: run a scene into its recording and print the summary line.
 
 use crate::cli::Job;
-use discs::record::{self, Recorder};
+use discs::record::{self, Recorder, RunCost};
 use discs::scenes::Scene;
 use discs::simulate::{Frame, Observer, RunSummary};
 use std::time::Instant;
@@ -40,10 +40,19 @@ pub fn run(job: Job) -> anyhow::Result<()> {
         }
         let mut observers = (recorder, (Progress::new(&scene), RunClock::default()));
         let result = scene.simulate(&mut observers);
-        let (_, (progress, mut clock)) = observers;
+        let (recorder, (progress, mut clock)) = observers;
         progress.bar.finish_and_clear();
         clock.stop();
-        result.map(|summaries| (summaries, clock.walls_s))
+        let summaries = result?;
+        let results: Vec<(f64, RunCost)> = scene
+            .runs
+            .iter()
+            .zip(&summaries)
+            .zip(&clock.walls_s)
+            .map(|((r, s), &wall_s)| (s.final_drift, RunCost::of(r, wall_s)))
+            .collect();
+        recorder.log_results(&scene, &results)?;
+        Ok((summaries, clock.walls_s))
     })?;
     let (summaries, walls_s) = recorded.value;
     if quiet {
@@ -138,12 +147,11 @@ fn summary_line(
             .map(|(k, (r, s))| {
                 let cost = costs
                     .and_then(|walls| walls.get(k))
-                    .map_or(String::new(), |w| {
-                        let disc_steps = r.world.discs.len() as f64 * r.world.step as f64;
+                    .map_or(String::new(), |&w| {
+                        let cost = RunCost::of(r, w);
                         format!(
                             " ({:.2e} force evaluations, {:.2e} disc-steps/s)",
-                            r.world.force_evaluations as f64,
-                            disc_steps / w.max(1e-9)
+                            cost.force_evaluations as f64, cost.disc_steps_per_s
                         )
                     });
                 format!("{} {:+.2e}{cost}", r.label, s.final_drift)

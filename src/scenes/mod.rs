@@ -16,7 +16,7 @@ mod random_discs;
 pub use params::{
     bytes_per_disc_frame, CheckedParams, SceneParams, Setting, BYTES_PER_DISC_FRAME,
     DEFAULT_RECORDING_BYTES, MAX_AREA_FRACTION, MAX_ARROW_DISCS, MAX_BOX_SIDE_M, MAX_DISCS,
-    MAX_STEPS, MAX_VISCOSITIES,
+    MAX_STEPS, MAX_VISCOSITIES, PHASE_TRAIL_BYTES, PHASE_TRAIL_POINTS,
 };
 
 use crate::collide::Collisions;
@@ -54,6 +54,12 @@ pub struct Scene {
 }
 
 impl Scene {
+    /// What its recording's phase-space view plots ([`SceneEntry::phase`]).
+    #[must_use]
+    pub fn phase(&self) -> Phase {
+        find(self.name).map_or(Phase::Vertical, |e| e.phase)
+    }
+
     /// How many steps each run takes and how often it reports a frame.
     #[must_use]
     pub fn schedule(&self) -> Schedule {
@@ -85,8 +91,8 @@ impl Scene {
     }
 
     /// How large the recording and how long the run will be, roughly, before it starts: the
-    /// frames times [`BYTES_PER_DISC_FRAME`], and the disc-steps at
-    /// [`ASSUMED_DISC_STEPS_PER_S`].
+    /// frames times [`BYTES_PER_DISC_FRAME`] (plus [`PHASE_TRAIL_BYTES`] per run), and the
+    /// disc-steps at [`ASSUMED_DISC_STEPS_PER_S`].
     #[must_use]
     pub fn estimate(&self) -> Estimate {
         let rate = |r: &Run| {
@@ -105,7 +111,7 @@ impl Scene {
             let s = self.schedule_of(r);
             let discs = r.world.discs.len();
             let frames = (s.steps / s.log_every.max(1) + 1) as f64;
-            e.bytes += frames * discs as f64 * bytes_per_disc_frame(discs);
+            e.bytes += frames * (discs as f64 * bytes_per_disc_frame(discs) + PHASE_TRAIL_BYTES);
             e.seconds += discs as f64 * s.steps as f64 / rate(r);
         }
         e
@@ -181,6 +187,50 @@ pub struct SceneEntry {
     pub fixed_discs: Option<usize>,
     /// Build one run's discs from checked parameters.
     pub discs: fn(&SceneParams, Lane) -> Result<Discs, InputError>,
+    /// What the recording's phase-space view plots for disc 0.
+    pub phase: Phase,
+}
+
+/// Which coordinate of disc 0 the recording's phase-space view plots against its velocity
+/// (the portrait numerical-methods courses draw: Euler spirals outward, a symplectic method
+/// closes its curve).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Phase {
+    /// Height y against v_y, in m and m/s: a disc under gravity.
+    Vertical,
+    /// x against v_x, in m and m/s: a disc moving between the side walls.
+    Horizontal,
+    /// Distance r from the box's centre against the radial velocity v_r, in m and m/s: an
+    /// orbit about the central pull.
+    Radial,
+}
+
+impl Phase {
+    /// The (coordinate, velocity) pair of a disc at `pos_m` moving at `vel_m_s`, in a box
+    /// whose centre is `centre_m`.
+    #[must_use]
+    pub fn point(self, pos_m: DVec2, vel_m_s: DVec2, centre_m: DVec2) -> [f64; 2] {
+        match self {
+            Phase::Vertical => [pos_m.y, vel_m_s.y],
+            Phase::Horizontal => [pos_m.x, vel_m_s.x],
+            Phase::Radial => {
+                let rel = pos_m - centre_m;
+                let r = rel.length();
+                let v_r = if r > 0.0 { rel.dot(vel_m_s) / r } else { 0.0 };
+                [r, v_r]
+            }
+        }
+    }
+
+    /// The view's title: what is plotted against what.
+    #[must_use]
+    pub fn title(self) -> &'static str {
+        match self {
+            Phase::Vertical => "Phase space of disc 0: v_y (m/s) against y (m)",
+            Phase::Horizontal => "Phase space of disc 0: v_x (m/s) against x (m)",
+            Phase::Radial => "Phase space of disc 0: v_r (m/s) against r (m)",
+        }
+    }
 }
 
 /// Every scene, in the order of the lecture's tasks.
@@ -191,6 +241,7 @@ pub const SCENES: &[SceneEntry] = &[
         defaults: ball::defaults,
         fixed_discs: Some(1),
         discs: ball::discs,
+        phase: Phase::Vertical,
     },
     SceneEntry {
         name: "bounce",
@@ -198,6 +249,7 @@ pub const SCENES: &[SceneEntry] = &[
         defaults: bounce::defaults,
         fixed_discs: Some(1),
         discs: bounce::discs,
+        phase: Phase::Horizontal,
     },
     SceneEntry {
         name: "discs",
@@ -205,6 +257,7 @@ pub const SCENES: &[SceneEntry] = &[
         defaults: random_discs::defaults,
         fixed_discs: None,
         discs: random_discs::discs,
+        phase: Phase::Vertical,
     },
     SceneEntry {
         name: "drag",
@@ -212,6 +265,7 @@ pub const SCENES: &[SceneEntry] = &[
         defaults: drag::defaults,
         fixed_discs: None,
         discs: drag::discs,
+        phase: Phase::Vertical,
     },
     SceneEntry {
         name: "collisions",
@@ -219,6 +273,7 @@ pub const SCENES: &[SceneEntry] = &[
         defaults: gas::collisions_defaults,
         fixed_discs: None,
         discs: random_discs::discs,
+        phase: Phase::Vertical,
     },
     SceneEntry {
         name: "gas",
@@ -226,6 +281,7 @@ pub const SCENES: &[SceneEntry] = &[
         defaults: gas::gas_defaults,
         fixed_discs: None,
         discs: random_discs::discs,
+        phase: Phase::Horizontal,
     },
     SceneEntry {
         name: "orbit",
@@ -233,6 +289,7 @@ pub const SCENES: &[SceneEntry] = &[
         defaults: orbit::defaults,
         fixed_discs: None,
         discs: orbit::discs,
+        phase: Phase::Radial,
     },
 ];
 
@@ -433,5 +490,33 @@ fn forces(p: &SceneParams, viscosity_pa_s: Option<f64>) -> ForceSet {
             strength_m3_s2: p.central_strength_m3_s2,
             softening_m: p.softening_m,
         }),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_circular_orbit_sits_at_one_point_of_the_radial_phase_plane() {
+        let centre = DVec2::new(5.0, 5.0);
+        for angle in [0.0_f64, 1.0, 2.5, 4.0] {
+            let (s, c) = angle.sin_cos();
+            let pos = centre + 2.0 * DVec2::new(c, s);
+            let vel = 3.0 * DVec2::new(-s, c);
+            let [r, v_r] = Phase::Radial.point(pos, vel, centre);
+            assert!(
+                (r - 2.0).abs() < 1e-12 && v_r.abs() < 1e-12,
+                "angle {angle}: r {r}, v_r {v_r}; expected 2 and 0"
+            );
+        }
+        assert_eq!(
+            Phase::Vertical.point(DVec2::new(1.0, 2.0), DVec2::new(3.0, 4.0), centre),
+            [2.0, 4.0]
+        );
+        assert_eq!(
+            Phase::Horizontal.point(DVec2::new(1.0, 2.0), DVec2::new(3.0, 4.0), centre),
+            [1.0, 3.0]
+        );
     }
 }

@@ -28,6 +28,13 @@ pub fn bytes_per_disc_frame(n_discs: usize) -> f64 {
     BYTES_PER_DISC_FRAME[usize::from(n_discs > MAX_ARROW_DISCS)]
 }
 
+/// Frames kept in a recording's phase-space trail (`phase/<run>`): older points are dropped,
+/// so a frame logs at most this many (at the default 10 ms per frame, the last 4 s).
+pub const PHASE_TRAIL_POINTS: usize = 400;
+
+/// Bytes of `.rrd` one frame's phase-space trail takes per run, at most: two f32 per point.
+pub const PHASE_TRAIL_BYTES: f64 = PHASE_TRAIL_POINTS as f64 * 8.0;
+
 /// The default log interval grows so that a recording stays below about this many bytes
 /// (`gas --n 100000` then writes about 250 MB instead of 800 MB). `--log-every` overrides it.
 pub const DEFAULT_RECORDING_BYTES: f64 = 2.5e8;
@@ -301,10 +308,12 @@ impl SceneParams {
         self.viscosities_pa_s.len().max(1)
     }
 
-    /// Estimated bytes of one recorded frame of every run ([`BYTES_PER_DISC_FRAME`]).
+    /// Estimated bytes of one recorded frame of every run ([`BYTES_PER_DISC_FRAME`], and
+    /// [`PHASE_TRAIL_BYTES`] for each run's phase-space trail).
     #[must_use]
     pub fn frame_bytes(&self) -> f64 {
         (self.n_discs * self.runs()) as f64 * bytes_per_disc_frame(self.n_discs)
+            + self.runs() as f64 * PHASE_TRAIL_BYTES
     }
 
     /// Check every value against its documented range. Scene-specific checks (do the discs
