@@ -4,10 +4,12 @@
 //! Two model problems set the limits:
 //! - stiff Stokes drag, dv/dt = −v/τ: a method is stable while its amplification factor
 //!   R(−dt/τ) has |R| ≤ 1 (explicit Euler, midpoint, semi-implicit Euler and Verlet with its
-//!   velocity predictor: dt < 2τ; RK4: dt < 2.785τ);
+//!   velocity predictor: dt < 2τ; RK4: dt < 2.785τ; Yoshida and the Blanes–Moan methods,
+//!   compositions of the exact drag flow under drag, at any dt);
 //! - an orbit, modelled by the harmonic core of the softened central pull, with angular
 //!   frequency ω = √(k/ε³), the largest of any orbit in the scene: semi-implicit Euler and
-//!   Verlet are stable for ω·dt < 2, Yoshida for ω·dt < 1.573, RK4 for ω·dt < 2√2, and explicit
+//!   Verlet are stable for ω·dt < 2, Yoshida for ω·dt < 1.573, RK4 for ω·dt < 2√2, Blanes–Moan
+//!   for ω·dt < 3.1635 (order 4) and 3.1414 (order 6), and explicit
 //!   Euler and midpoint are unstable at every dt (their energy grows on any orbit).
 //!
 //! `discs accuracy` measures these limits numerically and the tests hold them to 2%.
@@ -37,8 +39,11 @@ pub fn drag_limit(integrator: Integrator) -> Limit {
         | Integrator::Midpoint
         | Integrator::Verlet => Limit::Below(2.0),
         Integrator::Rk4 => Limit::Below(RK4_DRAG_LIMIT),
-        Integrator::Yoshida4 => Limit::Below(YOSHIDA_DRAG_LIMIT),
-        Integrator::ExpLeapfrog | Integrator::Dopri5 { .. } => Limit::None,
+        Integrator::ExpLeapfrog
+        | Integrator::Yoshida4
+        | Integrator::BlanesMoan4
+        | Integrator::BlanesMoan6
+        | Integrator::Dopri5 { .. } => Limit::None,
     }
 }
 
@@ -51,6 +56,8 @@ pub fn orbit_limit(integrator: Integrator) -> Limit {
             Limit::Below(2.0)
         }
         Integrator::Yoshida4 => Limit::Below(YOSHIDA_ORBIT_LIMIT),
+        Integrator::BlanesMoan4 => Limit::Below(BLANES_MOAN4_ORBIT_LIMIT),
+        Integrator::BlanesMoan6 => Limit::Below(BLANES_MOAN6_ORBIT_LIMIT),
         Integrator::Rk4 => Limit::Below(2.0 * std::f64::consts::SQRT_2),
         Integrator::Dopri5 { .. } => Limit::None,
     }
@@ -64,11 +71,13 @@ pub const RK4_DRAG_LIMIT: f64 = 2.785_293_563_405_282;
 /// D(c₁)K(d₁)D(c₂)K(d₂)D(c₂)K(d₁)D(c₁) for x″ = −x first reaches 2, at ω·dt = 1.5734.
 pub const YOSHIDA_ORBIT_LIMIT: f64 = 1.573_401_947_434_54;
 
-/// Yoshida's limit under drag: each midpoint-predicted kick of weight d multiplies v by
-/// 1 − d·z + (d·z)²/2 (z = dt/τ; drifts leave v alone), so
-/// R(z) = (1 − w₁z + w₁²z²/2)²·(1 − w₀z + w₀²z²/2), and |R| first reaches 1 at z = 0.8934.
-/// The backward middle step (w₀ < 0) amplifies, which is why the limit is below Euler's 2.
-pub const YOSHIDA_DRAG_LIMIT: f64 = 0.893_399_012_419_685;
+/// SRKN₆ᵇ's harmonic limit: where |trace| of its one-step matrix K(b₀)D(a₀)…K(b₆) for
+/// x″ = −x first reaches 2, at ω·dt = 3.1635 (0.45 per force evaluation; Verlet's is 1). It is
+/// unstable only up to 3.1685 (a narrow band above π), then again from 5.027.
+pub const BLANES_MOAN4_ORBIT_LIMIT: f64 = 3.163_465_066_558_268;
+
+/// SRKN₁₁ᵇ's harmonic limit, found the same way: ω·dt = 3.1414.
+pub const BLANES_MOAN6_ORBIT_LIMIT: f64 = 3.141_431_087_753_14;
 
 /// The scene's stiffest time scales: the smallest drag relaxation time τ and the largest
 /// orbital angular frequency ω.

@@ -19,12 +19,13 @@
 use super::{DiscState, Increment, LinearSplit, Rates};
 use glam::DVec2;
 
-/// Below this z the φ-functions use their Taylor series, which has no cancellation.
+/// Below this |z| the φ-functions use their Taylor series, which has no cancellation. (z < 0
+/// comes from the backward sub-steps of a composition; see `blanes_moan`.)
 const SERIES_BELOW: f64 = 1e-3;
 
 /// φ₁(z) = (1 − e^{−z})/z, tending to 1 as z → 0.
 fn phi1(z: f64) -> f64 {
-    if z < SERIES_BELOW {
+    if z.abs() < SERIES_BELOW {
         1.0 - z / 2.0 + z * z / 6.0 - z * z * z / 24.0
     } else {
         -(-z).exp_m1() / z
@@ -33,7 +34,7 @@ fn phi1(z: f64) -> f64 {
 
 /// φ₂(z) = (z − 1 + e^{−z})/z², tending to ½ as z → 0.
 fn phi2(z: f64) -> f64 {
-    if z < SERIES_BELOW {
+    if z.abs() < SERIES_BELOW {
         0.5 - z / 6.0 + z * z / 24.0 - z * z * z / 120.0
     } else {
         (z + (-z).exp_m1()) / (z * z)
@@ -54,7 +55,7 @@ fn affine(v: DVec2, t_s: f64, split: LinearSplit) -> (DVec2, DVec2, f64) {
     (dx, dv, work)
 }
 
-/// One exponential-leapfrog step.
+/// One exponential-leapfrog step; `dt_s` may be negative (a composition's backward sub-step).
 #[inline]
 pub(super) fn step(s: DiscState, dt_s: f64, rates: &impl Rates) -> Increment {
     let split = rates.split();

@@ -16,13 +16,16 @@
 //! | [`Integrator::Midpoint`] | 2 | 2 | no |
 //! | [`Integrator::Rk4`] | 4 | 4 | no |
 //! | [`Integrator::Verlet`] | 2 | 2 | yes |
-//! | [`Integrator::Yoshida4`] | 4 | 3 | yes |
+//! | [`Integrator::Yoshida4`] | 4 (with drag too) | 3 | yes (without drag) |
+//! | [`Integrator::BlanesMoan4`] | 4 (with drag too) | 7; 3 with drag | yes (without drag) |
+//! | [`Integrator::BlanesMoan6`] | 6 (with drag too) | 12; 7 with drag | yes (without drag) |
 //! | [`Integrator::ExpLeapfrog`] | 2 | 1 | yes (without drag) |
 //! | [`Integrator::Dopri5`] | 5 | 7, plus 6 per extra sub-step (adaptive) | no |
 //!
 //! An integrator returns the [`Increment`] of the step rather than the new state, so the
 //! caller can add it with compensated summation (see [`crate::world::World::step`]).
 
+mod blanes_moan;
 mod dopri5;
 mod euler;
 mod exp_leapfrog;
@@ -169,6 +172,10 @@ pub enum Integrator {
     Verlet,
     /// Yoshida's fourth-order symplectic composition of Verlet steps.
     Yoshida4,
+    /// Blanes and Moan's optimized fourth-order SRKN method (SRKN₆ᵇ).
+    BlanesMoan4,
+    /// Blanes and Moan's optimized sixth-order SRKN method (SRKN₁₁ᵇ).
+    BlanesMoan6,
     /// Exponential leapfrog: gravity and Stokes drag exactly, the other forces as kicks.
     ExpLeapfrog,
     /// Adaptive Dormand–Prince 5(4).
@@ -180,8 +187,8 @@ pub enum Integrator {
 }
 
 impl Integrator {
-    /// Every integrator: the lecture's five, then the two beyond it.
-    pub const ALL: [Integrator; 8] = [
+    /// Every integrator: the lecture's five, then the ones beyond it.
+    pub const ALL: [Integrator; 10] = [
         Integrator::Euler,
         Integrator::SemiImplicitEuler,
         Integrator::Midpoint,
@@ -192,6 +199,8 @@ impl Integrator {
         Integrator::Dopri5 {
             tolerance: DEFAULT_TOLERANCE,
         },
+        Integrator::BlanesMoan4,
+        Integrator::BlanesMoan6,
     ];
 
     /// The lecture's five fixed-step methods.
@@ -213,6 +222,8 @@ impl Integrator {
             Integrator::Rk4 => "rk4",
             Integrator::Verlet => "verlet",
             Integrator::Yoshida4 => "yoshida4",
+            Integrator::BlanesMoan4 => "blanes-moan4",
+            Integrator::BlanesMoan6 => "blanes-moan6",
             Integrator::ExpLeapfrog => "exp-leapfrog",
             Integrator::Dopri5 { .. } => "dopri5",
         }
@@ -224,26 +235,33 @@ impl Integrator {
         match self {
             Integrator::Euler | Integrator::SemiImplicitEuler => 1,
             Integrator::Midpoint | Integrator::Verlet | Integrator::ExpLeapfrog => 2,
-            Integrator::Rk4 | Integrator::Yoshida4 => 4,
+            Integrator::Rk4 | Integrator::Yoshida4 | Integrator::BlanesMoan4 => 4,
             Integrator::Dopri5 { .. } => 5,
+            Integrator::BlanesMoan6 => 6,
         }
     }
 
-    /// Global order when some force depends on the velocity (drag): Yoshida's kicks become
-    /// implicit and its predictor leaves it second order; the others keep [`Integrator::order`].
+    /// Global order when some force depends on the velocity (drag). Every method keeps
+    /// [`Integrator::order`]: the symplectic compositions switch to compositions of
+    /// exponential leapfrog, which hold their order with drag.
     #[must_use]
     pub fn order_with_drag(self) -> u32 {
-        match self {
-            Integrator::Yoshida4 => 2,
-            other => other.order(),
-        }
+        self.order()
     }
 
     /// Whether the method solves gravity plus Stokes drag exactly at any dt
-    /// ([`Integrator::ExpLeapfrog`]): its error there is round-off, not dt^order.
+    /// ([`Integrator::ExpLeapfrog`], and the compositions of it that [`Integrator::Yoshida4`]
+    /// and the Blanes–Moan methods take under drag): its error there is round-off, not
+    /// dt^order.
     #[must_use]
     pub fn is_exact_for_linear_drag(self) -> bool {
-        matches!(self, Integrator::ExpLeapfrog)
+        matches!(
+            self,
+            Integrator::ExpLeapfrog
+                | Integrator::Yoshida4
+                | Integrator::BlanesMoan4
+                | Integrator::BlanesMoan6
+        )
     }
 
     /// Whether dt sets the accuracy. [`Integrator::Dopri5`] adapts its own sub-steps to its
@@ -255,7 +273,7 @@ impl Integrator {
 
     /// Force evaluations per step, for velocity-independent forces; the least for
     /// [`Integrator::Dopri5`], which adds 6 per extra sub-step. With drag,
-    /// [`Integrator::Yoshida4`] takes 6.
+    /// [`Integrator::BlanesMoan4`] takes 3 and [`Integrator::BlanesMoan6`] 7.
     #[must_use]
     pub fn force_evaluations(self) -> u32 {
         match self {
@@ -263,7 +281,8 @@ impl Integrator {
             Integrator::Midpoint | Integrator::Verlet => 2,
             Integrator::Yoshida4 => 3,
             Integrator::Rk4 => 4,
-            Integrator::Dopri5 { .. } => 7,
+            Integrator::Dopri5 { .. } | Integrator::BlanesMoan4 => 7,
+            Integrator::BlanesMoan6 => 12,
         }
     }
 
@@ -275,6 +294,8 @@ impl Integrator {
             Integrator::SemiImplicitEuler
                 | Integrator::Verlet
                 | Integrator::Yoshida4
+                | Integrator::BlanesMoan4
+                | Integrator::BlanesMoan6
                 | Integrator::ExpLeapfrog
         )
     }
@@ -290,6 +311,8 @@ impl Integrator {
             Integrator::Rk4 => rk4::step(state, dt_s, rates),
             Integrator::Verlet => verlet::step(state, dt_s, rates),
             Integrator::Yoshida4 => yoshida4::step(state, dt_s, rates),
+            Integrator::BlanesMoan4 => blanes_moan::step4(state, dt_s, rates),
+            Integrator::BlanesMoan6 => blanes_moan::step6(state, dt_s, rates),
             Integrator::ExpLeapfrog => exp_leapfrog::step(state, dt_s, rates),
             Integrator::Dopri5 { tolerance } => dopri5::step(state, dt_s, rates, tolerance),
         }
@@ -320,6 +343,8 @@ impl Integrator {
             Integrator::Rk4 => &[],
             Integrator::Verlet => &["velocity-verlet"],
             Integrator::Yoshida4 => &["forest-ruth"],
+            Integrator::BlanesMoan4 => &["srkn6b"],
+            Integrator::BlanesMoan6 => &["srkn11b"],
             Integrator::ExpLeapfrog => &["exponential"],
             Integrator::Dopri5 { .. } => &["dormand-prince"],
         }
@@ -335,6 +360,10 @@ impl Integrator {
             Integrator::Rk4 => "classical Runge-Kutta (order 4)",
             Integrator::Verlet => "velocity Verlet (order 2, symplectic)",
             Integrator::Yoshida4 => "Forest-Ruth/Yoshida composition (order 4, symplectic)",
+            Integrator::BlanesMoan4 => {
+                "Blanes-Moan SRKN6b, the accurate order 4 (7 evaluations, symplectic)"
+            }
+            Integrator::BlanesMoan6 => "Blanes-Moan SRKN11b, order 6 (12 evaluations, symplectic)",
             Integrator::ExpLeapfrog => {
                 "gravity and Stokes drag solved exactly, for stiff drag (order 2)"
             }

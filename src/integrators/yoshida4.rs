@@ -8,11 +8,10 @@
 //! - Symplectic and time-reversible: on an orbit the energy error stays bounded, and it
 //!   shrinks as dt⁴. Stable on a harmonic orbit for ω·dt < 1.573 (the negative middle step
 //!   costs stability compared with Verlet's 2).
-//! - Velocity-dependent forces (drag) make the kicks implicit; each kick is taken with a
-//!   midpoint predictor for the velocity, v + d·h·a(x, v + d·h·a(x, v)/2), costing 6
-//!   evaluations per step; the method is then guaranteed only second order (the tests measure
-//!   3 on linear drag). For stiff drag use `--integrator exp-leapfrog`, for accurate drag `rk4` or
-//!   `dopri5`.
+//! - Velocity-dependent forces (drag) would make the kicks implicit. With drag the step is
+//!   instead the same triple jump of exponential-leapfrog steps (gravity and Stokes drag
+//!   exact, the central pull as kicks; see `blanes_moan`): order 4 with drag too, 3
+//!   evaluations per step, exact on a drag fall and stable at any dt/τ.
 
 use super::{DiscState, Increment, Rates};
 
@@ -24,33 +23,29 @@ const C1: f64 = W1 / 2.0;
 const C2: f64 = (W0 + W1) / 2.0;
 const D1: f64 = W1;
 const D2: f64 = W0;
+/// The weights of the three Verlet (or, under drag, exponential-leapfrog) steps.
+pub(super) const TRIPLE_JUMP: [f64; 3] = [W1, W0, W1];
 
 /// One Yoshida step.
 #[inline]
 pub(super) fn step(s: DiscState, dt_s: f64, rates: &impl Rates) -> Increment {
-    let (mut x, mut v, mut w) = (s.pos_m, s.vel_m_s, 0.0);
-    let velocity_dependent = rates.depends_on_velocity();
-    let kick = |x, v: &mut glam::DVec2, w: &mut f64, d: f64| {
-        let h = d * dt_s;
-        let r = rates.rate(x, *v);
-        let r = if velocity_dependent {
-            rates.rate(x, *v + r.accel_m_s2 * (0.5 * h))
-        } else {
-            r
-        };
-        *v += r.accel_m_s2 * h;
-        *w += r.dissipation_w * h;
+    if rates.depends_on_velocity() {
+        return super::blanes_moan::compose(s, dt_s, rates, &TRIPLE_JUMP);
+    }
+    let (mut x, mut v) = (s.pos_m, s.vel_m_s);
+    let kick = |x, v: &mut glam::DVec2, d: f64| {
+        *v += rates.rate(x, *v).accel_m_s2 * (d * dt_s);
     };
     x += v * (C1 * dt_s);
-    kick(x, &mut v, &mut w, D1);
+    kick(x, &mut v, D1);
     x += v * (C2 * dt_s);
-    kick(x, &mut v, &mut w, D2);
+    kick(x, &mut v, D2);
     x += v * (C2 * dt_s);
-    kick(x, &mut v, &mut w, D1);
+    kick(x, &mut v, D1);
     x += v * (C1 * dt_s);
     Increment {
         pos_m: x - s.pos_m,
         vel_m_s: v - s.vel_m_s,
-        dissipated_j: w,
+        dissipated_j: 0.0,
     }
 }

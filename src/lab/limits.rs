@@ -32,6 +32,17 @@ const ORBIT_AMPLITUDE: f64 = 1e-4;
 /// Scan step and end of the scan in z; the first unstable z is then bisected.
 const SCAN_STEP: f64 = 0.01;
 const SCAN_END: f64 = 6.0;
+/// The fine scan of the one-step map: many-stage methods have unstable bands narrower than
+/// [`SCAN_STEP`] (Blanes–Moan's SRKN₆ᵇ is unstable only for 3.1635 < ω·dt < 3.1685 before
+/// 5.027, a parametric resonance near ω·dt = π), which the growth scan steps over.
+const MAP_SCAN_STEP: f64 = 1e-5;
+/// The one-step map is unstable when its spectral radius exceeds 1 by more than this (a
+/// symplectic map's is exactly 1 inside its stable range, up to round-off).
+const MAP_RADIUS_TOL: f64 = 1e-9;
+/// Amplitude of the one-step map's unit states, as a fraction of the softening length, about
+/// a centre at the origin: the pull's nonlinearity (1.5·r²) and the rounding of the states
+/// stay near 1e-14, far below [`MAP_RADIUS_TOL`].
+const MAP_AMPLITUDE: f64 = 1e-7;
 
 fn lone(
     forces: ForceSet,
@@ -155,12 +166,88 @@ pub fn drag_limit(integrator: Integrator) -> Measured {
     first_instability(|z| drag_stable(integrator, z))
 }
 
-/// The measured largest stable ω·dt on an orbit; [`Measured::Never`] when the amplitude grows
+/// The spectral radius of the integrator's one-step map at ω·dt = z on x″ = −x (ω = 1),
+/// measured by stepping the two unit states through the integrator itself, along one axis in
+/// the harmonic core of the softened pull (amplitude [`MAP_AMPLITUDE`]).
+fn map_radius(integrator: Integrator, z: f64) -> f64 {
+    use crate::integrators::{DiscForces, DiscState};
+    let centre_m = DVec2::ZERO;
+    let forces = ForceSet {
+        central: Some(CentralPull {
+            centre_m,
+            strength_m3_s2: 1.0,
+            softening_m: 1.0,
+        }),
+        ..ForceSet::default()
+    };
+    let rates = DiscForces {
+        forces: &forces,
+        body: Body {
+            mass_kg: 1.0,
+            radius_m: 0.1,
+        },
+    };
+    let image = |x: f64, v: f64| {
+        let s = DiscState {
+            pos_m: centre_m + DVec2::new(x * MAP_AMPLITUDE, 0.0),
+            vel_m_s: DVec2::new(v * MAP_AMPLITUDE, 0.0),
+            dissipated_j: 0.0,
+        };
+        let inc = integrator.increment(s, z, &rates);
+        (
+            (s.pos_m.x - centre_m.x + inc.pos_m.x) / MAP_AMPLITUDE,
+            (s.vel_m_s.x + inc.vel_m_s.x) / MAP_AMPLITUDE,
+        )
+    };
+    let ((a, c), (b, d)) = (image(1.0, 0.0), image(0.0, 1.0));
+    let (trace, det) = (a + d, a * d - b * c);
+    let disc = trace * trace - 4.0 * det;
+    if disc >= 0.0 {
+        0.5 * (trace.abs() + disc.sqrt())
+    } else {
+        det.abs().sqrt()
+    }
+}
+
+/// The first ω·dt in (0, `below`) where the one-step map's spectral radius exceeds 1, on a
+/// grid of [`MAP_SCAN_STEP`], bisected; `None` when there is none.
+fn first_map_instability(integrator: Integrator, below: f64) -> Option<f64> {
+    let unstable = |z: f64| map_radius(integrator, z) > 1.0 + MAP_RADIUS_TOL;
+    let steps = (below / MAP_SCAN_STEP) as u64;
+    let hit = (1..=steps)
+        .map(|k| k as f64 * MAP_SCAN_STEP)
+        .find(|&z| unstable(z))?;
+    let (mut lo, mut hi) = (hit - MAP_SCAN_STEP, hit);
+    for _ in 0..40 {
+        let mid = 0.5 * (lo + hi);
+        if unstable(mid) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    Some(lo)
+}
+
+/// The measured largest stable ω·dt on an orbit: the first ω·dt where the amplitude grows
+/// tenfold over 2000 steps, or, if earlier, where the one-step map's spectral radius exceeds
+/// 1 (a band too narrow for the growth scan); [`Measured::Never`] when the amplitude grows
 /// by half already at ω·dt = 0.2 over 5000 steps.
 #[must_use]
 pub fn orbit_limit(integrator: Integrator) -> Measured {
     if orbit_growth(integrator, NEVER_Z, NEVER_STEPS) > NEVER_GROWTH {
         return Measured::Never;
     }
-    first_instability(|z| orbit_growth(integrator, z, ORBIT_STEPS) <= ORBIT_GROWTH)
+    let grown = first_instability(|z| orbit_growth(integrator, z, ORBIT_STEPS) <= ORBIT_GROWTH);
+    if !integrator.is_fixed_step() {
+        return grown;
+    }
+    let below = match grown {
+        Measured::Below(z) => z,
+        _ => SCAN_END,
+    };
+    match first_map_instability(integrator, below) {
+        Some(z) => Measured::Below(z),
+        None => grown,
+    }
 }

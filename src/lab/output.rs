@@ -177,7 +177,8 @@ pub fn table_csv(markdown: &str) -> String {
         .collect()
 }
 
-const PALETTE: [RGBColor; 8] = [
+/// One colour per integrator, in [`crate::integrators::Integrator::ALL`]'s order.
+const PALETTE: [RGBColor; 10] = [
     RGBColor(230, 85, 60),
     RGBColor(240, 170, 40),
     RGBColor(120, 190, 70),
@@ -186,6 +187,8 @@ const PALETTE: [RGBColor; 8] = [
     RGBColor(40, 180, 170),
     RGBColor(90, 90, 90),
     RGBColor(210, 60, 160),
+    RGBColor(0, 0, 0),
+    RGBColor(150, 100, 40),
 ];
 
 /// Draw the work-precision plot: state error against force evaluations, one panel per

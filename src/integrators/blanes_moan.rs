@@ -1,0 +1,157 @@
+//! Blanes and Moan's optimized symplectic Runge–Kutta–Nyström methods (J. Comput. Appl. Math.
+//! 142 (2002) 313–330, Table 3), for forces that depend on position only, and a composition of
+//! exponential-leapfrog steps for forces that also depend on the velocity (drag).
+//!
+//! **Without drag** a step is the kick–drift chain K(b₀) D(a₀) K(b₁) … D(a_{s−1}) K(b_s): the
+//! kicks v += bᵢ·dt·a(x) use the whole acceleration (gravity and the central pull), the drifts
+//! x += aᵢ·dt·v are free flight. The coefficients are the published ones, as Principia lists
+//! them (`integrators/methods`):
+//! - [`Integrator::BlanesMoan4`](super::Integrator::BlanesMoan4), "SRKN₆ᵇ": 6 stages,
+//!   order 4, 7 force evaluations per step (6 if the last kick's force were carried into the
+//!   next step, as this crate does not, so that the state stays (x, v)). Its error constant
+//!   is far below Forest–Ruth's (`yoshida4`): Blanes and Moan designed it for the smallest
+//!   error per evaluation on x″ = f(x). Stable on a harmonic orbit for ω·dt < 3.1635.
+//! - [`Integrator::BlanesMoan6`](super::Integrator::BlanesMoan6), "SRKN₁₁ᵇ": 11 stages,
+//!   order 6, 12 evaluations per step. Stable for ω·dt < 3.1414.
+//!
+//! Both are symplectic and time-reversible (the coefficients are palindromic), so on an orbit
+//! the energy error stays bounded.
+//!
+//! **With drag** the SRKN coefficients do not apply: they assume v′ depends on x alone, and
+//! with a velocity-dependent force their order falls to 1. The step is then a composition of
+//! the symmetric second-order exponential leapfrog S(h) (gravity and Stokes drag solved
+//! exactly, the central pull as kicks; see `exp_leapfrog`), whose coefficients hold for any
+//! symmetric method, dissipative or not:
+//! - order 4: Yoshida's triple jump S(w₁h) S(w₀h) S(w₁h), w₁ = 1/(2 − ∛2), w₀ = 1 − 2w₁
+//!   (`yoshida4`'s weights); 3 evaluations per step;
+//! - order 6: Yoshida's (1990) solution A, S(w₃h) S(w₂h) S(w₁h) S(w₀h) S(w₁h) S(w₂h) S(w₃h)
+//!   ([`YOSHIDA6`]); 7 evaluations per step.
+//!
+//! Each sub-step is exact for gravity plus drag, so the composition is too: on a drag fall
+//! the error is round-off at any dt, and stiff drag is stable at any dt/τ. With the central
+//! pull as well, the order is the composition's, 4 or 6. `yoshida4` takes the same triple
+//! jump under drag.
+
+use super::yoshida4::TRIPLE_JUMP;
+use super::{DiscState, Increment, Rates};
+
+/// SRKN₆ᵇ drift coefficients a₀ … a₅ (Blanes and Moan 2002).
+const SRKN6B_DRIFT: [f64; 6] = [
+    0.245_298_957_184_271,
+    0.604_872_665_711_08,
+    -0.350_171_622_895_351,
+    -0.350_171_622_895_351,
+    0.604_872_665_711_08,
+    0.245_298_957_184_271,
+];
+
+/// SRKN₆ᵇ kick coefficients b₀ … b₆.
+const SRKN6B_KICK: [f64; 7] = [
+    0.082_984_406_417_405_2,
+    0.396_309_801_498_368,
+    -0.039_056_304_922_348_6,
+    0.119_524_194_013_150_8,
+    -0.039_056_304_922_348_6,
+    0.396_309_801_498_368,
+    0.082_984_406_417_405_2,
+];
+
+/// SRKN₁₁ᵇ drift coefficients a₀ … a₁₀.
+const SRKN11B_DRIFT: [f64; 11] = [
+    0.123_229_775_946_271,
+    0.290_553_797_799_558,
+    -0.127_049_212_625_417,
+    -0.246_331_761_062_075,
+    0.357_208_872_795_928,
+    0.204_777_054_291_47,
+    0.357_208_872_795_928,
+    -0.246_331_761_062_075,
+    -0.127_049_212_625_417,
+    0.290_553_797_799_558,
+    0.123_229_775_946_271,
+];
+
+/// SRKN₁₁ᵇ kick coefficients b₀ … b₁₁.
+const SRKN11B_KICK: [f64; 12] = [
+    0.041_464_998_518_262_4,
+    0.198_128_671_918_067,
+    -0.040_006_192_104_153_3,
+    0.075_253_984_301_580_7,
+    -0.011_511_387_420_687_9,
+    0.236_669_924_786_931_1,
+    0.236_669_924_786_931_1,
+    -0.011_511_387_420_687_9,
+    0.075_253_984_301_580_7,
+    -0.040_006_192_104_153_3,
+    0.198_128_671_918_067,
+    0.041_464_998_518_262_4,
+];
+
+/// Yoshida's (1990) sixth-order composition, solution A: w₃, w₂, w₁, w₀, w₁, w₂, w₃.
+const YOSHIDA6: [f64; 7] = [
+    0.784_513_610_477_557_3,
+    0.235_573_213_359_358_1,
+    -1.177_679_984_178_871,
+    1.315_186_320_683_911_2,
+    -1.177_679_984_178_871,
+    0.235_573_213_359_358_1,
+    0.784_513_610_477_557_3,
+];
+
+/// One SRKN₆ᵇ step (order 4), or the triple jump of exponential leapfrog under drag.
+#[inline]
+pub(super) fn step4(s: DiscState, dt_s: f64, rates: &impl Rates) -> Increment {
+    if rates.depends_on_velocity() {
+        compose(s, dt_s, rates, &TRIPLE_JUMP)
+    } else {
+        srkn(s, dt_s, rates, &SRKN6B_DRIFT, &SRKN6B_KICK)
+    }
+}
+
+/// One SRKN₁₁ᵇ step (order 6), or Yoshida's sixth-order composition under drag.
+#[inline]
+pub(super) fn step6(s: DiscState, dt_s: f64, rates: &impl Rates) -> Increment {
+    if rates.depends_on_velocity() {
+        compose(s, dt_s, rates, &YOSHIDA6)
+    } else {
+        srkn(s, dt_s, rates, &SRKN11B_DRIFT, &SRKN11B_KICK)
+    }
+}
+
+/// The kick–drift chain K(b₀) D(a₀) … D(a_{s−1}) K(b_s) for velocity-independent forces
+/// (nothing is dissipated).
+#[inline]
+fn srkn(s: DiscState, dt_s: f64, rates: &impl Rates, drift: &[f64], kick: &[f64]) -> Increment {
+    debug_assert_eq!(kick.len(), drift.len() + 1);
+    let (mut x, mut v) = (s.pos_m, s.vel_m_s);
+    for (a, b) in drift.iter().zip(kick) {
+        v = super::kick(v, rates.rate(x, v).accel_m_s2, b * dt_s);
+        x = super::drift(x, v, a * dt_s);
+    }
+    let b_last = kick[drift.len()];
+    v = super::kick(v, rates.rate(x, v).accel_m_s2, b_last * dt_s);
+    Increment {
+        pos_m: x - s.pos_m,
+        vel_m_s: v - s.vel_m_s,
+        dissipated_j: 0.0,
+    }
+}
+
+/// Exponential-leapfrog steps of lengths wₖ·dt in turn.
+#[inline]
+pub(super) fn compose(s: DiscState, dt_s: f64, rates: &impl Rates, weights: &[f64]) -> Increment {
+    let mut total = Increment {
+        pos_m: glam::DVec2::ZERO,
+        vel_m_s: glam::DVec2::ZERO,
+        dissipated_j: 0.0,
+    };
+    let mut state = s;
+    for w in weights {
+        let inc = super::exp_leapfrog::step(state, w * dt_s, rates);
+        state = state.plus(inc);
+        total.pos_m += inc.pos_m;
+        total.vel_m_s += inc.vel_m_s;
+        total.dissipated_j += inc.dissipated_j;
+    }
+    total
+}

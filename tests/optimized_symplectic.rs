@@ -1,0 +1,178 @@
+//! The optimized symplectic methods keep their promises: Blanes and Moan's SRKN₆ᵇ
+//! (`blanes-moan4`) and SRKN₁₁ᵇ (`blanes-moan6`) converge at orders 4 and 6 on a circular
+//! orbit; with Stokes drag added to the pull, where they (and `yoshida4`) switch to
+//! compositions of exponential leapfrog, they keep orders 4, 4 and 6; and on the lab's
+//! Kepler ellipse (e = 0.6) `blanes-moan4` is far more accurate than Forest–Ruth at the same
+//! number of force evaluations.
+
+mod common;
+
+use discs::forces::{Body, CentralPull, ForceSet, StokesDrag};
+use discs::integrators::Integrator;
+use discs::lab::{self, problems::Problem};
+use glam::DVec2;
+
+/// How far below theory a measured convergence rate may fall.
+const ORDER_SLACK: f64 = 0.3;
+
+/// The unit-mass disc of these runs.
+const BODY: Body = Body {
+    mass_kg: 1.0,
+    radius_m: 0.01,
+};
+
+/// The centre of the pull: the middle of [`common::LONE_BOX_M`].
+fn centre() -> DVec2 {
+    DVec2::splat(0.5 * common::LONE_BOX_M)
+}
+
+/// The final position and velocity of a disc started on the unit circle about the centre at
+/// circular speed (k = 1, so one orbit takes 2π s), after `t_s` with `steps` steps.
+fn orbit_end(forces: &ForceSet, integrator: Integrator, steps: u32, t_s: f64) -> (DVec2, DVec2) {
+    let w = common::lone_disc_after(
+        forces.clone(),
+        integrator,
+        t_s / f64::from(steps),
+        t_s,
+        centre() + DVec2::X,
+        DVec2::Y,
+        BODY,
+    );
+    (w.discs.pos_m[0] - centre(), w.discs.vel_m_s[0])
+}
+
+fn pull() -> CentralPull {
+    CentralPull {
+        centre_m: centre(),
+        strength_m3_s2: 1.0,
+        softening_m: 0.0,
+    }
+}
+
+/// The state error max(|Δx|, |Δv|) of `integrator` at each step count against `reference`.
+fn errors(
+    forces: &ForceSet,
+    integrator: Integrator,
+    steps: &[u32],
+    t_s: f64,
+    reference: (DVec2, DVec2),
+) -> Vec<f64> {
+    steps
+        .iter()
+        .map(|&n| {
+            let (x, v) = orbit_end(forces, integrator, n, t_s);
+            (x - reference.0).length().max((v - reference.1).length())
+        })
+        .collect()
+}
+
+fn assert_rates(name: &str, errors: &[f64], steps: &[u32], order: f64) {
+    for k in 1..errors.len() {
+        let rate = (errors[k - 1] / errors[k]).log2()
+            / (f64::from(steps[k]) / f64::from(steps[k - 1])).log2();
+        assert!(
+            rate >= order - ORDER_SLACK,
+            "{name}: errors {errors:?} at {steps:?} steps: rate {rate:.2} from {} to {} steps, \
+             expected ≥ {}",
+            steps[k - 1],
+            steps[k],
+            order - ORDER_SLACK
+        );
+    }
+}
+
+#[test]
+fn blanes_moan_methods_converge_at_orders_four_and_six_on_a_circular_orbit() {
+    let forces = ForceSet {
+        central: Some(pull()),
+        ..ForceSet::default()
+    };
+    let t_s = 2.0 * std::f64::consts::PI;
+    let exact = (DVec2::X, DVec2::Y); // one full orbit
+    for (integrator, order, steps) in [
+        (Integrator::BlanesMoan4, 4.0, [16, 32, 64]),
+        (Integrator::BlanesMoan6, 6.0, [8, 16, 32]),
+    ] {
+        let e = errors(&forces, integrator, &steps, t_s, exact);
+        assert_rates(integrator.name(), &e, &steps, order);
+    }
+}
+
+#[test]
+fn with_drag_the_compositions_keep_orders_four_and_six() {
+    // Drag plus the pull: a decaying spiral. The reference is dopri5 at a tolerance far
+    // below every error measured here.
+    let forces = ForceSet {
+        central: Some(pull()),
+        drag: Some(StokesDrag {
+            viscosity_pa_s: 0.05 / (6.0 * std::f64::consts::PI * BODY.radius_m),
+        }),
+        ..ForceSet::default()
+    };
+    let t_s = 3.0;
+    let reference = orbit_end(&forces, Integrator::Dopri5 { tolerance: 1e-14 }, 3000, t_s);
+    for (integrator, order, steps) in [
+        (Integrator::Yoshida4, 4.0, [32, 64, 128]),
+        (Integrator::BlanesMoan4, 4.0, [16, 32, 64]),
+        (Integrator::BlanesMoan6, 6.0, [16, 32, 64]),
+    ] {
+        let e = errors(&forces, integrator, &steps, t_s, reference);
+        assert!(
+            e.iter().all(|&x| x > 1e-11),
+            "{}: errors {e:?} reach the reference's own accuracy: the test proves nothing",
+            integrator.name()
+        );
+        assert_rates(
+            &format!("{} with drag", integrator.name()),
+            &e,
+            &steps,
+            order,
+        );
+    }
+}
+
+/// The force evaluations per orbit at which the lab's methods are compared.
+const EVALUATIONS: f64 = 3072.0;
+/// How many times smaller `blanes-moan4`'s Kepler state error must be than `yoshida4`'s at
+/// [`EVALUATIONS`], interpolated log–log between the lab's samples: the issue's goal. Measured
+/// 102×, with 7 evaluations a step (the first kick's force is evaluated again each step; 6
+/// if it were carried over).
+const BLANES_MOAN4_GAIN: f64 = 100.0;
+
+/// The lab's Kepler state error of `integrator` at `evaluations` force evaluations,
+/// interpolated log–log between the two samples around it.
+fn kepler_error_at(integrator: Integrator, evaluations: f64) -> f64 {
+    let c = lab::convergence(Problem::Kepler, integrator);
+    let s = &c.samples;
+    let k = s
+        .windows(2)
+        .position(|w| {
+            (w[0].force_evaluations as f64) <= evaluations
+                && evaluations <= w[1].force_evaluations as f64
+        })
+        .unwrap_or_else(|| panic!("{integrator}: no samples around {evaluations} evaluations"));
+    let (a, b) = (&s[k], &s[k + 1]);
+    let (la, lb) = (
+        (a.force_evaluations as f64).ln(),
+        (b.force_evaluations as f64).ln(),
+    );
+    let f = (evaluations.ln() - la) / (lb - la);
+    (a.state_error().ln() * (1.0 - f) + b.state_error().ln() * f).exp()
+}
+
+#[test]
+fn blanes_moan4_beats_forest_ruth_at_equal_force_evaluations() {
+    let forest_ruth = kepler_error_at(Integrator::Yoshida4, EVALUATIONS);
+    let blanes_moan = kepler_error_at(Integrator::BlanesMoan4, EVALUATIONS);
+    let gain = forest_ruth / blanes_moan;
+    println!(
+        "Kepler at {EVALUATIONS} evaluations: yoshida4 {forest_ruth:.2e}, blanes-moan4 \
+         {blanes_moan:.2e}, {gain:.0}× smaller; blanes-moan6 {:.2e}",
+        kepler_error_at(Integrator::BlanesMoan6, EVALUATIONS)
+    );
+    assert!(
+        gain >= BLANES_MOAN4_GAIN,
+        "blanes-moan4's state error {blanes_moan:.2e} is only {gain:.1}× below yoshida4's \
+         {forest_ruth:.2e} at {EVALUATIONS} evaluations (goal ≥ {BLANES_MOAN4_GAIN}×)"
+    );
+}
