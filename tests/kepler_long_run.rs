@@ -4,7 +4,9 @@
 //! (peaking at each pericentre) without growing: its largest value within orbit 100 must be
 //! within 10% of its largest value within orbit 10. RK4 is not symplectic, but its
 //! dissipation is tiny: the relative energy error must stay below 1e-6 over all 100 orbits.
-//! Explicit Euler's energy grows without bound, and the lab must flag it.
+//! Explicit Euler's energy grows without bound, and the lab must flag it. Over 10,000 orbits
+//! the growth study fits an exponent of about 0 to a bounded method (Verlet) and about 1 to
+//! a linearly growing one (dopri5).
 
 use discs::integrators::Integrator;
 use discs::lab::{self, bounce};
@@ -74,5 +76,41 @@ fn explicit_euler_is_flagged() {
     assert!(
         last > 10.0 * at_10,
         "explicit Euler should grow by far more than 10%: {at_10:.3e} → {last:.3e}"
+    );
+}
+
+/// The growth study's fitted exponent of a bounded method, at most (about 0).
+const BOUNDED_EXPONENT: f64 = 0.1;
+/// The band for a method whose energy error grows linearly (exponent about 1).
+const LINEAR_EXPONENT: std::ops::RangeInclusive<f64> = 0.9..=1.1;
+
+#[test]
+fn the_growth_study_tells_bounded_from_linear_over_ten_thousand_orbits() {
+    // Verlet's error is bounded (exponent 0); dopri5's, a fixed tolerance per sub-step
+    // without symplecticity, grows linearly (exponent 1) from orbit 1 to orbit 10,000.
+    let verlet = lab::long_run(Integrator::Verlet);
+    let dopri5 = lab::long_run(Integrator::Dopri5 {
+        tolerance: discs::integrators::DEFAULT_TOLERANCE,
+    });
+    for r in [&verlet, &dopri5] {
+        assert_eq!(
+            r.growth.len(),
+            lab::GROWTH_ORBITS.len(),
+            "{}: the run ended early: {:?}",
+            r.integrator,
+            r.growth
+        );
+    }
+    let p = verlet.growth_exponent.expect("fitted");
+    assert!(
+        p.abs() <= BOUNDED_EXPONENT,
+        "verlet: growth exponent {p:.3} (|p| ≤ {BOUNDED_EXPONENT}); {:?}",
+        verlet.growth
+    );
+    let p = dopri5.growth_exponent.expect("fitted");
+    assert!(
+        LINEAR_EXPONENT.contains(&p),
+        "dopri5: growth exponent {p:.3}, expected in {LINEAR_EXPONENT:?}; {:?}",
+        dopri5.growth
     );
 }

@@ -29,6 +29,7 @@ pub fn accuracy(out: &Path, integrators: &[Integrator]) -> Result<(), Failure> {
         ("accuracy", output::convergence_table(&report)),
         ("stability", output::stability_table(&report)),
         ("long_runs", output::long_run_table(&report)),
+        ("energy_growth_table", output::growth_table(&report)),
     ];
     for (_, table) in &tables {
         say!("{table}");
@@ -42,12 +43,13 @@ pub fn accuracy(out: &Path, integrators: &[Integrator]) -> Result<(), Failure> {
         write(&format!("{name}.csv"), output::table_csv(table))?;
     }
     write("accuracy_table.csv", output::table_csv(&tables[0].1))?;
+    write("energy_growth.csv", output::growth_csv(&report))?;
     output::plot(&report, &out.join("accuracy.png"))?;
     rrd.record(record::blueprint(Playback::AtEnd), |rec| {
         output::record(&report, &rec)
     })?;
     say!(
-        "wrote accuracy.csv, accuracy_table.csv, stability.csv, long_runs.csv, accuracy.png and accuracy.rrd to {} in {:.1} s",
+        "wrote accuracy.csv, accuracy_table.csv, stability.csv, long_runs.csv, energy_growth.csv, energy_growth_table.csv, accuracy.png and accuracy.rrd to {} in {:.1} s",
         out.display(),
         started.elapsed().as_secs_f64()
     );

@@ -24,6 +24,9 @@ use sweep::Sample;
 pub const LONG_STEPS_PER_ORBIT: u64 = 1000;
 /// See [`LONG_STEPS_PER_ORBIT`].
 pub const LONG_ORBITS: u64 = 100;
+/// The orbits of the growth study: the largest |ΔE/E| within each, on one Kepler run of
+/// the last of them at [`LONG_STEPS_PER_ORBIT`] (adaptive methods: their own sub-steps).
+pub const GROWTH_ORBITS: [u64; 5] = [1, 10, 100, 1_000, 10_000];
 /// The bounce check: dt, bounces for e = 1, and the restitutions for the e² check.
 pub const BOUNCE_DT_S: f64 = 1e-3;
 /// See [`BOUNCE_DT_S`].
@@ -65,6 +68,12 @@ pub struct LongRun {
     pub integrator: Integrator,
     /// Largest relative energy error within each of the 100 Kepler orbits.
     pub kepler_energy: Vec<f64>,
+    /// The largest relative energy error within each orbit of [`GROWTH_ORBITS`] (fewer when
+    /// the run blew up), from the same run.
+    pub growth: Vec<(u64, f64)>,
+    /// The fitted exponent p of |ΔE/E| ∝ orbits^p over [`GROWTH_ORBITS`]: about 0 when
+    /// bounded, 1 when linear, ½ for Brouwer's random walk of round-off.
+    pub growth_exponent: Option<f64>,
     /// Whether it grows by more than 10% from orbit 10 to 100 (explicit Euler is flagged so).
     pub energy_grows: bool,
     /// Worst |h_k/h_0 − 1| over the elastic bounces with exact walls.
@@ -105,8 +114,13 @@ pub fn convergence(problem: Problem, integrator: Integrator) -> Convergence {
 /// One integrator's long Kepler run and bounce checks.
 #[must_use]
 pub fn long_run(integrator: Integrator) -> LongRun {
-    let kepler_energy =
-        bounce::kepler_energy_by_orbit(integrator, LONG_STEPS_PER_ORBIT, LONG_ORBITS);
+    let last = GROWTH_ORBITS[GROWTH_ORBITS.len() - 1];
+    let by_orbit = bounce::kepler_energy_by_orbit(integrator, LONG_STEPS_PER_ORBIT, last);
+    let kepler_energy = by_orbit[..by_orbit.len().min(LONG_ORBITS as usize)].to_vec();
+    let growth: Vec<(u64, f64)> = GROWTH_ORBITS
+        .iter()
+        .filter_map(|&n| by_orbit.get(n as usize - 1).map(|&e| (n, e)))
+        .collect();
     let elastic = bounce::bounce_heights(
         integrator,
         1.0,
@@ -123,6 +137,8 @@ pub fn long_run(integrator: Integrator) -> LongRun {
     );
     LongRun {
         integrator,
+        growth_exponent: growth_exponent(&growth),
+        growth,
         energy_grows: bounce::energy_grows(&kepler_energy),
         kepler_energy,
         elastic_height_error: bounce::worst_height_error(&elastic),
@@ -138,6 +154,28 @@ pub fn long_run(integrator: Integrator) -> LongRun {
             .collect(),
         lecture_energy_change: lecture.last().map_or(f64::NAN, |h| h / lecture[0] - 1.0),
     }
+}
+
+/// The least-squares slope of log |ΔE/E| against log orbits, over the finite, non-zero
+/// points; `None` with fewer than 3.
+#[must_use]
+pub fn growth_exponent(growth: &[(u64, f64)]) -> Option<f64> {
+    let points: Vec<(f64, f64)> = growth
+        .iter()
+        .filter(|(_, e)| *e > 0.0 && e.is_finite())
+        .map(|&(n, e)| ((n as f64).ln(), e.ln()))
+        .collect();
+    if points.len() < 3 {
+        return None;
+    }
+    let k = points.len() as f64;
+    let (mx, my) = points
+        .iter()
+        .fold((0.0, 0.0), |(a, b), (x, y)| (a + x / k, b + y / k));
+    let (sxy, sxx) = points.iter().fold((0.0, 0.0), |(a, b), (x, y)| {
+        (a + (x - mx) * (y - my), b + (x - mx) * (x - mx))
+    });
+    Some(sxy / sxx)
 }
 
 /// Run the whole lab for `integrators`.

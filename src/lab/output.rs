@@ -53,19 +53,20 @@ fn opt(v: Option<f64>) -> String {
 #[must_use]
 pub fn convergence_table(report: &Report) -> String {
     let mut t = String::from(
-        "| problem | integrator | theory order | fitted order | state error at finest dt | energy error at finest dt | force evaluations per step | ns per disc-step |\n|---|---|---|---|---|---|---|---|\n",
+        "| problem | integrator | theory order | fitted order | state error at finest dt | energy error at finest dt: at the end | largest over the run | force evaluations per step | ns per disc-step |\n|---|---|---|---|---|---|---|---|---|\n",
     );
     for c in &report.convergence {
         let finest = c.samples.last().expect("a sweep has samples");
         let _ = writeln!(
             t,
-            "| {} | {} | {} | {} | {:.2e} | {:.2e} | {:.1} | {:.0} |",
+            "| {} | {} | {} | {} | {:.2e} | {:.2e} | {:.2e} | {:.1} | {:.0} |",
             c.problem.name(),
             c.integrator,
             theory_order(c.problem, c.integrator),
             opt(c.order),
             finest.state_error(),
             finest.energy_error,
+            finest.max_energy_error,
             finest.force_evaluations as f64 / finest.steps as f64,
             finest.ns_per_disc_step
         );
@@ -91,6 +92,52 @@ pub fn stability_table(report: &Report) -> String {
         );
     }
     t
+}
+
+/// The growth study: the largest |ΔE/E| within orbit 1, 10, …, 10,000 of the Kepler ellipse,
+/// and the fitted growth exponent.
+#[must_use]
+pub fn growth_table(report: &Report) -> String {
+    let orbits: Vec<String> = super::GROWTH_ORBITS
+        .iter()
+        .map(|n| format!("orbit {n}"))
+        .collect();
+    let mut t = format!(
+        "| integrator | max \\|ΔE/E\\| within {} | growth exponent |\n|---|{}---|\n",
+        orbits.join(" | "),
+        "---|".repeat(orbits.len())
+    );
+    for r in &report.long_runs {
+        let cells: Vec<String> = super::GROWTH_ORBITS
+            .iter()
+            .map(|&n| {
+                r.growth
+                    .iter()
+                    .find(|(m, _)| *m == n)
+                    .map_or("blew up".to_owned(), |(_, e)| format!("{e:.2e}"))
+            })
+            .collect();
+        let _ = writeln!(
+            t,
+            "| {} | {} | {} |",
+            r.integrator,
+            cells.join(" | "),
+            opt(r.growth_exponent)
+        );
+    }
+    t
+}
+
+/// The growth study as CSV: `integrator,orbits,energy_error`.
+#[must_use]
+pub fn growth_csv(report: &Report) -> String {
+    let mut csv = String::from("integrator,orbits,energy_error\n");
+    for r in &report.long_runs {
+        for (n, e) in &r.growth {
+            let _ = writeln!(csv, "{},{n},{e:e}", r.integrator);
+        }
+    }
+    csv
 }
 
 /// The long-run table: Kepler energy over 100 orbits and the bounce checks.
@@ -136,7 +183,7 @@ pub fn long_run_table(report: &Report) -> String {
 #[must_use]
 pub fn samples_csv(report: &Report) -> String {
     let mut csv = String::from(
-        "problem,integrator,steps,dt_s,tolerance,position_error,velocity_error,energy_error,angular_momentum_error,force_evaluations,ns_per_disc_step\n",
+        "problem,integrator,steps,dt_s,tolerance,position_error,velocity_error,energy_error,max_energy_error,angular_momentum_error,force_evaluations,ns_per_disc_step\n",
     );
     for s in report.convergence.iter().flat_map(|c| &c.samples) {
         let l = s
@@ -145,7 +192,7 @@ pub fn samples_csv(report: &Report) -> String {
         let tol = s.tolerance.map_or(String::new(), |t| format!("{t:e}"));
         let _ = writeln!(
             csv,
-            "{},{},{},{:e},{tol},{:e},{:e},{:e},{l},{},{:.1}",
+            "{},{},{},{:e},{tol},{:e},{:e},{:e},{:e},{l},{},{:.1}",
             s.problem.name(),
             s.integrator,
             s.steps,
@@ -153,6 +200,7 @@ pub fn samples_csv(report: &Report) -> String {
             s.position_error,
             s.velocity_error,
             s.energy_error,
+            s.max_energy_error,
             s.force_evaluations,
             s.ns_per_disc_step
         );

@@ -34,6 +34,10 @@ pub struct Sample {
     pub velocity_error: f64,
     /// |E − E0|/|E0| of E_kin + E_pot + E_diss at the end time.
     pub energy_error: f64,
+    /// The largest |E − E0|/|E0| over every step of the run. A symplectic method's energy
+    /// error returns near zero at each pericentre, so the end value can flatter it by orders
+    /// of magnitude; this one cannot.
+    pub max_energy_error: f64,
     /// |L − L0|/|L0| at the end time, for the Kepler problem.
     pub angular_momentum_error: Option<f64>,
     /// Force evaluations over the run.
@@ -82,6 +86,7 @@ pub fn measure(problem: Problem, integrator: Integrator, steps: u64) -> Sample {
             position_error: f64::INFINITY,
             velocity_error: f64::INFINITY,
             energy_error: f64::INFINITY,
+            max_energy_error: f64::INFINITY,
             angular_momentum_error: None,
             force_evaluations: world.force_evaluations,
             ns_per_disc_step,
@@ -93,6 +98,7 @@ pub fn measure(problem: Problem, integrator: Integrator, steps: u64) -> Sample {
     let velocity_error = (world.discs.vel_m_s[0] - exact_vel).length() / problem.speed_scale_m_s();
     let e0 = summary.initial_energy.total_j();
     let energy_error = (summary.final_energy.total_j() - e0).abs() / e0.abs();
+    let max_energy_error = largest_energy_error(problem, integrator, dt_s, steps);
     let angular_momentum_error = (problem == Problem::Kepler).then(|| {
         let l0 = kepler_angular_momentum();
         (angular_momentum(&world) - l0).abs() / l0.abs()
@@ -106,10 +112,23 @@ pub fn measure(problem: Problem, integrator: Integrator, steps: u64) -> Sample {
         position_error,
         velocity_error,
         energy_error,
+        max_energy_error,
         angular_momentum_error,
         force_evaluations: world.force_evaluations,
         ns_per_disc_step,
     }
+}
+
+/// The largest |E − E0|/|E0| over every step of a run, in an untimed run of its own (a frame
+/// at every step would slow the timed one).
+fn largest_energy_error(problem: Problem, integrator: Integrator, dt_s: f64, steps: u64) -> f64 {
+    let mut world = problem.world(integrator, dt_s);
+    let schedule = Schedule {
+        steps,
+        log_every: 1,
+    };
+    simulate(problem.name(), &mut world, schedule, &mut ())
+        .map_or(f64::INFINITY, |s| s.max_abs_drift)
 }
 
 fn tolerance(integrator: Integrator) -> Option<f64> {
