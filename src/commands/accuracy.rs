@@ -45,11 +45,12 @@ pub fn accuracy(out: &Path, integrators: &[Integrator]) -> Result<(), Failure> {
     write("accuracy_table.csv", output::table_csv(&tables[0].1))?;
     write("energy_growth.csv", output::growth_csv(&report))?;
     output::plot(&report, &out.join("accuracy.png"))?;
+    output::plot_growth(&report, &out.join("energy_growth.png"))?;
     rrd.record(record::blueprint(Playback::AtEnd), |rec| {
         output::record(&report, &rec)
     })?;
     say!(
-        "wrote accuracy.csv, accuracy_table.csv, stability.csv, long_runs.csv, energy_growth.csv, energy_growth_table.csv, accuracy.png and accuracy.rrd to {} in {:.1} s",
+        "wrote accuracy.csv, accuracy_table.csv, stability.csv, long_runs.csv, energy_growth.csv, energy_growth_table.csv, accuracy.png, energy_growth.png and accuracy.rrd to {} in {:.1} s",
         out.display(),
         started.elapsed().as_secs_f64()
     );

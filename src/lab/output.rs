@@ -341,6 +341,74 @@ where
     Ok(())
 }
 
+/// Draw the growth study: the largest |ΔE/E| within each orbit of
+/// [`super::GROWTH_ORBITS`] against the orbit, one curve per integrator labelled with its
+/// fitted exponent, log-log.
+///
+/// # Errors
+/// When the PNG cannot be written.
+pub fn plot_growth(report: &Report, path: &Path) -> anyhow::Result<()> {
+    static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
+    let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
+    let root = BitMapBackend::new(path, (1000, 700)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let last = super::GROWTH_ORBITS[super::GROWTH_ORBITS.len() - 1] as f64;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(
+            "Kepler energy error over 10,000 orbits (e = 0.6, 1000 steps per orbit)",
+            ("sans-serif", 24),
+        )
+        .margin(16)
+        .x_label_area_size(50)
+        .y_label_area_size(80)
+        .build_cartesian_2d(
+            (0.7f64..last * 1.5).log_scale(),
+            (1e-24f64..1e3).log_scale(),
+        )
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    chart
+        .configure_mesh()
+        .x_desc("orbit")
+        .y_desc("largest |ΔE/E| within the orbit")
+        .x_label_formatter(&|x| format!("{x:.0e}"))
+        .y_label_formatter(&|y| format!("{y:.0e}"))
+        .label_style(("sans-serif", 16))
+        .draw()
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    for (k, r) in report.long_runs.iter().enumerate() {
+        let color = PALETTE[k % PALETTE.len()];
+        let pts: Vec<(f64, f64)> = r
+            .growth
+            .iter()
+            .filter(|(_, e)| e.is_finite())
+            .map(|&(n, e)| (n as f64, e.clamp(1e-16, 1e3)))
+            .collect();
+        let label = format!("{} (p = {})", r.integrator, opt(r.growth_exponent));
+        chart
+            .draw_series(LineSeries::new(pts.clone(), color.stroke_width(2)))
+            .map_err(|e| anyhow::anyhow!("{e}"))?
+            .label(label)
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(3))
+            });
+        chart
+            .draw_series(pts.into_iter().map(|p| Circle::new(p, 4, color.filled())))
+            .map_err(|e| anyhow::anyhow!("{e}"))?;
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 15))
+        // Below the curves: the errors end above 1e-16, and the axis goes on to 1e-24.
+        .position(SeriesLabelPosition::LowerRight)
+        .draw()
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    root.present()
+        .with_context(|| format!("cannot write {}", path.display()))?;
+    Ok(())
+}
+
 /// Log the same curves to a recording: per problem and integrator, log₁₀ of the state and
 /// energy errors on a `force_evaluations` timeline, and the work-precision curve as a 2D line strip
 /// (x = log₁₀ force evaluations, y = log₁₀ error; the 2D view is y-down, so lower error is
