@@ -520,33 +520,14 @@ impl Collisions {
             let (a, b) = (self.state_at(i, t, cx, d)?, self.state_at(j, t, cx, d)?);
             Some((b.pos_m - a.pos_m).length() - reach)
         };
-        let mut lo = t0;
-        let mut apart = gap_at(t0)? > 0.0;
-        if !apart {
+        if gap_at(t0)? <= 0.0 {
             // Overlapping at t0 and parting (the touching-and-closing case is an event at t0
             // already): on a curved path the pair can turn back while still overlapping.
             return self.turning_time(i, j, t0, t1, cx, d);
         }
-        let mut hi = None;
-        for k in 1..=GAP_SAMPLES {
-            let t = t0 + (t1 - t0) * f64::from(k) / f64::from(GAP_SAMPLES);
-            if gap_at(t)? > 0.0 {
-                (lo, apart) = (t, true);
-            } else if apart {
-                hi = Some(t);
-                break;
-            }
-        }
-        let mut hi = hi?;
-        for _ in 0..BISECTIONS {
-            let mid = 0.5 * (lo + hi);
-            if gap_at(mid)? > 0.0 {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
-        Some(lo)
+        // The last moment apart before the first touch.
+        let touching = |t: f64| Some(Some(gap_at(t)? <= 0.0));
+        bracket_first(t0, t1, touching).map(|(apart, _)| apart)
     }
 
     /// For a pair overlapping and parting at `t0` on curved relative motion: the first time
@@ -574,29 +555,7 @@ impl Collisions {
             }
             Some(Some(sep.dot(b.vel_m_s - a.vel_m_s) < 0.0))
         };
-        let mut lo = t0;
-        let mut hi = None;
-        for k in 1..=GAP_SAMPLES {
-            let t = t0 + (t1 - t0) * f64::from(k) / f64::from(GAP_SAMPLES);
-            match closing_at(t)? {
-                None => return None,
-                Some(true) => {
-                    hi = Some(t);
-                    break;
-                }
-                Some(false) => lo = t,
-            }
-        }
-        let mut hi = hi?;
-        for _ in 0..BISECTIONS {
-            let mid = 0.5 * (lo + hi);
-            if closing_at(mid)? == Some(true) {
-                hi = mid;
-            } else {
-                lo = mid;
-            }
-        }
-        Some(hi)
+        bracket_first(t0, t1, closing_at).map(|(_, closing)| closing)
     }
 
     /// Resolve one queued contact: both discs to its moment, the impulse, and their segments
@@ -832,6 +791,40 @@ impl Collisions {
             nb.anchor_m.clear();
         }
     }
+}
+
+/// The first moment in (t0, t1] at which `hit` holds, as a bracket (before, at) narrowed by
+/// [`BISECTIONS`] bisections: `hit` is sampled at [`GAP_SAMPLES`] times first. `hit` answers
+/// `Some(Some(true))` at a hit, `Some(Some(false))` before one, `Some(None)` to give up (the
+/// pair came apart), and `None` for a non-finite state. `None` when no sample hits.
+fn bracket_first(
+    t0: f64,
+    t1: f64,
+    hit: impl Fn(f64) -> Option<Option<bool>>,
+) -> Option<(f64, f64)> {
+    let mut lo = t0;
+    let mut hi = None;
+    for k in 1..=GAP_SAMPLES {
+        let t = t0 + (t1 - t0) * f64::from(k) / f64::from(GAP_SAMPLES);
+        match hit(t)? {
+            None => return None,
+            Some(true) => {
+                hi = Some(t);
+                break;
+            }
+            Some(false) => lo = t,
+        }
+    }
+    let mut hi = hi?;
+    for _ in 0..BISECTIONS {
+        let mid = 0.5 * (lo + hi);
+        if hit(mid)? == Some(true) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    Some((lo, hi))
 }
 
 /// Disc `k`'s state at the start of the step.

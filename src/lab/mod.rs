@@ -165,17 +165,7 @@ pub fn growth_exponent(growth: &[(u64, f64)]) -> Option<f64> {
         .filter(|(_, e)| *e > 0.0 && e.is_finite())
         .map(|&(n, e)| ((n as f64).ln(), e.ln()))
         .collect();
-    if points.len() < 3 {
-        return None;
-    }
-    let k = points.len() as f64;
-    let (mx, my) = points
-        .iter()
-        .fold((0.0, 0.0), |(a, b), (x, y)| (a + x / k, b + y / k));
-    let (sxy, sxx) = points.iter().fold((0.0, 0.0), |(a, b), (x, y)| {
-        (a + (x - mx) * (y - my), b + (x - mx) * (x - mx))
-    });
-    Some(sxy / sxx)
+    sweep::slope(&points)
 }
 
 /// Run the whole lab for `integrators`.

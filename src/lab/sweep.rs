@@ -189,6 +189,12 @@ pub fn fitted_order(samples: &[Sample]) -> Option<f64> {
             points.push((s.dt_s.ln(), error.ln()));
         }
     }
+    slope(&points)
+}
+
+/// The least-squares slope of y against x over `points`; `None` with fewer than three.
+#[must_use]
+pub fn slope(points: &[(f64, f64)]) -> Option<f64> {
     if points.len() < 3 {
         return None;
     }
