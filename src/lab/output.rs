@@ -240,30 +240,56 @@ const PALETTE: [RGBColor; 10] = [
 ];
 
 /// Draw the work-precision plot: state error against force evaluations, one panel per
-/// problem, one curve per integrator (over dt, or over tolerance for dopri5), log-log.
+/// problem, one curve per integrator (over dt, or over tolerance for dopri5), log-log; and a
+/// last panel with the largest Kepler energy error over each run against the same cost.
 ///
 /// # Errors
 /// When the PNG cannot be written.
 pub fn plot(report: &Report, path: &Path) -> anyhow::Result<()> {
     static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
     let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
-    let root = BitMapBackend::new(path, (1800, 640)).into_drawing_area();
+    let root = BitMapBackend::new(path, (2400, 640)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| anyhow::anyhow!("{e}"))?;
-    let panels = root.split_evenly((1, Problem::ALL.len()));
+    let panels = root.split_evenly((1, Problem::ALL.len() + 1));
     for (panel, problem) in panels.iter().zip(Problem::ALL) {
-        plot_problem(report, problem, panel)?;
+        plot_problem(report, problem, panel, Metric::State)?;
     }
+    plot_problem(
+        report,
+        Problem::Kepler,
+        &panels[Problem::ALL.len()],
+        Metric::MaxEnergy,
+    )?;
     root.present()
         .with_context(|| format!("cannot write {}", path.display()))?;
     Ok(())
 }
 
-/// One problem's work-precision panel: error against force evaluations, one curve and marker
-/// shape per integrator, log-log.
+/// What a work-precision panel plots against force evaluations.
+#[derive(Clone, Copy)]
+enum Metric {
+    /// The relative error of (x, v) at the end time.
+    State,
+    /// The largest |ΔE/E| over the run.
+    MaxEnergy,
+}
+
+impl Metric {
+    fn of(self, s: &super::sweep::Sample) -> f64 {
+        match self {
+            Metric::State => s.state_error(),
+            Metric::MaxEnergy => s.max_energy_error,
+        }
+    }
+}
+
+/// One problem's work-precision panel: `metric` against force evaluations, one curve and
+/// marker shape per integrator, log-log.
 fn plot_problem<DB: DrawingBackend>(
     report: &Report,
     problem: Problem,
     panel: &DrawingArea<DB, plotters::coord::Shift>,
+    metric: Metric,
 ) -> anyhow::Result<()>
 where
     DB::ErrorType: 'static,
@@ -276,13 +302,8 @@ where
     let points = |c: &super::Convergence| -> Vec<(f64, f64)> {
         c.samples
             .iter()
-            .filter(|s| s.state_error().is_finite())
-            .map(|s| {
-                (
-                    s.force_evaluations.max(1) as f64,
-                    s.state_error().max(1e-16),
-                )
-            })
+            .filter(|s| metric.of(s).is_finite())
+            .map(|s| (s.force_evaluations.max(1) as f64, metric.of(s).max(1e-16)))
             .collect()
     };
     let all: Vec<(f64, f64)> = curves.iter().flat_map(|c| points(c)).collect();
@@ -290,7 +311,10 @@ where
     let y_max = all.iter().map(|p| p.1).fold(1e-15, f64::max).min(1e3) * 5.0;
     let mut chart = ChartBuilder::on(panel)
         .caption(
-            format!("{} (t = {:.3} s)", problem.name(), problem.end_time_s()),
+            match metric {
+                Metric::State => format!("{} (t = {:.3} s)", problem.name(), problem.end_time_s()),
+                Metric::MaxEnergy => format!("{}: largest energy error", problem.name()),
+            },
             ("sans-serif", 26),
         )
         .margin(16)
@@ -301,7 +325,10 @@ where
     chart
         .configure_mesh()
         .x_desc("force evaluations")
-        .y_desc("relative error of (x, v) at the end time")
+        .y_desc(match metric {
+            Metric::State => "relative error of (x, v) at the end time",
+            Metric::MaxEnergy => "largest |ΔE/E| over the run",
+        })
         .x_label_formatter(&|x| format!("{x:.0e}"))
         .y_label_formatter(&|y| format!("{y:.0e}"))
         .label_style(("sans-serif", 16))
