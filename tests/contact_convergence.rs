@@ -1,8 +1,11 @@
 //! Contacts under drag and the central pull do not spoil the integrator's order: with e = 0.5,
 //! the `collisions` pile's largest |energy drift| over the run (E_kin + E_pot + E_diss against
-//! E0; the final value can pass through zero) falls by at least 2^(p − 0.3) as dt halves, p = 2 for velocity Verlet, both with Stokes drag (`--viscosity 1`) and
-//! with the central pull (`--central-strength 50`). A contact stage that pushed discs, or
+//! E0; the final value can pass through zero) falls by at least 2^(p − 0.3) as dt halves,
+//! p = 2 for velocity Verlet, both with Stokes drag (`--viscosity 1`) and with the central
+//! pull (`--central-strength 50`). A contact stage that pushed discs, or
 //! located contacts to a fixed tolerance, would leave a floor that does not shrink with dt.
+//! On the accuracy lab's many-disc problem (e = 1), explicit Euler's drift is first order and
+//! Verlet's stays at round-off.
 
 mod common;
 
@@ -79,4 +82,34 @@ fn the_inelastic_pile_under_the_central_pull_alone_converges_at_verlets_order() 
         p.central_strength_m3_s2 = 50.0;
         p.gravity_m_s2 = 0.0;
     });
+}
+
+/// Verlet's |drift| on the lab's many-disc problem: exact under gravity, so round-off.
+const MANY_DISCS_ROUND_OFF: f64 = 1e-12;
+
+#[test]
+fn the_labs_many_disc_problem_shows_the_integrators_own_order() {
+    // `discs accuracy`'s collisions problem (e = 1, gravity): with the contacts exact, the
+    // drift is the integrator's. Explicit Euler's halves with dt (first order); Verlet's,
+    // exact under constant gravity, stays at round-off at every dt.
+    use discs::integrators::Integrator;
+    use discs::lab;
+    let euler: Vec<_> = [2e-3, 1e-3]
+        .iter()
+        .map(|&dt| lab::many_discs(Integrator::Euler, dt))
+        .collect();
+    let rate = (euler[0].final_drift / euler[1].final_drift).abs().log2();
+    assert!(
+        (rate - 1.0).abs() <= ORDER_SLACK && euler.iter().all(|m| m.contacts_per_step > 1.0),
+        "euler on the many-disc problem: {euler:?}, rate {rate:.2}, expected 1 ± {ORDER_SLACK}"
+    );
+    for dt_s in lab::MANY_DISCS_DTS_S {
+        let m = lab::many_discs(Integrator::Verlet, dt_s);
+        assert!(
+            m.final_drift.abs() <= MANY_DISCS_ROUND_OFF,
+            "verlet at dt {dt_s} s: drift {:e} (goal {MANY_DISCS_ROUND_OFF:e}) with {:.1} contacts per step",
+            m.final_drift,
+            m.contacts_per_step
+        );
+    }
 }

@@ -30,6 +30,7 @@ pub fn accuracy(out: &Path, integrators: &[Integrator]) -> Result<(), Failure> {
         ("stability", output::stability_table(&report)),
         ("long_runs", output::long_run_table(&report)),
         ("energy_growth_table", output::growth_table(&report)),
+        ("collisions", output::many_discs_table(&report)),
     ];
     for (_, table) in &tables {
         say!("{table}");
@@ -50,7 +51,7 @@ pub fn accuracy(out: &Path, integrators: &[Integrator]) -> Result<(), Failure> {
         output::record(&report, &rec)
     })?;
     say!(
-        "wrote accuracy.csv, accuracy_table.csv, stability.csv, long_runs.csv, energy_growth.csv, energy_growth_table.csv, accuracy.png, energy_growth.png and accuracy.rrd to {} in {:.1} s",
+        "wrote accuracy.csv, accuracy_table.csv, stability.csv, long_runs.csv, energy_growth.csv, energy_growth_table.csv, collisions.csv, accuracy.png, energy_growth.png and accuracy.rrd to {} in {:.1} s",
         out.display(),
         started.elapsed().as_secs_f64()
     );

@@ -88,6 +88,53 @@ pub struct LongRun {
     pub lecture_energy_change: f64,
 }
 
+/// The many-disc problem: the `collisions` scene (N = 200, e = 1, gravity) for
+/// [`MANY_DISCS_DURATION_S`] at each of [`MANY_DISCS_DTS_S`].
+pub const MANY_DISCS_DTS_S: [f64; 4] = [4e-3, 2e-3, 1e-3, 5e-4];
+/// See [`MANY_DISCS_DTS_S`].
+pub const MANY_DISCS_DURATION_S: f64 = 2.0;
+
+/// One integrator at one dt on the many-disc problem.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ManyDiscs {
+    /// The integrator.
+    pub integrator: Integrator,
+    /// The time step in seconds.
+    pub dt_s: f64,
+    /// The final relative drift of E_kin + E_pot + E_diss.
+    pub final_drift: f64,
+    /// Contacts resolved per step, on average.
+    pub contacts_per_step: f64,
+    /// Disc-steps per second of wall-clock time (varies by ±30% between runs).
+    pub disc_steps_per_s: f64,
+}
+
+/// The many-disc problem for `integrator` at `dt_s`.
+#[must_use]
+pub fn many_discs(integrator: Integrator, dt_s: f64) -> ManyDiscs {
+    let entry = crate::scenes::find("collisions").expect("the collisions scene");
+    let mut params = (entry.defaults)();
+    params.integrator = integrator;
+    params.dt_s = dt_s;
+    params.duration_s = MANY_DISCS_DURATION_S;
+    let mut scene = entry.build(params).expect("the collisions scene builds");
+    let started = std::time::Instant::now();
+    let summary = scene
+        .simulate(&mut ())
+        .ok()
+        .and_then(|s| s.first().cloned());
+    let wall_s = started.elapsed().as_secs_f64().max(1e-9);
+    let w = &scene.runs[0].world;
+    let contacts = w.collisions.as_ref().map_or(0, |c| c.total_contacts);
+    ManyDiscs {
+        integrator,
+        dt_s,
+        final_drift: summary.map_or(f64::INFINITY, |s| s.final_drift),
+        contacts_per_step: contacts as f64 / w.step.max(1) as f64,
+        disc_steps_per_s: w.discs.len() as f64 * w.step as f64 / wall_s,
+    }
+}
+
 /// Everything `discs accuracy` measures.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Report {
@@ -97,6 +144,8 @@ pub struct Report {
     pub stability: Vec<Stability>,
     /// Per integrator.
     pub long_runs: Vec<LongRun>,
+    /// Per integrator and dt.
+    pub many_discs: Vec<ManyDiscs>,
 }
 
 /// One integrator on one problem, over the problem's whole dt sweep.
@@ -185,5 +234,13 @@ pub fn run(integrators: &[Integrator]) -> Report {
             })
             .collect(),
         long_runs: integrators.iter().map(|&i| long_run(i)).collect(),
+        many_discs: integrators
+            .iter()
+            .flat_map(|&i| {
+                MANY_DISCS_DTS_S
+                    .iter()
+                    .map(move |&dt_s| many_discs(i, dt_s))
+            })
+            .collect(),
     }
 }

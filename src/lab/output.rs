@@ -128,6 +128,23 @@ pub fn growth_table(report: &Report) -> String {
     t
 }
 
+/// The many-disc problem: final drift, contacts per step and disc-steps/s per integrator and
+/// dt on the `collisions` scene.
+#[must_use]
+pub fn many_discs_table(report: &Report) -> String {
+    let mut t = String::from(
+        "| integrator | dt (s) | final drift | contacts per step | disc-steps/s |\n|---|---|---|---|---|\n",
+    );
+    for m in &report.many_discs {
+        let _ = writeln!(
+            t,
+            "| {} | {} | {:+.2e} | {:.2} | {:.2e} |",
+            m.integrator, m.dt_s, m.final_drift, m.contacts_per_step, m.disc_steps_per_s
+        );
+    }
+    t
+}
+
 /// The growth study as CSV: `integrator,orbits,energy_error`.
 #[must_use]
 pub fn growth_csv(report: &Report) -> String {
