@@ -6,7 +6,8 @@
 //!   conserve kinetic energy to round-off, since elastic wall bounces only flip signs.
 //! - With drag, E + E_diss is conserved to the integrator's accuracy: the drift shrinks at
 //!   least as fast as dt^order when dt is halved, however much energy the drag takes; a
-//!   method that solves gravity plus drag exactly (exp-leapfrog) must hold it to round-off.
+//!   method that solves gravity plus drag exactly (exp-leapfrog, and the compositions of it
+//!   that yoshida4 and the Blanes–Moan methods take) must hold it to round-off.
 
 mod common;
 
@@ -106,7 +107,7 @@ fn with_drag_energy_plus_dissipation_converges_at_the_integrators_order() {
             continue;
         }
         let order = common::observed_order(d1, d2);
-        let theory = f64::from(integrator.order_with_drag());
+        let theory = f64::from(integrator.order());
         assert!(
             order >= theory - ORDER_TOL,
             "{integrator} under drag: drift {d1:.3e} at dt = {dt_s} s, {d2:.3e} at dt/2; measured order {order:.3}, expected ≥ {theory} − {ORDER_TOL}"

@@ -1,8 +1,9 @@
 //! Stability limits. An explicit method on stiff Stokes drag, dv/dt = −v/τ, is stable only
 //! while dt/τ stays below its limit (Euler, midpoint, semi-implicit Euler, Verlet: 2; RK4:
-//! 2.785; Yoshida: 0.893); on an orbit of angular frequency ω only while ω·dt stays below its
-//! limit (semi-implicit Euler and Verlet: 2; Yoshida: 1.573; RK4: 2√2), and explicit Euler
-//! and midpoint are unstable at every dt. The accuracy lab measures each limit numerically
+//! 2.785; Yoshida and the Blanes–Moan methods, compositions of the exact drag flow, have none);
+//! on an orbit of angular frequency ω only while ω·dt stays below its limit (semi-implicit
+//! Euler and Verlet: 2; Yoshida: 1.573; RK4: 2√2; Blanes–Moan: 3.1635 and 3.1414), and
+//! explicit Euler and midpoint are unstable at every dt. The accuracy lab measures each limit numerically
 //! and it must match theory to 2%. The exponential leapfrog, which solves gravity plus drag
 //! exactly, must be stable and exact far past every explicit limit, and the CLI must warn
 //! before a run whose dt is past the limit.

@@ -3,8 +3,9 @@
 //!
 //!   v(t) = v_T + (v0 − v_T)·e^{−t/τ},  x(t) = x0 + v_T·t + (v0 − v_T)·τ·(1 − e^{−t/τ}).
 //!
-//! Every fixed-step integrator must converge to it at its theoretical order (Yoshida's, which
-//! drops under drag, at least at 2; exp-leapfrog, which solves it exactly, to round-off), RK4
+//! Every fixed-step integrator must converge to it at its theoretical order (exp-leapfrog, and
+//! the compositions of it that yoshida4 and the Blanes–Moan methods take, solve it exactly, to
+//! round-off), RK4
 //! must match it to 1e-9,
 //! and every integrator must settle on exactly v_T = m·g/(6πμR) (it is the fixed point of all
 //! five schemes when dt is inside the stability limit).
@@ -88,16 +89,9 @@ fn every_integrator_converges_to_the_closed_form_at_its_order() {
             continue;
         }
         let order = common::observed_order(e1, e2);
-        let theory = f64::from(integrator.order_with_drag());
-        // A method whose order drops under drag only promises a lower bound.
-        let exact_order = integrator.order_with_drag() == integrator.order();
-        let ok = if exact_order {
-            (order - theory).abs() < ORDER_TOL
-        } else {
-            order > theory - ORDER_TOL
-        };
+        let theory = f64::from(integrator.order());
         assert!(
-            ok,
+            (order - theory).abs() < ORDER_TOL,
             "{integrator}: measured order {order:.3} (errors {e1:.3e}, {e2:.3e}), theory {theory} ± {ORDER_TOL}"
         );
     }

@@ -229,7 +229,8 @@ impl Integrator {
         }
     }
 
-    /// Global order of accuracy for smooth forces.
+    /// Global order of accuracy for smooth forces, with drag too (the symplectic compositions
+    /// switch to compositions of exponential leapfrog, which keep their order).
     #[must_use]
     pub fn order(self) -> u32 {
         match self {
@@ -239,14 +240,6 @@ impl Integrator {
             Integrator::Dopri5 { .. } => 5,
             Integrator::BlanesMoan6 => 6,
         }
-    }
-
-    /// Global order when some force depends on the velocity (drag). Every method keeps
-    /// [`Integrator::order`]: the symplectic compositions switch to compositions of
-    /// exponential leapfrog, which hold their order with drag.
-    #[must_use]
-    pub fn order_with_drag(self) -> u32 {
-        self.order()
     }
 
     /// Whether the method solves gravity plus Stokes drag exactly at any dt

@@ -18,9 +18,6 @@ fn theory_order(problem: Problem, integrator: Integrator) -> String {
     }
     match problem {
         Problem::DragFall if integrator.is_exact_for_linear_drag() => "exact".to_owned(),
-        Problem::DragFall if integrator.order_with_drag() != integrator.order() => {
-            format!("≥ {}", integrator.order_with_drag())
-        }
         // Conjugate to Verlet by a half kick, whose O(h) shifts cancel over a closed orbit.
         Problem::Kepler if integrator == Integrator::SemiImplicitEuler => {
             "1 (2 at whole periods)".to_owned()
