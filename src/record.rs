@@ -169,7 +169,7 @@ impl Recorder {
     /// [`PHASE_TRAIL_POINTS`], and log the trail.
     fn log_phase(&mut self, run: &str, world: &World) -> anyhow::Result<()> {
         let d = &world.discs;
-        let Some(k) = d.id.iter().position(|&id| id == 0) else {
+        let Some(k) = d.slot_of(0) else {
             return Ok(());
         };
         let centre_m = 0.5 * glam::DVec2::new(world.walls.width_m, world.walls.height_m);
@@ -208,8 +208,7 @@ impl Observer for Recorder {
                 .with_radii(d.by_id(d.radius_m.iter().map(|&r| r as f32)))
                 .with_colors(colors.iter().copied()),
         )?;
-        if let Some(&color) = d.id.iter().position(|&id| id == 0).map(|k| &d.color_rgb[k]) {
-            let [r, g, b] = color;
+        if let Some([r, g, b]) = d.slot_of(0).map(|k| d.color_rgb[k]) {
             self.rec.log_static(
                 format!("phase/{run}"),
                 &rerun::LineStrips2D::update_fields()
@@ -383,11 +382,15 @@ pub fn parameters_markdown(scene: &Scene, results: Option<&[(f64, RunCost)]>) ->
         }
         md.push_str(&format!("| {} | {} |\n", s.flag, s.value));
     }
-    md.push_str(if results.is_some() {
-        "\n| run | integrator | dt | viscosity | discs | final drift | force evaluations | disc-steps/s |\n|---|---|---|---|---|---|---|---|\n"
-    } else {
-        "\n| run | integrator | dt | viscosity | discs |\n|---|---|---|---|---|\n"
-    });
+    let mut columns = vec!["run", "integrator", "dt", "viscosity", "discs"];
+    if results.is_some() {
+        columns.extend(["final drift", "force evaluations", "disc-steps/s"]);
+    }
+    md.push_str(&format!(
+        "\n| {} |\n|{}\n",
+        columns.join(" | "),
+        "---|".repeat(columns.len())
+    ));
     for (k, run) in scene.runs.iter().enumerate() {
         let w = &run.world;
         let integrator = match w.integrator {

@@ -51,6 +51,13 @@ impl Discs {
         gather(&mut self.id, order);
     }
 
+    /// The storage slot of the disc whose identity is `id` (storage order may change, see
+    /// [`Discs::permute`]).
+    #[must_use]
+    pub fn slot_of(&self, id: u32) -> Option<usize> {
+        self.id.iter().position(|&i| i == id)
+    }
+
     /// `values`, given in storage order, rearranged into identity order.
     #[must_use]
     pub fn by_id<T: Copy + Default>(&self, values: impl IntoIterator<Item = T>) -> Vec<T> {
