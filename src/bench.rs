@@ -222,6 +222,81 @@ pub fn measure(n: usize, layout: Layout) -> anyhow::Result<Row> {
     })
 }
 
+/// One size of the pile benchmark: `collisions` over its whole default run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PileRow {
+    /// Discs.
+    pub n: usize,
+    /// Steps taken (the whole default run).
+    pub steps: u64,
+    /// Disc-steps per second over the whole run, all threads.
+    pub disc_steps_per_s: f64,
+    /// Fractions of the step time: integration, broadphase, contact response.
+    pub split: [f64; 3],
+    /// Contacts resolved per step, averaged over the run.
+    pub contacts_per_step: f64,
+    /// Steps per neighbour-list build.
+    pub steps_per_build: f64,
+    /// The final relative drift of the run.
+    pub final_drift: f64,
+}
+
+/// Run `collisions` at `n` discs over its whole default run, timing every step: the cost of
+/// a pile as it forms and settles, not only of its first steps.
+///
+/// # Errors
+/// When the scene cannot be built or the run blows up.
+pub fn measure_pile(n: usize) -> anyhow::Result<PileRow> {
+    let entry = scenes::find("collisions").expect("collisions is in the table");
+    let mut p = (entry.defaults)();
+    p.n_discs = n;
+    p.log_every = Some(u64::MAX);
+    let mut scene = entry.build(p)?;
+    let started = Instant::now();
+    let summary = scene.simulate(&mut ())?.remove(0);
+    let wall = started.elapsed();
+    let world = &scene.runs[0].world;
+    let c = world.collisions.as_ref().expect("collisions collides");
+    let integrate = world.timings.integrate.as_secs_f64();
+    let (broadphase, response) = (c.broadphase.as_secs_f64(), c.response.as_secs_f64());
+    let total = (integrate + broadphase + response).max(f64::MIN_POSITIVE);
+    Ok(PileRow {
+        n,
+        steps: summary.steps,
+        disc_steps_per_s: n as f64 * summary.steps as f64 / wall.as_secs_f64(),
+        split: [integrate / total, broadphase / total, response / total],
+        contacts_per_step: c.total_contacts as f64 / summary.steps.max(1) as f64,
+        steps_per_build: summary.steps as f64 / c.neighbours.builds.max(1) as f64,
+        final_drift: summary.final_drift,
+    })
+}
+
+/// The pile benchmark's table, Markdown.
+#[must_use]
+pub fn pile_table(rows: &[PileRow]) -> String {
+    let mut t = format!(
+        "| N | steps | disc-steps/s ({} threads) | ns per disc-step | integrate / broadphase / contacts | contacts per step | steps per list build | final drift |\n|---|---|---|---|---|---|---|---|\n",
+        rayon::current_num_threads()
+    );
+    for r in rows {
+        let _ = writeln!(
+            t,
+            "| {} | {} | {:.2e} | {:.0} | {:.0}% / {:.0}% / {:.0}% | {:.0} | {:.1} | {:+.1e} |",
+            r.n,
+            r.steps,
+            r.disc_steps_per_s,
+            1e9 / r.disc_steps_per_s,
+            100.0 * r.split[0],
+            100.0 * r.split[1],
+            100.0 * r.split[2],
+            r.contacts_per_step,
+            r.steps_per_build,
+            r.final_drift
+        );
+    }
+    t
+}
+
 /// The cost of logging: `gas` at `n` discs for `steps` steps, logged every 10 steps to an
 /// `.rrd` in `folder`, against the same run unlogged. Returns (slowdown factor, bytes per disc
 /// per logged frame).

@@ -143,6 +143,8 @@ pub enum Action {
     Bench(Vec<usize>),
     /// Run the long-run memory benchmark.
     BenchLongRuns,
+    /// Run the collisions scene's whole default run at these sizes.
+    BenchPile(Vec<usize>),
     /// Run the accuracy lab for these integrators, writing into this folder.
     Accuracy {
         /// The output folder: an existing folder, or a path where nothing is yet.
@@ -240,7 +242,9 @@ pub fn command() -> Command {
                         .value_delimiter(',')
                         .value_parser(whole(1, MAX_DISCS as u64)),
                 )
-                .arg(clap::arg!(--"long-runs" "instead: memory through one logged 10^7-step run of bounce, and of recording gas at N = 10^6")),
+                .arg(clap::arg!(--"long-runs" "instead: memory through one logged 10^7-step run of bounce, and of recording gas at N = 10^6"))
+                .arg(clap::arg!(--pile "instead: the collisions scene (gravity, e = 1) over its whole default 10 s at --sizes [default: 200,10000]")
+                    .conflicts_with("long-runs")),
         )
         .subcommand(
             Command::new("inspect")
@@ -352,6 +356,12 @@ pub fn parse(args: impl IntoIterator<Item = std::ffi::OsString>) -> Result<Actio
             Ok(Action::Accuracy { out, integrators })
         }
         "bench" if sub.get_flag("long-runs") => Ok(Action::BenchLongRuns),
+        "bench" if sub.get_flag("pile") => {
+            Ok(Action::BenchPile(match sub.get_many::<u64>("sizes") {
+                None => vec![200, 10_000],
+                Some(sizes) => sizes.map(|&n| n as usize).collect(),
+            }))
+        }
         "bench" => Ok(Action::Bench(match sub.get_many::<u64>("sizes") {
             None => vec![1_000, 10_000, 100_000, 1_000_000],
             Some(sizes) => sizes.map(|&n| n as usize).collect(),

@@ -1,12 +1,15 @@
 //! The broadphase: the neighbour list must find exactly the pairs the brute-force O(N²) search
 //! finds, on random configurations with slow and fast discs and mixed radii, both when it is
-//! new and step after step while it is reused, rebuilt and renumbered, so that its speed costs
-//! no contact. A scene without collisions must build no grid at all, and keeping a large
+//! new and step after step while it is reused, rebuilt and renumbered, with one skin for all
+//! discs (the force-free gas) and with each disc's own (worlds under forces), so that its
+//! speed costs no contact. A scene without collisions must build no grid at all, and keeping a large
 //! world's discs in cell order must not change which disc is which.
 
 mod common;
 
-use discs::collide::{brute_force_pairs, grid_pairs, listed_pairs, Collisions};
+use discs::collide::{
+    brute_force_pairs, grid_pairs, listed_pairs, listed_pairs_under_forces, Collisions,
+};
 use discs::forces::Body;
 use discs::world::Discs;
 use glam::DVec2;
@@ -66,8 +69,26 @@ fn grid_and_brute_force_find_the_same_pairs() {
 const LIST_STEPS: usize = 400;
 const LIST_DT_S: f64 = 0.01;
 
+/// Which detection a list test runs.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Skin {
+    /// One skin for every disc: the force-free gas.
+    Shared,
+    /// Each disc its own skin: worlds under forces.
+    Own,
+}
+
 #[test]
 fn the_neighbour_list_stays_exact_step_after_step() {
+    list_stays_exact(Skin::Shared);
+}
+
+#[test]
+fn the_neighbour_list_with_own_skins_stays_exact_step_after_step() {
+    list_stays_exact(Skin::Own);
+}
+
+fn list_stays_exact(skin: Skin) {
     // Discs fly freely (no response: they pass through each other, which is harmless here),
     // bounce off the walls, get random kicks, and are renumbered now and then. Every step the
     // reused list must find exactly the brute-force pairs.
@@ -78,8 +99,10 @@ fn the_neighbour_list_stays_exact_step_after_step() {
     }
     let mut c = Collisions::new(1.0);
     let mut total = 0;
+    let mut widest = 0;
     for step in 0..LIST_STEPS {
         let start = d.pos_m.clone();
+        let start_v = d.vel_m_s.clone();
         // Bursts of speed for a few discs (0.3 m per step, more than the radii): the list must
         // notice and rebuild, then serve again once they slow down.
         let burst_m_s = match step % 50 {
@@ -104,13 +127,19 @@ fn the_neighbour_list_stays_exact_step_after_step() {
             }
             d.pos_m[k] = p;
         }
-        let mut listed = listed_pairs(&mut c, &start, &d, 10.0, 10.0);
+        let mut listed = match skin {
+            Skin::Shared => listed_pairs(&mut c, &start, &d, 10.0, 10.0),
+            Skin::Own => {
+                listed_pairs_under_forces(&mut c, &start, &start_v, LIST_DT_S, &d, (10.0, 10.0))
+            }
+        };
+        widest = widest.max(c.neighbours.wide_discs());
         listed.sort_unstable();
         let brute = brute_force_pairs(&start, &d);
         assert_eq!(
             listed,
             brute,
-            "step {step}: the list found {} pairs, brute force {}",
+            "{skin:?} skins, step {step}: the list found {} pairs, brute force {}",
             listed.len(),
             brute.len()
         );
@@ -125,7 +154,14 @@ fn the_neighbour_list_stays_exact_step_after_step() {
     let builds = c.neighbours.builds;
     assert!(
         builds >= 8 && builds <= LIST_STEPS as u64 / 3,
-        "the list was built {builds} times in {LIST_STEPS} steps: the test must see it both reused and rebuilt"
+        "{skin:?} skins: the list was built {builds} times in {LIST_STEPS} steps: the test must see it both reused and rebuilt"
+    );
+    // With own skins, the bursts must have made some discs wide (listed by a scan of their
+    // own), or the test would not exercise that path.
+    assert_eq!(
+        widest > 0,
+        skin == Skin::Own,
+        "{skin:?} skins: up to {widest} discs had a skin wider than the common one"
     );
     assert!(
         total > 2000,

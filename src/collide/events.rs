@@ -295,9 +295,8 @@ impl Collisions {
         queue: &mut BinaryHeap<Event>,
     ) {
         let mut partners = std::mem::take(&mut self.partners);
-        self.neighbours
-            .grid
-            .neighbours_of(a, self.neighbours.listed_skin_m(), &mut partners);
+        partners.clear();
+        partners.extend_from_slice(self.neighbours.partners(a));
         for &b in &partners {
             let b = b as usize;
             if self.kinked[b] && self.segments[b].is_none() {
@@ -780,12 +779,11 @@ impl Collisions {
     /// meet discs the list does not hold: make the next step rebuild the list.
     fn check_list_still_valid(&mut self, d: &Discs) {
         let nb = &mut self.neighbours;
-        let half = 0.5 * nb.skin_m;
         let strayed = self.cut.iter().any(|&k| {
             let k = k as usize;
             nb.anchor_m
                 .get(k)
-                .is_some_and(|a| (d.pos_m[k] - *a).length() > half)
+                .is_some_and(|a| (d.pos_m[k] - *a).length() > nb.half_skin_m(k))
         });
         if strayed {
             nb.anchor_m.clear();

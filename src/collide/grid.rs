@@ -5,6 +5,11 @@
 //! read contiguous memory rather than jumping through the disc arrays. Pairs are enumerated in
 //! bands of cell rows, in parallel; each band's pairs are kept in band order, so the result
 //! does not depend on the number of threads.
+//!
+//! Each disc may carry its own skin ([`Skins::Own`]): a pair is listed when its gap is at most
+//! the mean of its two skins. The cells are sized for the common skin; the few discs with a
+//! wider one are *wide*, left out of the 3×3 bands and given a scan of their own over as many
+//! cells as their reach needs.
 
 use crate::parallel::{self, CHUNK};
 use glam::DVec2;
@@ -24,11 +29,26 @@ pub struct Grid {
     start: Vec<u32>,
     fill: Vec<u32>,
     cell_of: Vec<u32>,
-    /// The sorted slot of each disc: the inverse of `index`.
-    slot_of: Vec<u32>,
     /// Per sorted slot: the disc index, and its position and radius.
     index: Vec<u32>,
     slot: Vec<Slot>,
+    /// The skin the cells are sized for: every disc's skin is at least this.
+    base_skin_m: f64,
+    /// The widest skin, and the largest radius.
+    max_skin_m: f64,
+    max_radius_m: f64,
+    /// The sorted slots of the discs whose skin is wider than `base_skin_m`, in slot order.
+    wide: Vec<u32>,
+}
+
+/// The skins of a build: one for every disc, or each disc's own (indexed by disc), each at
+/// least the first argument of [`Grid::build`]'s `skins`.
+#[derive(Clone, Copy, Debug)]
+pub enum Skins<'a> {
+    /// Every disc has this skin, in metres.
+    Shared(f64),
+    /// The common skin, and each disc's own skin (≥ the common one), in metres.
+    Own(f64, &'a [f64]),
 }
 
 /// What a pair test reads of one disc, kept together so it is one load.
@@ -36,18 +56,26 @@ pub struct Grid {
 struct Slot {
     pos_m: DVec2,
     radius_m: f64,
+    skin_m: f64,
 }
 
 impl Grid {
-    /// Rebuild for discs at `pos_m` with radii `radius_m` in a `width × height` box, with
-    /// cells at least `min_cell_m` wide.
+    /// Rebuild for discs at `pos_m` with radii `radius_m` and skins `skins` in a
+    /// `width × height` box, with cells at least 2·R_max·(1 + slop) + the common skin wide.
     pub fn build(
         &mut self,
         pos_m: &[DVec2],
         radius_m: &[f64],
         (width_m, height_m): (f64, f64),
-        min_cell_m: f64,
+        skins: Skins<'_>,
     ) {
+        let r_max = radius_m.iter().copied().fold(0.0, f64::max);
+        let base_skin_m = match skins {
+            Skins::Shared(s) | Skins::Own(s, _) => s,
+        };
+        let min_cell_m = (2.0 * r_max * (1.0 + super::CONTACT_SLOP) + base_skin_m) * (1.0 + 1e-9);
+        self.base_skin_m = base_skin_m;
+        self.max_radius_m = r_max;
         let side = width_m.max(height_m);
         self.cell_m = min_cell_m
             .max(side / MAX_CELLS_PER_SIDE)
@@ -84,26 +112,48 @@ impl Grid {
         self.fill.extend_from_slice(&self.start[..cells]);
         let n = pos_m.len();
         self.index.resize(n, 0);
-        self.slot_of.resize(n, 0);
         self.slot.resize(n, Slot::default());
         for (i, &c) in self.cell_of.iter().enumerate() {
             let s = self.fill[c as usize] as usize;
             self.fill[c as usize] += 1;
             self.index[s] = i as u32;
-            self.slot_of[i] = s as u32;
             self.slot[s] = Slot {
                 pos_m: pos_m[i],
                 radius_m: radius_m[i],
+                skin_m: match skins {
+                    Skins::Shared(skin) => skin,
+                    Skins::Own(_, own) => own[i],
+                },
             };
+        }
+        self.wide.clear();
+        self.max_skin_m = base_skin_m;
+        if let Skins::Own(..) = skins {
+            for (s, slot) in self.slot.iter().enumerate() {
+                if slot.skin_m > base_skin_m {
+                    self.wide.push(s as u32);
+                    self.max_skin_m = self.max_skin_m.max(slot.skin_m);
+                }
+            }
         }
     }
 
-    /// Keep the pair of sorted slots a and b when their gap is at most `skin_m`.
+    /// Keep the pair of sorted slots a and b when their gap is at most the mean of their
+    /// skins. With `SKIP_WIDE`, a pair with a wide disc is left to that disc's own scan.
     #[inline]
-    fn keep(&self, a: usize, b: usize, skin_m: f64, out: &mut Vec<[u32; 2]>) {
+    fn keep<const SKIP_WIDE: bool>(&self, a: usize, b: usize, out: &mut Vec<[u32; 2]>) {
         let (sa, sb) = (self.slot[a], self.slot[b]);
-        let cutoff = (sa.radius_m + sb.radius_m) * (1.0 + super::CONTACT_SLOP) + skin_m;
-        if (sb.pos_m - sa.pos_m).length_squared() <= cutoff * cutoff {
+        if SKIP_WIDE && (sa.skin_m > self.base_skin_m || sb.skin_m > self.base_skin_m) {
+            return;
+        }
+        if within_skins(
+            sa.pos_m,
+            sa.radius_m,
+            sa.skin_m,
+            sb.pos_m,
+            sb.radius_m,
+            sb.skin_m,
+        ) {
             let (i, j) = (self.index[a], self.index[b]);
             out.push([i.min(j), i.max(j)]);
         }
@@ -112,7 +162,7 @@ impl Grid {
     /// The pairs of the cell rows `rows`: each pair of the 3×3 neighbourhood once. Cells are
     /// row-major, so "this cell and the one to its right" and "the three cells above" are each
     /// one contiguous range of slots.
-    fn band(&self, rows: std::ops::Range<usize>, skin_m: f64, out: &mut Vec<[u32; 2]>) {
+    fn band<const SKIP_WIDE: bool>(&self, rows: std::ops::Range<usize>, out: &mut Vec<[u32; 2]>) {
         let s = &self.start;
         for cy in rows {
             for cx in 0..self.cols {
@@ -128,7 +178,7 @@ impl Grid {
                 } as usize;
                 for a in lo..hi {
                     for b in a + 1..right_end {
-                        self.keep(a, b, skin_m, out);
+                        self.keep::<SKIP_WIDE>(a, b, out);
                     }
                 }
                 if cy + 1 < self.rows {
@@ -137,7 +187,7 @@ impl Grid {
                     let last = s[row + (cx + 1).min(self.cols - 1) + 1] as usize;
                     for a in lo..hi {
                         for b in first..last {
-                            self.keep(a, b, skin_m, out);
+                            self.keep::<SKIP_WIDE>(a, b, out);
                         }
                     }
                 }
@@ -146,20 +196,73 @@ impl Grid {
     }
 
     /// Every pair (lower disc index first) whose gap |x_j − x_i| − (R_i + R_j)(1 + slop) is at
-    /// most `skin_m`, in a fixed order (by band, then cell, then slot). The cells must be at
-    /// least 2·R_max·(1 + slop) + `skin_m` wide for none to be missed.
-    pub fn pairs_within(&self, skin_m: f64, out: &mut Vec<[u32; 2]>) {
+    /// most the mean of their skins, in a fixed order: the bands' pairs (by band, then cell,
+    /// then slot), then each wide disc's in slot order.
+    pub fn pairs_within(&self, out: &mut Vec<[u32; 2]>) {
         out.clear();
         let bands = self.rows.div_ceil(ROWS_PER_BAND);
         let band_rows = |b: usize| b * ROWS_PER_BAND..((b + 1) * ROWS_PER_BAND).min(self.rows);
+        let skip_wide = !self.wide.is_empty();
         let found = parallel::map_ordered(self.index.len(), 0..bands, |b| {
             let mut v = Vec::new();
-            self.band(band_rows(b), skin_m, &mut v);
+            if skip_wide {
+                self.band::<true>(band_rows(b), &mut v);
+            } else {
+                self.band::<false>(band_rows(b), &mut v);
+            }
             v
         });
         for v in found {
             out.extend(v);
         }
+        for &a in &self.wide {
+            self.wide_pairs(a as usize, out);
+        }
+    }
+
+    /// The pairs of the wide disc in sorted slot `a`: every cell its reach can touch, each
+    /// pair with another wide disc taken from the lower disc index only.
+    fn wide_pairs(&self, a: usize, out: &mut Vec<[u32; 2]>) {
+        let (sa, i) = (self.slot[a], self.index[a]);
+        let reach_m = (sa.radius_m + self.max_radius_m) * (1.0 + super::CONTACT_SLOP)
+            + (sa.skin_m + self.max_skin_m) * 0.5;
+        self.for_each_near(sa.pos_m, reach_m, |j, pos_m, radius_m, skin_m| {
+            if j == i || (skin_m > self.base_skin_m && j < i) {
+                return;
+            }
+            if within_skins(sa.pos_m, sa.radius_m, sa.skin_m, pos_m, radius_m, skin_m) {
+                out.push([i.min(j), i.max(j)]);
+            }
+        });
+    }
+
+    /// Call `f(j, pos_m, radius_m, skin_m)` for every disc j of the grid in the cells within
+    /// `reach_m` of `pos_m` (a superset of the discs within it), with the position, radius and
+    /// skin it was built with.
+    fn for_each_near(&self, pos_m: DVec2, reach_m: f64, mut f: impl FnMut(u32, DVec2, f64, f64)) {
+        if self.index.is_empty() {
+            return;
+        }
+        let span = |p: f64, cells: usize| {
+            let cell = |x: f64| ((x / self.cell_m).floor().max(0.0) as usize).min(cells - 1);
+            cell(p - reach_m)..=cell(p + reach_m)
+        };
+        let (xs, ys) = (span(pos_m.x, self.cols), span(pos_m.y, self.rows));
+        for y in ys {
+            let row = y * self.cols;
+            let first = self.start[row + xs.start()] as usize;
+            let last = self.start[row + xs.end() + 1] as usize;
+            for b in first..last {
+                let sb = self.slot[b];
+                f(self.index[b], sb.pos_m, sb.radius_m, sb.skin_m);
+            }
+        }
+    }
+
+    /// How many discs of the build have a skin wider than the common one.
+    #[must_use]
+    pub fn wide_len(&self) -> usize {
+        self.wide.len()
     }
 
     /// The disc index of every sorted slot: the discs in cell order.
@@ -173,44 +276,6 @@ impl Grid {
         for i in &mut self.index {
             *i = new_index[*i as usize];
         }
-        if self.cell_of.len() == new_index.len() {
-            let mut cell_of = vec![0; self.cell_of.len()];
-            let mut slot_of = vec![0; self.slot_of.len()];
-            for (old, (&c, &s)) in self.cell_of.iter().zip(&self.slot_of).enumerate() {
-                cell_of[new_index[old] as usize] = c;
-                slot_of[new_index[old] as usize] = s;
-            }
-            self.cell_of = cell_of;
-            self.slot_of = slot_of;
-        }
-    }
-
-    /// Every disc j ≠ `i` whose gap to disc `i`, at the positions the grid was built from, is
-    /// at most `skin_m`: exactly `i`'s partners in [`Grid::pairs_within`] with the same skin.
-    pub fn neighbours_of(&self, i: usize, skin_m: f64, out: &mut Vec<u32>) {
-        out.clear();
-        let Some(&c) = self.cell_of.get(i) else {
-            return;
-        };
-        let (cx, cy) = (c as usize % self.cols, c as usize / self.cols);
-        let me = self.slot_of[i] as usize;
-        let (pi, ri) = (self.slot[me].pos_m, self.slot[me].radius_m);
-        for y in cy.saturating_sub(1)..=(cy + 1).min(self.rows - 1) {
-            let row = y * self.cols;
-            let first = self.start[row + cx.saturating_sub(1)] as usize;
-            let last = self.start[row + (cx + 1).min(self.cols - 1) + 1] as usize;
-            for b in first..last {
-                let j = self.index[b];
-                if j as usize == i {
-                    continue;
-                }
-                let sb = self.slot[b];
-                let cutoff = (ri + sb.radius_m) * (1.0 + super::CONTACT_SLOP) + skin_m;
-                if (sb.pos_m - pi).length_squared() <= cutoff * cutoff {
-                    out.push(j);
-                }
-            }
-        }
     }
 
     /// Bytes held, for the benchmark's memory report.
@@ -219,8 +284,25 @@ impl Grid {
         4 * (self.start.capacity()
             + self.fill.capacity()
             + self.cell_of.capacity()
-            + self.index.capacity()
-            + self.slot_of.capacity())
+            + self.index.capacity())
+            + 4 * self.wide.capacity()
             + std::mem::size_of::<Slot>() * self.slot.capacity()
     }
+}
+
+/// Whether two discs (position, radius, listed skin) are within the mean of their skins of
+/// touching: the listing rule.
+#[inline]
+#[must_use]
+pub fn within_skins(
+    pos_a_m: DVec2,
+    radius_a_m: f64,
+    skin_a_m: f64,
+    pos_b_m: DVec2,
+    radius_b_m: f64,
+    skin_b_m: f64,
+) -> bool {
+    let skin_m = (skin_a_m + skin_b_m) * 0.5;
+    let cutoff = (radius_a_m + radius_b_m) * (1.0 + super::CONTACT_SLOP) + skin_m;
+    (pos_b_m - pos_a_m).length_squared() <= cutoff * cutoff
 }

@@ -67,6 +67,12 @@ pub const SKIN_PER_RADIUS: f64 = 3.0;
 /// more than 2. Larger values keep the list longer when discs move more than R_max per step,
 /// but list many more pairs (13 per disc at 6, against 3 at 2.5, for `gas` at N = 10⁶).
 pub const SKIN_PER_MOVE: f64 = 2.5;
+/// Under forces each disc has its own skin: at least [`SKIN_PER_RADIUS`]·R_max, and this many
+/// times its own displacement in the step that builds the list, so a fast disc keeps its
+/// pairs for about half this many steps while the slow ones keep the common skin. With one
+/// skin for all, a settled pile's few fastest discs (a 10⁴-disc pile has discs at 30 m/s,
+/// a radius per step) had the list rebuilt every step. Tuned on `discs bench`'s pile rows.
+pub const SKIN_PER_OWN_MOVE: f64 = 8.0;
 
 /// The neighbour list: candidate pairs, and where the discs were when it was built.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -75,13 +81,22 @@ pub struct Neighbours {
     pairs: Vec<[u32; 2]>,
     /// Disc positions when the list was built.
     anchor_m: Vec<DVec2>,
-    /// The list is good while every disc is within `skin_m / 2` of its anchor.
+    /// The list is good while every disc is within `skin_m / 2` of its anchor…
     skin_m: f64,
+    /// …or, when not empty, while each disc k is within `own_skin_m[k] / 2` of its anchor
+    /// (each disc its own skin, see [`SKIN_PER_OWN_MOVE`]; indexed by disc).
+    own_skin_m: Vec<f64>,
+
     /// The box the list was built in.
     box_m: (f64, f64),
     /// Lists built so far: one per step would mean the skin buys nothing.
     pub builds: u64,
     grid: grid::Grid,
+    /// The list by disc, built from `pairs` when first asked for after a change
+    /// ([`Neighbours::partners`]): disc i's partners are `partner[partner_start[i]..
+    /// partner_start[i + 1]]`, in list order. Empty when stale.
+    partner_start: Vec<u32>,
+    partner: Vec<u32>,
 }
 
 /// What the cheap rejection of a pair reads of one disc, kept together so it is one load.
@@ -205,7 +220,15 @@ impl Collisions {
         if nb.anchor_m.len() == order.len() {
             nb.anchor_m = order.iter().map(|&old| nb.anchor_m[old as usize]).collect();
         }
+        if nb.own_skin_m.len() == order.len() {
+            nb.own_skin_m = order
+                .iter()
+                .map(|&old| nb.own_skin_m[old as usize])
+                .collect();
+        }
+
         nb.grid.renumber(&new_index);
+        nb.partner_start.clear();
     }
 
     /// Bytes of scratch space held.
@@ -214,7 +237,9 @@ impl Collisions {
         let nb = &self.neighbours;
         nb.grid.bytes()
             + 8 * nb.pairs.capacity()
+            + 4 * (nb.partner_start.capacity() + nb.partner.capacity())
             + 16 * nb.anchor_m.capacity()
+            + 8 * nb.own_skin_m.capacity()
             + std::mem::size_of::<Near>() * self.near.capacity()
             + self.found.capacity() * std::mem::size_of::<Contact>()
     }
@@ -311,13 +336,34 @@ pub fn listed_pairs(
     c.found.iter().map(|k| (k.i, k.j)).collect()
 }
 
+/// [`listed_pairs`] with the detection worlds under forces use: each disc's path widened
+/// for its change of velocity from `start_v`, and each disc listed with its own skin
+/// ([`SKIN_PER_OWN_MOVE`]). Only swept contacts are returned, not the pairs passed on for a
+/// closer look because a disc may have met a wall.
+#[must_use]
+pub fn listed_pairs_under_forces(
+    c: &mut Collisions,
+    start_m: &[DVec2],
+    start_v: &[DVec2],
+    dt_s: f64,
+    d: &Discs,
+    (width_m, height_m): (f64, f64),
+) -> Vec<(usize, usize)> {
+    c.detect_curved(start_m, Some((start_v, dt_s)), d, width_m, height_m);
+    c.found
+        .iter()
+        .filter(|k| k.at.is_finite())
+        .map(|k| (k.i, k.j))
+        .collect()
+}
+
 /// Per-chunk results of the per-disc pass: largest displacement in the step, largest
 /// distance from the list's anchor.
 fn scan_chunk(
     start_m: &[DVec2],
     end_m: &[DVec2],
     radius_m: &[f64],
-    anchor_m: Option<&[DVec2]>,
+    anchor_m: Option<(&[DVec2], Option<&[f64]>)>,
     curve_m: impl Fn(usize) -> f64,
     near: &mut [Near],
 ) -> (f64, f64) {
@@ -329,10 +375,20 @@ fn scan_chunk(
             end_m: end_m[k],
             reach_m: (radius_m[k] + m2.sqrt() + curve_m(k)) * (1.0 + CONTACT_SLOP),
         };
-        if let Some(a) = anchor_m {
-            drift2 = drift2
-                .max((end_m[k] - a[k]).length_squared())
-                .max((start_m[k] - a[k]).length_squared());
+        match anchor_m {
+            Some((a, None)) => {
+                drift2 = drift2
+                    .max((end_m[k] - a[k]).length_squared())
+                    .max((start_m[k] - a[k]).length_squared());
+            }
+            // Own skins: the largest squared drift in units of the disc's half skin.
+            Some((a, Some(own))) => {
+                let far2 = (end_m[k] - a[k])
+                    .length_squared()
+                    .max((start_m[k] - a[k]).length_squared());
+                drift2 = drift2.max(far2 / (0.25 * own[k] * own[k]));
+            }
+            None => {}
         }
     }
     (moved2.sqrt(), drift2.sqrt())
@@ -360,13 +416,15 @@ impl Collisions {
         let n = d.len();
         let nb = &mut self.neighbours;
         let anchored = nb.anchor_m.len() == n && nb.box_m == (width_m, height_m);
-        let anchor = anchored.then_some(&nb.anchor_m[..]);
+        let own = (!nb.own_skin_m.is_empty()).then_some(&nb.own_skin_m[..]);
+        let anchor = anchored.then_some((&nb.anchor_m[..], own));
         self.near.resize(n, Near::default());
         let parts =
             parallel::map_ordered(n, self.near.chunks_mut(CHUNK).enumerate(), |(c, near)| {
                 let r = c * CHUNK..c * CHUNK + near.len();
                 let (start_k, end_k) = (&start_m[r.clone()], &d.pos_m[r.clone()]);
-                let (radius_k, anchor_k) = (&d.radius_m[r.clone()], anchor.map(|a| &a[r.clone()]));
+                let radius_k = &d.radius_m[r.clone()];
+                let anchor_k = anchor.map(|(a, own)| (&a[r.clone()], own.map(|o| &o[r.clone()])));
                 match start_v {
                     // Straight paths (the force-free gas): nothing to add, and no branch.
                     None => scan_chunk(start_k, end_k, radius_k, anchor_k, |_| 0.0, near),
@@ -393,8 +451,22 @@ impl Collisions {
             }));
         }
         let nb = &mut self.neighbours;
-        if !anchored || 2.0 * drift_m > nb.skin_m {
-            nb.rebuild(start_m, &d.radius_m, (width_m, height_m), moved_m);
+        // With own skins, drift_m is in units of each disc's half skin.
+        let strayed = if nb.own_skin_m.is_empty() {
+            2.0 * drift_m > nb.skin_m
+        } else {
+            drift_m > 1.0
+        };
+        if !anchored || strayed {
+            // Under forces (curved paths) each disc gets its own skin.
+            let own_moves = start_v.map(|_| (start_m, &d.pos_m[..]));
+            nb.rebuild(
+                start_m,
+                &d.radius_m,
+                (width_m, height_m),
+                moved_m,
+                own_moves,
+            );
         }
         self.test_listed(start_m, d);
     }
@@ -442,24 +514,63 @@ impl Collisions {
 
 impl Neighbours {
     /// List the pairs within the skin of touching at `anchor_m`, the start of a step in which
-    /// no disc moves more than `moved_m`.
-    fn rebuild(&mut self, anchor_m: &[DVec2], radius_m: &[f64], box_m: (f64, f64), moved_m: f64) {
+    /// no disc moves more than `moved_m`. With `own_moves`, the (start, end) positions of the
+    /// step, each disc gets its own skin from its own move ([`SKIN_PER_OWN_MOVE`]).
+    fn rebuild(
+        &mut self,
+        anchor_m: &[DVec2],
+        radius_m: &[f64],
+        box_m: (f64, f64),
+        moved_m: f64,
+        own_moves: Option<(&[DVec2], &[DVec2])>,
+    ) {
         let r_max = radius_m.iter().copied().fold(0.0, f64::max);
-        self.skin_m = (SKIN_PER_RADIUS * r_max).max(SKIN_PER_MOVE * moved_m);
+        let hair = |skin_m: f64| skin_m * (1.0 + 1e-9) + f64::MIN_POSITIVE;
+        self.own_skin_m.clear();
+        let mut listed_own = Vec::new();
+        if let Some((start_m, end_m)) = own_moves {
+            self.skin_m = SKIN_PER_RADIUS * r_max;
+            self.own_skin_m.extend(
+                start_m
+                    .iter()
+                    .zip(end_m)
+                    .map(|(a, b)| self.skin_m.max(SKIN_PER_OWN_MOVE * (*b - *a).length())),
+            );
+            listed_own.extend(self.own_skin_m.iter().map(|&s| hair(s)));
+        } else {
+            self.skin_m = (SKIN_PER_RADIUS * r_max).max(SKIN_PER_MOVE * moved_m);
+        }
         let listed_skin_m = self.listed_skin_m();
-        let cell_m = (2.0 * r_max * (1.0 + CONTACT_SLOP) + listed_skin_m) * (1.0 + 1e-9);
-        self.grid.build(anchor_m, radius_m, box_m, cell_m);
-        self.grid.pairs_within(listed_skin_m, &mut self.pairs);
+        let skins = if own_moves.is_some() {
+            grid::Skins::Own(listed_skin_m, &listed_own)
+        } else {
+            grid::Skins::Shared(listed_skin_m)
+        };
+        self.grid.build(anchor_m, radius_m, box_m, skins);
+        self.grid.pairs_within(&mut self.pairs);
         self.anchor_m.clear();
         self.anchor_m.extend_from_slice(anchor_m);
         self.box_m = box_m;
         self.builds += 1;
+        self.partner_start.clear();
     }
 
     /// The skin the pairs are listed with: a hair wider than the validity test, so rounding
-    /// never drops a pair. Neighbourhood queries use it too, to find exactly the listed pairs.
+    /// never drops a pair.
     fn listed_skin_m(&self) -> f64 {
         self.skin_m * (1.0 + 1e-9) + f64::MIN_POSITIVE
+    }
+
+    /// Half the skin disc `k` may stray from its anchor before the list must be rebuilt.
+    #[must_use]
+    pub fn half_skin_m(&self, k: usize) -> f64 {
+        0.5 * self.own_skin_m.get(k).copied().unwrap_or(self.skin_m)
+    }
+
+    /// Discs of the last build whose own skin is wider than the common one.
+    #[must_use]
+    pub fn wide_discs(&self) -> usize {
+        self.grid.wide_len()
     }
 
     /// Pairs in the list now.
@@ -472,6 +583,41 @@ impl Neighbours {
     #[must_use]
     pub fn is_empty(&self) -> bool {
         self.pairs.is_empty()
+    }
+
+    /// Every disc listed with disc `i`, in list order: exactly i's partners in the pairs.
+    /// The by-disc index is built on the first call after the list changed, in O(pairs), so
+    /// a step without contacts pays nothing for it.
+    pub fn partners(&mut self, i: usize) -> &[u32] {
+        let n = self.grid.order().len();
+        if self.partner_start.len() != n + 1 {
+            self.index_by_disc(n);
+        }
+        let (lo, hi) = (self.partner_start[i], self.partner_start[i + 1]);
+        &self.partner[lo as usize..hi as usize]
+    }
+
+    /// Build the by-disc index of the pairs for `n` discs (counting sort).
+    fn index_by_disc(&mut self, n: usize) {
+        let start = &mut self.partner_start;
+        start.clear();
+        start.resize(n + 1, 0);
+        for &[i, j] in &self.pairs {
+            start[i as usize + 1] += 1;
+            start[j as usize + 1] += 1;
+        }
+        for k in 0..n {
+            start[k + 1] += start[k];
+        }
+        let mut fill = start[..n].to_vec();
+        self.partner.clear();
+        self.partner.resize(2 * self.pairs.len(), 0);
+        for &[i, j] in &self.pairs {
+            self.partner[fill[i as usize] as usize] = j;
+            fill[i as usize] += 1;
+            self.partner[fill[j as usize] as usize] = i;
+            fill[j as usize] += 1;
+        }
     }
 }
 

@@ -23,6 +23,24 @@ pub fn bench(sizes: &[usize]) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// The `collisions` scene's whole default run at each of `sizes`.
+///
+/// # Errors
+/// When a scene cannot be built or a run blows up.
+pub fn pile(sizes: &[usize]) -> anyhow::Result<()> {
+    let mut rows = Vec::new();
+    for &n in sizes {
+        let row = bench::measure_pile(n)?;
+        tell!("N = {n}: {:.2e} disc-steps/s", row.disc_steps_per_s);
+        rows.push(row);
+    }
+    say!(
+        "`collisions` (gravity 9.81 m/s², e = 1, Verlet, dt 1 ms), its whole default 10 s:\n\n{}",
+        bench::pile_table(&rows)
+    );
+    Ok(())
+}
+
 /// Memory through one logged 10⁷-step run of `bounce`, then the peak of recording `gas` at
 /// 10⁶ discs.
 ///

@@ -44,6 +44,7 @@ pub fn dispatch(action: Action) -> Result<(), Failure> {
         Action::Inspect(path) => Ok(inspect::inspect(&path)?),
         Action::Bench(sizes) => Ok(bench::bench(&sizes)?),
         Action::BenchLongRuns => Ok(bench::long_runs()?),
+        Action::BenchPile(sizes) => Ok(bench::pile(&sizes)?),
         Action::Accuracy { out, integrators } => accuracy::accuracy(&out, &integrators),
         Action::Run(job) => Ok(run::run(job)?),
         Action::Compare(comparison) => compare::compare(*comparison),
