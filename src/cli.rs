@@ -27,7 +27,8 @@ pub struct RunArgs {
 // scene's default.
 #[derive(Args, Debug, Clone, Default)]
 pub struct SceneArgs {
-    /// Local error tolerance of the adaptive dopri5 integrator, in [1e-15, 1] [default: 1e-9]
+    /// Local error tolerance of the adaptive dopri5 integrator, or IAS15's step-control
+    /// parameter ε, in [1e-15, 1] [default: 1e-9]
     #[arg(long, value_name = "TOL", allow_negative_numbers = true)]
     pub tolerance: Option<f64>,
     /// Wall bounces [default: exact]
@@ -427,7 +428,7 @@ impl SceneArgs {
     /// range-checked; the scene checks them when it is built).
     ///
     /// # Errors
-    /// `--tolerance` for an integrator other than dopri5.
+    /// `--tolerance` for an integrator other than dopri5 and ias15.
     pub fn params(
         &self,
         entry: &SceneEntry,
@@ -437,11 +438,11 @@ impl SceneArgs {
         set(&mut p.integrator, integrator);
         if let Some(tol) = self.tolerance {
             match &mut p.integrator {
-                Integrator::Dopri5 { tolerance } => *tolerance = tol,
+                other if other.tolerance().is_some() => p.integrator = other.with_tolerance(tol),
                 other => {
                     return Err(InputError::new(
                         "--tolerance",
-                        format!("applies only to --integrator dopri5, not {other}"),
+                        format!("applies only to --integrator dopri5 or ias15, not {other}"),
                     ))
                 }
             }

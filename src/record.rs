@@ -397,6 +397,9 @@ pub fn parameters_markdown(scene: &Scene, results: Option<&[(f64, RunCost)]>) ->
             crate::integrators::Integrator::Dopri5 { tolerance } => {
                 format!("dopri5 (tolerance {tolerance})")
             }
+            crate::integrators::Integrator::Ias15 { epsilon } => {
+                format!("ias15 (ε {epsilon})")
+            }
             other => other.name().to_owned(),
         };
         let viscosity = w

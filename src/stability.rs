@@ -25,7 +25,8 @@ pub enum Limit {
     Below(f64),
     /// Unstable at every dt > 0.
     Never,
-    /// No fixed limit: the method adapts its sub-steps ([`Integrator::Dopri5`]) or treats the
+    /// No fixed limit: the method adapts its sub-steps ([`Integrator::Dopri5`],
+    /// [`Integrator::Ias15`]) or treats the
     /// term exactly ([`Integrator::ExpLeapfrog`] under drag).
     None,
 }
@@ -43,7 +44,8 @@ pub fn drag_limit(integrator: Integrator) -> Limit {
         | Integrator::Yoshida4
         | Integrator::BlanesMoan4
         | Integrator::BlanesMoan6
-        | Integrator::Dopri5 { .. } => Limit::None,
+        | Integrator::Dopri5 { .. }
+        | Integrator::Ias15 { .. } => Limit::None,
     }
 }
 
@@ -59,7 +61,7 @@ pub fn orbit_limit(integrator: Integrator) -> Limit {
         Integrator::BlanesMoan4 => Limit::Below(BLANES_MOAN4_ORBIT_LIMIT),
         Integrator::BlanesMoan6 => Limit::Below(BLANES_MOAN6_ORBIT_LIMIT),
         Integrator::Rk4 => Limit::Below(2.0 * std::f64::consts::SQRT_2),
-        Integrator::Dopri5 { .. } => Limit::None,
+        Integrator::Dopri5 { .. } | Integrator::Ias15 { .. } => Limit::None,
     }
 }
 

@@ -4,7 +4,9 @@ use crate::collide::Collisions;
 use crate::energy::kinetic_j;
 pub use crate::energy::Energy;
 use crate::forces::{Body, Force, ForceSet};
-use crate::integrators::{DiscForces, DiscState, Increment, Integrator, LinearSplit, Rate, Rates};
+use crate::integrators::{
+    DiscForces, DiscState, Increment, Integrator, LinearSplit, Rate, Rates, Rounding,
+};
 use crate::parallel::{self, CHUNK};
 pub use crate::store::Discs;
 use crate::walls::{WallModel, Walls};
@@ -174,6 +176,19 @@ impl<'a> Stepper<'a> {
         };
         self.integrator.increment(s, h_s, &counted)
     }
+
+    /// [`Stepper::increment`] with its [`Rounding`].
+    fn increment_with_rounding(&self, s: DiscState, h_s: f64, body: Body) -> (Increment, Rounding) {
+        let rates = DiscForces {
+            forces: self.forces,
+            body,
+        };
+        let counted = Counted {
+            rates,
+            count: &self.evaluations,
+        };
+        self.integrator.increment_with_rounding(s, h_s, &counted)
+    }
 }
 
 /// Worlds with collisions that work in parallel ([`parallel::is_parallel`]) keep their discs
@@ -227,20 +242,26 @@ impl ChunkContext<'_> {
                 vel_m_s: vel[k],
                 dissipated_j: diss[k],
             };
-            let inc = if self.free_flight {
-                Increment {
+            let (inc, low) = if self.free_flight {
+                let inc = Increment {
                     pos_m: start.vel_m_s * self.dt_s,
                     vel_m_s: DVec2::ZERO,
                     dissipated_j: 0.0,
-                }
+                };
+                (inc, Rounding::default())
             } else {
-                stepper.increment(start, self.dt_s, body)
+                stepper.increment_with_rounding(start, self.dt_s, body)
             };
             let end = start.plus(inc);
             if !(end.pos_m.is_finite() && end.vel_m_s.is_finite()) {
                 return Err(NonFinite(i));
             }
             if self.walls.contains(end.pos_m, body.radius_m) {
+                if low != Rounding::default() {
+                    // What lies below the increment's last bit joins the carry.
+                    carry[k].pos_m.0 += low.pos_m;
+                    carry[k].vel_m_s.0 += low.vel_m_s;
+                }
                 pos[k] = carry[k].pos_m.add(start.pos_m, inc.pos_m);
                 if !self.free_flight {
                     // (In free flight neither changes, and the velocity's carry stays zero.)

@@ -21,6 +21,7 @@
 //! | [`Integrator::BlanesMoan6`] | 6 (with drag too) | 12; 7 with drag | yes (without drag) |
 //! | [`Integrator::ExpLeapfrog`] | 2 | 1 | yes (without drag) |
 //! | [`Integrator::Dopri5`] | 5 | 7, plus 6 per extra sub-step (adaptive) | no |
+//! | [`Integrator::Ias15`] | 15 | 8 at least: 1 + 7 per sweep, per sub-step (adaptive) | no (error at round-off) |
 //!
 //! An integrator returns the [`Increment`] of the step rather than the new state, so the
 //! caller can add it with compensated summation (see [`crate::world::World::step`]).
@@ -29,6 +30,7 @@ mod blanes_moan;
 mod dopri5;
 mod euler;
 mod exp_leapfrog;
+mod ias15;
 mod midpoint;
 mod rk4;
 mod semi_implicit_euler;
@@ -36,6 +38,7 @@ mod verlet;
 mod yoshida4;
 
 pub use dopri5::DEFAULT_TOLERANCE;
+pub use ias15::DEFAULT_EPSILON;
 
 use crate::forces::{Body, Force, ForceSet};
 use glam::DVec2;
@@ -62,6 +65,17 @@ pub struct Increment {
     pub vel_m_s: DVec2,
     /// ΔE_diss in joules.
     pub dissipated_j: f64,
+}
+
+/// What of an [`Increment`] lies below its last bit: the compensation of a method that sums
+/// its sub-steps compensated ([`Integrator::Ias15`]); zero for the others. Adding it with the
+/// increment keeps a long run's round-off from recurring orbit after orbit.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Rounding {
+    /// Below Δx, in metres.
+    pub pos_m: DVec2,
+    /// Below Δv, in m/s.
+    pub vel_m_s: DVec2,
 }
 
 impl DiscState {
@@ -184,11 +198,17 @@ pub enum Integrator {
         /// Default [`DEFAULT_TOLERANCE`].
         tolerance: f64,
     },
+    /// IAS15, the 15th-order Gauss–Radau predictor–corrector of REBOUND, adaptive.
+    Ias15 {
+        /// Rein and Spiegel's step-control parameter ε, > 0 (`--tolerance`): sub-steps are
+        /// sized so that |b₆|/|a| ≈ ε. Default [`DEFAULT_EPSILON`].
+        epsilon: f64,
+    },
 }
 
 impl Integrator {
     /// Every integrator: the lecture's five, then the ones beyond it.
-    pub const ALL: [Integrator; 10] = [
+    pub const ALL: [Integrator; 11] = [
         Integrator::Euler,
         Integrator::SemiImplicitEuler,
         Integrator::Midpoint,
@@ -201,6 +221,9 @@ impl Integrator {
         },
         Integrator::BlanesMoan4,
         Integrator::BlanesMoan6,
+        Integrator::Ias15 {
+            epsilon: DEFAULT_EPSILON,
+        },
     ];
 
     /// The lecture's five fixed-step methods.
@@ -226,6 +249,7 @@ impl Integrator {
             Integrator::BlanesMoan6 => "blanes-moan6",
             Integrator::ExpLeapfrog => "exp-leapfrog",
             Integrator::Dopri5 { .. } => "dopri5",
+            Integrator::Ias15 { .. } => "ias15",
         }
     }
 
@@ -239,6 +263,7 @@ impl Integrator {
             Integrator::Rk4 | Integrator::Yoshida4 | Integrator::BlanesMoan4 => 4,
             Integrator::Dopri5 { .. } => 5,
             Integrator::BlanesMoan6 => 6,
+            Integrator::Ias15 { .. } => 15,
         }
     }
 
@@ -257,15 +282,36 @@ impl Integrator {
         )
     }
 
-    /// Whether dt sets the accuracy. [`Integrator::Dopri5`] adapts its own sub-steps to its
-    /// tolerance, so its error does not converge with dt.
+    /// Whether dt sets the accuracy. [`Integrator::Dopri5`] and [`Integrator::Ias15`] adapt
+    /// their own sub-steps to their tolerance, so their error does not converge with dt.
     #[must_use]
     pub fn is_fixed_step(self) -> bool {
-        !matches!(self, Integrator::Dopri5 { .. })
+        self.tolerance().is_none()
+    }
+
+    /// The tolerance of an adaptive method (dopri5's, or IAS15's ε); `None` for fixed steps.
+    #[must_use]
+    pub fn tolerance(self) -> Option<f64> {
+        match self {
+            Integrator::Dopri5 { tolerance } => Some(tolerance),
+            Integrator::Ias15 { epsilon } => Some(epsilon),
+            _ => None,
+        }
+    }
+
+    /// The same method with the tolerance `tolerance`, when it is adaptive; itself otherwise.
+    #[must_use]
+    pub fn with_tolerance(self, tolerance: f64) -> Integrator {
+        match self {
+            Integrator::Dopri5 { .. } => Integrator::Dopri5 { tolerance },
+            Integrator::Ias15 { .. } => Integrator::Ias15 { epsilon: tolerance },
+            other => other,
+        }
     }
 
     /// Force evaluations per step, for velocity-independent forces; the least for
-    /// [`Integrator::Dopri5`], which adds 6 per extra sub-step. With drag,
+    /// [`Integrator::Dopri5`], which adds 6 per extra sub-step, and [`Integrator::Ias15`],
+    /// which adds 7 per extra sweep and 8 per extra sub-step. With drag,
     /// [`Integrator::BlanesMoan4`] takes 3 and [`Integrator::BlanesMoan6`] 7.
     #[must_use]
     pub fn force_evaluations(self) -> u32 {
@@ -275,6 +321,7 @@ impl Integrator {
             Integrator::Yoshida4 => 3,
             Integrator::Rk4 => 4,
             Integrator::Dopri5 { .. } | Integrator::BlanesMoan4 => 7,
+            Integrator::Ias15 { .. } => 8,
             Integrator::BlanesMoan6 => 12,
         }
     }
@@ -308,6 +355,30 @@ impl Integrator {
             Integrator::BlanesMoan6 => blanes_moan::step6(state, dt_s, rates),
             Integrator::ExpLeapfrog => exp_leapfrog::step(state, dt_s, rates),
             Integrator::Dopri5 { tolerance } => dopri5::step(state, dt_s, rates, tolerance),
+            Integrator::Ias15 { epsilon } => {
+                let (inc, low) = ias15::step(state, dt_s, rates, epsilon);
+                Increment {
+                    pos_m: inc.pos_m + low.pos_m,
+                    vel_m_s: inc.vel_m_s + low.vel_m_s,
+                    ..inc
+                }
+            }
+        }
+    }
+
+    /// [`Integrator::increment`] with what of it lies below its last bit, for a caller that
+    /// sums increments compensated.
+    #[inline]
+    #[must_use]
+    pub fn increment_with_rounding(
+        self,
+        state: DiscState,
+        dt_s: f64,
+        rates: &impl Rates,
+    ) -> (Increment, Rounding) {
+        match self {
+            Integrator::Ias15 { epsilon } => ias15::step(state, dt_s, rates, epsilon),
+            other => (other.increment(state, dt_s, rates), Rounding::default()),
         }
     }
 
@@ -340,6 +411,7 @@ impl Integrator {
             Integrator::BlanesMoan6 => &["srkn11b"],
             Integrator::ExpLeapfrog => &["exponential"],
             Integrator::Dopri5 { .. } => &["dormand-prince"],
+            Integrator::Ias15 { .. } => &["gauss-radau"],
         }
     }
 
@@ -361,6 +433,9 @@ impl Integrator {
                 "gravity and Stokes drag solved exactly, for stiff drag (order 2)"
             }
             Integrator::Dopri5 { .. } => "adaptive Dormand-Prince 5(4), with --tolerance",
+            Integrator::Ias15 { .. } => {
+                "REBOUND's IAS15, adaptive Gauss-Radau order 15, error at round-off (--tolerance is its epsilon)"
+            }
         }
     }
 }

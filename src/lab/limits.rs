@@ -22,6 +22,10 @@ pub enum Measured {
 const DRAG_STEPS: u64 = 64;
 /// Steps per orbit trial, and the growth of the amplitude that counts as unstable.
 const ORBIT_STEPS: u64 = 2000;
+/// Steps per orbit trial for IAS15, whose every step takes about 6·ω·dt sub-steps of 20
+/// evaluations (2000 steps per trial would take minutes over the scan); still enough to see
+/// a per-step growth of 2.3%.
+const IAS15_ORBIT_STEPS: u64 = 100;
 const ORBIT_GROWTH: f64 = 10.0;
 /// The "unstable at any dt" trial: this ω·dt for this many steps, growing past this factor.
 const NEVER_Z: f64 = 0.2;
@@ -230,7 +234,7 @@ fn first_map_instability(integrator: Integrator, below: f64) -> Option<f64> {
 }
 
 /// The measured largest stable ω·dt on an orbit: the first ω·dt where the amplitude grows
-/// tenfold over 2000 steps, or, if earlier, where the one-step map's spectral radius exceeds
+/// tenfold over 2000 steps (100 for IAS15), or, if earlier, where the one-step map's spectral radius exceeds
 /// 1 (a band too narrow for the growth scan); [`Measured::Never`] when the amplitude grows
 /// by half already at ω·dt = 0.2 over 5000 steps.
 #[must_use]
@@ -238,7 +242,11 @@ pub fn orbit_limit(integrator: Integrator) -> Measured {
     if orbit_growth(integrator, NEVER_Z, NEVER_STEPS) > NEVER_GROWTH {
         return Measured::Never;
     }
-    let grown = first_instability(|z| orbit_growth(integrator, z, ORBIT_STEPS) <= ORBIT_GROWTH);
+    let steps = match integrator {
+        Integrator::Ias15 { .. } => IAS15_ORBIT_STEPS,
+        _ => ORBIT_STEPS,
+    };
+    let grown = first_instability(|z| orbit_growth(integrator, z, steps) <= ORBIT_GROWTH);
     if !integrator.is_fixed_step() {
         return grown;
     }

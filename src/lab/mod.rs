@@ -24,6 +24,19 @@ use sweep::Sample;
 pub const LONG_STEPS_PER_ORBIT: u64 = 1000;
 /// See [`LONG_STEPS_PER_ORBIT`].
 pub const LONG_ORBITS: u64 = 100;
+/// Frames per orbit of [`Integrator::Ias15`]'s long Kepler run: IAS15 carries nothing from
+/// one step to the next, so each frame costs it a cold start (about 90 force evaluations);
+/// at 4 frames per orbit it takes about 1,800 evaluations per orbit, against 1,500 with one.
+pub const IAS15_STEPS_PER_ORBIT: u64 = 4;
+/// Frames per orbit of `integrator`'s long Kepler run: [`LONG_STEPS_PER_ORBIT`], or
+/// [`IAS15_STEPS_PER_ORBIT`] for IAS15.
+#[must_use]
+pub fn long_steps_per_orbit(integrator: Integrator) -> u64 {
+    match integrator {
+        Integrator::Ias15 { .. } => IAS15_STEPS_PER_ORBIT,
+        _ => LONG_STEPS_PER_ORBIT,
+    }
+}
 /// The orbits of the growth study: the largest |ΔE/E| within each, on one Kepler run of
 /// the last of them at [`LONG_STEPS_PER_ORBIT`] (adaptive methods: their own sub-steps).
 pub const GROWTH_ORBITS: [u64; 5] = [1, 10, 100, 1_000, 10_000];
@@ -164,7 +177,8 @@ pub fn convergence(problem: Problem, integrator: Integrator) -> Convergence {
 #[must_use]
 pub fn long_run(integrator: Integrator) -> LongRun {
     let last = GROWTH_ORBITS[GROWTH_ORBITS.len() - 1];
-    let by_orbit = bounce::kepler_energy_by_orbit(integrator, LONG_STEPS_PER_ORBIT, last);
+    let by_orbit =
+        bounce::kepler_energy_by_orbit(integrator, long_steps_per_orbit(integrator), last);
     let kepler_energy = by_orbit[..by_orbit.len().min(LONG_ORBITS as usize)].to_vec();
     let growth: Vec<(u64, f64)> = GROWTH_ORBITS
         .iter()

@@ -132,10 +132,7 @@ fn largest_energy_error(problem: Problem, integrator: Integrator, dt_s: f64, ste
 }
 
 fn tolerance(integrator: Integrator) -> Option<f64> {
-    match integrator {
-        Integrator::Dopri5 { tolerance } => Some(tolerance),
-        _ => None,
-    }
+    integrator.tolerance()
 }
 
 /// Frames of an adaptive run: the user asks for an accuracy, not a dt.
@@ -159,7 +156,13 @@ pub fn sweep(problem: Problem, integrator: Integrator) -> Vec<Sample> {
     } else {
         tolerances()
             .into_iter()
-            .map(|tolerance| measure(problem, Integrator::Dopri5 { tolerance }, ADAPTIVE_STEPS))
+            .map(|tolerance| {
+                measure(
+                    problem,
+                    integrator.with_tolerance(tolerance),
+                    ADAPTIVE_STEPS,
+                )
+            })
             .collect()
     }
 }

@@ -220,7 +220,7 @@ impl SceneParams {
             format!("{} Pa·s", list.join(","))
         };
         let mut rows = vec![("--integrator", self.integrator.name().to_owned())];
-        if let Integrator::Dopri5 { tolerance } = self.integrator {
+        if let Some(tolerance) = self.integrator.tolerance() {
             rows.push(("--tolerance", tolerance.to_string()));
         }
         rows.extend([
@@ -331,7 +331,7 @@ impl SceneParams {
         if let Some(phi) = self.area_fraction {
             finite_in("--area-fraction", phi, 0.0, MAX_AREA_FRACTION, true, "")?;
         }
-        if let Integrator::Dopri5 { tolerance } = self.integrator {
+        if let Some(tolerance) = self.integrator.tolerance() {
             finite_in("--tolerance", tolerance, 1e-15, 1.0, false, "")?;
         }
         Ok(())
