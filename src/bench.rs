@@ -274,27 +274,50 @@ pub fn measure_pile(n: usize) -> anyhow::Result<PileRow> {
 /// The pile benchmark's table, Markdown.
 #[must_use]
 pub fn pile_table(rows: &[PileRow]) -> String {
-    let mut t = format!(
-        "| N | steps | disc-steps/s ({} threads) | ns per disc-step | integrate / broadphase / contacts | contacts per step | steps per list build | final drift |\n|---|---|---|---|---|---|---|---|\n",
-        rayon::current_num_threads()
-    );
+    let mut t = table_head(&[
+        "N",
+        "steps",
+        &format!("disc-steps/s ({} threads)", rayon::current_num_threads()),
+        "ns per disc-step",
+        "integrate / broadphase / contacts",
+        "contacts per step",
+        "steps per list build",
+        "final drift",
+    ]);
     for r in rows {
         let _ = writeln!(
             t,
-            "| {} | {} | {:.2e} | {:.0} | {:.0}% / {:.0}% / {:.0}% | {:.0} | {:.1} | {:+.1e} |",
+            "| {} | {} | {:.2e} | {:.0} | {} | {:.0} | {:.1} | {:+.1e} |",
             r.n,
             r.steps,
             r.disc_steps_per_s,
             1e9 / r.disc_steps_per_s,
-            100.0 * r.split[0],
-            100.0 * r.split[1],
-            100.0 * r.split[2],
+            split_cell(r.split),
             r.contacts_per_step,
             r.steps_per_build,
             r.final_drift
         );
     }
     t
+}
+
+/// A Markdown table's header row and separator.
+fn table_head(columns: &[&str]) -> String {
+    format!(
+        "| {} |\n|{}\n",
+        columns.join(" | "),
+        "---|".repeat(columns.len())
+    )
+}
+
+/// The integrate / broadphase / contacts split as percentages.
+fn split_cell(split: [f64; 3]) -> String {
+    format!(
+        "{:.0}% / {:.0}% / {:.0}%",
+        100.0 * split[0],
+        100.0 * split[1],
+        100.0 * split[2]
+    )
 }
 
 /// The cost of logging: `gas` at `n` discs for `steps` steps, logged every 10 steps to an
@@ -422,24 +445,34 @@ pub fn large_scene_peak(
 /// The benchmark table, Markdown.
 #[must_use]
 pub fn table(rows: &[Row]) -> String {
-    let mut t = format!(
-        "| N | steps timed | disc-steps/s ({} threads) | disc-steps/s (1 thread) | same result | ns per disc-step | integrate / broadphase / contacts | contacts per step | steps per list build | listed pairs per disc | peak memory (MiB) |\n|---|---|---|---|---|---|---|---|---|---|---|\n",
-        rayon::current_num_threads()
-    );
+    let mut t = table_head(&[
+        "N",
+        "steps timed",
+        &format!("disc-steps/s ({} threads)", rayon::current_num_threads()),
+        "disc-steps/s (1 thread)",
+        "same result",
+        "ns per disc-step",
+        "integrate / broadphase / contacts",
+        "contacts per step",
+        "steps per list build",
+        "listed pairs per disc",
+        "peak memory (MiB)",
+    ]);
     for r in rows {
-        let _ =
-            writeln!(
+        let _ = writeln!(
             t,
-            "| {} | {} | {:.2e} | {:.2e} | {} | {:.0} | {:.0}% / {:.0}% / {:.0}% | {:.0} | {:.1} | {:.2} | {:.0} |",
+            "| {} | {} | {:.2e} | {:.2e} | {} | {:.0} | {} | {:.0} | {:.1} | {:.2} | {:.0} |",
             r.n,
             r.steps,
             r.disc_steps_per_s,
             r.one_thread_disc_steps_per_s,
-            if r.identical { "bit-identical" } else { "**differs**" },
+            if r.identical {
+                "bit-identical"
+            } else {
+                "**differs**"
+            },
             1e9 / r.disc_steps_per_s,
-            100.0 * r.split[0],
-            100.0 * r.split[1],
-            100.0 * r.split[2],
+            split_cell(r.split),
             r.contacts_per_step,
             r.steps_per_build,
             r.pairs_per_disc,

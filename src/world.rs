@@ -166,28 +166,24 @@ impl<'a> Stepper<'a> {
     }
 
     fn increment(&self, s: DiscState, h_s: f64, body: Body) -> Increment {
-        let rates = DiscForces {
-            forces: self.forces,
-            body,
-        };
-        let counted = Counted {
-            rates,
-            count: &self.evaluations,
-        };
-        self.integrator.increment(s, h_s, &counted)
+        self.integrator.increment(s, h_s, &self.rates(body))
     }
 
     /// [`Stepper::increment`] with its [`Rounding`].
     fn increment_with_rounding(&self, s: DiscState, h_s: f64, body: Body) -> (Increment, Rounding) {
-        let rates = DiscForces {
-            forces: self.forces,
-            body,
-        };
-        let counted = Counted {
-            rates,
+        self.integrator
+            .increment_with_rounding(s, h_s, &self.rates(body))
+    }
+
+    /// The forces on `body`, counting their evaluations.
+    fn rates(&self, body: Body) -> Counted<'_, DiscForces<'a>> {
+        Counted {
+            rates: DiscForces {
+                forces: self.forces,
+                body,
+            },
             count: &self.evaluations,
-        };
-        self.integrator.increment_with_rounding(s, h_s, &counted)
+        }
     }
 }
 
