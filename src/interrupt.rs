@@ -31,6 +31,26 @@ pub fn received() -> Option<i32> {
     }
 }
 
+/// For work with no step boundary to stop at (the accuracy lab, the benchmarks): watch for
+/// SIGINT or SIGTERM from a thread of its own and, once one arrives, remove the `cleanup`
+/// files (a recording's temporary file), say so in one line, and exit with 128 + signal.
+/// Without it the handler [`install`] sets would swallow the signal until the work ended.
+pub fn exit_on_signal(cleanup: Vec<std::path::PathBuf>) {
+    std::thread::spawn(move || loop {
+        if let Some(signal) = received() {
+            for path in &cleanup {
+                let _ = std::fs::remove_file(path);
+            }
+            eprintln!("error: interrupted by {}", signal_name(signal));
+            std::process::exit(128 + signal);
+        }
+        std::thread::sleep(std::time::Duration::from_millis(WATCH_EVERY_MS));
+    });
+}
+
+/// How often [`exit_on_signal`]'s thread looks for a signal, in milliseconds.
+const WATCH_EVERY_MS: u64 = 20;
+
 /// A run stopped by a signal at a step boundary.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Interrupted {
@@ -48,11 +68,7 @@ impl Interrupted {
     }
 
     fn name(&self) -> &'static str {
-        match self.signal {
-            libc::SIGINT => "SIGINT",
-            libc::SIGTERM => "SIGTERM",
-            _ => "a signal",
-        }
+        signal_name(self.signal)
     }
 }
 
@@ -63,3 +79,11 @@ impl std::fmt::Display for Interrupted {
 }
 
 impl std::error::Error for Interrupted {}
+
+fn signal_name(signal: i32) -> &'static str {
+    match signal {
+        libc::SIGINT => "SIGINT",
+        libc::SIGTERM => "SIGTERM",
+        _ => "a signal",
+    }
+}

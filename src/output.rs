@@ -85,6 +85,18 @@ enum Target {
     Connect(String),
 }
 
+impl Output {
+    /// The temporary file a regular-file target is written to before it is renamed into
+    /// place; `None` for the other targets.
+    #[must_use]
+    pub fn temporary_file(&self) -> Option<&Path> {
+        match &self.target {
+            Target::File(f) => Some(&f.temp),
+            _ => None,
+        }
+    }
+}
+
 /// What [`Output::record`] returns: the work's own result, and where the recording went.
 #[derive(Debug)]
 pub struct Recorded<T> {

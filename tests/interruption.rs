@@ -2,6 +2,8 @@
 //! closed properly (the stream is dropped, so the file has its footer) and moved into place,
 //! holding every frame logged before the signal, and the exit code is 130 for SIGINT and 143
 //! for SIGTERM. Exiting without dropping the stream was seen to keep 1 KB of 31 KB logged.
+//! Work with no step boundary (the accuracy lab) stops at once on a signal, with the same exit
+//! code, and leaves none of its files behind, not even its recording's temporary file.
 
 mod common;
 
@@ -83,4 +85,50 @@ fn sigint_stops_at_a_step_keeps_every_frame_and_exits_130() {
 #[test]
 fn sigterm_stops_at_a_step_keeps_every_frame_and_exits_143() {
     interrupt(libc::SIGTERM, 143);
+}
+
+/// How long the accuracy lab may take to stop after SIGTERM (it takes about 36 s in all).
+const LAB_STOPS_WITHIN: Duration = Duration::from_secs(5);
+
+#[test]
+fn sigterm_stops_the_accuracy_lab_at_once_and_leaves_no_file() {
+    let dir = common::scratch("interrupt-lab");
+    let child = std::process::Command::new(env!("CARGO_BIN_EXE_discs"))
+        .args(["accuracy", "--out", "lab"])
+        .current_dir(&dir)
+        .stderr(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .expect("start discs");
+    // Wait until the lab is under way: its folder holds the recording's temporary file.
+    let started = Instant::now();
+    let lab = dir.join("lab");
+    while !lab.is_dir() || common::files_in(&lab).is_empty() {
+        assert!(
+            started.elapsed() < Duration::from_secs(30),
+            "the lab never started"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    // SAFETY: sending a signal to our own child process.
+    let sent = unsafe { libc::kill(child.id() as i32, libc::SIGTERM) };
+    assert_eq!(sent, 0, "could not signal the child");
+    let signalled = Instant::now();
+    let out = child.wait_with_output().expect("wait for discs");
+    let took = signalled.elapsed();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        took <= LAB_STOPS_WITHIN,
+        "the lab took {took:?} to stop after SIGTERM (allowed {LAB_STOPS_WITHIN:?}): {stderr}"
+    );
+    assert_eq!(out.status.code(), Some(143), "exit status: {stderr}");
+    assert!(
+        stderr.contains("interrupted by SIGTERM"),
+        "the error should name the signal: {stderr:?}"
+    );
+    assert_eq!(
+        common::files_in(&lab),
+        Vec::<String>::new(),
+        "the lab must leave no file behind"
+    );
 }

@@ -23,6 +23,13 @@ pub fn accuracy(out: &Path, integrators: &[Integrator]) -> Result<(), Failure> {
         )
     })?;
     let rrd = Output::prepare(&Destination::File(out.join("accuracy.rrd")))?;
+    // The lab has no step boundary to stop at: a signal ends it at once, without its files.
+    discs::interrupt::exit_on_signal(
+        rrd.temporary_file()
+            .map(Path::to_path_buf)
+            .into_iter()
+            .collect(),
+    );
     let started = Instant::now();
     let report = lab::run(integrators);
     let tables = [

@@ -42,9 +42,18 @@ pub fn dispatch(action: Action) -> Result<(), Failure> {
             Ok(())
         }
         Action::Inspect(path) => Ok(inspect::inspect(&path)?),
-        Action::Bench(sizes) => Ok(bench::bench(&sizes)?),
-        Action::BenchLongRuns => Ok(bench::long_runs()?),
-        Action::BenchPile(sizes) => Ok(bench::pile(&sizes)?),
+        Action::Bench(sizes) => {
+            discs::interrupt::exit_on_signal(Vec::new());
+            Ok(bench::bench(&sizes)?)
+        }
+        Action::BenchLongRuns => {
+            discs::interrupt::exit_on_signal(Vec::new());
+            Ok(bench::long_runs()?)
+        }
+        Action::BenchPile(sizes) => {
+            discs::interrupt::exit_on_signal(Vec::new());
+            Ok(bench::pile(&sizes)?)
+        }
         Action::Accuracy { out, integrators } => accuracy::accuracy(&out, &integrators),
         Action::Run(job) => Ok(run::run(job)?),
         Action::Compare(comparison) => compare::compare(*comparison),
