@@ -274,7 +274,7 @@ pub fn measure_pile(n: usize) -> anyhow::Result<PileRow> {
 /// The pile benchmark's table, Markdown.
 #[must_use]
 pub fn pile_table(rows: &[PileRow]) -> String {
-    let mut t = table_head(&[
+    let mut t = record::markdown_head(&[
         "N",
         "steps",
         &format!("disc-steps/s ({} threads)", rayon::current_num_threads()),
@@ -299,15 +299,6 @@ pub fn pile_table(rows: &[PileRow]) -> String {
         );
     }
     t
-}
-
-/// A Markdown table's header row and separator.
-fn table_head(columns: &[&str]) -> String {
-    format!(
-        "| {} |\n|{}\n",
-        columns.join(" | "),
-        "---|".repeat(columns.len())
-    )
 }
 
 /// The integrate / broadphase / contacts split as percentages.
@@ -445,7 +436,7 @@ pub fn large_scene_peak(
 /// The benchmark table, Markdown.
 #[must_use]
 pub fn table(rows: &[Row]) -> String {
-    let mut t = table_head(&[
+    let mut t = record::markdown_head(&[
         "N",
         "steps timed",
         &format!("disc-steps/s ({} threads)", rayon::current_num_threads()),

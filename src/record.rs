@@ -386,11 +386,8 @@ pub fn parameters_markdown(scene: &Scene, results: Option<&[(f64, RunCost)]>) ->
     if results.is_some() {
         columns.extend(["final drift", "force evaluations", "disc-steps/s"]);
     }
-    md.push_str(&format!(
-        "\n| {} |\n|{}\n",
-        columns.join(" | "),
-        "---|".repeat(columns.len())
-    ));
+    md.push('\n');
+    md.push_str(&markdown_head(&columns));
     for (k, run) in scene.runs.iter().enumerate() {
         let w = &run.world;
         let integrator = match w.integrator {
@@ -607,6 +604,16 @@ pub fn save_scene_watched(
         scene.simulate(&mut (recorder, watcher))
     })?;
     Ok(recorded.value)
+}
+
+/// A Markdown table's header row and separator line, for `columns`.
+#[must_use]
+pub fn markdown_head(columns: &[&str]) -> String {
+    format!(
+        "| {} |\n|{}\n",
+        columns.join(" | "),
+        "---|".repeat(columns.len())
+    )
 }
 
 #[cfg(test)]

@@ -86,7 +86,6 @@ pub struct Neighbours {
     /// …or, when not empty, while each disc k is within `own_skin_m[k] / 2` of its anchor
     /// (each disc its own skin, see [`SKIN_PER_OWN_MOVE`]; indexed by disc).
     own_skin_m: Vec<f64>,
-
     /// The box the list was built in.
     box_m: (f64, f64),
     /// Lists built so far: one per step would mean the skin buys nothing.
@@ -226,7 +225,6 @@ impl Collisions {
                 .map(|&old| nb.own_skin_m[old as usize])
                 .collect();
         }
-
         nb.grid.renumber(&new_index);
         nb.partner_start.clear();
     }
@@ -525,7 +523,6 @@ impl Neighbours {
         own_moves: Option<(&[DVec2], &[DVec2])>,
     ) {
         let r_max = radius_m.iter().copied().fold(0.0, f64::max);
-        let hair = |skin_m: f64| skin_m * (1.0 + 1e-9) + f64::MIN_POSITIVE;
         self.own_skin_m.clear();
         let mut listed_own = Vec::new();
         if let Some((start_m, end_m)) = own_moves {
@@ -536,7 +533,7 @@ impl Neighbours {
                     .zip(end_m)
                     .map(|(a, b)| self.skin_m.max(SKIN_PER_OWN_MOVE * (*b - *a).length())),
             );
-            listed_own.extend(self.own_skin_m.iter().map(|&s| hair(s)));
+            listed_own.extend(self.own_skin_m.iter().map(|&s| listed(s)));
         } else {
             self.skin_m = (SKIN_PER_RADIUS * r_max).max(SKIN_PER_MOVE * moved_m);
         }
@@ -558,7 +555,7 @@ impl Neighbours {
     /// The skin the pairs are listed with: a hair wider than the validity test, so rounding
     /// never drops a pair.
     fn listed_skin_m(&self) -> f64 {
-        self.skin_m * (1.0 + 1e-9) + f64::MIN_POSITIVE
+        listed(self.skin_m)
     }
 
     /// Half the skin disc `k` may stray from its anchor before the list must be rebuilt.
@@ -619,6 +616,12 @@ impl Neighbours {
             fill[j as usize] += 1;
         }
     }
+}
+
+/// A skin as the pairs are listed with it: a hair wider than the validity test, so rounding
+/// never drops a pair.
+fn listed(skin_m: f64) -> f64 {
+    skin_m * (1.0 + 1e-9) + f64::MIN_POSITIVE
 }
 
 /// Sweeps of impulses over a force-free step's contacts ([`Collisions::resolve`]).

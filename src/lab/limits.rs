@@ -148,16 +148,7 @@ fn first_instability(stable: impl Fn(f64) -> bool) -> Measured {
     while z < SCAN_END {
         let next = z + SCAN_STEP;
         if !stable(next) {
-            let (mut lo, mut hi) = (z, next);
-            for _ in 0..40 {
-                let mid = 0.5 * (lo + hi);
-                if stable(mid) {
-                    lo = mid;
-                } else {
-                    hi = mid;
-                }
-            }
-            return Measured::Below(lo);
+            return Measured::Below(last_stable(z, next, &stable));
         }
         z = next;
     }
@@ -221,21 +212,29 @@ fn first_map_instability(integrator: Integrator, below: f64) -> Option<f64> {
     let hit = (1..=steps)
         .map(|k| k as f64 * MAP_SCAN_STEP)
         .find(|&z| unstable(z))?;
-    let (mut lo, mut hi) = (hit - MAP_SCAN_STEP, hit);
-    for _ in 0..40 {
+    Some(last_stable(hit - MAP_SCAN_STEP, hit, |z| !unstable(z)))
+}
+
+/// Bisections of a stability edge: 2⁻⁴⁰ of the scan step.
+const EDGE_BISECTIONS: u32 = 40;
+
+/// The edge between `lo` (stable) and `hi` (unstable), bisected [`EDGE_BISECTIONS`] times:
+/// the last z found stable.
+fn last_stable(mut lo: f64, mut hi: f64, stable: impl Fn(f64) -> bool) -> f64 {
+    for _ in 0..EDGE_BISECTIONS {
         let mid = 0.5 * (lo + hi);
-        if unstable(mid) {
-            hi = mid;
-        } else {
+        if stable(mid) {
             lo = mid;
+        } else {
+            hi = mid;
         }
     }
-    Some(lo)
+    lo
 }
 
 /// The measured largest stable ω·dt on an orbit: the first ω·dt where the amplitude grows
-/// tenfold over 2000 steps (100 for IAS15), or, if earlier, where the one-step map's spectral radius exceeds
-/// 1 (a band too narrow for the growth scan); [`Measured::Never`] when the amplitude grows
+/// tenfold over 2000 steps (100 for IAS15), or, if earlier, where the one-step map's
+/// spectral radius exceeds 1 (a band too narrow for the growth scan); [`Measured::Never`] when the amplitude grows
 /// by half already at ω·dt = 0.2 over 5000 steps.
 #[must_use]
 pub fn orbit_limit(integrator: Integrator) -> Measured {

@@ -99,11 +99,11 @@ pub fn growth_table(report: &Report) -> String {
         .iter()
         .map(|n| format!("orbit {n}"))
         .collect();
-    let mut t = format!(
-        "| integrator | max \\|ΔE/E\\| within {} | growth exponent |\n|---|{}---|\n",
-        orbits.join(" | "),
-        "---|".repeat(orbits.len())
-    );
+    let first = format!("max \\|ΔE/E\\| within {}", orbits[0]);
+    let mut columns = vec!["integrator", &first];
+    columns.extend(orbits[1..].iter().map(String::as_str));
+    columns.push("growth exponent");
+    let mut t = crate::record::markdown_head(&columns);
     for r in &report.long_runs {
         let cells: Vec<String> = super::GROWTH_ORBITS
             .iter()
