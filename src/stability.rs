@@ -7,7 +7,8 @@
 //!   velocity predictor: dt < 2τ; RK4: dt < 2.785τ; Yoshida and the Blanes–Moan methods,
 //!   compositions of the exact drag flow under drag, at any dt);
 //! - an orbit, modelled by the harmonic core of the softened central pull, with angular
-//!   frequency ω = √(k/ε³), the largest of any orbit in the scene: semi-implicit Euler and
+//!   frequency ω = √(k/(r_p² + ε²)^{3/2}) at the closest approach r_p of the scene's orbits
+//!   (√(k/ε³) for a disc that falls straight in): semi-implicit Euler and
 //!   Verlet are stable for ω·dt < 2, Yoshida for ω·dt < 1.573, RK4 for ω·dt < 2√2, Blanes–Moan
 //!   for ω·dt < 3.1635 (order 4) and 3.1414 (order 6), and explicit
 //!   Euler and midpoint are unstable at every dt (their energy grows on any orbit).
@@ -87,12 +88,45 @@ pub const BLANES_MOAN6_ORBIT_LIMIT: f64 = 3.141_431_087_753_14;
 pub struct Stiffness {
     /// min over discs of m/(6πμR) in seconds, when drag is present.
     pub tau_s: Option<f64>,
-    /// √(k/ε³) in rad/s, when the central pull is present.
+    /// The largest over discs of √(k/(r_p² + ε²)^{3/2}) in rad/s, when the central pull is
+    /// present: the harmonic frequency at the closest approach r_p that each disc's orbit
+    /// reaches from its start ([`pericentre_m`]). A disc falling straight in reaches the
+    /// core, ω = √(k/ε³). Walls and contacts change orbits, so this is an estimate at the start.
     pub omega_rad_s: Option<f64>,
 }
 
+/// The closest approach to the centre in metres of a disc at `rel_m` from it moving at
+/// `vel_m_s`, on the Kepler orbit of strength `k_m3_s2` it starts on: r_p = L²/(k(1 + e))
+/// with L = |r × v| and e = √(1 + 2EL²/k²), E = v²/2 − k/r, at most its distance now
+/// (the softening only shallows the well, so the true orbit stays at least this far out).
+#[must_use]
+pub fn pericentre_m(rel_m: glam::DVec2, vel_m_s: glam::DVec2, k_m3_s2: f64) -> f64 {
+    let r_m = rel_m.length();
+    if r_m == 0.0 || k_m3_s2 <= 0.0 {
+        return r_m;
+    }
+    let l = rel_m.perp_dot(vel_m_s);
+    let energy = 0.5 * vel_m_s.length_squared() - k_m3_s2 / r_m;
+    let ecc = (1.0 + 2.0 * energy * l * l / (k_m3_s2 * k_m3_s2))
+        .max(0.0)
+        .sqrt();
+    (l * l / (k_m3_s2 * (1.0 + ecc))).min(r_m)
+}
+
 impl Stiffness {
-    /// Measure the discs `d` under `forces`.
+    /// The worst case of `forces` on the discs `d`, whatever their state: the central pull's
+    /// core, ω = √(k/ε³), for a run that already blew up.
+    #[must_use]
+    pub fn worst(d: &Discs, forces: &ForceSet) -> Self {
+        Stiffness {
+            omega_rad_s: forces
+                .central
+                .map(|c| (c.strength_m3_s2 / c.softening_m.powi(3)).sqrt()),
+            ..Stiffness::of(d, forces)
+        }
+    }
+
+    /// Measure the discs `d` under `forces`, from their current state.
     #[must_use]
     pub fn of(d: &Discs, forces: &ForceSet) -> Self {
         let tau_s = forces.drag.map(|drag| {
@@ -100,9 +134,17 @@ impl Stiffness {
                 .map(|i| drag.relaxation_time_s(d.body(i)))
                 .fold(f64::INFINITY, f64::min)
         });
-        let omega_rad_s = forces
-            .central
-            .map(|c| (c.strength_m3_s2 / c.softening_m.powi(3)).sqrt());
+        let omega_rad_s = forces.central.map(|c| {
+            let k = c.strength_m3_s2;
+            let eps2 = c.softening_m * c.softening_m;
+            let omega_at = |r_m: f64| (k / (r_m * r_m + eps2).powf(1.5)).sqrt();
+            if d.is_empty() {
+                return omega_at(0.0);
+            }
+            (0..d.len())
+                .map(|i| omega_at(pericentre_m(d.pos_m[i] - c.centre_m, d.vel_m_s[i], k)))
+                .fold(0.0, f64::max)
+        });
         Stiffness { tau_s, omega_rad_s }
     }
 }
@@ -142,7 +184,7 @@ pub fn warning(stiff: &Stiffness, integrator: Integrator, dt_s: f64) -> Option<S
     if let Some(omega) = stiff.omega_rad_s {
         match orbit_limit(integrator) {
             Limit::Below(limit) if omega * dt_s > limit => problems.push(format!(
-                "ω·dt = {:.3} exceeds {integrator}'s orbit stability limit {limit:.3} (ω = √(k/ε³) = {omega:.3e} rad/s); use --dt {suggested_s:.2e}",
+                "ω·dt = {:.3} exceeds {integrator}'s orbit stability limit {limit:.3} (ω = {omega:.3e} rad/s at the closest approach of the discs' orbits); use --dt {suggested_s:.2e}",
                 omega * dt_s
             )),
             Limit::Never => problems.push(format!(
@@ -152,4 +194,38 @@ pub fn warning(stiff: &Stiffness, integrator: Integrator, dt_s: f64) -> Option<S
         }
     }
     (!problems.is_empty()).then(|| problems.join("; "))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::pericentre_m;
+    use glam::DVec2;
+
+    /// Round-off allowed on the closed-form pericentres, in metres.
+    const PERICENTRE_TOL_M: f64 = 1e-12;
+
+    #[test]
+    fn the_pericentre_is_the_kepler_closest_approach() {
+        let k = 50.0;
+        // A circular orbit of radius 2 stays at 2.
+        let circular = pericentre_m(
+            DVec2::new(2.0, 0.0),
+            DVec2::new(0.0, (k / 2.0_f64).sqrt()),
+            k,
+        );
+        // The e = 0.6, a = 2.5 orbit from its apocentre (4 m) reaches 1 m.
+        let eccentric = pericentre_m(DVec2::new(4.0, 0.0), DVec2::new(0.0, 5.0_f64.sqrt()), k);
+        // Falling straight in reaches the centre.
+        let radial = pericentre_m(DVec2::new(3.0, 0.0), DVec2::new(-1.0, 0.0), k);
+        for (what, got, expected) in [
+            ("circular", circular, 2.0),
+            ("e = 0.6", eccentric, 1.0),
+            ("radial", radial, 0.0),
+        ] {
+            assert!(
+                (got - expected).abs() < PERICENTRE_TOL_M,
+                "{what}: pericentre {got} m, expected {expected} m"
+            );
+        }
+    }
 }

@@ -545,10 +545,11 @@ impl World {
         Ok((loss_j, evaluations))
     }
 
-    /// A dt that would be stable for this world ([`crate::stability::stable_dt_s`]).
+    /// A dt that would be stable for this world whatever its state, for a run that blew up
+    /// ([`crate::stability::stable_dt_s`] at [`crate::stability::Stiffness::worst`]).
     #[must_use]
     pub fn stable_dt_s(&self) -> f64 {
-        let stiff = crate::stability::Stiffness::of(&self.discs, &self.forces);
+        let stiff = crate::stability::Stiffness::worst(&self.discs, &self.forces);
         crate::stability::stable_dt_s(&stiff, self.integrator, self.dt_s)
     }
 
