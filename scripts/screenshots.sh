@@ -36,3 +36,7 @@ done
 target/release/discs compare orbit --open-at-end --quiet --save "$work/compare-orbit.rrd" 2>/dev/null
 shoot "$work/compare-orbit.rrd" docs/compare-orbit.png
 echo docs/compare-orbit.png
+# A scene file with labelled discs.
+target/release/discs run scenes/billiard-break.toml --open-at-end --quiet --save "$work/billiard-break.rrd" 2>/dev/null
+shoot "$work/billiard-break.rrd" docs/billiard-break.png
+echo docs/billiard-break.png

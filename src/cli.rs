@@ -8,6 +8,7 @@ use discs::error::InputError;
 use discs::integrators::Integrator;
 use discs::output::{Destination, Output};
 use discs::record::Playback;
+use discs::scenes::file::{GroupFlags, SceneFile, Source};
 use discs::scenes::{self, Scene, SceneEntry, SceneParams, MAX_DISCS, MAX_STEPS};
 use discs::walls::WallModel;
 use std::path::PathBuf;
@@ -19,6 +20,9 @@ pub struct RunArgs {
     /// Integrator [default: per scene]
     #[arg(long, value_name = "NAME", value_enum)]
     pub integrator: Option<Integrator>,
+    /// Print the scene as a scene file (TOML) on stdout and exit without running, to start a file of your own: `discs bounce --print-scene > my.toml`
+    #[arg(long)]
+    pub print_scene: bool,
     #[command(flatten)]
     pub scene: SceneArgs,
 }
@@ -155,6 +159,8 @@ pub enum Action {
     },
     /// Run a scene.
     Run(Job),
+    /// Print a scene file.
+    PrintScene(String),
     /// Run one scene through several integrators (boxed: it carries the scene's parameters).
     Compare(Box<Comparison>),
 }
@@ -205,6 +211,18 @@ pub fn command() -> Command {
         .subcommand_required(true)
         .arg_required_else_help(true)
         .subcommand(Command::new("list").about("List the scenes"))
+        .subcommand(
+            RunArgs::augment_args(
+                Command::new("run")
+                    .about("Run a scene file (TOML; - reads standard input); flags override the file")
+                    .arg(
+                        clap::arg!(<FILE> "the scene file, or - for standard input (see `discs <scene> --print-scene`)")
+                            .value_parser(clap::value_parser!(PathBuf)),
+                    ),
+            )
+            .long_about(None)
+            .after_help("Defaults: the file's values; a field it leaves out takes the default the README's \"Scene files\" lists (verlet, dt 0.001 s, 10 s, a 10 × 10 m box, no forces). A flag overrides both."),
+        )
         .subcommand(
             Command::new("accuracy")
                 .about("Run every integrator on reference problems with known answers: convergence, cost, stability limits, bounce exactness")
@@ -368,6 +386,7 @@ pub fn parse(args: impl IntoIterator<Item = std::ffi::OsString>) -> Result<Actio
             Some(sizes) => sizes.map(|&n| n as usize).collect(),
         })),
         "compare" => compare_action(sub),
+        "run" => file_action(sub),
         "inspect" => Ok(Action::Inspect(
             sub.get_one::<PathBuf>("FILE").expect("required").clone(),
         )),
@@ -386,7 +405,14 @@ fn scene_action(name: &str, sub: &clap::ArgMatches) -> Result<Action, CliError> 
         )
         .into());
     }
-    let scene = entry.build(args.scene.params(entry, args.integrator)?)?;
+    let params = args.scene.params(entry, args.integrator)?;
+    if args.print_scene {
+        let file = SceneFile::of_builtin(entry, &params)?;
+        return Ok(Action::PrintScene(
+            file.to_toml(&format!("discs {name} --print-scene"))?,
+        ));
+    }
+    let scene = entry.build(params)?;
     let output = args.scene.output.prepare(entry.name)?;
     Ok(Action::Run(Job {
         scene: Box::new(scene),
@@ -395,6 +421,61 @@ fn scene_action(name: &str, sub: &clap::ArgMatches) -> Result<Action, CliError> 
         quiet: args.scene.quiet,
         costs: false,
     }))
+}
+
+/// `discs run FILE …`: the file read and parsed, the flags applied over it, the scene built
+/// and checked; or, with `--print-scene`, the file with the flags applied, as TOML.
+fn file_action(sub: &clap::ArgMatches) -> Result<Action, CliError> {
+    let path = sub.get_one::<PathBuf>("FILE").expect("required");
+    let args = RunArgs::from_arg_matches(sub)?;
+    let source = read_scene_file(path)?;
+    let file = source.parse()?;
+    let stem = if path.as_os_str() == "-" {
+        "scene".to_owned()
+    } else {
+        path.file_stem()
+            .map_or("scene".to_owned(), |s| s.to_string_lossy().into_owned())
+    };
+    let params = args.scene.apply(file.params(&source)?, args.integrator)?;
+    let flags = args.scene.group_flags();
+    let given = |flag: &str| {
+        args.scene.given(flag) || (flag == "--integrator" && args.integrator.is_some())
+    };
+    let scene = file.build(&source, &stem, params.clone(), &flags, given)?;
+    if args.print_scene {
+        let merged = file.with_flags(&params, &flags);
+        let shown = path.display();
+        return Ok(Action::PrintScene(
+            merged.to_toml(&format!("discs run {shown} --print-scene"))?,
+        ));
+    }
+    let output = args.scene.output.prepare(&scene.name)?;
+    Ok(Action::Run(Job {
+        scene: Box::new(scene),
+        output,
+        playback: args.scene.output.playback(),
+        quiet: args.scene.quiet,
+        costs: false,
+    }))
+}
+
+/// A scene file's text: the file at `path`, or standard input for `-`.
+fn read_scene_file(path: &std::path::Path) -> Result<Source, InputError> {
+    let (file, text) = if path.as_os_str() == "-" {
+        (
+            "<stdin>".to_owned(),
+            std::io::read_to_string(std::io::stdin()),
+        )
+    } else {
+        (path.display().to_string(), std::fs::read_to_string(path))
+    };
+    let text = text.map_err(|e| {
+        InputError::at(
+            file.clone(),
+            format!("cannot be read as a UTF-8 text file: {e}"),
+        )
+    })?;
+    Ok(Source { file, text })
 }
 
 /// `discs compare <scene> …`: the scene, its parameters, the integrators and the output.
@@ -434,7 +515,57 @@ impl SceneArgs {
         entry: &SceneEntry,
         integrator: Option<Integrator>,
     ) -> Result<SceneParams, InputError> {
-        let mut p = (entry.defaults)();
+        self.apply((entry.defaults)(), integrator)
+    }
+
+    /// The options of a scene file's `[[random]]` groups that the flags set.
+    #[must_use]
+    pub fn group_flags(&self) -> GroupFlags {
+        GroupFlags {
+            n: self.n,
+            seed: self.seed,
+            radius_m: self.radius,
+            mass_kg: self.mass,
+            speed_m_s: self.speed,
+            area_fraction: self.area_fraction,
+        }
+    }
+
+    /// Whether the command line gave the flag that sets the parameter `flag` names.
+    #[must_use]
+    pub fn given(&self, flag: &str) -> bool {
+        match flag {
+            "--tolerance" => self.tolerance.is_some(),
+            "--walls" => self.walls.is_some(),
+            "--dt" => self.dt.is_some(),
+            "--duration" => self.duration.is_some() || self.steps.is_some(),
+            "--n" => self.n.is_some(),
+            "--seed" => self.seed.is_some(),
+            "--viscosity" => self.viscosity.is_some(),
+            "--gravity" => self.gravity.is_some(),
+            "--restitution" => self.restitution.is_some(),
+            "--width" => self.width.is_some(),
+            "--height" => self.height.is_some(),
+            "--radius" => self.radius.is_some(),
+            "--mass" => self.mass.is_some(),
+            "--speed" => self.speed.is_some(),
+            "--central-strength" => self.central_strength.is_some(),
+            "--softening" => self.softening.is_some(),
+            "--area-fraction" => self.area_fraction.is_some(),
+            "--log-every" => self.log_every.is_some(),
+            _ => false,
+        }
+    }
+
+    /// `p` overridden by the given flags and `integrator` (not yet range-checked).
+    ///
+    /// # Errors
+    /// `--tolerance` for an integrator other than dopri5 and ias15.
+    pub fn apply(
+        &self,
+        mut p: SceneParams,
+        integrator: Option<Integrator>,
+    ) -> Result<SceneParams, InputError> {
         set(&mut p.integrator, integrator);
         if let Some(tol) = self.tolerance {
             match &mut p.integrator {

@@ -68,7 +68,7 @@ impl Recorder {
         let recorder = Recorder {
             rec,
             write_checked: None,
-            phase: scene.phase(),
+            phase: scene.phase,
             trails: std::collections::HashMap::new(),
         };
         if !recorder.rec.is_enabled() {
@@ -202,12 +202,15 @@ impl Observer for Recorder {
             .into_iter()
             .map(|[r, g, b]| rerun::Color::from_rgb(r, g, b))
             .collect();
-        self.rec.log_static(
-            format!("world/{run}/discs"),
-            &rerun::Points2D::update_fields()
-                .with_radii(d.by_id(d.radius_m.iter().map(|&r| r as f32)))
-                .with_colors(colors.iter().copied()),
-        )?;
+        let mut styled = rerun::Points2D::update_fields()
+            .with_radii(d.by_id(d.radius_m.iter().map(|&r| r as f32)))
+            .with_colors(colors.iter().copied());
+        if !d.label_by_id.is_empty() {
+            styled = styled
+                .with_labels(d.label_by_id.iter().map(String::as_str))
+                .with_show_labels(true);
+        }
+        self.rec.log_static(format!("world/{run}/discs"), &styled)?;
         if let Some([r, g, b]) = d.slot_of(0).map(|k| d.color_rgb[k]) {
             self.rec.log_static(
                 format!("phase/{run}"),
@@ -455,7 +458,7 @@ pub fn scene_blueprint(playback: Playback, scene: &Scene) -> Layout {
     let blueprint = layout(
         playback,
         (scene.runs.len() > 1).then_some(totals),
-        Some(scene.phase()),
+        Some(scene.phase),
         contacts,
     );
     Layout {

@@ -22,6 +22,9 @@ pub struct Discs {
     /// its discs in the grid's cell order for speed ([`crate::world::REORDER_EVERY`]), so the storage index
     /// of a disc may change between steps; its `id` never does.
     pub id: Vec<u32>,
+    /// Labels shown beside the discs in the recording, indexed by identity (never permuted);
+    /// empty when no disc has one (the built-in scenes), and then `""` for an unlabelled disc.
+    pub label_by_id: Vec<String>,
 }
 
 impl Discs {

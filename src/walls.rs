@@ -41,7 +41,18 @@ const BISECTIONS: u32 = 50;
 pub const MAX_EXACT_REFLECTIONS: u32 = 4;
 
 /// How a bounce is handled. The command line's `--walls` names and help come from here.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    Default,
+    PartialEq,
+    Eq,
+    clap::ValueEnum,
+    serde::Serialize,
+    serde::Deserialize,
+)]
+#[serde(rename_all = "lowercase")]
 pub enum WallModel {
     /// Locate the moment of impact inside the step and reflect there (the default)
     #[default]

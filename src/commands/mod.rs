@@ -56,6 +56,16 @@ pub fn dispatch(action: Action) -> Result<(), Failure> {
         }
         Action::Accuracy { out, integrators } => accuracy::accuracy(&out, &integrators),
         Action::Run(job) => Ok(run::run(job)?),
+        Action::PrintScene(text) => {
+            use std::io::Write as _;
+            let mut out = std::io::stdout().lock();
+            match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Failure::Run(
+                    anyhow::anyhow!("cannot write the scene file to standard output: {e}"),
+                )),
+                _ => Ok(()),
+            }
+        }
         Action::Compare(comparison) => compare::compare(*comparison),
     }
 }

@@ -7,6 +7,7 @@
 mod ball;
 mod bounce;
 mod drag;
+pub mod file;
 mod gas;
 mod orbit;
 mod params;
@@ -41,8 +42,10 @@ pub struct Run {
 /// A scene ready to run.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scene {
-    /// The scene's name from [`SCENES`].
-    pub name: &'static str,
+    /// The scene's name from [`SCENES`], or a scene file's name without `.toml`.
+    pub name: String,
+    /// What its recording's phase-space view plots.
+    pub phase: Phase,
     /// The checked parameters it was built from.
     pub params: CheckedParams,
     /// Its runs.
@@ -54,12 +57,6 @@ pub struct Scene {
 }
 
 impl Scene {
-    /// What its recording's phase-space view plots ([`SceneEntry::phase`]).
-    #[must_use]
-    pub fn phase(&self) -> Phase {
-        find(self.name).map_or(Phase::Vertical, |e| e.phase)
-    }
-
     /// How many steps each run takes and how often it reports a frame.
     #[must_use]
     pub fn schedule(&self) -> Schedule {
@@ -185,16 +182,65 @@ pub struct SceneEntry {
     pub defaults: fn() -> SceneParams,
     /// `Some(n)` when the scene has exactly `n` discs and `--n` may not change it.
     pub fixed_discs: Option<usize>,
-    /// Build one run's discs from checked parameters.
-    pub discs: fn(&SceneParams, Lane) -> Result<Discs, InputError>,
+    /// How its discs are placed, from checked parameters.
+    pub layout: Layout,
     /// What the recording's phase-space view plots for disc 0.
     pub phase: Phase,
+}
+
+/// How a scene places its discs: the closed set of generators behind the scene table, and
+/// behind the `[[random]]` groups of scene files ([`mod@file`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Layout {
+    /// `ball`: one disc at rest at the box's centre (thrown down at `--speed`).
+    Ball,
+    /// `bounce`: one disc at (W/4, H/3) launched at `--speed` at 37°.
+    Bounce,
+    /// `discs`, `gas`, `collisions`: N random non-overlapping discs over the whole box, random
+    /// directions at speeds up to `--speed`.
+    Scatter,
+    /// `drag`: N identical discs at rest in a row at the top of each run's vertical lane.
+    Lanes,
+    /// `orbit`: N random discs on tangents at 70–100 % of the central pull's circular speed.
+    Orbits,
+}
+
+impl Layout {
+    /// Build one run's discs from checked parameters.
+    ///
+    /// # Errors
+    /// The discs do not fit (named by `--n`).
+    pub fn discs(self, p: &SceneParams, lane: Lane) -> Result<Discs, InputError> {
+        match self {
+            Layout::Ball => ball::discs(p, lane),
+            Layout::Bounce => bounce::discs(p, lane),
+            Layout::Scatter => random_discs::discs(p, lane),
+            Layout::Lanes => drag::discs(p, lane),
+            Layout::Orbits => orbit::discs(p, lane),
+        }
+    }
+
+    /// Its name in a scene file's `[[random]]` group, for the random layouts; `None` for the
+    /// one-disc layouts, which a scene file lists as a `[[disc]]`.
+    #[must_use]
+    pub fn random_name(self) -> Option<&'static str> {
+        match self {
+            Layout::Ball | Layout::Bounce => None,
+            Layout::Scatter => Some("scatter"),
+            Layout::Lanes => Some("lanes"),
+            Layout::Orbits => Some("orbits"),
+        }
+    }
+
+    /// The random layouts, in the order a scene file's error lists them.
+    pub const RANDOM: [Layout; 3] = [Layout::Scatter, Layout::Lanes, Layout::Orbits];
 }
 
 /// Which coordinate of disc 0 the recording's phase-space view plots against its velocity
 /// (the portrait numerical-methods courses draw: Euler spirals outward, a symplectic method
 /// closes its curve).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Phase {
     /// Height y against v_y, in m and m/s: a disc under gravity.
     Vertical,
@@ -240,7 +286,7 @@ pub const SCENES: &[SceneEntry] = &[
         about: "the lecture's bouncing ball: one disc dropped under gravity, explicit Euler",
         defaults: ball::defaults,
         fixed_discs: Some(1),
-        discs: ball::discs,
+        layout: Layout::Ball,
         phase: Phase::Vertical,
     },
     SceneEntry {
@@ -248,7 +294,7 @@ pub const SCENES: &[SceneEntry] = &[
         about: "task 1: one disc moving in both directions, bouncing off all four walls",
         defaults: bounce::defaults,
         fixed_discs: Some(1),
-        discs: bounce::discs,
+        layout: Layout::Bounce,
         phase: Phase::Horizontal,
     },
     SceneEntry {
@@ -256,7 +302,7 @@ pub const SCENES: &[SceneEntry] = &[
         about: "task 2: N discs with random positions, velocities, masses, radii and colours",
         defaults: random_discs::defaults,
         fixed_discs: None,
-        discs: random_discs::discs,
+        layout: Layout::Scatter,
         phase: Phase::Vertical,
     },
     SceneEntry {
@@ -264,7 +310,7 @@ pub const SCENES: &[SceneEntry] = &[
         about: "task 3: discs falling under gravity and Stokes drag, one run per viscosity",
         defaults: drag::defaults,
         fixed_discs: None,
-        discs: drag::discs,
+        layout: Layout::Lanes,
         phase: Phase::Vertical,
     },
     SceneEntry {
@@ -272,7 +318,7 @@ pub const SCENES: &[SceneEntry] = &[
         about: "task 4: N random discs colliding with each other under gravity (--gravity)",
         defaults: gas::collisions_defaults,
         fixed_discs: None,
-        discs: random_discs::discs,
+        layout: Layout::Scatter,
         phase: Phase::Vertical,
     },
     SceneEntry {
@@ -280,7 +326,7 @@ pub const SCENES: &[SceneEntry] = &[
         about: "task 4: a hard-disc ideal gas, elastic collisions, no gravity or drag",
         defaults: gas::gas_defaults,
         fixed_discs: None,
-        discs: random_discs::discs,
+        layout: Layout::Scatter,
         phase: Phase::Horizontal,
     },
     SceneEntry {
@@ -288,7 +334,7 @@ pub const SCENES: &[SceneEntry] = &[
         about: "task 5: discs pulled toward the box centre by an inverse-square force",
         defaults: orbit::defaults,
         fixed_discs: None,
-        discs: orbit::discs,
+        layout: Layout::Orbits,
         phase: Phase::Radial,
     },
 ];
@@ -323,41 +369,10 @@ impl SceneEntry {
                 ));
             }
         }
-        let walls = Walls {
-            width_m: params.width_m,
-            height_m: params.height_m,
-            restitution: params.restitution,
-            model: params.walls,
-            rest_speed_m_s: rest_speed_m_s(&params),
-        };
-        let sweep: Vec<(String, Option<f64>)> = if params.viscosities_pa_s.is_empty() {
-            vec![(params.integrator.name().to_owned(), None)]
-        } else {
-            params
-                .viscosities_pa_s
-                .iter()
-                .map(|&mu| (viscosity_label(mu), Some(mu)))
-                .collect()
-        };
-        let count = sweep.len();
-        let runs = sweep
-            .into_iter()
-            .enumerate()
-            .map(|(index, (label, viscosity_pa_s))| {
-                let discs = (self.discs)(&params, Lane { index, count })?;
-                let forces = forces(&params, viscosity_pa_s);
-                let mut world = World::new(discs, forces, walls, params.integrator, params.dt_s);
-                world.allow_blowup = params.allow_blowup;
-                if params.collide {
-                    let mut c = Collisions::new(params.restitution);
-                    c.rest_speed_m_s = rest_speed_m_s(&params);
-                    world.collisions = Some(c);
-                }
-                Ok(Run { label, world })
-            })
-            .collect::<Result<_, InputError>>()?;
+        let runs = build_runs(&params, |p, lane| self.layout.discs(p, lane))?;
         Ok(Scene {
-            name: self.name,
+            name: self.name.to_owned(),
+            phase: self.phase,
             params,
             runs,
             tiled: false,
@@ -371,6 +386,51 @@ impl SceneEntry {
     pub fn build_default(&self) -> Result<Scene, InputError> {
         self.build((self.defaults)())
     }
+}
+
+/// One run per viscosity of `params` (or one run), each with the discs `discs` builds for its
+/// lane, the box's walls, the forces and, when asked, the contacts: the part of building a
+/// scene that the scene table and scene files share.
+///
+/// # Errors
+/// The discs' own errors.
+pub(crate) fn build_runs(
+    params: &CheckedParams,
+    mut discs: impl FnMut(&SceneParams, Lane) -> Result<Discs, InputError>,
+) -> Result<Vec<Run>, InputError> {
+    let walls = Walls {
+        width_m: params.width_m,
+        height_m: params.height_m,
+        restitution: params.restitution,
+        model: params.walls,
+        rest_speed_m_s: rest_speed_m_s(params),
+    };
+    let sweep: Vec<(String, Option<f64>)> = if params.viscosities_pa_s.is_empty() {
+        vec![(params.integrator.name().to_owned(), None)]
+    } else {
+        params
+            .viscosities_pa_s
+            .iter()
+            .map(|&mu| (viscosity_label(mu), Some(mu)))
+            .collect()
+    };
+    let count = sweep.len();
+    sweep
+        .into_iter()
+        .enumerate()
+        .map(|(index, (label, viscosity_pa_s))| {
+            let discs = discs(params, Lane { index, count })?;
+            let forces = forces(params, viscosity_pa_s);
+            let mut world = World::new(discs, forces, walls, params.integrator, params.dt_s);
+            world.allow_blowup = params.allow_blowup;
+            if params.collide {
+                let mut c = Collisions::new(params.restitution);
+                c.rest_speed_m_s = rest_speed_m_s(params);
+                world.collisions = Some(c);
+            }
+            Ok(Run { label, world })
+        })
+        .collect()
 }
 
 /// The same scene through several integrators, and optionally several time steps, from the
@@ -443,7 +503,8 @@ pub fn compare(
     }
     let tiled = runs.len() > 1;
     Ok(Scene {
-        name: entry.name,
+        name: entry.name.to_owned(),
+        phase: entry.phase,
         params: built_params.expect("at least one integrator"),
         runs,
         tiled,
