@@ -169,10 +169,16 @@ impl<'a> Stepper<'a> {
         self.integrator.increment(s, h_s, &self.rates(body))
     }
 
-    /// [`Stepper::increment`] with its [`Rounding`].
-    fn increment_with_rounding(&self, s: DiscState, h_s: f64, body: Body) -> (Increment, Rounding) {
+    /// [`Stepper::increment`] with the carry in and out ([`Integrator::increment_with_rounding`]).
+    fn increment_with_rounding(
+        &self,
+        s: DiscState,
+        h_s: f64,
+        body: Body,
+        carry: Rounding,
+    ) -> (Increment, Rounding) {
         self.integrator
-            .increment_with_rounding(s, h_s, &self.rates(body))
+            .increment_with_rounding(s, h_s, &self.rates(body), carry)
     }
 
     /// The forces on `body`, counting their evaluations.
@@ -238,26 +244,29 @@ impl ChunkContext<'_> {
                 vel_m_s: vel[k],
                 dissipated_j: diss[k],
             };
+            let carried = Rounding {
+                pos_m: carry[k].pos_m.0,
+                vel_m_s: carry[k].vel_m_s.0,
+            };
             let (inc, low) = if self.free_flight {
                 let inc = Increment {
                     pos_m: start.vel_m_s * self.dt_s,
                     vel_m_s: DVec2::ZERO,
                     dissipated_j: 0.0,
                 };
-                (inc, Rounding::default())
+                (inc, carried)
             } else {
-                stepper.increment_with_rounding(start, self.dt_s, body)
+                stepper.increment_with_rounding(start, self.dt_s, body, carried)
             };
             let end = start.plus(inc);
             if !(end.pos_m.is_finite() && end.vel_m_s.is_finite()) {
                 return Err(NonFinite(i));
             }
             if self.walls.contains(end.pos_m, body.radius_m) {
-                if low != Rounding::default() {
-                    // What lies below the increment's last bit joins the carry.
-                    carry[k].pos_m.0 += low.pos_m;
-                    carry[k].vel_m_s.0 += low.vel_m_s;
-                }
+                // What lies below the state's and the increment's last bits: the carry as it
+                // was, or with IAS15's own rounding folded in.
+                carry[k].pos_m.0 = low.pos_m;
+                carry[k].vel_m_s.0 = low.vel_m_s;
                 pos[k] = carry[k].pos_m.add(start.pos_m, inc.pos_m);
                 if !self.free_flight {
                     // (In free flight neither changes, and the velocity's carry stays zero.)
@@ -361,6 +370,11 @@ impl<R: Rates> Rates for Counted<'_, R> {
     fn rate(&self, pos_m: DVec2, vel_m_s: DVec2) -> Rate {
         self.count.set(self.count.get() + 1);
         self.rates.rate(pos_m, vel_m_s)
+    }
+    #[inline]
+    fn rate_near(&self, base_m: DVec2, offset_m: [DVec2; 2], vel_m_s: DVec2) -> Rate {
+        self.count.set(self.count.get() + 1);
+        self.rates.rate_near(base_m, offset_m, vel_m_s)
     }
     #[inline]
     fn depends_on_velocity(&self) -> bool {
@@ -573,7 +587,11 @@ impl World {
         for i in 0..d.len() {
             let body = d.body(i);
             e.kinetic_j += kinetic_j(body.mass_kg, d.vel_m_s[i]);
-            e.potential_j += self.forces.potential_energy_j(d.pos_m[i], body);
+            // The central pull's potential from the disc's offset to the last bit of its
+            // carry (the position's compensation), as IAS15's forces see it.
+            e.potential_j +=
+                self.forces
+                    .potential_energy_near_j(d.pos_m[i], self.carry[i].pos_m.0, body);
             e.dissipated_j += d.dissipated_j[i];
         }
         e

@@ -21,8 +21,24 @@ pub struct CentralPull {
 }
 
 impl CentralPull {
-    fn softened_r2(&self, pos_m: DVec2) -> f64 {
-        (pos_m - self.centre_m).length_squared() + self.softening_m * self.softening_m
+    /// The potential energy of `body` at `rel_m` from the centre, in joules.
+    #[must_use]
+    pub fn potential_energy_at_j(&self, rel_m: DVec2, body: Body) -> f64 {
+        let r2 = rel_m.length_squared() + self.softening_m * self.softening_m;
+        if r2 == 0.0 {
+            return 0.0;
+        }
+        -self.strength_m3_s2 * body.mass_kg / r2.sqrt()
+    }
+
+    /// The acceleration of a disc at `rel_m` from the centre.
+    #[must_use]
+    pub fn acceleration_at_m_s2(&self, rel_m: DVec2) -> DVec2 {
+        let r2 = rel_m.length_squared() + self.softening_m * self.softening_m;
+        if r2 == 0.0 {
+            return DVec2::ZERO;
+        }
+        -self.strength_m3_s2 * rel_m / (r2 * r2.sqrt())
     }
 }
 
@@ -31,17 +47,9 @@ impl Force for CentralPull {
         false
     }
     fn acceleration_m_s2(&self, pos_m: DVec2, _vel_m_s: DVec2, _body: Body) -> DVec2 {
-        let r2 = self.softened_r2(pos_m);
-        if r2 == 0.0 {
-            return DVec2::ZERO;
-        }
-        -self.strength_m3_s2 * (pos_m - self.centre_m) / (r2 * r2.sqrt())
+        self.acceleration_at_m_s2(pos_m - self.centre_m)
     }
     fn potential_energy_j(&self, pos_m: DVec2, body: Body) -> f64 {
-        let r2 = self.softened_r2(pos_m);
-        if r2 == 0.0 {
-            return 0.0;
-        }
-        -self.strength_m3_s2 * body.mass_kg / r2.sqrt()
+        self.potential_energy_at_j(pos_m - self.centre_m, body)
     }
 }

@@ -102,6 +102,38 @@ impl ForceSet {
             .map_or(0.0, |d| d.coefficient_kg_s(body) / body.mass_kg)
     }
 
+    /// The acceleration at the position `base_m + offset_m[0] + offset_m[1]`, with the
+    /// central pull's offset from its centre taken as ((base − centre) + offset₀) + offset₁
+    /// ([`crate::integrators::Rates::rate_near`]).
+    #[must_use]
+    pub fn acceleration_near_m_s2(
+        &self,
+        base_m: DVec2,
+        [offset_m, low_m]: [DVec2; 2],
+        vel_m_s: DVec2,
+        body: Body,
+    ) -> DVec2 {
+        // Gravity and drag do not depend on the position.
+        self.gravity.acceleration_m_s2(base_m, vel_m_s, body)
+            + self.drag.acceleration_m_s2(base_m, vel_m_s, body)
+            + self.central.map_or(DVec2::ZERO, |c| {
+                c.acceleration_at_m_s2(((base_m - c.centre_m) + offset_m) + low_m)
+            })
+    }
+
+    /// The potential energy at `base_m + offset_m`, with the central pull's offset from its
+    /// centre taken as (base − centre) + offset, as [`ForceSet::acceleration_near_m_s2`].
+    #[must_use]
+    pub fn potential_energy_near_j(&self, base_m: DVec2, offset_m: DVec2, body: Body) -> f64 {
+        // Gravity's potential is linear: the offset (below the base's last bit for a carry)
+        // would only round away.
+        self.gravity.potential_energy_j(base_m, body)
+            + self.drag.potential_energy_j(base_m, body)
+            + self.central.map_or(0.0, |c| {
+                c.potential_energy_at_j((base_m - c.centre_m) + offset_m, body)
+            })
+    }
+
     /// The position-dependent rest of the acceleration (the central pull), in m/s².
     #[must_use]
     pub fn position_acceleration_m_s2(&self, pos_m: DVec2, body: Body) -> DVec2 {

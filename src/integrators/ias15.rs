@@ -235,15 +235,21 @@ fn add_compensated(s: &mut DVec2, c: &mut DVec2, x: DVec2) {
 
 /// Cross one step of length `dt_s` in adaptive IAS15 sub-steps with parameter `epsilon`:
 /// the increment, and what of it lies below its last bit (the compensation of its sums).
+///
+/// `carry` is what of the state lies below its last bit (the caller's compensation): it seeds
+/// the compensations of the sums, so the position each force sees is `s.pos_m` plus an offset
+/// kept apart from it ([`Rates::rate_near`]), exact to the offset's last bit, and the rounding
+/// returned holds the carry too.
 pub(super) fn step(
     s: DiscState,
     dt_s: f64,
     rates: &impl Rates,
     epsilon: f64,
+    carry: Rounding,
 ) -> (Increment, Rounding) {
     let t = tables();
-    let (mut dx, mut cx) = (DVec2::ZERO, DVec2::ZERO);
-    let (mut dv, mut cv) = (DVec2::ZERO, DVec2::ZERO);
+    let (mut dx, mut cx) = (DVec2::ZERO, carry.pos_m);
+    let (mut dv, mut cv) = (DVec2::ZERO, carry.vel_m_s);
     let mut w = 0.0;
     let (mut done_s, mut h) = (0.0, dt_s);
     let mut predicted = [F3::default(); 7];
@@ -253,14 +259,17 @@ pub(super) fn step(
     let mut started = false;
     while done_s < dt_s {
         h = h.min(dt_s - done_s);
-        let (x0, v0) = (s.pos_m + (dx + cx), s.vel_m_s + (dv + cv));
+        // The sub-step's start: its offset from the step's start (kept as the sum and its
+        // compensation), and its velocity.
+        let x0 = [dx, cx];
+        let v0 = s.vel_m_s + (dv + cv);
         let mut poly = Poly {
-            a0: F3::of(rates.rate(x0, v0)),
+            a0: F3::of(rates.rate_near(s.pos_m, x0, v0)),
             b: predicted,
             g: [F3::default(); 7],
         };
         poly.set_g_from_b(t);
-        let a_end = sweep(&mut poly, x0, v0, h, rates, t);
+        let a_end = sweep(&mut poly, (s.pos_m, x0), v0, h, rates, t);
         if !a_end.is_finite() || poly.b.iter().any(|b| !b.is_finite()) {
             // A non-finite state: hand it back for the caller to report.
             let nan = Increment {
@@ -322,15 +331,23 @@ pub(super) fn step(
     )
 }
 
-/// The predictor–corrector sweeps of one sub-step: returns the force at the last node.
-fn sweep(poly: &mut Poly, x0: DVec2, v0: DVec2, h: f64, rates: &impl Rates, t: &Tables) -> F3 {
+/// The predictor–corrector sweeps of one sub-step starting at `base + x0[0] + x0[1]`: returns
+/// the force at the last node.
+fn sweep(
+    poly: &mut Poly,
+    (base_m, x0): (DVec2, [DVec2; 2]),
+    v0: DVec2,
+    h: f64,
+    rates: &impl Rates,
+    t: &Tables,
+) -> F3 {
     let mut f = [poly.a0; 8];
     let mut last_change = f64::INFINITY;
     for sweep in 0..MAX_SWEEPS {
         let mut change_b6 = 0.0;
         for n in 1..8 {
             let (vn, xn, _) = poly.at(NODES[n], h, v0);
-            f[n] = F3::of(rates.rate(x0 + xn, v0 + vn));
+            f[n] = F3::of(rates.rate_near(base_m, [x0[0], x0[1] + xn], v0 + vn));
             // The divided difference g_{n−1} over nodes 0..n.
             let mut g = f[n].sub(f[0]).scale(1.0 / NODES[n]);
             for (g_before, node) in poly.g[..n - 1].iter().zip(&NODES[1..n]) {

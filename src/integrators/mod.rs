@@ -115,6 +115,15 @@ pub struct LinearSplit {
 pub trait Rates {
     /// Acceleration and dissipated power at this position and velocity.
     fn rate(&self, pos_m: DVec2, vel_m_s: DVec2) -> Rate;
+    /// [`Rates::rate`] at the position `base_m + offset_m[0] + offset_m[1]`, for a caller
+    /// that keeps a position's parts apart (IAS15: the step's start, the sub-step's offset
+    /// from it, and the node's from that, plus what lies below their last bits): the central
+    /// pull then takes the disc's offset from its centre as
+    /// ((base − centre) + offset₀) + offset₁, rounded once at its own scale instead of at the
+    /// base's. Default: the plain sum.
+    fn rate_near(&self, base_m: DVec2, offset_m: [DVec2; 2], vel_m_s: DVec2) -> Rate {
+        self.rate(base_m + offset_m[0] + offset_m[1], vel_m_s)
+    }
     /// Whether [`Rates::rate`] depends on the velocity.
     fn depends_on_velocity(&self) -> bool;
     /// The linear part of the forces, for [`Integrator::ExpLeapfrog`].
@@ -132,6 +141,15 @@ pub struct DiscForces<'a> {
 }
 
 impl Rates for DiscForces<'_> {
+    #[inline]
+    fn rate_near(&self, base_m: DVec2, offset_m: [DVec2; 2], vel_m_s: DVec2) -> Rate {
+        Rate {
+            accel_m_s2: self
+                .forces
+                .acceleration_near_m_s2(base_m, offset_m, vel_m_s, self.body),
+            dissipation_w: self.forces.dissipation_w(vel_m_s, self.body),
+        }
+    }
     #[inline]
     fn rate(&self, pos_m: DVec2, vel_m_s: DVec2) -> Rate {
         Rate {
@@ -356,7 +374,7 @@ impl Integrator {
             Integrator::ExpLeapfrog => exp_leapfrog::step(state, dt_s, rates),
             Integrator::Dopri5 { tolerance } => dopri5::step(state, dt_s, rates, tolerance),
             Integrator::Ias15 { epsilon } => {
-                let (inc, low) = ias15::step(state, dt_s, rates, epsilon);
+                let (inc, low) = ias15::step(state, dt_s, rates, epsilon, Rounding::default());
                 Increment {
                     pos_m: inc.pos_m + low.pos_m,
                     vel_m_s: inc.vel_m_s + low.vel_m_s,
@@ -366,8 +384,11 @@ impl Integrator {
         }
     }
 
-    /// [`Integrator::increment`] with what of it lies below its last bit, for a caller that
-    /// sums increments compensated.
+    /// [`Integrator::increment`] for a caller that sums increments compensated: `carry` is
+    /// what of the state lies below its last bit, and the result's [`Rounding`] is what lies
+    /// below the increment's and the state's last bits together (the new carry). IAS15 takes
+    /// the carry into its sub-steps, so its forces see the position to the last bit of the
+    /// disc's offset from the central pull; the other methods hand the carry back unchanged.
     #[inline]
     #[must_use]
     pub fn increment_with_rounding(
@@ -375,10 +396,11 @@ impl Integrator {
         state: DiscState,
         dt_s: f64,
         rates: &impl Rates,
+        carry: Rounding,
     ) -> (Increment, Rounding) {
         match self {
-            Integrator::Ias15 { epsilon } => ias15::step(state, dt_s, rates, epsilon),
-            other => (other.increment(state, dt_s, rates), Rounding::default()),
+            Integrator::Ias15 { epsilon } => ias15::step(state, dt_s, rates, epsilon, carry),
+            other => (other.increment(state, dt_s, rates), carry),
         }
     }
 
