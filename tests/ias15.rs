@@ -36,12 +36,12 @@ fn ias15_keeps_the_kepler_energy_at_round_off_for_ten_thousand_orbits() {
     let worst = |orbits: usize| by_orbit[..orbits].iter().copied().fold(0.0, f64::max);
     assert!(
         worst(1000) <= ENERGY_1000_ORBITS,
-        "max |ΔE/E| over 1,000 orbits is {:.2e} (allowed {ENERGY_1000_ORBITS:.0e})",
+        "max |ΔE/E| over 1,000 orbits is {:.2e} (allowed {ENERGY_1000_ORBITS:.1e})",
         worst(1000)
     );
     assert!(
         worst(10_000) <= ENERGY_10000_ORBITS,
-        "max |ΔE/E| over 10,000 orbits is {:.2e} (allowed {ENERGY_10000_ORBITS:.0e})",
+        "max |ΔE/E| over 10,000 orbits is {:.2e} (allowed {ENERGY_10000_ORBITS:.1e})",
         worst(10_000)
     );
     let growth: Vec<(u64, f64)> = lab::GROWTH_ORBITS
