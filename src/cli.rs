@@ -412,13 +412,17 @@ fn scene_action(name: &str, sub: &clap::ArgMatches) -> Result<Action, CliError> 
             file.to_toml(&format!("discs {name} --print-scene"))?,
         ));
     }
-    let scene = entry.build(params)?;
-    let output = args.scene.output.prepare(entry.name)?;
+    run_job(entry.build(params)?, &args.scene)
+}
+
+/// The run of `scene`, recorded where `args` say, to `<scene name>.rrd` by default.
+fn run_job(scene: Scene, args: &SceneArgs) -> Result<Action, CliError> {
+    let output = args.output.prepare(&scene.name)?;
     Ok(Action::Run(Job {
         scene: Box::new(scene),
         output,
-        playback: args.scene.output.playback(),
-        quiet: args.scene.quiet,
+        playback: args.output.playback(),
+        quiet: args.quiet,
         costs: false,
     }))
 }
@@ -449,14 +453,7 @@ fn file_action(sub: &clap::ArgMatches) -> Result<Action, CliError> {
             merged.to_toml(&format!("discs run {shown} --print-scene"))?,
         ));
     }
-    let output = args.scene.output.prepare(&scene.name)?;
-    Ok(Action::Run(Job {
-        scene: Box::new(scene),
-        output,
-        playback: args.scene.output.playback(),
-        quiet: args.scene.quiet,
-        costs: false,
-    }))
+    run_job(scene, &args.scene)
 }
 
 /// A scene file's text: the file at `path`, or standard input for `-`.

@@ -4,8 +4,7 @@
 
 mod common;
 
-/// Exit code for rejected input.
-const BAD_INPUT: i32 = 2;
+use common::BAD_INPUT;
 
 /// (scene and flags, the flag the error must name)
 const CASES: &[(&[&str], &str)] = &[
@@ -44,25 +43,10 @@ fn each_bad_value_is_rejected_with_one_line_naming_the_flag() {
     let dir = common::scratch("bad-input");
     for (args, flag) in CASES {
         let out = common::discs(&dir, args);
-        let stderr = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(
-            out.status.code(),
-            Some(BAD_INPUT),
-            "discs {args:?}: exit {:?}, stderr {stderr}",
-            out.status.code()
-        );
-        assert_eq!(
-            stderr.trim_end().lines().count(),
-            1,
-            "discs {args:?}: expected one line, got {stderr:?}"
-        );
+        let stderr = common::rejected(&out, &format!("discs {args:?}"));
         assert!(
             stderr.contains(flag),
             "discs {args:?}: the error must name {flag}: {stderr:?}"
-        );
-        assert!(
-            !stderr.contains("panicked"),
-            "discs {args:?} panicked: {stderr}"
         );
         assert!(
             common::files_in(&dir).is_empty(),

@@ -4,7 +4,8 @@
 //! eccentricity 0.6 and its Kepler period, the break keeps its energy ledger). A built-in
 //! scene written with `--print-scene` and run back reproduces the built-in scene bit for bit.
 //! A broken file is rejected in one line naming the file, the line and the field, with exit 2,
-//! and no recording is written.
+//! and no recording is written; over 300 random files, mangled or not, every file is either
+//! built and run or rejected naming one of its lines, and none panics.
 
 mod common;
 
@@ -15,8 +16,6 @@ use discs::world::World;
 use glam::DVec2;
 use std::path::{Path, PathBuf};
 
-/// Exit code for rejected input.
-const BAD_INPUT: i32 = 2;
 /// Velocities after the cradle's impact, m/s: exact exchange up to round-off.
 const CRADLE_TOL_M_S: f64 = 1e-9;
 /// The stacked drop's apex height against the closed form, in metres: contacts are located
@@ -519,14 +518,7 @@ fn each_broken_file_is_rejected_in_one_line_naming_its_line_and_field() {
     for (text, line, field) in BROKEN {
         std::fs::write(dir.join("bad.toml"), text).expect("write the file");
         let out = common::discs(&dir, &["run", "bad.toml", "--save", "bad.rrd"]);
-        let stderr = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(
-            out.status.code(),
-            Some(BAD_INPUT),
-            "{text:?}: exit {:?}, stderr {stderr}",
-            out.status.code()
-        );
-        assert_eq!(stderr.trim_end().lines().count(), 1, "{text:?}: {stderr:?}");
+        let stderr = common::rejected(&out, &format!("{text:?}"));
         let place = format!("bad.toml:{line}: ");
         assert!(
             stderr.contains(&place) && stderr.contains(field),
@@ -547,11 +539,11 @@ fn flags_override_the_file_and_their_errors_name_the_flag() {
     let file = file.to_str().expect("utf-8 path");
     let out = common::discs(&dir, &["run", file, "--dt", "0", "--quiet"]);
     let stderr = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(BAD_INPUT), "{stderr}");
+    assert_eq!(out.status.code(), Some(common::BAD_INPUT), "{stderr}");
     assert!(stderr.starts_with("error: --dt: "), "{stderr}");
     let out = common::discs(&dir, &["run", file, "--n", "5", "--quiet"]);
     let stderr = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(BAD_INPUT), "{stderr}");
+    assert_eq!(out.status.code(), Some(common::BAD_INPUT), "{stderr}");
     assert!(
         stderr.contains("--n") && stderr.contains("[[random]]"),
         "{stderr}"
@@ -563,4 +555,133 @@ fn flags_override_the_file_and_their_errors_name_the_flag() {
     );
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(text.contains("restitution = 0.5"), "{text}");
+}
+
+/// Random scene files checked by [`random_files_build_or_name_a_line_and_never_panic`].
+const RANDOM_FILES: u64 = 300;
+
+/// A TOML number that is usually sensible and sometimes not: zero, negative, NaN or
+/// infinite one time in ten.
+fn wild_number(rng: &mut rand_pcg::Pcg64, lo: f64, hi: f64) -> String {
+    use rand::Rng;
+    match rng.random_range(0..40) {
+        0 => "0".to_owned(),
+        1 => format!("{}", -rng.random_range(lo..hi)),
+        2 => "nan".to_owned(),
+        3 => "-inf".to_owned(),
+        _ => format!("{:?}", rng.random_range(lo..hi)),
+    }
+}
+
+fn random_file(case: u64) -> String {
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand_pcg::Pcg64::seed_from_u64(case);
+    let mut t = String::new();
+    let maybe = |rng: &mut rand_pcg::Pcg64, t: &mut String, key: &str, value: String| {
+        if rng.random_bool(0.6) {
+            t.push_str(&format!("{key} = {value}\n"));
+        }
+    };
+    t.push_str("[run]\n");
+    let integrator =
+        ["verlet", "rk4", "ias15", "euler", "dopri5", "blanes-moan6"][rng.random_range(0..6)];
+    maybe(&mut rng, &mut t, "integrator", format!("\"{integrator}\""));
+    let dt = wild_number(&mut rng, 1e-4, 0.05);
+    maybe(&mut rng, &mut t, "dt_s", dt);
+    t.push_str("steps = 50\n");
+    t.push_str("[box]\n");
+    for key in ["width_m", "height_m"] {
+        let v = wild_number(&mut rng, 9.5, 20.0);
+        maybe(&mut rng, &mut t, key, v);
+    }
+    let e = wild_number(&mut rng, 0.0, 1.05);
+    maybe(&mut rng, &mut t, "restitution", e);
+    let collide = rng.random_bool(0.5);
+    maybe(&mut rng, &mut t, "collide", collide.to_string());
+    t.push_str("[forces]\n");
+    let g = wild_number(&mut rng, 0.0, 50.0);
+    maybe(&mut rng, &mut t, "gravity_m_s2", g);
+    let mu = wild_number(&mut rng, 0.0, 5.0);
+    maybe(&mut rng, &mut t, "viscosities_pa_s", format!("[{mu}]"));
+    let k = wild_number(&mut rng, 0.0, 100.0);
+    maybe(&mut rng, &mut t, "central_strength_m3_s2", k);
+    for _ in 0..rng.random_range(0..4) {
+        t.push_str("[[disc]]\n");
+        let (x, y) = (
+            wild_number(&mut rng, 0.0, 12.0),
+            wild_number(&mut rng, 0.0, 12.0),
+        );
+        t.push_str(&format!("position_m = [{x}, {y}]\n"));
+        let (vx, vy) = (
+            wild_number(&mut rng, -5.0, 5.0),
+            wild_number(&mut rng, -5.0, 5.0),
+        );
+        maybe(&mut rng, &mut t, "velocity_m_s", format!("[{vx}, {vy}]"));
+        let r = wild_number(&mut rng, 0.01, 0.4);
+        maybe(&mut rng, &mut t, "radius_m", r);
+        let m = wild_number(&mut rng, 0.01, 10.0);
+        maybe(&mut rng, &mut t, "mass_kg", m);
+    }
+    for _ in 0..rng.random_range(0..3) {
+        t.push_str("[[random]]\n");
+        let layout = [
+            "scatter", "lanes", "orbits", "scatter", "lanes", "orbits", "spiral",
+        ][rng.random_range(0..7)];
+        maybe(&mut rng, &mut t, "layout", format!("\"{layout}\""));
+        t.push_str(&format!("n = {}\n", rng.random_range(0..60)));
+        let r = wild_number(&mut rng, 0.01, 1.0);
+        maybe(&mut rng, &mut t, "radius_m", r);
+        let phi = wild_number(&mut rng, 0.0, 0.5);
+        maybe(&mut rng, &mut t, "area_fraction", phi);
+    }
+    if rng.random_bool(0.15) {
+        // Mangle one byte: a parse error somewhere, or a changed value.
+        let mut bytes = t.into_bytes();
+        let at = rng.random_range(0..bytes.len());
+        bytes[at] = b"=[]\"x#\n5."[rng.random_range(0..9)];
+        t = String::from_utf8(bytes).expect("ASCII");
+    }
+    t
+}
+
+#[test]
+fn random_files_build_or_name_a_line_and_never_panic() {
+    let (mut built, mut rejected) = (0, 0);
+    for case in 0..RANDOM_FILES {
+        let text = random_file(case);
+        let lines = text.lines().count().max(1);
+        let src = Source {
+            file: "random.toml".to_owned(),
+            text: text.clone(),
+        };
+        let outcome = std::panic::catch_unwind(|| {
+            src.scene("random").map(|mut scene| {
+                scene
+                    .simulate(&mut ())
+                    .map(|_| ())
+                    .map_err(|e| e.to_string())
+            })
+        });
+        match outcome {
+            Err(_) => panic!("case {case} panicked on:\n{text}"),
+            Ok(Ok(_)) => built += 1,
+            Ok(Err(e)) => {
+                rejected += 1;
+                let message = e.to_string();
+                let line: Option<usize> = message
+                    .strip_prefix("random.toml:")
+                    .and_then(|rest| rest.split(':').next())
+                    .and_then(|n| n.parse().ok());
+                assert!(
+                    line.is_some_and(|l| (1..=lines).contains(&l)) && !message.contains('\n'),
+                    "case {case}: the error should name a line of the file's {lines}: {message}\n{text}"
+                );
+            }
+        }
+    }
+    // Both outcomes must occur, or the generator tests nothing.
+    assert!(
+        built >= 20 && rejected >= 20,
+        "{built} built and {rejected} rejected of {RANDOM_FILES}: the generator is lopsided"
+    );
 }

@@ -74,6 +74,28 @@ pub fn discs(cwd: &std::path::Path, args: &[&str]) -> Output {
         .expect("run the discs binary")
 }
 
+/// Exit code for rejected input.
+pub const BAD_INPUT: i32 = 2;
+
+/// Check that `out` is a rejection: exit [`BAD_INPUT`], one line on stderr and no panic.
+/// Returns that line; `what` names the case in the messages.
+pub fn rejected(out: &Output, what: &str) -> String {
+    let stderr = String::from_utf8_lossy(&out.stderr).to_string();
+    assert_eq!(
+        out.status.code(),
+        Some(BAD_INPUT),
+        "{what}: exit {:?}, stderr {stderr}",
+        out.status.code()
+    );
+    assert_eq!(
+        stderr.trim_end().lines().count(),
+        1,
+        "{what}: expected one line, got {stderr:?}"
+    );
+    assert!(!stderr.contains("panicked"), "{what} panicked: {stderr}");
+    stderr
+}
+
 /// Files in `dir`, sorted by name.
 pub fn files_in(dir: &std::path::Path) -> Vec<String> {
     let mut names: Vec<String> = std::fs::read_dir(dir)
