@@ -5,7 +5,7 @@ use crate::energy::kinetic_j;
 pub use crate::energy::Energy;
 use crate::forces::{Body, Force, ForceSet};
 use crate::integrators::{
-    DiscForces, DiscState, Increment, Integrator, LinearSplit, Rate, Rates, Rounding,
+    DiscForces, DiscState, Increment, Integrator, LinearSplit, Rate, Rates, Rounding, Warm,
 };
 use crate::parallel::{self, CHUNK};
 pub use crate::store::Discs;
@@ -124,6 +124,10 @@ pub struct World {
     pub correction_j: f64,
     /// Rounding errors carried between steps, one per disc.
     carry: Vec<Carry>,
+    /// Each disc's integrator memory between steps, for an integrator that keeps one
+    /// ([`Integrator::is_warm`]); empty otherwise. Reset with the carry wherever a state is
+    /// changed outside the integrator (a bounce, a contact).
+    warm: Vec<Warm>,
 }
 
 /// The rounding error of a compensated sum, to be added to the next increment.
@@ -145,6 +149,17 @@ impl Compensation {
         let y_part = s - sum;
         self.0 = (sum - (s - y_part)) + (y - y_part);
         s
+    }
+
+    /// `sum + inc + low`, where `low` (below `inc`'s last bit, this carry already folded in)
+    /// replaces the carry: `sum + inc` exactly (TwoSum), then its error and `low` together,
+    /// so nothing of `low` is rounded away at `inc`'s scale.
+    fn add_split(&mut self, sum: DVec2, inc: DVec2, low: DVec2) -> DVec2 {
+        let s = sum + inc;
+        let inc_part = s - sum;
+        let error = (sum - (s - inc_part)) + (inc - inc_part);
+        self.0 = DVec2::ZERO;
+        self.add(s, error + low)
     }
 }
 
@@ -169,16 +184,18 @@ impl<'a> Stepper<'a> {
         self.integrator.increment(s, h_s, &self.rates(body))
     }
 
-    /// [`Stepper::increment`] with the carry in and out ([`Integrator::increment_with_rounding`]).
+    /// [`Stepper::increment`] with the carry in and out and the disc's memory
+    /// ([`Integrator::increment_with_rounding`]).
     fn increment_with_rounding(
         &self,
         s: DiscState,
         h_s: f64,
         body: Body,
         carry: Rounding,
+        warm: Option<&mut Warm>,
     ) -> (Increment, Rounding) {
         self.integrator
-            .increment_with_rounding(s, h_s, &self.rates(body), carry)
+            .increment_with_rounding(s, h_s, &self.rates(body), carry, warm)
     }
 
     /// The forces on `body`, counting their evaluations.
@@ -198,10 +215,14 @@ impl<'a> Stepper<'a> {
 /// memory nearly in sequence.
 pub const REORDER_EVERY: u64 = 16;
 
-/// One chunk's mutable slices: positions, velocities, dissipated energies, carries.
+/// One chunk's mutable slices: positions, velocities, dissipated energies, carries, and the
+/// integrator's memories when it keeps them.
 type ChunkSlices<'a> = (
-    ((&'a mut [DVec2], &'a mut [DVec2]), &'a mut [f64]),
-    &'a mut [Carry],
+    (
+        ((&'a mut [DVec2], &'a mut [DVec2]), &'a mut [f64]),
+        &'a mut [Carry],
+    ),
+    Option<&'a mut [Warm]>,
 );
 
 /// What every chunk of one step shares.
@@ -228,6 +249,7 @@ impl ChunkContext<'_> {
         vel: &mut [DVec2],
         diss: &mut [f64],
         carry: &mut [Carry],
+        mut warm: Option<&mut [Warm]>,
         mass_kg: &[f64],
         radius_m: &[f64],
     ) -> Result<(f64, u64), NonFinite> {
@@ -256,17 +278,25 @@ impl ChunkContext<'_> {
                 };
                 (inc, carried)
             } else {
-                stepper.increment_with_rounding(start, self.dt_s, body, carried)
+                let memory = warm.as_deref_mut().map(|w| &mut w[k]);
+                stepper.increment_with_rounding(start, self.dt_s, body, carried, memory)
             };
             let end = start.plus(inc);
             if !(end.pos_m.is_finite() && end.vel_m_s.is_finite()) {
                 return Err(NonFinite(i));
             }
             if self.walls.contains(end.pos_m, body.radius_m) {
-                // What lies below the state's and the increment's last bits: the carry as it
-                // was, or with IAS15's own rounding folded in.
-                carry[k].pos_m.0 = low.pos_m;
-                carry[k].vel_m_s.0 = low.vel_m_s;
+                if self.integrator.is_warm() {
+                    // IAS15 hands back the carry with its own rounding folded in: add it
+                    // apart from the increment, to the last bit of the carry.
+                    pos[k] = carry[k].pos_m.add_split(start.pos_m, inc.pos_m, low.pos_m);
+                    vel[k] = carry[k]
+                        .vel_m_s
+                        .add_split(start.vel_m_s, inc.vel_m_s, low.vel_m_s);
+                    diss[k] = end.dissipated_j;
+                    continue;
+                }
+                // The others hand the carry back as it was.
                 pos[k] = carry[k].pos_m.add(start.pos_m, inc.pos_m);
                 if !self.free_flight {
                     // (In free flight neither changes, and the velocity's carry stays zero.)
@@ -281,6 +311,10 @@ impl ChunkContext<'_> {
             let (after, loss_j) = advanced.ok_or(NonFinite(i))?;
             impact_loss_j += loss_j;
             carry[k] = Carry::default();
+            if let Some(w) = warm.as_deref_mut() {
+                // Bounced: the memory of the path before the wall no longer applies.
+                w[k] = Warm::default();
+            }
             pos[k] = after.pos_m;
             vel[k] = after.vel_m_s;
             diss[k] = after.dissipated_j;
@@ -419,6 +453,7 @@ impl World {
             step: 0,
             impact_loss_j: 0.0,
             carry,
+            warm: Vec::new(),
         }
     }
 
@@ -500,8 +535,12 @@ impl World {
             self.correction_j += r.correction_j;
             self.force_evaluations += motion.stepper.evaluations.get();
             for &k in c.cut_discs() {
-                // A cut segment's end is a fresh state: its rounding carry no longer applies.
+                // A cut segment's end is a fresh state: its rounding carry and the
+                // integrator's memory no longer apply.
                 self.carry[k as usize] = Carry::default();
+                if let Some(w) = self.warm.get_mut(k as usize) {
+                    *w = Warm::default();
+                }
             }
         }
         if let Some(c) = &mut self.collisions {
@@ -511,6 +550,9 @@ impl World {
                 c.renumber(&order);
                 let carry: Vec<Carry> = order.iter().map(|&i| self.carry[i as usize]).collect();
                 self.carry = carry;
+                if !self.warm.is_empty() {
+                    self.warm = order.iter().map(|&i| self.warm[i as usize]).collect();
+                }
             }
             self.timings.collide += integrated_at.elapsed();
         }
@@ -528,6 +570,13 @@ impl World {
             dt_s: self.dt_s,
             free_flight: self.forces.is_empty(),
         };
+        let n = self.discs.len();
+        if self.integrator.is_warm() {
+            // Cold for discs added since, and for a world that has just changed integrator.
+            self.warm.resize(n, Warm::default());
+        } else {
+            self.warm.clear();
+        }
         let Discs {
             pos_m,
             vel_m_s,
@@ -537,17 +586,23 @@ impl World {
             ..
         } = &mut self.discs;
         let (mass_kg, radius_m) = (&mass_kg[..], &radius_m[..]);
+        let warm = self
+            .warm
+            .chunks_mut(CHUNK)
+            .map(Some)
+            .chain(std::iter::repeat_with(|| None));
         let chunks = pos_m
             .chunks_mut(CHUNK)
             .zip(vel_m_s.chunks_mut(CHUNK))
             .zip(dissipated_j.chunks_mut(CHUNK))
             .zip(self.carry.chunks_mut(CHUNK))
+            .zip(warm)
             .enumerate();
         let results = parallel::map_ordered(
             mass_kg.len(),
             chunks,
-            |(c, (((pos, vel), diss), carry)): (usize, ChunkSlices<'_>)| {
-                ctx.advance(c * CHUNK, pos, vel, diss, carry, mass_kg, radius_m)
+            |(c, ((((pos, vel), diss), carry), warm)): (usize, ChunkSlices<'_>)| {
+                ctx.advance(c * CHUNK, pos, vel, diss, carry, warm, mass_kg, radius_m)
             },
         );
         let (mut loss_j, mut evaluations) = (0.0, 0);

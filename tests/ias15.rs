@@ -15,18 +15,19 @@ const DOPRI5: Integrator = Integrator::Dopri5 {
     tolerance: discs::integrators::DEFAULT_TOLERANCE,
 };
 
-/// The largest |ΔE/E| allowed over the first 1,000 Kepler orbits, and over all 10,000, against
-/// 4.2e-7 for dopri5 and 2.9e-4 for Verlet at 10,000 orbits. The issue asked for 2e-14 and
-/// 6e-14; measured 2.04e-14 and 2.58e-14. The first is round-off's scatter: changing the step
-/// control's cold-start constant from 0.75 to 0.9 or 1 moves it to 6.1e-14 or 2.8e-14. Both
-/// hold because the forces and the energy see the disc's offset from the centre to its own last
-/// bit ([`discs::integrators::Rates::rate_near`]). Rounded at the box's scale (the centre sits
-/// at (5, 5) m), the same run reached 1.9e-13 and 7.5e-13, so this test would catch that.
-const ENERGY_1000_ORBITS: f64 = 2.5e-14;
+/// The largest |ΔE/E| allowed over the first 1,000 Kepler orbits, and over all 10,000: the
+/// issue's goals, against 4.2e-7 for dopri5 and 2.9e-4 for Verlet at 10,000 orbits. Measured
+/// 4.9e-15 and 2.0e-14. They hold because the disc's position is kept to the last bit of its
+/// offset from the central pull: IAS15's forces see the step's start and the offsets from it
+/// apart ([`discs::integrators::Rates::rate_near`]), and the world adds IAS15's increment and
+/// its low part apart. Rounded at the box's scale (the centre sits at (5, 5) m) the same run
+/// reached 1.9e-13 and 7.5e-13, so this test would catch that.
+const ENERGY_1000_ORBITS: f64 = 2e-14;
 const ENERGY_10000_ORBITS: f64 = 6e-14;
 /// Force evaluations per Kepler orbit at the lab's frames ([`lab::IAS15_STEPS_PER_ORBIT`]).
 const MAX_EVALUATIONS_PER_ORBIT: f64 = 2000.0;
-/// The growth exponent of the largest error within orbit 1, 10, …, 10,000: Brouwer's ½.
+/// The growth exponent of the largest error within orbit 100, 1,000 and 10,000 (the issue's
+/// range; below orbit 100 the error is a few units of the last bit): Brouwer's ½.
 const GROWTH_EXPONENT: std::ops::RangeInclusive<f64> = 0.3..=0.7;
 
 #[test]
@@ -46,9 +47,10 @@ fn ias15_keeps_the_kepler_energy_at_round_off_for_ten_thousand_orbits() {
     );
     let growth: Vec<(u64, f64)> = lab::GROWTH_ORBITS
         .iter()
+        .filter(|&&n| n >= 100)
         .map(|&n| (n, by_orbit[n as usize - 1]))
         .collect();
-    let p = lab::growth_exponent(&growth).expect("five finite points");
+    let p = lab::growth_exponent(&growth).expect("three finite points");
     assert!(
         GROWTH_EXPONENT.contains(&p),
         "growth exponent {p:.2} (within-orbit maxima {growth:?}); Brouwer's law is ½"

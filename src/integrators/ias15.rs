@@ -22,10 +22,16 @@
 //!   each sub-step is accurate to machine precision. The sub-step sums are compensated.
 //! - **Drag** enters every node like any other force, velocities predicted too; the iteration
 //!   converges for any force that is smooth over the sub-step.
-//! - **Stateless between steps,** like [`super::dopri5`]: each step of length dt starts with a
-//!   sub-step of dt and b = 0, so it pays one cold start per step. Within a step the b of
-//!   each sub-step predict the next one's. Use a dt of a few sub-steps or more (the lab uses
-//!   8 per Kepler orbit); a dt far shorter than the natural sub-step wastes evaluations.
+//! - **Memory between steps** ([`Warm`]): a world keeps each disc's last force polynomial and
+//!   the control's next sub-step length, so a step starts where the last one ended, its b
+//!   predicted. Without it (the first step, after a bounce or a contact, or the plain
+//!   [`super::Integrator::increment`]) a step starts with a sub-step of dt and b = 0 and pays
+//!   for the rejections that size it. Within a step the b of each sub-step predict the next
+//!   one's.
+//! - **Rounding:** the positions the forces see are kept as the step's start plus offsets
+//!   ([`super::Rates::rate_near`]), and the sums are compensated, seeded with the caller's
+//!   carry, so the central pull sees a disc's offset from its centre to that offset's own
+//!   last bit.
 
 use super::{Increment, Rate, Rates, Rounding};
 use crate::integrators::DiscState;
@@ -142,6 +148,29 @@ fn tables() -> &'static Tables {
     })
 }
 
+/// What one disc's IAS15 carries from one step to the next, as REBOUND carries it from
+/// sub-step to sub-step: the force polynomial of its last sub-step, that sub-step's length and
+/// the length the control asks for next. Without it (cold, or after a bounce or a contact)
+/// each step starts from a guess, dt itself, with nothing predicted, and pays for the
+/// rejections that size it.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Warm {
+    a0: F3,
+    b: [F3; 7],
+    /// The last sub-step's length, seconds; 0 when cold.
+    h_s: f64,
+    /// The next sub-step's length, seconds.
+    next_s: f64,
+}
+
+impl Warm {
+    /// Whether it carries nothing (the first step, or a state changed outside the integrator).
+    #[must_use]
+    pub fn is_cold(&self) -> bool {
+        self.h_s == 0.0
+    }
+}
+
 /// The polynomial of one sub-step: a₀ and b₀…b₆, with the Newton coefficients g₀…g₆ of the
 /// same polynomial.
 #[derive(Clone, Copy, Debug, Default)]
@@ -246,6 +275,7 @@ pub(super) fn step(
     rates: &impl Rates,
     epsilon: f64,
     carry: Rounding,
+    mut warm: Option<&mut Warm>,
 ) -> (Increment, Rounding) {
     let t = tables();
     let (mut dx, mut cx) = (DVec2::ZERO, carry.pos_m);
@@ -253,10 +283,22 @@ pub(super) fn step(
     let mut w = 0.0;
     let (mut done_s, mut h) = (0.0, dt_s);
     let mut predicted = [F3::default(); 7];
-    // Whether `predicted` came from a previous sub-step (not a cold start or a redo).
+    // Whether `predicted` came from a previous sub-step of this step (not a start or a redo).
     let mut carried = false;
-    // Whether a sub-step of this step has been accepted.
+    // Whether the sub-step length comes from the control (an accepted sub-step before it,
+    // in this step or, warm, in the last), not from the guess dt.
     let mut started = false;
+    if let Some(last) = warm.as_deref().filter(|w| !w.is_cold()) {
+        // Warm: the control's next length, and the last polynomial carried on to it.
+        h = last.next_s.min(dt_s);
+        let poly = Poly {
+            a0: last.a0,
+            b: last.b,
+            g: [F3::default(); 7],
+        };
+        predicted = poly.predicted(1.0, h / last.h_s, t);
+        started = true;
+    }
     while done_s < dt_s {
         h = h.min(dt_s - done_s);
         // The sub-step's start: its offset from the step's start (kept as the sum and its
@@ -315,6 +357,16 @@ pub(super) fn step(
             }
         }
         carried = true;
+        if done_s >= dt_s {
+            if let Some(w) = warm.as_deref_mut() {
+                *w = Warm {
+                    a0: poly.a0,
+                    b: poly.b,
+                    h_s: h,
+                    next_s: next,
+                };
+            }
+        }
         h = next;
     }
     let inc = Increment {

@@ -38,7 +38,7 @@ mod verlet;
 mod yoshida4;
 
 pub use dopri5::DEFAULT_TOLERANCE;
-pub use ias15::DEFAULT_EPSILON;
+pub use ias15::{Warm, DEFAULT_EPSILON};
 
 use crate::forces::{Body, Force, ForceSet};
 use glam::DVec2;
@@ -374,7 +374,8 @@ impl Integrator {
             Integrator::ExpLeapfrog => exp_leapfrog::step(state, dt_s, rates),
             Integrator::Dopri5 { tolerance } => dopri5::step(state, dt_s, rates, tolerance),
             Integrator::Ias15 { epsilon } => {
-                let (inc, low) = ias15::step(state, dt_s, rates, epsilon, Rounding::default());
+                let (inc, low) =
+                    ias15::step(state, dt_s, rates, epsilon, Rounding::default(), None);
                 Increment {
                     pos_m: inc.pos_m + low.pos_m,
                     vel_m_s: inc.vel_m_s + low.vel_m_s,
@@ -384,11 +385,13 @@ impl Integrator {
         }
     }
 
-    /// [`Integrator::increment`] for a caller that sums increments compensated: `carry` is
-    /// what of the state lies below its last bit, and the result's [`Rounding`] is what lies
-    /// below the increment's and the state's last bits together (the new carry). IAS15 takes
-    /// the carry into its sub-steps, so its forces see the position to the last bit of the
-    /// disc's offset from the central pull; the other methods hand the carry back unchanged.
+    /// [`Integrator::increment`] for a caller that sums increments compensated and keeps each
+    /// disc's memory between steps: `carry` is what of the state lies below its last bit, and
+    /// the result's [`Rounding`] is what lies below the increment's and the state's last bits
+    /// together (the new carry). IAS15 takes the carry into its sub-steps, so its forces see
+    /// the position to the last bit of the disc's offset from the central pull, and with
+    /// `warm` it starts from where its last step left off ([`Warm`]); the other methods hand
+    /// the carry back unchanged and need no memory.
     #[inline]
     #[must_use]
     pub fn increment_with_rounding(
@@ -397,11 +400,18 @@ impl Integrator {
         dt_s: f64,
         rates: &impl Rates,
         carry: Rounding,
+        warm: Option<&mut Warm>,
     ) -> (Increment, Rounding) {
         match self {
-            Integrator::Ias15 { epsilon } => ias15::step(state, dt_s, rates, epsilon, carry),
+            Integrator::Ias15 { epsilon } => ias15::step(state, dt_s, rates, epsilon, carry, warm),
             other => (other.increment(state, dt_s, rates), carry),
         }
+    }
+
+    /// Whether it keeps a [`Warm`] memory per disc between steps.
+    #[must_use]
+    pub fn is_warm(self) -> bool {
+        matches!(self, Integrator::Ias15 { .. })
     }
 
     /// One disc's state after `dt_s` seconds (the increment added plainly).
