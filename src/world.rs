@@ -5,7 +5,7 @@ use crate::energy::kinetic_j;
 pub use crate::energy::Energy;
 use crate::forces::{Body, Force, ForceSet};
 use crate::integrators::{
-    DiscForces, DiscState, Increment, Integrator, LinearSplit, Rate, Rates, Rounding, Warm,
+    DiscForces, DiscState, Increment, Integrator, LinearSplit, Memory, Rate, Rates, Rounding,
 };
 use crate::parallel::{self, CHUNK};
 pub use crate::store::Discs;
@@ -125,9 +125,9 @@ pub struct World {
     /// Rounding errors carried between steps, one per disc.
     carry: Vec<Carry>,
     /// Each disc's integrator memory between steps, for an integrator that keeps one
-    /// ([`Integrator::is_warm`]); empty otherwise. Reset with the carry wherever a state is
+    /// ([`Integrator::keeps_memory`]); empty otherwise. Reset with the carry wherever a state is
     /// changed outside the integrator (a bounce, a contact).
-    warm: Vec<Warm>,
+    warm: Vec<Memory>,
 }
 
 /// The rounding error of a compensated sum, to be added to the next increment.
@@ -192,7 +192,7 @@ impl<'a> Stepper<'a> {
         h_s: f64,
         body: Body,
         carry: Rounding,
-        warm: Option<&mut Warm>,
+        warm: Option<&mut Memory>,
     ) -> (Increment, Rounding) {
         self.integrator
             .increment_with_rounding(s, h_s, &self.rates(body), carry, warm)
@@ -222,7 +222,7 @@ type ChunkSlices<'a> = (
         ((&'a mut [DVec2], &'a mut [DVec2]), &'a mut [f64]),
         &'a mut [Carry],
     ),
-    Option<&'a mut [Warm]>,
+    Option<&'a mut [Memory]>,
 );
 
 /// What every chunk of one step shares.
@@ -249,7 +249,7 @@ impl ChunkContext<'_> {
         vel: &mut [DVec2],
         diss: &mut [f64],
         carry: &mut [Carry],
-        mut warm: Option<&mut [Warm]>,
+        mut warm: Option<&mut [Memory]>,
         mass_kg: &[f64],
         radius_m: &[f64],
     ) -> Result<(f64, u64), NonFinite> {
@@ -286,7 +286,7 @@ impl ChunkContext<'_> {
                 return Err(NonFinite(i));
             }
             if self.walls.contains(end.pos_m, body.radius_m) {
-                if self.integrator.is_warm() {
+                if self.integrator.folds_carry() {
                     // IAS15 hands back the carry with its own rounding folded in: add it
                     // apart from the increment, to the last bit of the carry.
                     pos[k] = carry[k].pos_m.add_split(start.pos_m, inc.pos_m, low.pos_m);
@@ -313,7 +313,7 @@ impl ChunkContext<'_> {
             carry[k] = Carry::default();
             if let Some(w) = warm.as_deref_mut() {
                 // Bounced: the memory of the path before the wall no longer applies.
-                w[k] = Warm::default();
+                w[k] = Memory::default();
             }
             pos[k] = after.pos_m;
             vel[k] = after.vel_m_s;
@@ -539,7 +539,7 @@ impl World {
                 // integrator's memory no longer apply.
                 self.carry[k as usize] = Carry::default();
                 if let Some(w) = self.warm.get_mut(k as usize) {
-                    *w = Warm::default();
+                    *w = Memory::default();
                 }
             }
         }
@@ -571,9 +571,9 @@ impl World {
             free_flight: self.forces.is_empty(),
         };
         let n = self.discs.len();
-        if self.integrator.is_warm() {
+        if self.integrator.keeps_memory() {
             // Cold for discs added since, and for a world that has just changed integrator.
-            self.warm.resize(n, Warm::default());
+            self.warm.resize(n, Memory::default());
         } else {
             self.warm.clear();
         }

@@ -135,9 +135,12 @@ fn with_drag_the_compositions_keep_orders_four_and_six() {
 const EVALUATIONS: f64 = 3072.0;
 /// How many times smaller `blanes-moan4`'s Kepler state error must be than `yoshida4`'s at
 /// [`EVALUATIONS`], interpolated log–log between the lab's samples: the issue's goal. Measured
-/// 102×, with 7 evaluations a step (the first kick's force is evaluated again each step; 6
-/// if it were carried over).
+/// 184×, with 6 evaluations a step (the first kick reuses the last kick's force of the step
+/// before); 102× when it evaluated that force again (7 a step).
 const BLANES_MOAN4_GAIN: f64 = 100.0;
+/// `blanes-moan6`'s largest Kepler state error at [`EVALUATIONS`]: the issue's goal. Measured
+/// 9.5e-11 with 11 evaluations a step; 1.7e-10 with 12, before the last force was carried.
+const BLANES_MOAN6_STATE_ERROR: f64 = 1e-10;
 
 /// The lab's Kepler state error of `integrator` at `evaluations` force evaluations,
 /// interpolated log–log between the two samples around it.
@@ -174,5 +177,11 @@ fn blanes_moan4_beats_forest_ruth_at_equal_force_evaluations() {
         gain >= BLANES_MOAN4_GAIN,
         "blanes-moan4's state error {blanes_moan:.2e} is only {gain:.1}× below yoshida4's \
          {forest_ruth:.2e} at {EVALUATIONS} evaluations (goal ≥ {BLANES_MOAN4_GAIN}×)"
+    );
+    let sixth = kepler_error_at(Integrator::BlanesMoan6, EVALUATIONS);
+    assert!(
+        sixth <= BLANES_MOAN6_STATE_ERROR,
+        "blanes-moan6's state error at {EVALUATIONS} evaluations is {sixth:.2e} \
+         (goal ≤ {BLANES_MOAN6_STATE_ERROR:.0e})"
     );
 }

@@ -7,12 +7,15 @@
 //! x += aᵢ·dt·v are free flight. The coefficients are the published ones, as Principia lists
 //! them (`integrators/methods`):
 //! - [`Integrator::BlanesMoan4`](super::Integrator::BlanesMoan4), "SRKN₆ᵇ": 6 stages,
-//!   order 4, 7 force evaluations per step (6 if the last kick's force were carried into the
-//!   next step, as this crate does not, so that the state stays (x, v)). Its error constant
+//!   order 4, 6 force evaluations per step: the last kick's force is the first kick's of the
+//!   next step (first same as last), and a world carries it in each disc's
+//!   [`super::Memory`]; 7 for a step without it (the first, after a bounce or a contact, or
+//!   the plain [`super::Integrator::increment`]). Its error constant
 //!   is far below Forest–Ruth's (`yoshida4`): Blanes and Moan designed it for the smallest
 //!   error per evaluation on x″ = f(x). Stable on a harmonic orbit for ω·dt < 3.1635.
 //! - [`Integrator::BlanesMoan6`](super::Integrator::BlanesMoan6), "SRKN₁₁ᵇ": 11 stages,
-//!   order 6, 12 evaluations per step. Stable for ω·dt < 3.1414.
+//!   order 6, 11 evaluations per step (12 without the carried force). Stable for
+//!   ω·dt < 3.1414.
 //!
 //! Both are symplectic and time-reversible (the coefficients are palindromic), so on an orbit
 //! the energy error stays bounded.
@@ -34,6 +37,7 @@
 
 use super::yoshida4::TRIPLE_JUMP;
 use super::{DiscState, Increment, Rates};
+use glam::DVec2;
 
 /// SRKN₆ᵇ drift coefficients a₀ … a₅ (Blanes and Moan 2002).
 const SRKN6B_DRIFT: [f64; 6] = [
@@ -100,36 +104,62 @@ const YOSHIDA6: [f64; 7] = [
 
 /// One SRKN₆ᵇ step (order 4), or the triple jump of exponential leapfrog under drag.
 #[inline]
-pub(super) fn step4(s: DiscState, dt_s: f64, rates: &impl Rates) -> Increment {
+pub(super) fn step4(
+    s: DiscState,
+    dt_s: f64,
+    rates: &impl Rates,
+    last: Option<&mut Option<DVec2>>,
+) -> Increment {
     if rates.depends_on_velocity() {
         compose(s, dt_s, rates, &TRIPLE_JUMP)
     } else {
-        srkn(s, dt_s, rates, &SRKN6B_DRIFT, &SRKN6B_KICK)
+        srkn(s, dt_s, rates, &SRKN6B_DRIFT, &SRKN6B_KICK, last)
     }
 }
 
 /// One SRKN₁₁ᵇ step (order 6), or Yoshida's sixth-order composition under drag.
 #[inline]
-pub(super) fn step6(s: DiscState, dt_s: f64, rates: &impl Rates) -> Increment {
+pub(super) fn step6(
+    s: DiscState,
+    dt_s: f64,
+    rates: &impl Rates,
+    last: Option<&mut Option<DVec2>>,
+) -> Increment {
     if rates.depends_on_velocity() {
         compose(s, dt_s, rates, &YOSHIDA6)
     } else {
-        srkn(s, dt_s, rates, &SRKN11B_DRIFT, &SRKN11B_KICK)
+        srkn(s, dt_s, rates, &SRKN11B_DRIFT, &SRKN11B_KICK, last)
     }
 }
 
 /// The kick–drift chain K(b₀) D(a₀) … D(a_{s−1}) K(b_s) for velocity-independent forces
 /// (nothing is dissipated).
 #[inline]
-fn srkn(s: DiscState, dt_s: f64, rates: &impl Rates, drift: &[f64], kick: &[f64]) -> Increment {
+fn srkn(
+    s: DiscState,
+    dt_s: f64,
+    rates: &impl Rates,
+    drift: &[f64],
+    kick: &[f64],
+    mut last: Option<&mut Option<DVec2>>,
+) -> Increment {
     debug_assert_eq!(kick.len(), drift.len() + 1);
     let (mut x, mut v) = (s.pos_m, s.vel_m_s);
+    // First same as last: the force where the last step ended, when the caller kept it.
+    let mut carried = last.as_deref_mut().and_then(Option::take);
     for (a, b) in drift.iter().zip(kick) {
-        v = super::kick(v, rates.rate(x, v).accel_m_s2, b * dt_s);
+        let accel = carried
+            .take()
+            .unwrap_or_else(|| rates.rate(x, v).accel_m_s2);
+        v = super::kick(v, accel, b * dt_s);
         x = super::drift(x, v, a * dt_s);
     }
     let b_last = kick[drift.len()];
-    v = super::kick(v, rates.rate(x, v).accel_m_s2, b_last * dt_s);
+    let accel = rates.rate(x, v).accel_m_s2;
+    if let Some(keep) = last {
+        *keep = Some(accel);
+    }
+    v = super::kick(v, accel, b_last * dt_s);
     Increment {
         pos_m: x - s.pos_m,
         vel_m_s: v - s.vel_m_s,

@@ -17,8 +17,8 @@
 //! | [`Integrator::Rk4`] | 4 | 4 | no |
 //! | [`Integrator::Verlet`] | 2 | 2 | yes |
 //! | [`Integrator::Yoshida4`] | 4 (with drag too) | 3 | yes (without drag) |
-//! | [`Integrator::BlanesMoan4`] | 4 (with drag too) | 7; 3 with drag | yes (without drag) |
-//! | [`Integrator::BlanesMoan6`] | 6 (with drag too) | 12; 7 with drag | yes (without drag) |
+//! | [`Integrator::BlanesMoan4`] | 4 (with drag too) | 6 (the last force carried; 7 without); 3 with drag | yes (without drag) |
+//! | [`Integrator::BlanesMoan6`] | 6 (with drag too) | 11 (12 without); 7 with drag | yes (without drag) |
 //! | [`Integrator::ExpLeapfrog`] | 2 | 1 | yes (without drag) |
 //! | [`Integrator::Dopri5`] | 5 | 7, plus 6 per extra sub-step (adaptive) | no |
 //! | [`Integrator::Ias15`] | 15 | 8 at least: 1 + 7 per sweep, per sub-step (adaptive) | no (error at round-off) |
@@ -39,6 +39,18 @@ mod yoshida4;
 
 pub use dopri5::DEFAULT_TOLERANCE;
 pub use ias15::{Warm, DEFAULT_EPSILON};
+
+/// What one disc's integrator carries from one step to the next, for the methods that keep
+/// something ([`Integrator::keeps_memory`]). A world holds one per disc and makes it
+/// [`Default`] (cold) wherever the state changes outside the integrator: a bounce, a contact.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Memory {
+    /// IAS15's last force polynomial and next sub-step length.
+    pub ias15: Warm,
+    /// The Blanes–Moan methods' last force, at the position the step ended at: the first kick
+    /// of the next step uses it instead of evaluating it again (first same as last).
+    pub last_accel_m_s2: Option<DVec2>,
+}
 
 use crate::forces::{Body, Force, ForceSet};
 use glam::DVec2;
@@ -329,7 +341,8 @@ impl Integrator {
 
     /// Force evaluations per step, for velocity-independent forces; the least for
     /// [`Integrator::Dopri5`], which adds 6 per extra sub-step, and [`Integrator::Ias15`],
-    /// which adds 7 per extra sweep and 8 per extra sub-step. With drag,
+    /// which adds 7 per extra sweep and 8 per extra sub-step. The Blanes–Moan methods take
+    /// one more in a step without the last step's force ([`Memory`]); with drag,
     /// [`Integrator::BlanesMoan4`] takes 3 and [`Integrator::BlanesMoan6`] 7.
     #[must_use]
     pub fn force_evaluations(self) -> u32 {
@@ -338,9 +351,10 @@ impl Integrator {
             Integrator::Midpoint | Integrator::Verlet => 2,
             Integrator::Yoshida4 => 3,
             Integrator::Rk4 => 4,
-            Integrator::Dopri5 { .. } | Integrator::BlanesMoan4 => 7,
+            Integrator::BlanesMoan4 => 6,
+            Integrator::Dopri5 { .. } => 7,
             Integrator::Ias15 { .. } => 8,
-            Integrator::BlanesMoan6 => 12,
+            Integrator::BlanesMoan6 => 11,
         }
     }
 
@@ -369,8 +383,8 @@ impl Integrator {
             Integrator::Rk4 => rk4::step(state, dt_s, rates),
             Integrator::Verlet => verlet::step(state, dt_s, rates),
             Integrator::Yoshida4 => yoshida4::step(state, dt_s, rates),
-            Integrator::BlanesMoan4 => blanes_moan::step4(state, dt_s, rates),
-            Integrator::BlanesMoan6 => blanes_moan::step6(state, dt_s, rates),
+            Integrator::BlanesMoan4 => blanes_moan::step4(state, dt_s, rates, None),
+            Integrator::BlanesMoan6 => blanes_moan::step6(state, dt_s, rates, None),
             Integrator::ExpLeapfrog => exp_leapfrog::step(state, dt_s, rates),
             Integrator::Dopri5 { tolerance } => dopri5::step(state, dt_s, rates, tolerance),
             Integrator::Ias15 { epsilon } => {
@@ -400,17 +414,43 @@ impl Integrator {
         dt_s: f64,
         rates: &impl Rates,
         carry: Rounding,
-        warm: Option<&mut Warm>,
+        memory: Option<&mut Memory>,
     ) -> (Increment, Rounding) {
         match self {
-            Integrator::Ias15 { epsilon } => ias15::step(state, dt_s, rates, epsilon, carry, warm),
+            Integrator::Ias15 { epsilon } => ias15::step(
+                state,
+                dt_s,
+                rates,
+                epsilon,
+                carry,
+                memory.map(|m| &mut m.ias15),
+            ),
+            Integrator::BlanesMoan4 => (
+                blanes_moan::step4(state, dt_s, rates, memory.map(|m| &mut m.last_accel_m_s2)),
+                carry,
+            ),
+            Integrator::BlanesMoan6 => (
+                blanes_moan::step6(state, dt_s, rates, memory.map(|m| &mut m.last_accel_m_s2)),
+                carry,
+            ),
             other => (other.increment(state, dt_s, rates), carry),
         }
     }
 
-    /// Whether it keeps a [`Warm`] memory per disc between steps.
+    /// Whether it keeps a [`Memory`] per disc between steps: IAS15's state, and the
+    /// Blanes–Moan methods' last force.
     #[must_use]
-    pub fn is_warm(self) -> bool {
+    pub fn keeps_memory(self) -> bool {
+        matches!(
+            self,
+            Integrator::Ias15 { .. } | Integrator::BlanesMoan4 | Integrator::BlanesMoan6
+        )
+    }
+
+    /// Whether [`Integrator::increment_with_rounding`] folds the carry into its own rounding
+    /// (IAS15), so the caller adds increment and rounding apart.
+    #[must_use]
+    pub fn folds_carry(self) -> bool {
         matches!(self, Integrator::Ias15 { .. })
     }
 
@@ -458,9 +498,9 @@ impl Integrator {
             Integrator::Verlet => "velocity Verlet (order 2, symplectic)",
             Integrator::Yoshida4 => "Forest-Ruth/Yoshida composition (order 4, symplectic)",
             Integrator::BlanesMoan4 => {
-                "Blanes-Moan SRKN6b, the accurate order 4 (7 evaluations, symplectic)"
+                "Blanes-Moan SRKN6b, the accurate order 4 (6 evaluations, symplectic)"
             }
-            Integrator::BlanesMoan6 => "Blanes-Moan SRKN11b, order 6 (12 evaluations, symplectic)",
+            Integrator::BlanesMoan6 => "Blanes-Moan SRKN11b, order 6 (11 evaluations, symplectic)",
             Integrator::ExpLeapfrog => {
                 "gravity and Stokes drag solved exactly, for stiff drag (order 2)"
             }
