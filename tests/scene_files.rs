@@ -685,3 +685,40 @@ fn random_files_build_or_name_a_line_and_never_panic() {
         "{built} built and {rejected} rejected of {RANDOM_FILES}: the generator is lopsided"
     );
 }
+
+#[test]
+fn group_flags_on_a_printed_file_build_what_the_same_flags_build_on_the_scene() {
+    // `discs gas --print-scene > g.toml; discs run g.toml --n 300 --seed 9 --area-fraction 0.3`
+    // against `discs gas --n 300 --seed 9 --area-fraction 0.3`, through the library.
+    let entry = scenes::find("gas").expect("gas");
+    let text = SceneFile::of_builtin(entry, &(entry.defaults)())
+        .and_then(|f| f.to_toml("test"))
+        .expect("prints");
+    let src = Source {
+        file: "g.toml".to_owned(),
+        text,
+    };
+    let file = src.parse().expect("parses");
+    let mut params = file.params(&src).expect("parameters");
+    params.gravity_m_s2 = 2.0; // a scene flag too: --gravity 2
+    let flags = GroupFlags {
+        n: Some(300),
+        seed: Some(9),
+        area_fraction: Some(0.3),
+        ..GroupFlags::default()
+    };
+    let given = |flag: &str| ["--n", "--seed", "--area-fraction", "--gravity"].contains(&flag);
+    let from_file = file
+        .build(&src, "g", params, &flags, given)
+        .expect("builds");
+    let mut p = (entry.defaults)();
+    p.n_discs = 300;
+    p.seed = 9;
+    p.area_fraction = Some(0.3);
+    p.gravity_m_s2 = 2.0;
+    let builtin = entry.build(p).expect("builds");
+    let differs = first_difference(&fingerprint(&builtin), &fingerprint(&from_file));
+    assert!(differs.is_none(), "{}", differs.unwrap_or_default());
+    // And the flags did change the scene (300 discs, not the file's 1000).
+    assert_eq!(from_file.runs[0].world.discs.len(), 300);
+}
