@@ -432,6 +432,13 @@ fn run_job(scene: Scene, args: &SceneArgs) -> Result<Action, CliError> {
 fn file_action(sub: &clap::ArgMatches) -> Result<Action, CliError> {
     let path = sub.get_one::<PathBuf>("FILE").expect("required");
     let args = RunArgs::from_arg_matches(sub)?;
+    if args.scene.dt.as_ref().is_some_and(|d| d.len() > 1) {
+        return Err(InputError::new(
+            "--dt",
+            "takes one value here; `discs compare <scene> --dt 0.01,0.005` sweeps dt",
+        )
+        .into());
+    }
     let source = read_scene_file(path)?;
     let file = source.parse()?;
     let stem = if path.as_os_str() == "-" {

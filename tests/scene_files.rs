@@ -548,6 +548,9 @@ fn flags_override_the_file_and_their_errors_name_the_flag() {
         stderr.contains("--n") && stderr.contains("[[random]]"),
         "{stderr}"
     );
+    let out = common::discs(&dir, &["run", file, "--dt", "0.01,0.005", "--quiet"]);
+    let stderr = common::rejected(&out, "--dt with two values");
+    assert!(stderr.contains("--dt: takes one value"), "{stderr}");
     // A flag that changes the scene: the printed merge holds it.
     let out = common::discs(
         &dir,
