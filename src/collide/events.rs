@@ -282,7 +282,7 @@ impl Collisions {
     }
 
     fn generation(&self, i: usize) -> u32 {
-        self.segments[i].map_or(0, |s| s.generation)
+        self.segments[i].as_ref().map_or(0, |s| s.generation)
     }
 
     fn retest_partners<D: Dynamics>(
@@ -355,19 +355,34 @@ impl Collisions {
         cx: &Ctx<'_, '_, D>,
         d: &Discs,
     ) -> Option<DiscState> {
-        let seg = self.segment(k, cx.start);
-        if self.segments[k].is_none() && t_s >= cx.dt_s {
-            // Never followed: its end state is the integrate stage's (compensated) one.
-            return Some(DiscState {
-                pos_m: d.pos_m[k],
-                vel_m_s: d.vel_m_s[k],
-                dissipated_j: d.dissipated_j[k],
-            });
+        // (Read in place: this runs several times per candidate pair, and a whole segment is
+        // far larger than the two fields needed.)
+        let (seg_t_s, seg_state) = match &self.segments[k] {
+            Some(seg) => (seg.t_s, seg.state),
+            None if t_s >= cx.dt_s => {
+                // Never followed: its end state is the integrate stage's (compensated) one.
+                return Some(DiscState {
+                    pos_m: d.pos_m[k],
+                    vel_m_s: d.vel_m_s[k],
+                    dissipated_j: d.dissipated_j[k],
+                });
+            }
+            None => (0.0, start_state(cx.start, k)),
+        };
+        if t_s <= seg_t_s {
+            return Some(seg_state);
         }
-        if t_s <= seg.t_s {
-            return Some(seg.state);
+        cx.dynamics.free(seg_state, t_s - seg_t_s, d.body(k))
+    }
+
+    /// When disc `k`'s current segment starts and ends, seconds into the step; `None` once it
+    /// has given up on contacts ([`Segment::given_up`]).
+    fn span(&self, k: usize, dt_s: f64) -> Option<(f64, f64)> {
+        match &self.segments[k] {
+            None => Some((0.0, dt_s)),
+            Some(seg) if seg.given_up => None,
+            Some(seg) => Some((seg.t_s, seg.end_s(dt_s))),
         }
-        cx.dynamics.free(seg.state, t_s - seg.t_s, d.body(k))
     }
 
     /// Replace disc `k`'s segment by a free one from `state` at `t_s`, queue its wall contact
@@ -466,12 +481,9 @@ impl Collisions {
         cx: &Ctx<'_, '_, D>,
         d: &Discs,
     ) -> Option<f64> {
-        let (si, sj) = (self.segment(i, cx.start), self.segment(j, cx.start));
-        if si.given_up || sj.given_up {
-            return None;
-        }
-        let t0 = t_min.max(si.t_s).max(sj.t_s);
-        let t1 = si.end_s(cx.dt_s).min(sj.end_s(cx.dt_s));
+        let ((start_i, end_i), (start_j, end_j)) = (self.span(i, cx.dt_s)?, self.span(j, cx.dt_s)?);
+        let t0 = t_min.max(start_i).max(start_j);
+        let t1 = end_i.min(end_j);
         if t0 >= t1 {
             return None;
         }
