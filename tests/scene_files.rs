@@ -508,6 +508,21 @@ const BROKEN: &[(&str, usize, &str)] = &[
         "run.tolerance",
     ),
     ("[run]\n", 1, "disc"),
+    (
+        "[[random]]\nn = 10\nregion_m = [0, 0, 20, 5]\n",
+        3,
+        "random[0].region_m",
+    ),
+    (
+        "[[random]]\nn = 10\nlayout = \"orbits\"\nregion_m = [0, 0, 5, 5]\n",
+        4,
+        "random[0].region_m",
+    ),
+    (
+        "[[random]]\nn = 500\nradius_m = 0.2\nregion_m = [0, 0, 2, 2]\n",
+        2,
+        "random[0].n",
+    ),
     ("[run\ndt_s = 1\n", 1, "bad.toml:1"),
 ];
 
@@ -636,6 +651,11 @@ fn random_file(case: u64) -> String {
         maybe(&mut rng, &mut t, "radius_m", r);
         let phi = wild_number(&mut rng, 0.0, 0.5);
         maybe(&mut rng, &mut t, "area_fraction", phi);
+        if rng.random_bool(0.3) {
+            let (x0, y0) = (wild_number(&mut rng, 0.0, 5.0), wild_number(&mut rng, 0.0, 5.0));
+            let (x1, y1) = (wild_number(&mut rng, 5.0, 12.0), wild_number(&mut rng, 5.0, 12.0));
+            t.push_str(&format!("region_m = [{x0}, {y0}, {x1}, {y1}]\n"));
+        }
     }
     if rng.random_bool(0.15) {
         // Mangle one byte: a parse error somewhere, or a changed value.
@@ -724,4 +744,48 @@ fn group_flags_on_a_printed_file_build_what_the_same_flags_build_on_the_scene() 
     assert!(differs.is_none(), "{}", differs.unwrap_or_default());
     // And the flags did change the scene (300 discs, not the file's 1000).
     assert_eq!(from_file.runs[0].world.discs.len(), 300);
+}
+
+#[test]
+fn groups_in_regions_share_a_box_without_overlapping() {
+    let mut scene = load(&scenes_dir().join("two-gases.toml"));
+    let d = &scene.runs[0].world.discs;
+    assert_eq!(d.len(), 600);
+    for id in 0..600u32 {
+        let k = d.slot_of(id).expect("disc");
+        let (x, r) = (d.pos_m[k].x, d.radius_m[k]);
+        // Group 0 (ids 0..300) in the left half, group 1 in the right, each whole disc.
+        let (lo, hi, color) = if id < 300 {
+            (0.0, 5.0, [230, 70, 50])
+        } else {
+            (5.0, 10.0, [60, 120, 230])
+        };
+        assert!(
+            x - r >= lo && x + r <= hi,
+            "disc {id} at x = {x} m (radius {r} m) leaves its region [{lo}, {hi}] m"
+        );
+        assert_eq!(d.color_rgb[k], color, "disc {id}'s colour");
+    }
+    // The same two groups without regions overlap, and with collide = true that is an error.
+    let text = std::fs::read_to_string(scenes_dir().join("two-gases.toml"))
+        .expect("read")
+        .lines()
+        .filter(|l| !l.starts_with("region_m"))
+        .collect::<Vec<_>>()
+        .join("\n");
+    let clash = Source {
+        file: "clash.toml".to_owned(),
+        text,
+    };
+    let e = clash
+        .scene("clash")
+        .expect_err("two whole-box groups overlap");
+    assert!(e.to_string().contains("overlaps"), "{e}");
+    // Elastic and force-free: the mixing keeps its energy to round-off.
+    let summary = scene.simulate(&mut ()).expect("runs");
+    assert!(
+        summary[0].max_abs_drift < 1e-12,
+        "the mixing gas drifts by {:.2e}",
+        summary[0].max_abs_drift
+    );
 }

@@ -169,8 +169,8 @@ pub struct DiscTable {
 }
 
 /// `[[random]]`: a group of discs drawn by one of the built-in random scenes' generators,
-/// with those scenes' options. Each group fills the whole box, so with `collide = true` two
-/// groups (or a group and a listed disc) may overlap, which is an error.
+/// with those scenes' options. A group fills the whole box unless it names a region, so with
+/// `collide = true` two groups (or a group and a listed disc) may overlap, which is an error.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RandomTable {
@@ -192,10 +192,19 @@ pub struct RandomTable {
     /// Largest initial speed in m/s (`scatter`; `lanes` and `orbits` ignore it). Default 0.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub speed_m_s: Option<f64>,
-    /// Fraction of the box the group covers, in (0, 0.45]; sets R from `n` and overrides
-    /// `radius_m`. Default: unset.
+    /// Fraction of the box (or of the region) the group covers, in (0, 0.45]; sets R from `n`
+    /// and overrides `radius_m`. Default: unset.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub area_fraction: Option<f64>,
+    /// `[x0, y0, x1, y1]` in metres: the part of the box the group fills, with
+    /// 0 ≤ x0 < x1 ≤ W and 0 ≤ y0 < y1 ≤ H (`scatter` only), so that groups can share a box
+    /// without overlapping. Default: the whole box.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub region_m: Option<[f64; 4]>,
+    /// One colour `[r, g, b]` (sRGB bytes) for every disc of the group. Default: a random hue
+    /// per disc, as in the built-in scenes.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub color_rgb: Option<[u8; 3]>,
 }
 
 /// The generators a `[[random]]` group may name: the random ones of [`Layout`].
@@ -570,13 +579,21 @@ impl SceneFile {
             let mut discs = listed.clone();
             let mut origin: Vec<Origin> = (0..discs.len()).map(Origin::Listed).collect();
             for (k, g) in groups.iter().enumerate() {
-                let part = g.layout.discs(g, lane).map_err(|e| {
+                let mut part = g.layout.discs(g, lane).map_err(|e| {
                     let key = GROUP_KEYS
                         .iter()
                         .find(|(flag, _)| *flag == e.flag)
                         .map_or("layout", |(_, key)| key);
                     source.error_at(&format!("random[{k}].{key}"), e.message)
                 })?;
+                if g.origin_m != DVec2::ZERO {
+                    for p in &mut part.pos_m {
+                        *p += g.origin_m;
+                    }
+                }
+                if let Some(color) = g.color_rgb {
+                    part.color_rgb.fill(color);
+                }
                 append(&mut discs, &part);
                 origin.extend((0..part.len()).map(|i| Origin::Group(k, i)));
             }
@@ -643,6 +660,34 @@ impl SceneFile {
                 } else {
                     flags.area_fraction.or(g.area_fraction)
                 };
+                let origin_m = match g.region_m {
+                    None => DVec2::ZERO,
+                    Some(region) => {
+                        let at = |message: String| {
+                            source.error_at(&format!("random[{k}].region_m"), message)
+                        };
+                        if g.layout != RandomLayout::Scatter {
+                            return Err(at(
+                                "applies to layout = \"scatter\" only (orbits and lanes are placed by the box)"
+                                    .to_owned(),
+                            ));
+                        }
+                        let [x0, y0, x1, y1] = region;
+                        let within = |lo: f64, hi: f64, side: f64| {
+                            lo.is_finite() && hi.is_finite() && 0.0 <= lo && lo < hi && hi <= side
+                        };
+                        if !(within(x0, x1, p.width_m) && within(y0, y1, p.height_m)) {
+                            return Err(at(format!(
+                                "must be [x0, y0, x1, y1] with 0 ≤ x0 < x1 ≤ {} m and 0 ≤ y0 < y1 ≤ {} m (the box), got {region:?}",
+                                p.width_m, p.height_m
+                            )));
+                        }
+                        // The group's own box: the region, placed at its corner afterwards.
+                        p.width_m = x1 - x0;
+                        p.height_m = y1 - y0;
+                        DVec2::new(x0, y0)
+                    }
+                };
                 let checked = p.check().map_err(|e| {
                     match GROUP_KEYS.iter().find(|(flag, _)| *flag == e.flag) {
                         Some((flag, key)) if !given(flag) => {
@@ -654,6 +699,8 @@ impl SceneFile {
                 Ok(GroupParams {
                     layout: g.layout.layout(),
                     params: checked,
+                    origin_m,
+                    color_rgb: g.color_rgb,
                 })
             })
             .collect()
@@ -778,6 +825,8 @@ impl SceneFile {
                     mass_kg: Some(p.mass_kg),
                     speed_m_s: Some(p.speed_m_s),
                     area_fraction: p.area_fraction,
+                    region_m: None,
+                    color_rgb: None,
                 }];
             }
         }
@@ -879,6 +928,10 @@ pub const DEFAULT_RADIUS_M: f64 = 0.25;
 struct GroupParams {
     layout: Layout,
     params: CheckedParams,
+    /// Where its region's corner sits in the box (zero without a region).
+    origin_m: DVec2,
+    /// The group's one colour, if it sets one.
+    color_rgb: Option<[u8; 3]>,
 }
 
 impl std::ops::Deref for GroupParams {
