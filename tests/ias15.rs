@@ -2,8 +2,9 @@
 //! keeps the energy at round-off for 10,000 orbits, its error growing like round-off's
 //! random walk (exponent near ½, not 1 as for dopri5) at fewer than 2,000 force evaluations
 //! per orbit; on the drag fall and the bouncing ball (walls located inside its steps) it is
-//! at least as exact as dopri5; and under drag, walls and contacts together the `collisions`
-//! pile keeps its energy ledger at round-off.
+//! at least as exact as dopri5, and on the drag fall as exact for fewer evaluations; and
+//! under drag, walls and contacts together the `collisions` pile keeps its energy ledger at
+//! round-off.
 
 use discs::integrators::{Integrator, DEFAULT_EPSILON};
 use discs::lab::{self, bounce, problems::Problem, sweep};
@@ -109,6 +110,31 @@ fn ias15_is_at_least_as_exact_as_dopri5_on_the_drag_fall_and_the_ball() {
             b.force_evaluations
         );
     }
+}
+
+#[test]
+fn on_the_drag_fall_ias15_is_as_exact_as_dopri5_for_fewer_evaluations() {
+    // The work-precision comparison: dopri5 at its default tolerance against IAS15 at the
+    // ε that matches its accuracy most cheaply. (On the ball both spend nearly all their
+    // evaluations locating the bounces, 50 bisection calls each, and IAS15's call costs 8
+    // evaluations to dopri5's 7: 2,240 against 1,960. That goal is not met.)
+    let steps = sweep::ADAPTIVE_STEPS;
+    let error = |s: &sweep::Sample| s.position_error.max(s.velocity_error);
+    let dopri5 = sweep::measure(Problem::DragFall, DOPRI5, steps);
+    let cheapest = [1e-2, 1e-4, 1e-6, 1e-8, DEFAULT_EPSILON]
+        .iter()
+        .map(|&epsilon| sweep::measure(Problem::DragFall, Integrator::Ias15 { epsilon }, steps))
+        .filter(|s| error(s) <= error(&dopri5))
+        .min_by_key(|s| s.force_evaluations)
+        .expect("some ε is as exact as dopri5");
+    assert!(
+        cheapest.force_evaluations < dopri5.force_evaluations,
+        "ias15 needs {} evaluations for {:.2e}, dopri5 {} for {:.2e}",
+        cheapest.force_evaluations,
+        error(&cheapest),
+        dopri5.force_evaluations,
+        error(&dopri5)
+    );
 }
 
 /// State errors below this are round-off, where "at least as exact" is a coin toss.

@@ -652,8 +652,14 @@ fn random_file(case: u64) -> String {
         let phi = wild_number(&mut rng, 0.0, 0.5);
         maybe(&mut rng, &mut t, "area_fraction", phi);
         if rng.random_bool(0.3) {
-            let (x0, y0) = (wild_number(&mut rng, 0.0, 5.0), wild_number(&mut rng, 0.0, 5.0));
-            let (x1, y1) = (wild_number(&mut rng, 5.0, 12.0), wild_number(&mut rng, 5.0, 12.0));
+            let (x0, y0) = (
+                wild_number(&mut rng, 0.0, 5.0),
+                wild_number(&mut rng, 0.0, 5.0),
+            );
+            let (x1, y1) = (
+                wild_number(&mut rng, 5.0, 12.0),
+                wild_number(&mut rng, 5.0, 12.0),
+            );
             t.push_str(&format!("region_m = [{x0}, {y0}, {x1}, {y1}]\n"));
         }
     }
