@@ -5,13 +5,13 @@ use crate::energy::kinetic_j;
 pub use crate::energy::Energy;
 use crate::forces::{Body, Force, ForceSet};
 use crate::integrators::{
-    DiscForces, DiscState, Increment, Integrator, LinearSplit, Memory, Rate, Rates, Rounding,
+    Dense, DiscForces, DiscState, Increment, Integrator, LinearSplit, Memory, Rate, Rates, Rounding,
 };
 use crate::parallel::{self, CHUNK};
 pub use crate::store::Discs;
 use crate::walls::{WallModel, Walls};
 use glam::DVec2;
-use std::cell::Cell;
+use std::cell::{Cell, RefCell};
 use std::fmt;
 use std::time::{Duration, Instant};
 
@@ -169,6 +169,8 @@ struct Stepper<'a> {
     forces: &'a ForceSet,
     /// Force evaluations made through this stepper.
     evaluations: Cell<u64>,
+    /// The last recorded path ([`Stepper::path_step`]).
+    path: RefCell<Option<Dense>>,
 }
 
 impl<'a> Stepper<'a> {
@@ -177,6 +179,7 @@ impl<'a> Stepper<'a> {
             integrator,
             forces,
             evaluations: Cell::new(0),
+            path: RefCell::new(None),
         }
     }
 
@@ -196,6 +199,27 @@ impl<'a> Stepper<'a> {
     ) -> (Increment, Rounding) {
         self.integrator
             .increment_with_rounding(s, h_s, &self.rates(body), carry, warm)
+    }
+
+    /// `s` advanced by `h_s`, for the walls' search for a bounce: the integrator's step, or
+    /// for IAS15 a point on its recorded path from `s` ([`crate::integrators::Dense`]). The
+    /// search asks for many times from one start, and the path answers them all from one
+    /// integration.
+    fn path_step(&self, s: DiscState, h_s: f64, body: Body) -> DiscState {
+        let mut path = self.path.borrow_mut();
+        if let Some(p) = path.as_ref() {
+            if p.start() == s && h_s <= p.span_s() {
+                return p.at(h_s);
+            }
+        }
+        match self.integrator.dense(s, h_s, &self.rates(body)) {
+            Some(p) => {
+                let end = p.at(h_s);
+                *path = Some(p);
+                end
+            }
+            None => s.plus(self.increment(s, h_s, body)),
+        }
     }
 
     /// The forces on `body`, counting their evaluations.
@@ -305,9 +329,9 @@ impl ChunkContext<'_> {
                 }
                 continue;
             }
-            let advanced = self.walls.advance(start, self.dt_s, body, |s, h| {
-                s.plus(stepper.increment(s, h, body))
-            });
+            let advanced = self
+                .walls
+                .advance(start, self.dt_s, body, |s, h| stepper.path_step(s, h, body));
             let (after, loss_j) = advanced.ok_or(NonFinite(i))?;
             impact_loss_j += loss_j;
             carry[k] = Carry::default();

@@ -2,9 +2,9 @@
 //! keeps the energy at round-off for 10,000 orbits, its error growing like round-off's
 //! random walk (exponent near ½, not 1 as for dopri5) at fewer than 2,000 force evaluations
 //! per orbit; on the drag fall and the bouncing ball (walls located inside its steps) it is
-//! at least as exact as dopri5, and on the drag fall as exact for fewer evaluations; and
-//! under drag, walls and contacts together the `collisions` pile keeps its energy ledger at
-//! round-off.
+//! at least as exact as dopri5, for fewer evaluations (on the drag fall at the ε that matches
+//! dopri5's accuracy); and under drag, walls and contacts together the `collisions` pile keeps
+//! its energy ledger at round-off.
 
 use discs::integrators::{Integrator, DEFAULT_EPSILON};
 use discs::lab::{self, bounce, problems::Problem, sweep};
@@ -109,15 +109,25 @@ fn ias15_is_at_least_as_exact_as_dopri5_on_the_drag_fall_and_the_ball() {
             error(&b),
             b.force_evaluations
         );
+        if problem == Problem::Ball {
+            // The walls locate each bounce on IAS15's recorded path: 160 evaluations. Had
+            // each trial time been integrated afresh, as for the other methods, it would be
+            // 2,240, more than dopri5's 1,960.
+            assert!(
+                a.force_evaluations < b.force_evaluations,
+                "Ball: ias15 takes {} evaluations, dopri5 {}",
+                a.force_evaluations,
+                b.force_evaluations
+            );
+        }
     }
 }
 
 #[test]
 fn on_the_drag_fall_ias15_is_as_exact_as_dopri5_for_fewer_evaluations() {
     // The work-precision comparison: dopri5 at its default tolerance against IAS15 at the
-    // ε that matches its accuracy most cheaply. (On the ball both spend nearly all their
-    // evaluations locating the bounces, 50 bisection calls each, and IAS15's call costs 8
-    // evaluations to dopri5's 7: 2,240 against 1,960. That goal is not met.)
+    // ε that matches its accuracy most cheaply. (At the default ε IAS15 is far more exact,
+    // 4.9e-15 against 1.7e-11, and takes more: 1,151 against 778.)
     let steps = sweep::ADAPTIVE_STEPS;
     let error = |s: &sweep::Sample| s.position_error.max(s.velocity_error);
     let dopri5 = sweep::measure(Problem::DragFall, DOPRI5, steps);

@@ -28,6 +28,9 @@
 //!   [`super::Integrator::increment`]) a step starts with a sub-step of dt and b = 0 and pays
 //!   for the rejections that size it. Within a step the b of each sub-step predict the next
 //!   one's.
+//! - **Dense output** ([`Dense`]): a call can record its sub-steps' polynomials and then give
+//!   the state at any time within it without new evaluations; the walls locate a bounce on
+//!   it.
 //! - **Rounding:** the positions the forces see are kept as the step's start plus offsets
 //!   ([`super::Rates::rate_near`]), and the sums are compensated, seeded with the caller's
 //!   carry, so the central pull sees a disc's offset from its centre to that offset's own
@@ -171,6 +174,98 @@ impl Warm {
     }
 }
 
+/// One accepted sub-step of a [`Dense`] path: where it starts and its force polynomial.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Piece {
+    t0_s: f64,
+    h_s: f64,
+    /// Its start's offset from the path's start, and the compensation of that sum.
+    x0: [DVec2; 2],
+    v0: DVec2,
+    w0: f64,
+    a0: F3,
+    b: [F3; 7],
+}
+
+/// IAS15's path over one call, as its sub-steps' force polynomials: the state at any time
+/// within it, without evaluating the force again (dense output). The walls locate a bounce on
+/// it, instead of integrating afresh from the same start for every trial time.
+#[derive(Clone, Debug)]
+pub struct Dense {
+    start: DiscState,
+    span_s: f64,
+    end: DiscState,
+    pieces: Vec<Piece>,
+}
+
+impl Dense {
+    /// IAS15 from `s` over `span_s` seconds, recorded.
+    pub(super) fn new(s: DiscState, span_s: f64, rates: &impl Rates, epsilon: f64) -> Self {
+        let mut pieces = Vec::new();
+        let (inc, low) = step(
+            s,
+            span_s,
+            rates,
+            epsilon,
+            Rounding::default(),
+            None,
+            Some(&mut pieces),
+        );
+        let end = s.plus(Increment {
+            pos_m: inc.pos_m + low.pos_m,
+            vel_m_s: inc.vel_m_s + low.vel_m_s,
+            ..inc
+        });
+        Dense {
+            start: s,
+            span_s,
+            end,
+            pieces,
+        }
+    }
+
+    /// Where the path starts.
+    #[must_use]
+    pub fn start(&self) -> DiscState {
+        self.start
+    }
+
+    /// How long it is, seconds.
+    #[must_use]
+    pub fn span_s(&self) -> f64 {
+        self.span_s
+    }
+
+    /// The state `t_s` seconds in, for 0 ≤ t_s ≤ the span: at the end exactly the call's own
+    /// end state, inside from the sub-step's polynomial there.
+    #[must_use]
+    pub fn at(&self, t_s: f64) -> DiscState {
+        if t_s >= self.span_s {
+            return self.end;
+        }
+        let Some(p) = self
+            .pieces
+            .iter()
+            .rev()
+            .find(|p| p.t0_s <= t_s)
+            .or(self.pieces.first())
+        else {
+            return self.end;
+        };
+        let poly = Poly {
+            a0: p.a0,
+            b: p.b,
+            g: [F3::default(); 7],
+        };
+        let (dv, dx, dw) = poly.at((t_s - p.t0_s) / p.h_s, p.h_s, p.v0);
+        DiscState {
+            pos_m: self.start.pos_m + (p.x0[0] + (p.x0[1] + dx)),
+            vel_m_s: p.v0 + dv,
+            dissipated_j: self.start.dissipated_j + p.w0 + dw,
+        }
+    }
+}
+
 /// The polynomial of one sub-step: a₀ and b₀…b₆, with the Newton coefficients g₀…g₆ of the
 /// same polynomial.
 #[derive(Clone, Copy, Debug, Default)]
@@ -276,6 +371,7 @@ pub(super) fn step(
     epsilon: f64,
     carry: Rounding,
     mut warm: Option<&mut Warm>,
+    mut record: Option<&mut Vec<Piece>>,
 ) -> (Increment, Rounding) {
     let t = tables();
     let (mut dx, mut cx) = (DVec2::ZERO, carry.pos_m);
@@ -331,6 +427,17 @@ pub(super) fn step(
             carried = false;
             h *= ratio;
             continue;
+        }
+        if let Some(pieces) = record.as_deref_mut() {
+            pieces.push(Piece {
+                t0_s: done_s,
+                h_s: h,
+                x0: [dx, cx],
+                v0,
+                w0: w,
+                a0: poly.a0,
+                b: poly.b,
+            });
         }
         // The end of the sub-step, term by term from the smallest, each added compensated
         // (as REBOUND does): on a periodic orbit the same roundings recur every orbit, and

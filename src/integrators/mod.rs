@@ -38,7 +38,7 @@ mod verlet;
 mod yoshida4;
 
 pub use dopri5::DEFAULT_TOLERANCE;
-pub use ias15::{Warm, DEFAULT_EPSILON};
+pub use ias15::{Dense, Warm, DEFAULT_EPSILON};
 
 /// What one disc's integrator carries from one step to the next, for the methods that keep
 /// something ([`Integrator::keeps_memory`]). A world holds one per disc and makes it
@@ -389,7 +389,7 @@ impl Integrator {
             Integrator::Dopri5 { tolerance } => dopri5::step(state, dt_s, rates, tolerance),
             Integrator::Ias15 { epsilon } => {
                 let (inc, low) =
-                    ias15::step(state, dt_s, rates, epsilon, Rounding::default(), None);
+                    ias15::step(state, dt_s, rates, epsilon, Rounding::default(), None, None);
                 Increment {
                     pos_m: inc.pos_m + low.pos_m,
                     vel_m_s: inc.vel_m_s + low.vel_m_s,
@@ -424,6 +424,7 @@ impl Integrator {
                 epsilon,
                 carry,
                 memory.map(|m| &mut m.ias15),
+                None,
             ),
             Integrator::BlanesMoan4 => (
                 blanes_moan::step4(state, dt_s, rates, memory.map(|m| &mut m.last_accel_m_s2)),
@@ -445,6 +446,16 @@ impl Integrator {
             self,
             Integrator::Ias15 { .. } | Integrator::BlanesMoan4 | Integrator::BlanesMoan6
         )
+    }
+
+    /// Its path from `state` over `span_s`, queryable at any time within ([`Dense`]), for the
+    /// methods that have one (IAS15); `None` for the others.
+    #[must_use]
+    pub fn dense(self, state: DiscState, span_s: f64, rates: &impl Rates) -> Option<Dense> {
+        match self {
+            Integrator::Ias15 { epsilon } => Some(Dense::new(state, span_s, rates, epsilon)),
+            _ => None,
+        }
     }
 
     /// Whether [`Integrator::increment_with_rounding`] folds the carry into its own rounding
