@@ -12,8 +12,15 @@ use discs::integrators::Integrator;
 use discs::lab::{self, problems::Problem};
 use glam::DVec2;
 
-/// How far below theory a measured convergence rate may fall.
+/// How far below theory a measured convergence rate may fall on the circular orbit, where
+/// `blanes-moan4`'s small error constant makes it superconverge at coarse steps (5.1 and 4.5
+/// from 16 to 64 steps) and its one-orbit error cancels at fine ones: no rate there sits
+/// within 0.1 of 4, so only a floor is held. `blanes-moan6` measures 5.97 and 5.98.
 const ORDER_SLACK: f64 = 0.3;
+/// How far from theory a measured rate may be with drag and the pull: the issue's ±0.1.
+/// Measured 3.97 and 3.99 (`yoshida4`), 3.97 and 3.99 (`blanes-moan4`), 5.91 and 5.98
+/// (`blanes-moan6`).
+const DRAG_ORDER_TOLERANCE: f64 = 0.1;
 
 /// The unit-mass disc of these runs.
 const BODY: Body = Body {
@@ -66,17 +73,19 @@ fn errors(
         .collect()
 }
 
-fn assert_rates(name: &str, errors: &[f64], steps: &[u32], order: f64) {
+/// Each measured rate in `order − below ..= order + above`.
+fn assert_rates(name: &str, errors: &[f64], steps: &[u32], order: f64, (below, above): (f64, f64)) {
     for k in 1..errors.len() {
         let rate = (errors[k - 1] / errors[k]).log2()
             / (f64::from(steps[k]) / f64::from(steps[k - 1])).log2();
         assert!(
-            rate >= order - ORDER_SLACK,
+            (order - below..=order + above).contains(&rate),
             "{name}: errors {errors:?} at {steps:?} steps: rate {rate:.2} from {} to {} steps, \
-             expected ≥ {}",
+             expected in [{}, {}]",
             steps[k - 1],
             steps[k],
-            order - ORDER_SLACK
+            order - below,
+            order + above
         );
     }
 }
@@ -94,7 +103,13 @@ fn blanes_moan_methods_converge_at_orders_four_and_six_on_a_circular_orbit() {
         (Integrator::BlanesMoan6, 6.0, [8, 16, 32]),
     ] {
         let e = errors(&forces, integrator, &steps, t_s, exact);
-        assert_rates(integrator.name(), &e, &steps, order);
+        assert_rates(
+            integrator.name(),
+            &e,
+            &steps,
+            order,
+            (ORDER_SLACK, f64::INFINITY),
+        );
     }
 }
 
@@ -113,7 +128,7 @@ fn with_drag_the_compositions_keep_orders_four_and_six() {
     let reference = orbit_end(&forces, Integrator::Dopri5 { tolerance: 1e-14 }, 3000, t_s);
     for (integrator, order, steps) in [
         (Integrator::Yoshida4, 4.0, [32, 64, 128]),
-        (Integrator::BlanesMoan4, 4.0, [16, 32, 64]),
+        (Integrator::BlanesMoan4, 4.0, [32, 64, 128]),
         (Integrator::BlanesMoan6, 6.0, [16, 32, 64]),
     ] {
         let e = errors(&forces, integrator, &steps, t_s, reference);
@@ -127,6 +142,7 @@ fn with_drag_the_compositions_keep_orders_four_and_six() {
             &e,
             &steps,
             order,
+            (DRAG_ORDER_TOLERANCE, DRAG_ORDER_TOLERANCE),
         );
     }
 }
