@@ -169,8 +169,8 @@ struct Stepper<'a> {
     forces: &'a ForceSet,
     /// Force evaluations made through this stepper.
     evaluations: Cell<u64>,
-    /// The last recorded path ([`Stepper::path_step`]).
-    path: RefCell<Option<Dense>>,
+    /// The last recorded path ([`Stepper::path_step`]), and the body it was recorded for.
+    path: RefCell<Option<(Body, Dense)>>,
 }
 
 impl<'a> Stepper<'a> {
@@ -207,15 +207,16 @@ impl<'a> Stepper<'a> {
     /// integration.
     fn path_step(&self, s: DiscState, h_s: f64, body: Body) -> DiscState {
         let mut path = self.path.borrow_mut();
-        if let Some(p) = path.as_ref() {
-            if p.start() == s && h_s <= p.span_s() {
+        if let Some((on, p)) = path.as_ref() {
+            // The same disc from the same start (a stepper serves a whole chunk of discs).
+            if *on == body && p.start() == s && h_s <= p.span_s() {
                 return p.at(h_s);
             }
         }
         match self.integrator.dense(s, h_s, &self.rates(body)) {
             Some(p) => {
                 let end = p.at(h_s);
-                *path = Some(p);
+                *path = Some((body, p));
                 end
             }
             None => s.plus(self.increment(s, h_s, body)),

@@ -167,3 +167,75 @@ fn ias15_keeps_the_ledger_of_a_pile_under_gravity() {
 
 /// The `collisions` pile's drift with IAS15 (Verlet, exact under gravity, reads 1e-16).
 const PILE_DRIFT: f64 = 1e-12;
+
+#[test]
+fn two_discs_from_one_state_each_bounce_on_their_own_path() {
+    // Two discs start at the same place and speed, but differ in mass, so drag slows them
+    // differently; both reach the floor in the first step. Each must end as it would alone:
+    // the walls may answer a disc from its own recorded path only, not from the other's.
+    // (The lecture's walls take one path per step from the step's start, the state both
+    // discs share, so a path kept for the wrong disc would be used there.)
+    use discs::forces::{Body, ForceSet, Gravity, StokesDrag};
+    use discs::simulate::{simulate, Schedule};
+    use discs::walls::{WallModel, Walls};
+    use discs::world::{Discs, World};
+    use glam::DVec2;
+    let forces = ForceSet {
+        gravity: Some(Gravity { g_m_s2: 9.81 }),
+        drag: Some(StokesDrag {
+            viscosity_pa_s: 0.5,
+        }),
+        central: None,
+    };
+    let (pos, vel) = (DVec2::new(5.0, 0.3), DVec2::new(0.0, -2.0));
+    let bodies = [
+        Body {
+            mass_kg: 1.0,
+            radius_m: 0.25,
+        },
+        Body {
+            mass_kg: 0.2,
+            radius_m: 0.25,
+        },
+    ];
+    let schedule = Schedule {
+        steps: 3,
+        log_every: 3,
+    };
+    for model in [WallModel::Exact, WallModel::Lecture] {
+        let world = |discs: Discs| {
+            let walls = Walls {
+                width_m: 10.0,
+                height_m: 10.0,
+                restitution: 1.0,
+                model,
+                rest_speed_m_s: 0.0,
+            };
+            World::new(discs, forces.clone(), walls, IAS15, 0.1)
+        };
+        let alone: Vec<DVec2> = bodies
+            .iter()
+            .map(|&b| {
+                let mut discs = Discs::default();
+                discs.push(pos, vel, b, [255, 255, 255]);
+                let mut w = world(discs);
+                simulate("alone", &mut w, schedule, &mut ()).expect("runs");
+                w.discs.vel_m_s[0]
+            })
+            .collect();
+        let mut discs = Discs::default();
+        for b in bodies {
+            discs.push(pos, vel, b, [255, 255, 255]);
+        }
+        let mut w = world(discs);
+        simulate("together", &mut w, schedule, &mut ()).expect("runs");
+        for (k, expected) in alone.iter().enumerate() {
+            let got = w.discs.vel_m_s[w.discs.slot_of(k as u32).expect("disc")];
+            assert_eq!(
+                got, *expected,
+                "{model:?} walls: disc {k} ends at {got} m/s together, {expected} m/s alone"
+            );
+        }
+        assert_ne!(alone[0], alone[1], "the two discs should end apart");
+    }
+}
