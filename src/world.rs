@@ -576,7 +576,11 @@ impl World {
                 let carry: Vec<Carry> = order.iter().map(|&i| self.carry[i as usize]).collect();
                 self.carry = carry;
                 if !self.warm.is_empty() {
-                    self.warm = order.iter().map(|&i| self.warm[i as usize]).collect();
+                    let mut old = std::mem::take(&mut self.warm);
+                    self.warm = order
+                        .iter()
+                        .map(|&i| std::mem::take(&mut old[i as usize]))
+                        .collect();
                 }
             }
             self.timings.collide += integrated_at.elapsed();
