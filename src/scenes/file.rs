@@ -252,6 +252,31 @@ pub struct GroupFlags {
 }
 
 impl GroupFlags {
+    /// Group `k` (`g`) with the given flags in place of its options: the one rule that both
+    /// building a file scene and printing it with the flags follow. `--seed` gives group k the
+    /// seed + k; `--radius` without `--area-fraction` drops the group's area fraction.
+    fn applied(&self, k: usize, g: &RandomTable) -> RandomTable {
+        let mut g = g.clone();
+        set(&mut g.n, self.n.as_ref());
+        if let Some(seed) = self.seed {
+            g.seed = Some(seed.wrapping_add(k as u64));
+        }
+        if self.radius_m.is_some() {
+            g.radius_m = self.radius_m;
+            g.area_fraction = None;
+        }
+        if self.area_fraction.is_some() {
+            g.area_fraction = self.area_fraction;
+        }
+        if self.mass_kg.is_some() {
+            g.mass_kg = self.mass_kg;
+        }
+        if self.speed_m_s.is_some() {
+            g.speed_m_s = self.speed_m_s;
+        }
+        g
+    }
+
     /// The first flag given, for the error when the file has no group to apply it to.
     fn first_given(&self) -> Option<&'static str> {
         [
@@ -644,22 +669,14 @@ impl SceneFile {
             .iter()
             .enumerate()
             .map(|(k, g)| {
+                let g = &flags.applied(k, g);
                 let mut p = params.clone();
-                p.n_discs = usize::try_from(flags.n.unwrap_or(g.n)).unwrap_or(usize::MAX);
-                let index = k as u64;
-                p.seed = match (flags.seed, g.seed) {
-                    (Some(seed), _) => seed.wrapping_add(index),
-                    (None, Some(seed)) => seed,
-                    (None, None) => 1 + index,
-                };
-                p.radius_m = flags.radius_m.or(g.radius_m).unwrap_or(DEFAULT_RADIUS_M);
-                p.mass_kg = flags.mass_kg.or(g.mass_kg).unwrap_or(1.0);
-                p.speed_m_s = flags.speed_m_s.or(g.speed_m_s).unwrap_or(0.0);
-                p.area_fraction = if flags.radius_m.is_some() && flags.area_fraction.is_none() {
-                    None
-                } else {
-                    flags.area_fraction.or(g.area_fraction)
-                };
+                p.n_discs = usize::try_from(g.n).unwrap_or(usize::MAX);
+                p.seed = g.seed.unwrap_or(1 + k as u64);
+                p.radius_m = g.radius_m.unwrap_or(DEFAULT_RADIUS_M);
+                p.mass_kg = g.mass_kg.unwrap_or(1.0);
+                p.speed_m_s = g.speed_m_s.unwrap_or(0.0);
+                p.area_fraction = g.area_fraction;
                 let origin_m = match g.region_m {
                     None => DVec2::ZERO,
                     Some(region) => {
@@ -866,25 +883,9 @@ impl SceneFile {
     pub fn with_flags(&self, params: &SceneParams, flags: &GroupFlags) -> SceneFile {
         let mut file = self.clone();
         file.set_tables(params);
-        for (k, g) in file.random.iter_mut().enumerate() {
-            set(&mut g.n, flags.n.as_ref());
-            if let Some(seed) = flags.seed {
-                g.seed = Some(seed.wrapping_add(k as u64));
-            }
-            if flags.radius_m.is_some() {
-                g.radius_m = flags.radius_m;
-                g.area_fraction = None;
-            }
-            if flags.area_fraction.is_some() {
-                g.area_fraction = flags.area_fraction;
-            }
-            if flags.mass_kg.is_some() {
-                g.mass_kg = flags.mass_kg;
-            }
-            if flags.speed_m_s.is_some() {
-                g.speed_m_s = flags.speed_m_s;
-            }
-        }
+        file.random = (self.random.iter().enumerate())
+            .map(|(k, g)| flags.applied(k, g))
+            .collect();
         file
     }
 
