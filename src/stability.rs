@@ -119,34 +119,46 @@ impl Stiffness {
     #[must_use]
     pub fn worst(d: &Discs, forces: &ForceSet) -> Self {
         Stiffness {
-            omega_rad_s: forces
-                .central
-                .map(|c| (c.strength_m3_s2 / c.softening_m.powi(3)).sqrt()),
-            ..Stiffness::of(d, forces)
+            tau_s: shortest_relaxation_s(d, forces),
+            omega_rad_s: forces.central.map(|c| harmonic_omega_rad_s(&c, 0.0)),
         }
     }
 
     /// Measure the discs `d` under `forces`, from their current state.
     #[must_use]
     pub fn of(d: &Discs, forces: &ForceSet) -> Self {
-        let tau_s = forces.drag.map(|drag| {
-            (0..d.len())
-                .map(|i| drag.relaxation_time_s(d.body(i)))
-                .fold(f64::INFINITY, f64::min)
-        });
         let omega_rad_s = forces.central.map(|c| {
-            let k = c.strength_m3_s2;
-            let eps2 = c.softening_m * c.softening_m;
-            let omega_at = |r_m: f64| (k / (r_m * r_m + eps2).powf(1.5)).sqrt();
             if d.is_empty() {
-                return omega_at(0.0);
+                return harmonic_omega_rad_s(&c, 0.0);
             }
             (0..d.len())
-                .map(|i| omega_at(pericentre_m(d.pos_m[i] - c.centre_m, d.vel_m_s[i], k)))
+                .map(|i| {
+                    let r_p = pericentre_m(d.pos_m[i] - c.centre_m, d.vel_m_s[i], c.strength_m3_s2);
+                    harmonic_omega_rad_s(&c, r_p)
+                })
                 .fold(0.0, f64::max)
         });
-        Stiffness { tau_s, omega_rad_s }
+        Stiffness {
+            tau_s: shortest_relaxation_s(d, forces),
+            omega_rad_s,
+        }
     }
+}
+
+/// The smallest drag relaxation time m/(6πμR) over the discs, when drag is present.
+fn shortest_relaxation_s(d: &Discs, forces: &ForceSet) -> Option<f64> {
+    forces.drag.map(|drag| {
+        (0..d.len())
+            .map(|i| drag.relaxation_time_s(d.body(i)))
+            .fold(f64::INFINITY, f64::min)
+    })
+}
+
+/// The harmonic frequency √(k/(r² + ε²)^{3/2}) of the softened pull `c` at distance `r_m`
+/// from its centre: √(k/ε³) at the core.
+fn harmonic_omega_rad_s(c: &crate::forces::CentralPull, r_m: f64) -> f64 {
+    let eps2 = c.softening_m * c.softening_m;
+    (c.strength_m3_s2 / (r_m * r_m + eps2).powf(1.5)).sqrt()
 }
 
 /// A dt that is stable for `integrator` at these stiffnesses: half of its tightest limit for
