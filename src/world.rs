@@ -127,7 +127,7 @@ pub struct World {
     /// Each disc's integrator memory between steps, for an integrator that keeps one
     /// ([`Integrator::keeps_memory`]); empty otherwise. Reset with the carry wherever a state is
     /// changed outside the integrator (a bounce, a contact).
-    warm: Vec<Memory>,
+    memory: Vec<Memory>,
 }
 
 /// The rounding error of a compensated sum, to be added to the next increment.
@@ -195,10 +195,10 @@ impl<'a> Stepper<'a> {
         h_s: f64,
         body: Body,
         carry: Rounding,
-        warm: Option<&mut Memory>,
+        memory: Option<&mut Memory>,
     ) -> (Increment, Rounding) {
         self.integrator
-            .increment_with_rounding(s, h_s, &self.rates(body), carry, warm)
+            .increment_with_rounding(s, h_s, &self.rates(body), carry, memory)
     }
 
     /// `s` advanced by `h_s`, for the walls' search for a bounce: the integrator's step, or
@@ -274,7 +274,7 @@ impl ChunkContext<'_> {
         vel: &mut [DVec2],
         diss: &mut [f64],
         carry: &mut [Carry],
-        mut warm: Option<&mut [Memory]>,
+        mut memory: Option<&mut [Memory]>,
         mass_kg: &[f64],
         radius_m: &[f64],
     ) -> Result<(f64, u64), NonFinite> {
@@ -303,8 +303,8 @@ impl ChunkContext<'_> {
                 };
                 (inc, carried)
             } else {
-                let memory = warm.as_deref_mut().map(|w| &mut w[k]);
-                stepper.increment_with_rounding(start, self.dt_s, body, carried, memory)
+                let own = memory.as_deref_mut().map(|m| &mut m[k]);
+                stepper.increment_with_rounding(start, self.dt_s, body, carried, own)
             };
             let end = start.plus(inc);
             if !(end.pos_m.is_finite() && end.vel_m_s.is_finite()) {
@@ -336,7 +336,7 @@ impl ChunkContext<'_> {
             let (after, loss_j) = advanced.ok_or(NonFinite(i))?;
             impact_loss_j += loss_j;
             carry[k] = Carry::default();
-            if let Some(w) = warm.as_deref_mut() {
+            if let Some(w) = memory.as_deref_mut() {
                 // Bounced: the memory of the path before the wall no longer applies.
                 w[k] = Memory::default();
             }
@@ -478,7 +478,7 @@ impl World {
             step: 0,
             impact_loss_j: 0.0,
             carry,
-            warm: Vec::new(),
+            memory: Vec::new(),
         }
     }
 
@@ -563,7 +563,7 @@ impl World {
                 // A cut segment's end is a fresh state: its rounding carry and the
                 // integrator's memory no longer apply.
                 self.carry[k as usize] = Carry::default();
-                if let Some(w) = self.warm.get_mut(k as usize) {
+                if let Some(w) = self.memory.get_mut(k as usize) {
                     *w = Memory::default();
                 }
             }
@@ -575,9 +575,9 @@ impl World {
                 c.renumber(&order);
                 let carry: Vec<Carry> = order.iter().map(|&i| self.carry[i as usize]).collect();
                 self.carry = carry;
-                if !self.warm.is_empty() {
-                    let mut old = std::mem::take(&mut self.warm);
-                    self.warm = order
+                if !self.memory.is_empty() {
+                    let mut old = std::mem::take(&mut self.memory);
+                    self.memory = order
                         .iter()
                         .map(|&i| std::mem::take(&mut old[i as usize]))
                         .collect();
@@ -602,9 +602,9 @@ impl World {
         let n = self.discs.len();
         if self.integrator.keeps_memory() {
             // Cold for discs added since, and for a world that has just changed integrator.
-            self.warm.resize(n, Memory::default());
+            self.memory.resize(n, Memory::default());
         } else {
-            self.warm.clear();
+            self.memory.clear();
         }
         let Discs {
             pos_m,
@@ -615,8 +615,8 @@ impl World {
             ..
         } = &mut self.discs;
         let (mass_kg, radius_m) = (&mass_kg[..], &radius_m[..]);
-        let warm = self
-            .warm
+        let memory = self
+            .memory
             .chunks_mut(CHUNK)
             .map(Some)
             .chain(std::iter::repeat_with(|| None));
@@ -625,13 +625,13 @@ impl World {
             .zip(vel_m_s.chunks_mut(CHUNK))
             .zip(dissipated_j.chunks_mut(CHUNK))
             .zip(self.carry.chunks_mut(CHUNK))
-            .zip(warm)
+            .zip(memory)
             .enumerate();
         let results = parallel::map_ordered(
             mass_kg.len(),
             chunks,
-            |(c, ((((pos, vel), diss), carry), warm)): (usize, ChunkSlices<'_>)| {
-                ctx.advance(c * CHUNK, pos, vel, diss, carry, warm, mass_kg, radius_m)
+            |(c, ((((pos, vel), diss), carry), memory)): (usize, ChunkSlices<'_>)| {
+                ctx.advance(c * CHUNK, pos, vel, diss, carry, memory, mass_kg, radius_m)
             },
         );
         let (mut loss_j, mut evaluations) = (0.0, 0);
