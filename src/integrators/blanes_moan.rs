@@ -103,37 +103,49 @@ const YOSHIDA6: [f64; 7] = [
 ];
 
 /// One SRKN₆ᵇ step (order 4), or the triple jump of exponential leapfrog under drag.
+/// `low_m` is what of the start position lies below its last bit (the world's carry), seen
+/// by the forces; `last` the carried force ([`srkn`]).
 #[inline]
 pub(super) fn step4(
     s: DiscState,
     dt_s: f64,
     rates: &impl Rates,
+    low_m: DVec2,
     last: Option<&mut Option<DVec2>>,
 ) -> Increment {
     if rates.depends_on_velocity() {
         compose(s, dt_s, rates, &TRIPLE_JUMP)
     } else {
-        srkn(s, dt_s, rates, &SRKN6B_DRIFT, &SRKN6B_KICK, last)
+        srkn(s, dt_s, rates, &SRKN6B_DRIFT, &SRKN6B_KICK, low_m, last)
     }
 }
 
-/// One SRKN₁₁ᵇ step (order 6), or Yoshida's sixth-order composition under drag.
+/// One SRKN₁₁ᵇ step (order 6), or Yoshida's sixth-order composition under drag; the
+/// arguments as for [`step4`].
 #[inline]
 pub(super) fn step6(
     s: DiscState,
     dt_s: f64,
     rates: &impl Rates,
+    low_m: DVec2,
     last: Option<&mut Option<DVec2>>,
 ) -> Increment {
     if rates.depends_on_velocity() {
         compose(s, dt_s, rates, &YOSHIDA6)
     } else {
-        srkn(s, dt_s, rates, &SRKN11B_DRIFT, &SRKN11B_KICK, last)
+        srkn(s, dt_s, rates, &SRKN11B_DRIFT, &SRKN11B_KICK, low_m, last)
     }
 }
 
 /// The kick–drift chain K(b₀) D(a₀) … D(a_{s−1}) K(b_s) for velocity-independent forces
 /// (nothing is dissipated).
+///
+/// The chain runs on the offsets Δx, Δv from the start state, not on the state itself: a
+/// sub-step's position is rounded at the offset's scale, and the forces see it as
+/// ((x₀ − centre) + Δx) + `low_m` ([`Rates::rate_near`]). Summed on the state, each of the 6
+/// or 11 drifts rounded x at the coordinate's last bit (16 times coarser than the offset
+/// from the lab's centre at pericentre), and that round-off, not the method, set the error
+/// from about 10⁻¹² down: the fitted order on Kepler fell short of 6.
 #[inline]
 fn srkn(
     s: DiscState,
@@ -141,28 +153,33 @@ fn srkn(
     rates: &impl Rates,
     drift: &[f64],
     kick: &[f64],
+    low_m: DVec2,
     mut last: Option<&mut Option<DVec2>>,
 ) -> Increment {
     debug_assert_eq!(kick.len(), drift.len() + 1);
-    let (mut x, mut v) = (s.pos_m, s.vel_m_s);
+    let (mut dx, mut dv) = (DVec2::ZERO, DVec2::ZERO);
+    let force = |dx: DVec2, dv: DVec2| {
+        rates
+            .rate_near(s.pos_m, [dx, low_m], s.vel_m_s + dv)
+            .accel_m_s2
+    };
     // First same as last: the force where the last step ended, when the caller kept it.
     let mut carried = last.as_deref_mut().and_then(Option::take);
     for (a, b) in drift.iter().zip(kick) {
-        let accel = carried
-            .take()
-            .unwrap_or_else(|| rates.rate(x, v).accel_m_s2);
-        v = super::kick(v, accel, b * dt_s);
-        x = super::drift(x, v, a * dt_s);
+        let accel = carried.take().unwrap_or_else(|| force(dx, dv));
+        dv = super::kick(dv, accel, b * dt_s);
+        let h_s = a * dt_s;
+        dx = super::drift(dx, s.vel_m_s, h_s) + dv * h_s;
     }
     let b_last = kick[drift.len()];
-    let accel = rates.rate(x, v).accel_m_s2;
+    let accel = force(dx, dv);
     if let Some(keep) = last {
         *keep = Some(accel);
     }
-    v = super::kick(v, accel, b_last * dt_s);
+    dv = super::kick(dv, accel, b_last * dt_s);
     Increment {
-        pos_m: x - s.pos_m,
-        vel_m_s: v - s.vel_m_s,
+        pos_m: dx,
+        vel_m_s: dv,
         dissipated_j: 0.0,
     }
 }

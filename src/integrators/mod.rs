@@ -421,9 +421,9 @@ impl Integrator {
             Integrator::Midpoint => midpoint::step(state, dt_s, rates),
             Integrator::Rk4 => rk4::step(state, dt_s, rates),
             Integrator::Verlet => verlet::step(state, dt_s, rates),
-            Integrator::Yoshida4 => yoshida4::step(state, dt_s, rates),
-            Integrator::BlanesMoan4 => blanes_moan::step4(state, dt_s, rates, None),
-            Integrator::BlanesMoan6 => blanes_moan::step6(state, dt_s, rates, None),
+            Integrator::Yoshida4 => yoshida4::step(state, dt_s, rates, DVec2::ZERO),
+            Integrator::BlanesMoan4 => blanes_moan::step4(state, dt_s, rates, DVec2::ZERO, None),
+            Integrator::BlanesMoan6 => blanes_moan::step6(state, dt_s, rates, DVec2::ZERO, None),
             Integrator::ExpLeapfrog => exp_leapfrog::step(state, dt_s, rates),
             Integrator::Dopri5 { tolerance } => dopri5::step(state, dt_s, rates, tolerance),
             Integrator::Ias15 { epsilon } => {
@@ -459,15 +459,16 @@ impl Integrator {
             Integrator::Ias15 { epsilon } => Memory::with_ias15(memory, |warm| {
                 ias15::step(state, dt_s, rates, epsilon, carry, warm, None)
             }),
+            Integrator::Yoshida4 => (yoshida4::step(state, dt_s, rates, carry.pos_m), carry),
             Integrator::BlanesMoan4 => (
                 Memory::with_last_accel(memory, |last| {
-                    blanes_moan::step4(state, dt_s, rates, last)
+                    blanes_moan::step4(state, dt_s, rates, carry.pos_m, last)
                 }),
                 carry,
             ),
             Integrator::BlanesMoan6 => (
                 Memory::with_last_accel(memory, |last| {
-                    blanes_moan::step6(state, dt_s, rates, last)
+                    blanes_moan::step6(state, dt_s, rates, carry.pos_m, last)
                 }),
                 carry,
             ),

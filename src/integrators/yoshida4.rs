@@ -14,6 +14,7 @@
 //!   evaluations per step, exact on a drag fall and stable at any dt/τ.
 
 use super::{DiscState, Increment, Rates};
+use glam::DVec2;
 
 /// w₁ = 1/(2 − ∛2).
 const W1: f64 = 1.351_207_191_959_657_8;
@@ -26,26 +27,40 @@ const D2: f64 = W0;
 /// The weights of the three Verlet (or, under drag, exponential-leapfrog) steps.
 pub(super) const TRIPLE_JUMP: [f64; 3] = [W1, W0, W1];
 
-/// One Yoshida step.
+/// One Yoshida step. `low_m` is what of the start position lies below its last bit (the
+/// world's carry), seen by the forces.
+///
+/// The drifts and kicks run on the offsets Δx, Δv from the start state, as in
+/// `blanes_moan`'s chain: a sub-step's position is rounded at the offset's scale, not at
+/// the coordinate's, and the forces see ((x₀ − centre) + Δx) + `low_m`
+/// ([`Rates::rate_near`]). Summed on the state, the round-off of the sub-steps set the
+/// Kepler error from about 10⁻¹¹ down.
 #[inline]
-pub(super) fn step(s: DiscState, dt_s: f64, rates: &impl Rates) -> Increment {
+pub(super) fn step(s: DiscState, dt_s: f64, rates: &impl Rates, low_m: DVec2) -> Increment {
     if rates.depends_on_velocity() {
         return super::blanes_moan::compose(s, dt_s, rates, &TRIPLE_JUMP);
     }
-    let (mut x, mut v) = (s.pos_m, s.vel_m_s);
-    let kick = |x, v: &mut glam::DVec2, d: f64| {
-        *v += rates.rate(x, *v).accel_m_s2 * (d * dt_s);
+    let (mut dx, mut dv) = (DVec2::ZERO, DVec2::ZERO);
+    let kick = |dx: DVec2, dv: &mut DVec2, d: f64| {
+        let accel = rates
+            .rate_near(s.pos_m, [dx, low_m], s.vel_m_s + *dv)
+            .accel_m_s2;
+        *dv += accel * (d * dt_s);
     };
-    x += v * (C1 * dt_s);
-    kick(x, &mut v, D1);
-    x += v * (C2 * dt_s);
-    kick(x, &mut v, D2);
-    x += v * (C2 * dt_s);
-    kick(x, &mut v, D1);
-    x += v * (C1 * dt_s);
+    let drift = |dx: &mut DVec2, dv: DVec2, c: f64| {
+        let h_s = c * dt_s;
+        *dx += s.vel_m_s * h_s + dv * h_s;
+    };
+    drift(&mut dx, dv, C1);
+    kick(dx, &mut dv, D1);
+    drift(&mut dx, dv, C2);
+    kick(dx, &mut dv, D2);
+    drift(&mut dx, dv, C2);
+    kick(dx, &mut dv, D1);
+    drift(&mut dx, dv, C1);
     Increment {
-        pos_m: x - s.pos_m,
-        vel_m_s: v - s.vel_m_s,
+        pos_m: dx,
+        vel_m_s: dv,
         dissipated_j: 0.0,
     }
 }

@@ -56,8 +56,8 @@ pub struct Convergence {
     pub problem: Problem,
     /// The integrator.
     pub integrator: Integrator,
-    /// The fitted order of the position error, when at least three points lie in the
-    /// asymptotic window.
+    /// The fitted order of the state error, over the finest points of the asymptotic run
+    /// ([`sweep::fitted_order`]), when at least three lie in it.
     pub order: Option<f64>,
     /// Every sample of the sweep.
     pub samples: Vec<Sample>,

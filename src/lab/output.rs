@@ -404,7 +404,7 @@ pub fn plot_growth(report: &Report, path: &Path) -> anyhow::Result<()> {
         .y_label_area_size(80)
         .build_cartesian_2d(
             (0.7f64..last * 1.5).log_scale(),
-            (1e-24f64..1e3).log_scale(),
+            (1e-30f64..1e3).log_scale(),
         )
         .map_err(|e| anyhow::anyhow!("{e}"))?;
     chart
@@ -441,7 +441,7 @@ pub fn plot_growth(report: &Report, path: &Path) -> anyhow::Result<()> {
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK)
         .label_font(("sans-serif", 15))
-        // Below the curves: the errors end above 1e-16, and the axis goes on to 1e-24.
+        // Below the curves: the errors end above 1e-16, and the axis goes on to 1e-30.
         .position(SeriesLabelPosition::LowerRight)
         .draw()
         .map_err(|e| anyhow::anyhow!("{e}"))?;

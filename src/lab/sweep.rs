@@ -5,12 +5,24 @@ use crate::integrators::Integrator;
 use crate::simulate::{simulate, Schedule};
 use std::time::{Duration, Instant};
 
-/// Errors below this are round-off and are left out of the order fit.
-pub const FIT_MIN_ERROR: f64 = 1e-11;
+/// Errors below this are round-off and are left out of the order fit. The lab's Kepler
+/// reference sits at about 1.3e-13 (the start position rounded to the coordinate's last bit,
+/// carried through 10 orbits), the kick–drift methods reach it, and an error at 10× that is
+/// still the method's.
+pub const FIT_MIN_ERROR: f64 = 1e-12;
 /// Errors above this are outside the asymptotic regime and are left out of the order fit.
 pub const FIT_MAX_ERROR: f64 = 1e-2;
 /// A halving of dt that shrinks the error by less than this ends the asymptotic run.
 pub const STILL_CONVERGING: f64 = 1.5;
+/// The order is fitted over this many of the finest samples of the asymptotic run.
+///
+/// An order is a statement about dt → 0, so it is read where dt is smallest. Coarser
+/// samples can lie before the asymptotic regime: on the e = 0.6 ellipse, 32 steps an orbit
+/// do not resolve the pericentre, and there `blanes-moan4`'s rate per halving swings 6.7,
+/// 5.6, 3.0 before it settles at 3.8, 4.0, 4.1; a fit over all of them read 4.33. Three is
+/// the fewest a least-squares slope needs with a check on its straightness, as the three
+/// finest grids of Roache's observed order of accuracy.
+pub const FIT_POINTS: usize = 3;
 /// A run shorter than this is repeated until it is not, for a stable ns per disc-step.
 const MIN_TIMED: Duration = Duration::from_millis(2);
 
@@ -167,10 +179,11 @@ pub fn sweep(problem: Problem, integrator: Integrator) -> Vec<Sample> {
     }
 }
 
-/// The least-squares slope of log(state error) against log(dt) over the samples whose
-/// error lies in [`FIT_MIN_ERROR`, `FIT_MAX_ERROR`], from coarse to fine, stopping at the
-/// first halving that no longer shrinks the error by [`STILL_CONVERGING`]; `None` with fewer
-/// than three such, and for an adaptive sweep (whose dt does not change).
+/// The least-squares slope of log(state error) against log(dt) over the [`FIT_POINTS`]
+/// finest samples of the asymptotic run: the samples whose error lies in [`FIT_MIN_ERROR`,
+/// `FIT_MAX_ERROR`], from coarse to fine, up to the first halving that no longer shrinks the
+/// error by [`STILL_CONVERGING`]. `None` with fewer than three such, and for an adaptive
+/// sweep (whose dt does not change).
 #[must_use]
 pub fn fitted_order(samples: &[Sample]) -> Option<f64> {
     if samples.iter().any(|s| s.tolerance.is_some()) {
@@ -192,7 +205,7 @@ pub fn fitted_order(samples: &[Sample]) -> Option<f64> {
             points.push((s.dt_s.ln(), error.ln()));
         }
     }
-    slope(&points)
+    slope(&points[points.len().saturating_sub(FIT_POINTS)..])
 }
 
 /// The least-squares slope of y against x over `points`; `None` with fewer than three.
