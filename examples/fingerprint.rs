@@ -76,6 +76,26 @@ fn main() -> anyhow::Result<()> {
     p.n_discs = 40_000;
     p.duration_s = 40.0 * p.dt_s;
     fingerprint("gas-40000", &mut gas.build(p)?)?;
+    // The contact stage under each force and restitution: inelastic piles, drag (curved
+    // relative motion) and the central pull.
+    let collisions = scenes::find("collisions").expect("collisions is in the table");
+    for (label, restitution, viscosity_pa_s, central_m3_s2) in [
+        ("collisions-e0.8", 0.8, 0.0, 0.0),
+        ("collisions-e0", 0.0, 0.0, 0.0),
+        ("collisions-drag", 0.5, 1.0, 0.0),
+        ("collisions-central", 0.5, 0.0, 50.0),
+    ] {
+        let mut p = (collisions.defaults)();
+        p.duration_s = 1.0;
+        p.restitution = restitution;
+        p.viscosities_pa_s = if viscosity_pa_s > 0.0 {
+            vec![viscosity_pa_s]
+        } else {
+            Vec::new()
+        };
+        p.central_strength_m3_s2 = central_m3_s2;
+        fingerprint(label, &mut collisions.build(p)?)?;
+    }
     // Every integrator on the orbit scene.
     let orbit = scenes::find("orbit").expect("orbit is in the table");
     let mut p = (orbit.defaults)();
