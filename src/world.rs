@@ -370,18 +370,22 @@ impl crate::collide::Dynamics for Motion<'_> {
         let end = self.free_step(s, h_s, body);
         (end.pos_m.is_finite() && end.vel_m_s.is_finite()).then_some(end)
     }
-    fn wall_hit(&self, s: DiscState, h_s: f64, body: Body) -> Option<crate::collide::WallHit> {
+    fn free_path(&self, s: DiscState, h_s: f64, body: Body) -> Option<crate::collide::FreePath> {
+        use crate::collide::FreePath;
         let end = self.free(s, h_s, body)?;
         if self.walls.contains(end.pos_m, body.radius_m) {
-            return None;
+            return Some(FreePath::End(end));
         }
         let step = |s: DiscState, h: f64| self.free_step(s, h, body);
-        let (at_s, contact, outside) = self.walls.first_exit(s, h_s, body.radius_m, &step)?;
-        Some(crate::collide::WallHit {
+        let Some((at_s, contact, outside)) = self.walls.first_exit(s, h_s, body.radius_m, &step)
+        else {
+            return Some(FreePath::End(end));
+        };
+        Some(FreePath::Wall(crate::collide::WallHit {
             at_s,
             contact,
             outside_m: outside.pos_m,
-        })
+        }))
     }
     fn bounce(&self, hit: &crate::collide::WallHit, body: Body, elastic: bool) -> DVec2 {
         let e = if elastic { 1.0 } else { self.walls.restitution };

@@ -74,14 +74,23 @@ pub struct WallHit {
     pub outside_m: DVec2,
 }
 
+/// Where a free sub-step goes ([`Dynamics::free_path`]).
+#[derive(Clone, Copy, Debug)]
+pub enum FreePath {
+    /// It meets a wall first, there.
+    Wall(WallHit),
+    /// It meets none, and ends in this state ([`Dynamics::free`] over the whole sub-step).
+    End(DiscState),
+}
+
 /// How each disc moves under the scene's forces and walls, for the contact stage.
 pub trait Dynamics {
     /// `s` advanced by `h_s` ≥ 0 seconds with the scene's integrator, ignoring the walls;
     /// `None` when the result is not finite.
     fn free(&self, s: DiscState, h_s: f64, body: Body) -> Option<DiscState>;
-    /// The first wall contact within the free sub-step of `h_s` from `s`, or `None` when that
-    /// sub-step ends inside the box.
-    fn wall_hit(&self, s: DiscState, h_s: f64, body: Body) -> Option<WallHit>;
+    /// The first wall contact within the free sub-step of `h_s` from `s`, or, when it meets
+    /// none, the sub-step's end state; `None` when that end is not finite.
+    fn free_path(&self, s: DiscState, h_s: f64, body: Body) -> Option<FreePath>;
     /// The velocity after bouncing off the wall of `hit`: with the walls' restitution, or with
     /// e = 1 when `elastic`, and never slower than the rest speed.
     fn bounce(&self, hit: &WallHit, body: Body, elastic: bool) -> DVec2;
@@ -294,17 +303,20 @@ impl Collisions {
         res: &mut Resolution,
         queue: &mut BinaryHeap<Event>,
     ) {
-        let mut partners = std::mem::take(&mut self.partners);
-        partners.clear();
-        partners.extend_from_slice(self.neighbours.partners(a));
-        for &b in &partners {
+        // The by-disc index is lent out of the list for the loop (following a disc and
+        // queueing a pair never read it), so a's partners are read in place, not copied.
+        self.neighbours.partners(a);
+        let start = std::mem::take(&mut self.neighbours.partner_start);
+        let partner = std::mem::take(&mut self.neighbours.partner);
+        for &b in &partner[start[a] as usize..start[a + 1] as usize] {
             let b = b as usize;
             if self.kinked[b] && self.segments[b].is_none() {
                 self.follow(b, cx, d, res, queue);
             }
             self.queue_pair(a.min(b), a.max(b), t_s, cx, d, queue);
         }
-        self.partners = partners;
+        self.neighbours.partner_start = start;
+        self.neighbours.partner = partner;
     }
 
     /// Start following disc `k` explicitly from the start of the step: its first free segment
@@ -320,7 +332,7 @@ impl Collisions {
     ) {
         let state = start_state(cx.start, k);
         let body = d.body(k);
-        let Some(hit) = cx.dynamics.wall_hit(state, cx.dt_s, body) else {
+        let Some(FreePath::Wall(hit)) = cx.dynamics.free_path(state, cx.dt_s, body) else {
             // No wall in the step: its end state stands and its path is free already; say so,
             // so the next pair that reaches this disc does not look again.
             self.kinked[k] = false;
@@ -401,10 +413,15 @@ impl Collisions {
     ) {
         let body = d.body(k);
         let given_up = bounces + contacts >= MAX_EVENTS_PER_DISC_STEP;
-        let hit = if given_up {
-            None
-        } else {
-            hit.or_else(|| cx.dynamics.wall_hit(state, cx.dt_s - t_s, body))
+        // The free path's end, when finding that it meets no wall computed it already.
+        let (hit, free_end) = match hit {
+            _ if given_up => (None, None),
+            Some(h) => (Some(h), None),
+            None => match cx.dynamics.free_path(state, cx.dt_s - t_s, body) {
+                Some(FreePath::Wall(h)) => (Some(h), None),
+                Some(FreePath::End(end)) => (None, Some(end)),
+                None => (None, Some(state)),
+            },
         };
         if self.segments[k].is_none() {
             self.cut.push(k as u32);
@@ -431,7 +448,8 @@ impl Collisions {
         }
         // The free path to the segment's end bounds where it can meet another disc.
         let end_s = seg.end_s(cx.dt_s);
-        let end = cx.dynamics.free(state, end_s - t_s, body).unwrap_or(state);
+        let end =
+            free_end.unwrap_or_else(|| cx.dynamics.free(state, end_s - t_s, body).unwrap_or(state));
         let moved = (end.pos_m - state.pos_m).length();
         let curve_m =
             (end.vel_m_s - state.vel_m_s).length() * (super::BULGE_PER_DV_DT * (end_s - t_s));
@@ -488,9 +506,8 @@ impl Collisions {
             return None;
         }
         let (a0, b0) = (self.state_at(i, t0, cx, d)?, self.state_at(j, t0, cx, d)?);
-        let (a1, b1) = (self.state_at(i, t1, cx, d)?, self.state_at(j, t1, cx, d)?);
         let reach = d.radius_m[i] + d.radius_m[j];
-        let (d0, d1) = (b0.pos_m - a0.pos_m, b1.pos_m - a1.pos_m);
+        let d0 = b0.pos_m - a0.pos_m;
         let approaching = |sep: DVec2, rel_v: DVec2| sep.dot(rel_v) < 0.0;
         let touch = reach * (1.0 + CONTACT_SLOP);
         let touching = d0.length_squared() <= touch * touch;
@@ -503,10 +520,22 @@ impl Collisions {
             if touching {
                 return None; // parting on a straight line: they do not meet again
             }
+            // Where each disc is at t1. At its segment's end that is the position the cheap
+            // rejection holds, computed from the same state over the same time when the
+            // segment was set, so it is not computed again: most pairs end at dt together.
+            let pos_at_t1 = |k: usize, end_k: f64| {
+                if t1 == end_k {
+                    Some(self.near[k].end_m)
+                } else {
+                    self.state_at(k, t1, cx, d).map(|s| s.pos_m)
+                }
+            };
+            let d1 = pos_at_t1(j, end_j)? - pos_at_t1(i, end_i)?;
             // Exact: the relative motion is the straight line from d0 to d1.
             let (_, frac) = super::swept_contact(d0, d1, reach)?;
             if frac >= 1.0 {
                 // Touching only at t1, within the slop: a contact if approaching.
+                let (a1, b1) = (self.state_at(i, t1, cx, d)?, self.state_at(j, t1, cx, d)?);
                 return approaching(d1, b1.vel_m_s - a1.vel_m_s).then_some(t1);
             }
             return Some(t0 + frac * (t1 - t0));

@@ -47,7 +47,7 @@
 pub mod events;
 pub mod grid;
 
-pub use events::{Dynamics, Resolution, StepStart, WallHit};
+pub use events::{Dynamics, FreePath, Resolution, StepStart, WallHit};
 
 use crate::energy::kinetic_j;
 use crate::parallel::{self, CHUNK};
@@ -101,7 +101,9 @@ pub struct Neighbours {
 /// What the cheap rejection of a pair reads of one disc, kept together so it is one load.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 struct Near {
-    /// Position at the end of the step.
+    /// Position at the end of the step, or, once the contact stage has cut the disc's path,
+    /// at the end of its current segment: exactly the position the segment's state reaches
+    /// there, which the exact contact times read instead of computing it again.
     end_m: DVec2,
     /// (radius + distance moved in the step)·(1 + [`CONTACT_SLOP`]): two discs whose end
     /// positions are farther apart than the sum of their reaches cannot have touched.
@@ -153,8 +155,6 @@ pub struct Collisions {
     cut: Vec<u32>,
     /// The contacts resolved in the current step.
     events_log: Vec<Contact>,
-    /// Scratch for neighbourhood queries.
-    partners: Vec<u32>,
     /// Per disc, whether it may have met a wall in the step (worlds with forces only).
     kinked: Vec<bool>,
 }
@@ -193,7 +193,6 @@ impl Collisions {
             segments: Vec::new(),
             cut: Vec::new(),
             events_log: Vec::new(),
-            partners: Vec::new(),
             kinked: Vec::new(),
         }
     }
