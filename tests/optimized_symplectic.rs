@@ -200,8 +200,10 @@ const BLANES_MOAN4_GAIN: f64 = 100.0;
 /// `blanes-moan6`'s largest Kepler state error at [`EVALUATIONS`]. Measured 1.03e-10, 3% above
 /// the goal of 1e-10, which the method's own truncation error misses at this cost:
 /// the two samples around it (256 and 512 steps) sit 1,300 and 22 times above the round-off
-/// floor and converge at rate 5.92. The 9.5e-11 read before the chain ran on offsets came
-/// from round-off that happened to cancel part of the error at 512 steps.
+/// floor and converge at rate 5.92 (they are two of the three points the ±0.1 order test
+/// above fits), so the figure is the published method's, not the implementation's. The
+/// 9.5e-11 read before the chain ran on offsets came from round-off that happened to cancel
+/// part of the error at 512 steps.
 const BLANES_MOAN6_STATE_ERROR: f64 = 1.05e-10;
 
 /// The lab's Kepler state error of `integrator` at `evaluations` force evaluations,
