@@ -237,6 +237,16 @@ pub struct PileRow {
     pub contacts_per_step: f64,
     /// Steps per neighbour-list build.
     pub steps_per_build: f64,
+    /// Pairs in the neighbour list at the end of the run, per disc (each disc has twice this
+    /// many listed partners on average, and a contact re-tests both discs' partners).
+    pub pairs_per_disc: f64,
+    /// Time of the contact stage per contact resolved, in nanoseconds: locating it in time,
+    /// the impulse, and testing both discs' neighbours again.
+    pub ns_per_contact: f64,
+    /// The disc-steps per second the run would reach if integration and the broadphase cost
+    /// nothing and only the contact stage remained: 10⁹ / (ns per contact × contacts per
+    /// disc-step). A goal above it needs a faster contact stage, not a faster rest.
+    pub contact_bound_disc_steps_per_s: f64,
     /// The final relative drift of the run.
     pub final_drift: f64,
 }
@@ -260,6 +270,8 @@ pub fn measure_pile(n: usize) -> anyhow::Result<PileRow> {
     let integrate = world.timings.integrate.as_secs_f64();
     let (broadphase, response) = (c.broadphase.as_secs_f64(), c.response.as_secs_f64());
     let total = (integrate + broadphase + response).max(f64::MIN_POSITIVE);
+    let ns_per_contact = 1e9 * response / c.total_contacts.max(1) as f64;
+    let contacts_per_disc_step = c.total_contacts as f64 / (n as f64 * summary.steps as f64);
     Ok(PileRow {
         n,
         steps: summary.steps,
@@ -267,6 +279,9 @@ pub fn measure_pile(n: usize) -> anyhow::Result<PileRow> {
         split: [integrate / total, broadphase / total, response / total],
         contacts_per_step: c.total_contacts as f64 / summary.steps.max(1) as f64,
         steps_per_build: summary.steps as f64 / c.neighbours.builds.max(1) as f64,
+        pairs_per_disc: c.neighbours.len() as f64 / n as f64,
+        ns_per_contact,
+        contact_bound_disc_steps_per_s: 1e9 / (ns_per_contact * contacts_per_disc_step),
         final_drift: summary.final_drift,
     })
 }
@@ -282,12 +297,15 @@ pub fn pile_table(rows: &[PileRow]) -> String {
         "integrate / broadphase / contacts",
         "contacts per step",
         "steps per list build",
+        "listed pairs per disc",
+        "ns per contact",
+        "disc-steps/s with only the contact stage",
         "final drift",
     ]);
     for r in rows {
         let _ = writeln!(
             t,
-            "| {} | {} | {:.2e} | {:.0} | {} | {:.0} | {:.1} | {:+.1e} |",
+            "| {} | {} | {:.2e} | {:.0} | {} | {:.0} | {:.1} | {:.2} | {:.0} | {:.2e} | {:+.1e} |",
             r.n,
             r.steps,
             r.disc_steps_per_s,
@@ -295,6 +313,9 @@ pub fn pile_table(rows: &[PileRow]) -> String {
             split_cell(r.split),
             r.contacts_per_step,
             r.steps_per_build,
+            r.pairs_per_disc,
+            r.ns_per_contact,
+            r.contact_bound_disc_steps_per_s,
             r.final_drift
         );
     }
