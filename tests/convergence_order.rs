@@ -1,9 +1,12 @@
 //! Convergence order: halving dt divides the global error of the state (x, v) by 2^p, where
-//! p is the method's order. The accuracy lab fits p over more than three decades of dt, on
-//! the asymptotic run before the round-off floor, and each fitted order must lie within ±0.15
+//! p is the method's order. The accuracy lab sweeps more than three decades of dt and fits p
+//! over the finest samples of the asymptotic run, before the round-off floor; each fitted
+//! order must lie within ±0.15
 //! of theory: Euler 1, semi-implicit Euler 1, midpoint 2, RK4 4, velocity Verlet 2 (on the
 //! drag fall, which is not periodic), and Yoshida's symplectic method 4 (on the Kepler
 //! ellipse: drag would lower its order).
+
+mod common;
 
 use discs::integrators::Integrator;
 use discs::lab::{self, problems::Problem};
@@ -12,23 +15,7 @@ use discs::lab::{self, problems::Problem};
 const ORDER_TOL: f64 = 0.15;
 
 fn assert_order(problem: Problem, integrator: Integrator, theory: f64) {
-    let c = lab::convergence(problem, integrator);
-    let errors: Vec<String> = c
-        .samples
-        .iter()
-        .map(|s| format!("{:.1e}", s.state_error()))
-        .collect();
-    let order = c.order.unwrap_or_else(|| {
-        panic!(
-            "{integrator} on {}: no order could be fitted; errors {errors:?}",
-            problem.name()
-        )
-    });
-    assert!(
-        (order - theory).abs() <= ORDER_TOL,
-        "{integrator} on {}: fitted order {order:.3}, theory {theory} ± {ORDER_TOL}; errors {errors:?}",
-        problem.name()
-    );
+    common::assert_fitted_order(problem, integrator, theory, ORDER_TOL);
 }
 
 #[test]

@@ -133,25 +133,18 @@ fn the_lab_fits_orders_four_and_six_on_the_kepler_ellipse() {
         (Integrator::BlanesMoan4, 4.0),
         (Integrator::BlanesMoan6, 6.0),
     ] {
-        let c = lab::convergence(Problem::Kepler, integrator);
-        let errors: Vec<String> = c
-            .samples
-            .iter()
-            .map(|s| format!("{:.2e}", s.state_error()))
-            .collect();
-        let order = c
-            .order
-            .unwrap_or_else(|| panic!("{integrator}: no order fitted; errors {errors:?}"));
-        assert!(
-            (order - theory).abs() <= KEPLER_ORDER_TOLERANCE,
-            "{integrator} on Kepler: fitted order {order:.3}, theory {theory} ± \
-             {KEPLER_ORDER_TOLERANCE}; errors {errors:?}"
+        let c = common::assert_fitted_order(
+            Problem::Kepler,
+            integrator,
+            theory,
+            KEPLER_ORDER_TOLERANCE,
         );
         let finest = c.samples.last().expect("a sweep").state_error();
         assert!(
             finest <= ROUND_OFF_FLOOR,
             "{integrator} on Kepler: state error {finest:.2e} at the finest dt, above the \
-             round-off floor {ROUND_OFF_FLOOR:.0e}; errors {errors:?}"
+             round-off floor {ROUND_OFF_FLOOR:.0e}; errors {:?}",
+            common::sweep_errors(&c)
         );
     }
 }

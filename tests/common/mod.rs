@@ -110,3 +110,35 @@ pub fn files_in(dir: &std::path::Path) -> Vec<String> {
 pub fn observed_order(error_dt: f64, error_half_dt: f64) -> f64 {
     (error_dt / error_half_dt).log2()
 }
+
+/// The accuracy lab's sweep of `integrator` on `problem`, with its fitted order asserted
+/// within `tolerance` of `theory`; the failure message prints the order and every error.
+pub fn assert_fitted_order(
+    problem: discs::lab::problems::Problem,
+    integrator: Integrator,
+    theory: f64,
+    tolerance: f64,
+) -> discs::lab::Convergence {
+    let c = discs::lab::convergence(problem, integrator);
+    let errors = sweep_errors(&c);
+    let order = c.order.unwrap_or_else(|| {
+        panic!(
+            "{integrator} on {}: no order could be fitted; errors {errors:?}",
+            problem.name()
+        )
+    });
+    assert!(
+        (order - theory).abs() <= tolerance,
+        "{integrator} on {}: fitted order {order:.3}, theory {theory} ± {tolerance}; errors {errors:?}",
+        problem.name()
+    );
+    c
+}
+
+/// The state errors of a sweep, for failure messages.
+pub fn sweep_errors(c: &discs::lab::Convergence) -> Vec<String> {
+    c.samples
+        .iter()
+        .map(|s| format!("{:.2e}", s.state_error()))
+        .collect()
+}
