@@ -5,7 +5,6 @@ use discs::error::InputError;
 use discs::integrators::Integrator;
 use discs::lab::{self, output};
 use discs::output::{Destination, Output};
-use discs::record::{self, Playback};
 use std::path::Path;
 use std::time::Instant;
 
@@ -54,9 +53,7 @@ pub fn accuracy(out: &Path, integrators: &[Integrator]) -> Result<(), Failure> {
     write("energy_growth.csv", output::growth_csv(&report))?;
     output::plot(&report, &out.join("accuracy.png"))?;
     output::plot_growth(&report, &out.join("energy_growth.png"))?;
-    rrd.record(record::blueprint(Playback::AtEnd), |rec| {
-        output::record(&report, &rec)
-    })?;
+    rrd.record(output::blueprint(), |rec| output::record(&report, &rec))?;
     say!(
         "wrote accuracy.csv, accuracy_table.csv, stability.csv, long_runs.csv, energy_growth.csv, energy_growth_table.csv, collisions.csv, accuracy.png, energy_growth.png and accuracy.rrd to {} in {:.1} s",
         out.display(),
