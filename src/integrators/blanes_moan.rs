@@ -102,38 +102,43 @@ const YOSHIDA6: [f64; 7] = [
     0.784_513_610_477_557_3,
 ];
 
-/// One SRKN₆ᵇ step (order 4), or the triple jump of exponential leapfrog under drag.
-/// `low_m` is what of the start position lies below its last bit (the world's carry), seen
-/// by the forces; `last` the carried force ([`srkn`]).
-#[inline]
-pub(super) fn step4(
-    s: DiscState,
-    dt_s: f64,
-    rates: &impl Rates,
-    low_m: DVec2,
-    last: Option<&mut Option<DVec2>>,
-) -> Increment {
-    if rates.depends_on_velocity() {
-        compose(s, dt_s, rates, &TRIPLE_JUMP)
-    } else {
-        srkn(s, dt_s, rates, &SRKN6B_DRIFT, &SRKN6B_KICK, low_m, last)
-    }
+/// One of the two methods: its SRKN coefficients, and the composition of exponential
+/// leapfrog it takes under drag.
+pub(super) struct Scheme {
+    drift: &'static [f64],
+    kick: &'static [f64],
+    with_drag: &'static [f64],
 }
 
-/// One SRKN₁₁ᵇ step (order 6), or Yoshida's sixth-order composition under drag; the
-/// arguments as for [`step4`].
+/// SRKN₆ᵇ (order 4), or the triple jump under drag: `blanes-moan4`.
+pub(super) const SRKN6B: Scheme = Scheme {
+    drift: &SRKN6B_DRIFT,
+    kick: &SRKN6B_KICK,
+    with_drag: &TRIPLE_JUMP,
+};
+
+/// SRKN₁₁ᵇ (order 6), or Yoshida's sixth-order composition under drag: `blanes-moan6`.
+pub(super) const SRKN11B: Scheme = Scheme {
+    drift: &SRKN11B_DRIFT,
+    kick: &SRKN11B_KICK,
+    with_drag: &YOSHIDA6,
+};
+
+/// One step of `scheme`. `low_m` is what of the start position lies below its last bit (the
+/// world's carry), seen by the forces; `last` the carried force ([`srkn`]).
 #[inline]
-pub(super) fn step6(
+pub(super) fn step(
     s: DiscState,
     dt_s: f64,
     rates: &impl Rates,
+    scheme: &Scheme,
     low_m: DVec2,
     last: Option<&mut Option<DVec2>>,
 ) -> Increment {
     if rates.depends_on_velocity() {
-        compose(s, dt_s, rates, &YOSHIDA6)
+        compose(s, dt_s, rates, scheme.with_drag)
     } else {
-        srkn(s, dt_s, rates, &SRKN11B_DRIFT, &SRKN11B_KICK, low_m, last)
+        srkn(s, dt_s, rates, scheme.drift, scheme.kick, low_m, last)
     }
 }
 
@@ -158,11 +163,7 @@ fn srkn(
 ) -> Increment {
     debug_assert_eq!(kick.len(), drift.len() + 1);
     let (mut dx, mut dv) = (DVec2::ZERO, DVec2::ZERO);
-    let force = |dx: DVec2, dv: DVec2| {
-        rates
-            .rate_near(s.pos_m, [dx, low_m], s.vel_m_s + dv)
-            .accel_m_s2
-    };
+    let force = |dx: DVec2, dv: DVec2| super::accel_at_offset(rates, s, low_m, dx, dv);
     // First same as last: the force where the last step ended, when the caller kept it.
     let mut carried = last.as_deref_mut().and_then(Option::take);
     for (a, b) in drift.iter().zip(kick) {

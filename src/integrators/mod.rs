@@ -233,6 +233,23 @@ pub(crate) fn kick(vel_m_s: DVec2, accel_m_s2: DVec2, h_s: f64) -> DVec2 {
     vel_m_s + accel_m_s2 * h_s
 }
 
+/// The acceleration in a kick–drift chain that runs on the offsets Δx, Δv from its start
+/// `s` (`yoshida4`, `blanes_moan`): at the position s.pos + Δx + `low_m`, its parts kept
+/// apart ([`Rates::rate_near`]), and the velocity s.vel + Δv.
+#[inline]
+#[must_use]
+pub(crate) fn accel_at_offset(
+    rates: &impl Rates,
+    s: DiscState,
+    low_m: DVec2,
+    dx: DVec2,
+    dv: DVec2,
+) -> DVec2 {
+    rates
+        .rate_near(s.pos_m, [dx, low_m], s.vel_m_s + dv)
+        .accel_m_s2
+}
+
 /// Named sub-step: move the position by `vel · h`.
 #[inline]
 #[must_use]
@@ -422,8 +439,12 @@ impl Integrator {
             Integrator::Rk4 => rk4::step(state, dt_s, rates),
             Integrator::Verlet => verlet::step(state, dt_s, rates),
             Integrator::Yoshida4 => yoshida4::step(state, dt_s, rates, DVec2::ZERO),
-            Integrator::BlanesMoan4 => blanes_moan::step4(state, dt_s, rates, DVec2::ZERO, None),
-            Integrator::BlanesMoan6 => blanes_moan::step6(state, dt_s, rates, DVec2::ZERO, None),
+            Integrator::BlanesMoan4 => {
+                blanes_moan::step(state, dt_s, rates, &blanes_moan::SRKN6B, DVec2::ZERO, None)
+            }
+            Integrator::BlanesMoan6 => {
+                blanes_moan::step(state, dt_s, rates, &blanes_moan::SRKN11B, DVec2::ZERO, None)
+            }
             Integrator::ExpLeapfrog => exp_leapfrog::step(state, dt_s, rates),
             Integrator::Dopri5 { tolerance } => dopri5::step(state, dt_s, rates, tolerance),
             Integrator::Ias15 { epsilon } => {
@@ -462,13 +483,13 @@ impl Integrator {
             Integrator::Yoshida4 => (yoshida4::step(state, dt_s, rates, carry.pos_m), carry),
             Integrator::BlanesMoan4 => (
                 Memory::with_last_accel(memory, |last| {
-                    blanes_moan::step4(state, dt_s, rates, carry.pos_m, last)
+                    blanes_moan::step(state, dt_s, rates, &blanes_moan::SRKN6B, carry.pos_m, last)
                 }),
                 carry,
             ),
             Integrator::BlanesMoan6 => (
                 Memory::with_last_accel(memory, |last| {
-                    blanes_moan::step6(state, dt_s, rates, carry.pos_m, last)
+                    blanes_moan::step(state, dt_s, rates, &blanes_moan::SRKN11B, carry.pos_m, last)
                 }),
                 carry,
             ),

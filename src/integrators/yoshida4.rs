@@ -42,10 +42,7 @@ pub(super) fn step(s: DiscState, dt_s: f64, rates: &impl Rates, low_m: DVec2) ->
     }
     let (mut dx, mut dv) = (DVec2::ZERO, DVec2::ZERO);
     let kick = |dx: DVec2, dv: &mut DVec2, d: f64| {
-        let accel = rates
-            .rate_near(s.pos_m, [dx, low_m], s.vel_m_s + *dv)
-            .accel_m_s2;
-        *dv += accel * (d * dt_s);
+        *dv += super::accel_at_offset(rates, s, low_m, dx, *dv) * (d * dt_s);
     };
     let drift = |dx: &mut DVec2, dv: DVec2, c: f64| {
         let h_s = c * dt_s;
