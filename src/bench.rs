@@ -271,17 +271,17 @@ pub fn measure_pile(n: usize) -> anyhow::Result<PileRow> {
     let (broadphase, response) = (c.broadphase.as_secs_f64(), c.response.as_secs_f64());
     let total = (integrate + broadphase + response).max(f64::MIN_POSITIVE);
     let ns_per_contact = 1e9 * response / c.total_contacts.max(1) as f64;
-    let contacts_per_disc_step = c.total_contacts as f64 / (n as f64 * summary.steps as f64);
+    let contacts_per_step = c.total_contacts as f64 / summary.steps.max(1) as f64;
     Ok(PileRow {
         n,
         steps: summary.steps,
         disc_steps_per_s: n as f64 * summary.steps as f64 / wall.as_secs_f64(),
         split: [integrate / total, broadphase / total, response / total],
-        contacts_per_step: c.total_contacts as f64 / summary.steps.max(1) as f64,
+        contacts_per_step,
         steps_per_build: summary.steps as f64 / c.neighbours.builds.max(1) as f64,
         pairs_per_disc: c.neighbours.len() as f64 / n as f64,
         ns_per_contact,
-        contact_bound_disc_steps_per_s: 1e9 / (ns_per_contact * contacts_per_disc_step),
+        contact_bound_disc_steps_per_s: 1e9 / (ns_per_contact * contacts_per_step / n as f64),
         final_drift: summary.final_drift,
     })
 }

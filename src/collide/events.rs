@@ -305,7 +305,7 @@ impl Collisions {
     ) {
         // The by-disc index is lent out of the list for the loop (following a disc and
         // queueing a pair never read it), so a's partners are read in place, not copied.
-        self.neighbours.partners(a);
+        self.neighbours.index_partners();
         let start = std::mem::take(&mut self.neighbours.partner_start);
         let partner = std::mem::take(&mut self.neighbours.partner);
         for &b in &partner[start[a] as usize..start[a + 1] as usize] {

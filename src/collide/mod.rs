@@ -585,12 +585,17 @@ impl Neighbours {
     /// The by-disc index is built on the first call after the list changed, in O(pairs), so
     /// a step without contacts pays nothing for it.
     pub fn partners(&mut self, i: usize) -> &[u32] {
+        self.index_partners();
+        let (lo, hi) = (self.partner_start[i], self.partner_start[i + 1]);
+        &self.partner[lo as usize..hi as usize]
+    }
+
+    /// Build the by-disc index of the pairs ([`Neighbours::partners`]) unless it is current.
+    fn index_partners(&mut self) {
         let n = self.grid.order().len();
         if self.partner_start.len() != n + 1 {
             self.index_by_disc(n);
         }
-        let (lo, hi) = (self.partner_start[i], self.partner_start[i + 1]);
-        &self.partner[lo as usize..hi as usize]
     }
 
     /// Build the by-disc index of the pairs for `n` discs (counting sort).
