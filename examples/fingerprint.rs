@@ -1,8 +1,9 @@
 //! Not a lecture topic: a bit-level fingerprint of every scene's final state, for checking that
 //! a reshaping of the code changes no result.
 //!
-//! For each scene of the table at its defaults (durations shortened to keep it quick), and for
-//! a `gas` large enough to run in parallel, it prints one line: the final energies and a hash
+//! For each scene of the table at its defaults (durations shortened to keep it quick), for
+//! a `gas` large enough to run in parallel, for the contact stage's piles at each restitution
+//! and force, and for a 10⁴-disc pile, it prints one line: the final energies and a hash
 //! of every position, velocity and dissipated-energy bit. Run it before and after a change
 //! and diff the output:
 //!
@@ -96,6 +97,12 @@ fn main() -> anyhow::Result<()> {
         p.central_strength_m3_s2 = central_m3_s2;
         fingerprint(label, &mut collisions.build(p)?)?;
     }
+    // A pile of 10⁴ discs, where the neighbour list is rebuilt every few steps and the
+    // contact stage resolves over a thousand contacts per step.
+    let mut p = (collisions.defaults)();
+    p.n_discs = 10_000;
+    p.duration_s = 2.0;
+    fingerprint("collisions-10000", &mut collisions.build(p)?)?;
     // Every integrator on the orbit scene.
     let orbit = scenes::find("orbit").expect("orbit is in the table");
     let mut p = (orbit.defaults)();
