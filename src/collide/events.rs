@@ -143,6 +143,66 @@ pub(super) struct Segment {
     given_up: bool,
 }
 
+/// Each disc's cut segment in the current step. The pair tests ask for a disc's segment
+/// several times per candidate pair, and most discs are never cut, so a disc holds only a
+/// 4-byte slot and the few cut discs' segments are kept together: at N = 10⁵ a whole
+/// segment per disc would be 14 MB, read at random.
+#[derive(Clone, Debug, Default)]
+pub(super) struct Segments {
+    /// Per disc: the index of its segment in `live`, or [`Segments::UNCUT`].
+    slot: Vec<u32>,
+    /// The cut discs' segments, in the order they were first cut.
+    live: Vec<Segment>,
+}
+
+impl Segments {
+    /// The slot of a disc not cut in the current step.
+    const UNCUT: u32 = u32::MAX;
+
+    /// Disc `k`'s segment, if it has been cut in the current step.
+    #[inline]
+    fn get(&self, k: usize) -> Option<&Segment> {
+        match self.slot[k] {
+            Self::UNCUT => None,
+            s => Some(&self.live[s as usize]),
+        }
+    }
+
+    #[inline]
+    fn get_mut(&mut self, k: usize) -> Option<&mut Segment> {
+        match self.slot[k] {
+            Self::UNCUT => None,
+            s => Some(&mut self.live[s as usize]),
+        }
+    }
+
+    /// Whether disc `k` has been cut in the current step.
+    #[inline]
+    fn is_cut(&self, k: usize) -> bool {
+        self.slot[k] != Self::UNCUT
+    }
+
+    /// Make `seg` disc `k`'s segment.
+    fn set(&mut self, k: usize, seg: Segment) {
+        match self.slot[k] {
+            Self::UNCUT => {
+                self.slot[k] = self.live.len() as u32;
+                self.live.push(seg);
+            }
+            s => self.live[s as usize] = seg,
+        }
+    }
+
+    /// Uncut every disc of `cut` (the discs cut in the last step), for a step of `n` discs.
+    fn reset(&mut self, n: usize, cut: &[u32]) {
+        for &k in cut {
+            self.slot[k as usize] = Self::UNCUT;
+        }
+        self.live.clear();
+        self.slot.resize(n, Self::UNCUT);
+    }
+}
+
 impl Segment {
     /// Contacts and wall bounces of this disc so far in the step.
     fn events(&self) -> u32 {
@@ -233,7 +293,7 @@ impl Collisions {
         let found = std::mem::take(&mut self.found);
         for k in &found {
             for disc in [k.i, k.j] {
-                if self.kinked[disc] && self.segments[disc].is_none() {
+                if self.kinked[disc] && !self.segments.is_cut(disc) {
                     self.follow(disc, &cx, d, &mut res, &mut queue);
                 }
             }
@@ -282,16 +342,13 @@ impl Collisions {
     }
 
     fn reset_segments(&mut self, n: usize) {
-        for &i in &self.cut {
-            self.segments[i as usize] = None;
-        }
+        self.segments.reset(n, &self.cut);
         self.cut.clear();
-        self.segments.resize(n, None);
         self.events_log.clear();
     }
 
     fn generation(&self, i: usize) -> u32 {
-        self.segments[i].as_ref().map_or(0, |s| s.generation)
+        self.segments.get(i).map_or(0, |s| s.generation)
     }
 
     fn retest_partners<D: Dynamics>(
@@ -310,7 +367,7 @@ impl Collisions {
         let partner = std::mem::take(&mut self.neighbours.partner);
         for &b in &partner[start[a] as usize..start[a + 1] as usize] {
             let b = b as usize;
-            if self.kinked[b] && self.segments[b].is_none() {
+            if self.kinked[b] && !self.segments.is_cut(b) {
                 self.follow(b, cx, d, res, queue);
             }
             self.queue_pair(a.min(b), a.max(b), t_s, cx, d, queue);
@@ -348,7 +405,7 @@ impl Collisions {
 
     /// Disc `k`'s segment: as stored once followed, else free from the step's start.
     fn segment(&self, k: usize, start: &StepStart<'_>) -> Segment {
-        self.segments[k].unwrap_or(Segment {
+        self.segments.get(k).copied().unwrap_or(Segment {
             t_s: 0.0,
             state: start_state(start, k),
             hit: None,
@@ -369,7 +426,7 @@ impl Collisions {
     ) -> Option<DiscState> {
         // (Read in place: this runs several times per candidate pair, and a whole segment is
         // far larger than the two fields needed.)
-        let (seg_t_s, seg_state) = match &self.segments[k] {
+        let (seg_t_s, seg_state) = match self.segments.get(k) {
             Some(seg) => (seg.t_s, seg.state),
             None if t_s >= cx.dt_s => {
                 // Never followed: its end state is the integrate stage's (compensated) one.
@@ -390,7 +447,7 @@ impl Collisions {
     /// When disc `k`'s current segment starts and ends, seconds into the step; `None` once it
     /// has given up on contacts ([`Segment::given_up`]).
     fn span(&self, k: usize, dt_s: f64) -> Option<(f64, f64)> {
-        match &self.segments[k] {
+        match self.segments.get(k) {
             None => Some((0.0, dt_s)),
             Some(seg) if seg.given_up => None,
             Some(seg) => Some((seg.t_s, seg.end_s(dt_s))),
@@ -423,7 +480,7 @@ impl Collisions {
                 None => (None, Some(state)),
             },
         };
-        if self.segments[k].is_none() {
+        if !self.segments.is_cut(k) {
             self.cut.push(k as u32);
         }
         let generation = self.generation(k) + 1;
@@ -436,7 +493,7 @@ impl Collisions {
             generation,
             given_up,
         };
-        self.segments[k] = Some(seg);
+        self.segments.set(k, seg);
         if let Some(h) = hit {
             queue.push(Event {
                 t_s: t_s + h.at_s,
@@ -709,7 +766,7 @@ impl Collisions {
         if hit.at_s == 0.0 && vel_m_s == hit.contact.vel_m_s {
             // No progress possible (resting exactly on a wall, no rest speed): finish the step
             // with the walls' own fallback.
-            if let Some(s) = self.segments[k].as_mut() {
+            if let Some(s) = self.segments.get_mut(k) {
                 s.given_up = true;
                 s.hit = None;
                 s.generation += 1;
@@ -743,7 +800,7 @@ impl Collisions {
     ) {
         for idx in 0..self.cut.len() {
             let k = self.cut[idx] as usize;
-            let Some(seg) = self.segments[k] else {
+            let Some(&seg) = self.segments.get(k) else {
                 continue;
             };
             let body = d.body(k);

@@ -150,7 +150,7 @@ pub struct Collisions {
     near: Vec<Near>,
     found: Vec<Contact>,
     /// Each disc's cut segment in the current step (`None`: uncut).
-    segments: Vec<Option<events::Segment>>,
+    segments: events::Segments,
     /// The discs cut in the current step.
     cut: Vec<u32>,
     /// The contacts resolved in the current step.
@@ -190,7 +190,7 @@ impl Collisions {
             neighbours: Neighbours::default(),
             near: Vec::new(),
             found: Vec::new(),
-            segments: Vec::new(),
+            segments: events::Segments::default(),
             cut: Vec::new(),
             events_log: Vec::new(),
             kinked: Vec::new(),
