@@ -34,8 +34,7 @@ pub struct Grid {
     slot: Vec<Slot>,
     /// The skin the cells are sized for: every disc's skin is at least this.
     base_skin_m: f64,
-    /// The widest skin, and the largest radius.
-    max_skin_m: f64,
+    /// The largest radius.
     max_radius_m: f64,
     /// The sorted slots of the discs whose skin is wider than `base_skin_m`, in slot order.
     wide: Vec<u32>,
@@ -127,12 +126,10 @@ impl Grid {
             };
         }
         self.wide.clear();
-        self.max_skin_m = base_skin_m;
         if let Skins::Own(..) = skins {
             for (s, slot) in self.slot.iter().enumerate() {
                 if slot.skin_m > base_skin_m {
                     self.wide.push(s as u32);
-                    self.max_skin_m = self.max_skin_m.max(slot.skin_m);
                 }
             }
         }
@@ -220,14 +217,17 @@ impl Grid {
         }
     }
 
-    /// The pairs of the wide disc in sorted slot `a`: every cell its reach can touch, each
-    /// pair with another wide disc taken from the lower disc index only.
+    /// The pairs of the wide disc in sorted slot `a`: every cell its reach can touch. A pair
+    /// of two wide discs is taken by the scan of the wider one (of the higher disc index when
+    /// the skins are equal), so each scan reaches only as far as its own skin needs, not as
+    /// far as the widest skin of the build.
     fn wide_pairs(&self, a: usize, out: &mut Vec<[u32; 2]>) {
         let (sa, i) = (self.slot[a], self.index[a]);
-        let reach_m = (sa.radius_m + self.max_radius_m) * (1.0 + super::CONTACT_SLOP)
-            + (sa.skin_m + self.max_skin_m) * 0.5;
+        // Every partner's skin is at most this disc's, so their mean is too.
+        let reach_m = (sa.radius_m + self.max_radius_m) * (1.0 + super::CONTACT_SLOP) + sa.skin_m;
         self.for_each_near(sa.pos_m, reach_m, |j, pos_m, radius_m, skin_m| {
-            if j == i || (skin_m > self.base_skin_m && j < i) {
+            let wide = skin_m > self.base_skin_m;
+            if j == i || (wide && (skin_m, j) > (sa.skin_m, i)) {
                 return;
             }
             if within_skins(sa.pos_m, sa.radius_m, sa.skin_m, pos_m, radius_m, skin_m) {
