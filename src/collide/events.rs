@@ -16,8 +16,10 @@
 //!
 //! Positions therefore never need pushing: discs touch at the contact time and leave it on
 //! the integrator's trajectory. The kinetic energy an impulse changes is counted into E_diss
-//! at the contact time, and the wall losses of a cut segment are counted again for the part
-//! that is kept, so E_kin + E_pot + E_diss holds to the integrator's order. The rest speed
+//! at the contact time, and the wall losses of a disc that had a contact are counted again for
+//! the path it keeps, so E_kin + E_pot + E_diss holds to the integrator's order. A disc that
+//! was followed for a wall bounce but met no other disc keeps the integrate stage's state,
+//! rounding carry and losses, so a pair looked at closer for nothing changes no result. The rest speed
 //! and the TC rule ([`ELASTIC_AFTER_EVENTS`]) keep an inelastic pile from collapsing; see
 //! [`crate::collide`].
 
@@ -132,15 +134,27 @@ pub(super) struct Segment {
     state: DiscState,
     /// Its first wall contact before the end of the step, if any (an event).
     hit: Option<WallHit>,
-    /// Wall bounces this disc has had as events in this step.
-    bounces: u32,
-    /// Contacts with other discs it has had in this step.
-    contacts: u32,
+    /// What this disc's events have done so far in the step.
+    tally: Tally,
     /// Bumped each time the segment is cut, so queued events that predate it are dropped.
     generation: u32,
     /// Past [`MAX_EVENTS_PER_DISC_STEP`] (or resting exactly on a wall): the rest of the step
     /// is taken with the walls' own bounces, and no longer tested for contacts.
     given_up: bool,
+}
+
+/// What one disc's events have done within the step, carried from segment to segment.
+#[derive(Clone, Copy, Debug, Default)]
+struct Tally {
+    /// Wall bounces this disc has had as events in this step.
+    bounces: u32,
+    /// Contacts with other discs it has had in this step.
+    contacts: u32,
+    /// Kinetic energy its bounces as events have taken, joules.
+    bounce_loss_j: f64,
+    /// Whether it is followed from the start of the step ([`Collisions::follow`]), its
+    /// integrate stage's wall bounces replaced by events.
+    followed: bool,
 }
 
 /// Each disc's cut segment in the current step. The pair tests ask for a disc's segment
@@ -206,7 +220,7 @@ impl Segments {
 impl Segment {
     /// Contacts and wall bounces of this disc so far in the step.
     fn events(&self) -> u32 {
-        self.contacts + self.bounces
+        self.tally.contacts + self.tally.bounces
     }
 
     /// When the segment ends: at its wall contact, or at the end of the step.
@@ -294,7 +308,7 @@ impl Collisions {
         for k in &found {
             for disc in [k.i, k.j] {
                 if self.kinked[disc] && !self.segments.is_cut(disc) {
-                    self.follow(disc, &cx, d, &mut res, &mut queue);
+                    self.follow(disc, &cx, d, &mut queue);
                 }
             }
             self.queue_pair(k.i, k.j, 0.0, &cx, d, &mut queue);
@@ -305,7 +319,7 @@ impl Collisions {
                 continue;
             }
             let resolved = if ev.j == WALL {
-                self.resolve_wall(i, ev.t_s, &cx, d, &mut res, &mut queue)
+                self.resolve_wall(i, ev.t_s, &cx, d, &mut queue)
             } else {
                 let j = ev.j as usize;
                 if self.generation(j) != ev.gen_j {
@@ -322,7 +336,7 @@ impl Collisions {
                 &[i, ev.j as usize]
             };
             for &a in discs {
-                self.retest_partners(a, ev.t_s, &cx, d, &mut res, &mut queue);
+                self.retest_partners(a, ev.t_s, &cx, d, &mut queue);
             }
         }
         self.finish_segments(&cx, d, &mut res);
@@ -338,7 +352,7 @@ impl Collisions {
     /// The discs whose end state the last [`Collisions::resolve_events`] changed.
     #[must_use]
     pub fn cut_discs(&self) -> &[u32] {
-        &self.cut
+        &self.changed
     }
 
     fn reset_segments(&mut self, n: usize) {
@@ -357,7 +371,6 @@ impl Collisions {
         t_s: f64,
         cx: &Ctx<'_, '_, D>,
         d: &mut Discs,
-        res: &mut Resolution,
         queue: &mut BinaryHeap<Event>,
     ) {
         // The by-disc index is lent out of the list for the loop (following a disc and
@@ -368,7 +381,7 @@ impl Collisions {
         for &b in &partner[start[a] as usize..start[a + 1] as usize] {
             let b = b as usize;
             if self.kinked[b] && !self.segments.is_cut(b) {
-                self.follow(b, cx, d, res, queue);
+                self.follow(b, cx, d, queue);
             }
             self.queue_pair(a.min(b), a.max(b), t_s, cx, d, queue);
         }
@@ -377,14 +390,13 @@ impl Collisions {
     }
 
     /// Start following disc `k` explicitly from the start of the step: its first free segment
-    /// and, if it meets a wall in the step, that bounce as an event. The wall losses the
-    /// integrate stage counted for it are taken back; its bounces are counted as they happen.
+    /// and, if it meets a wall in the step, that bounce as an event. Whether the disc then
+    /// keeps this path is decided at the end of the step ([`Collisions::finish_segments`]).
     fn follow<D: Dynamics>(
         &mut self,
         k: usize,
         cx: &Ctx<'_, '_, D>,
         d: &mut Discs,
-        res: &mut Resolution,
         queue: &mut BinaryHeap<Event>,
     ) {
         let state = start_state(cx.start, k);
@@ -395,12 +407,11 @@ impl Collisions {
             self.kinked[k] = false;
             return;
         };
-        let old_loss = cx
-            .dynamics
-            .advance(state, cx.dt_s, body)
-            .map_or(0.0, |(_, l)| l);
-        res.loss_j -= old_loss;
-        self.set_segment(k, 0.0, state, Some(hit), (0, 0), cx, d, queue);
+        let tally = Tally {
+            followed: true,
+            ..Tally::default()
+        };
+        self.set_segment(k, 0.0, state, Some(hit), tally, cx, d, queue);
     }
 
     /// Disc `k`'s segment: as stored once followed, else free from the step's start.
@@ -409,8 +420,7 @@ impl Collisions {
             t_s: 0.0,
             state: start_state(start, k),
             hit: None,
-            bounces: 0,
-            contacts: 0,
+            tally: Tally::default(),
             generation: 0,
             given_up: false,
         })
@@ -463,13 +473,13 @@ impl Collisions {
         t_s: f64,
         state: DiscState,
         hit: Option<WallHit>,
-        (bounces, contacts): (u32, u32),
+        tally: Tally,
         cx: &Ctx<'_, '_, D>,
         d: &Discs,
         queue: &mut BinaryHeap<Event>,
     ) {
         let body = d.body(k);
-        let given_up = bounces + contacts >= MAX_EVENTS_PER_DISC_STEP;
+        let given_up = tally.bounces + tally.contacts >= MAX_EVENTS_PER_DISC_STEP;
         // The free path's end, when finding that it meets no wall computed it already.
         let (hit, free_end) = match hit {
             _ if given_up => (None, None),
@@ -488,8 +498,7 @@ impl Collisions {
             t_s,
             state,
             hit,
-            bounces,
-            contacts,
+            tally,
             generation,
             given_up,
         };
@@ -705,7 +714,10 @@ impl Collisions {
                 t,
                 state,
                 None,
-                (seg.bounces, seg.contacts + 1),
+                Tally {
+                    contacts: seg.tally.contacts + 1,
+                    ..seg.tally
+                },
                 cx,
                 d,
                 queue,
@@ -752,7 +764,6 @@ impl Collisions {
         t_s: f64,
         cx: &Ctx<'_, '_, D>,
         d: &Discs,
-        res: &mut Resolution,
         queue: &mut BinaryHeap<Event>,
     ) -> bool {
         let seg = self.segment(k, cx.start);
@@ -773,7 +784,7 @@ impl Collisions {
             }
             return false;
         }
-        res.loss_j += kinetic_loss_j(body.mass_kg, hit.contact.vel_m_s, vel_m_s);
+        let bounce_loss_j = kinetic_loss_j(body.mass_kg, hit.contact.vel_m_s, vel_m_s);
         let state = DiscState {
             vel_m_s,
             ..hit.contact
@@ -783,7 +794,11 @@ impl Collisions {
             t_s,
             state,
             None,
-            (seg.bounces + 1, seg.contacts),
+            Tally {
+                bounces: seg.tally.bounces + 1,
+                bounce_loss_j: seg.tally.bounce_loss_j + bounce_loss_j,
+                ..seg.tally
+            },
             cx,
             d,
             queue,
@@ -791,35 +806,54 @@ impl Collisions {
         true
     }
 
-    /// The end state of every followed disc: its last segment taken to the end of the step.
+    /// The end state of every disc cut in the step that had a contact: its last segment taken
+    /// to the end of the step, and its bounces' losses counted, in place of the integrate
+    /// stage's (taken back for a followed disc). A disc followed for its wall bounces that met
+    /// no other disc keeps the integrate stage's end state, carry and losses, exactly as if
+    /// no pair had asked for a closer look (which pairs ask depends on how the neighbour list
+    /// was kept).
     fn finish_segments<D: Dynamics>(
         &mut self,
         cx: &Ctx<'_, '_, D>,
         d: &mut Discs,
         res: &mut Resolution,
     ) {
+        self.changed.clear();
         for idx in 0..self.cut.len() {
             let k = self.cut[idx] as usize;
             let Some(&seg) = self.segments.get(k) else {
                 continue;
             };
+            if seg.tally.contacts == 0 {
+                continue;
+            }
             let body = d.body(k);
+            let mut loss_j = seg.tally.bounce_loss_j;
+            if seg.tally.followed {
+                let start = start_state(cx.start, k);
+                loss_j -= cx
+                    .dynamics
+                    .advance(start, cx.dt_s, body)
+                    .map_or(0.0, |(_, l)| l);
+            }
             let h_s = cx.dt_s - seg.t_s;
             let end = if seg.given_up || seg.hit.is_some() {
                 // Left with a bounce still ahead (the event limit) or given up: the walls'
                 // own located bounces take it to the end.
                 cx.dynamics.advance(seg.state, h_s, body).map(|(s, loss)| {
-                    res.loss_j += loss;
+                    loss_j += loss;
                     s
                 })
             } else {
                 cx.dynamics.free(seg.state, h_s, body)
             };
+            res.loss_j += loss_j;
             if let Some(end) = end {
                 d.pos_m[k] = end.pos_m;
                 d.vel_m_s[k] = end.vel_m_s;
                 d.dissipated_j[k] = end.dissipated_j;
             }
+            self.changed.push(k as u32);
         }
     }
 
@@ -877,7 +911,7 @@ impl Collisions {
     /// meet discs the list does not hold: make the next step rebuild the list.
     fn check_list_still_valid(&mut self, d: &Discs) {
         let nb = &mut self.neighbours;
-        let strayed = self.cut.iter().any(|&k| {
+        let strayed = self.changed.iter().any(|&k| {
             let k = k as usize;
             nb.anchor_m
                 .get(k)

@@ -153,6 +153,8 @@ pub struct Collisions {
     segments: events::Segments,
     /// The discs cut in the current step.
     cut: Vec<u32>,
+    /// The discs whose end state the current step's contact stage changed.
+    changed: Vec<u32>,
     /// The contacts resolved in the current step.
     events_log: Vec<Contact>,
     /// Per disc, whether it may have met a wall in the step (worlds with forces only).
@@ -192,6 +194,7 @@ impl Collisions {
             found: Vec::new(),
             segments: events::Segments::default(),
             cut: Vec::new(),
+            changed: Vec::new(),
             events_log: Vec::new(),
             kinked: Vec::new(),
         }
