@@ -19,9 +19,9 @@
 //! at the contact time, and the wall losses of a disc that had a contact are counted again for
 //! the path it keeps, so E_kin + E_pot + E_diss holds to the integrator's order. A disc that
 //! was followed for a wall bounce but met no other disc keeps the integrate stage's state,
-//! rounding carry and losses, so a pair looked at closer for nothing changes no result. The rest speed
-//! and the TC rule ([`ELASTIC_AFTER_EVENTS`]) keep an inelastic pile from collapsing; see
-//! [`crate::collide`].
+//! rounding carry and losses, so a pair looked at closer for nothing changes no result. The
+//! rest speed and the TC rule ([`ELASTIC_AFTER_EVENTS`]) keep an inelastic pile from
+//! collapsing; see [`crate::collide`].
 
 use super::{Collisions, Contact, CONTACT_SLOP};
 use crate::energy::{kinetic_j, kinetic_loss_j};
@@ -182,6 +182,7 @@ impl Segments {
         }
     }
 
+    /// Disc `k`'s segment to change, if it has been cut in the current step.
     #[inline]
     fn get_mut(&mut self, k: usize) -> Option<&mut Segment> {
         match self.slot[k] {
