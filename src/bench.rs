@@ -237,9 +237,9 @@ pub struct PileRow {
     pub contacts_per_step: f64,
     /// Steps per neighbour-list build.
     pub steps_per_build: f64,
-    /// Steps whose contact stage ran again with a wider list, because a contact knocked a disc
-    /// out of the list's reach ([`crate::collide::Collisions::relisted_steps`]).
-    pub relisted_steps: u64,
+    /// Paths the contact stage set that left the neighbour list's reach, because a contact
+    /// knocked a disc out of it ([`crate::collide::Collisions::strayed_paths`]).
+    pub strayed_paths: u64,
     /// Pairs in the neighbour list at the end of the run, per disc (each disc has twice this
     /// many listed partners on average, and a contact re-tests both discs' partners).
     pub pairs_per_disc: f64,
@@ -282,7 +282,7 @@ pub fn measure_pile(n: usize) -> anyhow::Result<PileRow> {
         split: [integrate / total, broadphase / total, response / total],
         contacts_per_step,
         steps_per_build: summary.steps as f64 / c.neighbours.builds.max(1) as f64,
-        relisted_steps: c.relisted_steps,
+        strayed_paths: c.strayed_paths,
         pairs_per_disc: c.neighbours.len() as f64 / n as f64,
         ns_per_contact,
         contact_bound_disc_steps_per_s: 1e9 / (ns_per_contact * contacts_per_step / n as f64),
@@ -301,7 +301,7 @@ pub fn pile_table(rows: &[PileRow]) -> String {
         "integrate / broadphase / contacts",
         "contacts per step",
         "steps per list build",
-        "steps run again",
+        "paths out of reach",
         "listed pairs per disc",
         "ns per contact",
         "disc-steps/s with only the contact stage",
@@ -318,7 +318,7 @@ pub fn pile_table(rows: &[PileRow]) -> String {
             split_cell(r.split),
             r.contacts_per_step,
             r.steps_per_build,
-            r.relisted_steps,
+            r.strayed_paths,
             r.pairs_per_disc,
             r.ns_per_contact,
             r.contact_bound_disc_steps_per_s,

@@ -56,20 +56,6 @@ pub const MAX_EVENTS_PER_DISC_STEP: u32 = 64;
 /// cradle. The elastic contacts lose nothing, so the ledger stays exact.
 pub const ELASTIC_AFTER_EVENTS: u32 = 8;
 
-/// How many times one step's contact stage is run again with a wider neighbour list, at most.
-/// The list vouches for a disc's pairs only while the disc stays within half its skin of where
-/// it was listed. When a contact knocks a disc farther within the step (a light disc struck by
-/// a fast heavy one), the stage cannot trust the list for it: it is run again from the step's
-/// start with a list anchored there, in which each such disc has a skin of
-/// [`STRAY_SKIN_MARGIN`] times its farthest excursion. The new contacts that list finds can
-/// knock yet another disc out, hence more than one try. Past the limit the last try stands,
-/// and a contact it missed shows as an overlap left ([`Collisions::overlaps_left`]).
-pub const MAX_RELISTS: u32 = 8;
-
-/// A disc that strayed gets a skin this many times twice its farthest excursion from the step's
-/// start, so that a slightly different path in the next try stays covered.
-pub const STRAY_SKIN_MARGIN: f64 = 1.5;
-
 /// An overlap deeper than this fraction of the smaller radius at the end of a step is counted
 /// ([`Collisions::overlaps_left`]) and left to the next step's contact to part, by velocity.
 pub const OVERLAP_TOLERANCE: f64 = 1e-9;
@@ -247,6 +233,65 @@ impl Segments {
     }
 }
 
+/// Pairs the neighbour list does not hold that the current step must test: each disc whose
+/// path left the list's reach, with every disc it may meet there
+/// ([`Collisions::check_in_reach`]). Kept by disc as linked lists in flat arrays, newest
+/// first, so a step without strays pays nothing and the lists clear in the time they took to
+/// fill.
+#[derive(Clone, Debug, Default)]
+pub(super) struct ExtraPartners {
+    /// Per disc: its newest entry in `link`, or [`ExtraPartners::END`].
+    head: Vec<u32>,
+    /// Entries: the partner, and the disc's next (older) entry.
+    link: Vec<(u32, u32)>,
+    /// The discs with entries in the current step.
+    touched: Vec<u32>,
+}
+
+impl ExtraPartners {
+    /// The end of a disc's list.
+    const END: u32 = u32::MAX;
+
+    /// Drop every entry, for a step of `n` discs.
+    fn reset(&mut self, n: usize) {
+        for &k in &self.touched {
+            self.head[k as usize] = Self::END;
+        }
+        self.touched.clear();
+        self.link.clear();
+        self.head.resize(n, Self::END);
+    }
+
+    /// Disc `k`'s newest entry, to walk its list with [`ExtraPartners::entry`].
+    fn first(&self, k: usize) -> u32 {
+        self.head[k]
+    }
+
+    /// Entry `e`: the partner and the next entry; `None` at the end of the list.
+    fn entry(&self, e: u32) -> Option<(u32, u32)> {
+        self.link.get(e as usize).copied()
+    }
+
+    /// Pair `a` and `b` both ways, unless they are paired already.
+    fn add(&mut self, a: u32, b: u32) {
+        let mut e = self.head[a as usize];
+        while let Some((p, next)) = self.entry(e) {
+            if p == b {
+                return;
+            }
+            e = next;
+        }
+        for (x, y) in [(a, b), (b, a)] {
+            let head = &mut self.head[x as usize];
+            if *head == Self::END {
+                self.touched.push(x);
+            }
+            self.link.push((y, *head));
+            *head = (self.link.len() - 1) as u32;
+        }
+    }
+}
+
 impl Segment {
     /// Contacts and wall bounces of this disc so far in the step.
     fn events(&self) -> u32 {
@@ -331,45 +376,22 @@ impl Collisions {
             dynamics,
             dt_s,
         };
-        // Run the stage; if a contact took a disc out of the list's reach, run it again from
-        // the start with a list that covers that disc's path.
-        let momentum_before = self.momentum_change_kg_m_s;
-        let mut relist_time = std::time::Duration::ZERO;
-        let mut tries = 0;
-        let (found, mut res) = loop {
-            let mut res = Resolution::default();
-            let found = std::mem::take(&mut self.found);
-            self.run_events(&found, &cx, d, &mut res);
-            if self.strays.is_empty() || tries == MAX_RELISTS {
-                break (found, res);
-            }
-            tries += 1;
-            self.found = found;
-            self.momentum_change_kg_m_s = momentum_before;
-            let again = std::time::Instant::now();
-            let nb = &mut self.neighbours;
-            nb.widen.append(&mut self.strays);
-            nb.anchor_m.clear();
-            self.detect_curved(start.pos_m, Some((start.vel_m_s, dt_s)), d, w, h);
-            relist_time += again.elapsed();
-        };
-        if tries > 0 {
-            self.relisted_steps += 1;
-            self.broadphase += relist_time;
-        }
+        let mut res = Resolution::default();
+        let found = std::mem::take(&mut self.found);
+        self.run_events(&found, &cx, d, &mut res);
         self.finish_segments(&cx, d, &mut res);
         self.contacts = self.events_log.len();
         self.total_contacts += self.events_log.len() as u64;
         res.correction_j += self.correct_overlaps(&found, d, dynamics);
         self.found = found;
         self.check_list_still_valid(d);
-        self.response += detected.elapsed() - relist_time;
+        self.response += detected.elapsed();
         res
     }
 
-    /// One try of the stage: every contact and wall bounce of the step, from the pairs `found`
-    /// and the listed partners of every disc an event changes, in time order. The discs whose
-    /// paths left the list's reach are left in `strays`.
+    /// The stage: every contact and wall bounce of the step, from the pairs `found` and the
+    /// partners of every disc an event changes (listed, and extra for the discs whose paths
+    /// left the list's reach), in time order.
     fn run_events<D: Dynamics>(
         &mut self,
         found: &[Contact],
@@ -378,7 +400,6 @@ impl Collisions {
         res: &mut Resolution,
     ) {
         self.reset_segments(d.len());
-        self.strays.clear();
         let mut queue = BinaryHeap::new();
         for k in found {
             for disc in [k.i, k.j] {
@@ -424,6 +445,8 @@ impl Collisions {
 
     fn reset_segments(&mut self, n: usize) {
         self.segments.reset(n);
+        self.extra.reset(n);
+        self.strays.clear();
         self.events_log.clear();
     }
 
@@ -445,14 +468,34 @@ impl Collisions {
         let start = std::mem::take(&mut self.neighbours.partner_start);
         let partner = std::mem::take(&mut self.neighbours.partner);
         for &b in &partner[start[a] as usize..start[a + 1] as usize] {
-            let b = b as usize;
-            if self.kinked[b] && !self.segments.is_cut(b) {
-                self.follow(b, cx, d, queue);
-            }
-            self.queue_pair(a.min(b), a.max(b), t_s, cx, d, queue);
+            self.retest_pair(a, b as usize, t_s, cx, d, queue);
         }
         self.neighbours.partner_start = start;
         self.neighbours.partner = partner;
+        // Then the pairs the list does not hold, found when a path of either disc left its
+        // reach. (Entries added meanwhile were queued where they were found.)
+        let mut e = self.extra.first(a);
+        while let Some((b, next)) = self.extra.entry(e) {
+            self.retest_pair(a, b as usize, t_s, cx, d, queue);
+            e = next;
+        }
+    }
+
+    /// Queue the first contact of `a` and `b` after `t_s`, following `b` first if it may
+    /// have met a wall.
+    fn retest_pair<D: Dynamics>(
+        &mut self,
+        a: usize,
+        b: usize,
+        t_s: f64,
+        cx: &Ctx<'_, '_, D>,
+        d: &mut Discs,
+        queue: &mut BinaryHeap<Event>,
+    ) {
+        if self.kinked[b] && !self.segments.is_cut(b) {
+            self.follow(b, cx, d, queue);
+        }
+        self.queue_pair(a.min(b), a.max(b), t_s, cx, d, queue);
     }
 
     /// Start following disc `k` explicitly from the start of the step: its first free segment
@@ -478,6 +521,13 @@ impl Collisions {
             ..Tally::default()
         };
         self.set_segment(k, 0.0, state, Some(hit), tally, cx, d, queue);
+        // No event follows to re-test k's partners, so queue any extra partner its path found.
+        let mut e = self.extra.first(k);
+        while let Some((b, next)) = self.extra.entry(e) {
+            let b = b as usize;
+            self.queue_pair(k.min(b), k.max(b), 0.0, cx, d, queue);
+            e = next;
+        }
     }
 
     /// Disc `k`'s segment: as stored once followed, else free from the step's start.
@@ -582,25 +632,26 @@ impl Collisions {
         let moved = (end.pos_m - state.pos_m).length();
         let curve_m =
             (end.vel_m_s - state.vel_m_s).length() * (super::BULGE_PER_DV_DT * (end_s - t_s));
-        self.check_in_reach(k, state.pos_m, end.pos_m, curve_m, cx.start);
         self.near[k] = super::Near {
             end_m: end.pos_m,
             reach_m: (d.radius_m[k] + moved + curve_m) * (1.0 + CONTACT_SLOP),
         };
         self.kinked[k] = false;
+        self.check_in_reach(k, state.pos_m, end.pos_m, curve_m, d);
     }
 
-    /// Note disc `k` as a stray when its new segment, from `from_m` to `to_m` and bowing out
-    /// from that chord by at most `curve_m`, leaves the region the list vouches for: within half
-    /// its skin of its anchor.
-    fn check_in_reach(
-        &mut self,
-        k: usize,
-        from_m: DVec2,
-        to_m: DVec2,
-        curve_m: f64,
-        start: &StepStart<'_>,
-    ) {
+    /// When disc `k`'s new segment, from `from_m` to `to_m` and bowing out from that chord by
+    /// at most `curve_m`, leaves the region the list vouches for (within half its skin of its
+    /// anchor), find the discs it may meet that the list does not pair with it, and keep them
+    /// as extra partners for the rest of the step.
+    ///
+    /// A disc b that stays within half its skin of its anchor can touch the segment only if
+    /// its anchor is within R_k + R_b (+ slop) + skin_b/2 of the path, which lies within
+    /// half the chord plus `curve_m` of the chord's midpoint: the grid of the last build,
+    /// which holds every anchor, gives those discs. A disc that has strayed too is paired with
+    /// k when the bounds of their current segments meet; a later stray segment of either is
+    /// checked again here.
+    fn check_in_reach(&mut self, k: usize, from_m: DVec2, to_m: DVec2, curve_m: f64, d: &Discs) {
         let nb = &self.neighbours;
         let Some(&anchor_m) = nb.anchor_m.get(k) else {
             return;
@@ -609,9 +660,33 @@ impl Collisions {
         if far_from(anchor_m) <= nb.half_skin_m(k) {
             return;
         }
-        let far_m = far_from(start.pos_m[k]);
-        self.strays
-            .push((k as u32, 2.0 * far_m * STRAY_SKIN_MARGIN));
+        self.strayed_paths += 1;
+        let radius_m = d.radius_m[k];
+        let skin_k_m = nb.listed_skin_of(k);
+        let is_listed = |pos_m: DVec2, r_m: f64, skin_m: f64| {
+            super::grid::within_skins(anchor_m, radius_m, skin_k_m, pos_m, r_m, skin_m)
+        };
+        let extra = &mut self.extra;
+        nb.grid.for_each_in_reach_of_path(
+            0.5 * (from_m + to_m),
+            0.5 * (to_m - from_m).length() + curve_m,
+            radius_m,
+            |j, pos_m, r_m, skin_m| j as usize == k || is_listed(pos_m, r_m, skin_m),
+            |j| extra.add(k as u32, j),
+        );
+        let nk = self.near[k];
+        for &b in &self.strays {
+            let b = b as usize;
+            if b == k || is_listed(nb.anchor_m[b], d.radius_m[b], nb.listed_skin_of(b)) {
+                continue;
+            }
+            let nb_ = self.near[b];
+            let bound = nk.reach_m + nb_.reach_m;
+            if (nb_.end_m - nk.end_m).length_squared() <= bound * bound {
+                extra.add(k as u32, b as u32);
+            }
+        }
+        self.strays.push(k as u32);
     }
 
     /// Find the first contact of discs `i < j` after `t_min` on their current segments and

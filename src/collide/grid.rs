@@ -259,6 +259,45 @@ impl Grid {
         }
     }
 
+    /// Every disc j of the grid that may touch a disc of radius `radius_m` on a path that
+    /// stays within `extent_m` of `centre_m`, while j itself stays within half its skin of
+    /// where the grid has it: every j within extent + (radius + R_j)·(1 + slop) + skin_j/2 of
+    /// `centre_m` (a superset of the discs it can meet), except those for which
+    /// `listed(j, pos_m, radius_m, skin_m)` holds. Calls `f(j)` for each: first the discs of
+    /// the common skin in slot order, then the wide discs in slot order.
+    pub fn for_each_in_reach_of_path(
+        &self,
+        centre_m: DVec2,
+        extent_m: f64,
+        radius_m: f64,
+        mut listed: impl FnMut(u32, DVec2, f64, f64) -> bool,
+        mut f: impl FnMut(u32),
+    ) {
+        let within = |pos_m: DVec2, r_m: f64, skin_m: f64| {
+            let reach_m = extent_m + (radius_m + r_m) * (1.0 + super::CONTACT_SLOP) + 0.5 * skin_m;
+            (pos_m - centre_m).length_squared() <= reach_m * reach_m
+        };
+        let common_m = extent_m
+            + (radius_m + self.max_radius_m) * (1.0 + super::CONTACT_SLOP)
+            + 0.5 * self.base_skin_m;
+        self.for_each_near(centre_m, common_m, |j, pos_m, r_m, skin_m| {
+            if skin_m <= self.base_skin_m
+                && within(pos_m, r_m, skin_m)
+                && !listed(j, pos_m, r_m, skin_m)
+            {
+                f(j);
+            }
+        });
+        for &s in &self.wide {
+            let (sb, j) = (self.slot[s as usize], self.index[s as usize]);
+            if within(sb.pos_m, sb.radius_m, sb.skin_m)
+                && !listed(j, sb.pos_m, sb.radius_m, sb.skin_m)
+            {
+                f(j);
+            }
+        }
+    }
+
     /// How many discs of the build have a skin wider than the common one.
     #[must_use]
     pub fn wide_len(&self) -> usize {

@@ -88,9 +88,6 @@ pub struct Neighbours {
     own_skin_m: Vec<f64>,
     /// The box the list was built in.
     box_m: (f64, f64),
-    /// Skins the next build must give these discs at least (discs whose path a contact took
-    /// outside the last list's reach); used by that build, then cleared.
-    widen: Vec<(u32, f64)>,
     /// Lists built so far: one per step would mean the skin buys nothing.
     pub builds: u64,
     grid: grid::Grid,
@@ -141,10 +138,11 @@ pub struct Collisions {
     pub overlaps_left: u64,
     /// The deepest of those overlaps, as a fraction of the smaller radius.
     pub deepest_overlap: f64,
-    /// Steps whose contact stage was run again with a wider neighbour list, so far: a contact
+    /// Paths set by the contact stage that left the neighbour list's reach, so far: a contact
     /// knocked a disc farther than half its skin from where the list had it, so the list could
-    /// no longer vouch for that disc's pairs ([`events::MAX_RELISTS`]).
-    pub relisted_steps: u64,
+    /// no longer vouch for that disc's pairs, and its partners along that path were found in
+    /// the grid instead.
+    pub strayed_paths: u64,
     /// The change of total momentum made by the contact stage, summed over all steps, in
     /// kg·m/s: zero up to round-off, since every impulse is equal and opposite.
     pub momentum_change_kg_m_s: DVec2,
@@ -160,9 +158,11 @@ pub struct Collisions {
     segments: events::Segments,
     /// The discs whose end state the current step's contact stage changed.
     changed: Vec<u32>,
-    /// The discs whose path in the current stage left the region the list vouches for, with
-    /// the skin each needs for a list anchored at the step's start to cover it.
-    strays: Vec<(u32, f64)>,
+    /// The discs whose path in the current step left the region the list vouches for, in the
+    /// order they left it (a disc once per path that left it).
+    strays: Vec<u32>,
+    /// The pairs the current step tests that the list does not hold.
+    extra: events::ExtraPartners,
     /// The contacts resolved in the current step.
     events_log: Vec<Contact>,
     /// Per disc, whether it may have met a wall in the step (worlds with forces only).
@@ -194,7 +194,7 @@ impl Collisions {
             overlap_pushes: 0,
             overlaps_left: 0,
             deepest_overlap: 0.0,
-            relisted_steps: 0,
+            strayed_paths: 0,
             momentum_change_kg_m_s: DVec2::ZERO,
             broadphase: std::time::Duration::ZERO,
             response: std::time::Duration::ZERO,
@@ -204,6 +204,7 @@ impl Collisions {
             segments: events::Segments::default(),
             changed: Vec::new(),
             strays: Vec::new(),
+            extra: events::ExtraPartners::default(),
             events_log: Vec::new(),
             kinked: Vec::new(),
         }
@@ -545,10 +546,6 @@ impl Neighbours {
                     .zip(end_m)
                     .map(|(a, b)| self.skin_m.max(SKIN_PER_OWN_MOVE * (*b - *a).length())),
             );
-            for &(k, skin_m) in &self.widen {
-                let own = &mut self.own_skin_m[k as usize];
-                *own = own.max(skin_m);
-            }
             listed_own.extend(self.own_skin_m.iter().map(|&s| listed(s)));
         } else {
             self.skin_m = (SKIN_PER_RADIUS * r_max).max(SKIN_PER_MOVE * moved_m);
@@ -565,7 +562,6 @@ impl Neighbours {
         self.anchor_m.extend_from_slice(anchor_m);
         self.box_m = box_m;
         self.builds += 1;
-        self.widen.clear();
         self.partner_start.clear();
     }
 
@@ -573,6 +569,11 @@ impl Neighbours {
     /// never drops a pair.
     fn listed_skin_m(&self) -> f64 {
         listed(self.skin_m)
+    }
+
+    /// Disc `k`'s skin as the last build listed its pairs with it (the grid's).
+    fn listed_skin_of(&self, k: usize) -> f64 {
+        listed(self.own_skin_m.get(k).copied().unwrap_or(self.skin_m))
     }
 
     /// Half the skin disc `k` may stray from its anchor before the list must be rebuilt.
