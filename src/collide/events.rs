@@ -213,12 +213,8 @@ impl Segments {
 
     /// Uncut every disc cut in the last step, for a step of `n` discs.
     fn reset(&mut self, n: usize) {
-        for &k in &self.cut {
-            self.slot[k as usize] = Self::UNCUT;
-        }
-        self.cut.clear();
+        unmark(&mut self.slot, &mut self.cut, Self::UNCUT, n);
         self.live.clear();
-        self.slot.resize(n, Self::UNCUT);
     }
 
     /// How many discs have been cut in the current step.
@@ -231,6 +227,16 @@ impl Segments {
     fn nth(&self, s: usize) -> (usize, &Segment) {
         (self.cut[s] as usize, &self.live[s])
     }
+}
+
+/// Set `slot[k]` back to `empty` for every disc k in `marked`, empty `marked`, and size `slot`
+/// for `n` discs: clearing a per-disc table in the time its few entries took to fill.
+fn unmark(slot: &mut Vec<u32>, marked: &mut Vec<u32>, empty: u32, n: usize) {
+    for &k in marked.iter() {
+        slot[k as usize] = empty;
+    }
+    marked.clear();
+    slot.resize(n, empty);
 }
 
 /// Pairs the neighbour list does not hold that the current step must test: each disc whose
@@ -254,12 +260,8 @@ impl ExtraPartners {
 
     /// Drop every entry, for a step of `n` discs.
     fn reset(&mut self, n: usize) {
-        for &k in &self.touched {
-            self.head[k as usize] = Self::END;
-        }
-        self.touched.clear();
+        unmark(&mut self.head, &mut self.touched, Self::END, n);
         self.link.clear();
-        self.head.resize(n, Self::END);
     }
 
     /// Disc `k`'s newest entry, to walk its list with [`ExtraPartners::entry`].
