@@ -474,8 +474,21 @@ impl Collisions {
         }
         self.neighbours.partner_start = start;
         self.neighbours.partner = partner;
-        // Then the pairs the list does not hold, found when a path of either disc left its
-        // reach. (Entries added meanwhile were queued where they were found.)
+        self.retest_extra_partners(a, t_s, cx, d, queue);
+    }
+
+    /// Queue the first contact after `t_s` of `a` with each of its extra partners: the pairs
+    /// the list does not hold, found when a path of either disc left its reach. Entries added
+    /// while this runs are not visited; [`Collisions::follow`], the only place that adds them
+    /// here, queues its own.
+    fn retest_extra_partners<D: Dynamics>(
+        &mut self,
+        a: usize,
+        t_s: f64,
+        cx: &Ctx<'_, '_, D>,
+        d: &mut Discs,
+        queue: &mut BinaryHeap<Event>,
+    ) {
         let mut e = self.extra.first(a);
         while let Some((b, next)) = self.extra.entry(e) {
             self.retest_pair(a, b as usize, t_s, cx, d, queue);
@@ -524,12 +537,7 @@ impl Collisions {
         };
         self.set_segment(k, 0.0, state, Some(hit), tally, cx, d, queue);
         // No event follows to re-test k's partners, so queue any extra partner its path found.
-        let mut e = self.extra.first(k);
-        while let Some((b, next)) = self.extra.entry(e) {
-            let b = b as usize;
-            self.queue_pair(k.min(b), k.max(b), 0.0, cx, d, queue);
-            e = next;
-        }
+        self.retest_extra_partners(k, 0.0, cx, d, queue);
     }
 
     /// Disc `k`'s segment: as stored once followed, else free from the step's start.
@@ -676,15 +684,15 @@ impl Collisions {
             |j, pos_m, r_m, skin_m| j as usize == k || is_listed(pos_m, r_m, skin_m),
             |j| extra.add(k as u32, j),
         );
-        let nk = self.near[k];
+        let near_k = self.near[k];
         for &b in &self.strays {
             let b = b as usize;
             if b == k || is_listed(nb.anchor_m[b], d.radius_m[b], nb.listed_skin_of(b)) {
                 continue;
             }
-            let nb_ = self.near[b];
-            let bound = nk.reach_m + nb_.reach_m;
-            if (nb_.end_m - nk.end_m).length_squared() <= bound * bound {
+            let near_b = self.near[b];
+            let bound = near_k.reach_m + near_b.reach_m;
+            if (near_b.end_m - near_k.end_m).length_squared() <= bound * bound {
                 extra.add(k as u32, b as u32);
             }
         }
