@@ -237,6 +237,10 @@ pub struct PileRow {
     pub contacts_per_step: f64,
     /// Steps per neighbour-list build.
     pub steps_per_build: f64,
+    /// Paths of the integrate stage that left the neighbour list's reach in a step that kept
+    /// the list, their partners found in the grid
+    /// ([`crate::collide::Collisions::searched_paths`]).
+    pub searched_paths: u64,
     /// Paths the contact stage set that left the neighbour list's reach, because a contact
     /// knocked a disc out of it ([`crate::collide::Collisions::strayed_paths`]).
     pub strayed_paths: u64,
@@ -282,6 +286,7 @@ pub fn measure_pile(n: usize) -> anyhow::Result<PileRow> {
         split: [integrate / total, broadphase / total, response / total],
         contacts_per_step,
         steps_per_build: summary.steps as f64 / c.neighbours.builds.max(1) as f64,
+        searched_paths: c.searched_paths,
         strayed_paths: c.strayed_paths,
         pairs_per_disc: c.neighbours.len() as f64 / n as f64,
         ns_per_contact,
@@ -301,7 +306,7 @@ pub fn pile_table(rows: &[PileRow]) -> String {
         "integrate / broadphase / contacts",
         "contacts per step",
         "steps per list build",
-        "paths out of reach",
+        "paths out of reach (integrate / contacts)",
         "listed pairs per disc",
         "ns per contact",
         "disc-steps/s with only the contact stage",
@@ -310,7 +315,7 @@ pub fn pile_table(rows: &[PileRow]) -> String {
     for r in rows {
         let _ = writeln!(
             t,
-            "| {} | {} | {:.2e} | {:.0} | {} | {:.0} | {:.1} | {} | {:.2} | {:.0} | {:.2e} | {:+.1e} |",
+            "| {} | {} | {:.2e} | {:.0} | {} | {:.0} | {:.1} | {} / {} | {:.2} | {:.0} | {:.2e} | {:+.1e} |",
             r.n,
             r.steps,
             r.disc_steps_per_s,
@@ -318,6 +323,7 @@ pub fn pile_table(rows: &[PileRow]) -> String {
             split_cell(r.split),
             r.contacts_per_step,
             r.steps_per_build,
+            r.searched_paths,
             r.strayed_paths,
             r.pairs_per_disc,
             r.ns_per_contact,

@@ -2,8 +2,10 @@
 //! finds, on random configurations with slow and fast discs and mixed radii, both when it is
 //! new and step after step while it is reused, rebuilt and renumbered, with one skin for all
 //! discs (the force-free gas) and with each disc's own (worlds under forces), so that its
-//! speed costs no contact. A scene without collisions must build no grid at all, and keeping a large
-//! world's discs in cell order must not change which disc is which.
+//! speed costs no contact. Under forces a step in which a few discs left the list's reach keeps
+//! the list and finds those discs' partners in the grid, and must still find every pair. A
+//! scene without collisions must build no grid at all, and keeping a large world's discs in
+//! cell order must not change which disc is which.
 
 mod common;
 
@@ -78,17 +80,86 @@ enum Skin {
     Own,
 }
 
+/// What one run of [`list_stays_exact`] exercised.
+struct ListRun {
+    builds: u64,
+    widest: usize,
+    searched_paths: u64,
+}
+
 #[test]
 fn the_neighbour_list_stays_exact_step_after_step() {
-    list_stays_exact(Skin::Shared);
+    let run = list_stays_exact(Skin::Shared, 0.0);
+    assert_reused_and_rebuilt(Skin::Shared, &run);
+    assert_eq!(
+        run.widest, 0,
+        "one skin for all, yet {} discs were wide",
+        run.widest
+    );
 }
 
 #[test]
 fn the_neighbour_list_with_own_skins_stays_exact_step_after_step() {
-    list_stays_exact(Skin::Own);
+    // Built again whenever a disc strays: the bursts must make some discs wide (listed by a
+    // scan of their own), or the test would not exercise that path.
+    let run = list_stays_exact(Skin::Own, 0.0);
+    assert_reused_and_rebuilt(Skin::Own, &run);
+    assert!(
+        run.widest > 0,
+        "no disc had a skin wider than the common one"
+    );
+    assert_eq!(
+        run.searched_paths, 0,
+        "a limit of 0 searched {} paths",
+        run.searched_paths
+    );
 }
 
-fn list_stays_exact(skin: Skin) {
+/// Discs bursting out of the list's reach that may be searched for. With a limit of every
+/// disc, no stray ever makes the list be built again, so every pair a stray makes outside its
+/// old neighbourhood must come from the grid search, step after step. With the default limit
+/// the bursts build the list again, which makes the bursting discs wide, and the few discs
+/// that stray between builds are searched for among them too.
+#[test]
+fn strays_found_in_the_grid_keep_the_list_exact() {
+    let never = list_stays_exact(Skin::Own, 1.0);
+    assert!(
+        never.searched_paths >= MIN_SEARCHED_PATHS,
+        "only {} paths were searched in the grid; the test would prove little",
+        never.searched_paths
+    );
+    assert_eq!(
+        never.builds, 1,
+        "the list was built {} times, not once",
+        never.builds
+    );
+    let default = list_stays_exact(Skin::Own, discs::collide::STRAY_SEARCH_LIMIT);
+    assert_reused_and_rebuilt(Skin::Own, &default);
+    assert!(
+        default.widest > 0,
+        "no disc had a skin wider than the common one"
+    );
+    assert!(
+        default.searched_paths >= MIN_SEARCHED_PATHS,
+        "with the default limit only {} paths were searched in the grid",
+        default.searched_paths
+    );
+}
+
+/// Paths the search test must see found in the grid: the 5 bursting discs, for many steps.
+const MIN_SEARCHED_PATHS: u64 = 100;
+
+fn assert_reused_and_rebuilt(skin: Skin, run: &ListRun) {
+    let builds = run.builds;
+    assert!(
+        builds >= 8 && builds <= LIST_STEPS as u64 / 3,
+        "{skin:?} skins: the list was built {builds} times in {LIST_STEPS} steps: the test must see it both reused and rebuilt"
+    );
+}
+
+/// Run the list for [`LIST_STEPS`] against brute force, with `stray_search_limit` (own skins
+/// only) the fraction of discs that may stray without building the list again.
+fn list_stays_exact(skin: Skin, stray_search_limit: f64) -> ListRun {
     // Discs fly freely (no response: they pass through each other, which is harmless here),
     // bounce off the walls, get random kicks, and are renumbered now and then. Every step the
     // reused list must find exactly the brute-force pairs.
@@ -98,6 +169,7 @@ fn list_stays_exact(skin: Skin) {
         *v = DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
     }
     let mut c = Collisions::new(1.0);
+    c.stray_search_limit = stray_search_limit;
     let mut total = 0;
     let mut widest = 0;
     for step in 0..LIST_STEPS {
@@ -151,22 +223,15 @@ fn list_stays_exact(skin: Skin) {
             c.renumber(&order);
         }
     }
-    let builds = c.neighbours.builds;
-    assert!(
-        builds >= 8 && builds <= LIST_STEPS as u64 / 3,
-        "{skin:?} skins: the list was built {builds} times in {LIST_STEPS} steps: the test must see it both reused and rebuilt"
-    );
-    // With own skins, the bursts must have made some discs wide (listed by a scan of their
-    // own), or the test would not exercise that path.
-    assert_eq!(
-        widest > 0,
-        skin == Skin::Own,
-        "{skin:?} skins: up to {widest} discs had a skin wider than the common one"
-    );
     assert!(
         total > 2000,
         "only {total} contacts over the run; the test would prove little"
     );
+    ListRun {
+        builds: c.neighbours.builds,
+        widest,
+        searched_paths: c.searched_paths,
+    }
 }
 
 #[test]
@@ -225,5 +290,65 @@ fn cell_order_storage_keeps_every_discs_identity() {
     assert_eq!(
         masses_by_id, before.mass_kg,
         "by_id does not restore identity order"
+    );
+}
+
+/// A disc knocked out of the list's reach toward a wide disc (one listed with a skin wider than
+/// the common one) that the list does not pair it with must still find it: the grid search
+/// looks for wide discs as far as the widest of them reaches, not only as far as the common
+/// skin does. Here the stray moves up along x = 5 to y = 5.19 m, and the wide disc sits at
+/// y = 5.26 m, in the cell row above any the stray's own reach touches (the cells are 0.25 m).
+#[test]
+fn a_stray_finds_a_wide_disc_it_was_not_listed_with() {
+    const DT_S: f64 = 0.01;
+    const RADIUS_M: f64 = 0.05;
+    let body = Body {
+        mass_kg: 1.0,
+        radius_m: RADIUS_M,
+    };
+    let mut d = Discs::default();
+    let (stray, wide) = (0, 1);
+    d.push(DVec2::new(5.0, 4.26), DVec2::ZERO, body, [0, 0, 0]);
+    d.push(
+        DVec2::new(5.15, 5.26),
+        DVec2::new(10.0, 0.0),
+        body,
+        [0, 0, 0],
+    );
+    let mut c = Collisions::new(1.0);
+    // Step 1 builds the list: the wide disc moves 0.1 m, so its own skin is 0.8 m, and the
+    // two are 1 m apart, farther than their mean skin: not listed.
+    let start = vec![DVec2::new(5.0, 4.26), DVec2::new(5.05, 5.26)];
+    let start_v = d.vel_m_s.clone();
+    let listed = listed_pairs_under_forces(&mut c, &start, &start_v, DT_S, &d, (10.0, 10.0));
+    assert!(listed.is_empty(), "step 1 found {listed:?}");
+    assert!(
+        c.neighbours.wide_discs() == 1,
+        "{} wide discs, not 1: the test needs the second disc wide",
+        c.neighbours.wide_discs()
+    );
+    // Step 2: the stray jumps 0.93 m up, out of its half skin (0.075 m), to touch the wide
+    // disc, which has moved back to where it was listed.
+    let start = d.pos_m.clone();
+    d.pos_m[stray] = DVec2::new(5.0, 5.19);
+    d.vel_m_s[stray] = DVec2::new(0.0, 93.0);
+    d.pos_m[wide] = DVec2::new(5.05, 5.26);
+    d.vel_m_s[wide] = DVec2::new(-10.0, 0.0);
+    let start_v = d.vel_m_s.clone();
+    let listed = listed_pairs_under_forces(&mut c, &start, &start_v, DT_S, &d, (10.0, 10.0));
+    let brute = brute_force_pairs(&start, &d);
+    assert_eq!(
+        brute,
+        vec![(stray, wide)],
+        "the scene no longer makes the contact"
+    );
+    assert_eq!(
+        listed, brute,
+        "the list with the grid search missed the contact"
+    );
+    assert_eq!(
+        (c.neighbours.builds, c.searched_paths),
+        (1, 1),
+        "(builds, searched paths): the list must be kept and the stray searched for"
     );
 }

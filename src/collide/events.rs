@@ -386,7 +386,6 @@ impl Collisions {
         self.total_contacts += self.events_log.len() as u64;
         res.correction_j += self.correct_overlaps(&found, d, dynamics);
         self.found = found;
-        self.check_list_still_valid(d);
         self.response += detected.elapsed();
         res
     }
@@ -445,11 +444,17 @@ impl Collisions {
         &self.changed
     }
 
+    /// Clear the per-step tables of the event loop (the extra partners and strays are
+    /// cleared by the detection that starts the step, which may add some).
     fn reset_segments(&mut self, n: usize) {
         self.segments.reset(n);
+        self.events_log.clear();
+    }
+
+    /// Drop the last step's extra partners and strays, for a step of `n` discs.
+    pub(super) fn reset_extra_partners(&mut self, n: usize) {
         self.extra.reset(n);
         self.strays.clear();
-        self.events_log.clear();
     }
 
     fn generation(&self, i: usize) -> u32 {
@@ -651,26 +656,46 @@ impl Collisions {
     }
 
     /// When disc `k`'s new segment, from `from_m` to `to_m` and bowing out from that chord by
-    /// at most `curve_m`, leaves the region the list vouches for (within half its skin of its
-    /// anchor), find the discs it may meet that the list does not pair with it, and keep them
-    /// as extra partners for the rest of the step.
+    /// at most `curve_m`, leaves the region the list vouches for, find its partners along it
+    /// that the list does not hold ([`Collisions::find_extra_partners`]).
+    fn check_in_reach(&mut self, k: usize, from_m: DVec2, to_m: DVec2, curve_m: f64, d: &Discs) {
+        if self.leaves_reach(k, from_m, to_m, curve_m) {
+            self.strayed_paths += 1;
+            self.find_extra_partners(k, from_m, to_m, curve_m, d);
+        }
+    }
+
+    /// Whether disc `k`'s path from `from_m` to `to_m`, bowing out from that chord by at most
+    /// `curve_m`, leaves the region the list vouches for: within half its skin of its anchor.
+    pub(super) fn leaves_reach(&self, k: usize, from_m: DVec2, to_m: DVec2, curve_m: f64) -> bool {
+        let nb = &self.neighbours;
+        nb.anchor_m.get(k).is_some_and(|&anchor_m| {
+            let far = (from_m - anchor_m).length().max((to_m - anchor_m).length()) + curve_m;
+            far > nb.half_skin_m(k)
+        })
+    }
+
+    /// For disc `k`'s path from `from_m` to `to_m`, bowing out from that chord by at most
+    /// `curve_m`, that leaves the list's reach ([`Collisions::leaves_reach`]): find the discs
+    /// it may meet that the list does not pair with it, and keep them as extra partners for
+    /// the rest of the step.
     ///
-    /// A disc b that stays within half its skin of its anchor can touch the segment only if
+    /// A disc b that stays within half its skin of its anchor can touch the path only if
     /// its anchor is within R_k + R_b (+ slop) + skin_b/2 of the path, which lies within
     /// half the chord plus `curve_m` of the chord's midpoint: the grid of the last build,
     /// which holds every anchor, gives those discs. A disc that has strayed too is paired with
-    /// k when the bounds of their current segments meet; a later stray segment of either is
-    /// checked again here.
-    fn check_in_reach(&mut self, k: usize, from_m: DVec2, to_m: DVec2, curve_m: f64, d: &Discs) {
+    /// k when the bounds of their current paths meet; a later stray path of either is
+    /// searched again.
+    pub(super) fn find_extra_partners(
+        &mut self,
+        k: usize,
+        from_m: DVec2,
+        to_m: DVec2,
+        curve_m: f64,
+        d: &Discs,
+    ) {
         let nb = &self.neighbours;
-        let Some(&anchor_m) = nb.anchor_m.get(k) else {
-            return;
-        };
-        let far_from = |p: DVec2| (from_m - p).length().max((to_m - p).length()) + curve_m;
-        if far_from(anchor_m) <= nb.half_skin_m(k) {
-            return;
-        }
-        self.strayed_paths += 1;
+        let anchor_m = nb.anchor_m[k];
         let radius_m = d.radius_m[k];
         let skin_k_m = nb.listed_skin_of(k);
         let is_listed = |pos_m: DVec2, r_m: f64, skin_m: f64| {
@@ -697,6 +722,22 @@ impl Collisions {
             }
         }
         self.strays.push(k as u32);
+    }
+
+    /// Every pair of the current step's extra partners, each once as (lower, higher), in
+    /// the order the strays left the list's reach.
+    pub(super) fn extra_pairs(&self) -> Vec<[u32; 2]> {
+        let mut pairs = Vec::new();
+        for &k in &self.strays {
+            let mut e = self.extra.first(k as usize);
+            while let Some((b, next)) = self.extra.entry(e) {
+                pairs.push([k.min(b), k.max(b)]);
+                e = next;
+            }
+        }
+        pairs.sort_unstable();
+        pairs.dedup();
+        pairs
     }
 
     /// Find the first contact of discs `i < j` after `t_min` on their current segments and
@@ -1075,21 +1116,6 @@ impl Collisions {
             }
         }
         correction_j
-    }
-
-    /// A disc whose new segment ends more than half the skin from where the list saw it may
-    /// meet discs the list does not hold: make the next step rebuild the list.
-    fn check_list_still_valid(&mut self, d: &Discs) {
-        let nb = &mut self.neighbours;
-        let strayed = self.changed.iter().any(|&k| {
-            let k = k as usize;
-            nb.anchor_m
-                .get(k)
-                .is_some_and(|a| (d.pos_m[k] - *a).length() > nb.half_skin_m(k))
-        });
-        if strayed {
-            nb.anchor_m.clear();
-        }
     }
 }
 

@@ -36,8 +36,12 @@ pub struct Grid {
     base_skin_m: f64,
     /// The largest radius.
     max_radius_m: f64,
-    /// The sorted slots of the discs whose skin is wider than `base_skin_m`, in slot order.
+    /// The sorted slots of the discs whose skin is wider than `base_skin_m`, in slot order
+    /// (so by cell row first).
     wide: Vec<u32>,
+    /// The largest R·(1 + slop) + skin/2 of the wide discs: how far from its position a wide
+    /// disc that stays within half its skin of it can reach, past the other disc's radius.
+    wide_reach_m: f64,
 }
 
 /// The skins of a build: one for every disc, or each disc's own (indexed by disc), each at
@@ -126,10 +130,14 @@ impl Grid {
             };
         }
         self.wide.clear();
+        self.wide_reach_m = 0.0;
         if let Skins::Own(..) = skins {
             for (s, slot) in self.slot.iter().enumerate() {
                 if slot.skin_m > base_skin_m {
                     self.wide.push(s as u32);
+                    self.wide_reach_m = self
+                        .wide_reach_m
+                        .max(slot.radius_m * (1.0 + super::CONTACT_SLOP) + 0.5 * slot.skin_m);
                 }
             }
         }
@@ -288,7 +296,11 @@ impl Grid {
                 f(j);
             }
         });
-        for &s in &self.wide {
+        // Only the wide discs in the cell rows the widest of them could reach from: the wide
+        // list is in slot order, so those are one run of it.
+        let reach_m =
+            (extent_m + radius_m * (1.0 + super::CONTACT_SLOP) + self.wide_reach_m) * (1.0 + 1e-9);
+        for &s in self.wide_in_rows(centre_m.y - reach_m, centre_m.y + reach_m) {
             let (sb, j) = (self.slot[s as usize], self.index[s as usize]);
             if within(sb.pos_m, sb.radius_m, sb.skin_m)
                 && !listed(j, sb.pos_m, sb.radius_m, sb.skin_m)
@@ -296,6 +308,20 @@ impl Grid {
                 f(j);
             }
         }
+    }
+
+    /// The wide discs whose cell rows hold heights from `y0_m` to `y1_m`: a superset of
+    /// those positioned between them, in slot order.
+    fn wide_in_rows(&self, y0_m: f64, y1_m: f64) -> &[u32] {
+        if self.wide.is_empty() {
+            return &[];
+        }
+        let row = |y: f64| ((y / self.cell_m).floor().max(0.0) as usize).min(self.rows - 1);
+        let row_of_slot = |s: u32| row(self.slot[s as usize].pos_m.y);
+        let (lo, hi) = (row(y0_m), row(y1_m));
+        let first = self.wide.partition_point(|&s| row_of_slot(s) < lo);
+        let last = self.wide.partition_point(|&s| row_of_slot(s) <= hi);
+        &self.wide[first..last]
     }
 
     /// How many discs of the build have a skin wider than the common one.

@@ -10,7 +10,11 @@
 //! was when the list was built. Until then no pair that can touch is missing from it, since
 //! two discs each within skin/2 of their listed positions have closed a gap of at most skin.
 //! A step then costs O(N) for a uniform gas, and the grid is built only every few steps
-//! ([`Neighbours`]). [`brute_force_pairs`] tests every pair and exists for the tests, which
+//! ([`Neighbours`]). Under forces a disc that leaves that reach need not cost a build: while
+//! at most [`Collisions::stray_search_limit`] of the discs have left it in a step, the list is
+//! kept, and each such disc's partners along its path are found in the last build's grid
+//! (`Collisions::find_extra_partners`), as they are for a disc that a contact knocks out of
+//! it. Which pairs are tested never changes a result, only its cost. [`brute_force_pairs`] tests every pair and exists for the tests, which
 //! prove the list finds exactly the same pairs, step after step.
 //!
 //! **Response** ([`events`]): contacts are resolved one by one in time order, each at its own
@@ -110,6 +114,9 @@ struct Near {
     reach_m: f64,
 }
 
+/// The default [`Collisions::stray_search_limit`]. Tuned with `discs bench --pile`.
+pub const STRAY_SEARCH_LIMIT: f64 = 0.01;
+
 /// The rest speed is this many times g·dt under gravity with e < 1 (see the module docs).
 pub const REST_SPEED_PER_G_DT: f64 = 4.0;
 
@@ -143,6 +150,15 @@ pub struct Collisions {
     /// no longer vouch for that disc's pairs, and its partners along that path were found in
     /// the grid instead.
     pub strayed_paths: u64,
+    /// Paths of the integrate stage that left the neighbour list's reach, so far, whose
+    /// partners were found in the grid instead of building the list again
+    /// ([`Collisions::stray_search_limit`]).
+    pub searched_paths: u64,
+    /// Under forces, a step in which at most this fraction of the discs left the neighbour
+    /// list's reach keeps the list, and finds those discs' partners in the last build's grid;
+    /// with more, the list is built again. In [0, 1]; 0 builds it whenever any disc has left.
+    /// Default [`STRAY_SEARCH_LIMIT`].
+    pub stray_search_limit: f64,
     /// The change of total momentum made by the contact stage, summed over all steps, in
     /// kg·m/s: zero up to round-off, since every impulse is equal and opposite.
     pub momentum_change_kg_m_s: DVec2,
@@ -195,6 +211,8 @@ impl Collisions {
             overlaps_left: 0,
             deepest_overlap: 0.0,
             strayed_paths: 0,
+            searched_paths: 0,
+            stray_search_limit: STRAY_SEARCH_LIMIT,
             momentum_change_kg_m_s: DVec2::ZERO,
             broadphase: std::time::Duration::ZERO,
             response: std::time::Duration::ZERO,
@@ -468,10 +486,18 @@ impl Collisions {
         } else {
             drift_m > 1.0
         };
+        if let Some((v, dt_s)) = start_v {
+            self.reset_extra_partners(n);
+            if anchored && strayed && self.search_strays(start_m, v, dt_s, d) {
+                self.test_listed(start_m, d);
+                self.test_extra_pairs(start_m, d);
+                return;
+            }
+        }
         if !anchored || strayed {
             // Under forces (curved paths) each disc gets its own skin.
             let own_moves = start_v.map(|_| (start_m, &d.pos_m[..]));
-            nb.rebuild(
+            self.neighbours.rebuild(
                 start_m,
                 &d.radius_m,
                 (width_m, height_m),
@@ -482,43 +508,92 @@ impl Collisions {
         self.test_listed(start_m, d);
     }
 
+    /// The discs whose paths in this step (from `start_m` with velocities `start_v`, over
+    /// `dt_s`, to `d`'s positions) left the list's reach, when they are few enough
+    /// ([`Collisions::stray_search_limit`]): their partners along those paths are found in
+    /// the last build's grid as extra partners for the step. False, with nothing found, when
+    /// they are too many and the list must be built again.
+    fn search_strays(
+        &mut self,
+        start_m: &[DVec2],
+        start_v: &[DVec2],
+        dt_s: f64,
+        d: &Discs,
+    ) -> bool {
+        let limit = self.stray_search_limit * d.len() as f64;
+        let curve_m = |k: usize| (d.vel_m_s[k] - start_v[k]).length() * (BULGE_PER_DV_DT * dt_s);
+        let mut strays = Vec::new();
+        for (k, (&from_m, &to_m)) in start_m.iter().zip(&d.pos_m).enumerate() {
+            if self.leaves_reach(k, from_m, to_m, curve_m(k)) {
+                if strays.len() as f64 >= limit {
+                    return false;
+                }
+                strays.push(k);
+            }
+        }
+        for k in strays {
+            self.searched_paths += 1;
+            self.find_extra_partners(k, start_m[k], d.pos_m[k], curve_m(k), d);
+        }
+        true
+    }
+
+    /// The swept test of every pair of extra partners ([`Collisions::extra_pairs`]), after
+    /// the listed ones: what the list would have found with these discs listed.
+    fn test_extra_pairs(&mut self, start_m: &[DVec2], d: &Discs) {
+        let pairs = self.extra_pairs();
+        let mut out = std::mem::take(&mut self.found);
+        test_pairs(&pairs, &self.near, &self.kinked, start_m, d, &mut out);
+        self.found = out;
+    }
+
     /// The swept test of every listed pair, in list order (parallel chunks, concatenated in
     /// order, for large lists).
     fn test_listed(&mut self, start_m: &[DVec2], d: &Discs) {
-        let near = &self.near[..];
-        let kinked = &self.kinked[..];
-        let bent = |k: usize| kinked.get(k).copied().unwrap_or(false);
-        let test = |pairs: &[[u32; 2]], out: &mut Vec<Contact>| {
-            for &[i, j] in pairs {
-                let (i, j) = (i as usize, j as usize);
-                let (ni, nj) = (near[i], near[j]);
-                let d1 = nj.end_m - ni.end_m;
-                let bound = ni.reach_m + nj.reach_m;
-                if d1.length_squared() > bound * bound {
-                    continue;
-                }
-                match contact(i, j, start_m, d) {
-                    Some(c) => out.push(c),
-                    // A bounce off a wall bends the path: let the contact stage look closer.
-                    None if bent(i) || bent(j) => out.push(Contact {
-                        i,
-                        j,
-                        normal: DVec2::ZERO,
-                        at: f64::NAN,
-                    }),
-                    None => {}
-                }
-            }
-        };
+        let (near, kinked) = (&self.near[..], &self.kinked[..]);
         let parts =
             parallel::map_ordered(near.len(), self.neighbours.pairs.chunks(CHUNK), |chunk| {
                 let mut v = Vec::new();
-                test(chunk, &mut v);
+                test_pairs(chunk, near, kinked, start_m, d, &mut v);
                 v
             });
         self.found.clear();
         for v in parts {
             self.found.extend(v);
+        }
+    }
+}
+
+/// The swept test of `pairs`, in order, onto `out`: each pair whose cheap rejection passes
+/// and whose swept test finds a contact, or, when a disc may have met a wall (`kinked`, empty
+/// for none), with an unknown time for the contact stage to look closer.
+fn test_pairs(
+    pairs: &[[u32; 2]],
+    near: &[Near],
+    kinked: &[bool],
+    start_m: &[DVec2],
+    d: &Discs,
+    out: &mut Vec<Contact>,
+) {
+    let bent = |k: usize| kinked.get(k).copied().unwrap_or(false);
+    for &[i, j] in pairs {
+        let (i, j) = (i as usize, j as usize);
+        let (ni, nj) = (near[i], near[j]);
+        let d1 = nj.end_m - ni.end_m;
+        let bound = ni.reach_m + nj.reach_m;
+        if d1.length_squared() > bound * bound {
+            continue;
+        }
+        match contact(i, j, start_m, d) {
+            Some(c) => out.push(c),
+            // A bounce off a wall bends the path: let the contact stage look closer.
+            None if bent(i) || bent(j) => out.push(Contact {
+                i,
+                j,
+                normal: DVec2::ZERO,
+                at: f64::NAN,
+            }),
+            None => {}
         }
     }
 }
