@@ -524,6 +524,12 @@ const BROKEN: &[(&str, usize, &str)] = &[
         "random[0].n",
     ),
     ("[run\ndt_s = 1\n", 1, "bad.toml:1"),
+    // Two groups each within the limit, together over it.
+    (
+        "[[random]]\nn = 6000000\narea_fraction = 0.01\n[[random]]\nn = 6000000\narea_fraction = 0.01\n",
+        1,
+        "random: the scene holds 12000000 discs",
+    ),
 ];
 
 #[test]

@@ -590,6 +590,19 @@ impl SceneFile {
         self.check_listed_discs(source, &params)?;
         let listed = self.listed_discs();
         let total: usize = self.disc.len() + groups.iter().map(|g| g.n_discs).sum::<usize>();
+        if !(1..=super::MAX_DISCS).contains(&total) {
+            // The whole scene's count is checked as `--n` below, which this file may not use.
+            let key = if groups.is_empty() { "disc" } else { "random" };
+            return Err(source.error_at(
+                key,
+                format!(
+                    "the scene holds {total} discs in all ({} [[disc]] entries and {} in [[random]] groups); it may hold 1 to {}",
+                    self.disc.len(),
+                    total - self.disc.len(),
+                    super::MAX_DISCS
+                ),
+            ));
+        }
         let mut whole = params;
         whole.n_discs = total;
         whole.radius_m = self
