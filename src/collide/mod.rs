@@ -191,6 +191,7 @@ impl PartialEq for Collisions {
         self.restitution == other.restitution
             && self.rest_speed_m_s == other.rest_speed_m_s
             && self.elastic_after_events == other.elastic_after_events
+            && self.stray_search_limit == other.stray_search_limit
             && self.total_contacts == other.total_contacts
             && self.momentum_change_kg_m_s == other.momentum_change_kg_m_s
             && self.neighbours == other.neighbours
