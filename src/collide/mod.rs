@@ -14,8 +14,9 @@
 //! at most [`Collisions::stray_search_limit`] of the discs have left it in a step, the list is
 //! kept, and each such disc's partners along its path are found in the last build's grid
 //! (`Collisions::find_extra_partners`), as they are for a disc that a contact knocks out of
-//! it. Which pairs are tested never changes a result, only its cost. [`brute_force_pairs`] tests every pair and exists for the tests, which
-//! prove the list finds exactly the same pairs, step after step.
+//! it. Which pairs are tested never changes a result, only its cost. [`brute_force_pairs`]
+//! tests every pair and exists for the tests, which prove the list finds exactly the same
+//! pairs, step after step.
 //!
 //! **Response** ([`events`]): contacts are resolved one by one in time order, each at its own
 //! moment on the integrator's trajectories, with an impulse along the contact normal n,
