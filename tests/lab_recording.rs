@@ -59,18 +59,7 @@ fn rows(c: &Contents, entity: &str) -> usize {
 }
 
 fn has_static(c: &Contents, entity: &str, components: &[&str]) {
-    let logged = c.components.get(entity).unwrap_or_else(|| {
-        panic!(
-            "no entity {entity}; entities: {:?}",
-            c.components.keys().collect::<Vec<_>>()
-        )
-    });
-    for component in components {
-        assert!(
-            logged.contains(*component),
-            "{entity} lacks {component}; it has {logged:?}"
-        );
-    }
+    common::has(c, entity, components);
     assert!(
         c.static_entities.contains(entity),
         "{entity} must be static"

@@ -8,6 +8,8 @@
 
 mod common;
 
+use common::has;
+
 use discs::rrd::{self, Contents};
 use discs::scenes::{self, viscosity_label};
 
@@ -15,21 +17,6 @@ use discs::scenes::{self, viscosity_label};
 const STEPS: u64 = 200;
 const LOG_EVERY: u64 = 10;
 const FRAMES: usize = (STEPS / LOG_EVERY + 1) as usize;
-
-fn has(c: &Contents, entity: &str, components: &[&str]) {
-    let logged = c.components.get(entity).unwrap_or_else(|| {
-        panic!(
-            "no entity {entity}; entities: {:?}",
-            c.components.keys().collect::<Vec<_>>()
-        )
-    });
-    for component in components {
-        assert!(
-            logged.contains(*component),
-            "{entity} lacks {component}; it has {logged:?}"
-        );
-    }
-}
 
 fn rows(c: &Contents, entity: &str) -> usize {
     c.rows.get(entity).copied().unwrap_or(0)

@@ -1,5 +1,6 @@
 //! Helpers shared by the integration tests: building scenes from the table, one-disc worlds,
-//! discs colliding under gravity, and running the real `discs` binary.
+//! discs colliding under gravity, running the real `discs` binary, and reading what a
+//! recording holds.
 #![allow(dead_code)] // each test file uses a different subset
 
 use discs::forces::{Body, ForceSet};
@@ -165,4 +166,21 @@ pub fn sweep_errors(c: &discs::lab::Convergence) -> Vec<String> {
         .iter()
         .map(|s| format!("{:.2e}", s.state_error()))
         .collect()
+}
+
+/// Check that the recording `c` logged every one of `components` (such as
+/// `Points2D:positions`) to `entity`, naming what it holds when not.
+pub fn has(c: &discs::rrd::Contents, entity: &str, components: &[&str]) {
+    let logged = c.components.get(entity).unwrap_or_else(|| {
+        panic!(
+            "no entity {entity}; entities: {:?}",
+            c.components.keys().collect::<Vec<_>>()
+        )
+    });
+    for component in components {
+        assert!(
+            logged.contains(*component),
+            "{entity} lacks {component}; it has {logged:?}"
+        );
+    }
 }
