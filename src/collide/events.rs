@@ -645,8 +645,7 @@ impl Collisions {
         let end =
             free_end.unwrap_or_else(|| cx.dynamics.free(state, end_s - t_s, body).unwrap_or(state));
         let moved = (end.pos_m - state.pos_m).length();
-        let curve_m =
-            (end.vel_m_s - state.vel_m_s).length() * (super::BULGE_PER_DV_DT * (end_s - t_s));
+        let curve_m = super::curve_m(end.vel_m_s - state.vel_m_s, end_s - t_s);
         self.near[k] = super::Near {
             end_m: end.pos_m,
             reach_m: (d.radius_m[k] + moved + curve_m) * (1.0 + CONTACT_SLOP),
@@ -670,8 +669,7 @@ impl Collisions {
     pub(super) fn leaves_reach(&self, k: usize, from_m: DVec2, to_m: DVec2, curve_m: f64) -> bool {
         let nb = &self.neighbours;
         nb.anchor_m.get(k).is_some_and(|&anchor_m| {
-            let far = (from_m - anchor_m).length().max((to_m - anchor_m).length()) + curve_m;
-            far > nb.half_skin_m(k)
+            super::farthest_m(anchor_m, from_m, to_m, curve_m) > nb.half_skin_m(k)
         })
     }
 

@@ -252,8 +252,7 @@ impl Grid {
             return;
         }
         let span = |p: f64, cells: usize| {
-            let cell = |x: f64| ((x / self.cell_m).floor().max(0.0) as usize).min(cells - 1);
-            cell(p - reach_m)..=cell(p + reach_m)
+            self.cell_along(p - reach_m, cells)..=self.cell_along(p + reach_m, cells)
         };
         let (xs, ys) = (span(pos_m.x, self.cols), span(pos_m.y, self.rows));
         for y in ys {
@@ -310,13 +309,19 @@ impl Grid {
         }
     }
 
+    /// The cell, of `cells` along one axis, that coordinate `x_m` falls in, clamped to the grid:
+    /// the same cell [`Grid::build`] puts a disc at `x_m` in.
+    fn cell_along(&self, x_m: f64, cells: usize) -> usize {
+        ((x_m / self.cell_m).floor().max(0.0) as usize).min(cells - 1)
+    }
+
     /// The wide discs whose cell rows hold heights from `y0_m` to `y1_m`: a superset of
     /// those positioned between them, in slot order.
     fn wide_in_rows(&self, y0_m: f64, y1_m: f64) -> &[u32] {
         if self.wide.is_empty() {
             return &[];
         }
-        let row = |y: f64| ((y / self.cell_m).floor().max(0.0) as usize).min(self.rows - 1);
+        let row = |y: f64| self.cell_along(y, self.rows);
         let row_of_slot = |s: u32| row(self.slot[s as usize].pos_m.y);
         let (lo, hi) = (row(y0_m), row(y1_m));
         let first = self.wide.partition_point(|&s| row_of_slot(s) < lo);

@@ -416,7 +416,7 @@ fn scan_chunk(
             // disc's half skin. A curved path, or one bent by a wall bounce, strays from its
             // chord by at most its curve term, so that is added to the farther end.
             Some((a, Some(own))) => {
-                let far = (end_m[k] - a[k]).length().max((start_m[k] - a[k]).length()) + curve;
+                let far = farthest_m(a[k], end_m[k], start_m[k], curve);
                 drift2 = drift2.max(far * far / (0.25 * own[k] * own[k]));
             }
             None => {}
@@ -428,6 +428,18 @@ fn scan_chunk(
 /// A path whose velocity changes by Δv over a step of h strays from its chord by at most
 /// |Δv|·h/8 under constant acceleration; the reach of the cheap rejection adds twice that.
 const BULGE_PER_DV_DT: f64 = 0.25;
+
+/// The curve term of a path whose velocity changes by `dv_m_s` over `h_s`:
+/// [`BULGE_PER_DV_DT`]·|Δv|·h, what detection adds to its chord.
+pub(super) fn curve_m(dv_m_s: DVec2, h_s: f64) -> f64 {
+    dv_m_s.length() * (BULGE_PER_DV_DT * h_s)
+}
+
+/// How far from `anchor_m` a path from `a_m` to `b_m`, bowing out from that chord by at most
+/// `curve_m`, can reach: the farther end plus the curve term.
+pub(super) fn farthest_m(anchor_m: DVec2, a_m: DVec2, b_m: DVec2, curve_m: f64) -> f64 {
+    (a_m - anchor_m).length().max((b_m - anchor_m).length()) + curve_m
+}
 
 impl Collisions {
     fn detect(&mut self, start_m: &[DVec2], d: &Discs, width_m: f64, height_m: f64) {
@@ -461,7 +473,7 @@ impl Collisions {
                     None => scan_chunk(start_k, end_k, radius_k, anchor_k, |_| 0.0, near),
                     Some((v, dt_s)) => {
                         let (v0, v1) = (&v[r.clone()], &d.vel_m_s[r]);
-                        let curve = |k: usize| (v1[k] - v0[k]).length() * (BULGE_PER_DV_DT * dt_s);
+                        let curve = |k: usize| curve_m(v1[k] - v0[k], dt_s);
                         scan_chunk(start_k, end_k, radius_k, anchor_k, curve, near)
                     }
                 }
@@ -523,10 +535,10 @@ impl Collisions {
         d: &Discs,
     ) -> bool {
         let limit = self.stray_search_limit * d.len() as f64;
-        let curve_m = |k: usize| (d.vel_m_s[k] - start_v[k]).length() * (BULGE_PER_DV_DT * dt_s);
+        let curve_of = |k: usize| curve_m(d.vel_m_s[k] - start_v[k], dt_s);
         let mut strays = Vec::new();
         for (k, (&from_m, &to_m)) in start_m.iter().zip(&d.pos_m).enumerate() {
-            if self.leaves_reach(k, from_m, to_m, curve_m(k)) {
+            if self.leaves_reach(k, from_m, to_m, curve_of(k)) {
                 if strays.len() as f64 >= limit {
                     return false;
                 }
@@ -535,7 +547,7 @@ impl Collisions {
         }
         for k in strays {
             self.searched_paths += 1;
-            self.find_extra_partners(k, start_m[k], d.pos_m[k], curve_m(k), d);
+            self.find_extra_partners(k, start_m[k], d.pos_m[k], curve_of(k), d);
         }
         true
     }
