@@ -3,114 +3,33 @@
 //! The scene subcommands are generated from [`discs::scenes::SCENES`], so `discs --help` and
 //! `discs list` always agree with the table.
 
-use clap::{Args, Command, FromArgMatches};
+use clap::parser::ValueSource;
+use clap::{Arg, ArgAction, ArgMatches, Args, Command, FromArgMatches};
 use discs::error::InputError;
-use discs::integrators::Integrator;
-use discs::output::{Destination, Output};
+use discs::integrators::{Integrator, DEFAULT_EPSILON, DEFAULT_TOLERANCE};
+use discs::output::{Destination, Output, DEFAULT_VIEWER_URL};
+use discs::param::{compact, FileKey, Kind, Param, Spec, PARAMS};
 use discs::record::Playback;
 use discs::scenes::file::{GroupFlags, SceneFile, Source};
-use discs::scenes::{self, Scene, SceneEntry, SceneParams, MAX_DISCS, MAX_STEPS};
+use discs::scenes::{self, Scene, SceneEntry, SceneParams, Value, MAX_DISCS};
 use discs::walls::WallModel;
 use std::path::PathBuf;
 
-// The flags of a scene run: the integrator, then the flags `compare` shares.
-// (A plain comment: a doc comment here would replace each scene's own `about`.)
+// The flags of a scene run that are not scene parameters: those come from the parameter
+// table (`param_args`). (A plain comment: a doc comment here would replace each scene's own
+// `about`.)
 #[derive(Args, Debug, Clone, Default)]
 pub struct RunArgs {
-    /// Integrator [default: per scene]
-    #[arg(long, value_name = "NAME", value_enum)]
-    pub integrator: Option<Integrator>,
     /// Print the scene as a scene file (TOML) on stdout and exit without running, to start a file of your own: `discs bounce --print-scene > my.toml`
     #[arg(long)]
     pub print_scene: bool,
     #[command(flatten)]
-    pub scene: SceneArgs,
+    pub common: CommonArgs,
 }
 
-// Flags shared by every scene and by `compare`. Each is optional: an absent flag keeps the
-// scene's default.
+// The flags that every scene run and `compare` share and that are not scene parameters.
 #[derive(Args, Debug, Clone, Default)]
-pub struct SceneArgs {
-    /// Local error tolerance of the adaptive dopri5 integrator, or IAS15's step-control
-    /// parameter ε, in [1e-15, 1] [default: 1e-9]
-    #[arg(long, value_name = "TOL", allow_negative_numbers = true)]
-    pub tolerance: Option<f64>,
-    /// Wall bounces [default: exact]
-    #[arg(long, value_name = "HOW", value_enum)]
-    pub walls: Option<WallModel>,
-    /// Time step in seconds, > 0; `compare` takes a comma-separated list and runs each (a dt sweep) [default: 0.01 for ball, 0.001 otherwise]
-    #[arg(
-        long,
-        value_name = "SECONDS",
-        allow_negative_numbers = true,
-        value_delimiter = ','
-    )]
-    pub dt: Option<Vec<f64>>,
-    /// Simulated time in seconds, > 0 [default: 10, or 20 for bounce, discs and orbit]
-    #[arg(
-        long,
-        value_name = "SECONDS",
-        allow_negative_numbers = true,
-        conflicts_with = "steps"
-    )]
-    pub duration: Option<f64>,
-    /// Number of steps instead of --duration, in [1, 10^10]
-    #[arg(long, value_name = "N", allow_negative_numbers = true, value_parser = whole(1, MAX_STEPS))]
-    pub steps: Option<u64>,
-    /// Number of discs, in [1, 10^7] (per viscosity in drag) [default: per scene]
-    #[arg(long, value_name = "N", allow_negative_numbers = true, value_parser = whole(1, MAX_DISCS as u64))]
-    pub n: Option<u64>,
-    /// Seed of the random initial conditions, in [0, 2^64 - 1] [default: 1]
-    #[arg(long, value_name = "SEED", allow_negative_numbers = true, value_parser = whole(0, u64::MAX))]
-    pub seed: Option<u64>,
-    /// Stokes-drag viscosities in Pa·s, comma-separated, each ≥ 0; one run per value
-    /// [default: 1,3,10 for drag, none otherwise]
-    #[arg(
-        long,
-        value_name = "PA_S",
-        value_delimiter = ',',
-        allow_negative_numbers = true
-    )]
-    pub viscosity: Option<Vec<f64>>,
-    /// Gravity in m/s², pointing down, ≥ 0 [default: 9.81 for ball, drag and collisions, 0 otherwise]
-    #[arg(long, value_name = "M_S2", allow_negative_numbers = true)]
-    pub gravity: Option<f64>,
-    /// Restitution e of wall bounces and disc contacts, in [0, 1] [default: 1]
-    #[arg(long, value_name = "E", allow_negative_numbers = true)]
-    pub restitution: Option<f64>,
-    /// Box width in metres, in (0, 10^6] [default: 10]
-    #[arg(long, value_name = "M", allow_negative_numbers = true)]
-    pub width: Option<f64>,
-    /// Box height in metres, in (0, 10^6] [default: 10]
-    #[arg(long, value_name = "M", allow_negative_numbers = true)]
-    pub height: Option<f64>,
-    /// Disc radius in metres (the largest radius in random scenes) [default: per scene]
-    #[arg(long, value_name = "M", allow_negative_numbers = true)]
-    pub radius: Option<f64>,
-    /// Disc mass in kilograms (the mass of a largest disc in random scenes) [default: 1]
-    #[arg(long, value_name = "KG", allow_negative_numbers = true)]
-    pub mass: Option<f64>,
-    /// Initial speed in m/s, ≥ 0 (the largest speed in random scenes) [default: per scene]
-    #[arg(long, value_name = "M_S", allow_negative_numbers = true)]
-    pub speed: Option<f64>,
-    /// Strength k of the pull toward the box centre in m³/s², ≥ 0 [default: 50 for orbit, 0 otherwise]
-    #[arg(long, value_name = "M3_S2", allow_negative_numbers = true)]
-    pub central_strength: Option<f64>,
-    /// Softening length of the central pull in metres, > 0 [default: 0.25]
-    #[arg(long, value_name = "M", allow_negative_numbers = true)]
-    pub softening: Option<f64>,
-    /// Make the discs collide with each other (with --restitution) [default: on for gas and collisions]
-    #[arg(long)]
-    pub collide: bool,
-    /// Fraction of the box covered by discs, in (0, 0.45]; sets the largest radius from --n (overrides --radius) [default: 0.15 for gas, 0.25 for collisions]
-    #[arg(long, value_name = "PHI", allow_negative_numbers = true)]
-    pub area_fraction: Option<f64>,
-    /// Log one frame in K steps, ≥ 1 [default: one frame per 10 ms of simulated time]
-    #[arg(long, value_name = "K", allow_negative_numbers = true, value_parser = whole(1, u64::MAX))]
-    pub log_every: Option<u64>,
-    /// Keep recording when the energy runs away, to show an explosion on purpose (a non-finite state still stops the run)
-    #[arg(long)]
-    pub allow_blowup: bool,
+pub struct CommonArgs {
     /// Print no progress bar and no summary (warnings and errors still go to stderr)
     #[arg(long)]
     pub quiet: bool,
@@ -131,8 +50,8 @@ pub struct OutputArgs {
     #[arg(long, conflicts_with = "connect")]
     pub spawn: bool,
     /// Stream to a running Rerun viewer at URL (rerun+http://HOST:PORT/proxy) [default: rerun+http://127.0.0.1:9876/proxy]
-    #[arg(long, value_name = "URL", num_args = 0..=1)]
-    pub connect: Option<Option<String>>,
+    #[arg(long, value_name = "URL", num_args = 0..=1, default_missing_value = DEFAULT_VIEWER_URL)]
+    pub connect: Option<String>,
     /// Open the recording at its last frame, with whole curves, instead of playing it from the start
     #[arg(long)]
     pub open_at_end: bool,
@@ -142,6 +61,8 @@ pub struct OutputArgs {
 pub enum Action {
     /// Print the scene table.
     List,
+    /// Print the scene parameters as a Markdown table.
+    Flags,
     /// Print what a recording holds.
     Inspect(PathBuf),
     /// Run the benchmark at these sizes.
@@ -211,17 +132,21 @@ pub fn command() -> Command {
         .subcommand_required(true)
         .arg_required_else_help(true)
         .subcommand(Command::new("list").about("List the scenes"))
+        .subcommand(Command::new("flags").about(
+            "Print the scene parameters as a Markdown table: flag, scene-file key, allowed values, meaning",
+        ))
         .subcommand(
-            RunArgs::augment_args(
+            RunArgs::augment_args(param_args(
                 Command::new("run")
                     .about("Run a scene file (TOML; - reads standard input); flags override the file")
                     .arg(
                         clap::arg!(<FILE> "the scene file, or - for standard input (see `discs <scene> --print-scene`)")
                             .value_parser(clap::value_parser!(PathBuf)),
                     ),
-            )
+                Defaults::File,
+            ))
             .long_about(None)
-            .after_help("Defaults: the file's values; a field it leaves out takes the default the README's \"Scene files\" lists (verlet, dt 0.001 s, 10 s, a 10 × 10 m box, no forces). A flag overrides both."),
+            .after_help("Defaults: the file's values; a field it leaves out takes the default shown with its flag. A flag overrides both."),
         )
         .subcommand(
             Command::new("accuracy")
@@ -239,7 +164,7 @@ pub fn command() -> Command {
                 ),
         )
         .subcommand(
-            SceneArgs::augment_args(
+            CommonArgs::augment_args(param_args(
                 Command::new("compare")
                     .about("Run one scene through several integrators from the same start, in one recording")
                     .arg(clap::arg!(<SCENE> "the scene to compare on (see `discs list`)"))
@@ -250,7 +175,8 @@ pub fn command() -> Command {
                             .value_parser(clap::value_parser!(Integrator))
                             .value_delimiter(','),
                     ),
-            )
+                Defaults::Scenes,
+            ))
             .long_about(None),
         )
         .subcommand(
@@ -271,10 +197,14 @@ pub fn command() -> Command {
                 .arg(clap::arg!(<FILE> "the .rrd file").value_parser(clap::value_parser!(PathBuf))),
         );
     for scene in scenes::SCENES {
-        let sub = RunArgs::augment_args(Command::new(scene.name))
-            .about(scene.about)
-            .long_about(None)
-            .after_help(defaults_help(&(scene.defaults)()));
+        let defaults = (scene.defaults)();
+        let sub = RunArgs::augment_args(param_args(
+            Command::new(scene.name),
+            Defaults::Scene(&defaults),
+        ))
+        .about(scene.about)
+        .long_about(None)
+        .after_help(defaults_help(&defaults));
         cmd = cmd.subcommand(sub);
     }
     cmd
@@ -286,9 +216,177 @@ fn defaults_help(p: &SceneParams) -> String {
     let flags: Vec<String> = p
         .settings()
         .into_iter()
-        .map(|s| format!("{} {}", s.flag, s.value))
+        .map(|s| format!("{} {}", s.param, s.value))
         .collect();
     format!("Defaults for this scene: {}", flags.join(", "))
+}
+
+/// What `--help` shows as each scene parameter's default.
+#[derive(Clone, Copy)]
+enum Defaults<'a> {
+    /// A scene's subcommand: that scene's value.
+    Scene(&'a SceneParams),
+    /// `discs run`: the value a scene file's field takes when it leaves it out.
+    File,
+    /// `discs compare`: the scene's, whichever it is.
+    Scenes,
+}
+
+/// `cmd` with an argument for every scene parameter of the table ([`discs::param::PARAMS`]);
+/// `compare` takes no `--integrator` (its `--integrators` lists them).
+fn param_args(mut cmd: Command, defaults: Defaults<'_>) -> Command {
+    let file_defaults = SceneParams::default();
+    for spec in &PARAMS {
+        if matches!(defaults, Defaults::Scenes) && spec.param == Param::Integrator {
+            continue;
+        }
+        let shown = match defaults {
+            Defaults::Scene(p) => p.shown(spec.param),
+            Defaults::File => match spec.key {
+                FileKey::Group(_) => Some("the group's".to_owned()),
+                FileKey::Scene(..) => file_defaults.shown(spec.param),
+            },
+            Defaults::Scenes => Some("the scene's".to_owned()),
+        };
+        cmd = cmd.arg(param_arg(spec, shown));
+    }
+    cmd
+}
+
+/// The clap argument of one parameter, with its range and `default` in its help.
+fn param_arg(spec: &Spec, default: Option<String>) -> Arg {
+    let range = spec.kind.describe(spec.unit);
+    let default = match (spec.param, default) {
+        (_, Some(d)) => Some(d),
+        (Param::Tolerance, None) => Some(format!(
+            "{} for dopri5, {} for ias15",
+            compact(DEFAULT_TOLERANCE),
+            compact(DEFAULT_EPSILON)
+        )),
+        (_, None) => None,
+    };
+    let mut help = spec.help.to_owned();
+    if let Some(range) = range {
+        help.push_str(&format!("; {range}"));
+    }
+    if let Some(default) = default {
+        help.push_str(&format!(" [default: {default}]"));
+    }
+    let arg = Arg::new(spec.long())
+        .long(spec.long())
+        .help(help)
+        .allow_negative_numbers(true);
+    let arg = match spec.kind {
+        Kind::Switch => arg.action(ArgAction::SetTrue),
+        Kind::Real(_) if spec.param == Param::Dt => real_list(arg, spec),
+        Kind::Real(_) => arg
+            .value_name(spec.value_name)
+            .value_parser(clap::value_parser!(f64)),
+        Kind::Reals { .. } => real_list(arg, spec),
+        Kind::Whole { lo, hi } => arg.value_name(spec.value_name).value_parser(whole(lo, hi)),
+        Kind::Name if spec.param == Param::Walls => arg
+            .value_name(spec.value_name)
+            .value_parser(clap::value_parser!(WallModel)),
+        Kind::Name => arg
+            .value_name(spec.value_name)
+            .value_parser(clap::value_parser!(Integrator)),
+    };
+    if spec.param == Param::Steps {
+        arg.conflicts_with(Param::Duration.spec().long())
+    } else {
+        arg
+    }
+}
+
+/// A comma-separated list of reals (`--viscosity`, and `--dt`, which `compare` sweeps).
+fn real_list(arg: Arg, spec: &Spec) -> Arg {
+    arg.value_name(spec.value_name)
+        .value_parser(clap::value_parser!(f64))
+        .value_delimiter(',')
+        .action(ArgAction::Append)
+}
+
+/// The scene parameters a command line gave, read from clap's matches: a value counts as
+/// given when clap says it came from the command line.
+#[derive(Clone, Debug, Default)]
+pub struct Given {
+    /// The given values, in table order (`--dt`'s first value).
+    pub values: Vec<(Param, Value)>,
+    /// Every `--dt` value, for `compare`'s sweep.
+    pub dts_s: Option<Vec<f64>>,
+}
+
+impl Given {
+    /// The scene parameters `m` gives.
+    fn of(m: &ArgMatches) -> Given {
+        let mut given = Given::default();
+        for spec in &PARAMS {
+            let id = spec.long();
+            if m.try_contains_id(id).is_err()
+                || m.value_source(id) != Some(ValueSource::CommandLine)
+            {
+                continue;
+            }
+            let reals = || -> Vec<f64> {
+                m.get_many::<f64>(id)
+                    .into_iter()
+                    .flatten()
+                    .copied()
+                    .collect()
+            };
+            let value = match spec.kind {
+                Kind::Switch => Value::Switch(true),
+                Kind::Real(_) if spec.param == Param::Dt => {
+                    let dts = reals();
+                    let first = dts[0];
+                    given.dts_s = Some(dts);
+                    Value::Real(first)
+                }
+                Kind::Real(_) => Value::Real(*m.get_one::<f64>(id).expect("given")),
+                Kind::Reals { .. } => Value::Reals(reals()),
+                Kind::Whole { .. } => Value::Whole(*m.get_one::<u64>(id).expect("given")),
+                Kind::Name if spec.param == Param::Walls => {
+                    Value::Walls(*m.get_one::<WallModel>(id).expect("given"))
+                }
+                Kind::Name => Value::Integrator(*m.get_one::<Integrator>(id).expect("given")),
+            };
+            given.values.push((spec.param, value));
+        }
+        given
+    }
+
+    /// Whether the command line set `param` (`--steps` sets the duration).
+    #[must_use]
+    pub fn sets(&self, param: Param) -> bool {
+        let has = |p: Param| self.values.iter().any(|(q, _)| *q == p);
+        has(param) || (param == Param::Duration && has(Param::Steps))
+    }
+
+    /// `p` with the given values set over it, in table order (not yet range-checked; the
+    /// scene checks them when it is built).
+    ///
+    /// # Errors
+    /// `--tolerance` for an integrator other than dopri5 and ias15.
+    pub fn apply(&self, mut p: SceneParams) -> Result<SceneParams, InputError> {
+        for (param, value) in &self.values {
+            p.set(*param, Some(value.clone()))?;
+        }
+        Ok(p)
+    }
+
+    /// `--dt` with more than one value, where one is allowed.
+    fn check_one_dt(&self, scene: &str) -> Result<(), InputError> {
+        if self.dts_s.as_ref().is_some_and(|d| d.len() > 1) {
+            return Err(InputError::param(
+                Param::Dt,
+                format!(
+                    "takes one value here; `discs compare {scene} {} 0.01,0.005` sweeps dt",
+                    Param::Dt
+                ),
+            ));
+        }
+        Ok(())
+    }
 }
 
 /// A command line that was rejected.
@@ -359,6 +457,7 @@ pub fn parse(args: impl IntoIterator<Item = std::ffi::OsString>) -> Result<Actio
     let (name, sub) = matches.subcommand().expect("subcommand_required");
     match name {
         "list" => Ok(Action::List),
+        "flags" => Ok(Action::Flags),
         "accuracy" => {
             let out = sub
                 .get_one::<PathBuf>("out")
@@ -398,25 +497,20 @@ pub fn parse(args: impl IntoIterator<Item = std::ffi::OsString>) -> Result<Actio
 fn scene_action(name: &str, sub: &clap::ArgMatches) -> Result<Action, CliError> {
     let entry = scenes::find(name).expect("subcommands come from the scene table");
     let args = RunArgs::from_arg_matches(sub)?;
-    if args.scene.dt.as_ref().is_some_and(|d| d.len() > 1) {
-        return Err(InputError::new(
-            "--dt",
-            format!("takes one value here; `discs compare {name} --dt 0.01,0.005` sweeps dt"),
-        )
-        .into());
-    }
-    let params = args.scene.params(entry, args.integrator)?;
+    let given = Given::of(sub);
+    given.check_one_dt(name)?;
+    let params = given.apply((entry.defaults)())?;
     if args.print_scene {
         let file = SceneFile::of_builtin(entry, &params)?;
         return Ok(Action::PrintScene(
             file.to_toml(&format!("discs {name} --print-scene"))?,
         ));
     }
-    run_job(entry.build(params)?, &args.scene)
+    run_job(entry.build(params)?, &args.common)
 }
 
 /// The run of `scene`, recorded where `args` say, to `<scene name>.rrd` by default.
-fn run_job(scene: Scene, args: &SceneArgs) -> Result<Action, CliError> {
+fn run_job(scene: Scene, args: &CommonArgs) -> Result<Action, CliError> {
     let output = args.output.prepare(&scene.name)?;
     Ok(Action::Run(Job {
         scene: Box::new(scene),
@@ -432,13 +526,8 @@ fn run_job(scene: Scene, args: &SceneArgs) -> Result<Action, CliError> {
 fn file_action(sub: &clap::ArgMatches) -> Result<Action, CliError> {
     let path = sub.get_one::<PathBuf>("FILE").expect("required");
     let args = RunArgs::from_arg_matches(sub)?;
-    if args.scene.dt.as_ref().is_some_and(|d| d.len() > 1) {
-        return Err(InputError::new(
-            "--dt",
-            "takes one value here; `discs compare <scene> --dt 0.01,0.005` sweeps dt",
-        )
-        .into());
-    }
+    let given = Given::of(sub);
+    given.check_one_dt("<scene>")?;
     let source = read_scene_file(path)?;
     let file = source.parse()?;
     let stem = if path.as_os_str() == "-" {
@@ -447,20 +536,17 @@ fn file_action(sub: &clap::ArgMatches) -> Result<Action, CliError> {
         path.file_stem()
             .map_or("scene".to_owned(), |s| s.to_string_lossy().into_owned())
     };
-    let params = args.scene.apply(file.params(&source)?, args.integrator)?;
-    let flags = args.scene.group_flags();
-    let given = |flag: &str| {
-        args.scene.given(flag) || (flag == "--integrator" && args.integrator.is_some())
-    };
-    let scene = file.build(&source, &stem, params.clone(), &flags, given)?;
+    let params = given.apply(file.params(&source)?)?;
+    let flags = GroupFlags::of(&given.values);
+    let scene = file.build(&source, &stem, params.clone(), &flags, |p| given.sets(p))?;
     if args.print_scene {
-        let merged = file.with_flags(&params, &flags);
+        let merged = file.with_flags(&source, &params, &flags)?;
         let shown = path.display();
         return Ok(Action::PrintScene(
             merged.to_toml(&format!("discs run {shown} --print-scene"))?,
         ));
     }
-    run_job(scene, &args.scene)
+    run_job(scene, &args.common)
 }
 
 /// A scene file's text: the file at `path`, or standard input for `-`.
@@ -494,131 +580,19 @@ fn compare_action(sub: &clap::ArgMatches) -> Result<Action, CliError> {
             ),
         )
     })?;
-    let args = SceneArgs::from_arg_matches(sub)?;
-    let params = args.params(entry, None)?;
+    let args = CommonArgs::from_arg_matches(sub)?;
+    let given = Given::of(sub);
+    let params = given.apply((entry.defaults)())?;
     let output = args.output.prepare(&format!("compare-{}", entry.name))?;
     Ok(Action::Compare(Box::new(Comparison {
         entry,
         params,
-        dts_s: args.dt.clone().unwrap_or_default(),
+        dts_s: given.dts_s.clone().unwrap_or_default(),
         integrators: integrator_list(sub, &Integrator::LECTURE),
         output,
         playback: args.output.playback(),
         quiet: args.quiet,
     })))
-}
-
-impl SceneArgs {
-    /// The scene's defaults overridden by the given flags and `integrator` (not yet
-    /// range-checked; the scene checks them when it is built).
-    ///
-    /// # Errors
-    /// `--tolerance` for an integrator other than dopri5 and ias15.
-    pub fn params(
-        &self,
-        entry: &SceneEntry,
-        integrator: Option<Integrator>,
-    ) -> Result<SceneParams, InputError> {
-        self.apply((entry.defaults)(), integrator)
-    }
-
-    /// The options of a scene file's `[[random]]` groups that the flags set.
-    #[must_use]
-    pub fn group_flags(&self) -> GroupFlags {
-        GroupFlags {
-            n: self.n,
-            seed: self.seed,
-            radius_m: self.radius,
-            mass_kg: self.mass,
-            speed_m_s: self.speed,
-            area_fraction: self.area_fraction,
-        }
-    }
-
-    /// Whether the command line gave the flag that sets the parameter `flag` names.
-    #[must_use]
-    pub fn given(&self, flag: &str) -> bool {
-        match flag {
-            "--tolerance" => self.tolerance.is_some(),
-            "--walls" => self.walls.is_some(),
-            "--dt" => self.dt.is_some(),
-            "--duration" => self.duration.is_some() || self.steps.is_some(),
-            "--n" => self.n.is_some(),
-            "--seed" => self.seed.is_some(),
-            "--viscosity" => self.viscosity.is_some(),
-            "--gravity" => self.gravity.is_some(),
-            "--restitution" => self.restitution.is_some(),
-            "--width" => self.width.is_some(),
-            "--height" => self.height.is_some(),
-            "--radius" => self.radius.is_some(),
-            "--mass" => self.mass.is_some(),
-            "--speed" => self.speed.is_some(),
-            "--central-strength" => self.central_strength.is_some(),
-            "--softening" => self.softening.is_some(),
-            "--area-fraction" => self.area_fraction.is_some(),
-            "--log-every" => self.log_every.is_some(),
-            _ => false,
-        }
-    }
-
-    /// `p` overridden by the given flags and `integrator` (not yet range-checked).
-    ///
-    /// # Errors
-    /// `--tolerance` for an integrator other than dopri5 and ias15.
-    pub fn apply(
-        &self,
-        mut p: SceneParams,
-        integrator: Option<Integrator>,
-    ) -> Result<SceneParams, InputError> {
-        set(&mut p.integrator, integrator);
-        if let Some(tol) = self.tolerance {
-            match &mut p.integrator {
-                other if other.tolerance().is_some() => p.integrator = other.with_tolerance(tol),
-                other => {
-                    return Err(InputError::new(
-                        "--tolerance",
-                        format!("applies only to --integrator dopri5 or ias15, not {other}"),
-                    ))
-                }
-            }
-        }
-        set(&mut p.walls, self.walls);
-        if let Some(dts) = &self.dt {
-            p.dt_s = dts[0];
-        }
-        set(&mut p.duration_s, self.duration);
-        if let Some(steps) = self.steps {
-            p.duration_s = steps as f64 * p.dt_s;
-        }
-        if let Some(n) = self.n {
-            p.n_discs = usize::try_from(n).unwrap_or(usize::MAX);
-        }
-        set(&mut p.seed, self.seed);
-        if let Some(v) = &self.viscosity {
-            p.viscosities_pa_s.clone_from(v);
-        }
-        set(&mut p.gravity_m_s2, self.gravity);
-        set(&mut p.restitution, self.restitution);
-        set(&mut p.width_m, self.width);
-        set(&mut p.height_m, self.height);
-        set(&mut p.radius_m, self.radius);
-        if self.radius.is_some() {
-            p.area_fraction = None;
-        }
-        if self.area_fraction.is_some() {
-            p.area_fraction = self.area_fraction;
-        }
-        p.collide |= self.collide;
-        p.allow_blowup |= self.allow_blowup;
-        set(&mut p.mass_kg, self.mass);
-        set(&mut p.speed_m_s, self.speed);
-        set(&mut p.central_strength_m3_s2, self.central_strength);
-        set(&mut p.softening_m, self.softening);
-        if self.log_every.is_some() {
-            p.log_every = self.log_every;
-        }
-        Ok(p)
-    }
 }
 
 /// The `--integrators` list of a subcommand, or `default` when it is absent.
@@ -633,13 +607,7 @@ fn integrator_list(sub: &clap::ArgMatches, default: &[Integrator]) -> Vec<Integr
 fn whole(lo: u64, hi: u64) -> impl Fn(&str) -> Result<u64, String> + Clone + Send + Sync + 'static {
     move |text: &str| match text.parse::<i128>() {
         Ok(v) if (i128::from(lo)..=i128::from(hi)).contains(&v) => Ok(v as u64),
-        _ => Err(format!("must be a whole number in [{lo}, {hi}]")),
-    }
-}
-
-fn set<T: Copy>(field: &mut T, flag: Option<T>) {
-    if let Some(v) = flag {
-        *field = v;
+        _ => Err(format!("must be {}", scenes::whole_range(lo, hi))),
     }
 }
 

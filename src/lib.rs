@@ -2,6 +2,8 @@
 //! in practice" teaches it, and recorded to Rerun `.rrd` files.
 //!
 //! The pieces, in the order a frame flows through them:
+//! - [`param`]: the parameter table, every scene parameter's flag, file key, unit and range
+//!   declared once;
 //! - [`scenes`]: the table of named scenes, each built from plain [`scenes::SceneParams`];
 //! - [`store`]: the discs, one array per property;
 //! - [`world`]: the discs, forces, walls and integrator of one run, and one [`world::World::step`];
@@ -30,6 +32,7 @@ pub mod interrupt;
 pub mod lab;
 pub mod output;
 pub mod parallel;
+pub mod param;
 pub mod record;
 pub mod rrd;
 pub mod scenes;

@@ -62,7 +62,7 @@ pub enum Destination {
     /// `--spawn`: a newly started viewer (needs `rerun` on PATH).
     Spawn,
     /// `--connect [URL]`: a running viewer, at Rerun's default address when `None`.
-    Connect(Option<String>),
+    Connect(String),
 }
 
 /// A checked destination: every way it can be built is one that can be written.
@@ -121,9 +121,7 @@ impl Output {
             Destination::File(path) => file_target(path)?,
             Destination::Stdout => stdout_target("--stdout")?,
             Destination::Spawn => Target::Spawn,
-            Destination::Connect(url) => {
-                Target::Connect(viewer_url(url.as_deref().unwrap_or(DEFAULT_VIEWER_URL))?)
-            }
+            Destination::Connect(url) => Target::Connect(viewer_url(url)?),
         };
         Ok(Output { target })
     }

@@ -25,6 +25,7 @@
 //! Where the recording goes, and how it is finished, is [`crate::output`]'s job.
 
 use crate::output::{Destination, Layout, Output};
+use crate::param::Param;
 use crate::scenes::{Phase, Scene};
 use crate::simulate::{Frame, Observer};
 use crate::world::World;
@@ -380,10 +381,10 @@ pub fn parameters_markdown(scene: &Scene, results: Option<&[(f64, RunCost)]>) ->
         scene.name
     );
     for s in scene.params.settings() {
-        if mixed && matches!(s.flag, "--integrator" | "--tolerance") {
+        if mixed && matches!(s.param, Param::Integrator | Param::Tolerance) {
             continue;
         }
-        md.push_str(&format!("| {} | {} |\n", s.flag, s.value));
+        md.push_str(&format!("| {} | {} |\n", s.param, s.value));
     }
     let mut columns = vec!["run", "integrator", "dt", "viscosity", "discs"];
     if results.is_some() {

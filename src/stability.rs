@@ -17,6 +17,7 @@
 
 use crate::forces::ForceSet;
 use crate::integrators::Integrator;
+use crate::param::Param;
 use crate::store::Discs;
 
 /// A stability limit: the largest stable dt/τ (drag) or ω·dt (orbit).
@@ -188,16 +189,19 @@ pub fn warning(stiff: &Stiffness, integrator: Integrator, dt_s: f64) -> Option<S
     if let (Some(tau_s), Limit::Below(limit)) = (stiff.tau_s, drag_limit(integrator)) {
         if dt_s > limit * tau_s {
             problems.push(format!(
-                "dt = {dt_s} s exceeds {integrator}'s drag stability limit {limit:.3}·τ = {:.3e} s (τ = m/(6πμR) = {tau_s:.3e} s); use --dt {suggested_s:.2e} or --integrator exp-leapfrog (exact for drag at any dt)",
-                limit * tau_s
+                "dt = {dt_s} s exceeds {integrator}'s drag stability limit {limit:.3}·τ = {:.3e} s (τ = m/(6πμR) = {tau_s:.3e} s); use {dt} {suggested_s:.2e} or {int} exp-leapfrog (exact for drag at any dt)",
+                limit * tau_s,
+                dt = Param::Dt,
+                int = Param::Integrator
             ));
         }
     }
     if let Some(omega) = stiff.omega_rad_s {
         match orbit_limit(integrator) {
             Limit::Below(limit) if omega * dt_s > limit => problems.push(format!(
-                "ω·dt = {:.3} exceeds {integrator}'s orbit stability limit {limit:.3} (ω = {omega:.3e} rad/s at the closest approach of the discs' orbits); use --dt {suggested_s:.2e}",
-                omega * dt_s
+                "ω·dt = {:.3} exceeds {integrator}'s orbit stability limit {limit:.3} (ω = {omega:.3e} rad/s at the closest approach of the discs' orbits); use {} {suggested_s:.2e}",
+                omega * dt_s,
+                Param::Dt
             )),
             Limit::Never => problems.push(format!(
                 "{integrator} is unstable on orbits at any dt: expect the energy to grow; verlet, yoshida4 or rk4 stay bounded"

@@ -8,6 +8,7 @@ use crate::integrators::{
     Dense, DiscForces, DiscState, Increment, Integrator, LinearSplit, Memory, Rate, Rates, Rounding,
 };
 use crate::parallel::{self, CHUNK};
+use crate::param::Param;
 pub use crate::store::Discs;
 use crate::walls::{WallModel, Walls};
 use glam::DVec2;
@@ -58,8 +59,14 @@ impl fmt::Display for BlowUp {
         };
         write!(
             f,
-            "{what} at step {} (disc {}, integrator {}, dt {} s); try --dt {:.2e}, or --allow-blowup to record it anyway",
-            self.step, self.disc, self.integrator, self.dt_s, self.suggested_dt_s
+            "{what} at step {} (disc {}, integrator {}, dt {} s); try {} {:.2e}, or {} to record it anyway",
+            self.step,
+            self.disc,
+            self.integrator,
+            self.dt_s,
+            Param::Dt,
+            self.suggested_dt_s,
+            Param::AllowBlowup
         )
     }
 }

@@ -81,7 +81,7 @@ fn any_configuration_is_rejected_clearly_or_runs_finite() {
             Err(e) => {
                 let line = e.to_string();
                 assert!(
-                    e.flag.starts_with("--") && !line.contains('\n'),
+                    e.param_named().is_some() && line.starts_with("--") && !line.contains('\n'),
                     "case {case} ({name}): unclear rejection {line:?}"
                 );
                 rejected += 1;

@@ -9,8 +9,9 @@
 
 mod common;
 
+use discs::param::Param;
 use discs::scenes::file::{GroupFlags, SceneFile, Source};
-use discs::scenes::{self, Scene, SceneParams};
+use discs::scenes::{self, Scene, SceneParams, Value};
 use discs::simulate::{simulate, Frame, Observer, Schedule};
 use discs::world::World;
 use glam::DVec2;
@@ -737,12 +738,14 @@ fn group_flags_on_a_printed_file_build_what_the_same_flags_build_on_the_scene() 
     let mut params = file.params(&src).expect("parameters");
     params.gravity_m_s2 = 2.0; // a scene flag too: --gravity 2
     let flags = GroupFlags {
-        n: Some(300),
-        seed: Some(9),
-        area_fraction: Some(0.3),
-        ..GroupFlags::default()
+        values: vec![
+            (Param::N, Value::Whole(300)),
+            (Param::Seed, Value::Whole(9)),
+            (Param::AreaFraction, Value::Real(0.3)),
+        ],
     };
-    let given = |flag: &str| ["--n", "--seed", "--area-fraction", "--gravity"].contains(&flag);
+    let given =
+        |p: Param| [Param::N, Param::Seed, Param::AreaFraction, Param::Gravity].contains(&p);
     let from_file = file
         .build(&src, "g", params, &flags, given)
         .expect("builds");

@@ -56,6 +56,7 @@ pub fn dispatch(action: Action) -> Result<(), Failure> {
         }
         Action::Accuracy { out, integrators } => accuracy::accuracy(&out, &integrators),
         Action::Run(job) => Ok(run::run(job)?),
+        Action::Flags => dispatch(Action::PrintScene(discs::scenes::flags_markdown())),
         Action::PrintScene(text) => {
             use std::io::Write as _;
             let mut out = std::io::stdout().lock();

@@ -1,6 +1,7 @@
 //! `discs <scene>`: run a scene into its recording and print the summary line.
 
 use crate::cli::Job;
+use discs::param::Param;
 use discs::record::{self, Recorder, RunCost};
 use discs::scenes::Scene;
 use discs::simulate::{Frame, Observer, RunSummary};
@@ -89,8 +90,9 @@ fn size_warning(scene: &Scene, to_file: bool) -> Option<String> {
     let k = (every as f64 * e.bytes / discs::scenes::DEFAULT_RECORDING_BYTES).ceil() as u64;
     let size = if big {
         format!(
-            " and write about {} of recording (--log-every {} would write about {})",
+            " and write about {} of recording ({} {} would write about {})",
             human_bytes(e.bytes),
+            Param::LogEvery,
             k.max(every + 1),
             human_bytes(e.bytes * every as f64 / k.max(every + 1) as f64)
         )
@@ -100,8 +102,11 @@ fn size_warning(scene: &Scene, to_file: bool) -> Option<String> {
         String::new()
     };
     Some(format!(
-        "this run will take about {}{size}; lower --n, --duration or --steps to shorten it",
-        human_seconds(e.seconds)
+        "this run will take about {}{size}; lower {}, {} or {} to shorten it",
+        human_seconds(e.seconds),
+        Param::N,
+        Param::Duration,
+        Param::Steps
     ))
 }
 

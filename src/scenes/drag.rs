@@ -12,6 +12,7 @@ use super::{random, Lane, SceneParams};
 use crate::error::InputError;
 use crate::forces::Body;
 use crate::integrators::Integrator;
+use crate::param::Param;
 use crate::world::Discs;
 use glam::DVec2;
 
@@ -31,8 +32,8 @@ pub(super) fn discs(p: &SceneParams, lane: Lane) -> Result<Discs, InputError> {
     let lane_m = p.width_m / lane.count as f64;
     let spacing_m = lane_m / n as f64;
     if spacing_m < 2.0 * p.radius_m {
-        return Err(InputError::new(
-            "--n",
+        return Err(InputError::param(
+            Param::N,
             format!(
                 "{n} discs of radius {} m do not fit side by side in a {lane_m} m wide lane ({} m box, {} runs); at most {}",
                 p.radius_m,

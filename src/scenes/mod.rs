@@ -15,15 +15,16 @@ mod random;
 mod random_discs;
 
 pub use params::{
-    bytes_per_disc_frame, CheckedParams, SceneParams, Setting, BYTES_PER_DISC_FRAME,
-    DEFAULT_RECORDING_BYTES, MAX_AREA_FRACTION, MAX_ARROW_DISCS, MAX_BOX_SIDE_M, MAX_DISCS,
-    MAX_STEPS, MAX_VISCOSITIES, PHASE_TRAIL_BYTES, PHASE_TRAIL_POINTS,
+    bytes_per_disc_frame, flags_markdown, whole_range, CheckedParams, SceneParams, Setting, Value,
+    BYTES_PER_DISC_FRAME, DEFAULT_RECORDING_BYTES, MAX_AREA_FRACTION, MAX_ARROW_DISCS,
+    MAX_BOX_SIDE_M, MAX_DISCS, MAX_STEPS, MAX_VISCOSITIES, PHASE_TRAIL_BYTES, PHASE_TRAIL_POINTS,
 };
 
 use crate::collide::Collisions;
 use crate::error::InputError;
 use crate::forces::{CentralPull, ForceSet, Gravity, StokesDrag};
 use crate::integrators::Integrator;
+use crate::param::Param;
 use crate::simulate::{simulate, Observer, RunSummary, Schedule};
 use crate::walls::Walls;
 use crate::world::{Discs, World};
@@ -315,7 +316,7 @@ pub const SCENES: &[SceneEntry] = &[
     },
     SceneEntry {
         name: "collisions",
-        about: "task 4: N random discs colliding with each other under gravity (--gravity)",
+        about: "task 4: N random discs colliding with each other under gravity",
         defaults: gas::collisions_defaults,
         fixed_discs: None,
         layout: Layout::Scatter,
@@ -360,8 +361,8 @@ impl SceneEntry {
         let params = params.check()?;
         if let Some(n) = self.fixed_discs {
             if params.n_discs != n {
-                return Err(InputError::new(
-                    "--n",
+                return Err(InputError::param(
+                    Param::N,
                     format!(
                         "scene '{}' has exactly {n} disc, got {}",
                         self.name, params.n_discs
@@ -465,8 +466,8 @@ pub fn compare(
         .enumerate()
         .find(|(k, dt)| dts[..*k].contains(dt))
     {
-        return Err(InputError::new(
-            "--dt",
+        return Err(InputError::param(
+            Param::Dt,
             format!("lists {} s twice; give each time step once", dup.1),
         ));
     }

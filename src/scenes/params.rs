@@ -1,20 +1,13 @@
-//! The parameters every scene is built from, with their meanings, units and checks.
+//! The parameters every scene is built from, with their meanings, and their values as the
+//! parameter table ([`crate::param::PARAMS`]) reads, checks and shows them.
 
 use crate::error::InputError;
 use crate::integrators::Integrator;
+pub use crate::param::whole_range;
+use crate::param::{Kind, Param, PARAMS};
+pub use crate::param::{MAX_AREA_FRACTION, MAX_BOX_SIDE_M, MAX_DISCS, MAX_STEPS, MAX_VISCOSITIES};
 use crate::walls::WallModel;
 
-/// Largest number of steps one run may take.
-pub const MAX_STEPS: u64 = 10_000_000_000;
-/// Largest number of discs.
-pub const MAX_DISCS: usize = 10_000_000;
-/// Largest box side in metres.
-pub const MAX_BOX_SIDE_M: f64 = 1.0e6;
-/// The densest `--area-fraction` the jittered-lattice placement can reach with radii in
-/// [R/2, R]: π/4 · 7/12 ≈ 0.458.
-pub const MAX_AREA_FRACTION: f64 = 0.45;
-/// Most entries in a `--viscosity` list.
-pub const MAX_VISCOSITIES: usize = 16;
 /// Above this many discs no velocity arrows are recorded: they would hide the discs and double
 /// the recording.
 pub const MAX_ARROW_DISCS: usize = 10_000;
@@ -131,32 +124,6 @@ impl Default for SceneParams {
     }
 }
 
-/// Check that `value` is finite and in the range from `lo` (excluded when `lo_open`) to `hi`;
-/// `hi = f64::MAX` means no upper bound.
-fn finite_in(
-    flag: &'static str,
-    value: f64,
-    lo: f64,
-    hi: f64,
-    lo_open: bool,
-    unit: &str,
-) -> Result<(), InputError> {
-    let above_lo = if lo_open { value > lo } else { value >= lo };
-    if value.is_finite() && above_lo && value <= hi {
-        return Ok(());
-    }
-    let range = match (hi == f64::MAX, lo_open) {
-        (true, true) => format!("> {lo}{unit}"),
-        (true, false) => format!("≥ {lo}{unit}"),
-        (false, true) => format!("in ({lo}, {hi}]{unit}"),
-        (false, false) => format!("in [{lo}, {hi}]{unit}"),
-    };
-    Err(InputError::new(
-        flag,
-        format!("must be a finite number {range}, got {value}"),
-    ))
-}
-
 /// Scene parameters that passed [`SceneParams::check`]. Read-only: to change one, take the
 /// parameters out with [`CheckedParams::into_inner`] and check them again.
 #[derive(Clone, Debug, PartialEq)]
@@ -181,8 +148,8 @@ impl CheckedParams {
 /// `--help` defaults footer and of a recording's `parameters` document.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Setting {
-    /// The flag, such as `--dt`.
-    pub flag: &'static str,
+    /// The parameter, shown by its flag.
+    pub param: Param,
     /// The value as shown, such as `0.001 s`.
     pub value: String,
 }
@@ -192,7 +159,7 @@ impl CheckedParams {
     #[must_use]
     pub fn settings(&self) -> Vec<Setting> {
         let radius = match self.area_fraction {
-            Some(_) => format!("{} m (from --area-fraction)", self.radius_m),
+            Some(_) => format!("{} m (from {})", self.radius_m, Param::AreaFraction),
             None => format!("{} m", self.radius_m),
         };
         self.0.settings_with(radius)
@@ -205,58 +172,144 @@ impl SceneParams {
     #[must_use]
     pub fn settings(&self) -> Vec<Setting> {
         let radius = match self.area_fraction {
-            Some(_) => "set by --area-fraction".to_owned(),
+            Some(_) => format!("set by {}", Param::AreaFraction),
             None => format!("{} m", self.radius_m),
         };
         self.settings_with(radius)
     }
 
     fn settings_with(&self, radius: String) -> Vec<Setting> {
-        let on_off = |b: bool| if b { "on" } else { "off" }.to_owned();
-        let viscosities = if self.viscosities_pa_s.is_empty() {
-            "none".to_owned()
-        } else {
-            let list: Vec<String> = self.viscosities_pa_s.iter().map(f64::to_string).collect();
-            format!("{} Pa·s", list.join(","))
-        };
-        let mut rows = vec![("--integrator", self.integrator.name().to_owned())];
-        if let Some(tolerance) = self.integrator.tolerance() {
-            rows.push(("--tolerance", tolerance.to_string()));
-        }
-        rows.extend([
-            ("--walls", self.walls.name().to_owned()),
-            ("--dt", format!("{} s", self.dt_s)),
-            (
-                "--duration",
-                format!("{} s ({} steps)", self.duration_s, self.steps()),
-            ),
-            ("--n", self.n_discs.to_string()),
-            ("--seed", self.seed.to_string()),
-            ("--viscosity", viscosities),
-            ("--gravity", format!("{} m/s²", self.gravity_m_s2)),
-            ("--restitution", self.restitution.to_string()),
-            ("--collide", on_off(self.collide)),
-            ("--width", format!("{} m", self.width_m)),
-            ("--height", format!("{} m", self.height_m)),
-            ("--radius", radius),
-            (
-                "--area-fraction",
-                self.area_fraction
-                    .map_or("off".to_owned(), |phi| phi.to_string()),
-            ),
-            ("--mass", format!("{} kg", self.mass_kg)),
-            ("--speed", format!("{} m/s", self.speed_m_s)),
-            (
-                "--central-strength",
-                format!("{} m³/s²", self.central_strength_m3_s2),
-            ),
-            ("--softening", format!("{} m", self.softening_m)),
-            ("--log-every", format!("{} steps", self.log_every())),
-            ("--allow-blowup", on_off(self.allow_blowup)),
-        ]);
-        rows.into_iter()
-            .map(|(flag, value)| Setting { flag, value })
+        PARAMS
+            .iter()
+            .filter_map(|spec| {
+                let value = match spec.param {
+                    Param::Radius => radius.clone(),
+                    param => self.shown(param)?,
+                };
+                Some(Setting {
+                    param: spec.param,
+                    value,
+                })
+            })
             .collect()
+    }
+
+    /// `param`'s value as the parameters document and `--help` show it, with its unit;
+    /// `None` for a parameter it leaves out (`--steps`, which `--duration` shows, and the
+    /// tolerance of an integrator without one).
+    #[must_use]
+    pub fn shown(&self, param: Param) -> Option<String> {
+        let spec = param.spec();
+        let on_off = |b: bool| if b { "on" } else { "off" }.to_owned();
+        Some(match (param, self.get(param)) {
+            (Param::Steps, _) | (Param::Tolerance, None) => return None,
+            (Param::Radius, _) if self.area_fraction.is_some() => {
+                format!("set by {}", Param::AreaFraction)
+            }
+            (Param::Duration, _) => format!("{} s ({} steps)", self.duration_s, self.steps()),
+            (Param::LogEvery, _) => format!("{} steps", self.log_every()),
+            (Param::Viscosity, _) if self.viscosities_pa_s.is_empty() => "none".to_owned(),
+            (_, None) => "off".to_owned(),
+            (_, Some(value)) => match value {
+                Value::Switch(b) => on_off(b),
+                Value::Reals(list) => {
+                    let list: Vec<String> = list.iter().map(f64::to_string).collect();
+                    format!("{}{}", list.join(","), spec.unit)
+                }
+                value => format!("{value}{}", spec.unit),
+            },
+        })
+    }
+
+    /// `param`'s value, or `None` when it is unset: `--area-fraction` and `--log-every` when
+    /// not given, `--tolerance` for an integrator without one, and `--steps`, which sets the
+    /// duration and is not kept.
+    #[must_use]
+    pub fn get(&self, param: Param) -> Option<Value> {
+        Some(match param {
+            Param::Integrator => Value::Integrator(self.integrator),
+            Param::Tolerance => Value::Real(self.integrator.tolerance()?),
+            Param::Walls => Value::Walls(self.walls),
+            Param::Dt => Value::Real(self.dt_s),
+            Param::Duration => Value::Real(self.duration_s),
+            Param::Steps => return None,
+            Param::N => Value::Whole(self.n_discs as u64),
+            Param::Seed => Value::Whole(self.seed),
+            Param::Viscosity => Value::Reals(self.viscosities_pa_s.clone()),
+            Param::Gravity => Value::Real(self.gravity_m_s2),
+            Param::Restitution => Value::Real(self.restitution),
+            Param::Collide => Value::Switch(self.collide),
+            Param::Width => Value::Real(self.width_m),
+            Param::Height => Value::Real(self.height_m),
+            Param::Radius => Value::Real(self.radius_m),
+            Param::AreaFraction => Value::Real(self.area_fraction?),
+            Param::Mass => Value::Real(self.mass_kg),
+            Param::Speed => Value::Real(self.speed_m_s),
+            Param::CentralStrength => Value::Real(self.central_strength_m3_s2),
+            Param::Softening => Value::Real(self.softening_m),
+            Param::LogEvery => Value::Whole(self.log_every?),
+            Param::AllowBlowup => Value::Switch(self.allow_blowup),
+        })
+    }
+
+    /// Set `param` as its flag or scene-file field does; `None` unsets an optional one
+    /// (`--area-fraction`, `--log-every`) and leaves any other as it is. `--steps` sets the
+    /// duration to steps·dt (so dt is set first), `--radius` unsets `--area-fraction` (which
+    /// is set after it), and `--tolerance` applies to the integrator set before it.
+    ///
+    /// # Errors
+    /// A value of the wrong kind for `param`, or `--tolerance` for an integrator without one.
+    pub fn set(&mut self, param: Param, value: Option<Value>) -> Result<(), InputError> {
+        let Some(value) = value else {
+            match param {
+                Param::AreaFraction => self.area_fraction = None,
+                Param::LogEvery => self.log_every = None,
+                _ => {}
+            }
+            return Ok(());
+        };
+        let wrong =
+            |value: &Value| InputError::param(param, format!("cannot take the value {value}"));
+        match (param, value) {
+            (Param::Integrator, Value::Integrator(i)) => self.integrator = i,
+            (Param::Tolerance, Value::Real(tolerance)) => {
+                if self.integrator.tolerance().is_none() {
+                    return Err(InputError::param(
+                        param,
+                        format!(
+                            "applies only to integrator dopri5 or ias15, not {}",
+                            self.integrator
+                        ),
+                    ));
+                }
+                self.integrator = self.integrator.with_tolerance(tolerance);
+            }
+            (Param::Walls, Value::Walls(w)) => self.walls = w,
+            (Param::Dt, Value::Real(v)) => self.dt_s = v,
+            (Param::Duration, Value::Real(v)) => self.duration_s = v,
+            (Param::Steps, Value::Whole(steps)) => self.duration_s = steps as f64 * self.dt_s,
+            (Param::N, Value::Whole(n)) => self.n_discs = usize::try_from(n).unwrap_or(usize::MAX),
+            (Param::Seed, Value::Whole(v)) => self.seed = v,
+            (Param::Viscosity, Value::Reals(v)) => self.viscosities_pa_s = v,
+            (Param::Gravity, Value::Real(v)) => self.gravity_m_s2 = v,
+            (Param::Restitution, Value::Real(v)) => self.restitution = v,
+            (Param::Collide, Value::Switch(v)) => self.collide = v,
+            (Param::Width, Value::Real(v)) => self.width_m = v,
+            (Param::Height, Value::Real(v)) => self.height_m = v,
+            (Param::Radius, Value::Real(v)) => {
+                self.radius_m = v;
+                self.area_fraction = None;
+            }
+            (Param::AreaFraction, Value::Real(v)) => self.area_fraction = Some(v),
+            (Param::Mass, Value::Real(v)) => self.mass_kg = v,
+            (Param::Speed, Value::Real(v)) => self.speed_m_s = v,
+            (Param::CentralStrength, Value::Real(v)) => self.central_strength_m3_s2 = v,
+            (Param::Softening, Value::Real(v)) => self.softening_m = v,
+            (Param::LogEvery, Value::Whole(v)) => self.log_every = Some(v),
+            (Param::AllowBlowup, Value::Switch(v)) => self.allow_blowup = v,
+            (_, value) => return Err(wrong(&value)),
+        }
+        Ok(())
     }
 
     /// Check every value ([`SceneParams::validate`]) and resolve `--area-fraction` into the
@@ -316,34 +369,32 @@ impl SceneParams {
             + self.runs() as f64 * PHASE_TRAIL_BYTES
     }
 
-    /// Check every value against its documented range. Scene-specific checks (do the discs
-    /// fit?) happen when the scene is built.
+    /// Check every value against its range in the parameter table, in table order, with
+    /// the checks that tie values together (dt ≤ duration, the number of steps, a disc that
+    /// fits in the box). Scene-specific checks (do the discs fit?) happen when the scene is
+    /// built.
     ///
     /// # Errors
     /// The first parameter out of range, named by its flag.
     pub fn validate(&self) -> Result<(), InputError> {
-        self.validate_schedule()?;
-        self.validate_counts()?;
-        finite_in("--gravity", self.gravity_m_s2, 0.0, 1.0e9, false, " m/s²")?;
-        finite_in("--restitution", self.restitution, 0.0, 1.0, false, "")?;
-        self.validate_box_and_discs()?;
-        self.validate_pull()?;
-        if let Some(phi) = self.area_fraction {
-            finite_in("--area-fraction", phi, 0.0, MAX_AREA_FRACTION, true, "")?;
-        }
-        if let Some(tolerance) = self.integrator.tolerance() {
-            finite_in("--tolerance", tolerance, 1e-15, 1.0, false, "")?;
+        for spec in &PARAMS {
+            if spec.param == Param::Radius {
+                self.validate_radius()?;
+            } else if let Some(value) = self.get(spec.param) {
+                value.check(spec.param)?;
+            }
+            if spec.param == Param::Duration {
+                self.validate_schedule()?;
+            }
         }
         Ok(())
     }
 
-    /// dt, the duration, the number of steps they give, and the log interval.
+    /// dt against the duration, and the number of steps they give.
     fn validate_schedule(&self) -> Result<(), InputError> {
-        finite_in("--dt", self.dt_s, 0.0, f64::MAX, true, " s")?;
-        finite_in("--duration", self.duration_s, 0.0, f64::MAX, true, " s")?;
         if self.dt_s > self.duration_s {
-            return Err(InputError::new(
-                "--dt",
+            return Err(InputError::param(
+                Param::Dt,
                 format!(
                     "must not exceed the duration ({} s), got {} s",
                     self.duration_s, self.dt_s
@@ -352,78 +403,181 @@ impl SceneParams {
         }
         let steps = self.duration_s / self.dt_s;
         if steps > MAX_STEPS as f64 {
-            return Err(InputError::new(
-                "--duration",
+            return Err(InputError::param(
+                Param::Duration,
                 format!(
                     "gives {steps:.3e} steps at dt = {} s; at most {MAX_STEPS} are allowed",
                     self.dt_s
                 ),
             ));
         }
-        if self.log_every == Some(0) {
-            return Err(InputError::new("--log-every", "must be ≥ 1, got 0"));
-        }
         Ok(())
     }
 
-    /// The number of discs and of viscosities, and each viscosity.
-    fn validate_counts(&self) -> Result<(), InputError> {
-        if !(1..=MAX_DISCS).contains(&self.n_discs) {
-            return Err(InputError::new(
-                "--n",
-                format!("must be in [1, {MAX_DISCS}], got {}", self.n_discs),
-            ));
-        }
-        if self.viscosities_pa_s.len() > MAX_VISCOSITIES {
-            return Err(InputError::new(
-                "--viscosity",
-                format!(
-                    "takes at most {MAX_VISCOSITIES} values, got {}",
-                    self.viscosities_pa_s.len()
-                ),
-            ));
-        }
-        for &mu in &self.viscosities_pa_s {
-            finite_in("--viscosity", mu, 0.0, 1.0e9, false, " Pa·s")?;
-        }
-        Ok(())
-    }
-
-    /// The box, and a disc that fits in it.
-    fn validate_box_and_discs(&self) -> Result<(), InputError> {
-        finite_in("--width", self.width_m, 0.0, MAX_BOX_SIDE_M, true, " m")?;
-        finite_in("--height", self.height_m, 0.0, MAX_BOX_SIDE_M, true, " m")?;
+    /// A disc that fits in the box (whose sides are checked before).
+    fn validate_radius(&self) -> Result<(), InputError> {
         let max_radius_m = 0.5 * self.width_m.min(self.height_m);
         if !(self.radius_m.is_finite() && self.radius_m > 0.0 && self.radius_m < max_radius_m) {
-            return Err(InputError::new(
-                "--radius",
+            return Err(InputError::param(
+                Param::Radius,
                 format!(
                     "must be in (0, {max_radius_m}) m so a disc fits in the {} × {} m box, got {}",
                     self.width_m, self.height_m, self.radius_m
                 ),
             ));
         }
-        finite_in("--mass", self.mass_kg, 0.0, 1.0e30, true, " kg")?;
-        finite_in("--speed", self.speed_m_s, 0.0, 1.0e30, false, " m/s")
+        Ok(())
+    }
+}
+
+/// A parameter's value, of the parameter's [`Kind`].
+#[derive(Clone, Debug, PartialEq)]
+pub enum Value {
+    /// [`Kind::Real`].
+    Real(f64),
+    /// [`Kind::Reals`].
+    Reals(Vec<f64>),
+    /// [`Kind::Whole`].
+    Whole(u64),
+    /// [`Kind::Switch`].
+    Switch(bool),
+    /// `--integrator`'s [`Kind::Name`].
+    Integrator(Integrator),
+    /// `--walls`' [`Kind::Name`].
+    Walls(WallModel),
+}
+
+impl std::fmt::Display for Value {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Value::Real(v) => write!(f, "{v}"),
+            Value::Reals(list) => {
+                let list: Vec<String> = list.iter().map(f64::to_string).collect();
+                write!(f, "{}", list.join(","))
+            }
+            Value::Whole(v) => write!(f, "{v}"),
+            Value::Switch(b) => write!(f, "{b}"),
+            Value::Integrator(i) => f.write_str(i.name()),
+            Value::Walls(w) => f.write_str(w.name()),
+        }
+    }
+}
+
+impl Value {
+    /// The value named `name` for a [`Kind::Name`] parameter.
+    ///
+    /// # Errors
+    /// An unknown name, with the allowed ones.
+    pub fn named(param: Param, name: &str) -> Result<Value, String> {
+        match param {
+            Param::Integrator => name.parse().map(Value::Integrator),
+            Param::Walls => <WallModel as clap::ValueEnum>::from_str(name, false)
+                .map(Value::Walls)
+                .map_err(|_| format!("unknown wall model '{name}' (allowed: exact, lecture)")),
+            _ => Err(format!("{param} takes no name")),
+        }
     }
 
-    /// The central pull's strength and softening.
-    fn validate_pull(&self) -> Result<(), InputError> {
-        finite_in(
-            "--central-strength",
-            self.central_strength_m3_s2,
-            0.0,
-            1.0e30,
-            false,
-            " m³/s²",
-        )?;
-        finite_in(
-            "--softening",
-            self.softening_m,
-            0.0,
-            MAX_BOX_SIDE_M,
-            true,
-            " m",
-        )
+    /// Check the value against `param`'s range in the table.
+    ///
+    /// # Errors
+    /// The value out of range, naming the range and the unit.
+    pub fn check(&self, param: Param) -> Result<(), InputError> {
+        let spec = param.spec();
+        let real = |bounds: crate::param::Bounds, v: f64| {
+            if bounds.holds(v) {
+                Ok(())
+            } else {
+                Err(InputError::param(
+                    param,
+                    format!(
+                        "must be a finite number {}, got {v}",
+                        bounds.describe(spec.unit)
+                    ),
+                ))
+            }
+        };
+        match (spec.kind, self) {
+            (Kind::Real(bounds), &Value::Real(v)) => real(bounds, v),
+            (Kind::Reals { each, max_len }, Value::Reals(list)) => {
+                if list.len() > max_len {
+                    return Err(InputError::param(
+                        param,
+                        format!("takes at most {max_len} values, got {}", list.len()),
+                    ));
+                }
+                list.iter().try_for_each(|&v| real(each, v))
+            }
+            (Kind::Whole { lo, hi }, &Value::Whole(v)) => {
+                if (lo..=hi).contains(&v) {
+                    Ok(())
+                } else {
+                    Err(InputError::param(
+                        param,
+                        format!("must be {}, got {v}", whole_range(lo, hi)),
+                    ))
+                }
+            }
+            _ => Ok(()),
+        }
+    }
+}
+
+/// The scene parameters as a Markdown table: flag, scene-file key, allowed values and meaning,
+/// from the parameter table. `discs flags` prints it, and the README's flag table is this.
+#[must_use]
+pub fn flags_markdown() -> String {
+    let mut md = String::from("| flag | scene-file key | allowed | meaning |\n|---|---|---|---|\n");
+    for spec in &PARAMS {
+        let flag = if spec.value_name.is_empty() {
+            format!("`{}`", spec.flag)
+        } else {
+            format!("`{} {}`", spec.flag, spec.value_name)
+        };
+        let key = match spec.key {
+            crate::param::FileKey::Scene(..) => format!("`{}`", spec.key.path()),
+            crate::param::FileKey::Group(key) => format!("`random[].{key}`"),
+        };
+        let allowed = match spec.param {
+            Param::Integrator => names(Integrator::ALL.iter().map(|i| i.name())),
+            Param::Walls => names([WallModel::Exact, WallModel::Lecture].map(WallModel::name)),
+            _ => spec.kind.describe(spec.unit).unwrap_or_default(),
+        };
+        md.push_str(&format!(
+            "| {flag} | {key} | {} | {} |\n",
+            allowed.replace('|', "\\|"),
+            spec.help.replace('|', "\\|")
+        ));
+    }
+    md
+}
+
+/// Names in backticks, comma-separated.
+fn names<'a>(names: impl IntoIterator<Item = &'a str>) -> String {
+    names
+        .into_iter()
+        .map(|n| format!("`{n}`"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+#[cfg(test)]
+mod tests {
+    //! The README's scene-parameter table is the one the parameter table writes, so the two
+    //! cannot drift apart.
+
+    #[test]
+    fn the_readme_flag_table_is_written_from_the_parameter_table() {
+        let readme = include_str!("../../README.md");
+        let block = readme
+            .split("<!-- flags:begin -->\n")
+            .nth(1)
+            .and_then(|rest| rest.split("<!-- flags:end -->").next())
+            .expect("the README marks its flag table with flags:begin and flags:end");
+        assert!(
+            block == super::flags_markdown(),
+            "the README's flag table is stale: paste `discs flags` between its markers.\nREADME:\n{block}\ntable:\n{}",
+            super::flags_markdown()
+        );
     }
 }

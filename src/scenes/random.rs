@@ -11,6 +11,7 @@
 use super::SceneParams;
 use crate::error::InputError;
 use crate::forces::Body;
+use crate::param::Param;
 use crate::world::Discs;
 use glam::DVec2;
 use rand::{Rng, SeedableRng};
@@ -45,11 +46,15 @@ pub(super) fn place(
     let rows = (size_m.y / cell_m).floor();
     if cols * rows < n as f64 {
         let fit = (size_m.x / (2.0 * p.radius_m)).floor() * (size_m.y / (2.0 * p.radius_m)).floor();
-        return Err(InputError::new(
-            "--n",
+        return Err(InputError::param(
+            Param::N,
             format!(
-                "{n} discs of radius up to {} m do not fit in a {} × {} m area (at most {fit}); lower --n or --radius, or enlarge the box",
-                p.radius_m, size_m.x, size_m.y
+                "{n} discs of radius up to {} m do not fit in a {} × {} m area (at most {fit}); lower {} or {}, or enlarge the box",
+                p.radius_m,
+                size_m.x,
+                size_m.y,
+                Param::N,
+                Param::Radius
             ),
         ));
     }
