@@ -256,18 +256,23 @@ pub const REORDER_EVERY: u64 = 16;
 /// its results for nothing.
 pub const REORDER_ABOVE: usize = 4096;
 
-/// One chunk's mutable slices: positions, velocities, dissipated energies, carries, and the
-/// integrator's memories when it keeps them.
-type ChunkSlices<'a> = (
-    (
-        ((&'a mut [DVec2], &'a mut [DVec2]), &'a mut [f64]),
-        &'a mut [Carry],
-    ),
-    Option<&'a mut [Memory]>,
-);
+/// One chunk of discs, from storage index `first`: its positions, velocities, dissipated
+/// energies, carries, and the integrator's memories when it keeps them.
+struct Chunk<'a> {
+    first: usize,
+    pos: &'a mut [DVec2],
+    vel: &'a mut [DVec2],
+    diss: &'a mut [f64],
+    carry: &'a mut [Carry],
+    memory: Option<&'a mut [Memory]>,
+}
 
 /// What every chunk of one step shares.
 struct ChunkContext<'a> {
+    /// Every disc's mass, by storage index.
+    mass_kg: &'a [f64],
+    /// Every disc's radius, by storage index.
+    radius_m: &'a [f64],
     integrator: Integrator,
     forces: &'a ForceSet,
     walls: &'a Walls,
@@ -278,22 +283,20 @@ struct ChunkContext<'a> {
 }
 
 impl ChunkContext<'_> {
-    /// Advance the discs of one chunk (disc indices from `first`): integrate, bounce off the
-    /// walls at the moment of impact, and add plain steps with compensated summation. Returns
-    /// the impact loss and the force evaluations, or the storage index of the first disc whose
-    /// state stopped being finite.
-    #[allow(clippy::too_many_arguments)]
-    fn advance(
-        &self,
-        first: usize,
-        pos: &mut [DVec2],
-        vel: &mut [DVec2],
-        diss: &mut [f64],
-        carry: &mut [Carry],
-        mut memory: Option<&mut [Memory]>,
-        mass_kg: &[f64],
-        radius_m: &[f64],
-    ) -> Result<(f64, u64), NonFinite> {
+    /// Advance the discs of one chunk: integrate, bounce off the walls at the moment of
+    /// impact, and add plain steps with compensated summation. Returns the wall bounces' loss
+    /// and the force evaluations, or the storage index of the first disc whose state stopped
+    /// being finite.
+    fn advance(&self, chunk: Chunk<'_>) -> Result<(f64, u64), NonFinite> {
+        let Chunk {
+            first,
+            pos,
+            vel,
+            diss,
+            carry,
+            mut memory,
+        } = chunk;
+        let (mass_kg, radius_m) = (self.mass_kg, self.radius_m);
         let stepper = Stepper::new(self.integrator, self.forces);
         let mut impact_loss_j = 0.0;
         for k in 0..pos.len() {
@@ -624,13 +627,6 @@ impl World {
     /// Each chunk's sums are combined in chunk order, so the result is bit-identical whatever
     /// the number of threads.
     fn integrate(&mut self) -> Result<(f64, u64), NonFinite> {
-        let ctx = ChunkContext {
-            integrator: self.integrator,
-            forces: &self.forces,
-            walls: &self.walls,
-            dt_s: self.dt_s,
-            free_flight: self.forces.is_empty(),
-        };
         let n = self.discs.len();
         if self.integrator.keeps_memory() {
             // Cold for discs added since, and for a world that has just changed integrator.
@@ -646,7 +642,15 @@ impl World {
             dissipated_j,
             ..
         } = &mut self.discs;
-        let (mass_kg, radius_m) = (&mass_kg[..], &radius_m[..]);
+        let ctx = ChunkContext {
+            mass_kg,
+            radius_m,
+            integrator: self.integrator,
+            forces: &self.forces,
+            walls: &self.walls,
+            dt_s: self.dt_s,
+            free_flight: self.forces.is_empty(),
+        };
         let memory = self
             .memory
             .chunks_mut(CHUNK)
@@ -659,13 +663,15 @@ impl World {
             .zip(self.carry.chunks_mut(CHUNK))
             .zip(memory)
             .enumerate();
-        let results = parallel::map_ordered(
-            mass_kg.len(),
-            chunks,
-            |(c, ((((pos, vel), diss), carry), memory)): (usize, ChunkSlices<'_>)| {
-                ctx.advance(c * CHUNK, pos, vel, diss, carry, memory, mass_kg, radius_m)
-            },
-        );
+        let chunks = chunks.map(|(c, ((((pos, vel), diss), carry), memory))| Chunk {
+            first: c * CHUNK,
+            pos,
+            vel,
+            diss,
+            carry,
+            memory,
+        });
+        let results = parallel::map_ordered(n, chunks, |chunk| ctx.advance(chunk));
         let (mut loss_j, mut evaluations) = (0.0, 0);
         for r in results {
             let (l, e) = r?;

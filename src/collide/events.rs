@@ -143,6 +143,16 @@ pub(super) struct Segment {
     given_up: bool,
 }
 
+/// Where a new segment of a disc starts: its time in the step, its state, its wall contact
+/// when already known, and its tally so far.
+#[derive(Clone, Copy, Debug)]
+struct SegmentStart {
+    t_s: f64,
+    state: DiscState,
+    hit: Option<WallHit>,
+    tally: Tally,
+}
+
 /// What one disc's events have done within the step, carried from segment to segment.
 #[derive(Clone, Copy, Debug, Default)]
 struct Tally {
@@ -540,7 +550,13 @@ impl Collisions {
             followed: true,
             ..Tally::default()
         };
-        self.set_segment(k, 0.0, state, Some(hit), tally, cx, d, queue);
+        let from = SegmentStart {
+            t_s: 0.0,
+            state,
+            hit: Some(hit),
+            tally,
+        };
+        self.set_segment(k, from, cx, d, queue);
         // No event follows to re-test k's partners, so queue any extra partner its path found.
         self.retest_extra_partners(k, 0.0, cx, d, queue);
     }
@@ -597,18 +613,20 @@ impl Collisions {
 
     /// Replace disc `k`'s segment by a free one from `state` at `t_s`, queue its wall contact
     /// (given as `hit`, or found here), and update what the cheap rejection reads of it.
-    #[allow(clippy::too_many_arguments)]
     fn set_segment<D: Dynamics>(
         &mut self,
         k: usize,
-        t_s: f64,
-        state: DiscState,
-        hit: Option<WallHit>,
-        tally: Tally,
+        from: SegmentStart,
         cx: &Ctx<'_, '_, D>,
         d: &Discs,
         queue: &mut BinaryHeap<Event>,
     ) {
+        let SegmentStart {
+            t_s,
+            state,
+            hit,
+            tally,
+        } = from;
         let body = d.body(k);
         let given_up = tally.bounces + tally.contacts >= MAX_EVENTS_PER_DISC_STEP;
         // The free path's end, when finding that it meets no wall computed it already.
@@ -854,7 +872,11 @@ impl Collisions {
             return self.turning_time(i, j, t0, t1, cx, d);
         }
         // The last moment apart before the first touch.
-        let touching = |t: f64| Some(Some(gap_at(t)? <= 0.0));
+        let touching = |t: f64| match gap_at(t) {
+            None => Sample::NonFinite,
+            Some(gap_m) if gap_m <= 0.0 => Sample::Hit,
+            Some(_) => Sample::Before,
+        };
         bracket_first(t0, t1, touching).map(|(apart, _)| apart)
     }
 
@@ -872,16 +894,23 @@ impl Collisions {
         d: &Discs,
     ) -> Option<f64> {
         let reach = d.radius_m[i] + d.radius_m[j];
-        // Some(true) when overlapping and closing at t, Some(false) when not; None when the
-        // pair has come apart (a later touch is then an ordinary contact, found once the
-        // segments are cut).
-        let closing_at = |t: f64| -> Option<Option<bool>> {
-            let (a, b) = (self.state_at(i, t, cx, d)?, self.state_at(j, t, cx, d)?);
+        // A hit when overlapping and closing at t; apart when the pair has come apart (a
+        // later touch is then an ordinary contact, found once the segments are cut).
+        let closing_at = |t: f64| {
+            let Some(a) = self.state_at(i, t, cx, d) else {
+                return Sample::NonFinite;
+            };
+            let Some(b) = self.state_at(j, t, cx, d) else {
+                return Sample::NonFinite;
+            };
             let sep = b.pos_m - a.pos_m;
             if sep.length() > reach {
-                return Some(None);
+                Sample::Apart
+            } else if sep.dot(b.vel_m_s - a.vel_m_s) < 0.0 {
+                Sample::Hit
+            } else {
+                Sample::Before
             }
-            Some(Some(sep.dot(b.vel_m_s - a.vel_m_s) < 0.0))
         };
         bracket_first(t0, t1, closing_at).map(|(_, closing)| closing)
     }
@@ -931,19 +960,16 @@ impl Collisions {
             before - (kinetic_j(d.mass_kg[i], a.vel_m_s) + kinetic_j(d.mass_kg[j], b.vel_m_s));
         for (k, state) in [(i, a), (j, b)] {
             let seg = self.segment(k, cx.start);
-            self.set_segment(
-                k,
-                t,
+            let from = SegmentStart {
+                t_s: t,
                 state,
-                None,
-                Tally {
+                hit: None,
+                tally: Tally {
                     contacts: seg.tally.contacts + 1,
                     ..seg.tally
                 },
-                cx,
-                d,
-                queue,
-            );
+            };
+            self.set_segment(k, from, cx, d, queue);
         }
         self.events_log.push(Contact {
             i,
@@ -1011,20 +1037,17 @@ impl Collisions {
             vel_m_s,
             ..hit.contact
         };
-        self.set_segment(
-            k,
+        let from = SegmentStart {
             t_s,
             state,
-            None,
-            Tally {
+            hit: None,
+            tally: Tally {
                 bounces: seg.tally.bounces + 1,
                 bounce_loss_j: seg.tally.bounce_loss_j + bounce_loss_j,
                 ..seg.tally
             },
-            cx,
-            d,
-            queue,
-        );
+        };
+        self.set_segment(k, from, cx, d, queue);
         true
     }
 
@@ -1144,35 +1167,43 @@ fn overlap_depth(i: usize, j: usize, d: &Discs) -> f64 {
     (ri + rj - gap.length()) / ri.min(rj)
 }
 
+/// What [`bracket_first`] finds at one sampled time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Sample {
+    /// The condition holds: the end of the bracket.
+    Hit,
+    /// Not yet: the start of the bracket moves past it.
+    Before,
+    /// The pair came apart: give up the search (counted as not yet while bisecting).
+    Apart,
+    /// A state that is not finite: give up.
+    NonFinite,
+}
+
 /// The first moment in (t0, t1] at which `hit` holds, as a bracket (before, at) narrowed by
-/// [`BISECTIONS`] bisections: `hit` is sampled at [`GAP_SAMPLES`] times first. `hit` answers
-/// `Some(Some(true))` at a hit, `Some(Some(false))` before one, `Some(None)` to give up (the
-/// pair came apart), and `None` for a non-finite state. `None` when no sample hits.
-fn bracket_first(
-    t0: f64,
-    t1: f64,
-    hit: impl Fn(f64) -> Option<Option<bool>>,
-) -> Option<(f64, f64)> {
+/// [`BISECTIONS`] bisections: `hit` is sampled at [`GAP_SAMPLES`] times first. `None` when no
+/// sample hits, or when a sample finds the pair apart or a state that is not finite.
+fn bracket_first(t0: f64, t1: f64, hit: impl Fn(f64) -> Sample) -> Option<(f64, f64)> {
     let mut lo = t0;
     let mut hi = None;
     for k in 1..=GAP_SAMPLES {
         let t = t0 + (t1 - t0) * f64::from(k) / f64::from(GAP_SAMPLES);
-        match hit(t)? {
-            None => return None,
-            Some(true) => {
+        match hit(t) {
+            Sample::NonFinite | Sample::Apart => return None,
+            Sample::Hit => {
                 hi = Some(t);
                 break;
             }
-            Some(false) => lo = t,
+            Sample::Before => lo = t,
         }
     }
     let mut hi = hi?;
     for _ in 0..BISECTIONS {
         let mid = 0.5 * (lo + hi);
-        if hit(mid)? == Some(true) {
-            hi = mid;
-        } else {
-            lo = mid;
+        match hit(mid) {
+            Sample::NonFinite => return None,
+            Sample::Hit => hi = mid,
+            Sample::Before | Sample::Apart => lo = mid,
         }
     }
     Some((lo, hi))
