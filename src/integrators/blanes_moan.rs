@@ -136,7 +136,7 @@ pub(super) fn step(
     last: Option<&mut Option<DVec2>>,
 ) -> Increment {
     if rates.depends_on_velocity() {
-        compose(s, dt_s, rates, scheme.with_drag)
+        super::exp_leapfrog::compose(s, dt_s, rates, scheme.with_drag)
     } else {
         srkn(s, dt_s, rates, scheme.drift, scheme.kick, low_m, last)
     }
@@ -183,23 +183,4 @@ fn srkn(
         vel_m_s: dv,
         dissipated_j: 0.0,
     }
-}
-
-/// Exponential-leapfrog steps of lengths wₖ·dt in turn.
-#[inline]
-pub(super) fn compose(s: DiscState, dt_s: f64, rates: &impl Rates, weights: &[f64]) -> Increment {
-    let mut total = Increment {
-        pos_m: glam::DVec2::ZERO,
-        vel_m_s: glam::DVec2::ZERO,
-        dissipated_j: 0.0,
-    };
-    let mut state = s;
-    for w in weights {
-        let inc = super::exp_leapfrog::step(state, w * dt_s, rates);
-        state = state.plus(inc);
-        total.pos_m += inc.pos_m;
-        total.vel_m_s += inc.vel_m_s;
-        total.dissipated_j += inc.dissipated_j;
-    }
-    total
 }

@@ -69,3 +69,22 @@ pub(super) fn step(s: DiscState, dt_s: f64, rates: &impl Rates) -> Increment {
         dissipated_j: w1 + w2,
     }
 }
+
+/// Exponential-leapfrog steps of lengths wₖ·dt in turn.
+#[inline]
+pub(super) fn compose(s: DiscState, dt_s: f64, rates: &impl Rates, weights: &[f64]) -> Increment {
+    let mut total = Increment {
+        pos_m: glam::DVec2::ZERO,
+        vel_m_s: glam::DVec2::ZERO,
+        dissipated_j: 0.0,
+    };
+    let mut state = s;
+    for w in weights {
+        let inc = step(state, w * dt_s, rates);
+        state = state.plus(inc);
+        total.pos_m += inc.pos_m;
+        total.vel_m_s += inc.vel_m_s;
+        total.dissipated_j += inc.dissipated_j;
+    }
+    total
+}

@@ -38,7 +38,7 @@ pub(super) const TRIPLE_JUMP: [f64; 3] = [W1, W0, W1];
 #[inline]
 pub(super) fn step(s: DiscState, dt_s: f64, rates: &impl Rates, low_m: DVec2) -> Increment {
     if rates.depends_on_velocity() {
-        return super::blanes_moan::compose(s, dt_s, rates, &TRIPLE_JUMP);
+        return super::exp_leapfrog::compose(s, dt_s, rates, &TRIPLE_JUMP);
     }
     let (mut dx, mut dv) = (DVec2::ZERO, DVec2::ZERO);
     let kick = |dx: DVec2, dv: &mut DVec2, d: f64| {
