@@ -51,10 +51,13 @@
 
 pub mod events;
 pub mod grid;
+mod impulses;
+mod neighbours;
 
 pub use events::{Dynamics, FreePath, Resolution, StepStart, WallHit};
+pub use impulses::FREE_FLIGHT_SWEEPS;
+pub use neighbours::Neighbours;
 
-use crate::energy::kinetic_j;
 use crate::parallel::{self, CHUNK};
 use crate::store::Discs;
 use glam::DVec2;
@@ -78,30 +81,6 @@ pub const SKIN_PER_MOVE: f64 = 2.5;
 /// skin for all, a settled pile's few fastest discs (a 10⁴-disc pile has discs at 30 m/s,
 /// a radius per step) had the list rebuilt every step. Tuned on `discs bench`'s pile rows.
 pub const SKIN_PER_OWN_MOVE: f64 = 8.0;
-
-/// The neighbour list: candidate pairs, and where the discs were when it was built.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct Neighbours {
-    /// Pairs of disc indices (lower first) within `skin_m` of touching at `anchor_m`.
-    pairs: Vec<[u32; 2]>,
-    /// Disc positions when the list was built.
-    anchor_m: Vec<DVec2>,
-    /// The list is good while every disc is within `skin_m / 2` of its anchor…
-    skin_m: f64,
-    /// …or, when not empty, while each disc k is within `own_skin_m[k] / 2` of its anchor
-    /// (each disc its own skin, see [`SKIN_PER_OWN_MOVE`]; indexed by disc).
-    own_skin_m: Vec<f64>,
-    /// The box the list was built in.
-    box_m: (f64, f64),
-    /// Lists built so far: one per step would mean the skin buys nothing.
-    pub builds: u64,
-    grid: grid::Grid,
-    /// The list by disc, built from `pairs` when first asked for after a change
-    /// ([`Neighbours::partners`]): disc i's partners are `partner[partner_start[i]..
-    /// partner_start[i + 1]]`, in list order. Empty when stale.
-    partner_start: Vec<u32>,
-    partner: Vec<u32>,
-}
 
 /// What the cheap rejection of a pair reads of one disc, kept together so it is one load.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -193,7 +172,7 @@ pub struct Collisions {
     /// order they left it (a disc once per path that left it).
     strays: Vec<u32>,
     /// The pairs the current step tests that the list does not hold.
-    extra: events::ExtraPartners,
+    extra: neighbours::ExtraPartners,
     /// The contacts resolved in the current step.
     events_log: Vec<Contact>,
     /// Per disc, whether it may have met a wall in the step (worlds with forces only).
@@ -238,7 +217,7 @@ impl Collisions {
             segments: events::Segments::default(),
             changed: Vec::new(),
             strays: Vec::new(),
-            extra: events::ExtraPartners::default(),
+            extra: neighbours::ExtraPartners::default(),
             events_log: Vec::new(),
             kinked: Vec::new(),
         }
@@ -688,233 +667,14 @@ fn test_pairs<const NORMALS: bool>(
     }
 }
 
-impl Neighbours {
-    /// List the pairs within the skin of touching at `anchor_m`, the start of a step in which
-    /// no disc moves more than `moved_m`. With `own_moves`, the (start, end) positions of the
-    /// step, each disc gets its own skin from its own move ([`SKIN_PER_OWN_MOVE`]).
-    fn rebuild(
-        &mut self,
-        anchor_m: &[DVec2],
-        radius_m: &[f64],
-        box_m: (f64, f64),
-        moved_m: f64,
-        own_moves: Option<(&[DVec2], &[DVec2])>,
-    ) {
-        let r_max = radius_m.iter().copied().fold(0.0, f64::max);
-        self.own_skin_m.clear();
-        let mut listed_own = Vec::new();
-        if let Some((start_m, end_m)) = own_moves {
-            self.skin_m = SKIN_PER_RADIUS * r_max;
-            self.own_skin_m.extend(
-                start_m
-                    .iter()
-                    .zip(end_m)
-                    .map(|(a, b)| self.skin_m.max(SKIN_PER_OWN_MOVE * (*b - *a).length())),
-            );
-            listed_own.extend(self.own_skin_m.iter().map(|&s| listed(s)));
-        } else {
-            self.skin_m = (SKIN_PER_RADIUS * r_max).max(SKIN_PER_MOVE * moved_m);
-        }
-        let listed_skin_m = self.listed_skin_m();
-        let skins = if own_moves.is_some() {
-            grid::Skins::Own(listed_skin_m, &listed_own)
-        } else {
-            grid::Skins::Shared(listed_skin_m)
-        };
-        self.grid.build(anchor_m, radius_m, box_m, skins);
-        self.grid.pairs_within(&mut self.pairs);
-        self.anchor_m.clear();
-        self.anchor_m.extend_from_slice(anchor_m);
-        self.box_m = box_m;
-        self.builds += 1;
-        self.partner_start.clear();
+/// Set `slot[k]` back to `empty` for every disc k in `marked`, empty `marked`, and size `slot`
+/// for `n` discs: clearing a per-disc table in the time its few entries took to fill.
+fn unmark(slot: &mut Vec<u32>, marked: &mut Vec<u32>, empty: u32, n: usize) {
+    for &k in marked.iter() {
+        slot[k as usize] = empty;
     }
-
-    /// The skin the pairs are listed with: a hair wider than the validity test, so rounding
-    /// never drops a pair.
-    fn listed_skin_m(&self) -> f64 {
-        listed(self.skin_m)
-    }
-
-    /// Disc `k`'s skin as the last build listed its pairs with it (the grid's).
-    fn listed_skin_of(&self, k: usize) -> f64 {
-        listed(self.own_skin_m.get(k).copied().unwrap_or(self.skin_m))
-    }
-
-    /// Half the skin disc `k` may stray from its anchor before the list must be rebuilt.
-    #[must_use]
-    pub fn half_skin_m(&self, k: usize) -> f64 {
-        Self::half_skin(self.own_skin_m.get(k).copied().unwrap_or(self.skin_m))
-    }
-
-    /// How far a disc with this skin may stray from its anchor: half of it.
-    fn half_skin(skin_m: f64) -> f64 {
-        0.5 * skin_m
-    }
-
-    /// Discs of the last build whose own skin is wider than the common one.
-    #[must_use]
-    pub fn wide_discs(&self) -> usize {
-        self.grid.wide_len()
-    }
-
-    /// Pairs in the list now.
-    #[must_use]
-    pub fn len(&self) -> usize {
-        self.pairs.len()
-    }
-
-    /// Whether the list is empty.
-    #[must_use]
-    pub fn is_empty(&self) -> bool {
-        self.pairs.is_empty()
-    }
-
-    /// Every disc listed with disc `i`, in list order: exactly i's partners in the pairs.
-    /// The by-disc index is built on the first call after the list changed, in O(pairs), so
-    /// a step without contacts pays nothing for it.
-    pub fn partners(&mut self, i: usize) -> &[u32] {
-        self.index_partners();
-        let (lo, hi) = (self.partner_start[i], self.partner_start[i + 1]);
-        &self.partner[lo as usize..hi as usize]
-    }
-
-    /// Build the by-disc index of the pairs ([`Neighbours::partners`]) unless it is current.
-    fn index_partners(&mut self) {
-        let n = self.grid.order().len();
-        if self.partner_start.len() != n + 1 {
-            self.index_by_disc(n);
-        }
-    }
-
-    /// Build the by-disc index of the pairs for `n` discs (counting sort).
-    fn index_by_disc(&mut self, n: usize) {
-        let start = &mut self.partner_start;
-        start.clear();
-        start.resize(n + 1, 0);
-        for &[i, j] in &self.pairs {
-            start[i as usize + 1] += 1;
-            start[j as usize + 1] += 1;
-        }
-        for k in 0..n {
-            start[k + 1] += start[k];
-        }
-        let mut fill = start[..n].to_vec();
-        self.partner.clear();
-        self.partner.resize(2 * self.pairs.len(), 0);
-        for &[i, j] in &self.pairs {
-            self.partner[fill[i as usize] as usize] = j;
-            fill[i as usize] += 1;
-            self.partner[fill[j as usize] as usize] = i;
-            fill[j as usize] += 1;
-        }
-    }
-}
-
-/// A skin as the pairs are listed with it: a hair wider than the validity test, so rounding
-/// never drops a pair.
-fn listed(skin_m: f64) -> f64 {
-    skin_m * (1.0 + 1e-9) + f64::MIN_POSITIVE
-}
-
-/// Sweeps of impulses over a force-free step's contacts ([`Collisions::resolve`]).
-pub const FREE_FLIGHT_SWEEPS: u32 = 4;
-
-impl Collisions {
-    /// Find and resolve the contacts of one step in a world without forces, where every disc
-    /// moves on a straight line: impulses over the step's contacts in the list's order
-    /// ([`FREE_FLIGHT_SWEEPS`] sweeps, so chains settle), crossed pairs put back to their moment
-    /// of contact and moved on with their new velocities (exact for free flight), and any
-    /// remaining overlap pushed apart, which changes no energy since there is no potential.
-    /// `start_m` holds the positions at the start of the step, `dt_s` its length. Returns the
-    /// kinetic energy lost (0 for e = 1, up to round-off). Worlds with forces use
-    /// [`Collisions::resolve_events`].
-    pub fn resolve(
-        &mut self,
-        start_m: &[DVec2],
-        d: &mut Discs,
-        width_m: f64,
-        height_m: f64,
-        dt_s: f64,
-    ) -> f64 {
-        let started = std::time::Instant::now();
-        self.detect(start_m, d, width_m, height_m);
-        let detected = std::time::Instant::now();
-        self.broadphase += detected - started;
-        self.contacts = self.found.len();
-        self.total_contacts += self.found.len() as u64;
-        let loss_j = self.respond(start_m, d, width_m, height_m, dt_s);
-        self.response += detected.elapsed();
-        loss_j
-    }
-
-    fn respond(
-        &mut self,
-        start_m: &[DVec2],
-        d: &mut Discs,
-        width_m: f64,
-        height_m: f64,
-        dt_s: f64,
-    ) -> f64 {
-        if self.found.is_empty() {
-            return 0.0;
-        }
-        let ke = |d: &Discs, k: &Contact| {
-            kinetic_j(d.mass_kg[k.i], d.vel_m_s[k.i]) + kinetic_j(d.mass_kg[k.j], d.vel_m_s[k.j])
-        };
-        let mut loss_j = 0.0;
-        let e = self.restitution;
-        for _ in 0..FREE_FLIGHT_SWEEPS {
-            let mut any = false;
-            for k in &self.found {
-                let (wi, wj) = (1.0 / d.mass_kg[k.i], 1.0 / d.mass_kg[k.j]);
-                let vn = (d.vel_m_s[k.j] - d.vel_m_s[k.i]).dot(k.normal);
-                if vn >= 0.0 {
-                    continue;
-                }
-                any = true;
-                let before = ke(d, k);
-                let impulse = -(1.0 + e) * vn / (wi + wj);
-                let (vi, vj) = (d.vel_m_s[k.i], d.vel_m_s[k.j]);
-                d.vel_m_s[k.i] -= k.normal * (impulse * wi);
-                d.vel_m_s[k.j] += k.normal * (impulse * wj);
-                // The ledger: what this impulse did to the total momentum, which is only the
-                // round-off of the two updates.
-                self.momentum_change_kg_m_s +=
-                    (d.vel_m_s[k.i] - vi) * d.mass_kg[k.i] + (d.vel_m_s[k.j] - vj) * d.mass_kg[k.j];
-                loss_j += before - ke(d, k);
-            }
-            if !any {
-                break;
-            }
-        }
-        for k in &self.found {
-            if k.at < 1.0 {
-                // Crossed during the step: back to the moment of contact, then on with the
-                // new velocities.
-                for idx in [k.i, k.j] {
-                    let contact_m = start_m[idx] + (d.pos_m[idx] - start_m[idx]) * k.at;
-                    d.pos_m[idx] = contact_m + d.vel_m_s[idx] * ((1.0 - k.at) * dt_s);
-                }
-            }
-            let gap = d.pos_m[k.j] - d.pos_m[k.i];
-            let overlap = d.radius_m[k.i] + d.radius_m[k.j] - gap.length();
-            if overlap > 0.0 {
-                let n = gap.try_normalize().unwrap_or(k.normal);
-                let (wi, wj) = (1.0 / d.mass_kg[k.i], 1.0 / d.mass_kg[k.j]);
-                d.pos_m[k.i] -= n * (overlap * wi / (wi + wj));
-                d.pos_m[k.j] += n * (overlap * wj / (wi + wj));
-            }
-        }
-        for k in &self.found {
-            for idx in [k.i, k.j] {
-                let r = d.radius_m[idx];
-                d.pos_m[idx] =
-                    d.pos_m[idx].clamp(DVec2::splat(r), DVec2::new(width_m - r, height_m - r));
-            }
-        }
-        loss_j
-    }
+    marked.clear();
+    slot.resize(n, empty);
 }
 
 #[cfg(test)]

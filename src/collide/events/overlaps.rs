@@ -1,0 +1,77 @@
+//! The overlap check at the end of a step under forces: what the event stage leaves too deep
+//! is counted, and past a tolerance pushed apart, with the push logged as a correction.
+
+use super::Dynamics;
+use super::{OVERLAP_TOLERANCE, PUSH_TOLERANCE};
+use crate::collide::{Collisions, Contact};
+use crate::store::Discs;
+use glam::DVec2;
+
+impl Collisions {
+    /// Count the pairs left overlapping by more than [`OVERLAP_TOLERANCE`] of the smaller
+    /// radius (a disc past [`MAX_EVENTS_PER_DISC_STEP`], or a graze missed on a strongly curved
+    /// path): the next step's contact parts them by velocity. Only an overlap deeper than
+    /// [`PUSH_TOLERANCE`] is pushed apart, the pushed discs clamped into the box. Returns the
+    /// potential energy the pushes changed.
+    pub(super) fn correct_overlaps(
+        &mut self,
+        found: &[Contact],
+        d: &mut Discs,
+        dynamics: &impl Dynamics,
+    ) -> f64 {
+        // Positions change only by pushes, and only a pair deeper than the tolerance is
+        // pushed: when no pair is, nothing below would change (the common case, and the
+        // sort of every pair is a few percent of a pile's step).
+        if !found
+            .iter()
+            .chain(&self.events_log)
+            .any(|k| overlap_depth(k.i, k.j, d) > OVERLAP_TOLERANCE)
+        {
+            return 0.0;
+        }
+        let (w, h) = dynamics.box_m();
+        let mut correction_j = 0.0;
+        let mut pairs = found
+            .iter()
+            .chain(&self.events_log)
+            .map(|k| (k.i, k.j))
+            .collect::<Vec<_>>();
+        pairs.sort_unstable();
+        pairs.dedup();
+        for (i, j) in pairs {
+            let gap = d.pos_m[j] - d.pos_m[i];
+            let (ri, rj) = (d.radius_m[i], d.radius_m[j]);
+            let depth = overlap_depth(i, j, d);
+            if depth <= OVERLAP_TOLERANCE {
+                continue;
+            }
+            self.overlaps_left += 1;
+            self.deepest_overlap = self.deepest_overlap.max(depth);
+            if depth <= PUSH_TOLERANCE {
+                continue;
+            }
+            let overlap = depth * ri.min(rj);
+            let n = gap.try_normalize().unwrap_or(DVec2::X);
+            let (wi, wj) = (1.0 / d.mass_kg[i], 1.0 / d.mass_kg[j]);
+            for (k, shift) in [
+                (i, -n * (overlap * wi / (wi + wj))),
+                (j, n * (overlap * wj / (wi + wj))),
+            ] {
+                let body = d.body(k);
+                let before = dynamics.potential_j(d.pos_m[k], body);
+                let r = body.radius_m;
+                d.pos_m[k] = (d.pos_m[k] + shift).clamp(DVec2::splat(r), DVec2::new(w - r, h - r));
+                correction_j += dynamics.potential_j(d.pos_m[k], body) - before;
+                self.overlap_pushes += 1;
+            }
+        }
+        correction_j
+    }
+}
+
+/// How deep discs i and j overlap, as a fraction of the smaller radius (negative when apart).
+fn overlap_depth(i: usize, j: usize, d: &Discs) -> f64 {
+    let gap = d.pos_m[j] - d.pos_m[i];
+    let (ri, rj) = (d.radius_m[i], d.radius_m[j]);
+    (ri + rj - gap.length()) / ri.min(rj)
+}

@@ -1,0 +1,172 @@
+//! When a pair's next contact happens: the exact root on straight relative motion, and the
+//! sampled and bisected touch on curved motion (drag, the central pull).
+
+use super::{Ctx, Dynamics, BISECTIONS, GAP_SAMPLES};
+use crate::collide::{Collisions, CONTACT_SLOP};
+use crate::store::Discs;
+use glam::DVec2;
+
+impl Collisions {
+    /// The first time in [t0, t1] at which discs i and j touch while approaching: t0 is the
+    /// later of `t_min` and the two segments' starts, t1 the earlier of their ends. A contact
+    /// after t1 is found when the segment that ends there is replaced.
+    pub(super) fn contact_time<D: Dynamics>(
+        &self,
+        i: usize,
+        j: usize,
+        t_min: f64,
+        cx: &Ctx<'_, '_, D>,
+        d: &Discs,
+    ) -> Option<f64> {
+        let ((start_i, end_i), (start_j, end_j)) = (self.span(i, cx.dt_s)?, self.span(j, cx.dt_s)?);
+        let t0 = t_min.max(start_i).max(start_j);
+        let t1 = end_i.min(end_j);
+        if t0 >= t1 {
+            return None;
+        }
+        let (a0, b0) = (self.state_at(i, t0, cx, d)?, self.state_at(j, t0, cx, d)?);
+        let reach = d.radius_m[i] + d.radius_m[j];
+        let d0 = b0.pos_m - a0.pos_m;
+        let approaching = |sep: DVec2, rel_v: DVec2| sep.dot(rel_v) < 0.0;
+        let touch = reach * (1.0 + CONTACT_SLOP);
+        let touching = d0.length_squared() <= touch * touch;
+        if touching && approaching(d0, b0.vel_m_s - a0.vel_m_s) {
+            // Touching and closing: a contact now (it leaves at least the rest speed, or
+            // elastic after ELASTIC_AFTER_EVENTS, so a touching cluster takes finitely many).
+            return Some(t0);
+        }
+        if cx.dynamics.uniform() {
+            if touching {
+                return None; // parting on a straight line: they do not meet again
+            }
+            // Where each disc is at t1. At its segment's end that is the position the cheap
+            // rejection holds, computed from the same state over the same time when the
+            // segment was set, so it is not computed again: most pairs end at dt together.
+            let pos_at_t1 = |k: usize, end_k: f64| {
+                if t1 == end_k {
+                    Some(self.near[k].end_m)
+                } else {
+                    self.state_at(k, t1, cx, d).map(|s| s.pos_m)
+                }
+            };
+            let d1 = pos_at_t1(j, end_j)? - pos_at_t1(i, end_i)?;
+            // Exact: the relative motion is the straight line from d0 to d1.
+            let (_, frac) = crate::collide::swept_contact(d0, d1, reach)?;
+            if frac >= 1.0 {
+                // Touching only at t1, within the slop: a contact if approaching.
+                let (a1, b1) = (self.state_at(i, t1, cx, d)?, self.state_at(j, t1, cx, d)?);
+                return approaching(d1, b1.vel_m_s - a1.vel_m_s).then_some(t1);
+            }
+            return Some(t0 + frac * (t1 - t0));
+        }
+        self.curved_contact_time(i, j, t0, t1, cx, d)
+    }
+
+    /// [`Collisions::contact_time`] on curved relative motion (drag, the central pull): the
+    /// gap is sampled at [`GAP_SAMPLES`] times in (t0, t1], and the first touch after a sample
+    /// where the pair is apart is bracketed by bisection.
+    pub(super) fn curved_contact_time<D: Dynamics>(
+        &self,
+        i: usize,
+        j: usize,
+        t0: f64,
+        t1: f64,
+        cx: &Ctx<'_, '_, D>,
+        d: &Discs,
+    ) -> Option<f64> {
+        let reach = d.radius_m[i] + d.radius_m[j];
+        let gap_at = |t: f64| -> Option<f64> {
+            let (a, b) = (self.state_at(i, t, cx, d)?, self.state_at(j, t, cx, d)?);
+            Some((b.pos_m - a.pos_m).length() - reach)
+        };
+        if gap_at(t0)? <= 0.0 {
+            // Overlapping at t0 and parting (the touching-and-closing case is an event at t0
+            // already): on a curved path the pair can turn back while still overlapping.
+            return self.turning_time(i, j, t0, t1, cx, d);
+        }
+        // The last moment apart before the first touch.
+        let touching = |t: f64| match gap_at(t) {
+            None => Sample::NonFinite,
+            Some(gap_m) if gap_m <= 0.0 => Sample::Hit,
+            Some(_) => Sample::Before,
+        };
+        bracket_first(t0, t1, touching).map(|(apart, _)| apart)
+    }
+
+    /// For a pair overlapping and parting at `t0` on curved relative motion: the first time
+    /// in (t0, t1] at which it closes again while still overlapping, bracketed by bisection on
+    /// the closing speed at [`GAP_SAMPLES`] samples. A contact there keeps an overlap left by
+    /// an earlier step from deepening.
+    pub(super) fn turning_time<D: Dynamics>(
+        &self,
+        i: usize,
+        j: usize,
+        t0: f64,
+        t1: f64,
+        cx: &Ctx<'_, '_, D>,
+        d: &Discs,
+    ) -> Option<f64> {
+        let reach = d.radius_m[i] + d.radius_m[j];
+        // A hit when overlapping and closing at t; apart when the pair has come apart (a
+        // later touch is then an ordinary contact, found once the segments are cut).
+        let closing_at = |t: f64| {
+            let Some(a) = self.state_at(i, t, cx, d) else {
+                return Sample::NonFinite;
+            };
+            let Some(b) = self.state_at(j, t, cx, d) else {
+                return Sample::NonFinite;
+            };
+            let sep = b.pos_m - a.pos_m;
+            if sep.length() > reach {
+                Sample::Apart
+            } else if sep.dot(b.vel_m_s - a.vel_m_s) < 0.0 {
+                Sample::Hit
+            } else {
+                Sample::Before
+            }
+        };
+        bracket_first(t0, t1, closing_at).map(|(_, closing)| closing)
+    }
+}
+
+/// What [`bracket_first`] finds at one sampled time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Sample {
+    /// The condition holds: the end of the bracket.
+    Hit,
+    /// Not yet: the start of the bracket moves past it.
+    Before,
+    /// The pair came apart: give up the search (counted as not yet while bisecting).
+    Apart,
+    /// A state that is not finite: give up.
+    NonFinite,
+}
+
+/// The first moment in (t0, t1] at which `hit` holds, as a bracket (before, at) narrowed by
+/// [`BISECTIONS`] bisections: `hit` is sampled at [`GAP_SAMPLES`] times first. `None` when no
+/// sample hits, or when a sample finds the pair apart or a state that is not finite.
+fn bracket_first(t0: f64, t1: f64, hit: impl Fn(f64) -> Sample) -> Option<(f64, f64)> {
+    let mut lo = t0;
+    let mut hi = None;
+    for k in 1..=GAP_SAMPLES {
+        let t = t0 + (t1 - t0) * f64::from(k) / f64::from(GAP_SAMPLES);
+        match hit(t) {
+            Sample::NonFinite | Sample::Apart => return None,
+            Sample::Hit => {
+                hi = Some(t);
+                break;
+            }
+            Sample::Before => lo = t,
+        }
+    }
+    let mut hi = hi?;
+    for _ in 0..BISECTIONS {
+        let mid = 0.5 * (lo + hi);
+        match hit(mid) {
+            Sample::NonFinite => return None,
+            Sample::Hit => hi = mid,
+            Sample::Before | Sample::Apart => lo = mid,
+        }
+    }
+    Some((lo, hi))
+}
