@@ -374,55 +374,40 @@ pub(super) fn step(
     mut record: Option<&mut Vec<Piece>>,
 ) -> (Increment, Rounding) {
     let t = tables();
-    let (mut dx, mut cx) = (DVec2::ZERO, carry.pos_m);
-    let (mut dv, mut cv) = (DVec2::ZERO, carry.vel_m_s);
-    let mut w = 0.0;
-    let (mut done_s, mut h) = (0.0, dt_s);
-    let mut predicted = [F3::default(); 7];
+    let mut sums = Sums {
+        dx: DVec2::ZERO,
+        cx: carry.pos_m,
+        dv: DVec2::ZERO,
+        cv: carry.vel_m_s,
+        w: 0.0,
+    };
+    let mut done_s = 0.0;
+    // `started`: whether the sub-step length comes from the control (an accepted sub-step
+    // before it, in this step or, warm, in the last), not from the guess dt.
+    let (mut h, mut predicted, mut started) = warm_start(warm.as_deref(), dt_s, t);
     // Whether `predicted` came from a previous sub-step of this step (not a start or a redo).
     let mut carried = false;
-    // Whether the sub-step length comes from the control (an accepted sub-step before it,
-    // in this step or, warm, in the last), not from the guess dt.
-    let mut started = false;
-    if let Some(last) = warm.as_deref().filter(|w| !w.is_cold()) {
-        // Warm: the control's next length, and the last polynomial carried on to it.
-        h = last.next_s.min(dt_s);
-        let poly = Poly {
-            a0: last.a0,
-            b: last.b,
-            g: [F3::default(); 7],
-        };
-        predicted = poly.predicted(1.0, h / last.h_s, t);
-        started = true;
-    }
     while done_s < dt_s {
         h = h.min(dt_s - done_s);
         // The sub-step's start: its offset from the step's start (kept as the sum and its
         // compensation), and its velocity.
-        let x0 = [dx, cx];
-        let v0 = s.vel_m_s + (dv + cv);
+        let x0 = [sums.dx, sums.cx];
+        let v0 = s.vel_m_s + (sums.dv + sums.cv);
         let mut poly = Poly {
             a0: F3::of(rates.rate_near(s.pos_m, x0, v0)),
             b: predicted,
             g: [F3::default(); 7],
         };
         poly.set_g_from_b(t);
+        // The corrector.
         let a_end = sweep(&mut poly, (s.pos_m, x0), v0, h, rates, t);
         if !a_end.is_finite() || poly.b.iter().any(|b| !b.is_finite()) {
-            // A non-finite state: hand it back for the caller to report.
-            let nan = Increment {
-                pos_m: DVec2::NAN,
-                vel_m_s: DVec2::NAN,
-                dissipated_j: f64::NAN,
-            };
-            return (nan, Rounding::default());
+            return non_finite();
         }
+        // The step control.
         let ratio = poly.step_ratio(epsilon);
-        // A sub-step with no accepted one before it in this step was a guess (dt itself);
-        // it must be about as short as the control asks, not merely within 4× of it.
-        let least = if started { SAFETY } else { COLD_START };
-        if ratio < least && h > MIN_FRACTION * dt_s {
-            // Rejected: redo from the same start, shorter, predicted from this polynomial.
+        if rejected(ratio, started, h, dt_s) {
+            // Redo from the same start, shorter, predicted from this polynomial.
             predicted = poly.predicted(0.0, ratio, t);
             carried = false;
             h *= ratio;
@@ -432,37 +417,20 @@ pub(super) fn step(
             pieces.push(Piece {
                 t0_s: done_s,
                 h_s: h,
-                x0: [dx, cx],
+                x0,
                 v0,
-                w0: w,
+                w0: sums.w,
                 a0: poly.a0,
                 b: poly.b,
             });
         }
-        // The end of the sub-step, term by term from the smallest, each added compensated
-        // (as REBOUND does): on a periodic orbit the same roundings recur every orbit, and
-        // would add up linearly.
-        for j in (0..8).rev() {
-            let p = if j == 0 { poly.a0 } else { poly.b[j - 1] };
-            let jf = j as f64;
-            add_compensated(&mut dx, &mut cx, p.a * (h * h / ((jf + 1.0) * (jf + 2.0))));
-            add_compensated(&mut dv, &mut cv, p.a * (h / (jf + 1.0)));
-            w += p.p * (h / (jf + 1.0));
-        }
-        add_compensated(&mut dx, &mut cx, v0 * h);
+        sums.add_sub_step(&poly, v0, h);
         done_s += h;
         started = true;
         let next = h * ratio.min(1.0 / SAFETY);
         let q = next.min(dt_s - done_s) / h;
-        // REBOUND's predictor: the polynomial carried on, plus how far the last prediction
-        // missed.
-        let missed: [F3; 7] = std::array::from_fn(|k| poly.b[k].sub(predicted[k]));
-        predicted = poly.predicted(1.0, q, t);
-        if carried {
-            for (p, m) in predicted.iter_mut().zip(missed) {
-                *p = p.add(m);
-            }
-        }
+        // The predictor for the next sub-step.
+        predicted = predict_next(&poly, &predicted, q, carried, t);
         carried = true;
         if done_s >= dt_s {
             if let Some(w) = warm.as_deref_mut() {
@@ -476,18 +444,101 @@ pub(super) fn step(
         }
         h = next;
     }
-    let inc = Increment {
-        pos_m: dx,
-        vel_m_s: dv,
-        dissipated_j: w,
+    sums.finish()
+}
+
+/// The running sums of one step's increment, each with its compensation (what of it lies
+/// below its last bit), and the dissipated energy.
+struct Sums {
+    dx: DVec2,
+    cx: DVec2,
+    dv: DVec2,
+    cv: DVec2,
+    w: f64,
+}
+
+impl Sums {
+    /// Add the end of an accepted sub-step of length `h` from velocity `v0`, term by term
+    /// from the smallest, each added compensated (as REBOUND does): on a periodic orbit the
+    /// same roundings recur every orbit, and would add up linearly.
+    fn add_sub_step(&mut self, poly: &Poly, v0: DVec2, h: f64) {
+        for j in (0..8).rev() {
+            let p = if j == 0 { poly.a0 } else { poly.b[j - 1] };
+            let jf = j as f64;
+            add_compensated(
+                &mut self.dx,
+                &mut self.cx,
+                p.a * (h * h / ((jf + 1.0) * (jf + 2.0))),
+            );
+            add_compensated(&mut self.dv, &mut self.cv, p.a * (h / (jf + 1.0)));
+            self.w += p.p * (h / (jf + 1.0));
+        }
+        add_compensated(&mut self.dx, &mut self.cx, v0 * h);
+    }
+
+    /// The step's increment and its rounding.
+    fn finish(self) -> (Increment, Rounding) {
+        let inc = Increment {
+            pos_m: self.dx,
+            vel_m_s: self.dv,
+            dissipated_j: self.w,
+        };
+        let rounding = Rounding {
+            pos_m: self.cx,
+            vel_m_s: self.cv,
+        };
+        (inc, rounding)
+    }
+}
+
+/// The first sub-step: its length, its predicted b, and whether the length came from the
+/// control. Cold: the whole step as a guess, predicted zero. Warm: the control's next length
+/// from the last step, and the last polynomial carried on to it.
+fn warm_start(warm: Option<&Warm>, dt_s: f64, t: &Tables) -> (f64, [F3; 7], bool) {
+    match warm.filter(|w| !w.is_cold()) {
+        None => (dt_s, [F3::default(); 7], false),
+        Some(last) => {
+            let h = last.next_s.min(dt_s);
+            let poly = Poly {
+                a0: last.a0,
+                b: last.b,
+                g: [F3::default(); 7],
+            };
+            (h, poly.predicted(1.0, h / last.h_s, t), true)
+        }
+    }
+}
+
+/// Whether the control rejects a sub-step of length `h` whose error asks for `ratio` times
+/// it. A sub-step with no accepted one before it in this step was a guess (dt itself): it
+/// must be about as short as the control asks, not merely within 4× of it. A sub-step at
+/// the shortest allowed length is always kept.
+fn rejected(ratio: f64, started: bool, h: f64, dt_s: f64) -> bool {
+    let least = if started { SAFETY } else { COLD_START };
+    ratio < least && h > MIN_FRACTION * dt_s
+}
+
+/// REBOUND's predictor: the polynomial carried on to the next sub-step `q` times as long,
+/// plus how far the last prediction missed when it came from a sub-step of this step.
+fn predict_next(poly: &Poly, last: &[F3; 7], q: f64, carried: bool, t: &Tables) -> [F3; 7] {
+    let missed: [F3; 7] = std::array::from_fn(|k| poly.b[k].sub(last[k]));
+    let mut predicted = poly.predicted(1.0, q, t);
+    if carried {
+        for (p, m) in predicted.iter_mut().zip(missed) {
+            *p = p.add(m);
+        }
+    }
+    predicted
+}
+
+/// A non-finite state, handed back for the caller to report.
+fn non_finite() -> (Increment, Rounding) {
+    let nan = Increment {
+        pos_m: DVec2::NAN,
+        vel_m_s: DVec2::NAN,
+        dissipated_j: f64::NAN,
     };
-    (
-        inc,
-        Rounding {
-            pos_m: cx,
-            vel_m_s: cv,
-        },
-    )
+    (nan, Rounding::default())
 }
 
 /// The predictor–corrector sweeps of one sub-step starting at `base + x0[0] + x0[1]`: returns
