@@ -33,6 +33,8 @@ pub mod lab;
 pub mod output;
 pub mod parallel;
 pub mod param;
+#[cfg(test)]
+mod readme;
 pub mod record;
 pub mod rrd;
 pub mod scenes;

@@ -10,6 +10,7 @@ mod common;
 
 use common::has;
 
+use discs::record::{EnergyPart, Entities};
 use discs::rrd::{self, Contents};
 use discs::scenes::{self, viscosity_label};
 
@@ -18,12 +19,17 @@ const STEPS: u64 = 200;
 const LOG_EVERY: u64 = 10;
 const FRAMES: usize = (STEPS / LOG_EVERY + 1) as usize;
 
+/// An entity path as the decoder names it: from the root.
+fn at(path: String) -> String {
+    Entities::origin(&path)
+}
+
 fn rows(c: &Contents, entity: &str) -> usize {
     c.rows.get(entity).copied().unwrap_or(0)
 }
 
 fn check_run(c: &Contents, run: &str) {
-    let discs = format!("/world/{run}/discs");
+    let discs = at(Entities::discs(run));
     has(
         c,
         &discs,
@@ -38,30 +44,30 @@ fn check_run(c: &Contents, run: &str) {
         FRAMES,
         "{discs}: one row of positions per logged frame"
     );
-    let velocity = format!("/world/{run}/velocity");
+    let velocity = at(Entities::velocity(run));
     has(
         c,
         &velocity,
         &["Arrows2D:vectors", "Arrows2D:origins", "Arrows2D:colors"],
     );
     assert_eq!(rows(c, &velocity), FRAMES, "{velocity}: rows");
-    let phase = format!("/phase/{run}");
+    let phase = at(Entities::phase(run));
     has(c, &phase, &["LineStrips2D:strips", "LineStrips2D:colors"]);
     assert_eq!(
         rows(c, &phase),
         FRAMES,
         "{phase}: one trail per logged frame"
     );
-    let mut series: Vec<String> = ["kinetic", "potential", "dissipated", "total"]
+    let mut series: Vec<String> = EnergyPart::ALL
         .iter()
-        .map(|k| format!("/energy/{run}/{k}"))
+        .map(|&part| at(Entities::energy(run, part)))
         .collect();
     series.extend([
-        format!("/drift/{run}"),
-        format!("/log_drift/{run}"),
-        format!("/momentum/{run}/x"),
-        format!("/momentum/{run}/y"),
-        format!("/speed/{run}/mean"),
+        at(Entities::drift(run)),
+        at(Entities::log_drift(run)),
+        at(Entities::momentum(run, "x")),
+        at(Entities::momentum(run, "y")),
+        at(Entities::mean_speed(run)),
     ]);
     for path in series {
         has(c, &path, &["Scalars:scalars", "SeriesLines:names"]);
@@ -108,7 +114,7 @@ fn every_scene_records_its_entities_components_and_timelines() {
             "{}: no default layout (blueprint) in the file",
             entry.name
         );
-        has(&c, "/world/box", &["LineStrips2D:strips"]);
+        has(&c, &at(Entities::BOX.to_owned()), &["LineStrips2D:strips"]);
         // The box view is pinned to the box: one 2D view carries visual bounds.
         let pinned = c
             .blueprint_components
@@ -122,7 +128,11 @@ fn every_scene_records_its_entities_components_and_timelines() {
             "{}: {pinned} pinned views; blueprint entities: {:?}",
             entry.name, c.blueprint_components
         );
-        has(&c, "/parameters", &["TextDocument:text"]);
+        has(
+            &c,
+            &at(Entities::PARAMETERS.to_owned()),
+            &["TextDocument:text"],
+        );
         let scene = entry.build_default().expect("default scene builds");
         for run in &scene.runs {
             check_run(&c, &run.label);
@@ -142,14 +152,10 @@ fn drag_records_one_run_per_viscosity_with_its_terminal_speed() {
     let c = rrd::read(&dir.join("drag.rrd")).expect("drag.rrd saved in the current folder");
     for mu in [0.5, 2.0, 8.0] {
         let label = viscosity_label(mu);
+        has(&c, &at(Entities::discs(&label)), &["Points2D:positions"]);
         has(
             &c,
-            &format!("/world/{label}/discs"),
-            &["Points2D:positions"],
-        );
-        has(
-            &c,
-            &format!("/speed/{label}/terminal"),
+            &at(Entities::terminal_speed(&label)),
             &["Scalars:scalars"],
         );
     }
@@ -190,27 +196,31 @@ fn compare_draws_each_run_in_one_colour_and_logs_its_log_drift() {
     for integrator in discs::integrators::Integrator::LECTURE {
         let run = integrator.name();
         for series in [
-            format!("/drift/{run}"),
-            format!("/log_drift/{run}"),
-            format!("/energy/{run}/total"),
-            format!("/speed/{run}/mean"),
+            at(Entities::drift(run)),
+            at(Entities::log_drift(run)),
+            at(Entities::energy(run, EnergyPart::Total)),
+            at(Entities::mean_speed(run)),
         ] {
             has(&c, &series, &["Scalars:scalars", "SeriesLines:colors"]);
         }
-        has(&c, &format!("/world/{run}/velocity"), &["Arrows2D:colors"]);
+        has(&c, &at(Entities::velocity(run)), &["Arrows2D:colors"]);
         // Each run in a box of its own, placed beside the others, so that none hides another.
-        has(&c, &format!("/world/{run}/box"), &["LineStrips2D:strips"]);
-        has(&c, &format!("/world/{run}"), &["Transform3D:translation"]);
+        has(&c, &at(Entities::run_box(run)), &["LineStrips2D:strips"]);
+        has(&c, &at(Entities::run(run)), &["Transform3D:translation"]);
     }
     assert!(
-        !c.components.contains_key("/world/box"),
+        !c.components.contains_key(&at(Entities::BOX.to_owned())),
         "a comparison draws no shared box over its runs"
     );
     // Under a force with collisions, the contact correction sits in the drift plot.
     let run = common::discs(&dir, &["collisions", "--steps", "20", "--save", "c.rrd"]);
     assert!(run.status.success());
     let c = rrd::read(&dir.join("c.rrd")).expect("saved");
-    has(&c, "/drift/verlet/correction", &["Scalars:scalars"]);
+    has(
+        &c,
+        &at(Entities::correction("verlet")),
+        &["Scalars:scalars"],
+    );
 }
 
 #[test]
@@ -239,18 +249,14 @@ fn a_dt_sweep_records_one_labelled_run_per_time_step_with_its_cost() {
     // Each dt takes its own steps for the same 0.2 s, logged every round(10 ms / dt) steps:
     // 50 steps every 3 (frames 0, 3, …, 48 and the last, 18) and 100 steps every 5 (21).
     for (label, frames) in [("dt_0.004", 18), ("dt_0.002", 21)] {
+        has(&c, &at(Entities::discs(label)), &["Points2D:positions"]);
         has(
             &c,
-            &format!("/world/{label}/discs"),
-            &["Points2D:positions"],
-        );
-        has(
-            &c,
-            &format!("/log_drift/{label}"),
+            &at(Entities::log_drift(label)),
             &["Scalars:scalars", "SeriesLines:colors"],
         );
         assert_eq!(
-            rows(&c, &format!("/drift/{label}")),
+            rows(&c, &at(Entities::drift(label))),
             frames,
             "{label}: frames of its own schedule"
         );

@@ -568,16 +568,6 @@ mod tests {
 
     #[test]
     fn the_readme_flag_table_is_written_from_the_parameter_table() {
-        let readme = include_str!("../../README.md");
-        let block = readme
-            .split("<!-- flags:begin -->\n")
-            .nth(1)
-            .and_then(|rest| rest.split("<!-- flags:end -->").next())
-            .expect("the README marks its flag table with flags:begin and flags:end");
-        assert!(
-            block == super::flags_markdown(),
-            "the README's flag table is stale: paste `discs flags` between its markers.\nREADME:\n{block}\ntable:\n{}",
-            super::flags_markdown()
-        );
+        crate::readme::check_block("flags", &super::flags_markdown());
     }
 }

@@ -1,0 +1,181 @@
+//! The default layout of a recording: the box, the phase portrait, and the plots.
+
+use super::Entities;
+use crate::output::Layout;
+use crate::scenes::{Phase, Scene};
+use rerun::blueprint::{
+    Blueprint, ContainerLike, Horizontal, Spatial2DView, Tabs, TextDocumentView, TimeSeriesView,
+    Vertical,
+};
+
+/// How the viewer starts playing a recording.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Playback {
+    /// Play on the `sim_time` timeline at real speed from the start, looping. The default.
+    #[default]
+    FromStart,
+    /// Follow the newest data: a finished file opens at its last frame, with the whole
+    /// curves drawn; a live run is watched as it is computed.
+    AtEnd,
+}
+
+/// The default layout: the box on the left, energy, drift and speed plots on the right, the
+/// side panels collapsed, playing on `sim_time`.
+#[must_use]
+pub fn blueprint(playback: Playback) -> Blueprint {
+    layout(playback, None, None, false)
+}
+
+/// [`blueprint`] for `scene`, with its phase-space view below the box, and the box view
+/// pinned to the box (or the grid of boxes) plus a margin of [`BOX_MARGIN`], so its framing
+/// never changes between loads. With several runs (a viscosity sweep, `discs compare`), the
+/// energy plot shows each run's total only, in the run's colour, so the legend stays readable;
+/// the kinetic, potential and dissipated series stay in the recording (`energy/<run>/…`, one
+/// click away in the viewer's entity tree).
+#[must_use]
+pub fn scene_blueprint(playback: Playback, scene: &Scene) -> Layout {
+    let totals: Vec<String> = scene
+        .runs
+        .iter()
+        .map(|r| {
+            let total = Entities::energy(&r.label, super::EnergyPart::Total);
+            format!("+ {}", Entities::origin(&total))
+        })
+        .collect();
+    let contacts = scene.runs.iter().any(|r| r.world.collisions.is_some());
+    let blueprint = layout(
+        playback,
+        (scene.runs.len() > 1).then_some(totals),
+        Some(scene.phase),
+        contacts,
+    );
+    Layout {
+        blueprint,
+        bounds: vec![(Entities::origin(Entities::WORLD), box_bounds_m(scene))],
+    }
+}
+
+/// The box view's margin around the walls, as a fraction of the larger extent: room for the
+/// velocity arrows of discs at the walls.
+pub const BOX_MARGIN: f64 = 0.08;
+
+/// What the box view shows: [x_min, x_max, y_min, y_max] in the view's coordinates, the box
+/// (or, in a tiled recording, the grid of boxes) plus [`BOX_MARGIN`].
+#[must_use]
+pub fn box_bounds_m(scene: &Scene) -> [f64; 4] {
+    let Some(walls) = scene.runs.first().map(|r| r.world.walls) else {
+        return [0.0, 1.0, 0.0, 1.0];
+    };
+    let (w, h) = (walls.width_m as f32, walls.height_m as f32);
+    let n = if scene.tiled { scene.runs.len() } else { 1 };
+    let (mut x1, mut y1) = (w, h);
+    for k in 0..n {
+        let [x, y] = tile_offset_m(k, n, w, h);
+        (x1, y1) = (x1.max(x + w), y1.max(y + h));
+    }
+    let m = BOX_MARGIN * f64::from(x1.max(y1));
+    [-m, f64::from(x1) + m, -m, f64::from(y1) + m]
+}
+
+/// The layout, with the energy plot limited to `energy_contents` when given. With `phase`
+/// (a scene's recording), a phase-space view below the box, and the speed plot shares tabs
+/// with momentum, the contact counts (when `contacts`) and the parameters document.
+fn layout(
+    playback: Playback,
+    energy_contents: Option<Vec<String>>,
+    phase: Option<Phase>,
+    contacts: bool,
+) -> Blueprint {
+    use rerun::blueprint::components::{LoopMode, PanelState, PlayState};
+    use rerun::blueprint::{BlueprintPanel, SelectionPanel, TimePanel};
+    let time_panel = TimePanel::new()
+        .with_state(PanelState::Collapsed)
+        .with_timeline("sim_time")
+        .with_playback_speed(1.0);
+    let time_panel = match playback {
+        Playback::FromStart => time_panel
+            .with_play_state(PlayState::Playing)
+            .with_loop_mode(LoopMode::All),
+        Playback::AtEnd => time_panel.with_play_state(PlayState::Following),
+    };
+    Blueprint::new(
+        Horizontal::new([
+            match phase {
+                Some(phase) => Vertical::new([
+                    Spatial2DView::new("Box")
+                        .with_origin(Entities::origin(Entities::WORLD))
+                        .into(),
+                    Spatial2DView::new(phase.title())
+                        .with_origin(Entities::origin(Entities::PHASE))
+                        .into(),
+                ])
+                .with_row_shares([0.65, 0.35])
+                .into(),
+                None => Spatial2DView::new("Box")
+                    .with_origin(Entities::origin(Entities::WORLD))
+                    .into(),
+            },
+            Vertical::new([
+                match energy_contents {
+                    Some(totals) => TimeSeriesView::new("Total energy per run (J)")
+                        .with_origin(Entities::origin(Entities::ENERGY))
+                        .with_contents(totals)
+                        .into(),
+                    None => TimeSeriesView::new("Energy (J)")
+                        .with_origin(Entities::origin(Entities::ENERGY))
+                        .into(),
+                },
+                TimeSeriesView::new("log₁₀ |drift| (floor 1e-17: exact)")
+                    .with_origin(Entities::origin(Entities::LOG_DRIFT))
+                    .into(),
+                TimeSeriesView::new("Relative drift (E - E0)/|E0|")
+                    .with_origin(Entities::origin(Entities::DRIFT))
+                    .into(),
+                match phase {
+                    // A scene's recording: the other series and the parameters, one tab away.
+                    Some(_) => {
+                        let mut tabs: Vec<ContainerLike> = vec![
+                            TimeSeriesView::new("Speed (m/s)")
+                                .with_origin(Entities::origin(Entities::SPEED))
+                                .into(),
+                            TimeSeriesView::new("Momentum (kg·m/s)")
+                                .with_origin(Entities::origin(Entities::MOMENTUM))
+                                .into(),
+                        ];
+                        if contacts {
+                            tabs.push(
+                                TimeSeriesView::new("Contacts per step")
+                                    .with_origin(Entities::origin(Entities::CONTACTS))
+                                    .into(),
+                            );
+                        }
+                        tabs.push(
+                            TextDocumentView::new("Parameters")
+                                .with_origin(Entities::origin(Entities::PARAMETERS))
+                                .into(),
+                        );
+                        Tabs::new(tabs).into()
+                    }
+                    None => TimeSeriesView::new("Speed (m/s)")
+                        .with_origin(Entities::origin(Entities::SPEED))
+                        .into(),
+                },
+            ])
+            .into(),
+        ])
+        .with_column_shares([0.55, 0.45]),
+    )
+    .with_blueprint_panel(BlueprintPanel::new().with_state(PanelState::Collapsed))
+    .with_selection_panel(SelectionPanel::new().with_state(PanelState::Collapsed))
+    .with_time_panel(time_panel)
+}
+
+/// Where run `k` of `n` is drawn in a tiled recording ([`Scene::tiled`]): a grid of
+/// ⌈√n⌉ columns of W×H boxes with a gap of 5% of the larger side, in the view's y-down
+/// coordinates.
+#[must_use]
+pub fn tile_offset_m(k: usize, n: usize, w: f32, h: f32) -> [f32; 2] {
+    let cols = (n as f64).sqrt().ceil().max(1.0) as usize;
+    let gap = 0.05 * w.max(h);
+    [(k % cols) as f32 * (w + gap), (k / cols) as f32 * (h + gap)]
+}

@@ -1,0 +1,249 @@
+//! Every entity path of a scene's recording, named once: the recorder logs to them, the
+//! blueprint's views point at them, and the tests and the README's entity table read them.
+//!
+//! `<run>` is a run's label: the integrator's name for a single run, `mu_<viscosity>` in a
+//! viscosity sweep, and in `discs compare` the integrator and, in a dt sweep, `dt_<dt>`.
+
+use super::{ARROW_TIME_S, DRIFT_FLOOR};
+use crate::scenes::{MAX_ARROW_DISCS, PHASE_TRAIL_POINTS};
+
+/// The entity paths of a scene's recording. The roots are the views' origins; the functions
+/// give one run's entities under them.
+pub struct Entities;
+
+/// One of a run's energy series, `energy/<run>/<part>`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EnergyPart {
+    /// Kinetic energy, J.
+    Kinetic,
+    /// Potential energy, J.
+    Potential,
+    /// Energy dissipated so far (drag, inelastic contacts and bounces), J.
+    Dissipated,
+    /// Their sum, the ledger's total, J.
+    Total,
+}
+
+impl EnergyPart {
+    /// Every part, in the order the recording declares them.
+    pub const ALL: [EnergyPart; 4] = [
+        EnergyPart::Kinetic,
+        EnergyPart::Potential,
+        EnergyPart::Dissipated,
+        EnergyPart::Total,
+    ];
+
+    /// Its name in the path and the legend.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            EnergyPart::Kinetic => "kinetic",
+            EnergyPart::Potential => "potential",
+            EnergyPart::Dissipated => "dissipated",
+            EnergyPart::Total => "total",
+        }
+    }
+}
+
+impl Entities {
+    /// The box view's root: the walls, and each run's discs and arrows.
+    pub const WORLD: &'static str = "world";
+    /// The walls of a recording whose runs share one box.
+    pub const BOX: &'static str = "world/box";
+    /// The phase-space view's root.
+    pub const PHASE: &'static str = "phase";
+    /// The energy plot's root.
+    pub const ENERGY: &'static str = "energy";
+    /// The linear drift plot's root.
+    pub const DRIFT: &'static str = "drift";
+    /// The log-scale drift plot's root.
+    pub const LOG_DRIFT: &'static str = "log_drift";
+    /// The momentum plot's root.
+    pub const MOMENTUM: &'static str = "momentum";
+    /// The speed plot's root.
+    pub const SPEED: &'static str = "speed";
+    /// The contacts plot's root.
+    pub const CONTACTS: &'static str = "contacts";
+    /// The parameters document.
+    pub const PARAMETERS: &'static str = "parameters";
+
+    /// A root as a view's origin: `/world`.
+    #[must_use]
+    pub fn origin(root: &str) -> String {
+        format!("/{root}")
+    }
+
+    /// A run's own corner of the box view (a static translation in `discs compare`).
+    #[must_use]
+    pub fn run(run: &str) -> String {
+        format!("{}/{run}", Self::WORLD)
+    }
+
+    /// A run's own walls, in `discs compare`.
+    #[must_use]
+    pub fn run_box(run: &str) -> String {
+        format!("{}/{run}/box", Self::WORLD)
+    }
+
+    /// A run's discs.
+    #[must_use]
+    pub fn discs(run: &str) -> String {
+        format!("{}/{run}/discs", Self::WORLD)
+    }
+
+    /// A run's velocity arrows.
+    #[must_use]
+    pub fn velocity(run: &str) -> String {
+        format!("{}/{run}/velocity", Self::WORLD)
+    }
+
+    /// A run's phase-space trail.
+    #[must_use]
+    pub fn phase(run: &str) -> String {
+        format!("{}/{run}", Self::PHASE)
+    }
+
+    /// One of a run's energy series.
+    #[must_use]
+    pub fn energy(run: &str, part: EnergyPart) -> String {
+        format!("{}/{run}/{}", Self::ENERGY, part.name())
+    }
+
+    /// A run's relative drift.
+    #[must_use]
+    pub fn drift(run: &str) -> String {
+        format!("{}/{run}", Self::DRIFT)
+    }
+
+    /// A run's contact correction, drawn in the drift plot.
+    #[must_use]
+    pub fn correction(run: &str) -> String {
+        format!("{}/{run}/correction", Self::DRIFT)
+    }
+
+    /// A run's log-scale drift.
+    #[must_use]
+    pub fn log_drift(run: &str) -> String {
+        format!("{}/{run}", Self::LOG_DRIFT)
+    }
+
+    /// A run's momentum along `axis` (`x` or `y`).
+    #[must_use]
+    pub fn momentum(run: &str, axis: &str) -> String {
+        format!("{}/{run}/{axis}", Self::MOMENTUM)
+    }
+
+    /// A run's mean speed.
+    #[must_use]
+    pub fn mean_speed(run: &str) -> String {
+        format!("{}/{run}/mean", Self::SPEED)
+    }
+
+    /// A run's terminal speed under gravity and drag.
+    #[must_use]
+    pub fn terminal_speed(run: &str) -> String {
+        format!("{}/{run}/terminal", Self::SPEED)
+    }
+
+    /// A run's contacts per step.
+    #[must_use]
+    pub fn contacts(run: &str) -> String {
+        format!("{}/{run}", Self::CONTACTS)
+    }
+}
+
+/// The entities of a scene's recording as a Markdown table (entity, archetype, when), the
+/// paths from [`Entities`] with `<run>` for a run's label. The README's entity table is this
+/// output, and a test keeps the two equal.
+#[must_use]
+pub fn markdown_table() -> String {
+    let run = "<run>";
+    let parts: Vec<&str> = EnergyPart::ALL.iter().map(|p| p.name()).collect();
+    let energy = format!("{}/{run}/{{{}}}", Entities::ENERGY, parts.join(","));
+    let every = "every logged frame";
+    let rows: Vec<[String; 3]> = vec![
+        [
+            Entities::BOX.to_owned(),
+            "`LineStrips2D`".to_owned(),
+            "static".to_owned(),
+        ],
+        [
+            Entities::run_box(run),
+            "`LineStrips2D`, each run's own walls in `discs compare`, placed by a static `Transform3D` on `world/<run>`".to_owned(),
+            "static".to_owned(),
+        ],
+        [
+            Entities::discs(run),
+            "`Points2D`: positions per frame; radii and colours static".to_owned(),
+            every.to_owned(),
+        ],
+        [
+            Entities::velocity(run),
+            format!(
+                "`Arrows2D`, as long as the distance covered in {ARROW_TIME_S} s (up to {MAX_ARROW_DISCS} discs), each in its disc's colour (static)"
+            ),
+            every.to_owned(),
+        ],
+        [
+            Entities::contacts(run),
+            "`Scalars`: disc–disc contacts resolved in the step (with collisions)".to_owned(),
+            every.to_owned(),
+        ],
+        [
+            Entities::correction(run),
+            "`Scalars`: ΔE_pot/\\|E0\\| moved by overlap pushes so far (with collisions): the share of the drift that would be the contact model's, not the integrator's".to_owned(),
+            every.to_owned(),
+        ],
+        [energy, "`Scalars`, in J".to_owned(), every.to_owned()],
+        [
+            Entities::drift(run),
+            "`Scalars`: (E_kin + E_pot + E_diss − E0)/\\|E0\\|".to_owned(),
+            every.to_owned(),
+        ],
+        [
+            Entities::log_drift(run),
+            format!(
+                "`Scalars`: log₁₀ max(\\|drift\\|, {DRIFT_FLOOR:e}), so 1e-8 and 1e-4 read apart at a glance and an exact run lies flat at its floor"
+            ),
+            every.to_owned(),
+        ],
+        [
+            format!("{}/{run}/{{x,y}}", Entities::MOMENTUM),
+            "`Scalars`, in kg·m/s".to_owned(),
+            every.to_owned(),
+        ],
+        [
+            format!("{}`, `{}", Entities::mean_speed(run), Entities::terminal_speed(run)),
+            "`Scalars`, in m/s (terminal only when all discs share m and R under gravity and drag)".to_owned(),
+            every.to_owned(),
+        ],
+        [
+            Entities::phase(run),
+            format!(
+                "`LineStrips2D`: disc 0's phase-space trail over the last {PHASE_TRAIL_POINTS} frames, velocity upward against position (v_y against y, v_x against x, or v_r against r from the centre, as the scene's phase says); in the run's colour (static)"
+            ),
+            format!("{every} (the whole trail, at most {PHASE_TRAIL_POINTS} points)"),
+        ],
+        [
+            Entities::PARAMETERS.to_owned(),
+            "`TextDocument`: every parameter of the run, and once the runs are done each run's final drift and cost".to_owned(),
+            "static".to_owned(),
+        ],
+    ];
+    let mut md = String::from("| entity | archetype | when |\n|---|---|---|\n");
+    for [path, what, when] in rows {
+        md.push_str(&format!("| `{path}` | {what} | {when} |\n"));
+    }
+    md
+}
+
+#[cfg(test)]
+mod tests {
+    //! The README's entity table is the one [`Entities`] writes, so the paths the recorder
+    //! logs to and the paths the README names cannot drift apart.
+
+    #[test]
+    fn the_readme_entity_table_is_written_from_the_entity_paths() {
+        crate::readme::check_block("entities", &super::markdown_table());
+    }
+}

@@ -1,0 +1,387 @@
+//! The Rerun observer: turns frames into a `.rrd` recording (or a live viewer stream).
+//!
+//! Every entity path is named once, by [`Entities`]; [`entities::markdown_table`] lists them
+//! with what each holds (the README's entity table is its output). The 2D view is y-down, so
+//! y is flipped to H − y when logged.
+//!
+//! The parts: this file holds the [`Recorder`]; `blueprint` the default layout; `parameters`
+//! the parameters document and the runs' costs; [`entities`] the entity paths.
+//!
+//! Timelines: `step` (sequence) and `sim_time` (duration). The wall-clock `log_time`
+//! timeline is turned off, so the same run gives the same recording content.
+//!
+//! Where the recording goes, and how it is finished, is [`crate::output`]'s job.
+
+mod blueprint;
+pub mod entities;
+mod parameters;
+
+pub use blueprint::{
+    blueprint, box_bounds_m, scene_blueprint, tile_offset_m, Playback, BOX_MARGIN,
+};
+pub use entities::{EnergyPart, Entities};
+pub use parameters::{markdown_head, parameters_markdown, RunCost};
+
+use crate::output::{Destination, Output};
+use crate::scenes::{Phase, Scene};
+use crate::simulate::{Frame, Observer};
+use crate::world::World;
+use rerun::RecordingStream;
+use std::path::Path;
+
+pub use crate::scenes::{MAX_ARROW_DISCS, PHASE_TRAIL_POINTS};
+
+/// The floor of the log-scale drift view: a run whose |drift| is below it (an exact run, or
+/// round-off) is drawn as a flat line at log₁₀ of it.
+pub const DRIFT_FLOOR: f64 = 1e-17;
+
+/// Velocity arrows show the distance covered in this many seconds.
+pub const ARROW_TIME_S: f64 = 0.2;
+
+/// How often, in wall-clock time, a recorder saving to a file checks that the file writer is
+/// still writing (see [`Recorder::checking_writes`]).
+pub const WRITE_CHECK_EVERY: std::time::Duration = std::time::Duration::from_secs(1);
+
+/// Logs a scene's frames to a [`RecordingStream`].
+pub struct Recorder {
+    rec: RecordingStream,
+    /// When the file writer was last checked; `None` when writes are not checked.
+    write_checked: Option<std::time::Instant>,
+    /// What the phase-space view plots.
+    phase: Phase,
+    /// Each run's phase-space trail, oldest first, in the view's coordinates.
+    trails: std::collections::HashMap<String, std::collections::VecDeque<[f32; 2]>>,
+}
+
+impl Recorder {
+    /// Start recording `scene`: logs the box and the parameters statically.
+    ///
+    /// # Errors
+    /// When the stream rejects the static data.
+    pub fn new(rec: RecordingStream, scene: &Scene) -> anyhow::Result<Self> {
+        let recorder = Recorder {
+            rec,
+            write_checked: None,
+            phase: scene.phase,
+            trails: std::collections::HashMap::new(),
+        };
+        if !recorder.rec.is_enabled() {
+            return Ok(recorder);
+        }
+        recorder.rec.set_log_time_enabled(false);
+        // Every run of a scene shares one box; draw the walls the physics uses.
+        let walls = scene.runs.first().map(|r| r.world.walls);
+        let (w, h) = walls.map_or((0.0, 0.0), |b| (b.width_m as f32, b.height_m as f32));
+        let walls_strip = || {
+            rerun::LineStrips2D::new([[[0.0, 0.0], [w, 0.0], [w, h], [0.0, h], [0.0, 0.0]]])
+                .with_colors([rerun::Color::from_rgb(200, 200, 200)])
+        };
+        if scene.tiled {
+            // One box per run, in a grid, so that no run hides another.
+            let n = scene.runs.len();
+            for (k, run) in scene.runs.iter().enumerate() {
+                let [x, y] = tile_offset_m(k, n, w, h);
+                recorder.rec.log_static(
+                    Entities::run(&run.label),
+                    &rerun::Transform3D::from_translation([x, y, 0.0]),
+                )?;
+                recorder
+                    .rec
+                    .log_static(Entities::run_box(&run.label), &walls_strip())?;
+            }
+        } else {
+            recorder.rec.log_static(Entities::BOX, &walls_strip())?;
+        }
+        recorder.rec.log_static(
+            Entities::PARAMETERS,
+            &rerun::TextDocument::from_markdown(parameters_markdown(scene, None)),
+        )?;
+        Ok(recorder)
+    }
+
+    /// Log the parameters document again, now with each run's final drift and measured cost
+    /// (`results`, in run order), so the recording carries the speed/accuracy trade.
+    ///
+    /// # Errors
+    /// When the stream rejects the document.
+    pub fn log_results(&self, scene: &Scene, results: &[(f64, RunCost)]) -> anyhow::Result<()> {
+        if self.rec.is_enabled() {
+            self.rec.log_static(
+                Entities::PARAMETERS,
+                &rerun::TextDocument::from_markdown(parameters_markdown(scene, Some(results))),
+            )?;
+        }
+        Ok(())
+    }
+
+    /// Check, every [`WRITE_CHECK_EVERY`] of wall time, that the stream's file writer is still
+    /// alive, so a run whose disk fills up stops with an error within about a second instead
+    /// of computing frames that can no longer be saved. Rerun's file writer stops at its first
+    /// write error and only logs it; a flush then fails. For file sinks only: a live viewer
+    /// that is closed would fail the check too.
+    #[must_use]
+    pub fn checking_writes(mut self) -> Self {
+        self.write_checked = Some(std::time::Instant::now());
+        self
+    }
+
+    fn check_writes(&mut self, step: u64) -> anyhow::Result<()> {
+        let Some(checked) = self.write_checked else {
+            return Ok(());
+        };
+        if checked.elapsed() < WRITE_CHECK_EVERY {
+            return Ok(());
+        }
+        self.write_checked = Some(std::time::Instant::now());
+        self.rec
+            .flush_blocking()
+            .map_err(|e| anyhow::anyhow!("the file writer stopped by step {step} ({e})"))
+    }
+
+    fn series(&self, path: String, name: String) -> anyhow::Result<()> {
+        self.rec
+            .log_static(path, &rerun::SeriesLines::new().with_names([name]))?;
+        Ok(())
+    }
+
+    /// A series drawn in the run's disc colour, when all its discs share one (the lanes of a
+    /// viscosity sweep, the integrators of `discs compare`), so curve and discs match.
+    fn run_series(&self, path: String, name: String, world: &World) -> anyhow::Result<()> {
+        let colors = &world.discs.color_rgb;
+        let lines = rerun::SeriesLines::new().with_names([name]);
+        let lines = match colors.first() {
+            Some(&[r, g, b]) if colors.iter().all(|c| *c == colors[0]) => {
+                lines.with_colors([rerun::Color::from_rgb(r, g, b)])
+            }
+            _ => lines,
+        };
+        self.rec.log_static(path, &lines)?;
+        Ok(())
+    }
+
+    /// Add disc 0's phase-space point to the run's trail, drop the oldest past
+    /// [`PHASE_TRAIL_POINTS`], and log the trail.
+    fn log_phase(&mut self, run: &str, world: &World) -> anyhow::Result<()> {
+        let d = &world.discs;
+        let Some(k) = d.slot_of(0) else {
+            return Ok(());
+        };
+        let centre_m = 0.5 * glam::DVec2::new(world.walls.width_m, world.walls.height_m);
+        let [q, p] = self.phase.point(d.pos_m[k], d.vel_m_s[k], centre_m);
+        let trail = self.trails.entry(run.to_owned()).or_default();
+        // The view is y-down: velocity is drawn upward.
+        push_bounded(trail, [q as f32, -p as f32], PHASE_TRAIL_POINTS);
+        self.rec.log(
+            Entities::phase(run),
+            &rerun::LineStrips2D::update_fields().with_strips([trail.iter().copied()]),
+        )?;
+        Ok(())
+    }
+
+    fn scalar(&self, path: String, value: f64) -> anyhow::Result<()> {
+        self.rec.log(path, &rerun::Scalars::single(value))?;
+        Ok(())
+    }
+}
+
+impl Observer for Recorder {
+    fn begin_run(&mut self, run: &str, world: &World) -> anyhow::Result<()> {
+        if !self.rec.is_enabled() {
+            return Ok(());
+        }
+        let d = &world.discs;
+        // In identity order, as the positions are logged.
+        let colors: Vec<rerun::Color> = d
+            .by_id(d.color_rgb.iter().copied())
+            .into_iter()
+            .map(|[r, g, b]| rerun::Color::from_rgb(r, g, b))
+            .collect();
+        let mut styled = rerun::Points2D::update_fields()
+            .with_radii(d.by_id(d.radius_m.iter().map(|&r| r as f32)))
+            .with_colors(colors.iter().copied());
+        if !d.label_by_id.is_empty() {
+            styled = styled
+                .with_labels(d.label_by_id.iter().map(String::as_str))
+                .with_show_labels(true);
+        }
+        self.rec.log_static(Entities::discs(run), &styled)?;
+        if let Some([r, g, b]) = d.slot_of(0).map(|k| d.color_rgb[k]) {
+            self.rec.log_static(
+                Entities::phase(run),
+                &rerun::LineStrips2D::update_fields()
+                    .with_colors([rerun::Color::from_rgb(r, g, b)]),
+            )?;
+        }
+        self.trails.insert(run.to_owned(), Default::default());
+        if d.len() <= MAX_ARROW_DISCS {
+            // Each arrow in its disc's colour, so a run's arrows share its discs' colour.
+            self.rec.log_static(
+                Entities::velocity(run),
+                &rerun::Arrows2D::update_fields().with_colors(colors),
+            )?;
+        }
+        for part in [
+            EnergyPart::Kinetic,
+            EnergyPart::Potential,
+            EnergyPart::Dissipated,
+        ] {
+            let name = format!("{} ({run})", part.name());
+            self.series(Entities::energy(run, part), name)?;
+        }
+        self.run_series(
+            Entities::energy(run, EnergyPart::Total),
+            format!("total ({run})"),
+            world,
+        )?;
+        self.run_series(Entities::drift(run), format!("drift ({run})"), world)?;
+        self.run_series(
+            Entities::log_drift(run),
+            format!("log₁₀|drift| ({run})"),
+            world,
+        )?;
+        for axis in ["x", "y"] {
+            self.series(Entities::momentum(run, axis), format!("p_{axis} ({run})"))?;
+        }
+        self.run_series(
+            Entities::mean_speed(run),
+            format!("mean speed ({run})"),
+            world,
+        )?;
+        if world.terminal_speed_m_s().is_some() {
+            self.series(
+                Entities::terminal_speed(run),
+                format!("terminal speed ({run})"),
+            )?;
+        }
+        if world.collisions.is_some() {
+            self.series(
+                Entities::contacts(run),
+                format!("contacts per step ({run})"),
+            )?;
+            self.series(
+                Entities::correction(run),
+                format!("contact correction ΔE_pot/|E0| ({run})"),
+            )?;
+        }
+        Ok(())
+    }
+
+    fn frame(&mut self, f: &Frame<'_>) -> anyhow::Result<()> {
+        if !self.rec.is_enabled() {
+            return Ok(());
+        }
+        let (run, world) = (f.run, f.world);
+        self.check_writes(world.step)?;
+        self.rec.set_time_sequence("step", world.step as i64);
+        self.rec.set_duration_secs("sim_time", world.time_s());
+        let d = &world.discs;
+        let h = world.walls.height_m;
+        // In identity order: the static radii and colours are, and storage order may change.
+        let positions: Vec<[f32; 2]> =
+            d.by_id(d.pos_m.iter().map(|p| [p.x as f32, (h - p.y) as f32]));
+        self.rec.log(
+            Entities::discs(run),
+            &rerun::Points2D::update_fields().with_positions(positions.iter().copied()),
+        )?;
+        if d.len() <= MAX_ARROW_DISCS {
+            let arrows = d.by_id(
+                d.vel_m_s
+                    .iter()
+                    .map(|v| [(v.x * ARROW_TIME_S) as f32, (-v.y * ARROW_TIME_S) as f32]),
+            );
+            self.rec.log(
+                Entities::velocity(run),
+                &rerun::Arrows2D::update_fields()
+                    .with_vectors(arrows)
+                    .with_origins(positions),
+            )?;
+        }
+        self.log_phase(run, world)?;
+        let e = f.energy;
+        self.scalar(Entities::energy(run, EnergyPart::Kinetic), e.kinetic_j)?;
+        self.scalar(Entities::energy(run, EnergyPart::Potential), e.potential_j)?;
+        self.scalar(
+            Entities::energy(run, EnergyPart::Dissipated),
+            e.dissipated_j,
+        )?;
+        self.scalar(Entities::energy(run, EnergyPart::Total), e.total_j())?;
+        self.scalar(Entities::drift(run), f.drift)?;
+        self.scalar(
+            Entities::log_drift(run),
+            f.drift.abs().max(DRIFT_FLOOR).log10(),
+        )?;
+        self.scalar(Entities::momentum(run, "x"), f.momentum_kg_m_s.x)?;
+        self.scalar(Entities::momentum(run, "y"), f.momentum_kg_m_s.y)?;
+        self.scalar(Entities::mean_speed(run), world.mean_speed_m_s())?;
+        if let Some(terminal) = world.terminal_speed_m_s() {
+            self.scalar(Entities::terminal_speed(run), terminal)?;
+        }
+        if let Some(c) = &world.collisions {
+            self.scalar(Entities::contacts(run), c.contacts as f64)?;
+            self.scalar(Entities::correction(run), f.correction)?;
+        }
+        Ok(())
+    }
+}
+
+/// Append `point` to `trail`, dropping the oldest points beyond `cap`.
+fn push_bounded(trail: &mut std::collections::VecDeque<[f32; 2]>, point: [f32; 2], cap: usize) {
+    while trail.len() >= cap.max(1) {
+        trail.pop_front();
+    }
+    trail.push_back(point);
+}
+
+/// Run `scene` and save it to the `.rrd` file at `path` with the default layout: written
+/// beside `path` and moved into place once the stream is closed, so a failed start leaves an
+/// existing file untouched. Returns each run's summary.
+///
+/// # Errors
+/// An unwritable path, or the first error of a run (the frames before it are kept).
+pub fn save_scene(
+    scene: &mut Scene,
+    path: &Path,
+) -> anyhow::Result<Vec<crate::simulate::RunSummary>> {
+    save_scene_watched(scene, path, &mut ())
+}
+
+/// [`save_scene`], with `watcher` also told every frame, after the recorder (the long-run
+/// benchmark samples the process's memory this way).
+///
+/// # Errors
+/// As [`save_scene`].
+pub fn save_scene_watched(
+    scene: &mut Scene,
+    path: &Path,
+    watcher: &mut impl Observer,
+) -> anyhow::Result<Vec<crate::simulate::RunSummary>> {
+    let output = Output::prepare(&Destination::File(path.to_path_buf()))?;
+    let recorded = output.record(scene_blueprint(Playback::FromStart, scene), |rec| {
+        let recorder = Recorder::new(rec, scene)?.checking_writes();
+        scene.simulate(&mut (recorder, watcher))
+    })?;
+    Ok(recorded.value)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_phase_trail_keeps_only_its_newest_points() {
+        let mut trail = std::collections::VecDeque::new();
+        for k in 0..(PHASE_TRAIL_POINTS + 10) {
+            push_bounded(&mut trail, [k as f32, 0.0], PHASE_TRAIL_POINTS);
+        }
+        assert_eq!(
+            trail.len(),
+            PHASE_TRAIL_POINTS,
+            "the trail must stay bounded"
+        );
+        assert_eq!(
+            trail.front().map(|p| p[0]),
+            Some(10.0),
+            "the oldest must go first"
+        );
+    }
+}
