@@ -109,8 +109,10 @@ pub struct World {
     pub dt_s: f64,
     /// Steps taken so far.
     pub step: u64,
-    /// Kinetic energy lost in inelastic wall bounces so far, in joules.
-    pub impact_loss_j: f64,
+    /// Kinetic energy lost so far in inelastic wall bounces and disc–disc contacts, in
+    /// joules: the dissipation that no disc's own ledger holds (drag's is in
+    /// [`Discs::dissipated_j`]).
+    pub inelastic_loss_j: f64,
     /// Force evaluations so far, summed over discs: the cost measure of `discs accuracy`.
     pub force_evaluations: u64,
     /// Keep running when the energy runs away (`--allow-blowup`), to record an explosion on
@@ -298,7 +300,7 @@ impl ChunkContext<'_> {
         } = chunk;
         let (mass_kg, radius_m) = (self.mass_kg, self.radius_m);
         let stepper = Stepper::new(self.integrator, self.forces);
-        let mut impact_loss_j = 0.0;
+        let mut inelastic_loss_j = 0.0;
         for k in 0..pos.len() {
             let i = first + k;
             let body = Body {
@@ -353,7 +355,7 @@ impl ChunkContext<'_> {
                 .walls
                 .advance(start, self.dt_s, body, |s, h| stepper.path_step(s, h, body));
             let (after, loss_j) = advanced.ok_or(NonFinite(i))?;
-            impact_loss_j += loss_j;
+            inelastic_loss_j += loss_j;
             carry[k] = Carry::default();
             if let Some(w) = memory.as_deref_mut() {
                 // Bounced: the memory of the path before the wall no longer applies.
@@ -363,7 +365,7 @@ impl ChunkContext<'_> {
             vel[k] = after.vel_m_s;
             diss[k] = after.dissipated_j;
         }
-        Ok((impact_loss_j, stepper.evaluations.get()))
+        Ok((inelastic_loss_j, stepper.evaluations.get()))
     }
 }
 
@@ -499,7 +501,7 @@ impl World {
             correction_j: 0.0,
             dt_s,
             step: 0,
-            impact_loss_j: 0.0,
+            inelastic_loss_j: 0.0,
             carry,
             memory: Vec::new(),
         }
@@ -558,14 +560,14 @@ impl World {
         let (loss_j, evaluations) = self
             .integrate()
             .map_err(|NonFinite(index)| BlowUp::new(self, index, BlowUpKind::NonFinite))?;
-        self.impact_loss_j += loss_j;
+        self.inelastic_loss_j += loss_j;
         self.force_evaluations += evaluations;
         let integrated_at = Instant::now();
         self.timings.integrate += integrated_at - started;
         if let Some(c) = self.collisions.as_mut().filter(|_| self.forces.is_empty()) {
             // Straight lines: the contact stage needs no events and no integrator.
             let (w, h) = (self.walls.width_m, self.walls.height_m);
-            self.impact_loss_j += c.resolve(&self.start_m, &mut self.discs, w, h, self.dt_s);
+            self.inelastic_loss_j += c.resolve(&self.start_m, &mut self.discs, w, h, self.dt_s);
         } else if let Some(c) = &mut self.collisions {
             let motion = Motion {
                 stepper: Stepper::new(self.integrator, &self.forces),
@@ -579,7 +581,7 @@ impl World {
                 dissipated_j: &self.start_diss,
             };
             let r = c.resolve_events(&start, &mut self.discs, &motion);
-            self.impact_loss_j += r.loss_j;
+            self.inelastic_loss_j += r.loss_j;
             self.correction_j += r.correction_j;
             self.force_evaluations += motion.stepper.evaluations.get();
             for &k in c.cut_discs() {
@@ -702,7 +704,7 @@ impl World {
     pub fn energy(&self) -> Energy {
         let d = &self.discs;
         let mut e = Energy {
-            dissipated_j: self.impact_loss_j,
+            dissipated_j: self.inelastic_loss_j,
             correction_j: self.correction_j,
             ..Energy::default()
         };

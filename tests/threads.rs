@@ -36,7 +36,7 @@ fn state_bits(w: &World) -> Vec<u64> {
     let mut bits = by_id(&d.pos_m);
     bits.extend(by_id(&d.vel_m_s));
     bits.extend(d.by_id(d.dissipated_j.iter().map(|e| e.to_bits())));
-    bits.push(w.impact_loss_j.to_bits());
+    bits.push(w.inelastic_loss_j.to_bits());
     bits.push(w.force_evaluations);
     bits
 }
