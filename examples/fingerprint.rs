@@ -50,7 +50,7 @@ fn fingerprint(label: &str, scene: &mut discs::scenes::Scene) -> anyhow::Result<
             .world
             .collisions
             .as_ref()
-            .map_or(0, |c| c.total_contacts);
+            .map_or(0, |c| c.stats.total_contacts);
         println!(
             "{label}/{}: steps {} drift {:e} max {:e} E {:e} {:e} {:e} contacts {contacts} evals {} state {state:016x}",
             run.label,

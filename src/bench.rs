@@ -150,8 +150,8 @@ fn timed_run(world: &mut World, steps: u64) -> anyhow::Result<(Duration, Timed)>
     let wall = time_steps(world, steps)?;
     let c = world.collisions.as_ref().expect("gas collides");
     let integrate = (world.timings.integrate - before.0.integrate).as_secs_f64();
-    let broadphase = (c.broadphase - before.1.broadphase).as_secs_f64();
-    let response = (c.response - before.1.response).as_secs_f64();
+    let broadphase = (c.stats.broadphase - before.1.stats.broadphase).as_secs_f64();
+    let response = (c.stats.response - before.1.stats.response).as_secs_f64();
     let total = integrate + broadphase + response;
     let builds = c.neighbours.builds - before.1.neighbours.builds;
     let n = world.discs.len().max(1) as f64;
@@ -159,7 +159,7 @@ fn timed_run(world: &mut World, steps: u64) -> anyhow::Result<(Duration, Timed)>
         wall,
         Timed {
             split: [integrate / total, broadphase / total, response / total],
-            contacts_per_step: c.contacts as f64,
+            contacts_per_step: c.stats.contacts as f64,
             steps_per_build: steps as f64 / builds.max(1) as f64,
             pairs_per_disc: c.neighbours.len() as f64 / n,
         },
@@ -239,10 +239,10 @@ pub struct PileRow {
     pub steps_per_build: f64,
     /// Paths of the integrate stage that left the neighbour list's reach in a step that kept
     /// the list, their partners found in the grid
-    /// ([`crate::collide::Collisions::searched_paths`]).
+    /// ([`crate::collide::ContactStats::searched_paths`]).
     pub searched_paths: u64,
     /// Paths the contact stage set that left the neighbour list's reach, because a contact
-    /// knocked a disc out of it ([`crate::collide::Collisions::strayed_paths`]).
+    /// knocked a disc out of it ([`crate::collide::ContactStats::strayed_paths`]).
     pub strayed_paths: u64,
     /// Pairs in the neighbour list at the end of the run, per disc (each disc has twice this
     /// many listed partners on average, and a contact re-tests both discs' partners).
@@ -275,10 +275,13 @@ pub fn measure_pile(n: usize) -> anyhow::Result<PileRow> {
     let world = &scene.runs[0].world;
     let c = world.collisions.as_ref().expect("collisions collides");
     let integrate = world.timings.integrate.as_secs_f64();
-    let (broadphase, response) = (c.broadphase.as_secs_f64(), c.response.as_secs_f64());
+    let (broadphase, response) = (
+        c.stats.broadphase.as_secs_f64(),
+        c.stats.response.as_secs_f64(),
+    );
     let total = (integrate + broadphase + response).max(f64::MIN_POSITIVE);
-    let ns_per_contact = 1e9 * response / c.total_contacts.max(1) as f64;
-    let contacts_per_step = c.total_contacts as f64 / summary.steps.max(1) as f64;
+    let ns_per_contact = 1e9 * response / c.stats.total_contacts.max(1) as f64;
+    let contacts_per_step = c.stats.total_contacts as f64 / summary.steps.max(1) as f64;
     Ok(PileRow {
         n,
         steps: summary.steps,
@@ -286,8 +289,8 @@ pub fn measure_pile(n: usize) -> anyhow::Result<PileRow> {
         split: [integrate / total, broadphase / total, response / total],
         contacts_per_step,
         steps_per_build: summary.steps as f64 / c.neighbours.builds.max(1) as f64,
-        searched_paths: c.searched_paths,
-        strayed_paths: c.strayed_paths,
+        searched_paths: c.stats.searched_paths,
+        strayed_paths: c.stats.strayed_paths,
         pairs_per_disc: c.neighbours.len() as f64 / n as f64,
         ns_per_contact,
         contact_bound_disc_steps_per_s: 1e9 / (ns_per_contact * contacts_per_step / n as f64),

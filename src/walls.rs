@@ -73,6 +73,23 @@ impl WallModel {
     }
 }
 
+/// The box's extent: [0, W] × [0, H], y up from the floor.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Rect {
+    /// Width W in metres.
+    pub width_m: f64,
+    /// Height H in metres.
+    pub height_m: f64,
+}
+
+impl Rect {
+    /// The W×H box.
+    #[must_use]
+    pub const fn new(width_m: f64, height_m: f64) -> Rect {
+        Rect { width_m, height_m }
+    }
+}
+
 /// A W×H box with reflecting walls.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Walls {
@@ -94,6 +111,12 @@ pub struct Walls {
 }
 
 impl Walls {
+    /// The box's extent.
+    #[must_use]
+    pub fn rect(&self) -> Rect {
+        Rect::new(self.width_m, self.height_m)
+    }
+
     /// Mirror one disc of radius `radius_m` back off any wall it crossed during a step (the
     /// fallback of [`Walls::advance`]). Returns the new position and velocity. The caller must
     /// ensure 2R < W and 2R < H and a finite state.

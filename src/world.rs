@@ -1,6 +1,6 @@
 //! The simulated world: discs in a box under a set of forces, advanced by one integrator.
 
-use crate::collide::Collisions;
+use crate::collide::{Collisions, ContactMode};
 use crate::energy::kinetic_j;
 pub use crate::energy::Energy;
 use crate::forces::{Body, Force, ForceSet};
@@ -10,7 +10,7 @@ use crate::integrators::{
 use crate::parallel::{self, CHUNK};
 use crate::param::Param;
 pub use crate::store::Discs;
-use crate::walls::{WallModel, Walls};
+use crate::walls::{Rect, WallModel, Walls};
 use glam::DVec2;
 use std::cell::{Cell, RefCell};
 use std::fmt;
@@ -429,8 +429,8 @@ impl crate::collide::Dynamics for Motion<'_> {
     fn dt_s(&self) -> f64 {
         self.dt_s
     }
-    fn box_m(&self) -> (f64, f64) {
-        (self.walls.width_m, self.walls.height_m)
+    fn box_m(&self) -> Rect {
+        self.walls.rect()
     }
 }
 
@@ -549,9 +549,10 @@ impl World {
     pub fn step(&mut self) -> Result<(), BlowUp> {
         self.step += 1;
         let started = Instant::now();
-        if self.collisions.is_some() {
+        let mode = self.contact_mode();
+        if let Some(mode) = mode {
             self.start_m.clone_from(&self.discs.pos_m);
-            if !self.forces.is_empty() {
+            if mode == ContactMode::Events {
                 // Only the event-driven contact stage re-integrates from the step's start.
                 self.start_v.clone_from(&self.discs.vel_m_s);
                 self.start_diss.clone_from(&self.discs.dissipated_j);
@@ -564,11 +565,11 @@ impl World {
         self.force_evaluations += evaluations;
         let integrated_at = Instant::now();
         self.timings.integrate += integrated_at - started;
-        if let Some(c) = self.collisions.as_mut().filter(|_| self.forces.is_empty()) {
+        if let (Some(ContactMode::Impulses), Some(c)) = (mode, self.collisions.as_mut()) {
             // Straight lines: the contact stage needs no events and no integrator.
-            let (w, h) = (self.walls.width_m, self.walls.height_m);
-            self.inelastic_loss_j += c.resolve(&self.start_m, &mut self.discs, w, h, self.dt_s);
-        } else if let Some(c) = &mut self.collisions {
+            let rect = self.walls.rect();
+            self.inelastic_loss_j += c.resolve(&self.start_m, &mut self.discs, rect, self.dt_s);
+        } else if let (Some(ContactMode::Events), Some(c)) = (mode, self.collisions.as_mut()) {
             let motion = Motion {
                 stepper: Stepper::new(self.integrator, &self.forces),
                 forces: &self.forces,
@@ -621,8 +622,19 @@ impl World {
     #[must_use]
     pub fn keeps_cell_order(&self) -> bool {
         let n = self.discs.len();
-        self.collisions.is_some()
-            && (parallel::is_parallel(n) || (n > REORDER_ABOVE && !self.forces.is_empty()))
+        self.contact_mode().is_some_and(|mode| {
+            parallel::is_parallel(n) || (n > REORDER_ABOVE && mode == ContactMode::Events)
+        })
+    }
+
+    /// How this world's contact stage resolves contacts, `None` without collisions: impulses
+    /// without forces, events under them ([`ContactMode::of`]). Every step asks here, so a
+    /// world whose forces are changed between steps changes mode with them.
+    #[must_use]
+    pub fn contact_mode(&self) -> Option<ContactMode> {
+        self.collisions
+            .as_ref()
+            .map(|_| ContactMode::of(&self.forces))
     }
 
     /// Integrate every disc, in chunks of [`CHUNK`] discs through [`parallel::map_ordered`].

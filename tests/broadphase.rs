@@ -15,6 +15,7 @@ use discs::collide::{
     brute_force_pairs, grid_pairs, listed_pairs, listed_pairs_under_forces, Collisions,
 };
 use discs::forces::Body;
+use discs::walls::Rect;
 use discs::world::Discs;
 use glam::DVec2;
 use rand::{Rng, SeedableRng};
@@ -50,7 +51,7 @@ fn grid_and_brute_force_find_the_same_pairs() {
     for seed in 0..40 {
         for (n, max_move_m) in [(50, 0.0), (300, 0.01), (300, 0.5), (1000, 0.05), (200, 3.0)] {
             let (start, discs) = random_configuration(seed, n, max_move_m);
-            let mut grid = grid_pairs(&start, &discs, 10.0, 10.0);
+            let mut grid = grid_pairs(&start, &discs, BOX);
             grid.sort_unstable();
             let brute = brute_force_pairs(&start, &discs);
             assert_eq!(
@@ -70,6 +71,9 @@ fn grid_and_brute_force_find_the_same_pairs() {
 }
 
 /// Steps of the moving-discs test below, and its time step in seconds.
+/// The box of every test here, 10 × 10 m.
+const BOX: Rect = Rect::new(10.0, 10.0);
+
 const LIST_STEPS: usize = 400;
 const LIST_DT_S: f64 = 0.01;
 
@@ -202,10 +206,8 @@ fn list_stays_exact(skin: Skin, stray_search_limit: f64) -> ListRun {
             d.pos_m[k] = p;
         }
         let mut listed = match skin {
-            Skin::Shared => listed_pairs(&mut c, &start, &d, 10.0, 10.0),
-            Skin::Own => {
-                listed_pairs_under_forces(&mut c, &start, &start_v, LIST_DT_S, &d, (10.0, 10.0))
-            }
+            Skin::Shared => listed_pairs(&mut c, &start, &d, BOX),
+            Skin::Own => listed_pairs_under_forces(&mut c, &start, &start_v, LIST_DT_S, &d, BOX),
         };
         widest = widest.max(c.neighbours.wide_discs());
         listed.sort_unstable();
@@ -232,7 +234,7 @@ fn list_stays_exact(skin: Skin, stray_search_limit: f64) -> ListRun {
     ListRun {
         builds: c.neighbours.builds,
         widest,
-        searched_paths: c.searched_paths,
+        searched_paths: c.stats.searched_paths,
     }
 }
 
@@ -348,7 +350,7 @@ fn a_stray_finds_a_wide_disc_it_was_not_listed_with() {
     // two are 1 m apart, farther than their mean skin: not listed.
     let start = vec![DVec2::new(5.0, 4.26), DVec2::new(5.05, 5.26)];
     let start_v = d.vel_m_s.clone();
-    let listed = listed_pairs_under_forces(&mut c, &start, &start_v, DT_S, &d, (10.0, 10.0));
+    let listed = listed_pairs_under_forces(&mut c, &start, &start_v, DT_S, &d, BOX);
     assert!(listed.is_empty(), "step 1 found {listed:?}");
     assert!(
         c.neighbours.wide_discs() == 1,
@@ -363,7 +365,7 @@ fn a_stray_finds_a_wide_disc_it_was_not_listed_with() {
     d.pos_m[wide] = DVec2::new(5.05, 5.26);
     d.vel_m_s[wide] = DVec2::new(-10.0, 0.0);
     let start_v = d.vel_m_s.clone();
-    let listed = listed_pairs_under_forces(&mut c, &start, &start_v, DT_S, &d, (10.0, 10.0));
+    let listed = listed_pairs_under_forces(&mut c, &start, &start_v, DT_S, &d, BOX);
     let brute = brute_force_pairs(&start, &d);
     assert_eq!(
         brute,
@@ -375,7 +377,7 @@ fn a_stray_finds_a_wide_disc_it_was_not_listed_with() {
         "the list with the grid search missed the contact"
     );
     assert_eq!(
-        (c.neighbours.builds, c.searched_paths),
+        (c.neighbours.builds, c.stats.searched_paths),
         (1, 1),
         "(builds, searched paths): the list must be kept and the stray searched for"
     );
@@ -397,7 +399,7 @@ fn a_list_built_without_forces_is_built_again_under_forces() {
     d.push(DVec2::new(5.0, 5.0), DVec2::ZERO, body, [0, 0, 0]);
     let mut c = Collisions::new(1.0);
     let start = d.pos_m.clone();
-    let listed = listed_pairs(&mut c, &start, &d, 10.0, 10.0);
+    let listed = listed_pairs(&mut c, &start, &d, BOX);
     assert!(listed.is_empty(), "the force-free step found {listed:?}");
     assert_eq!(
         c.neighbours.builds, 1,
@@ -407,12 +409,12 @@ fn a_list_built_without_forces_is_built_again_under_forces() {
     d.pos_m[0] = DVec2::new(5.0, 4.92);
     d.vel_m_s[0] = DVec2::new(0.0, 92.0);
     let start_v = d.vel_m_s.clone();
-    let listed = listed_pairs_under_forces(&mut c, &start, &start_v, DT_S, &d, (10.0, 10.0));
+    let listed = listed_pairs_under_forces(&mut c, &start, &start_v, DT_S, &d, BOX);
     let brute = brute_force_pairs(&start, &d);
     assert_eq!(brute, vec![(0, 1)], "the scene no longer makes the contact");
     assert_eq!(listed, brute, "the kept force-free list missed the contact");
     assert_eq!(
-        (c.neighbours.builds, c.searched_paths),
+        (c.neighbours.builds, c.stats.searched_paths),
         (2, 0),
         "(builds, searched paths): the list must be built again under forces"
     );

@@ -182,13 +182,13 @@ fn momentum_is_conserved_over_a_hundred_thousand_collisions() {
         .zip(&w.discs.mass_kg)
         .map(|(v, m)| v.length() * m)
         .sum();
-    let drift = c.momentum_change_kg_m_s.length() / scale;
+    let drift = c.stats.momentum_change_kg_m_s.length() / scale;
     assert!(
-        c.total_contacts >= 100_000,
+        c.stats.total_contacts >= 100_000,
         "only {} contacts; the test needs 10⁵",
-        c.total_contacts
+        c.stats.total_contacts
     );
-    assert!(drift < MOMENTUM_REL, "after {} contacts the contact stage changed momentum by {drift:.2e} of Σm|v|, allowed {MOMENTUM_REL:e}", c.total_contacts);
+    assert!(drift < MOMENTUM_REL, "after {} contacts the contact stage changed momentum by {drift:.2e} of Σm|v|, allowed {MOMENTUM_REL:e}", c.stats.total_contacts);
 }
 
 /// Tracks the deepest overlap (as a fraction of the smaller radius) and the largest drift.
@@ -336,8 +336,8 @@ fn a_dense_packing_settles_under_gravity_without_exploding() {
         "{n} packed discs: drift {drift:e} (goal {PACKING_LEDGER:e}) after losing {:.3} of E0, \
          with {} overlaps left to the next step (deepest {:e} of a radius)",
         1.0 - e / e0,
-        c.overlaps_left,
-        c.deepest_overlap
+        c.stats.overlaps_left,
+        c.stats.deepest_overlap
     );
     assert!(
         1.0 - e / e0 > 0.01,

@@ -31,7 +31,7 @@ fn drifts(force: impl Fn(&mut discs::scenes::SceneParams), dts_s: &[f64]) -> Vec
             });
             let summaries = scene.simulate(&mut ()).expect("no blow-up");
             let c = scene.runs[0].world.collisions.as_ref().expect("collides");
-            (summaries[0].max_abs_drift, c.total_contacts)
+            (summaries[0].max_abs_drift, c.stats.total_contacts)
         })
         .collect()
 }

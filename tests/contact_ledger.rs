@@ -55,15 +55,15 @@ fn the_elastic_pile_under_gravity_keeps_its_energy_to_round_off() {
     let summaries = scene.simulate(&mut watch).expect("no blow-up");
     let c = scene.runs[0].world.collisions.as_ref().expect("collides");
     assert!(
-        c.total_contacts > 10_000,
+        c.stats.total_contacts > 10_000,
         "only {} contacts: the test proves nothing",
-        c.total_contacts
+        c.stats.total_contacts
     );
     let drift = summaries[0].final_drift;
     assert!(
         drift.abs() <= ELASTIC_DRIFT,
         "final drift {drift:e} (goal {ELASTIC_DRIFT:e}) over {} contacts",
-        c.total_contacts
+        c.stats.total_contacts
     );
     assert!(
         watch.deepest <= ELASTIC_OVERLAP,
@@ -71,7 +71,7 @@ fn the_elastic_pile_under_gravity_keeps_its_energy_to_round_off() {
         watch.deepest
     );
     assert_eq!(
-        c.overlap_pushes, 0,
+        c.stats.overlap_pushes, 0,
         "every contact must be resolved at its moment"
     );
 }
@@ -158,7 +158,7 @@ fn inelastic_piles_keep_the_ledger_exact_with_no_push() {
             "e = {e}: final drift {drift:e}, largest {:e} (goal {INELASTIC_DRIFT:e}) over {} \
              contacts",
             summaries[0].max_abs_drift,
-            c.total_contacts
+            c.stats.total_contacts
         );
         assert!(
             watch.correction.abs() <= INELASTIC_DRIFT,
@@ -166,18 +166,18 @@ fn inelastic_piles_keep_the_ledger_exact_with_no_push() {
             watch.correction
         );
         assert_eq!(
-            c.overlap_pushes, 0,
+            c.stats.overlap_pushes, 0,
             "e = {e}: no contact may be left to a push"
         );
         // Overlaps left to the next step are documented for e < 1 (README, Limits).
         println!(
             "e = {e}: {} overlaps left, the deepest {:e} of a radius",
-            c.overlaps_left, c.deepest_overlap
+            c.stats.overlaps_left, c.stats.deepest_overlap
         );
         assert!(
-            c.deepest_overlap <= INELASTIC_OVERLAP,
+            c.stats.deepest_overlap <= INELASTIC_OVERLAP,
             "e = {e}: an overlap of {:e} of a radius was left (goal {INELASTIC_OVERLAP:e})",
-            c.deepest_overlap
+            c.stats.deepest_overlap
         );
     }
 }
@@ -198,9 +198,9 @@ fn without_the_tc_rule_an_inelastic_pile_collapses_into_pushes() {
     scene.simulate(&mut watch).expect("no blow-up");
     let c = scene.runs[0].world.collisions.as_ref().expect("collides");
     assert!(
-        c.overlap_pushes > 0 && watch.correction.abs() > INELASTIC_DRIFT,
+        c.stats.overlap_pushes > 0 && watch.correction.abs() > INELASTIC_DRIFT,
         "without the TC rule: {} pushes, correction {:e}",
-        c.overlap_pushes,
+        c.stats.overlap_pushes,
         watch.correction
     );
 }
@@ -222,9 +222,12 @@ fn a_long_elastic_pile_keeps_its_energy_over_a_hundred_thousand_steps() {
     assert!(
         worst <= LONG_PILE_DRIFT,
         "largest |drift| {worst:e} over 10⁵ steps and {} contacts (goal {LONG_PILE_DRIFT:e})",
-        c.total_contacts
+        c.stats.total_contacts
     );
-    assert_eq!(c.overlap_pushes, 0, "no contact may be left to a push");
+    assert_eq!(
+        c.stats.overlap_pushes, 0,
+        "no contact may be left to a push"
+    );
 }
 
 #[test]
@@ -263,16 +266,19 @@ fn a_vertical_newtons_cradle_under_gravity_passes_the_blow_down_and_keeps_its_en
     }
     let c = w.collisions.as_ref().expect("collides");
     assert!(
-        c.total_contacts >= 5,
+        c.stats.total_contacts >= 5,
         "only {} contacts: the blow never ran down the chain",
-        c.total_contacts
+        c.stats.total_contacts
     );
     assert!(
         worst <= LONG_PILE_DRIFT,
         "largest |drift| {worst:e} over {} contacts (goal {LONG_PILE_DRIFT:e})",
-        c.total_contacts
+        c.stats.total_contacts
     );
-    assert_eq!(c.overlap_pushes, 0, "no contact may be left to a push");
+    assert_eq!(
+        c.stats.overlap_pushes, 0,
+        "no contact may be left to a push"
+    );
     // Relative to the free fall every disc shares, the bottom disc carries the blow.
     let v: Vec<f64> = w.discs.vel_m_s.iter().map(|v| v.y).collect();
     let rel: Vec<f64> = v.iter().map(|vy| vy - v[1]).collect();

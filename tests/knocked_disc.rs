@@ -126,9 +126,9 @@ fn step_and_check_contact(w: &mut World, a: usize, b: usize) {
     w.step().expect("finite");
     let c = w.collisions.as_ref().expect("collisions on");
     assert!(
-        c.strayed_paths >= 1,
+        c.stats.strayed_paths >= 1,
         "no path left the list's reach (strayed_paths {}): the scene no longer knocks a disc past its skin",
-        c.strayed_paths
+        c.stats.strayed_paths
     );
     let p = &w.discs.pos_m;
     let overlap = (2.0 * RADIUS_M - (p[b] - p[a]).length()) / RADIUS_M;
@@ -136,7 +136,7 @@ fn step_and_check_contact(w: &mut World, a: usize, b: usize) {
         overlap <= OVERLAP_FRACTION,
         "discs {a} and {b} ended the step {overlap:.3e} radii deep in each other: their contact was missed"
     );
-    assert_eq!(c.overlaps_left, 0, "a pair was left overlapping");
+    assert_eq!(c.stats.overlaps_left, 0, "a pair was left overlapping");
 }
 
 /// Relative error of `v_m_s` against `expected_m_s`.
@@ -164,9 +164,9 @@ fn two_discs_knocked_past_their_skins_toward_each_other_meet_in_the_same_step() 
     step_and_check_contact(&mut w, 1, 2);
     let c = w.collisions.as_ref().expect("collisions on");
     assert!(
-        c.strayed_paths >= 2,
+        c.stats.strayed_paths >= 2,
         "only {} path left the list's reach: the scene no longer knocks both light discs out",
-        c.strayed_paths
+        c.stats.strayed_paths
     );
     // Equal masses meeting head-on exchange their velocities: each light disc turns back.
     let expected_m_s = knocked_m_s();

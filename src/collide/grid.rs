@@ -12,6 +12,7 @@
 //! cells as their reach needs.
 
 use crate::parallel::{self, CHUNK};
+use crate::walls::Rect;
 use glam::DVec2;
 
 /// The most cells along one side; coarser cells only cost more pair tests.
@@ -69,7 +70,7 @@ impl Grid {
         &mut self,
         pos_m: &[DVec2],
         radius_m: &[f64],
-        (width_m, height_m): (f64, f64),
+        Rect { width_m, height_m }: Rect,
         skins: Skins<'_>,
     ) {
         let r_max = radius_m.iter().copied().fold(0.0, f64::max);

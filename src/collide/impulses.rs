@@ -5,6 +5,7 @@
 use super::{Collisions, Contact};
 use crate::energy::kinetic_j;
 use crate::store::Discs;
+use crate::walls::Rect;
 use glam::DVec2;
 
 /// Sweeps of impulses over a force-free step's contacts ([`Collisions::resolve`]).
@@ -19,33 +20,19 @@ impl Collisions {
     /// `start_m` holds the positions at the start of the step, `dt_s` its length. Returns the
     /// kinetic energy lost (0 for e = 1, up to round-off). Worlds with forces use
     /// [`Collisions::resolve_events`].
-    pub fn resolve(
-        &mut self,
-        start_m: &[DVec2],
-        d: &mut Discs,
-        width_m: f64,
-        height_m: f64,
-        dt_s: f64,
-    ) -> f64 {
+    pub fn resolve(&mut self, start_m: &[DVec2], d: &mut Discs, rect: Rect, dt_s: f64) -> f64 {
         let started = std::time::Instant::now();
-        self.detect(start_m, d, width_m, height_m);
+        self.detect(start_m, d, rect);
         let detected = std::time::Instant::now();
-        self.broadphase += detected - started;
-        self.contacts = self.found.len();
-        self.total_contacts += self.found.len() as u64;
-        let loss_j = self.respond(start_m, d, width_m, height_m, dt_s);
-        self.response += detected.elapsed();
+        self.stats.broadphase += detected - started;
+        self.stats.contacts = self.found.len();
+        self.stats.total_contacts += self.found.len() as u64;
+        let loss_j = self.respond(start_m, d, rect, dt_s);
+        self.stats.response += detected.elapsed();
         loss_j
     }
 
-    fn respond(
-        &mut self,
-        start_m: &[DVec2],
-        d: &mut Discs,
-        width_m: f64,
-        height_m: f64,
-        dt_s: f64,
-    ) -> f64 {
+    fn respond(&mut self, start_m: &[DVec2], d: &mut Discs, rect: Rect, dt_s: f64) -> f64 {
         if self.found.is_empty() {
             return 0.0;
         }
@@ -70,7 +57,7 @@ impl Collisions {
                 d.vel_m_s[k.j] += k.normal * (impulse * wj);
                 // The ledger: what this impulse did to the total momentum, which is only the
                 // round-off of the two updates.
-                self.momentum_change_kg_m_s +=
+                self.stats.momentum_change_kg_m_s +=
                     (d.vel_m_s[k.i] - vi) * d.mass_kg[k.i] + (d.vel_m_s[k.j] - vj) * d.mass_kg[k.j];
                 loss_j += before - ke(d, k);
             }
@@ -99,8 +86,10 @@ impl Collisions {
         for k in &self.found {
             for idx in [k.i, k.j] {
                 let r = d.radius_m[idx];
-                d.pos_m[idx] =
-                    d.pos_m[idx].clamp(DVec2::splat(r), DVec2::new(width_m - r, height_m - r));
+                d.pos_m[idx] = d.pos_m[idx].clamp(
+                    DVec2::splat(r),
+                    DVec2::new(rect.width_m - r, rect.height_m - r),
+                );
             }
         }
         loss_j

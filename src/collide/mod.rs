@@ -44,7 +44,7 @@
 //! which holds exactly for linear relative motion and to O(a·dt²) otherwise. A disc is
 //! followed for at most [`events::MAX_EVENTS_PER_DISC_STEP`] events per step (a jammed
 //! crystal can ask for more); it then finishes the step on its own path, and a pair that ends
-//! the step overlapping is counted ([`Collisions::overlaps_left`]) and parted by velocity at
+//! the step overlapping is counted ([`ContactStats::overlaps_left`]) and parted by velocity at
 //! the next step's contact. Positions are never moved, unless an overlap is deeper than
 //! [`events::PUSH_TOLERANCE`] of a radius; such a push's ΔE_pot is logged as a correction,
 //! never counted as dissipation.
@@ -60,6 +60,7 @@ pub use neighbours::Neighbours;
 
 use crate::parallel::{self, CHUNK};
 use crate::store::Discs;
+use crate::walls::Rect;
 use glam::DVec2;
 
 /// Pairs within this fraction of R₁ + R₂ of touching count as in contact.
@@ -110,18 +111,10 @@ pub const STRAY_SEARCH_LIMIT: f64 = 0.01;
 /// The rest speed is this many times g·dt under gravity with e < 1 (see the module docs).
 pub const REST_SPEED_PER_G_DT: f64 = 4.0;
 
-/// Settings and scratch space of the contact stage.
-#[derive(Clone, Debug)]
-pub struct Collisions {
-    /// Restitution e of disc–disc impacts, in [0, 1]. CLI: `--restitution` (default 1).
-    pub restitution: f64,
-    /// Rest speed v_rest in m/s, ≥ 0: no contact or bounce of the event stage rebounds slower
-    /// than v_rest. Default 0; scenes set [`REST_SPEED_PER_G_DT`]·a·dt under a force with
-    /// e < 1.
-    pub rest_speed_m_s: f64,
-    /// The TC rule: a disc's contacts and bounces after this many events within one step are
-    /// elastic. Default [`events::ELASTIC_AFTER_EVENTS`]; `u32::MAX` turns the rule off.
-    pub elastic_after_events: u32,
+/// What the contact stage has counted and timed, which the benchmark, the recording and the
+/// tests read.
+#[derive(Clone, Debug, Default)]
+pub struct ContactStats {
     /// Contacts resolved in the last step.
     pub contacts: usize,
     /// Contacts resolved over all steps so far.
@@ -144,11 +137,6 @@ pub struct Collisions {
     /// partners were found in the grid instead of building the list again
     /// ([`Collisions::stray_search_limit`]).
     pub searched_paths: u64,
-    /// Under forces, a step in which at most this fraction of the discs (rounded up to a
-    /// whole disc) left the neighbour list's reach keeps the list, and finds those discs'
-    /// partners in the last build's grid; with more, the list is built again. In [0, 1]; 0
-    /// builds it whenever any disc has left. Default [`STRAY_SEARCH_LIMIT`].
-    pub stray_search_limit: f64,
     /// The change of total momentum made by the contact stage, summed over all steps, in
     /// kg·m/s: zero up to round-off, since every impulse is equal and opposite.
     pub momentum_change_kg_m_s: DVec2,
@@ -156,14 +144,36 @@ pub struct Collisions {
     pub broadphase: std::time::Duration,
     /// Time spent on impulses and position corrections, so far.
     pub response: std::time::Duration,
+}
+
+/// Settings and scratch space of the contact stage.
+#[derive(Clone, Debug)]
+pub struct Collisions {
+    /// Restitution e of disc–disc impacts, in [0, 1]. CLI: `--restitution` (default 1).
+    pub restitution: f64,
+    /// Rest speed v_rest in m/s, ≥ 0: no contact or bounce of the event stage rebounds slower
+    /// than v_rest. Default 0; scenes set [`REST_SPEED_PER_G_DT`]·a·dt under a force with
+    /// e < 1.
+    pub rest_speed_m_s: f64,
+    /// The TC rule: a disc's contacts and bounces after this many events within one step are
+    /// elastic. Default [`events::ELASTIC_AFTER_EVENTS`]; `u32::MAX` turns the rule off.
+    pub elastic_after_events: u32,
+    /// What the contact stage has counted and timed.
+    pub stats: ContactStats,
+    /// Under forces, a step in which at most this fraction of the discs (rounded up to a
+    /// whole disc) left the neighbour list's reach keeps the list, and finds those discs'
+    /// partners in the last build's grid; with more, the list is built again. In [0, 1]; 0
+    /// builds it whenever any disc has left. Default [`STRAY_SEARCH_LIMIT`].
+    pub stray_search_limit: f64,
     /// The neighbour list and its grid.
     pub neighbours: Neighbours,
     near: Vec<Near>,
-    /// The step's candidate contacts from the swept test. Without forces they carry their
-    /// normals and times, which the impulses use. Under forces only the pairs count, since
-    /// the event stage finds each pair's own contact: the normal is zero, and `at` is 0 for a
-    /// swept contact and NaN for a pair passed on because a disc may have met a wall.
+    /// Without forces: the step's contacts from the swept test, with the normals and times
+    /// the impulses use.
     found: Vec<Contact>,
+    /// Under forces: the pairs the event stage looks at closer, which finds each pair's own
+    /// contact time and normal.
+    candidates: Vec<Candidate>,
     /// The discs cut in the current step, and their segments.
     segments: events::Segments,
     /// The discs whose end state the current step's contact stage changed.
@@ -186,8 +196,8 @@ impl PartialEq for Collisions {
             && self.rest_speed_m_s == other.rest_speed_m_s
             && self.elastic_after_events == other.elastic_after_events
             && self.stray_search_limit == other.stray_search_limit
-            && self.total_contacts == other.total_contacts
-            && self.momentum_change_kg_m_s == other.momentum_change_kg_m_s
+            && self.stats.total_contacts == other.stats.total_contacts
+            && self.stats.momentum_change_kg_m_s == other.stats.momentum_change_kg_m_s
             && self.neighbours == other.neighbours
     }
 }
@@ -200,20 +210,12 @@ impl Collisions {
             restitution,
             rest_speed_m_s: 0.0,
             elastic_after_events: events::ELASTIC_AFTER_EVENTS,
-            contacts: 0,
-            total_contacts: 0,
-            overlap_pushes: 0,
-            overlaps_left: 0,
-            deepest_overlap: 0.0,
-            strayed_paths: 0,
-            searched_paths: 0,
+            stats: ContactStats::default(),
             stray_search_limit: STRAY_SEARCH_LIMIT,
-            momentum_change_kg_m_s: DVec2::ZERO,
-            broadphase: std::time::Duration::ZERO,
-            response: std::time::Duration::ZERO,
             neighbours: Neighbours::default(),
             near: Vec::new(),
             found: Vec::new(),
+            candidates: Vec::new(),
             segments: events::Segments::default(),
             changed: Vec::new(),
             strays: Vec::new(),
@@ -244,11 +246,10 @@ impl Collisions {
         if nb.anchor_m.len() == order.len() {
             nb.anchor_m = order.iter().map(|&old| nb.anchor_m[old as usize]).collect();
         }
-        if nb.own_skin_m.len() == order.len() {
-            nb.own_skin_m = order
-                .iter()
-                .map(|&old| nb.own_skin_m[old as usize])
-                .collect();
+        if let neighbours::Skins::Own(own) = &mut nb.skins {
+            if own.len() == order.len() {
+                *own = order.iter().map(|&old| own[old as usize]).collect();
+            }
         }
         nb.grid.renumber(&new_index);
         nb.partner_start.clear();
@@ -262,9 +263,13 @@ impl Collisions {
             + 8 * nb.pairs.capacity()
             + 4 * (nb.partner_start.capacity() + nb.partner.capacity())
             + 16 * nb.anchor_m.capacity()
-            + 8 * nb.own_skin_m.capacity()
+            + 8 * match &nb.skins {
+                neighbours::Skins::Own(own) => own.capacity(),
+                neighbours::Skins::Shared => 0,
+            }
             + std::mem::size_of::<Near>() * self.near.capacity()
             + self.found.capacity() * std::mem::size_of::<Contact>()
+            + self.candidates.capacity() * std::mem::size_of::<Candidate>()
     }
 }
 
@@ -280,6 +285,107 @@ pub struct Contact {
     /// Fraction of the step at which they touched; 1 for a pair touching or overlapping at
     /// the end of the step.
     pub at: f64,
+}
+
+/// How the contact stage resolves a step's contacts, fixed by whether any force acts: the
+/// one place the stage's mode is decided ([`crate::world::World::contact_mode`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ContactMode {
+    /// No force: every path is straight, and the step's contacts are resolved as impulses
+    /// ([`Collisions::resolve`]).
+    Impulses,
+    /// Under a force: contacts are events in time order on the integrator's trajectories
+    /// ([`Collisions::resolve_events`]).
+    Events,
+}
+
+impl ContactMode {
+    /// The mode for a world with `forces`.
+    #[must_use]
+    pub fn of(forces: &crate::forces::ForceSet) -> ContactMode {
+        if forces.is_empty() {
+            ContactMode::Impulses
+        } else {
+            ContactMode::Events
+        }
+    }
+}
+
+/// A pair the event stage looks at closer in one step, and why.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Candidate {
+    /// The lower disc index.
+    pub i: usize,
+    /// The higher disc index.
+    pub j: usize,
+    /// Why the pair is looked at.
+    pub reason: Reason,
+}
+
+/// Why the event stage looks at a pair.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Reason {
+    /// The swept test on the chords of the discs' paths finds a contact.
+    Swept,
+    /// It finds none, but a disc may have met a wall in the step, so its path is not its
+    /// chord and the chord test cannot rule a contact out.
+    MayHaveMetWall,
+}
+
+/// How the discs moved in the step, as the broadphase sees it: the contact stage's mode.
+#[derive(Clone, Copy, Debug)]
+enum Paths<'a> {
+    /// Straight lines, without forces: each path is its chord.
+    Straight,
+    /// Curved under forces: the step's start velocities and its length bound how far each
+    /// path bows out from its chord.
+    Curved {
+        /// Velocities at the start of the step.
+        start_v: &'a [DVec2],
+        /// The step's length, in seconds.
+        dt_s: f64,
+    },
+}
+
+/// What the swept test of a pair writes: a [`Contact`] with its normal and time without
+/// forces, a [`Candidate`] under forces.
+trait PairTest: Sized + Send {
+    /// The pair `i < j` when the swept test on the chords finds a contact.
+    fn swept(i: usize, j: usize, start_m: &[DVec2], d: &Discs) -> Option<Self>;
+    /// The pair `i < j` when the chord test found none but a disc may have met a wall.
+    fn bent(i: usize, j: usize) -> Option<Self>;
+}
+
+impl PairTest for Contact {
+    fn swept(i: usize, j: usize, start_m: &[DVec2], d: &Discs) -> Option<Self> {
+        contact(i, j, start_m, d)
+    }
+
+    /// Without forces no path bends before the contact stage: nothing to look closer at.
+    fn bent(_: usize, _: usize) -> Option<Self> {
+        None
+    }
+}
+
+impl PairTest for Candidate {
+    /// The event stage finds each pair's own contact time and normal: only whether there
+    /// is a contact is decided here ([`swept_meets`]).
+    fn swept(i: usize, j: usize, start_m: &[DVec2], d: &Discs) -> Option<Self> {
+        let (d0, d1) = (start_m[j] - start_m[i], d.pos_m[j] - d.pos_m[i]);
+        swept_meets(d0, d1, d.radius_m[i] + d.radius_m[j]).then_some(Candidate {
+            i,
+            j,
+            reason: Reason::Swept,
+        })
+    }
+
+    fn bent(i: usize, j: usize) -> Option<Self> {
+        Some(Candidate {
+            i,
+            j,
+            reason: Reason::MayHaveMetWall,
+        })
+    }
 }
 
 /// The swept contact test of discs i and j, given their start and end positions.
@@ -371,13 +477,8 @@ pub fn brute_force_pairs(start_m: &[DVec2], d: &Discs) -> Vec<(usize, usize)> {
 
 /// Every contact a new neighbour list finds, as (lower, higher) index pairs in the list's order.
 #[must_use]
-pub fn grid_pairs(
-    start_m: &[DVec2],
-    d: &Discs,
-    width_m: f64,
-    height_m: f64,
-) -> Vec<(usize, usize)> {
-    listed_pairs(&mut Collisions::new(1.0), start_m, d, width_m, height_m)
+pub fn grid_pairs(start_m: &[DVec2], d: &Discs, rect: Rect) -> Vec<(usize, usize)> {
+    listed_pairs(&mut Collisions::new(1.0), start_m, d, rect)
 }
 
 /// The contacts the neighbour list finds in one step of `c` from `start_m` to `d`'s
@@ -388,10 +489,9 @@ pub fn listed_pairs(
     c: &mut Collisions,
     start_m: &[DVec2],
     d: &Discs,
-    width_m: f64,
-    height_m: f64,
+    rect: Rect,
 ) -> Vec<(usize, usize)> {
-    c.detect(start_m, d, width_m, height_m);
+    c.detect(start_m, d, rect);
     c.found.iter().map(|k| (k.i, k.j)).collect()
 }
 
@@ -406,14 +506,34 @@ pub fn listed_pairs_under_forces(
     start_v: &[DVec2],
     dt_s: f64,
     d: &Discs,
-    (width_m, height_m): (f64, f64),
+    rect: Rect,
 ) -> Vec<(usize, usize)> {
-    c.detect_curved(start_m, Some((start_v, dt_s)), d, width_m, height_m);
-    c.found
+    c.detect_curved(start_m, Paths::Curved { start_v, dt_s }, d, rect);
+    c.candidates
         .iter()
-        .filter(|k| k.at.is_finite())
+        .filter(|k| k.reason == Reason::Swept)
         .map(|k| (k.i, k.j))
         .collect()
+}
+
+/// What the per-disc scan holds each disc against: the list's anchors, with one skin for all
+/// or each disc's own.
+#[derive(Clone, Copy, Debug)]
+enum Reach<'a> {
+    /// The anchors; every disc has the list's common skin.
+    Shared(&'a [DVec2]),
+    /// The anchors and each disc's own skin.
+    Own(&'a [DVec2], &'a [f64]),
+}
+
+impl<'a> Reach<'a> {
+    /// The discs of `range`.
+    fn part(self, range: std::ops::Range<usize>) -> Reach<'a> {
+        match self {
+            Reach::Shared(a) => Reach::Shared(&a[range]),
+            Reach::Own(a, own) => Reach::Own(&a[range.clone()], &own[range]),
+        }
+    }
 }
 
 /// Per-chunk results of the per-disc pass over the discs from `first`: largest displacement
@@ -424,7 +544,7 @@ fn scan_chunk(
     start_m: &[DVec2],
     end_m: &[DVec2],
     radius_m: &[f64],
-    anchor_m: Option<(&[DVec2], Option<&[f64]>)>,
+    reach: Option<Reach<'_>>,
     curve_m: impl Fn(usize) -> f64,
     near: &mut [Near],
 ) -> (f64, f64, Vec<u32>) {
@@ -438,8 +558,8 @@ fn scan_chunk(
             end_m: end_m[k],
             reach_m: (radius_m[k] + m2.sqrt() + curve) * (1.0 + CONTACT_SLOP),
         };
-        match anchor_m {
-            Some((a, None)) => {
+        match reach {
+            Some(Reach::Shared(a)) => {
                 drift2 = drift2
                     .max((end_m[k] - a[k]).length_squared())
                     .max((start_m[k] - a[k]).length_squared());
@@ -447,7 +567,7 @@ fn scan_chunk(
             // Own skins (worlds under forces): each disc against its own half skin. A curved
             // path, or one bent by a wall bounce, strays from its chord by at most its curve
             // term, so that is added to the farther end.
-            Some((a, Some(own))) => {
+            Some(Reach::Own(a, own)) => {
                 let far = farthest_m(a[k], end_m[k], start_m[k], curve);
                 if far > Neighbours::half_skin(own[k]) {
                     strays.push((first + k) as u32);
@@ -476,25 +596,21 @@ pub(super) fn farthest_m(anchor_m: DVec2, a_m: DVec2, b_m: DVec2, curve_m: f64) 
 }
 
 impl Collisions {
-    fn detect(&mut self, start_m: &[DVec2], d: &Discs, width_m: f64, height_m: f64) {
-        self.detect_curved(start_m, None, d, width_m, height_m);
+    fn detect(&mut self, start_m: &[DVec2], d: &Discs, rect: Rect) {
+        self.detect_curved(start_m, Paths::Straight, d, rect);
     }
 
     /// [`Collisions::detect`], with the reach of each disc widened for the curvature of its
-    /// path when its start velocities `start_v` and the step `dt_s` are given.
-    fn detect_curved(
-        &mut self,
-        start_m: &[DVec2],
-        start_v: Option<(&[DVec2], f64)>,
-        d: &Discs,
-        width_m: f64,
-        height_m: f64,
-    ) {
+    /// path when the paths are curved.
+    fn detect_curved(&mut self, start_m: &[DVec2], paths: Paths<'_>, d: &Discs, rect: Rect) {
+        let Rect { width_m, height_m } = rect;
         let n = d.len();
         let nb = &mut self.neighbours;
-        let anchored = nb.anchor_m.len() == n && nb.box_m == (width_m, height_m);
-        let own = (!nb.own_skin_m.is_empty()).then_some(&nb.own_skin_m[..]);
-        let anchor = anchored.then_some((&nb.anchor_m[..], own));
+        let anchored = nb.anchor_m.len() == n && nb.box_m == Some(rect);
+        let reach = anchored.then(|| match nb.own_skins() {
+            None => Reach::Shared(&nb.anchor_m),
+            Some(own) => Reach::Own(&nb.anchor_m, own),
+        });
         self.near.resize(n, Near::default());
         let parts =
             parallel::map_ordered(n, self.near.chunks_mut(CHUNK).enumerate(), |(c, near)| {
@@ -502,12 +618,14 @@ impl Collisions {
                 let first = r.start;
                 let (start_k, end_k) = (&start_m[r.clone()], &d.pos_m[r.clone()]);
                 let radius_k = &d.radius_m[r.clone()];
-                let anchor_k = anchor.map(|(a, own)| (&a[r.clone()], own.map(|o| &o[r.clone()])));
-                match start_v {
+                let anchor_k = reach.map(|reach| reach.part(r.clone()));
+                match paths {
                     // Straight paths (the force-free gas): nothing to add, and no branch.
-                    None => scan_chunk(first, start_k, end_k, radius_k, anchor_k, |_| 0.0, near),
-                    Some((v, dt_s)) => {
-                        let (v0, v1) = (&v[r.clone()], &d.vel_m_s[r]);
+                    Paths::Straight => {
+                        scan_chunk(first, start_k, end_k, radius_k, anchor_k, |_| 0.0, near)
+                    }
+                    Paths::Curved { start_v, dt_s } => {
+                        let (v0, v1) = (&start_v[r.clone()], &d.vel_m_s[r]);
                         let curve = |k: usize| curve_m(v1[k] - v0[k], dt_s);
                         scan_chunk(first, start_k, end_k, radius_k, anchor_k, curve, near)
                     }
@@ -522,7 +640,7 @@ impl Collisions {
                     (m.max(pm), r.max(pr))
                 });
         self.kinked.clear();
-        if let Some((_, dt_s)) = start_v {
+        if let Paths::Curved { dt_s, .. } = paths {
             // Which discs may have met a wall: their paths are not the swept test's chords.
             let near = &self.near;
             self.kinked.extend((0..n).map(|k| {
@@ -532,36 +650,37 @@ impl Collisions {
             }));
         }
         let nb = &mut self.neighbours;
-        let own_skins = !nb.own_skin_m.is_empty();
+        let own_skins = nb.own_skins().is_some();
         let strayed = if own_skins {
             !strays.is_empty()
         } else {
             2.0 * drift_m > nb.skin_m
         };
-        if let Some((v, dt_s)) = start_v {
+        if let Paths::Curved { start_v, dt_s } = paths {
             self.reset_extra_partners(n);
             // The scan collects strays only against own skins, which every list built under
             // forces has; a list built without forces (a world given forces since) is built
             // again.
-            if anchored && strayed && own_skins && self.search_strays(&strays, start_m, v, dt_s, d)
+            if anchored
+                && strayed
+                && own_skins
+                && self.search_strays(&strays, start_m, start_v, dt_s, d)
             {
-                self.test_listed(start_m, d, true);
+                self.test_listed(start_m, d, paths);
                 self.test_extra_pairs(start_m, d);
                 return;
             }
         }
         if !anchored || strayed {
             // Under forces (curved paths) each disc gets its own skin.
-            let own_moves = start_v.map(|_| (start_m, &d.pos_m[..]));
-            self.neighbours.rebuild(
-                start_m,
-                &d.radius_m,
-                (width_m, height_m),
-                moved_m,
-                own_moves,
-            );
+            let own_moves = match paths {
+                Paths::Straight => None,
+                Paths::Curved { .. } => Some((start_m, &d.pos_m[..])),
+            };
+            self.neighbours
+                .rebuild(start_m, &d.radius_m, rect, moved_m, own_moves);
         }
-        self.test_listed(start_m, d, start_v.is_some());
+        self.test_listed(start_m, d, paths);
     }
 
     /// `strays`, the discs whose paths in this step (from `start_m` with velocities
@@ -584,7 +703,7 @@ impl Collisions {
         }
         for &k in strays {
             let k = k as usize;
-            self.searched_paths += 1;
+            self.stats.searched_paths += 1;
             let curve = curve_m(d.vel_m_s[k] - start_v[k], dt_s);
             self.find_extra_partners(k, start_m[k], d.pos_m[k], curve, d);
         }
@@ -595,44 +714,55 @@ impl Collisions {
     /// the listed ones: what the list would have found with these discs listed.
     fn test_extra_pairs(&mut self, start_m: &[DVec2], d: &Discs) {
         let pairs = self.extra_pairs();
-        let mut out = std::mem::take(&mut self.found);
-        test_pairs::<false>(&pairs, &self.near, &self.kinked, start_m, d, &mut out);
-        self.found = out;
+        let mut out = std::mem::take(&mut self.candidates);
+        test_pairs(&pairs, &self.near, &self.kinked, start_m, d, &mut out);
+        self.candidates = out;
     }
 
-    /// The swept test of every listed pair, in list order (parallel chunks, concatenated in
-    /// order, for large lists).
-    fn test_listed(&mut self, start_m: &[DVec2], d: &Discs, under_forces: bool) {
+    /// The swept test of every listed pair, in list order: contacts for straight paths,
+    /// candidates for curved ones.
+    fn test_listed(&mut self, start_m: &[DVec2], d: &Discs, paths: Paths<'_>) {
+        match paths {
+            Paths::Straight => {
+                let mut out = std::mem::take(&mut self.found);
+                self.test_listed_into(start_m, d, &mut out);
+                self.found = out;
+            }
+            Paths::Curved { .. } => {
+                let mut out = std::mem::take(&mut self.candidates);
+                self.test_listed_into(start_m, d, &mut out);
+                self.candidates = out;
+            }
+        }
+    }
+
+    /// The swept test of every listed pair onto `out`, in list order (parallel chunks,
+    /// concatenated in order, for large lists).
+    fn test_listed_into<T: PairTest>(&self, start_m: &[DVec2], d: &Discs, out: &mut Vec<T>) {
         let (near, kinked) = (&self.near[..], &self.kinked[..]);
         let parts =
             parallel::map_ordered(near.len(), self.neighbours.pairs.chunks(CHUNK), |chunk| {
                 let mut v = Vec::new();
-                if under_forces {
-                    test_pairs::<false>(chunk, near, kinked, start_m, d, &mut v);
-                } else {
-                    test_pairs::<true>(chunk, near, kinked, start_m, d, &mut v);
-                }
+                test_pairs(chunk, near, kinked, start_m, d, &mut v);
                 v
             });
-        self.found.clear();
+        out.clear();
         for v in parts {
-            self.found.extend(v);
+            out.extend(v);
         }
     }
 }
 
 /// The swept test of `pairs`, in order, onto `out`: each pair whose cheap rejection passes
 /// and whose swept test finds a contact, or, when a disc may have met a wall (`kinked`, empty
-/// for none), with an unknown time for the contact stage to look closer. With `NORMALS` each
-/// contact carries its normal and time ([`contact`]); without, only the pair (as
-/// `Collisions::found` describes), decided by [`swept_meets`].
-fn test_pairs<const NORMALS: bool>(
+/// for none), that the event stage must look at closer ([`PairTest`]).
+fn test_pairs<T: PairTest>(
     pairs: &[[u32; 2]],
     near: &[Near],
     kinked: &[bool],
     start_m: &[DVec2],
     d: &Discs,
-    out: &mut Vec<Contact>,
+    out: &mut Vec<T>,
 ) {
     let bent = |k: usize| kinked.get(k).copied().unwrap_or(false);
     for &[i, j] in pairs {
@@ -640,29 +770,14 @@ fn test_pairs<const NORMALS: bool>(
         if !near[i].may_meet(near[j]) {
             continue;
         }
-        let found = if NORMALS {
-            contact(i, j, start_m, d)
-        } else {
-            // The event stage finds each pair's own contact time and normal: only whether
-            // there is a contact is needed here.
-            let (d0, d1) = (start_m[j] - start_m[i], d.pos_m[j] - d.pos_m[i]);
-            swept_meets(d0, d1, d.radius_m[i] + d.radius_m[j]).then_some(Contact {
-                i,
-                j,
-                normal: DVec2::ZERO,
-                at: 0.0,
-            })
-        };
-        match found {
-            Some(c) => out.push(c),
+        let found = match T::swept(i, j, start_m, d) {
+            Some(c) => Some(c),
             // A bounce off a wall bends the path: let the contact stage look closer.
-            None if bent(i) || bent(j) => out.push(Contact {
-                i,
-                j,
-                normal: DVec2::ZERO,
-                at: f64::NAN,
-            }),
-            None => {}
+            None if bent(i) || bent(j) => T::bent(i, j),
+            None => None,
+        };
+        if let Some(c) = found {
+            out.push(c);
         }
     }
 }

@@ -4,7 +4,19 @@
 
 use super::{grid, Collisions, SKIN_PER_MOVE, SKIN_PER_OWN_MOVE, SKIN_PER_RADIUS};
 use crate::store::Discs;
+use crate::walls::Rect;
 use glam::DVec2;
+
+/// How long a built list holds.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub(super) enum Skins {
+    /// While every disc is within `skin_m / 2` of its anchor: without forces.
+    #[default]
+    Shared,
+    /// While each disc k is within `own[k] / 2` of its anchor: under forces, each disc its
+    /// own skin from its own move ([`SKIN_PER_OWN_MOVE`]), indexed by disc.
+    Own(Vec<f64>),
+}
 
 /// The neighbour list: candidate pairs, and where the discs were when it was built.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -13,13 +25,12 @@ pub struct Neighbours {
     pub(super) pairs: Vec<[u32; 2]>,
     /// Disc positions when the list was built.
     pub(super) anchor_m: Vec<DVec2>,
-    /// The list is good while every disc is within `skin_m / 2` of its anchor…
+    /// The common skin: every disc's with [`Skins::Shared`], the least with [`Skins::Own`].
     pub(super) skin_m: f64,
-    /// …or, when not empty, while each disc k is within `own_skin_m[k] / 2` of its anchor
-    /// (each disc its own skin, see [`SKIN_PER_OWN_MOVE`]; indexed by disc).
-    pub(super) own_skin_m: Vec<f64>,
+    /// How long the list holds.
+    pub(super) skins: Skins,
     /// The box the list was built in.
-    pub(super) box_m: (f64, f64),
+    pub(super) box_m: Option<Rect>,
     /// Lists built so far: one per step would mean the skin buys nothing.
     pub builds: u64,
     pub(super) grid: grid::Grid,
@@ -38,22 +49,27 @@ impl Neighbours {
         &mut self,
         anchor_m: &[DVec2],
         radius_m: &[f64],
-        box_m: (f64, f64),
+        box_m: Rect,
         moved_m: f64,
         own_moves: Option<(&[DVec2], &[DVec2])>,
     ) {
         let r_max = radius_m.iter().copied().fold(0.0, f64::max);
-        self.own_skin_m.clear();
+        let mut own = match std::mem::take(&mut self.skins) {
+            Skins::Own(own) => own,
+            Skins::Shared => Vec::new(),
+        };
+        own.clear();
         let mut listed_own = Vec::new();
         if let Some((start_m, end_m)) = own_moves {
             self.skin_m = SKIN_PER_RADIUS * r_max;
-            self.own_skin_m.extend(
+            own.extend(
                 start_m
                     .iter()
                     .zip(end_m)
                     .map(|(a, b)| self.skin_m.max(SKIN_PER_OWN_MOVE * (*b - *a).length())),
             );
-            listed_own.extend(self.own_skin_m.iter().map(|&s| listed(s)));
+            listed_own.extend(own.iter().map(|&s| listed(s)));
+            self.skins = Skins::Own(own);
         } else {
             self.skin_m = (SKIN_PER_RADIUS * r_max).max(SKIN_PER_MOVE * moved_m);
         }
@@ -67,7 +83,7 @@ impl Neighbours {
         self.grid.pairs_within(&mut self.pairs);
         self.anchor_m.clear();
         self.anchor_m.extend_from_slice(anchor_m);
-        self.box_m = box_m;
+        self.box_m = Some(box_m);
         self.builds += 1;
         self.partner_start.clear();
     }
@@ -80,13 +96,30 @@ impl Neighbours {
 
     /// Disc `k`'s skin as the last build listed its pairs with it (the grid's).
     pub(super) fn listed_skin_of(&self, k: usize) -> f64 {
-        listed(self.own_skin_m.get(k).copied().unwrap_or(self.skin_m))
+        listed(self.skin_of(k))
     }
 
     /// Half the skin disc `k` may stray from its anchor before the list must be rebuilt.
     #[must_use]
     pub fn half_skin_m(&self, k: usize) -> f64 {
-        Self::half_skin(self.own_skin_m.get(k).copied().unwrap_or(self.skin_m))
+        Self::half_skin(self.skin_of(k))
+    }
+
+    /// Disc `k`'s skin: its own, or the common one.
+    fn skin_of(&self, k: usize) -> f64 {
+        match &self.skins {
+            Skins::Own(own) => own.get(k).copied().unwrap_or(self.skin_m),
+            Skins::Shared => self.skin_m,
+        }
+    }
+
+    /// Each disc's own skin, by disc, when the list has them.
+    #[must_use]
+    pub(super) fn own_skins(&self) -> Option<&[f64]> {
+        match &self.skins {
+            Skins::Own(own) => Some(own),
+            Skins::Shared => None,
+        }
     }
 
     /// How far a disc with this skin may stray from its anchor: half of it.
@@ -227,7 +260,7 @@ impl Collisions {
         d: &Discs,
     ) {
         if self.leaves_reach(k, from_m, to_m, curve_m) {
-            self.strayed_paths += 1;
+            self.stats.strayed_paths += 1;
             self.find_extra_partners(k, from_m, to_m, curve_m, d);
         }
     }

@@ -138,7 +138,7 @@ pub fn many_discs(integrator: Integrator, dt_s: f64) -> ManyDiscs {
         .and_then(|s| s.first().cloned());
     let wall_s = started.elapsed().as_secs_f64().max(1e-9);
     let w = &scene.runs[0].world;
-    let contacts = w.collisions.as_ref().map_or(0, |c| c.total_contacts);
+    let contacts = w.collisions.as_ref().map_or(0, |c| c.stats.total_contacts);
     ManyDiscs {
         integrator,
         dt_s,

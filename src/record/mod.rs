@@ -317,7 +317,7 @@ impl Observer for Recorder {
             self.scalar(Entities::terminal_speed(run), terminal)?;
         }
         if let Some(c) = &world.collisions {
-            self.scalar(Entities::contacts(run), c.contacts as f64)?;
+            self.scalar(Entities::contacts(run), c.stats.contacts as f64)?;
             self.scalar(Entities::correction(run), f.correction)?;
         }
         Ok(())

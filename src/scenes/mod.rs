@@ -20,7 +20,7 @@ pub use params::{
     MAX_BOX_SIDE_M, MAX_DISCS, MAX_STEPS, MAX_VISCOSITIES, PHASE_TRAIL_BYTES, PHASE_TRAIL_POINTS,
 };
 
-use crate::collide::Collisions;
+use crate::collide::{Collisions, ContactMode};
 use crate::error::InputError;
 use crate::forces::{CentralPull, ForceSet, Gravity, StokesDrag};
 use crate::integrators::Integrator;
@@ -94,10 +94,10 @@ impl Scene {
     #[must_use]
     pub fn estimate(&self) -> Estimate {
         let rate = |r: &Run| {
-            let k = match (r.world.collisions.is_some(), r.world.forces.is_empty()) {
-                (true, true) => 0,
-                (false, _) => 1,
-                (true, false) => 2,
+            let k = match r.world.contact_mode() {
+                Some(ContactMode::Impulses) => 0,
+                None => 1,
+                Some(ContactMode::Events) => 2,
             };
             ASSUMED_DISC_STEPS_PER_S[k]
         };

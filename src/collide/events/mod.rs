@@ -30,11 +30,12 @@ mod timing;
 pub(super) use segments::Segments;
 use segments::{Segment, SegmentStart, Tally};
 
-use super::{Collisions, Contact, CONTACT_SLOP};
+use super::{Candidate, Collisions, Contact, CONTACT_SLOP};
 use crate::energy::{kinetic_j, kinetic_loss_j};
 use crate::forces::Body;
 use crate::integrators::DiscState;
 use crate::store::Discs;
+use crate::walls::Rect;
 use glam::DVec2;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -64,7 +65,7 @@ pub const MAX_EVENTS_PER_DISC_STEP: u32 = 64;
 pub const ELASTIC_AFTER_EVENTS: u32 = 8;
 
 /// An overlap deeper than this fraction of the smaller radius at the end of a step is counted
-/// ([`Collisions::overlaps_left`]) and left to the next step's contact to part, by velocity.
+/// ([`super::ContactStats::overlaps_left`]) and left to the next step's contact to part, by velocity.
 pub const OVERLAP_TOLERANCE: f64 = 1e-9;
 
 /// An overlap deeper than this fraction of the smaller radius at the end of a step would be
@@ -118,7 +119,7 @@ pub trait Dynamics {
     /// The step length in seconds.
     fn dt_s(&self) -> f64;
     /// The box, (W, H) in metres.
-    fn box_m(&self) -> (f64, f64);
+    fn box_m(&self) -> Rect;
 }
 
 /// What the contact stage did to the energy ledger in one step.
@@ -133,7 +134,9 @@ pub struct Resolution {
 }
 
 /// A queued event: time, the disc (or pair), and the generations of the segments it was found
-/// on. `j == WALL` marks a wall bounce of disc `i`.
+/// on. Made by [`Event::wall`] or [`Event::pair`] and read by [`Event::other`]; the partner is
+/// stored as a `u32` (a wall as `u32::MAX`, which sorts after every disc) so that the heap's
+/// entries stay 24 bytes.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Event {
     t_s: f64,
@@ -143,8 +146,59 @@ struct Event {
     gen_j: u32,
 }
 
-/// The `j` of a wall event.
-const WALL: u32 = u32::MAX;
+/// What disc `i` meets in an [`Event`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Other {
+    /// A wall.
+    Wall,
+    /// Disc `j`, on its segment of this generation.
+    Disc {
+        /// The disc.
+        j: usize,
+        /// The generation of its segment when the event was found.
+        generation: u32,
+    },
+}
+
+impl Event {
+    /// How a wall is stored in `j`.
+    const WALL: u32 = u32::MAX;
+
+    /// Disc `i`'s bounce off a wall at `t_s`, on its segment of generation `gen_i`.
+    fn wall(t_s: f64, i: usize, gen_i: u32) -> Event {
+        Event {
+            t_s,
+            i: i as u32,
+            j: Self::WALL,
+            gen_i,
+            gen_j: 0,
+        }
+    }
+
+    /// The contact of discs `i < j` at `t_s`, on their segments of generations `gen_i` and
+    /// `gen_j`.
+    fn pair(t_s: f64, (i, gen_i): (usize, u32), (j, gen_j): (usize, u32)) -> Event {
+        Event {
+            t_s,
+            i: i as u32,
+            j: j as u32,
+            gen_i,
+            gen_j,
+        }
+    }
+
+    /// What disc `i` meets.
+    fn other(&self) -> Other {
+        if self.j == Self::WALL {
+            Other::Wall
+        } else {
+            Other::Disc {
+                j: self.j as usize,
+                generation: self.gen_j,
+            }
+        }
+    }
+}
 
 impl Eq for Event {}
 
@@ -194,25 +248,29 @@ impl Collisions {
         dynamics: &impl Dynamics,
     ) -> Resolution {
         let started = std::time::Instant::now();
-        let (w, h) = dynamics.box_m();
+        let rect = dynamics.box_m();
         let dt_s = dynamics.dt_s();
-        self.detect_curved(start.pos_m, Some((start.vel_m_s, dt_s)), d, w, h);
+        let paths = super::Paths::Curved {
+            start_v: start.vel_m_s,
+            dt_s,
+        };
+        self.detect_curved(start.pos_m, paths, d, rect);
         let detected = std::time::Instant::now();
-        self.broadphase += detected - started;
+        self.stats.broadphase += detected - started;
         let cx = Ctx {
             start,
             dynamics,
             dt_s,
         };
         let mut res = Resolution::default();
-        let found = std::mem::take(&mut self.found);
+        let found = std::mem::take(&mut self.candidates);
         self.run_events(&found, &cx, d, &mut res);
         self.finish_segments(&cx, d, &mut res);
-        self.contacts = self.events_log.len();
-        self.total_contacts += self.events_log.len() as u64;
+        self.stats.contacts = self.events_log.len();
+        self.stats.total_contacts += self.events_log.len() as u64;
         res.correction_j += self.correct_overlaps(&found, d, dynamics);
-        self.found = found;
-        self.response += detected.elapsed();
+        self.candidates = found;
+        self.stats.response += detected.elapsed();
         res
     }
 
@@ -221,7 +279,7 @@ impl Collisions {
     /// left the list's reach), in time order.
     fn run_events<D: Dynamics>(
         &mut self,
-        found: &[Contact],
+        found: &[Candidate],
         cx: &Ctx<'_, '_, D>,
         d: &mut Discs,
         res: &mut Resolution,
@@ -241,22 +299,21 @@ impl Collisions {
             if self.generation(i) != ev.gen_i {
                 continue;
             }
-            let resolved = if ev.j == WALL {
-                self.resolve_wall(i, ev.t_s, cx, d, &mut queue)
-            } else {
-                let j = ev.j as usize;
-                if self.generation(j) != ev.gen_j {
-                    continue;
+            let resolved = match ev.other() {
+                Other::Wall => self.resolve_wall(i, ev.t_s, cx, d, &mut queue),
+                Other::Disc { j, generation } => {
+                    if self.generation(j) != generation {
+                        continue;
+                    }
+                    self.resolve_pair(ev, cx, d, res, &mut queue)
                 }
-                self.resolve_pair(ev, cx, d, res, &mut queue)
             };
             if !resolved {
                 continue;
             }
-            let discs: &[usize] = if ev.j == WALL {
-                &[i]
-            } else {
-                &[i, ev.j as usize]
+            let discs: &[usize] = match ev.other() {
+                Other::Wall => &[i],
+                Other::Disc { j, .. } => &[i, j],
             };
             for &a in discs {
                 self.retest_partners(a, ev.t_s, cx, d, &mut queue);
@@ -466,13 +523,7 @@ impl Collisions {
         };
         self.segments.set(k, seg);
         if let Some(h) = hit {
-            queue.push(Event {
-                t_s: t_s + h.at_s,
-                i: k as u32,
-                j: WALL,
-                gen_i: generation,
-                gen_j: 0,
-            });
+            queue.push(Event::wall(t_s + h.at_s, k, generation));
         }
         // The free path to the segment's end bounds where it can meet another disc.
         let end_s = seg.end_s(cx.dt_s);
@@ -518,13 +569,8 @@ impl Collisions {
         queue: &mut BinaryHeap<Event>,
     ) {
         if let Some(t_s) = self.contact_time(i, j, t_min, cx, d) {
-            queue.push(Event {
-                t_s,
-                i: i as u32,
-                j: j as u32,
-                gen_i: self.generation(i),
-                gen_j: self.generation(j),
-            });
+            let (gen_i, gen_j) = (self.generation(i), self.generation(j));
+            queue.push(Event::pair(t_s, (i, gen_i), (j, gen_j)));
         }
     }
 
@@ -538,7 +584,10 @@ impl Collisions {
         res: &mut Resolution,
         queue: &mut BinaryHeap<Event>,
     ) -> bool {
-        let (i, j, t) = (ev.i as usize, ev.j as usize, ev.t_s);
+        let Other::Disc { j, .. } = ev.other() else {
+            return false;
+        };
+        let (i, t) = (ev.i as usize, ev.t_s);
         let (Some(mut a), Some(mut b)) = (self.state_at(i, t, cx, d), self.state_at(j, t, cx, d))
         else {
             return false;
@@ -567,7 +616,7 @@ impl Collisions {
         let (vi, vj) = (a.vel_m_s, b.vel_m_s);
         a.vel_m_s -= n * (impulse * wi);
         b.vel_m_s += n * (impulse * wj);
-        self.momentum_change_kg_m_s +=
+        self.stats.momentum_change_kg_m_s +=
             (a.vel_m_s - vi) * d.mass_kg[i] + (b.vel_m_s - vj) * d.mass_kg[j];
         res.loss_j +=
             before - (kinetic_j(d.mass_kg[i], a.vel_m_s) + kinetic_j(d.mass_kg[j], b.vel_m_s));

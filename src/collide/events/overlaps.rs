@@ -3,8 +3,9 @@
 
 use super::Dynamics;
 use super::{OVERLAP_TOLERANCE, PUSH_TOLERANCE};
-use crate::collide::{Collisions, Contact};
+use crate::collide::{Candidate, Collisions};
 use crate::store::Discs;
+use crate::walls::Rect;
 use glam::DVec2;
 
 impl Collisions {
@@ -15,27 +16,24 @@ impl Collisions {
     /// potential energy the pushes changed.
     pub(super) fn correct_overlaps(
         &mut self,
-        found: &[Contact],
+        found: &[Candidate],
         d: &mut Discs,
         dynamics: &impl Dynamics,
     ) -> f64 {
         // Positions change only by pushes, and only a pair deeper than the tolerance is
         // pushed: when no pair is, nothing below would change (the common case, and the
         // sort of every pair is a few percent of a pile's step).
-        if !found
-            .iter()
-            .chain(&self.events_log)
-            .any(|k| overlap_depth(k.i, k.j, d) > OVERLAP_TOLERANCE)
-        {
+        let pairs =
+            || (found.iter().map(|k| (k.i, k.j))).chain(self.events_log.iter().map(|k| (k.i, k.j)));
+        if !pairs().any(|(i, j)| overlap_depth(i, j, d) > OVERLAP_TOLERANCE) {
             return 0.0;
         }
-        let (w, h) = dynamics.box_m();
+        let Rect {
+            width_m: w,
+            height_m: h,
+        } = dynamics.box_m();
         let mut correction_j = 0.0;
-        let mut pairs = found
-            .iter()
-            .chain(&self.events_log)
-            .map(|k| (k.i, k.j))
-            .collect::<Vec<_>>();
+        let mut pairs = pairs().collect::<Vec<_>>();
         pairs.sort_unstable();
         pairs.dedup();
         for (i, j) in pairs {
@@ -45,8 +43,8 @@ impl Collisions {
             if depth <= OVERLAP_TOLERANCE {
                 continue;
             }
-            self.overlaps_left += 1;
-            self.deepest_overlap = self.deepest_overlap.max(depth);
+            self.stats.overlaps_left += 1;
+            self.stats.deepest_overlap = self.stats.deepest_overlap.max(depth);
             if depth <= PUSH_TOLERANCE {
                 continue;
             }
@@ -62,7 +60,7 @@ impl Collisions {
                 let r = body.radius_m;
                 d.pos_m[k] = (d.pos_m[k] + shift).clamp(DVec2::splat(r), DVec2::new(w - r, h - r));
                 correction_j += dynamics.potential_j(d.pos_m[k], body) - before;
-                self.overlap_pushes += 1;
+                self.stats.overlap_pushes += 1;
             }
         }
         correction_j
