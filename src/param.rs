@@ -55,6 +55,8 @@ pub enum Param {
     Seed,
     /// `--radius`.
     Radius,
+    /// `--radius-ratio`.
+    RadiusRatio,
     /// `--mass`.
     Mass,
     /// `--speed`.
@@ -284,7 +286,7 @@ pub const MAX_VISCOSITIES: usize = 16;
 /// list them: a scene file's `[run]`, `[box]` and `[forces]`, then the group options. A
 /// parameter that another depends on comes first (the integrator before its tolerance, dt
 /// before `--steps`, the radius before the area fraction that overrides it).
-pub const PARAMS: [Spec; 22] = [
+pub const PARAMS: [Spec; 23] = [
     Spec {
         param: Param::Integrator,
         flag: "--integrator",
@@ -464,7 +466,16 @@ pub const PARAMS: [Spec; 22] = [
         // The upper end is the box's: 2R < min(W, H), checked with the box.
         kind: Kind::Real(Bounds::above(0.0)),
         key: FileKey::Group("radius_m"),
-        help: "Disc radius in metres, less than half the box's shorter side (the largest radius in random scenes: radii are uniform in [R/2, R])",
+        help: "Disc radius in metres, less than half the box's shorter side (the largest radius R in random scenes)",
+    },
+    Spec {
+        param: Param::RadiusRatio,
+        flag: "--radius-ratio",
+        value_name: "RATIO",
+        unit: "",
+        kind: Kind::Real(Bounds::open_closed(0.0, 1.0)),
+        key: FileKey::Group("radius_ratio"),
+        help: "The smallest radius over the largest in random scenes: radii are uniform in [RATIO·R, R], and 1 makes every disc alike",
     },
     Spec {
         param: Param::Mass,
@@ -497,8 +508,8 @@ pub const PARAMS: [Spec; 22] = [
 
 impl Param {
     /// Every parameter, in table order.
-    pub const ALL: [Param; 22] = {
-        let mut all = [Param::Integrator; 22];
+    pub const ALL: [Param; 23] = {
+        let mut all = [Param::Integrator; 23];
         let mut k = 0;
         while k < PARAMS.len() {
             all[k] = PARAMS[k].param;

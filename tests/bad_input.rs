@@ -32,6 +32,9 @@ const CASES: &[(&[&str], &str)] = &[
     (&["bounce", "--width", "0"], "--width"),
     (&["orbit", "--softening", "0"], "--softening"),
     (&["bounce", "--log-every", "0"], "--log-every"),
+    (&["gas", "--radius-ratio", "0"], "--radius-ratio"),
+    (&["gas", "--radius-ratio", "1.5"], "--radius-ratio"),
+    (&["gas", "--radius-ratio", "nan"], "--radius-ratio"),
     (&["bounce", "--integrator", "leapfrog"], "--integrator"),
     (&["bounce", "--save", "missing-folder/out.rrd"], "--save"),
     (&["bounce", "--save", "."], "--save"),
@@ -62,6 +65,7 @@ fn range_errors_state_the_allowed_range() {
     for (args, expected) in [
         (&["bounce", "--dt", "-1"][..], "> 0 s"),
         (&["bounce", "--restitution", "2"][..], "[0, 1]"),
+        (&["gas", "--radius-ratio", "0"][..], "(0, 1]"),
         (&["discs", "--n", "0"][..], "[1,"),
         (&["bounce", "--integrator", "x"][..], "rk4"),
         (&["pinball"][..], "bounce"),

@@ -5,7 +5,9 @@
 //! scene written with `--print-scene` and run back reproduces the built-in scene bit for bit.
 //! A broken file is rejected in one line naming the file, the line and the field, with exit 2,
 //! and no recording is written; over 300 random files, mangled or not, every file is either
-//! built and run or rejected naming one of its lines, and none panics.
+//! built and run or rejected naming one of its lines, and none panics. A group option set in
+//! a file (`radius_ratio`) draws the same discs as its flag on the built-in scene, and a
+//! radius ratio of 1 makes equal discs that cover exactly the asked area fraction.
 
 mod common;
 
@@ -802,5 +804,68 @@ fn groups_in_regions_share_a_box_without_overlapping() {
         summary[0].max_abs_drift < 1e-12,
         "the mixing gas drifts by {:.2e}",
         summary[0].max_abs_drift
+    );
+}
+
+/// Relative error allowed in the area the discs cover: round-off of the sum.
+const AREA_FRACTION_TOL: f64 = 1e-12;
+
+#[test]
+fn a_radius_ratio_of_one_makes_equal_discs_covering_the_area_fraction_exactly() {
+    let entry = scenes::find("gas").expect("gas");
+    for ratio in [1.0, 0.8, 0.5] {
+        let mut p = (entry.defaults)();
+        p.radius_ratio = ratio;
+        p.area_fraction = Some(0.2);
+        let scene = entry.build(p).expect("builds");
+        let d = &scene.runs[0].world.discs;
+        let r_max = scene.params.radius_m;
+        let (lo, hi) = d
+            .radius_m
+            .iter()
+            .fold((f64::MAX, 0.0_f64), |(lo, hi), &r| (lo.min(r), hi.max(r)));
+        assert!(
+            lo >= ratio * r_max && hi <= r_max,
+            "ratio {ratio}: radii in [{lo}, {hi}], outside [{}, {r_max}]",
+            ratio * r_max
+        );
+        if ratio == 1.0 {
+            assert_eq!(lo, hi, "ratio 1: every radius alike");
+            let covered: f64 = d
+                .radius_m
+                .iter()
+                .map(|r| std::f64::consts::PI * r * r)
+                .sum();
+            let phi = covered / (scene.params.width_m * scene.params.height_m);
+            assert!(
+                (phi / 0.2 - 1.0).abs() < AREA_FRACTION_TOL,
+                "ratio 1 covers {phi}, not exactly 0.2"
+            );
+        }
+    }
+}
+
+#[test]
+fn a_group_s_radius_ratio_draws_what_the_flag_draws_on_the_scene() {
+    let entry = scenes::find("gas").expect("gas");
+    let text = SceneFile::of_builtin(entry, &(entry.defaults)())
+        .and_then(|f| f.to_toml("test"))
+        .expect("prints")
+        .replace("radius_ratio = 0.5", "radius_ratio = 0.75");
+    assert!(text.contains("radius_ratio = 0.75"), "{text}");
+    let src = Source {
+        file: "g.toml".to_owned(),
+        text,
+    };
+    let from_file = src.scene("g").expect("builds");
+    let mut p = (entry.defaults)();
+    p.radius_ratio = 0.75;
+    let builtin = entry.build(p).expect("builds");
+    let differs = first_difference(&fingerprint(&builtin), &fingerprint(&from_file));
+    assert!(differs.is_none(), "{}", differs.unwrap_or_default());
+    let default = entry.build_default().expect("builds");
+    assert!(
+        first_difference(&fingerprint(&default), &fingerprint(&from_file)).is_some(),
+        "a radius ratio of 0.75 drew the default discs: the option was ignored"
     );
 }

@@ -64,8 +64,12 @@ pub struct SceneParams {
     /// Box height H in metres, in (0, 10⁶]. Default 10.
     pub height_m: f64,
     /// Disc radius R in metres, > 0 with 2R < min(W, H). Random scenes draw radii uniformly
-    /// from [R/2, R]. Default 0.25 m (0.2 m for `discs` and `orbit`, 0.1 m for `drag`).
+    /// from [ratio·R, R] (`radius_ratio`). Default 0.25 m (0.2 m for `discs` and `orbit`,
+    /// 0.1 m for `drag`).
     pub radius_m: f64,
+    /// The smallest radius over the largest in random scenes, in (0, 1]: radii are drawn
+    /// uniformly from [ratio·R, R]. Default 0.5; 1 makes every disc alike.
+    pub radius_ratio: f64,
     /// Disc mass in kilograms, finite and > 0. Random scenes give a disc of radius r the mass
     /// mass·(r/R)²·u with u uniform in [0.5, 1.5]. Default 1 kg.
     pub mass_kg: f64,
@@ -86,8 +90,9 @@ pub struct SceneParams {
     /// Default true for `gas` and `collisions`, false elsewhere; `--collide` turns it on.
     pub collide: bool,
     /// When set, random scenes choose the largest radius R so that the discs cover this
-    /// fraction of the box (radii uniform in [R/2, R], so `E[r²] = 7R²/12`), overriding
-    /// `radius_m`; in (0, 0.45], the densest a jittered lattice can place. Default 0.15 for
+    /// fraction of the box (radii uniform in [aR, R] for the radius ratio a, so
+    /// `E[r²] = R²(1 + a + a²)/3`, 7R²/12 at the default a = 1/2), overriding `radius_m`;
+    /// in (0, 0.45], the densest a jittered lattice can place. Default 0.15 for
     /// `gas` and 0.25 for `collisions`, unset elsewhere.
     pub area_fraction: Option<f64>,
     /// Record a runaway instead of stopping at it (`--allow-blowup`). Default false.
@@ -111,6 +116,7 @@ impl Default for SceneParams {
             width_m: 10.0,
             height_m: 10.0,
             radius_m: 0.25,
+            radius_ratio: 0.5,
             mass_kg: 1.0,
             speed_m_s: 0.0,
             central_strength_m3_s2: 0.0,
@@ -242,6 +248,7 @@ impl SceneParams {
             Param::Width => Value::Real(self.width_m),
             Param::Height => Value::Real(self.height_m),
             Param::Radius => Value::Real(self.radius_m),
+            Param::RadiusRatio => Value::Real(self.radius_ratio),
             Param::AreaFraction => Value::Real(self.area_fraction?),
             Param::Mass => Value::Real(self.mass_kg),
             Param::Speed => Value::Real(self.speed_m_s),
@@ -300,6 +307,7 @@ impl SceneParams {
                 self.radius_m = v;
                 self.area_fraction = None;
             }
+            (Param::RadiusRatio, Value::Real(v)) => self.radius_ratio = v,
             (Param::AreaFraction, Value::Real(v)) => self.area_fraction = Some(v),
             (Param::Mass, Value::Real(v)) => self.mass_kg = v,
             (Param::Speed, Value::Real(v)) => self.speed_m_s = v,
@@ -330,7 +338,12 @@ impl SceneParams {
     #[must_use]
     pub fn radius_for_area_fraction(&self, area_fraction: f64) -> f64 {
         let box_m2 = self.width_m * self.height_m;
-        (area_fraction * box_m2 / (self.n_discs as f64 * std::f64::consts::PI * 7.0 / 12.0)).sqrt()
+        // Radii uniform in [aR, R] have E[r²] = R²·(1 + a + a²)/3, written as 4(1 + a + a²)/12
+        // so that a = 1/2 gives exactly 7/12.
+        let a = self.radius_ratio;
+        let mean_r2 = 4.0 * (1.0 + a + a * a);
+        (area_fraction * box_m2 / (self.n_discs as f64 * std::f64::consts::PI * mean_r2 / 12.0))
+            .sqrt()
     }
 
     /// Number of steps, ⌈duration/dt⌉ (a duration that is a whole number of steps gives

@@ -31,7 +31,7 @@ pub(super) struct Placed {
     pub radius_m: f64,
 }
 
-/// Place `p.n_discs` non-overlapping discs with radii uniform in [R/2, R] inside the
+/// Place `p.n_discs` non-overlapping discs with radii uniform in [ratio·R, R] inside the
 /// sub-rectangle `[origin, origin + size]` of the box.
 pub(super) fn place(
     p: &SceneParams,
@@ -63,7 +63,7 @@ pub(super) fn place(
     Ok(cells
         .into_iter()
         .map(|cell| {
-            let radius_m = rng.random_range(0.5 * p.radius_m..=p.radius_m);
+            let radius_m = rng.random_range(p.radius_ratio * p.radius_m..=p.radius_m);
             let corner_m =
                 origin_m + cell_m * DVec2::new((cell % cols) as f64, (cell / cols) as f64);
             let room_m = cell_m - 2.0 * radius_m;

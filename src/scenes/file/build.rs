@@ -390,9 +390,14 @@ fn append(discs: &mut Discs, part: &Discs) {
     }
 }
 
+/// Discs closer than this fraction of their summed radii count as touching, not overlapping:
+/// the round-off of placing equal discs side by side on a lattice.
+const TOUCH_TOLERANCE: f64 = 1e-12;
+
 /// The first pair of overlapping discs (a < b in storage order) and their gap, which is
 /// negative: a sweep over x, O(n log n) plus the pairs whose x-extents overlap. Touching
-/// discs (gap 0, a Newton's cradle) do not overlap.
+/// discs (gap 0 within [`TOUCH_TOLERANCE`]: a Newton's cradle, a lattice of equal discs) do
+/// not overlap.
 fn first_overlap(d: &Discs) -> Option<(usize, usize, f64)> {
     let mut order: Vec<usize> = (0..d.len()).collect();
     order.sort_by(|&a, &b| {
@@ -406,7 +411,8 @@ fn first_overlap(d: &Discs) -> Option<(usize, usize, f64)> {
                 break;
             }
             let gap_m = d.pos_m[a].distance(d.pos_m[b]) - d.radius_m[a] - d.radius_m[b];
-            if gap_m < 0.0 && worst.is_none_or(|(x, y, _)| (a.min(b), a.max(b)) < (x, y)) {
+            let tolerance_m = TOUCH_TOLERANCE * (d.radius_m[a] + d.radius_m[b]);
+            if gap_m < -tolerance_m && worst.is_none_or(|(x, y, _)| (a.min(b), a.max(b)) < (x, y)) {
                 worst = Some((a.min(b), a.max(b), gap_m));
             }
         }
