@@ -68,7 +68,7 @@ impl Layout {
             Layout::SameDensity => {
                 "the same gas, more of it: box side 10 m · √(N/1000), disc radii as at N = 1000"
             }
-            Layout::SameBox => "`discs gas --n N`: the 10 m box, radii shrinking as 1/√N",
+            Layout::SameBox => "`discs gas` at N discs: the 10 m box, radii shrinking as 1/√N",
         }
     }
 }

@@ -333,7 +333,7 @@ pub const PARAMS: [Spec; 23] = [
             hi: MAX_STEPS,
         },
         key: FileKey::Scene(Section::Run, "steps"),
-        help: "Number of steps instead of --duration (the duration is steps·dt)",
+        help: "Number of steps instead of a duration (the duration is steps·dt)",
     },
     Spec {
         param: Param::LogEvery,
@@ -396,7 +396,7 @@ pub const PARAMS: [Spec; 23] = [
         unit: "",
         kind: Kind::Switch,
         key: FileKey::Scene(Section::Box, "collide"),
-        help: "Make the discs collide with each other (with --restitution)",
+        help: "Make the discs collide with each other, with the restitution of the walls",
     },
     Spec {
         param: Param::Gravity,
@@ -502,7 +502,7 @@ pub const PARAMS: [Spec; 23] = [
         unit: "",
         kind: Kind::Real(Bounds::open_closed(0.0, MAX_AREA_FRACTION)),
         key: FileKey::Group("area_fraction"),
-        help: "Fraction of the box covered by discs; sets the largest radius from --n (overrides --radius)",
+        help: "Fraction of the box covered by discs; sets the largest radius from the number of discs, overriding the radius",
     },
 ];
 

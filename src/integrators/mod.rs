@@ -574,9 +574,9 @@ impl Integrator {
             Integrator::ExpLeapfrog => {
                 "gravity and Stokes drag solved exactly, for stiff drag (order 2)"
             }
-            Integrator::Dopri5 { .. } => "adaptive Dormand-Prince 5(4), with --tolerance",
+            Integrator::Dopri5 { .. } => "adaptive Dormand-Prince 5(4), with a tolerance",
             Integrator::Ias15 { .. } => {
-                "REBOUND's IAS15, adaptive Gauss-Radau order 15, error at round-off (--tolerance is its epsilon)"
+                "REBOUND's IAS15, adaptive Gauss-Radau order 15, error at round-off (the tolerance is its epsilon)"
             }
         }
     }

@@ -23,7 +23,7 @@ pub enum Playback {
 /// side panels collapsed, playing on `sim_time`.
 #[must_use]
 pub fn blueprint(playback: Playback) -> Blueprint {
-    layout(playback, None, None, false)
+    layout(playback, None, Shown::Plain)
 }
 
 /// [`blueprint`] for `scene`, with its phase-space view below the box, and the box view
@@ -43,12 +43,11 @@ pub fn scene_blueprint(playback: Playback, scene: &Scene) -> Layout {
         })
         .collect();
     let contacts = scene.runs.iter().any(|r| r.world.collisions.is_some());
-    let blueprint = layout(
-        playback,
-        (scene.runs.len() > 1).then_some(totals),
-        Some(scene.phase),
+    let shown = Shown::Scene {
+        phase: scene.phase,
         contacts,
-    );
+    };
+    let blueprint = layout(playback, (scene.runs.len() > 1).then_some(totals), shown);
     Layout {
         blueprint,
         bounds: vec![(Entities::origin(Entities::WORLD), box_bounds_m(scene))],
@@ -77,15 +76,24 @@ pub fn box_bounds_m(scene: &Scene) -> [f64; 4] {
     [-m, f64::from(x1) + m, -m, f64::from(y1) + m]
 }
 
-/// The layout, with the energy plot limited to `energy_contents` when given. With `phase`
-/// (a scene's recording), a phase-space view below the box, and the speed plot shares tabs
-/// with momentum, the contact counts (when `contacts`) and the parameters document.
-fn layout(
-    playback: Playback,
-    energy_contents: Option<Vec<String>>,
-    phase: Option<Phase>,
-    contacts: bool,
-) -> Blueprint {
+/// What a layout shows beside the plots every recording has.
+#[derive(Clone, Copy, Debug)]
+enum Shown {
+    /// The box and the plots alone ([`blueprint`]).
+    Plain,
+    /// A scene's recording: the phase-space view below the box, and the speed plot sharing
+    /// tabs with momentum, the contact counts (when `contacts`) and the parameters document.
+    Scene {
+        /// What the phase-space view plots.
+        phase: Phase,
+        /// Whether any run has collisions, so that a contacts plot has data.
+        contacts: bool,
+    },
+}
+
+/// The layout, with the energy plot limited to `energy_contents` when given, showing what
+/// `shown` says.
+fn layout(playback: Playback, energy_contents: Option<Vec<String>>, shown: Shown) -> Blueprint {
     use rerun::blueprint::components::{LoopMode, PanelState, PlayState};
     use rerun::blueprint::{BlueprintPanel, SelectionPanel, TimePanel};
     let time_panel = TimePanel::new()
@@ -100,8 +108,8 @@ fn layout(
     };
     Blueprint::new(
         Horizontal::new([
-            match phase {
-                Some(phase) => Vertical::new([
+            match shown {
+                Shown::Scene { phase, .. } => Vertical::new([
                     Spatial2DView::new("Box")
                         .with_origin(Entities::origin(Entities::WORLD))
                         .into(),
@@ -111,7 +119,7 @@ fn layout(
                 ])
                 .with_row_shares([0.65, 0.35])
                 .into(),
-                None => Spatial2DView::new("Box")
+                Shown::Plain => Spatial2DView::new("Box")
                     .with_origin(Entities::origin(Entities::WORLD))
                     .into(),
             },
@@ -131,9 +139,9 @@ fn layout(
                 TimeSeriesView::new("Relative drift (E - E0)/|E0|")
                     .with_origin(Entities::origin(Entities::DRIFT))
                     .into(),
-                match phase {
+                match shown {
                     // A scene's recording: the other series and the parameters, one tab away.
-                    Some(_) => {
+                    Shown::Scene { contacts, .. } => {
                         let mut tabs: Vec<ContainerLike> = vec![
                             TimeSeriesView::new("Speed (m/s)")
                                 .with_origin(Entities::origin(Entities::SPEED))
@@ -156,7 +164,7 @@ fn layout(
                         );
                         Tabs::new(tabs).into()
                     }
-                    None => TimeSeriesView::new("Speed (m/s)")
+                    Shown::Plain => TimeSeriesView::new("Speed (m/s)")
                         .with_origin(Entities::origin(Entities::SPEED))
                         .into(),
                 },

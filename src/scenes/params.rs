@@ -32,73 +32,67 @@ pub const PHASE_TRAIL_BYTES: f64 = PHASE_TRAIL_POINTS as f64 * 8.0;
 /// (`gas --n 100000` then writes about 250 MB instead of 800 MB). `--log-every` overrides it.
 pub const DEFAULT_RECORDING_BYTES: f64 = 2.5e8;
 
-/// Scene parameters. Each scene has its own defaults ([`crate::scenes::SceneEntry::defaults`]);
-/// the CLI overrides them flag by flag, then [`SceneParams::validate`] checks every value.
+/// Scene parameters. Each field's flag, scene-file key, unit and allowed range are declared
+/// once, in the parameter table ([`crate::param::PARAMS`]); [`SceneParams::validate`] checks
+/// them there. The defaults are [`SceneParams::default`], overridden by each scene's own
+/// ([`crate::scenes::SceneEntry::defaults`]); `discs <scene> --help` lists that scene's.
+/// The fields below say what each value means.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SceneParams {
-    /// Integration method. Default: `euler` for `ball` (the lecture's loop), `rk4` for `drag`,
-    /// `verlet` elsewhere. [`Integrator::Dopri5`] carries its `--tolerance` (default 1e-9,
-    /// allowed [1e-15, 1]).
+    /// Integration method; [`Integrator::Dopri5`] and [`Integrator::Ias15`] carry their
+    /// tolerance.
     pub integrator: Integrator,
-    /// Time step in seconds, finite and > 0. Default 0.01 s for `ball`, 0.001 s elsewhere.
+    /// Time step in seconds.
     pub dt_s: f64,
-    /// Simulated time in seconds, finite and > 0; the run takes ⌈duration/dt⌉ steps.
-    /// Default 10 s (20 s for `bounce`, `discs` and `orbit`).
+    /// Simulated time in seconds; the run takes ⌈duration/dt⌉ steps ([`SceneParams::steps`]).
     pub duration_s: f64,
-    /// Number of discs, ≥ 1 (per viscosity in `drag`). Default 1 for `ball` and `bounce`
-    /// (which allow only 1), 100 for `discs`, 3 for `drag`, 20 for `orbit`.
+    /// Number of discs (per viscosity in `drag`).
     pub n_discs: usize,
-    /// Seed of the random initial conditions (PCG-64). Default 1.
+    /// Seed of the random initial conditions (PCG-64).
     pub seed: u64,
-    /// Stokes-drag viscosities μ in Pa·s, each finite and ≥ 0. One run per entry, all in one
-    /// recording; an empty list means no drag and a single run. Default `[1, 3, 10]` for
-    /// `drag`, empty elsewhere.
+    /// Stokes-drag viscosities μ in Pa·s: one run per entry, all in one recording; an empty
+    /// list means no drag and a single run.
     pub viscosities_pa_s: Vec<f64>,
-    /// Gravity g in m/s² pointing down, finite and ≥ 0 (0 means no gravity).
-    /// Default 9.81 for `ball` and `drag`, 0 elsewhere.
+    /// Gravity g in m/s², pointing down (0: no gravity).
     pub gravity_m_s2: f64,
-    /// Wall restitution e in [0, 1]. Default 1.
+    /// Restitution e of wall bounces and disc contacts.
     pub restitution: f64,
-    /// Box width W in metres, in (0, 10⁶]. Default 10.
+    /// Box width W in metres.
     pub width_m: f64,
-    /// Box height H in metres, in (0, 10⁶]. Default 10.
+    /// Box height H in metres.
     pub height_m: f64,
-    /// Disc radius R in metres, > 0 with 2R < min(W, H). Random scenes draw radii uniformly
-    /// from [ratio·R, R] (`radius_ratio`). Default 0.25 m (0.2 m for `discs` and `orbit`,
-    /// 0.1 m for `drag`).
+    /// Disc radius R in metres, with 2R < min(W, H). Random scenes draw radii uniformly from
+    /// [ratio·R, R] ([`SceneParams::radius_ratio`]).
     pub radius_m: f64,
-    /// The smallest radius over the largest in random scenes, in (0, 1]: radii are drawn
-    /// uniformly from [ratio·R, R]. Default 0.5; 1 makes every disc alike.
+    /// The smallest radius over the largest in random scenes: radii are drawn uniformly from
+    /// [ratio·R, R]; 1 makes every disc alike.
     pub radius_ratio: f64,
-    /// Disc mass in kilograms, finite and > 0. Random scenes give a disc of radius r the mass
-    /// mass·(r/R)²·u with u uniform in [0.5, 1.5]. Default 1 kg.
+    /// Disc mass in kilograms. Random scenes give a disc of radius r the mass mass·(r/R)²·u
+    /// with u uniform in [0.5, 1.5].
     pub mass_kg: f64,
-    /// Initial speed in m/s, finite and ≥ 0: `bounce` launches at this speed, random scenes
-    /// draw speeds uniformly from [0, speed], `ball` throws downward at it. Default 0 for
-    /// `ball`, `drag` and `orbit`, 4 for `bounce`, 2 for `discs`.
+    /// Initial speed in m/s: `bounce` launches at this speed, random scenes draw speeds
+    /// uniformly from [0, speed], `ball` throws downward at it.
     pub speed_m_s: f64,
-    /// Central-pull strength k in m³/s², finite and ≥ 0 (0 means no central pull). Default 50
-    /// for `orbit`, 0 elsewhere.
+    /// Central-pull strength k in m³/s² (0: no central pull).
     pub central_strength_m3_s2: f64,
-    /// Softening length ε of the central pull in metres, finite and > 0. Default 0.25 m, which
-    /// keeps the closest approaches of the `orbit` scene resolved at dt = 0.001 s.
+    /// Softening length ε of the central pull in metres; its default keeps the closest
+    /// approaches of the `orbit` scene resolved at dt = 0.001 s.
     pub softening_m: f64,
-    /// How wall bounces are handled: located exactly in time (default) or the lecture's flip
-    /// at the end of the step.
+    /// How wall bounces are handled: located exactly in time, or the lecture's flip at the
+    /// end of the step.
     pub walls: WallModel,
-    /// Whether discs collide with each other (restitution [`SceneParams::restitution`]).
-    /// Default true for `gas` and `collisions`, false elsewhere; `--collide` turns it on.
+    /// Whether discs collide with each other (restitution [`SceneParams::restitution`]);
+    /// `--collide` turns it on.
     pub collide: bool,
     /// When set, random scenes choose the largest radius R so that the discs cover this
     /// fraction of the box (radii uniform in [aR, R] for the radius ratio a, so
-    /// `E[r²] = R²(1 + a + a²)/3`, 7R²/12 at the default a = 1/2), overriding `radius_m`;
-    /// in (0, 0.45], the densest a jittered lattice can place. Default 0.15 for
-    /// `gas` and 0.25 for `collisions`, unset elsewhere.
+    /// `E[r²] = R²(1 + a + a²)/3`, 7R²/12 at the default a = 1/2), overriding `radius_m`.
     pub area_fraction: Option<f64>,
-    /// Record a runaway instead of stopping at it (`--allow-blowup`). Default false.
+    /// Record a runaway instead of stopping at it.
     pub allow_blowup: bool,
-    /// Log one frame in this many steps, ≥ 1. `None` (the default) logs one frame per 10 ms of
-    /// simulated time: max(1, round(0.01 s / dt)).
+    /// Log one frame in this many steps. `None` logs one frame per 10 ms of simulated time,
+    /// fewer when the recording would pass [`DEFAULT_RECORDING_BYTES`]
+    /// ([`SceneParams::log_every`]).
     pub log_every: Option<u64>,
 }
 
