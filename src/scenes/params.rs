@@ -534,7 +534,10 @@ impl Value {
 /// from the parameter table. `discs flags` prints it, and the README's flag table is this.
 #[must_use]
 pub fn flags_markdown() -> String {
-    let mut md = String::from("| flag | scene-file key | allowed | meaning |\n|---|---|---|---|\n");
+    let mut md = String::from(
+        "| flag | scene-file key | allowed | default in a scene file | meaning |\n|---|---|---|---|---|\n",
+    );
+    let file = SceneParams::default();
     for spec in &PARAMS {
         let flag = if spec.value_name.is_empty() {
             format!("`{}`", spec.flag)
@@ -550,8 +553,15 @@ pub fn flags_markdown() -> String {
             Param::Walls => names([WallModel::Exact, WallModel::Lecture].map(WallModel::name)),
             _ => spec.kind.describe(spec.unit).unwrap_or_default(),
         };
+        let default = match spec.param {
+            Param::N => "required".to_owned(),
+            Param::Seed => "1 + the group's index".to_owned(),
+            Param::Steps => "none: `duration_s` instead".to_owned(),
+            Param::LogEvery => "one frame per 10 ms".to_owned(),
+            param => file.shown(param).unwrap_or_else(|| "none".to_owned()),
+        };
         md.push_str(&format!(
-            "| {flag} | {key} | {} | {} |\n",
+            "| {flag} | {key} | {} | {default} | {} |\n",
             allowed.replace('|', "\\|"),
             spec.help.replace('|', "\\|")
         ));
