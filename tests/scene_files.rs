@@ -724,18 +724,23 @@ fn random_files_build_or_name_a_line_and_never_panic() {
     );
 }
 
+/// Built-in scene `entry` at its defaults, printed as a scene file `g.toml` and edited.
+fn printed(entry: &scenes::SceneEntry, edit: impl FnOnce(String) -> String) -> Source {
+    let text = SceneFile::of_builtin(entry, &(entry.defaults)())
+        .and_then(|f| f.to_toml("test"))
+        .expect("prints");
+    Source {
+        file: "g.toml".to_owned(),
+        text: edit(text),
+    }
+}
+
 #[test]
 fn group_flags_on_a_printed_file_build_what_the_same_flags_build_on_the_scene() {
     // `discs gas --print-scene > g.toml; discs run g.toml --n 300 --seed 9 --area-fraction 0.3`
     // against `discs gas --n 300 --seed 9 --area-fraction 0.3`, through the library.
     let entry = scenes::find("gas").expect("gas");
-    let text = SceneFile::of_builtin(entry, &(entry.defaults)())
-        .and_then(|f| f.to_toml("test"))
-        .expect("prints");
-    let src = Source {
-        file: "g.toml".to_owned(),
-        text,
-    };
+    let src = printed(entry, |text| text);
     let file = src.parse().expect("parses");
     let mut params = file.params(&src).expect("parameters");
     params.gravity_m_s2 = 2.0; // a scene flag too: --gravity 2
@@ -848,15 +853,10 @@ fn a_radius_ratio_of_one_makes_equal_discs_covering_the_area_fraction_exactly() 
 #[test]
 fn a_group_s_radius_ratio_draws_what_the_flag_draws_on_the_scene() {
     let entry = scenes::find("gas").expect("gas");
-    let text = SceneFile::of_builtin(entry, &(entry.defaults)())
-        .and_then(|f| f.to_toml("test"))
-        .expect("prints")
-        .replace("radius_ratio = 0.5", "radius_ratio = 0.75");
-    assert!(text.contains("radius_ratio = 0.75"), "{text}");
-    let src = Source {
-        file: "g.toml".to_owned(),
-        text,
-    };
+    let src = printed(entry, |text| {
+        text.replace("radius_ratio = 0.5", "radius_ratio = 0.75")
+    });
+    assert!(src.text.contains("radius_ratio = 0.75"), "{}", src.text);
     let from_file = src.scene("g").expect("builds");
     let mut p = (entry.defaults)();
     p.radius_ratio = 0.75;

@@ -53,10 +53,13 @@ pub mod events;
 pub mod grid;
 mod impulses;
 mod neighbours;
+mod swept;
 
 pub use events::{Dynamics, FreePath, Resolution, StepStart, WallHit};
 pub use impulses::FREE_FLIGHT_SWEEPS;
 pub use neighbours::Neighbours;
+pub use swept::{contact, swept_contact, Candidate, Contact, Reason};
+use swept::{test_pairs, PairTest};
 
 use crate::parallel::{self, CHUNK};
 use crate::store::Discs;
@@ -273,20 +276,6 @@ impl Collisions {
     }
 }
 
-/// A pair in contact during the step.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Contact {
-    /// The lower disc index.
-    pub i: usize,
-    /// The higher disc index.
-    pub j: usize,
-    /// Unit normal from i to j at contact.
-    pub normal: DVec2,
-    /// Fraction of the step at which they touched; 1 for a pair touching or overlapping at
-    /// the end of the step.
-    pub at: f64,
-}
-
 /// How the contact stage resolves a step's contacts, fixed by whether any force acts: the
 /// one place the stage's mode is decided ([`crate::world::World::contact_mode`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -311,27 +300,6 @@ impl ContactMode {
     }
 }
 
-/// A pair the event stage looks at closer in one step, and why.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Candidate {
-    /// The lower disc index.
-    pub i: usize,
-    /// The higher disc index.
-    pub j: usize,
-    /// Why the pair is looked at.
-    pub reason: Reason,
-}
-
-/// Why the event stage looks at a pair.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Reason {
-    /// The swept test on the chords of the discs' paths finds a contact.
-    Swept,
-    /// It finds none, but a disc may have met a wall in the step, so its path is not its
-    /// chord and the chord test cannot rule a contact out.
-    MayHaveMetWall,
-}
-
 /// How the discs moved in the step, as the broadphase sees it: the contact stage's mode.
 #[derive(Clone, Copy, Debug)]
 enum Paths<'a> {
@@ -345,124 +313,6 @@ enum Paths<'a> {
         /// The step's length, in seconds.
         dt_s: f64,
     },
-}
-
-/// What the swept test of a pair writes: a [`Contact`] with its normal and time without
-/// forces, a [`Candidate`] under forces.
-trait PairTest: Sized + Send {
-    /// The pair `i < j` when the swept test on the chords finds a contact.
-    fn swept(i: usize, j: usize, start_m: &[DVec2], d: &Discs) -> Option<Self>;
-    /// The pair `i < j` when the chord test found none but a disc may have met a wall.
-    fn bent(i: usize, j: usize) -> Option<Self>;
-}
-
-impl PairTest for Contact {
-    fn swept(i: usize, j: usize, start_m: &[DVec2], d: &Discs) -> Option<Self> {
-        contact(i, j, start_m, d)
-    }
-
-    /// Without forces no path bends before the contact stage: nothing to look closer at.
-    fn bent(_: usize, _: usize) -> Option<Self> {
-        None
-    }
-}
-
-impl PairTest for Candidate {
-    /// The event stage finds each pair's own contact time and normal: only whether there
-    /// is a contact is decided here ([`swept_meets`]).
-    fn swept(i: usize, j: usize, start_m: &[DVec2], d: &Discs) -> Option<Self> {
-        let (d0, d1) = (start_m[j] - start_m[i], d.pos_m[j] - d.pos_m[i]);
-        swept_meets(d0, d1, d.radius_m[i] + d.radius_m[j]).then_some(Candidate {
-            i,
-            j,
-            reason: Reason::Swept,
-        })
-    }
-
-    fn bent(i: usize, j: usize) -> Option<Self> {
-        Some(Candidate {
-            i,
-            j,
-            reason: Reason::MayHaveMetWall,
-        })
-    }
-}
-
-/// The swept contact test of discs i and j, given their start and end positions.
-#[must_use]
-pub fn contact(i: usize, j: usize, start_m: &[DVec2], d: &Discs) -> Option<Contact> {
-    let (d0, d1) = (start_m[j] - start_m[i], d.pos_m[j] - d.pos_m[i]);
-    let reach = d.radius_m[i] + d.radius_m[j];
-    swept_contact(d0, d1, reach).map(|(normal, at)| Contact { i, j, normal, at })
-}
-
-/// The swept test on the separation d0 (start) → d1 (end) of two discs with radii summing
-/// to `reach`: the contact normal and the fraction of the step at which they touch.
-///
-/// A pair that started apart is in contact when its centres came within `reach` during the
-/// step; the normal and time are those of first contact, so an impact is resolved with the
-/// geometry it had, however far the discs moved into each other by the end of the step. A
-/// pair already touching at the start (within [`CONTACT_SLOP`]) stays in contact while it is
-/// still touching at the end, with the end normal: resting and chained contacts.
-#[must_use]
-pub fn swept_contact(d0: DVec2, d1: DVec2, reach: f64) -> Option<(DVec2, f64)> {
-    let touch = reach * (1.0 + CONTACT_SLOP);
-    let touching_at_end = d1.length_squared() <= touch * touch;
-    let end_normal = || d1.try_normalize().unwrap_or(DVec2::X);
-    if d0.length_squared() <= touch * touch {
-        return touching_at_end.then(|| (end_normal(), 1.0));
-    }
-    // Started apart: did the centres come within `reach`?
-    let Approach { m, a, b, disc } = Approach::new(d0, d1, reach);
-    if a > 0.0 && b < 0.0 && disc >= 0.0 {
-        let t = (-b - disc.sqrt()) / a;
-        if t <= 1.0 {
-            return Some(((d0 + m * t).normalize(), t.max(0.0)));
-        }
-    }
-    touching_at_end.then(|| (end_normal(), 1.0))
-}
-
-/// The quadratic |d0 + m·t|² = reach² of a separation moving linearly from d0 to d1 over the
-/// step (t from 0 to 1): a·t² + 2b·t + c = 0 with its discriminant b² − a·c, and m = d1 − d0.
-#[derive(Clone, Copy)]
-struct Approach {
-    m: DVec2,
-    a: f64,
-    b: f64,
-    disc: f64,
-}
-
-impl Approach {
-    #[inline]
-    fn new(d0: DVec2, d1: DVec2, reach: f64) -> Self {
-        let m = d1 - d0;
-        let (a, b, c) = (
-            m.length_squared(),
-            d0.dot(m),
-            d0.length_squared() - reach * reach,
-        );
-        Approach {
-            m,
-            a,
-            b,
-            disc: b * b - a * c,
-        }
-    }
-}
-
-/// Whether [`swept_contact`] finds a contact, decided the same way without the normal and
-/// time, and without a branch on the outcome: most pairs the listed-pair test asks about do
-/// not touch, and which ones do follows no pattern a branch predictor can learn.
-#[inline]
-fn swept_meets(d0: DVec2, d1: DVec2, reach: f64) -> bool {
-    let touch = reach * (1.0 + CONTACT_SLOP);
-    let touching_at_end = d1.length_squared() <= touch * touch;
-    let touching_at_start = d0.length_squared() <= touch * touch;
-    let Approach { a, b, disc, .. } = Approach::new(d0, d1, reach);
-    let t = (-b - disc.max(0.0).sqrt()) / a;
-    let hit = (a > 0.0) & (b < 0.0) & (disc >= 0.0) & (t <= 1.0);
-    touching_at_end | (!touching_at_start & hit)
 }
 
 /// Every contact among all pairs, O(N²): the reference the grid is tested against.
@@ -753,35 +603,6 @@ impl Collisions {
     }
 }
 
-/// The swept test of `pairs`, in order, onto `out`: each pair whose cheap rejection passes
-/// and whose swept test finds a contact, or, when a disc may have met a wall (`kinked`, empty
-/// for none), that the event stage must look at closer ([`PairTest`]).
-fn test_pairs<T: PairTest>(
-    pairs: &[[u32; 2]],
-    near: &[Near],
-    kinked: &[bool],
-    start_m: &[DVec2],
-    d: &Discs,
-    out: &mut Vec<T>,
-) {
-    let bent = |k: usize| kinked.get(k).copied().unwrap_or(false);
-    for &[i, j] in pairs {
-        let (i, j) = (i as usize, j as usize);
-        if !near[i].may_meet(near[j]) {
-            continue;
-        }
-        let found = match T::swept(i, j, start_m, d) {
-            Some(c) => Some(c),
-            // A bounce off a wall bends the path: let the contact stage look closer.
-            None if bent(i) || bent(j) => T::bent(i, j),
-            None => None,
-        };
-        if let Some(c) = found {
-            out.push(c);
-        }
-    }
-}
-
 /// Set `slot[k]` back to `empty` for every disc k in `marked`, empty `marked`, and size `slot`
 /// for `n` discs: clearing a per-disc table in the time its few entries took to fill.
 fn unmark(slot: &mut Vec<u32>, marked: &mut Vec<u32>, empty: u32, n: usize) {
@@ -795,7 +616,8 @@ fn unmark(slot: &mut Vec<u32>, marked: &mut Vec<u32>, empty: u32, n: usize) {
 #[cfg(test)]
 mod tests {
     //! The branch-free swept test decides exactly as the swept test with the normal does.
-    use super::{swept_contact, swept_meets, CONTACT_SLOP};
+    use super::swept::swept_meets;
+    use super::{swept_contact, CONTACT_SLOP};
     use glam::DVec2;
     use rand::{Rng, SeedableRng};
 
