@@ -5,7 +5,7 @@
 //! every core; smaller worlds run the same jobs inline, where waking the thread pool costs more
 //! than it saves (measured by `discs bench`). Either way [`map_ordered`] returns the jobs'
 //! results in job order, and callers combine them in that order, so a result is bit-identical
-//! whatever the number of threads (`tests/threads.rs`).
+//! whatever the number of threads (`tests/it/threads.rs`).
 
 use rayon::prelude::*;
 

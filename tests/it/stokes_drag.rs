@@ -10,7 +10,7 @@
 //! and every integrator must settle on exactly v_T = m·g/(6πμR) (it is the fixed point of all
 //! five schemes when dt is inside the stability limit).
 
-mod common;
+use crate::common;
 
 use discs::forces::{Body, ForceSet, Gravity, StokesDrag};
 use discs::integrators::Integrator;

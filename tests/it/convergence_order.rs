@@ -6,7 +6,7 @@
 //! drag fall, which is not periodic), and Yoshida's symplectic method 4 (on the Kepler
 //! ellipse: drag would lower its order).
 
-mod common;
+use crate::common;
 
 use discs::integrators::Integrator;
 use discs::lab::{self, problems::Problem};

@@ -3,7 +3,7 @@
 //! gets the stream, a symbolic link is followed so the file lands at its target, and
 //! `--stdout` (or `--save -`) writes a complete recording into a pipe but refuses a terminal.
 
-mod common;
+use crate::common;
 
 use discs::rrd;
 use std::ffi::CString;

@@ -9,7 +9,7 @@
 //!   method that solves gravity plus drag exactly (exp-leapfrog, and the compositions of it
 //!   that yoshida4 and the Blanes–Moan methods take) must hold it to round-off.
 
-mod common;
+use crate::common;
 
 use discs::integrators::Integrator;
 use discs::integrators::Integrator::{Euler, Midpoint, Rk4, SemiImplicitEuler, Verlet};

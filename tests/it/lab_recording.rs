@@ -6,7 +6,7 @@
 //! text document; and a default layout. The counts come from the `accuracy.csv` written by
 //! the same run, so the recording and the table cannot drift apart unnoticed.
 
-mod common;
+use crate::common;
 
 use discs::rrd::{self, Contents};
 use std::collections::BTreeMap;

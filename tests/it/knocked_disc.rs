@@ -15,7 +15,7 @@
 //!   is far from where the list saw the other, so only the pairing of two strayed discs finds
 //!   their contact.
 
-mod common;
+use crate::common;
 
 use discs::forces::Body;
 use discs::world::{Discs, World};

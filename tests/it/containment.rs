@@ -3,7 +3,7 @@
 //! up to 10⁷ m/s (10⁶ box widths per second), steps up to 1 s, inelastic walls, strong
 //! gravity and discs nearly as large as the box, with every integrator.
 
-mod common;
+use crate::common;
 
 use discs::integrators::Integrator;
 use discs::scenes::SceneParams;

@@ -9,7 +9,7 @@
 //! a file (`radius_ratio`) draws the same discs as its flag on the built-in scene, and a
 //! radius ratio of 1 makes equal discs that cover exactly the asked area fraction.
 
-mod common;
+use crate::common;
 
 use discs::param::Param;
 use discs::scenes::file::{GroupFlags, SceneFile, Source};

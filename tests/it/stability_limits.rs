@@ -8,7 +8,7 @@
 //! exactly, must be stable and exact far past every explicit limit, and the CLI must warn
 //! before a run whose dt is past the limit.
 
-mod common;
+use crate::common;
 
 use discs::forces::{Body, ForceSet, Gravity, StokesDrag};
 use discs::integrators::Integrator;

@@ -2,7 +2,7 @@
 //! pure function of its parameters. The same seed must give the same final state bit for
 //! bit; different seeds must give different initial and final states.
 
-mod common;
+use crate::common;
 
 use discs::scenes::Scene;
 use discs::world::World;

@@ -7,7 +7,7 @@
 //! On the accuracy lab's many-disc problem (e = 1), explicit Euler's drift is first order and
 //! Verlet's stays at round-off.
 
-mod common;
+use crate::common;
 
 /// Verlet's order.
 const VERLET_ORDER: f64 = 2.0;

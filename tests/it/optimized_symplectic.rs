@@ -7,7 +7,7 @@
 //! ellipse `blanes-moan4` is far more accurate than Forest–Ruth at the same number of force
 //! evaluations.
 
-mod common;
+use crate::common;
 
 use discs::forces::{Body, CentralPull, ForceSet, StokesDrag};
 use discs::integrators::Integrator;

@@ -6,7 +6,7 @@
 //! from the start of each step), and semi-implicit Euler ends the same distance below it;
 //! halving dt halves the error.
 
-mod common;
+use crate::common;
 
 use discs::forces::{Body, ForceSet, Gravity};
 use discs::integrators::Integrator;

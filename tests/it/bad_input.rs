@@ -2,7 +2,7 @@
 //! one line on stderr that names the flag and the allowed range; no file is written, and an
 //! existing file at the output path is left untouched.
 
-mod common;
+use crate::common;
 
 use common::BAD_INPUT;
 

@@ -12,7 +12,7 @@
 //! - A blow-up is detected and reported with its disc, step and integrator and a stable dt
 //!   to try, and no non-finite or runaway frame reaches the recording.
 
-mod common;
+use crate::common;
 
 use discs::forces::{Body, CentralPull, ForceSet, Gravity, StokesDrag};
 use discs::integrators::Integrator;

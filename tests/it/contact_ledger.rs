@@ -5,7 +5,7 @@
 //! correction series stay below 1e-9 of E0 over the whole default run, with no push: every
 //! joule an inelastic contact takes is in E_diss at that contact.
 
-mod common;
+use crate::common;
 
 use discs::simulate::{Frame, Observer};
 

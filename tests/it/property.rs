@@ -5,7 +5,7 @@
 //! code must be 0, 1 or 2). The cases come from a seeded generator, so a failure is
 //! reproducible from the case number it prints.
 
-mod common;
+use crate::common;
 
 use discs::integrators::Integrator;
 use discs::scenes::{SceneParams, SCENES};

@@ -5,7 +5,7 @@
 //! Work with no step boundary (the accuracy lab) stops at once on a signal, with the same exit
 //! code, and leaves none of its files behind, not even its recording's temporary file.
 
-mod common;
+use crate::common;
 
 use std::time::{Duration, Instant};
 

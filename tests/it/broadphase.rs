@@ -9,7 +9,7 @@
 //! cell order must not change which disc is which (under forces from 4,097 discs; a
 //! force-free gas, whose contacts are taken in storage order, only from 16,385).
 
-mod common;
+use crate::common;
 
 use discs::collide::{
     brute_force_pairs, grid_pairs, listed_pairs, listed_pairs_under_forces, Collisions,

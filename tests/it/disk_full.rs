@@ -6,7 +6,7 @@
 //! The disk is "filled" by a file-size limit (`RLIMIT_FSIZE`) on the child process, with
 //! `SIGXFSZ` ignored, so a write past the limit fails the way a write to a full disk does.
 
-mod common;
+use crate::common;
 
 use std::os::unix::process::CommandExt as _;
 use std::process::Output;

@@ -6,7 +6,7 @@
 //! forces; and in `compare`, one colour per run on its arrows and its drift, log-drift, total
 //! energy and speed series, and one box per run, side by side. With no flags, a run saves `<scene>.rrd` in the current folder.
 
-mod common;
+use crate::common;
 
 use common::has;
 

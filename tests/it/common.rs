@@ -1,7 +1,6 @@
 //! Helpers shared by the integration tests: building scenes from the table, one-disc worlds,
 //! discs colliding under gravity, running the real `discs` binary, and reading what a
 //! recording holds.
-#![allow(dead_code)] // each test file uses a different subset
 
 use discs::forces::{Body, ForceSet};
 use discs::integrators::Integrator;

@@ -3,7 +3,7 @@
 //! for bit on 1 thread and on 2, and so does a world with forces that goes through the
 //! integrator and the walls' located bounces.
 
-mod common;
+use crate::common;
 
 use discs::parallel::PARALLEL_ABOVE;
 use discs::world::{World, REORDER_EVERY};

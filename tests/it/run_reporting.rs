@@ -6,7 +6,7 @@
 //! works for every scene, and every example runs and writes a readable recording. A run that
 //! would take over a minute or write over a gigabyte is announced first, with its estimate.
 
-mod common;
+use crate::common;
 
 use discs::rrd;
 

@@ -8,7 +8,7 @@
 //! and a dense packing must settle under gravity without exploding, its lost energy all in
 //! E_diss (the ledger closes to 1e-9).
 
-mod common;
+use crate::common;
 
 use discs::collide::Collisions;
 use discs::forces::{Body, ForceSet, Gravity};

@@ -1,0 +1,33 @@
+//! The integration tests, as one binary: each module below states the invariant it checks in
+//! its own opening comment, and `common` holds the helpers they share. One binary links the
+//! crate and the Rerun SDK once, instead of once per test file.
+
+mod common;
+
+mod bad_input;
+mod bounce_heights;
+mod broadphase;
+mod collisions;
+mod contact_convergence;
+mod contact_ledger;
+mod containment;
+mod convergence_order;
+mod determinism;
+mod disk_full;
+mod energy_drift;
+mod extremes;
+mod free_fall;
+mod ias15;
+mod interruption;
+mod kepler_long_run;
+mod knocked_disc;
+mod lab_recording;
+mod optimized_symplectic;
+mod output_targets;
+mod property;
+mod recording;
+mod run_reporting;
+mod scene_files;
+mod stability_limits;
+mod stokes_drag;
+mod threads;
