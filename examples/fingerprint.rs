@@ -1,120 +1,15 @@
-//! Not a lecture topic: a bit-level fingerprint of every scene's final state, for checking that
-//! a reshaping of the code changes no result.
-//!
-//! For each scene of the table at its defaults (durations shortened to keep it quick), for
-//! a `gas` large enough to run in parallel and one just below that, for the contact stage's
-//! piles at each restitution and force, and for a 10⁴-disc pile, stored in cell order, it
-//! prints one line: the final energies and a hash of every position, velocity and
-//! dissipated-energy bit, disc by disc in identity order. (The energies are summed in storage
-//! order, so a change of storage order alone can move them at round-off and not the hash.)
-//! Run it before and after a change and diff the output:
+//! Not a lecture topic: a bit-level fingerprint of every scene's final state
+//! ([`discs::fingerprint`]), for checking that a reshaping of the code changes no result.
+//! `cargo test` holds it to `tests/golden/fingerprint.txt`; run it to see the lines:
 //!
 //! ```sh
-//! cargo run --release --example fingerprint > before.txt   # on the old commit
-//! cargo run --release --example fingerprint > after.txt    # on the new one
-//! diff before.txt after.txt                                # empty: nothing moved
+//! cargo run --release --example fingerprint > after.txt
+//! diff tests/golden/fingerprint.txt after.txt    # empty: nothing moved
 //! ```
 
-use discs::scenes::{self, SCENES};
-
-/// FNV-1a over 64-bit words.
-fn hash(words: impl IntoIterator<Item = u64>) -> u64 {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for w in words {
-        for b in w.to_le_bytes() {
-            h ^= u64::from(b);
-            h = h.wrapping_mul(0x0100_0000_01b3);
-        }
-    }
-    h
-}
-
-fn fingerprint(label: &str, scene: &mut discs::scenes::Scene) -> anyhow::Result<()> {
-    let summaries = scene.simulate(&mut ())?;
-    for (run, s) in scene.runs.iter().zip(&summaries) {
-        let d = &run.world.discs;
-        let by_id = |v: &[glam::DVec2]| -> Vec<u64> {
-            d.by_id(v.iter().copied())
-                .iter()
-                .flat_map(|p| [p.x.to_bits(), p.y.to_bits()])
-                .collect()
-        };
-        let state = hash(
-            by_id(&d.pos_m)
-                .into_iter()
-                .chain(by_id(&d.vel_m_s))
-                .chain(d.by_id(d.dissipated_j.iter().map(|e| e.to_bits()))),
-        );
-        let e = run.world.energy();
-        let contacts = run
-            .world
-            .collisions
-            .as_ref()
-            .map_or(0, |c| c.stats.total_contacts);
-        println!(
-            "{label}/{}: steps {} drift {:e} max {:e} E {:e} {:e} {:e} contacts {contacts} evals {} state {state:016x}",
-            run.label,
-            s.steps,
-            s.final_drift,
-            s.max_abs_drift,
-            e.kinetic_j,
-            e.potential_j,
-            e.dissipated_j,
-            run.world.force_evaluations,
-        );
-    }
-    Ok(())
-}
-
 fn main() -> anyhow::Result<()> {
-    for entry in SCENES {
-        let mut p = (entry.defaults)();
-        p.duration_s = p.duration_s.min(3.0);
-        let mut scene = entry.build(p)?;
-        fingerprint(entry.name, &mut scene)?;
+    for line in discs::fingerprint::lines()? {
+        println!("{line}");
     }
-    // Above the parallel threshold, with collisions, reorderings and list rebuilds.
-    let gas = scenes::find("gas").expect("gas is in the table");
-    let mut p = (gas.defaults)();
-    p.n_discs = 40_000;
-    p.duration_s = 40.0 * p.dt_s;
-    fingerprint("gas-40000", &mut gas.build(p)?)?;
-    // Below the parallel threshold: a force-free world there keeps creation order.
-    let mut p = (gas.defaults)();
-    p.n_discs = 10_000;
-    p.duration_s = 200.0 * p.dt_s;
-    fingerprint("gas-10000", &mut gas.build(p)?)?;
-    // The contact stage under each force and restitution: inelastic piles, drag (curved
-    // relative motion) and the central pull.
-    let collisions = scenes::find("collisions").expect("collisions is in the table");
-    for (label, restitution, viscosity_pa_s, central_m3_s2) in [
-        ("collisions-e0.8", 0.8, 0.0, 0.0),
-        ("collisions-e0", 0.0, 0.0, 0.0),
-        ("collisions-drag", 0.5, 1.0, 0.0),
-        ("collisions-central", 0.5, 0.0, 50.0),
-    ] {
-        let mut p = (collisions.defaults)();
-        p.duration_s = 1.0;
-        p.restitution = restitution;
-        p.viscosities_pa_s = if viscosity_pa_s > 0.0 {
-            vec![viscosity_pa_s]
-        } else {
-            Vec::new()
-        };
-        p.central_strength_m3_s2 = central_m3_s2;
-        fingerprint(label, &mut collisions.build(p)?)?;
-    }
-    // A pile of 10⁴ discs, where the neighbour list is rebuilt every few steps and the
-    // contact stage resolves over a thousand contacts per step.
-    let mut p = (collisions.defaults)();
-    p.n_discs = 10_000;
-    p.duration_s = 2.0;
-    fingerprint("collisions-10000", &mut collisions.build(p)?)?;
-    // Every integrator on the orbit scene.
-    let orbit = scenes::find("orbit").expect("orbit is in the table");
-    let mut p = (orbit.defaults)();
-    p.duration_s = 2.0;
-    let mut all = scenes::compare(orbit, &p, &discs::integrators::Integrator::ALL, &[])?;
-    fingerprint("compare-orbit", &mut all)?;
     Ok(())
 }

@@ -20,12 +20,14 @@
 //!   to finish;
 //! - [`rrd`]: reading a recording back;
 //! - [`lab`]: the accuracy lab behind `discs accuracy`;
+//! - [`fingerprint`]: a bit-level fingerprint of the scenes' final states, the golden test's;
 //! - [`mod@bench`]: the speed and memory benchmark behind `discs bench`.
 
 pub mod bench;
 pub mod collide;
 pub mod energy;
 pub mod error;
+pub mod fingerprint;
 pub mod forces;
 pub mod integrators;
 pub mod interrupt;

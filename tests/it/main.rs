@@ -17,6 +17,7 @@ mod disk_full;
 mod energy_drift;
 mod extremes;
 mod free_fall;
+mod golden;
 mod ias15;
 mod interruption;
 mod kepler_long_run;
