@@ -171,11 +171,48 @@ fn summary_line(
         (_, false) => format!("{runs} runs, {} steps", scene.total_steps()),
     };
     let simulated_s = scene.runs.first().map_or(0.0, |r| r.world.time_s());
-    format!(
+    let mut line = format!(
         "{}: {counted}, {simulated_s:.3} s simulated in {wall_s:.2} s ({:.2e} disc-steps/s), final drift {drift}; {place}",
         scene.name,
         disc_steps / wall_s.max(1e-9)
-    )
+    );
+    for (r, s) in scene.runs.iter().zip(summaries) {
+        if let Some(warning) = drift_warning(r, s) {
+            line.push_str("; ");
+            line.push_str(&warning);
+        }
+    }
+    line
+}
+
+/// A final |drift| above this is not an integrator's error that a user can read as small: the
+/// summary says so.
+pub const DRIFT_WARN_ABOVE: f64 = 0.1;
+
+/// What the summary line adds when run `r` ended with |drift| above [`DRIFT_WARN_ABOVE`]:
+/// how far the energy moved, and the stability advice for its integrator (its warning when
+/// dt is past a known limit, else a shorter dt or a symplectic method). `None` for a run
+/// within it.
+fn drift_warning(r: &discs::scenes::Run, s: &RunSummary) -> Option<String> {
+    if !(s.final_drift.abs() > DRIFT_WARN_ABOVE) {
+        return None;
+    }
+    let w = &r.world;
+    let advice = w.stability_warning().unwrap_or_else(|| {
+        format!(
+            "a shorter {} (try {:.2e} s) or a symplectic {} such as verlet keeps it bounded",
+            Param::Dt,
+            w.stable_dt_s(),
+            Param::Integrator
+        )
+    });
+    Some(format!(
+        "warning: {} ended {:+.0}% from its start energy ({} at dt {} s), which is the integrator failing, not a small error; {advice}",
+        r.label,
+        100.0 * s.final_drift,
+        w.integrator,
+        w.dt_s
+    ))
 }
 
 /// A progress bar on stderr, shown only once a run has taken more than a second and only

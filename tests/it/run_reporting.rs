@@ -5,6 +5,8 @@
 //! started or reached is reported in one line with a non-zero exit, never a panic. `compare`
 //! works for every scene, and every example runs and writes a readable recording. A run that
 //! would take over a minute or write over a gigabyte is announced first, with its estimate.
+//! A run whose energy ends more than 10% from its start says so on its summary line, with
+//! advice, and still exits 0; a run within 10% says nothing of it.
 
 use crate::common;
 
@@ -278,5 +280,38 @@ fn a_long_run_is_announced_with_its_estimate_before_it_starts() {
     assert!(
         !String::from_utf8_lossy(&out.stderr).contains("this run will take"),
         "a short run must not be announced"
+    );
+}
+
+#[test]
+fn a_run_that_drifts_past_ten_percent_says_so_and_still_exits_zero() {
+    let dir = common::scratch("run-drift-warning");
+    // The lecture's Euler at dt = 1 s: the energy grows five-fold in 10 steps.
+    let out = common::discs(&dir, &["ball", "--integrator", "euler", "--dt", "1"]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "a blow-up shown is not a failure"
+    );
+    let lines: Vec<&str> = stdout.lines().collect();
+    assert_eq!(lines.len(), 1, "one summary line: {stdout}");
+    assert!(
+        lines[0].contains("final drift +5.145e0")
+            && lines[0].contains("warning: euler ended +515%"),
+        "the summary line must say how far the energy moved: {stdout}"
+    );
+    assert!(
+        lines[0].contains("--dt") && lines[0].contains("verlet"),
+        "and what to do about it: {stdout}"
+    );
+    // The default lecture ball drifts 9.8%: within the bound, nothing is said.
+    let out = common::discs(&dir, &["ball"]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success()
+            && stdout.contains("final drift +9.793e-2")
+            && !stdout.contains("warning"),
+        "a run within 10% carries no warning: {stdout}"
     );
 }
