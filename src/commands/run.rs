@@ -194,7 +194,7 @@ pub const DRIFT_WARN_ABOVE: f64 = 0.1;
 /// dt is past a known limit, else a shorter dt or a symplectic method). `None` for a run
 /// within it.
 fn drift_warning(r: &discs::scenes::Run, s: &RunSummary) -> Option<String> {
-    if !(s.final_drift.abs() > DRIFT_WARN_ABOVE) {
+    if s.final_drift.is_nan() || s.final_drift.abs() <= DRIFT_WARN_ABOVE {
         return None;
     }
     let w = &r.world;
