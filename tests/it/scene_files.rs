@@ -7,7 +7,8 @@
 //! and no recording is written; over 300 random files, mangled or not, every file is either
 //! built and run or rejected naming one of its lines, and none panics. A group option set in
 //! a file (`radius_ratio`) draws the same discs as its flag on the built-in scene, and a
-//! radius ratio of 1 makes equal discs that cover exactly the asked area fraction.
+//! radius ratio of 1 makes equal discs that cover exactly the asked area fraction. A TOML
+//! syntax error names the field on its line, and says what a value of that field looks like.
 
 use crate::common;
 
@@ -868,4 +869,34 @@ fn a_group_s_radius_ratio_draws_what_the_flag_draws_on_the_scene() {
         first_difference(&fingerprint(&default), &fingerprint(&from_file)).is_some(),
         "a radius ratio of 0.75 drew the default discs: the option was ignored"
     );
+}
+
+#[test]
+fn a_syntax_error_names_its_field_and_what_its_value_looks_like() {
+    let dir = common::scratch("scene-files-syntax");
+    for (text, place, hint) in [
+        (
+            "[[disc]]\nposition_m = [1, 1]\nradius_m = 0,25\n",
+            "bad.toml:3: disc[0].radius_m: ",
+            "radius_m takes a number, such as 0.25 (with a decimal point, not a comma)",
+        ),
+        (
+            "[box]\ncollide = flase\n[[disc]]\nposition_m = [1, 1]\n",
+            "bad.toml:2: box.collide: ",
+            "collide takes true or false",
+        ),
+        (
+            "[[random]]\nn = 10\n[[random]]\nlayout = scatter\n",
+            "bad.toml:4: random[1].layout: ",
+            "layout takes \"scatter\", \"lanes\" or \"orbits\"",
+        ),
+    ] {
+        std::fs::write(dir.join("bad.toml"), text).expect("write the file");
+        let out = common::discs(&dir, &["run", "bad.toml", "--save", "bad.rrd"]);
+        let stderr = common::rejected(&out, &format!("{text:?}"));
+        assert!(
+            stderr.contains(place) && stderr.contains(hint),
+            "{text:?}: expected {place}… {hint}, got {stderr}"
+        );
+    }
 }

@@ -249,14 +249,53 @@ impl Source {
         toml::from_str(&self.text).map_err(|e| {
             let offset = e.span().map_or(0, |s| s.start);
             let line = spans::line_of(&self.text, offset);
-            let message = e.message().trim().replace('\n', "; ");
-            let place = match spans::key_at(&self.text, offset) {
+            let mut message = e.message().trim().replace('\n', "; ");
+            let key =
+                spans::key_at(&self.text, offset).or_else(|| spans::key_on_line(&self.text, line));
+            let place = match &key {
                 Some(key) => format!("{}:{line}: {key}", self.file),
                 None => format!("{}:{line}", self.file),
             };
+            if let Some(hint) = key.as_deref().and_then(value_hint) {
+                message.push_str(&format!("; {hint}"));
+            }
             InputError::at(place, message)
         })
     }
+}
+
+/// What a value of the field at `key` (`box.collide`, `disc[0].radius_m`) looks like, for an
+/// error in a file too broken to parse: `collide takes true or false`.
+fn value_hint(key: &str) -> Option<String> {
+    let (table, field) = key.rsplit_once('.').unwrap_or(("", key));
+    let table = table.split('[').next().unwrap_or_default();
+    let param = Section::ALL
+        .into_iter()
+        .find(|s| s.name() == table)
+        .and_then(|s| Param::in_section(s, field))
+        .or_else(|| {
+            (table == "random")
+                .then(|| Param::in_group(field))
+                .flatten()
+        });
+    let looks = match (param.map(|p| p.spec().kind), table, field) {
+        (Some(Kind::Real(_)), ..) => "a number, such as 0.25 (with a decimal point, not a comma)",
+        (Some(Kind::Reals { .. }), ..) => "an array of numbers, such as [1, 3, 10]",
+        (Some(Kind::Whole { .. }), ..) => "a whole number, such as 100",
+        (Some(Kind::Switch), ..) => "true or false",
+        (Some(Kind::Name), ..) => "a name in quotes, such as \"verlet\" or \"exact\"",
+        (None, "disc", "position_m" | "velocity_m_s") => "an array [x, y], such as [1.0, 2.5]",
+        (None, "disc", "mass_kg" | "radius_m") => {
+            "a number, such as 0.25 (with a decimal point, not a comma)"
+        }
+        (None, "disc" | "random", "color_rgb") => "an array [r, g, b], such as [255, 128, 0]",
+        (None, "disc", "label") | (None, "", "name") => "text in quotes, such as \"cue\"",
+        (None, "", "phase") => "\"vertical\", \"horizontal\" or \"radial\"",
+        (None, "random", "layout") => "\"scatter\", \"lanes\" or \"orbits\"",
+        (None, "random", "region_m") => "an array [x0, y0, x1, y1], such as [0, 0, 5, 10]",
+        _ => return None,
+    };
+    Some(format!("{field} takes {looks}"))
 }
 
 /// `raw`, a scene file's value for `param`, read as the parameter's [`Kind`] says.

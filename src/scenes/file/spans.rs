@@ -86,3 +86,42 @@ pub(super) fn key_at(text: &str, offset: usize) -> Option<String> {
     let doc = toml::de::DeTable::parse(text).ok()?;
     walk(doc.get_ref(), offset, "")
 }
+
+/// The key path (`box.collide`, `disc[0].radius_m`) that line `line` (1-based) of `text` sets,
+/// read from the text alone, for a file too broken to parse: the line's `key =`, under the
+/// last table header above it (`[box]`, or the n-th `[[disc]]`).
+pub(super) fn key_on_line(text: &str, line: usize) -> Option<String> {
+    let lines: Vec<&str> = text.lines().collect();
+    let here = lines.get(line.checked_sub(1)?)?.trim();
+    let key = here.split_once('=')?.0.trim();
+    let bare = |k: &str| {
+        !k.is_empty()
+            && k.chars()
+                .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-' || c == '.')
+    };
+    if !bare(key) {
+        return None;
+    }
+    let mut table: Option<String> = None;
+    for (k, l) in lines[..line - 1].iter().enumerate().rev() {
+        let l = l.trim();
+        if let Some(name) = l.strip_prefix("[[").and_then(|r| r.strip_suffix("]]")) {
+            let name = name.trim();
+            let header = format!("[[{name}]]");
+            let index = lines[..k]
+                .iter()
+                .filter(|x| x.trim().replace(' ', "") == header.replace(' ', ""))
+                .count();
+            table = Some(format!("{name}[{index}]"));
+            break;
+        }
+        if let Some(name) = l.strip_prefix('[').and_then(|r| r.strip_suffix(']')) {
+            table = Some(name.trim().to_owned());
+            break;
+        }
+    }
+    Some(match table {
+        Some(t) => format!("{t}.{key}"),
+        None => key.to_owned(),
+    })
+}
