@@ -52,9 +52,12 @@ fn main() -> ExitCode {
         }
         Failure::Run(e) => {
             tell!("error: {e:#}");
-            match e.downcast_ref::<discs::interrupt::Interrupted>() {
-                Some(i) => ExitCode::from(i.exit_code()),
-                None => ExitCode::FAILURE,
+            if let Some(i) = e.downcast_ref::<discs::interrupt::Interrupted>() {
+                ExitCode::from(i.exit_code())
+            } else if let Some(gone) = e.downcast_ref::<discs::output::ReaderGone>() {
+                ExitCode::from(gone.exit_code())
+            } else {
+                ExitCode::FAILURE
             }
         }
     }

@@ -52,6 +52,41 @@ pub const VIEWER_SCHEMES: [&str; 3] = ["rerun+http://", "rerun+https://", "rerun
 /// Symbolic links followed, at most, before a path counts as a loop.
 const MAX_LINKS: usize = 40;
 
+/// The reader of standard output closed it before the recording ended: the recording it got
+/// is incomplete. Exits 141, as a process killed by SIGPIPE would.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ReaderGone;
+
+impl ReaderGone {
+    /// The exit code: 128 + SIGPIPE.
+    #[must_use]
+    pub fn exit_code(self) -> u8 {
+        141
+    }
+}
+
+impl std::fmt::Display for ReaderGone {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("the reader closed standard output before the recording ended; the recording is incomplete")
+    }
+}
+
+impl std::error::Error for ReaderGone {}
+
+/// Whether standard output is a pipe whose reader has closed it: poll(2) reports an error on
+/// the write end then. False for a file, a terminal, or a pipe still read.
+#[must_use]
+pub fn stdout_reader_gone() -> bool {
+    let mut fd = libc::pollfd {
+        fd: libc::STDOUT_FILENO,
+        events: 0,
+        revents: 0,
+    };
+    // SAFETY: one valid pollfd, a timeout of zero (no blocking).
+    let ready = unsafe { libc::poll(&mut fd, 1, 0) };
+    ready > 0 && fd.revents & libc::POLLERR != 0
+}
+
 /// Where the user asked a recording to go.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Destination {

@@ -44,7 +44,16 @@ pub fn run(job: Job) -> anyhow::Result<()> {
         let (recorder, (progress, mut clock)) = observers;
         progress.bar.finish_and_clear();
         clock.stop();
-        let summaries = result?;
+        // A reader that closed the pipe early got part of a recording: say so, and exit as
+        // SIGPIPE would have.
+        let reader_gone = |e: anyhow::Error| {
+            if to_stderr && discs::output::stdout_reader_gone() {
+                anyhow::Error::new(discs::output::ReaderGone)
+            } else {
+                e
+            }
+        };
+        let summaries = result.map_err(reader_gone)?;
         let results: Vec<(f64, RunCost)> = scene
             .runs
             .iter()
@@ -53,6 +62,9 @@ pub fn run(job: Job) -> anyhow::Result<()> {
             .map(|((r, s), &wall_s)| (s.final_drift, RunCost::of(r, wall_s)))
             .collect();
         recorder.log_results(&scene, &results)?;
+        if to_stderr {
+            recorder.flush().map_err(reader_gone)?;
+        }
         Ok((summaries, clock.walls_s))
     })?;
     let (summaries, walls_s) = recorded.value;

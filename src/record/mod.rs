@@ -125,6 +125,16 @@ impl Recorder {
         self
     }
 
+    /// Wait until everything logged so far has been written.
+    ///
+    /// # Errors
+    /// When the stream's writer has stopped: a full disk, or a reader that closed the pipe.
+    pub fn flush(&self) -> anyhow::Result<()> {
+        self.rec
+            .flush_blocking()
+            .map_err(|e| anyhow::anyhow!("the stream's writer stopped ({e})"))
+    }
+
     fn check_writes(&mut self, step: u64) -> anyhow::Result<()> {
         let Some(checked) = self.write_checked else {
             return Ok(());

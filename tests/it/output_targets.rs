@@ -2,6 +2,8 @@
 //! exit code 2, and none is ever replaced: a character device stays a device, a FIFO's reader
 //! gets the stream, a symbolic link is followed so the file lands at its target, and
 //! `--stdout` (or `--save -`) writes a complete recording into a pipe but refuses a terminal.
+//! A reader that closes the pipe early is told, in one line, that its recording is
+//! incomplete, and the exit is 141, as SIGPIPE's would be.
 
 use crate::common;
 
@@ -249,5 +251,39 @@ fn a_viewer_address_without_rerun_scheme_is_refused_in_one_line() {
     assert!(
         stderr.contains("rerun+http://127.0.0.1:9876/proxy"),
         "the error should show the address to use: {stderr:?}"
+    );
+}
+
+#[test]
+fn a_reader_that_closes_stdout_early_is_told_and_the_exit_is_sigpipes() {
+    // `discs gas --stdout | head -c 100`: the reader takes 100 bytes and goes. The recording
+    // is megabytes, far more than a pipe holds, so the writer is still writing then.
+    use std::io::Read as _;
+    let dir = common::scratch("output-reader-gone");
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_discs"))
+        .args(["gas", "--n", "2000", "--duration", "1", "--stdout"])
+        .current_dir(&dir)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("run discs");
+    let mut first = [0_u8; 100];
+    child
+        .stdout
+        .take()
+        .expect("piped")
+        .read_exact(&mut first)
+        .expect("100 bytes of recording");
+    // The read end is dropped here, as `head` exits.
+    let out = child.wait_with_output().expect("discs ends");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(
+        out.status.code(),
+        Some(141),
+        "a recording cut short is not a success: {stderr}"
+    );
+    assert!(
+        stderr.contains("the reader closed standard output") && stderr.lines().count() == 1,
+        "one line saying what happened: {stderr}"
     );
 }
