@@ -121,6 +121,18 @@ enum Target {
 }
 
 impl Output {
+    /// The destination as a line about it names it: the file's path, or "standard output",
+    /// or "the viewer".
+    #[must_use]
+    pub fn destination(&self) -> String {
+        match &self.target {
+            Target::File(f) => f.dest.display().to_string(),
+            Target::Special(path) => path.display().to_string(),
+            Target::Stdout => "standard output".to_owned(),
+            Target::Spawn | Target::Connect(_) => "the viewer stream".to_owned(),
+        }
+    }
+
     /// The temporary file a regular-file target is written to before it is renamed into
     /// place; `None` for the other targets.
     #[must_use]

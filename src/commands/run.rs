@@ -33,8 +33,13 @@ pub fn run(job: Job) -> anyhow::Result<()> {
     }
     let to_stderr = output.is_stdout();
     let checks_writes = output.checks_writes();
+    discs::interrupt::watch_run(
+        output.destination(),
+        output.temporary_file().map(std::path::Path::to_path_buf),
+    );
     let started = Instant::now();
     let recorded = output.record(record::scene_blueprint(playback, &scene), |rec| {
+        discs::interrupt::set_stage(discs::interrupt::Stage::Recording);
         let mut recorder = Recorder::new(rec, &scene)?;
         if checks_writes {
             recorder = recorder.checking_writes();

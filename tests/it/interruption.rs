@@ -4,6 +4,9 @@
 //! for SIGTERM. Exiting without dropping the stream was seen to keep 1 KB of 31 KB logged.
 //! Work with no step boundary (the accuracy lab) stops at once on a signal, with the same exit
 //! code, and leaves none of its files behind, not even its recording's temporary file.
+//! Ctrl-C always works: a run that cannot finish within 2 s of the signal (a FIFO nobody
+//! opens, a reader that stopped reading) ends within 3 s with the signal's exit code and one
+//! line saying what was left unfinished, and a second signal ends it at once.
 
 use crate::common;
 
@@ -130,5 +133,95 @@ fn sigterm_stops_the_accuracy_lab_at_once_and_leaves_no_file() {
         common::files_in(&lab),
         Vec::<String>::new(),
         "the lab must leave no file behind"
+    );
+}
+
+/// How long a run may take to end after a signal it cannot finish on: the 2 s of
+/// `discs::interrupt::FINISH_WITHIN` and a margin for a loaded machine.
+const ENDS_WITHIN: Duration = Duration::from_secs(3);
+
+/// Signal `child` with `signals` (the first after `wait`, each next 0.2 s later), and return
+/// its output and how long it took to end after the first.
+fn signal_and_wait(
+    child: std::process::Child,
+    wait: Duration,
+    signals: &[i32],
+) -> (std::process::Output, Duration) {
+    std::thread::sleep(wait);
+    let sent_at = Instant::now();
+    for (k, &signal) in signals.iter().enumerate() {
+        if k > 0 {
+            std::thread::sleep(Duration::from_millis(200));
+        }
+        // SAFETY: sending a signal to our own child process.
+        assert_eq!(
+            unsafe { libc::kill(child.id() as i32, signal) },
+            0,
+            "signal"
+        );
+    }
+    let out = child.wait_with_output().expect("wait for discs");
+    (out, sent_at.elapsed())
+}
+
+#[test]
+fn ctrl_c_ends_a_run_whose_fifo_nobody_opens() {
+    let dir = common::scratch("interrupt-fifo");
+    let fifo = dir.join("p.rrd");
+    let path = std::ffi::CString::new(fifo.to_str().expect("utf-8")).expect("path");
+    // SAFETY: a valid NUL-terminated path.
+    assert_eq!(unsafe { libc::mkfifo(path.as_ptr(), 0o644) }, 0, "mkfifo");
+    for (signals, within) in [
+        (&[libc::SIGINT][..], ENDS_WITHIN),
+        // A second signal ends it at once, without the 2 s.
+        (
+            &[libc::SIGINT, libc::SIGINT][..],
+            Duration::from_millis(1500),
+        ),
+    ] {
+        let child = std::process::Command::new(env!("CARGO_BIN_EXE_discs"))
+            .args(["bounce", "--save", "p.rrd"])
+            .current_dir(&dir)
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .expect("start discs");
+        let (out, took) = signal_and_wait(child, Duration::from_millis(500), signals);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(130), "{stderr}");
+        assert!(
+            took < within,
+            "{} signal(s): ended {took:?} after the first, not within {within:?}",
+            signals.len()
+        );
+        assert!(
+            stderr.contains("the reader of") && stderr.contains("never opened it"),
+            "one line saying what was left unfinished: {stderr}"
+        );
+        assert!(fifo.exists(), "the FIFO is left as it was");
+    }
+}
+
+#[test]
+fn ctrl_c_ends_a_run_whose_stdout_reader_stopped_reading() {
+    // `discs gas --n 20000 --stdout | sleep 25`: the pipe fills, and the run blocks in a write.
+    let dir = common::scratch("interrupt-stalled-reader");
+    let (read_end, write_end) = std::io::pipe().expect("a pipe");
+    let child = std::process::Command::new(env!("CARGO_BIN_EXE_discs"))
+        .args(["gas", "--n", "20000", "--stdout"])
+        .current_dir(&dir)
+        .stdout(write_end)
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("start discs");
+    // The reader is held open and never read, so the pipe fills within the first frames.
+    let (out, took) = signal_and_wait(child, Duration::from_secs(2), &[libc::SIGTERM]);
+    drop(read_end);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(143), "{stderr}");
+    assert!(took < ENDS_WITHIN, "ended {took:?} after the signal");
+    assert!(
+        stderr.contains("standard output was left unfinished"),
+        "one line saying what was left unfinished: {stderr}"
     );
 }
