@@ -5,8 +5,9 @@
 //! Work with no step boundary (the accuracy lab) stops at once on a signal, with the same exit
 //! code, and leaves none of its files behind, not even its recording's temporary file.
 //! Ctrl-C always works: a run that cannot finish within 2 s of the signal (a FIFO nobody
-//! opens, a reader that stopped reading) ends within 3 s with the signal's exit code and one
-//! line saying what was left unfinished, and a second signal ends it at once.
+//! opens, a reader that stopped reading, a viewer address that accepts and never answers)
+//! ends within 3 s with the signal's exit code and one line saying what was left unfinished,
+//! and a second signal ends it at once.
 
 use crate::common;
 
@@ -223,5 +224,34 @@ fn ctrl_c_ends_a_run_whose_stdout_reader_stopped_reading() {
     assert!(
         stderr.contains("standard output was left unfinished"),
         "one line saying what was left unfinished: {stderr}"
+    );
+}
+
+#[test]
+fn ctrl_c_ends_a_run_whose_viewer_accepts_and_never_answers() {
+    let dir = common::scratch("interrupt-silent-viewer");
+    let listener = std::net::TcpListener::bind("127.0.0.1:0").expect("a loopback port");
+    let port = listener.local_addr().expect("its address").port();
+    // Accept every connection and hold it open without a byte in answer.
+    std::thread::spawn(move || {
+        let mut held = Vec::new();
+        for stream in listener.incoming().flatten() {
+            held.push(stream);
+        }
+    });
+    let url = format!("rerun+http://127.0.0.1:{port}/proxy");
+    let child = std::process::Command::new(env!("CARGO_BIN_EXE_discs"))
+        .args(["bounce", "--connect", &url])
+        .current_dir(&dir)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("start discs");
+    let (out, took) = signal_and_wait(child, Duration::from_secs(2), &[libc::SIGINT]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(130), "{stderr}");
+    assert!(
+        took < ENDS_WITHIN,
+        "ended {took:?} after the signal: {stderr}"
     );
 }
