@@ -28,18 +28,90 @@ pub struct Contents {
 /// Decode every message of the file at `path`.
 ///
 /// # Errors
-/// When the file cannot be opened or is not a valid recording.
+/// When the file cannot be opened, is not a valid recording, or is damaged anywhere.
 pub fn read(path: &Path) -> anyhow::Result<Contents> {
+    let reading = read_partial(path)?;
+    match reading.damage {
+        None => Ok(reading.contents),
+        Some(damage) => Err(anyhow::anyhow!("{}: {damage}", path.display())),
+    }
+}
+
+/// What [`read_partial`] found: the contents as far as the file reads, and its damage.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Reading {
+    /// What the messages decoded before any damage hold.
+    pub contents: Contents,
+    /// How the file is damaged; `None` for a complete recording.
+    pub damage: Option<Damage>,
+}
+
+/// How a recording is damaged: where its messages stop decoding, or its missing footer.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Damage {
+    /// The file's length in bytes.
+    pub bytes: u64,
+    /// The messages decoded cleanly before the damage.
+    pub messages: usize,
+    /// What the decoder said, or that the footer is missing.
+    pub reason: String,
+}
+
+impl std::fmt::Display for Damage {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "truncated: {} messages of its {} bytes read cleanly, and the rest is unreadable ({}); a file cut short by a crash, a full disk or a partial copy looks like this",
+            self.messages, self.bytes, self.reason
+        )
+    }
+}
+
+/// Decode the file at `path` as far as it reads: the contents of every message before the
+/// first that fails to decode, and the damage, if any (a message that fails, or the missing
+/// footer of a file cut short).
+///
+/// # Errors
+/// When the file cannot be opened, or not even its first message decodes (it is not a
+/// recording).
+pub fn read_partial(path: &Path) -> anyhow::Result<Reading> {
     let file =
         std::fs::File::open(path).with_context(|| format!("cannot open {}", path.display()))?;
+    let bytes = file.metadata()?.len();
     let messages = DecoderApp::decode_eager(std::io::BufReader::new(file))
         .with_context(|| format!("{} is not an .rrd recording", path.display()))?;
     let mut contents = Contents::default();
+    let mut decoded = 0;
+    let mut damage = None;
     for msg in messages {
-        let LogMsg::ArrowMsg(store, arrow) = msg? else {
-            continue;
+        let decoded_chunk = msg.map_err(anyhow::Error::from).and_then(|msg| match msg {
+            LogMsg::ArrowMsg(store, arrow) => Ok(Some((store, Chunk::from_arrow_msg(&arrow)?))),
+            _ => Ok(None),
+        });
+        let (store, chunk) = match decoded_chunk {
+            Ok(Some(pair)) => pair,
+            Ok(None) => {
+                decoded += 1;
+                continue;
+            }
+            Err(e) if decoded == 0 => {
+                return Err(e.context(format!("{} is not an .rrd recording", path.display())))
+            }
+            Err(e) => {
+                let reason = format!("{e:#}")
+                    .lines()
+                    .next()
+                    .unwrap_or_default()
+                    .to_owned();
+                damage = Some(Damage {
+                    bytes,
+                    messages: decoded,
+                    reason,
+                });
+                break;
+            }
         };
-        let chunk = Chunk::from_arrow_msg(&arrow)?;
+        decoded += 1;
         if store.kind() == StoreKind::Blueprint {
             contents.blueprint_chunks += 1;
             contents
@@ -69,7 +141,14 @@ pub fn read(path: &Path) -> anyhow::Result<Contents> {
                 .extend(chunk.timelines().keys().map(|t| t.to_string()));
         }
     }
-    Ok(contents)
+    if damage.is_none() && !is_complete(path)? {
+        damage = Some(Damage {
+            bytes,
+            messages: decoded,
+            reason: "the footer that ends a complete recording is missing".to_owned(),
+        });
+    }
+    Ok(Reading { contents, damage })
 }
 
 /// Whether the file at `path` ends with a complete RRD stream footer: the last thing rerun's

@@ -1,11 +1,14 @@
 //! `discs inspect FILE`: what a recording holds, without a viewer.
 
-/// Print the timelines, the blueprint, and every entity with its components and rows.
+/// Print the timelines, the blueprint, and every entity with its components and rows, as far
+/// as the file reads.
 ///
 /// # Errors
-/// When the file cannot be read or is not a recording.
+/// When the file cannot be read or is not a recording, and, after the summary, when it is
+/// damaged or cut short (exit 1).
 pub fn inspect(path: &std::path::Path) -> anyhow::Result<()> {
-    let contents = discs::rrd::read(path)?;
+    let reading = discs::rrd::read_partial(path)?;
+    let contents = reading.contents;
     say!(
         "timelines: {}",
         contents
@@ -28,5 +31,8 @@ pub fn inspect(path: &std::path::Path) -> anyhow::Result<()> {
             components.iter().cloned().collect::<Vec<_>>().join(", ")
         );
     }
-    Ok(())
+    match reading.damage {
+        None => Ok(()),
+        Some(damage) => Err(anyhow::anyhow!("{}: {damage}", path.display())),
+    }
 }

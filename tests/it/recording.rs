@@ -5,6 +5,8 @@
 //! timelines, with one row per logged frame; the log-scale drift view for every run, with the contact correction under
 //! forces; and in `compare`, one colour per run on its arrows and its drift, log-drift, total
 //! energy and speed series, and one box per run, side by side. With no flags, a run saves `<scene>.rrd` in the current folder.
+//! `discs inspect` summarises a recording cut short as far as it reads, then says in one
+//! line that it is truncated, with exit 1; a complete one exits 0, and random bytes exit 1.
 
 use crate::common;
 
@@ -265,4 +267,42 @@ fn a_dt_sweep_records_one_labelled_run_per_time_step_with_its_cost() {
             "the summary names {label} and its cost: {stdout}"
         );
     }
+}
+
+#[test]
+fn inspect_reports_a_recording_cut_short_at_any_offset() {
+    let dir = common::scratch("recording-truncated");
+    let run = common::discs(&dir, &["bounce", "--save", "good.rrd", "--quiet"]);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let good = std::fs::read(dir.join("good.rrd")).expect("the recording");
+    let whole = common::discs(&dir, &["inspect", "good.rrd"]);
+    assert_eq!(whole.status.code(), Some(0), "a complete recording exits 0");
+    for k in 1..=10 {
+        let cut = good.len() * k / 11;
+        std::fs::write(dir.join("cut.rrd"), &good[..cut]).expect("write the cut file");
+        let out = common::discs(&dir, &["inspect", "cut.rrd"]);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(
+            out.status.code(),
+            Some(1),
+            "cut at {cut} of {} bytes (101 is a panic): {stderr}",
+            good.len()
+        );
+        assert!(
+            stderr.lines().count() == 1 && stderr.contains("truncated:"),
+            "cut at {cut}: one line saying it is truncated: {stderr}"
+        );
+    }
+    let noise: Vec<u8> = (0..5000_u32)
+        .map(|i| (i.wrapping_mul(2_654_435_761) >> 13) as u8)
+        .collect();
+    std::fs::write(dir.join("noise.rrd"), noise).expect("write noise");
+    let out = common::discs(&dir, &["inspect", "noise.rrd"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("not an .rrd recording"), "{stderr}");
 }
