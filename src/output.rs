@@ -73,6 +73,16 @@ impl std::fmt::Display for ReaderGone {
 
 impl std::error::Error for ReaderGone {}
 
+/// Whether process `pid` still runs (or exists but is not ours to signal).
+fn process_alive(pid: u32) -> bool {
+    let Ok(pid) = libc::pid_t::try_from(pid) else {
+        return false;
+    };
+    // SAFETY: signal 0 only checks that the process exists; nothing is sent.
+    let sent = unsafe { libc::kill(pid, 0) };
+    sent == 0 || std::io::Error::last_os_error().raw_os_error() == Some(libc::EPERM)
+}
+
 /// Whether standard output is a pipe whose reader has closed it: poll(2) reports an error on
 /// the write end then. False for a file, a terminal, or a pipe still read.
 #[must_use]
@@ -171,6 +181,47 @@ impl Output {
             Destination::Connect(url) => Target::Connect(viewer_url(url)?),
         };
         Ok(Output { target })
+    }
+
+    /// Remove the temporary files that earlier runs writing to the same path left behind
+    /// when they were killed (a SIGKILL leaves `.NAME.PID.partial`): those whose process is
+    /// gone. A file whose writer still runs is never touched. Returns one line per file
+    /// removed.
+    #[must_use]
+    pub fn remove_stale_temporaries(&self) -> Vec<String> {
+        let Target::File(file) = &self.target else {
+            return Vec::new();
+        };
+        let (Some(folder), Some(name)) = (file.temp.parent(), file.dest.file_name()) else {
+            return Vec::new();
+        };
+        let prefix = format!(".{}.", name.to_string_lossy());
+        let Ok(entries) = std::fs::read_dir(folder) else {
+            return Vec::new();
+        };
+        let mut removed = Vec::new();
+        for entry in entries.flatten() {
+            let found = entry.file_name();
+            let found = found.to_string_lossy();
+            let Some(pid) = found
+                .strip_prefix(&prefix)
+                .and_then(|rest| rest.strip_suffix(".partial"))
+                .and_then(|pid| pid.parse::<u32>().ok())
+            else {
+                continue;
+            };
+            if pid == std::process::id() || process_alive(pid) {
+                continue;
+            }
+            if std::fs::remove_file(entry.path()).is_ok() {
+                removed.push(format!(
+                    "removed {}, left by an earlier run to {} (process {pid}, no longer running) that never finished",
+                    entry.path().display(),
+                    file.dest.display()
+                ));
+            }
+        }
+        removed
     }
 
     /// A one-line warning to print before the run, when the destination looks like a mistake

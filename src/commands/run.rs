@@ -23,6 +23,9 @@ pub fn run(job: Job) -> anyhow::Result<()> {
     if let Some(warning) = output.warning() {
         tell!("warning: {warning}");
     }
+    for note in output.remove_stale_temporaries() {
+        tell!("note: {note}");
+    }
     for run in &scene.runs {
         if let Some(warning) = run.world.stability_warning() {
             tell!("warning: {}: {warning}", run.label);

@@ -7,7 +7,9 @@
 //! Ctrl-C always works: a run that cannot finish within 2 s of the signal (a FIFO nobody
 //! opens, a reader that stopped reading, a viewer address that accepts and never answers)
 //! ends within 3 s with the signal's exit code and one line saying what was left unfinished,
-//! and a second signal ends it at once.
+//! and a second signal ends it at once. A run killed with SIGKILL leaves its temporary file;
+//! the next run to the same path removes it, in one line, and never touches the temporary
+//! file of a writer that still runs.
 
 use crate::common;
 
@@ -253,5 +255,58 @@ fn ctrl_c_ends_a_run_whose_viewer_accepts_and_never_answers() {
     assert!(
         took < ENDS_WITHIN,
         "ended {took:?} after the signal: {stderr}"
+    );
+}
+
+#[test]
+fn a_killed_run_s_temporary_file_is_removed_by_the_next_run_and_a_live_one_is_kept() {
+    let dir = common::scratch("interrupt-leftovers");
+    let mut killed = std::process::Command::new(env!("CARGO_BIN_EXE_discs"))
+        .args([
+            "gas",
+            "--duration",
+            "100000",
+            "--save",
+            "run.rrd",
+            "--quiet",
+        ])
+        .current_dir(&dir)
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .expect("start discs");
+    let leftover = format!(".run.rrd.{}.partial", killed.id());
+    let started = Instant::now();
+    while !dir.join(&leftover).exists() {
+        assert!(
+            started.elapsed() < Duration::from_secs(30),
+            "no temporary file"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    killed.kill().expect("SIGKILL");
+    killed.wait().expect("reaped");
+    // A writer that still runs: any live process, owning a temporary file by its PID.
+    let mut live = std::process::Command::new("sleep")
+        .arg("30")
+        .spawn()
+        .expect("start sleep");
+    let live_file = format!(".run.rrd.{}.partial", live.id());
+    std::fs::write(dir.join(&live_file), b"still being written").expect("write");
+    let out = common::discs(&dir, &["bounce", "--save", "run.rrd"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    let _ = live.kill();
+    let _ = live.wait();
+    assert!(out.status.success(), "{stderr}");
+    assert!(
+        !dir.join(&leftover).exists(),
+        "the killed run's {leftover} is still there"
+    );
+    assert!(
+        stderr.lines().filter(|l| l.contains("removed")).count() == 1 && stderr.contains(&leftover),
+        "one line saying what was removed: {stderr}"
+    );
+    assert_eq!(
+        std::fs::read(dir.join(&live_file)).expect("the live writer's file is kept"),
+        b"still being written"
     );
 }
