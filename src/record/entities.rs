@@ -33,6 +33,19 @@ impl EnergyPart {
         EnergyPart::Total,
     ];
 
+    /// Its colour in the energy plot, apart from the others on the viewer's dark background
+    /// (Okabe and Ito's palette, which colour-blind readers tell apart too); a run whose
+    /// discs share one colour draws its total in that colour instead.
+    #[must_use]
+    pub fn color(self) -> [u8; 3] {
+        match self {
+            EnergyPart::Kinetic => [230, 159, 0],
+            EnergyPart::Potential => [86, 180, 233],
+            EnergyPart::Dissipated => [204, 121, 167],
+            EnergyPart::Total => [240, 240, 240],
+        }
+    }
+
     /// Its name in the path and the legend.
     #[must_use]
     pub fn name(self) -> &'static str {

@@ -154,16 +154,33 @@ impl Recorder {
         Ok(())
     }
 
+    /// A series in colour `rgb`.
+    fn colored_series(&self, path: String, name: String, [r, g, b]: [u8; 3]) -> anyhow::Result<()> {
+        let lines = rerun::SeriesLines::new()
+            .with_names([name])
+            .with_colors([rerun::Color::from_rgb(r, g, b)]);
+        self.rec.log_static(path, &lines)?;
+        Ok(())
+    }
+
     /// A series drawn in the run's disc colour, when all its discs share one (the lanes of a
-    /// viscosity sweep, the integrators of `discs compare`), so curve and discs match.
-    fn run_series(&self, path: String, name: String, world: &World) -> anyhow::Result<()> {
+    /// viscosity sweep, the integrators of `discs compare`), so curve and discs match; in
+    /// `otherwise` when given, or the viewer's own colour, when they do not.
+    fn run_series(
+        &self,
+        path: String,
+        name: String,
+        world: &World,
+        otherwise: Option<[u8; 3]>,
+    ) -> anyhow::Result<()> {
         let colors = &world.discs.color_rgb;
         let lines = rerun::SeriesLines::new().with_names([name]);
-        let lines = match colors.first() {
-            Some(&[r, g, b]) if colors.iter().all(|c| *c == colors[0]) => {
-                lines.with_colors([rerun::Color::from_rgb(r, g, b)])
-            }
-            _ => lines,
+        let shared = colors
+            .first()
+            .filter(|_| colors.iter().all(|c| *c == colors[0]));
+        let lines = match shared.copied().or(otherwise) {
+            Some([r, g, b]) => lines.with_colors([rerun::Color::from_rgb(r, g, b)]),
+            None => lines,
         };
         self.rec.log_static(path, &lines)?;
         Ok(())
@@ -236,18 +253,20 @@ impl Observer for Recorder {
             EnergyPart::Dissipated,
         ] {
             let name = format!("{} ({run})", part.name());
-            self.series(Entities::energy(run, part), name)?;
+            self.colored_series(Entities::energy(run, part), name, part.color())?;
         }
         self.run_series(
             Entities::energy(run, EnergyPart::Total),
             format!("total ({run})"),
             world,
+            Some(EnergyPart::Total.color()),
         )?;
-        self.run_series(Entities::drift(run), format!("drift ({run})"), world)?;
+        self.run_series(Entities::drift(run), format!("drift ({run})"), world, None)?;
         self.run_series(
             Entities::log_drift(run),
             format!("log₁₀|drift| ({run})"),
             world,
+            None,
         )?;
         for axis in ["x", "y"] {
             self.series(Entities::momentum(run, axis), format!("p_{axis} ({run})"))?;
@@ -256,6 +275,7 @@ impl Observer for Recorder {
             Entities::mean_speed(run),
             format!("mean speed ({run})"),
             world,
+            None,
         )?;
         if world.terminal_speed_m_s().is_some() {
             self.series(

@@ -1,7 +1,8 @@
 //! `gas` and `collisions`: task 4, discs that collide with each other.
 //!
-//! `gas` is a hard-disc ideal gas: N discs (default 1000) covering 15% of the box, with no
-//! gravity and no drag and elastic (e = 1) collisions with each other and the walls. Energy
+//! `gas` is a hard-disc gas (not an ideal one: the discs take up room): N discs (default
+//! 1000) covering 15% of the box, with no gravity and no drag and elastic (e = 1) collisions
+//! with each other and the walls. Energy
 //! and momentum are then conserved exactly by the dynamics, so it is the test bed for
 //! conservation and for speed. `collisions` is the same with gravity (default 9.81 m/s²) and
 //! 200 discs covering 25% of the box, so the discs pile up and keep bouncing.

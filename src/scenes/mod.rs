@@ -324,7 +324,7 @@ pub const SCENES: &[SceneEntry] = &[
     },
     SceneEntry {
         name: "gas",
-        about: "task 4: a hard-disc ideal gas, elastic collisions, no gravity or drag",
+        about: "task 4: a hard-disc gas, elastic collisions, no gravity or drag",
         defaults: gas::gas_defaults,
         fixed_discs: None,
         layout: Layout::Scatter,
