@@ -50,9 +50,6 @@ pub fn watch_run(destination: String, cleanup: Option<std::path::PathBuf>) {
                 let since = *first.get_or_insert_with(Instant::now);
                 let again = COUNT.load(Ordering::SeqCst) >= 2;
                 if again || since.elapsed() >= FINISH_WITHIN {
-                    if let Some(path) = &cleanup {
-                        let _ = std::fs::remove_file(path);
-                    }
                     let why = if again {
                         "a second signal".to_owned()
                     } else {
@@ -63,11 +60,8 @@ pub fn watch_run(destination: String, cleanup: Option<std::path::PathBuf>) {
                     } else {
                         format!("{destination} was left unfinished (its reader stopped reading, or the viewer does not answer); the recording is incomplete")
                     };
-                    eprintln!(
-                        "error: interrupted by {} and {why}: {what}",
-                        signal_name(signal)
-                    );
-                    std::process::exit(128 + signal);
+                    let line = format!("interrupted by {} and {why}: {what}", signal_name(signal));
+                    abandon(signal, cleanup.as_slice(), &line);
                 }
             }
             std::thread::sleep(Duration::from_millis(WATCH_EVERY_MS));
@@ -102,17 +96,24 @@ pub fn received() -> Option<i32> {
 pub fn exit_on_signal(cleanup: Vec<std::path::PathBuf>) {
     std::thread::spawn(move || loop {
         if let Some(signal) = received() {
-            for path in &cleanup {
-                let _ = std::fs::remove_file(path);
-            }
-            eprintln!("error: interrupted by {}", signal_name(signal));
-            std::process::exit(128 + signal);
+            let line = format!("interrupted by {}", signal_name(signal));
+            abandon(signal, &cleanup, &line);
         }
         std::thread::sleep(std::time::Duration::from_millis(WATCH_EVERY_MS));
     });
 }
 
-/// How often [`exit_on_signal`]'s thread looks for a signal, in milliseconds.
+/// Remove the `cleanup` files, print `line` as the error, and exit at once with
+/// 128 + `signal`: what both watchers do when they give the work up.
+fn abandon(signal: i32, cleanup: &[std::path::PathBuf], line: &str) -> ! {
+    for path in cleanup {
+        let _ = std::fs::remove_file(path);
+    }
+    eprintln!("error: {line}");
+    std::process::exit(128 + signal);
+}
+
+/// How often the watchers' threads look for a signal, in milliseconds.
 const WATCH_EVERY_MS: u64 = 20;
 
 /// A run stopped by a signal at a step boundary.

@@ -73,6 +73,24 @@ impl std::fmt::Display for ReaderGone {
 
 impl std::error::Error for ReaderGone {}
 
+/// The temporary file that process `pid` writes a recording named `name` to, in the same
+/// folder: `.NAME.PID.partial`.
+fn temporary_name(name: &std::ffi::OsStr, pid: u32) -> String {
+    format!(".{}.{pid}.partial", name.to_string_lossy())
+}
+
+/// The process whose temporary file for a recording named `name` the file `found` is, as
+/// [`temporary_name`] names it; `None` for any other file.
+fn temporary_writer(name: &std::ffi::OsStr, found: &std::ffi::OsStr) -> Option<u32> {
+    let prefix = format!(".{}.", name.to_string_lossy());
+    found
+        .to_string_lossy()
+        .strip_prefix(&prefix)?
+        .strip_suffix(".partial")?
+        .parse()
+        .ok()
+}
+
 /// Whether process `pid` still runs (or exists but is not ours to signal).
 fn process_alive(pid: u32) -> bool {
     let Ok(pid) = libc::pid_t::try_from(pid) else {
@@ -195,19 +213,12 @@ impl Output {
         let (Some(folder), Some(name)) = (file.temp.parent(), file.dest.file_name()) else {
             return Vec::new();
         };
-        let prefix = format!(".{}.", name.to_string_lossy());
         let Ok(entries) = std::fs::read_dir(folder) else {
             return Vec::new();
         };
         let mut removed = Vec::new();
         for entry in entries.flatten() {
-            let found = entry.file_name();
-            let found = found.to_string_lossy();
-            let Some(pid) = found
-                .strip_prefix(&prefix)
-                .and_then(|rest| rest.strip_suffix(".partial"))
-                .and_then(|pid| pid.parse::<u32>().ok())
-            else {
+            let Some(pid) = temporary_writer(name, &entry.file_name()) else {
                 continue;
             };
             if pid == std::process::id() || process_alive(pid) {
@@ -492,11 +503,7 @@ impl PendingFile {
                 format!("folder '{}' does not exist", folder.display()),
             ));
         }
-        let temp = folder.join(format!(
-            ".{}.{}.partial",
-            name.to_string_lossy(),
-            std::process::id()
-        ));
+        let temp = folder.join(temporary_name(name, std::process::id()));
         std::fs::OpenOptions::new()
             .write(true)
             .create_new(true)

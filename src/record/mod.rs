@@ -148,17 +148,13 @@ impl Recorder {
             .map_err(|e| anyhow::anyhow!("the file writer stopped by step {step} ({e})"))
     }
 
-    fn series(&self, path: String, name: String) -> anyhow::Result<()> {
-        self.rec
-            .log_static(path, &rerun::SeriesLines::new().with_names([name]))?;
-        Ok(())
-    }
-
-    /// A series in colour `rgb`.
-    fn colored_series(&self, path: String, name: String, [r, g, b]: [u8; 3]) -> anyhow::Result<()> {
-        let lines = rerun::SeriesLines::new()
-            .with_names([name])
-            .with_colors([rerun::Color::from_rgb(r, g, b)]);
+    /// A series named `name`, in colour `rgb` when given, else in the viewer's own.
+    fn series(&self, path: String, name: String, rgb: Option<[u8; 3]>) -> anyhow::Result<()> {
+        let lines = rerun::SeriesLines::new().with_names([name]);
+        let lines = match rgb {
+            Some([r, g, b]) => lines.with_colors([rerun::Color::from_rgb(r, g, b)]),
+            None => lines,
+        };
         self.rec.log_static(path, &lines)?;
         Ok(())
     }
@@ -174,16 +170,10 @@ impl Recorder {
         otherwise: Option<[u8; 3]>,
     ) -> anyhow::Result<()> {
         let colors = &world.discs.color_rgb;
-        let lines = rerun::SeriesLines::new().with_names([name]);
         let shared = colors
             .first()
             .filter(|_| colors.iter().all(|c| *c == colors[0]));
-        let lines = match shared.copied().or(otherwise) {
-            Some([r, g, b]) => lines.with_colors([rerun::Color::from_rgb(r, g, b)]),
-            None => lines,
-        };
-        self.rec.log_static(path, &lines)?;
-        Ok(())
+        self.series(path, name, shared.copied().or(otherwise))
     }
 
     /// Add disc 0's phase-space point to the run's trail, drop the oldest past
@@ -253,7 +243,7 @@ impl Observer for Recorder {
             EnergyPart::Dissipated,
         ] {
             let name = format!("{} ({run})", part.name());
-            self.colored_series(Entities::energy(run, part), name, part.color())?;
+            self.series(Entities::energy(run, part), name, Some(part.color()))?;
         }
         self.run_series(
             Entities::energy(run, EnergyPart::Total),
@@ -269,7 +259,11 @@ impl Observer for Recorder {
             None,
         )?;
         for axis in ["x", "y"] {
-            self.series(Entities::momentum(run, axis), format!("p_{axis} ({run})"))?;
+            self.series(
+                Entities::momentum(run, axis),
+                format!("p_{axis} ({run})"),
+                None,
+            )?;
         }
         self.run_series(
             Entities::mean_speed(run),
@@ -281,16 +275,19 @@ impl Observer for Recorder {
             self.series(
                 Entities::terminal_speed(run),
                 format!("terminal speed ({run})"),
+                None,
             )?;
         }
         if world.collisions.is_some() {
             self.series(
                 Entities::contacts(run),
                 format!("contacts per step ({run})"),
+                None,
             )?;
             self.series(
                 Entities::correction(run),
                 format!("contact correction ΔE_pot/|E0| ({run})"),
+                None,
             )?;
         }
         Ok(())

@@ -162,7 +162,7 @@ impl CheckedParams {
             Some(_) => format!("{} m (from {})", self.radius_m, Param::AreaFraction),
             None => format!("{} m", self.radius_m),
         };
-        self.0.settings_with(radius)
+        self.0.settings_with(Some(radius))
     }
 }
 
@@ -171,20 +171,18 @@ impl SceneParams {
     /// set is shown as such.
     #[must_use]
     pub fn settings(&self) -> Vec<Setting> {
-        let radius = match self.area_fraction {
-            Some(_) => format!("set by {}", Param::AreaFraction),
-            None => format!("{} m", self.radius_m),
-        };
-        self.settings_with(radius)
+        self.settings_with(None)
     }
 
-    fn settings_with(&self, radius: String) -> Vec<Setting> {
+    /// Every parameter as [`SceneParams::shown`] shows it, with `radius` in place of the
+    /// radius when given.
+    fn settings_with(&self, radius: Option<String>) -> Vec<Setting> {
         PARAMS
             .iter()
             .filter_map(|spec| {
-                let value = match spec.param {
-                    Param::Radius => radius.clone(),
-                    param => self.shown(param)?,
+                let value = match (spec.param, &radius) {
+                    (Param::Radius, Some(radius)) => radius.clone(),
+                    (param, _) => self.shown(param)?,
                 };
                 Some(Setting {
                     param: spec.param,

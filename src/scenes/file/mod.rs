@@ -303,15 +303,10 @@ fn value_hint(key: &str) -> Option<String> {
 /// # Errors
 /// A value of another type, or an unknown name, saying what a value of the field looks like.
 pub fn read_value(param: Param, raw: &toml::Value) -> Result<Value, String> {
-    let number = |v: &toml::Value| match v {
-        toml::Value::Float(x) => Some(*x),
-        toml::Value::Integer(i) => Some(*i as f64),
-        _ => None,
-    };
     let unit = param.spec().unit.trim();
     let got = || format!("got {} {raw}", raw.type_str());
     match param.spec().kind {
-        Kind::Real(_) => number(raw).map(Value::Real).ok_or_else(|| {
+        Kind::Real(_) => as_number(raw).map(Value::Real).ok_or_else(|| {
             let unit = if unit.is_empty() {
                 String::new()
             } else {
@@ -322,7 +317,7 @@ pub fn read_value(param: Param, raw: &toml::Value) -> Result<Value, String> {
         Kind::Reals { .. } => match raw {
             toml::Value::Array(items) => items
                 .iter()
-                .map(number)
+                .map(as_number)
                 .collect::<Option<Vec<f64>>>()
                 .map(Value::Reals)
                 .ok_or_else(|| {
@@ -508,12 +503,18 @@ fn read_group(source: &Source, k: usize, table: &toml::Table) -> Result<RandomGr
     Ok(g)
 }
 
+/// A TOML number as a real: a float, or an integer (`width_m = 3`).
+fn as_number(v: &toml::Value) -> Option<f64> {
+    match v {
+        toml::Value::Float(x) => Some(*x),
+        toml::Value::Integer(i) => Some(*i as f64),
+        _ => None,
+    }
+}
+
 /// `raw` as an array of exactly `N` numbers.
 fn numbers<const N: usize>(raw: &toml::Value) -> Option<[f64; N]> {
     let items = raw.as_array()?;
-    let values: Vec<f64> = items
-        .iter()
-        .map(|v| v.as_float().or_else(|| v.as_integer().map(|i| i as f64)))
-        .collect::<Option<_>>()?;
+    let values: Vec<f64> = items.iter().map(as_number).collect::<Option<_>>()?;
     values.try_into().ok()
 }
