@@ -90,15 +90,23 @@ pub fn lines() -> anyhow::Result<Vec<String>> {
     p.duration_s = 200.0 * p.dt_s;
     of_scene("gas-10000", &mut gas.build(p)?, &mut out)?;
     // The contact stage under each force and restitution: inelastic piles, drag (curved
-    // relative motion) and the central pull.
+    // relative motion) and the central pull; each with its discs sleeping (the default) and
+    // awake (`-awake`: sleeping off, the contact stage as it is without sleep).
     let collisions = crate::scenes::find("collisions").expect("collisions is in the table");
-    for (label, restitution, viscosity_pa_s, central_m3_s2) in [
+    let cases = [
         ("collisions-e0.8", 0.8, 0.0, 0.0),
         ("collisions-e0", 0.0, 0.0, 0.0),
         ("collisions-drag", 0.5, 1.0, 0.0),
         ("collisions-central", 0.5, 0.0, 50.0),
-    ] {
+    ];
+    let awake = cases.map(|(label, e, mu, k)| (format!("{label}-awake"), e, mu, k, Some(0.0)));
+    for (label, restitution, viscosity_pa_s, central_m3_s2, sleep_speed_m_s) in cases
+        .map(|(label, e, mu, k)| (label.to_owned(), e, mu, k, None))
+        .into_iter()
+        .chain(awake)
+    {
         let mut p = (collisions.defaults)();
+        p.sleep_speed_m_s = sleep_speed_m_s;
         p.duration_s = 1.0;
         p.restitution = restitution;
         p.viscosities_pa_s = if viscosity_pa_s > 0.0 {
@@ -107,8 +115,18 @@ pub fn lines() -> anyhow::Result<Vec<String>> {
             Vec::new()
         };
         p.central_strength_m3_s2 = central_m3_s2;
-        of_scene(label, &mut collisions.build(p)?, &mut out)?;
+        of_scene(&label, &mut collisions.build(p)?, &mut out)?;
     }
+    // A pile that settles and sleeps.
+    let mut p = (collisions.defaults)();
+    p.n_discs = 600;
+    p.restitution = 0.5;
+    p.duration_s = 3.0;
+    of_scene(
+        "collisions-e0.5-settled",
+        &mut collisions.build(p)?,
+        &mut out,
+    )?;
     // A pile of 10⁴ discs, where the neighbour list is rebuilt every few steps and the
     // contact stage resolves over a thousand contacts per step.
     let mut p = (collisions.defaults)();

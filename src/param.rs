@@ -41,6 +41,8 @@ pub enum Param {
     Restitution,
     /// `--collide`.
     Collide,
+    /// `--sleep-speed`.
+    SleepSpeed,
     /// `--gravity`.
     Gravity,
     /// `--viscosity`.
@@ -286,7 +288,7 @@ pub const MAX_VISCOSITIES: usize = 16;
 /// list them: a scene file's `[run]`, `[box]` and `[forces]`, then the group options. A
 /// parameter that another depends on comes first (the integrator before its tolerance, dt
 /// before `--steps`, the radius before the area fraction that overrides it).
-pub const PARAMS: [Spec; 23] = [
+pub const PARAMS: [Spec; 24] = [
     Spec {
         param: Param::Integrator,
         flag: "--integrator",
@@ -399,6 +401,15 @@ pub const PARAMS: [Spec; 23] = [
         help: "Make the discs collide with each other, with the restitution of the walls",
     },
     Spec {
+        param: Param::SleepSpeed,
+        flag: "--sleep-speed",
+        value_name: "M_S",
+        unit: " m/s",
+        kind: Kind::Real(Bounds::closed(0.0, 1.0e9)),
+        key: FileKey::Scene(Section::Box, "sleep_speed_m_s"),
+        help: "Sleep speed in m/s: colliding discs with e < 1 under a force fall asleep once supported and slower than this over a step, and wake when struck at 8 times it; 0 turns sleeping off (by default the rest speed 4·a·dt)",
+    },
+    Spec {
         param: Param::Gravity,
         flag: "--gravity",
         value_name: "M_S2",
@@ -508,8 +519,8 @@ pub const PARAMS: [Spec; 23] = [
 
 impl Param {
     /// Every parameter, in table order.
-    pub const ALL: [Param; 23] = {
-        let mut all = [Param::Integrator; 23];
+    pub const ALL: [Param; PARAMS.len()] = {
+        let mut all = [Param::Integrator; PARAMS.len()];
         let mut k = 0;
         while k < PARAMS.len() {
             all[k] = PARAMS[k].param;

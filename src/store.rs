@@ -25,6 +25,10 @@ pub struct Discs {
     /// Labels shown beside the discs in the recording, indexed by identity (never permuted);
     /// empty when no disc has one (the built-in scenes), and then `""` for an unlabelled disc.
     pub label_by_id: Vec<String>,
+    /// Whether each disc is asleep: at rest in a settled pile, it neither moves nor
+    /// integrates, and is an obstacle of infinite mass to awake discs until one strikes it
+    /// hard enough to wake it ([`crate::collide::sleep`]). A sleeping disc's velocity is zero.
+    pub asleep: Vec<bool>,
 }
 
 impl Discs {
@@ -37,6 +41,7 @@ impl Discs {
         self.color_rgb.push(color_rgb);
         self.dissipated_j.push(0.0);
         self.id.push(self.id.len() as u32);
+        self.asleep.push(false);
     }
 
     /// Rearrange the storage so that slot k holds the disc now at `order[k]`.
@@ -52,6 +57,22 @@ impl Discs {
         gather(&mut self.color_rgb, order);
         gather(&mut self.dissipated_j, order);
         gather(&mut self.id, order);
+        if self.asleep.len() == order.len() {
+            gather(&mut self.asleep, order);
+        }
+    }
+
+    /// Whether disc `i` is asleep ([`Discs::asleep`]; false for a disc added without a flag).
+    #[inline]
+    #[must_use]
+    pub fn is_asleep(&self, i: usize) -> bool {
+        self.asleep.get(i).copied().unwrap_or(false)
+    }
+
+    /// How many discs are asleep.
+    #[must_use]
+    pub fn sleeping(&self) -> usize {
+        self.asleep.iter().filter(|&&a| a).count()
     }
 
     /// The storage slot of the disc whose identity is `id` (storage order may change, see

@@ -275,6 +275,8 @@ struct ChunkContext<'a> {
     mass_kg: &'a [f64],
     /// Every disc's radius, by storage index.
     radius_m: &'a [f64],
+    /// Whether each disc is asleep, by storage index: a sleeping disc is not integrated.
+    asleep: &'a [bool],
     integrator: Integrator,
     forces: &'a ForceSet,
     walls: &'a Walls,
@@ -303,6 +305,9 @@ impl ChunkContext<'_> {
         let mut inelastic_loss_j = 0.0;
         for k in 0..pos.len() {
             let i = first + k;
+            if self.asleep[i] {
+                continue; // at rest where it is (crate::collide::sleep)
+            }
             let body = Body {
                 mass_kg: mass_kg[i],
                 radius_m: radius_m[i],
@@ -422,6 +427,9 @@ impl crate::collide::Dynamics for Motion<'_> {
     }
     fn pull_m_s2(&self, pos_m: DVec2, body: Body) -> f64 {
         self.forces.position_acceleration_m_s2(pos_m, body).length()
+    }
+    fn rest_acceleration_m_s2(&self, pos_m: DVec2, body: Body) -> DVec2 {
+        self.forces.acceleration_m_s2(pos_m, DVec2::ZERO, body)
     }
     fn potential_j(&self, pos_m: DVec2, body: Body) -> f64 {
         self.forces.potential_energy_j(pos_m, body)
@@ -584,8 +592,10 @@ impl World {
             let r = c.resolve_events(&start, &mut self.discs, &motion);
             self.inelastic_loss_j += r.loss_j;
             self.correction_j += r.correction_j;
+            // The kinetic energy of the discs that fall asleep goes into E_diss.
+            self.inelastic_loss_j += c.settle(&start, &mut self.discs, &motion);
             self.force_evaluations += motion.stepper.evaluations.get();
-            for &k in c.cut_discs() {
+            for &k in c.cut_discs().iter().chain(c.fell_asleep()) {
                 // A cut segment's end is a fresh state: its rounding carry and the
                 // integrator's memory no longer apply.
                 self.carry[k as usize] = Carry::default();
@@ -654,11 +664,14 @@ impl World {
             mass_kg,
             radius_m,
             dissipated_j,
+            asleep,
             ..
         } = &mut self.discs;
+        asleep.resize(pos_m.len(), false);
         let ctx = ChunkContext {
             mass_kg,
             radius_m,
+            asleep,
             integrator: self.integrator,
             forces: &self.forces,
             walls: &self.walls,

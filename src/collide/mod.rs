@@ -40,9 +40,13 @@
 //!   ([`Collisions::elastic_after_events`]), so a blow passes through a touching cluster as
 //!   through Newton's cradle, in a few events.
 //!
+//! A pile that has come to rest then *sleeps* ([`sleep`]): a still, supported disc stops
+//! moving and costs nothing per step, its last kinetic energy counted into E_diss, until a
+//! blow wakes it.
+//!
 //! **Limits.** Detection assumes the chord between the start and end of a segment bounds it,
 //! which holds exactly for linear relative motion and to O(a·dt²) otherwise. A disc is
-//! followed for at most [`events::MAX_EVENTS_PER_DISC_STEP`] events per step (a jammed
+//! followed for at most [`Collisions::max_events_per_disc_step`] events per step (a jammed
 //! crystal can ask for more); it then finishes the step on its own path, and a pair that ends
 //! the step overlapping is counted ([`ContactStats::overlaps_left`]) and parted by velocity at
 //! the next step's contact. Positions are never moved, unless an overlap is deeper than
@@ -53,6 +57,7 @@ pub mod events;
 pub mod grid;
 mod impulses;
 mod neighbours;
+pub mod sleep;
 mod swept;
 
 pub use events::{Dynamics, FreePath, Resolution, StepStart, WallHit};
@@ -143,6 +148,14 @@ pub struct ContactStats {
     /// The change of total momentum made by the contact stage, summed over all steps, in
     /// kg·m/s: zero up to round-off, since every impulse is equal and opposite.
     pub momentum_change_kg_m_s: DVec2,
+    /// Discs that fell asleep so far ([`sleep`]); a disc that wakes and sleeps again counts
+    /// each time.
+    pub fell_asleep: u64,
+    /// Discs woken so far by a blow: struck above the wake speed, or in the struck disc's
+    /// contact network.
+    pub woken: u64,
+    /// Discs woken so far because the discs they rested on woke.
+    pub woken_unsupported: u64,
     /// Time spent keeping the neighbour list (scans and builds) and testing pairs, so far.
     pub broadphase: std::time::Duration,
     /// Time spent on impulses and position corrections, so far.
@@ -158,6 +171,17 @@ pub struct Collisions {
     /// than v_rest. Default 0; scenes set [`REST_SPEED_PER_G_DT`]·a·dt under a force with
     /// e < 1.
     pub rest_speed_m_s: f64,
+    /// Sleep speed v_sleep in m/s, ≥ 0: with e < 1, a supported disc whose mean speed over
+    /// a whole step is below it falls asleep ([`sleep`]). 0 (the default) turns sleeping off;
+    /// scenes set the rest speed unless `--sleep-speed` says otherwise.
+    pub sleep_speed_m_s: f64,
+    /// Wake speed in m/s: a sleeping disc struck faster than this along the contact normal
+    /// wakes. Scenes set [`sleep::WAKE_PER_SLEEP`] times the sleep speed.
+    pub wake_speed_m_s: f64,
+    /// Events (contacts and wall bounces) followed per disc in one step, at most; past it the
+    /// disc finishes the step on its own path. Default [`events::MAX_EVENTS_PER_DISC_STEP`];
+    /// scenes whose discs sleep set [`sleep::MAX_EVENTS_WHEN_SLEEPING`].
+    pub max_events_per_disc_step: u32,
     /// The TC rule: a disc's contacts and bounces after this many events within one step are
     /// elastic. Default [`events::ELASTIC_AFTER_EVENTS`]; `u32::MAX` turns the rule off.
     pub elastic_after_events: u32,
@@ -190,6 +214,15 @@ pub struct Collisions {
     events_log: Vec<Contact>,
     /// Per disc, whether it may have met a wall in the step (worlds with forces only).
     kinked: Vec<bool>,
+    /// Per disc, whether it was asleep at the start of the step and has been woken in it.
+    woken: Vec<bool>,
+    /// The discs woken in the current step, in order.
+    woken_list: Vec<u32>,
+    /// The discs a blow woke with the struck disc in the contact just resolved, whose
+    /// partners the event loop tests next.
+    woken_network: Vec<usize>,
+    /// The discs that fell asleep at the end of the last step.
+    fell_asleep: Vec<u32>,
 }
 
 impl PartialEq for Collisions {
@@ -197,6 +230,9 @@ impl PartialEq for Collisions {
     fn eq(&self, other: &Self) -> bool {
         self.restitution == other.restitution
             && self.rest_speed_m_s == other.rest_speed_m_s
+            && self.sleep_speed_m_s == other.sleep_speed_m_s
+            && self.wake_speed_m_s == other.wake_speed_m_s
+            && self.max_events_per_disc_step == other.max_events_per_disc_step
             && self.elastic_after_events == other.elastic_after_events
             && self.stray_search_limit == other.stray_search_limit
             && self.stats.total_contacts == other.stats.total_contacts
@@ -212,6 +248,9 @@ impl Collisions {
         Collisions {
             restitution,
             rest_speed_m_s: 0.0,
+            sleep_speed_m_s: 0.0,
+            wake_speed_m_s: 0.0,
+            max_events_per_disc_step: events::MAX_EVENTS_PER_DISC_STEP,
             elastic_after_events: events::ELASTIC_AFTER_EVENTS,
             stats: ContactStats::default(),
             stray_search_limit: STRAY_SEARCH_LIMIT,
@@ -225,6 +264,10 @@ impl Collisions {
             extra: neighbours::ExtraPartners::default(),
             events_log: Vec::new(),
             kinked: Vec::new(),
+            woken: Vec::new(),
+            woken_list: Vec::new(),
+            woken_network: Vec::new(),
+            fell_asleep: Vec::new(),
         }
     }
 
@@ -494,6 +537,9 @@ impl Collisions {
             // Which discs may have met a wall: their paths are not the swept test's chords.
             let near = &self.near;
             self.kinked.extend((0..n).map(|k| {
+                if d.is_asleep(k) {
+                    return false; // it stays where it is
+                }
                 let margin = near[k].reach_m + d.vel_m_s[k].length() * dt_s;
                 let p = near[k].end_m;
                 p.x < margin || p.y < margin || p.x > width_m - margin || p.y > height_m - margin

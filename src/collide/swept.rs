@@ -173,7 +173,7 @@ pub(super) fn test_pairs<T: PairTest>(
     let bent = |k: usize| kinked.get(k).copied().unwrap_or(false);
     for &[i, j] in pairs {
         let (i, j) = (i as usize, j as usize);
-        if !near[i].may_meet(near[j]) {
+        if !near[i].may_meet(near[j]) || (d.is_asleep(i) && d.is_asleep(j)) {
             continue;
         }
         let found = match T::swept(i, j, start_m, d) {

@@ -192,9 +192,10 @@ fn summary_line(
     };
     let simulated_s = scene.runs.first().map_or(0.0, |r| r.world.time_s());
     let mut line = format!(
-        "{}: {counted}, {simulated_s:.3} s simulated in {wall_s:.2} s ({:.2e} disc-steps/s), final drift {drift}; {place}",
+        "{}: {counted}, {simulated_s:.3} s simulated in {wall_s:.2} s ({:.2e} disc-steps/s), final drift {drift}{}; {place}",
         scene.name,
-        disc_steps / wall_s.max(1e-9)
+        disc_steps / wall_s.max(1e-9),
+        asleep_note(scene)
     );
     for (r, s) in scene.runs.iter().zip(summaries) {
         if let Some(warning) = drift_warning(r, s) {
@@ -203,6 +204,26 @@ fn summary_line(
         }
     }
     line
+}
+
+/// How many discs are asleep at the end, for the runs that sleep: `, 1950 of 2000 discs
+/// asleep` (each run's label first when there are several); empty when none sleeps.
+fn asleep_note(scene: &Scene) -> String {
+    let several = scene.runs.len() > 1;
+    scene
+        .runs
+        .iter()
+        .filter(|r| r.world.collisions.as_ref().is_some_and(|c| c.sleeps()))
+        .map(|r| {
+            let d = &r.world.discs;
+            let label = if several {
+                format!("{} ", r.label)
+            } else {
+                String::new()
+            };
+            format!(", {label}{} of {} discs asleep", d.sleeping(), d.len())
+        })
+        .collect()
 }
 
 /// A final |drift| above this is not an integrator's error that a user can read as small: the

@@ -43,9 +43,14 @@ pub fn scene_blueprint(playback: Playback, scene: &Scene) -> Layout {
         })
         .collect();
     let contacts = scene.runs.iter().any(|r| r.world.collisions.is_some());
+    let sleeping = scene
+        .runs
+        .iter()
+        .any(|r| r.world.collisions.as_ref().is_some_and(|c| c.sleeps()));
     let shown = Shown::Scene {
         phase: scene.phase,
         contacts,
+        sleeping,
     };
     let blueprint = layout(playback, (scene.runs.len() > 1).then_some(totals), shown);
     Layout {
@@ -88,6 +93,9 @@ enum Shown {
         phase: Phase,
         /// Whether any run has collisions, so that a contacts plot has data.
         contacts: bool,
+        /// Whether any run's discs may sleep, so that the sleeping count has data, beside
+        /// the contacts.
+        sleeping: bool,
     },
 }
 
@@ -141,7 +149,9 @@ fn layout(playback: Playback, energy_contents: Option<Vec<String>>, shown: Shown
                     .into(),
                 match shown {
                     // A scene's recording: the other series and the parameters, one tab away.
-                    Shown::Scene { contacts, .. } => {
+                    Shown::Scene {
+                        contacts, sleeping, ..
+                    } => {
                         let mut tabs: Vec<ContainerLike> = vec![
                             TimeSeriesView::new("Speed (m/s)")
                                 .with_origin(Entities::origin(Entities::SPEED))
@@ -150,12 +160,23 @@ fn layout(playback: Playback, energy_contents: Option<Vec<String>>, shown: Shown
                                 .with_origin(Entities::origin(Entities::MOMENTUM))
                                 .into(),
                         ];
-                        if contacts {
+                        let per_step = || {
+                            TimeSeriesView::new("Contacts per step")
+                                .with_origin(Entities::origin(Entities::CONTACTS))
+                        };
+                        if contacts && sleeping {
                             tabs.push(
-                                TimeSeriesView::new("Contacts per step")
-                                    .with_origin(Entities::origin(Entities::CONTACTS))
-                                    .into(),
+                                Vertical::new([
+                                    per_step().into(),
+                                    TimeSeriesView::new("Sleeping discs")
+                                        .with_origin(Entities::origin(Entities::SLEEPING))
+                                        .into(),
+                                ])
+                                .with_name("Contacts and sleeping discs")
+                                .into(),
                             );
+                        } else if contacts {
+                            tabs.push(per_step().into());
                         }
                         tabs.push(
                             TextDocumentView::new("Parameters")

@@ -77,6 +77,8 @@ impl Entities {
     pub const SPEED: &'static str = "speed";
     /// The contacts plot's root.
     pub const CONTACTS: &'static str = "contacts";
+    /// The sleeping-discs plot's root.
+    pub const SLEEPING: &'static str = "sleeping";
     /// The parameters document.
     pub const PARAMETERS: &'static str = "parameters";
 
@@ -163,6 +165,12 @@ impl Entities {
     pub fn contacts(run: &str) -> String {
         format!("{}/{run}", Self::CONTACTS)
     }
+
+    /// A run's count of sleeping discs.
+    #[must_use]
+    pub fn sleeping(run: &str) -> String {
+        format!("{}/{run}", Self::SLEEPING)
+    }
 }
 
 /// The entities of a scene's recording as a Markdown table (entity, archetype, when), the
@@ -200,6 +208,11 @@ pub fn markdown_table() -> String {
         [
             Entities::contacts(run),
             "`Scalars`: disc–disc contacts resolved in the step (with collisions)".to_owned(),
+            every.to_owned(),
+        ],
+        [
+            Entities::sleeping(run),
+            "`Scalars`: discs asleep at the end of the step (when discs may sleep: e < 1 under a force, with collisions); sleeping discs are drawn dimmed in `world/<run>/discs`".to_owned(),
             every.to_owned(),
         ],
         [

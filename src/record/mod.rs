@@ -51,6 +51,9 @@ pub struct Recorder {
     phase: Phase,
     /// Each run's phase-space trail, oldest first, in the view's coordinates.
     trails: std::collections::HashMap<String, std::collections::VecDeque<[f32; 2]>>,
+    /// Each run's sleeping discs as last drawn, in identity order (runs whose discs may
+    /// sleep only): the colours are logged again when it changes.
+    drawn_asleep: std::collections::HashMap<String, Option<Vec<bool>>>,
 }
 
 impl Recorder {
@@ -64,6 +67,7 @@ impl Recorder {
             write_checked: None,
             phase: scene.phase,
             trails: std::collections::HashMap::new(),
+            drawn_asleep: std::collections::HashMap::new(),
         };
         if !recorder.rec.is_enabled() {
             return Ok(recorder);
@@ -214,8 +218,12 @@ impl Observer for Recorder {
             .map(|[r, g, b]| rerun::Color::from_rgb(r, g, b))
             .collect();
         let mut styled = rerun::Points2D::update_fields()
-            .with_radii(d.by_id(d.radius_m.iter().map(|&r| r as f32)))
-            .with_colors(colors.iter().copied());
+            .with_radii(d.by_id(d.radius_m.iter().map(|&r| r as f32)));
+        if !sleeps(world) {
+            // (Discs that may sleep change colour: theirs are logged per frame, since a static
+            // colour would hide them.)
+            styled = styled.with_colors(colors.iter().copied());
+        }
         if !d.label_by_id.is_empty() {
             styled = styled
                 .with_labels(d.label_by_id.iter().map(String::as_str))
@@ -290,6 +298,14 @@ impl Observer for Recorder {
                 None,
             )?;
         }
+        if sleeps(world) {
+            self.series(
+                Entities::sleeping(run),
+                format!("sleeping discs ({run})"),
+                None,
+            )?;
+            self.drawn_asleep.insert(run.to_owned(), None);
+        }
         Ok(())
     }
 
@@ -347,6 +363,52 @@ impl Observer for Recorder {
             self.scalar(Entities::contacts(run), c.stats.contacts as f64)?;
             self.scalar(Entities::correction(run), f.correction)?;
         }
+        if sleeps(world) {
+            self.scalar(Entities::sleeping(run), d.sleeping() as f64)?;
+            self.draw_asleep(run, d)?;
+        }
+        Ok(())
+    }
+}
+
+/// Whether `world`'s discs may sleep ([`crate::collide::sleep`]).
+fn sleeps(world: &World) -> bool {
+    world.collisions.as_ref().is_some_and(|c| c.sleeps())
+}
+
+/// A sleeping disc's colour: its own at this fraction of its brightness.
+pub const ASLEEP_BRIGHTNESS: f64 = 0.35;
+
+/// `rgb` dimmed as a sleeping disc is drawn.
+#[must_use]
+pub fn dimmed([r, g, b]: [u8; 3]) -> [u8; 3] {
+    [r, g, b].map(|c| (f64::from(c) * ASLEEP_BRIGHTNESS).round() as u8)
+}
+
+impl Recorder {
+    /// Log the discs' colours again, sleeping ones dimmed, when which discs sleep has
+    /// changed since they were last drawn.
+    fn draw_asleep(&mut self, run: &str, d: &crate::store::Discs) -> anyhow::Result<()> {
+        let asleep = d.by_id(d.asleep.iter().copied());
+        let Some(drawn) = self.drawn_asleep.get_mut(run) else {
+            return Ok(());
+        };
+        if drawn.as_ref() == Some(&asleep) {
+            return Ok(());
+        }
+        let colors = d
+            .by_id(d.color_rgb.iter().copied())
+            .into_iter()
+            .zip(&asleep)
+            .map(|(rgb, &sleeping)| {
+                let [r, g, b] = if sleeping { dimmed(rgb) } else { rgb };
+                rerun::Color::from_rgb(r, g, b)
+            });
+        self.rec.log(
+            Entities::discs(run),
+            &rerun::Points2D::update_fields().with_colors(colors),
+        )?;
+        *drawn = Some(asleep);
         Ok(())
     }
 }

@@ -404,7 +404,7 @@ pub(crate) fn build_runs(
         height_m: params.height_m,
         restitution: params.restitution,
         model: params.walls,
-        rest_speed_m_s: rest_speed_m_s(params),
+        rest_speed_m_s: params.rest_speed_m_s(),
     };
     let sweep: Vec<(String, Option<f64>)> = if params.viscosities_pa_s.is_empty() {
         vec![(params.integrator.name().to_owned(), None)]
@@ -425,8 +425,9 @@ pub(crate) fn build_runs(
             let mut world = World::new(discs, forces, walls, params.integrator, params.dt_s);
             world.allow_blowup = params.allow_blowup;
             if params.collide {
-                let mut c = Collisions::new(params.restitution);
-                c.rest_speed_m_s = rest_speed_m_s(params);
+                let mut c =
+                    Collisions::new(params.restitution).with_sleep(params.sleep_speed_m_s());
+                c.rest_speed_m_s = params.rest_speed_m_s();
                 world.collisions = Some(c);
             }
             Ok(Run { label, world })
@@ -516,20 +517,6 @@ pub fn compare(
 #[must_use]
 pub fn dt_label(dt_s: f64) -> String {
     format!("dt_{dt_s}")
-}
-
-/// The rest speed of contacts and wall bounces with e < 1, where a pile held together by a
-/// force would otherwise collapse inelastically: [`crate::collide::REST_SPEED_PER_G_DT`]·a·dt,
-/// with a the scene's characteristic acceleration, g plus the central pull k/(L/2)² at half
-/// the box's shorter side L. 0 for e = 1 or without forces.
-fn rest_speed_m_s(p: &SceneParams) -> f64 {
-    let half_side_m = 0.5 * p.width_m.min(p.height_m);
-    let accel_m_s2 = p.gravity_m_s2 + p.central_strength_m3_s2 / (half_side_m * half_side_m);
-    if p.restitution < 1.0 && accel_m_s2 > 0.0 {
-        crate::collide::REST_SPEED_PER_G_DT * accel_m_s2 * p.dt_s
-    } else {
-        0.0
-    }
 }
 
 /// The run label of a viscosity: `mu_0.1`, `mu_10`.

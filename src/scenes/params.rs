@@ -88,6 +88,9 @@ pub struct SceneParams {
     /// fraction of the box (radii uniform in [aR, R] for the radius ratio a, so
     /// `E[r²] = R²(1 + a + a²)/3`, 7R²/12 at the default a = 1/2), overriding `radius_m`.
     pub area_fraction: Option<f64>,
+    /// Sleep speed in m/s ([`crate::collide::sleep`]); `None` takes the rest speed
+    /// ([`SceneParams::sleep_speed_m_s`]), 0 turns sleeping off.
+    pub sleep_speed_m_s: Option<f64>,
     /// Record a runaway instead of stopping at it.
     pub allow_blowup: bool,
     /// Log one frame in this many steps. `None` logs one frame per 10 ms of simulated time,
@@ -118,6 +121,7 @@ impl Default for SceneParams {
             walls: WallModel::Exact,
             collide: false,
             area_fraction: None,
+            sleep_speed_m_s: None,
             allow_blowup: false,
             log_every: None,
         }
@@ -206,6 +210,7 @@ impl SceneParams {
             }
             (Param::Duration, _) => format!("{} s ({} steps)", self.duration_s, self.steps()),
             (Param::LogEvery, _) => format!("{} steps", self.log_every()),
+            (Param::SleepSpeed, _) => self.sleep_shown(),
             (Param::Viscosity, _) if self.viscosities_pa_s.is_empty() => "none".to_owned(),
             (_, None) => "off".to_owned(),
             (_, Some(value)) => match value {
@@ -237,6 +242,7 @@ impl SceneParams {
             Param::Gravity => Value::Real(self.gravity_m_s2),
             Param::Restitution => Value::Real(self.restitution),
             Param::Collide => Value::Switch(self.collide),
+            Param::SleepSpeed => Value::Real(self.sleep_speed_m_s?),
             Param::Width => Value::Real(self.width_m),
             Param::Height => Value::Real(self.height_m),
             Param::Radius => Value::Real(self.radius_m),
@@ -262,6 +268,7 @@ impl SceneParams {
         let Some(value) = value else {
             match param {
                 Param::AreaFraction => self.area_fraction = None,
+                Param::SleepSpeed => self.sleep_speed_m_s = None,
                 Param::LogEvery => self.log_every = None,
                 _ => {}
             }
@@ -293,6 +300,7 @@ impl SceneParams {
             (Param::Gravity, Value::Real(v)) => self.gravity_m_s2 = v,
             (Param::Restitution, Value::Real(v)) => self.restitution = v,
             (Param::Collide, Value::Switch(v)) => self.collide = v,
+            (Param::SleepSpeed, Value::Real(v)) => self.sleep_speed_m_s = Some(v),
             (Param::Width, Value::Real(v)) => self.width_m = v,
             (Param::Height, Value::Real(v)) => self.height_m = v,
             (Param::Radius, Value::Real(v)) => {
@@ -345,6 +353,60 @@ impl SceneParams {
         (self.duration_s / self.dt_s * (1.0 - 1e-12))
             .ceil()
             .max(0.0) as u64
+    }
+
+    /// The rest speed of contacts and wall bounces with e < 1, where a pile held together by
+    /// a force would otherwise collapse inelastically: [`crate::collide::REST_SPEED_PER_G_DT`]·a·dt,
+    /// with a the scene's characteristic acceleration, g plus the central pull k/(L/2)² at
+    /// half the box's shorter side L. 0 for e = 1 or without forces.
+    #[must_use]
+    pub fn rest_speed_m_s(&self) -> f64 {
+        let half_side_m = 0.5 * self.width_m.min(self.height_m);
+        let accel_m_s2 =
+            self.gravity_m_s2 + self.central_strength_m3_s2 / (half_side_m * half_side_m);
+        if self.restitution < 1.0 && accel_m_s2 > 0.0 {
+            crate::collide::REST_SPEED_PER_G_DT * accel_m_s2 * self.dt_s
+        } else {
+            0.0
+        }
+    }
+
+    /// The sleep speed the contact stage uses ([`crate::collide::sleep`]): as given, or the
+    /// rest speed; 0 (off) without contacts, with e = 1, or without a force to settle under.
+    #[must_use]
+    pub fn sleep_speed_m_s(&self) -> f64 {
+        let forced = self.gravity_m_s2 > 0.0
+            || self.central_strength_m3_s2 > 0.0
+            || self.viscosities_pa_s.iter().any(|&mu| mu > 0.0);
+        if !self.collide || self.restitution >= 1.0 || !forced {
+            return 0.0;
+        }
+        self.sleep_speed_m_s
+            .unwrap_or_else(|| self.rest_speed_m_s())
+    }
+
+    /// The sleep speed as the parameters document and `--help` show it, with the wake speed.
+    fn sleep_shown(&self) -> String {
+        let v = self.sleep_speed_m_s();
+        if v > 0.0 {
+            let wake = crate::collide::sleep::WAKE_PER_SLEEP * v;
+            let from = if self.sleep_speed_m_s.is_none() {
+                " (the rest speed)"
+            } else {
+                ""
+            };
+            return format!("{v} m/s{from}, waking at {wake} m/s");
+        }
+        let why = if self.sleep_speed_m_s == Some(0.0) {
+            ""
+        } else if !self.collide {
+            ": no contacts"
+        } else if self.restitution >= 1.0 {
+            ": e = 1"
+        } else {
+            ": no force"
+        };
+        format!("off{why}")
     }
 
     /// The resolved `log_every`: as given, or one frame per 10 ms of simulated time, fewer

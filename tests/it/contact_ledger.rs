@@ -1,7 +1,7 @@
 //! Contacts under gravity keep the energy ledger: with e = 1 the `collisions` scene's drift
 //! stays at round-off over its whole default run (N = 200, Verlet, dt 1 ms, 10 s) with no
 //! overlap push and no overlap deeper than 1e-9 of a radius; two discs dropped onto each other
-//! collide at the closed-form time; and with e = 0.8 and e = 0 the pile's drift and its
+//! collide at the closed-form time; and with e = 0.8 and e = 0, asleep or awake, the pile's drift and its
 //! correction series stay below 1e-9 of E0 over the whole default run, with no push: every
 //! joule an inelastic contact takes is in E_diss at that contact.
 
@@ -136,13 +136,15 @@ fn two_discs_dropped_onto_each_other_collide_at_the_closed_form_time() {
 #[test]
 fn inelastic_piles_keep_the_ledger_exact_with_no_push() {
     // The whole default run (N = 200, Verlet, dt 1 ms, 10 s): the discs fall, collide, lose
-    // most of their energy and settle into a hopping pile. Every joule lost is in E_diss at
-    // its contact, so the drift stays at round-off.
-    for e in [0.8, 0.0] {
+    // most of their energy and settle into a pile, asleep (the default) or hopping (sleeping
+    // off). Every joule lost is in E_diss at its contact, so the drift stays at round-off.
+    for (e, sleep_speed_m_s) in [(0.8, None), (0.0, None), (0.8, Some(0.0)), (0.0, Some(0.0))] {
         let mut scene = common::scene("collisions", |p| {
             p.restitution = e;
             p.log_every = Some(100);
+            p.sleep_speed_m_s = sleep_speed_m_s;
         });
+        let e = format!("{e} (sleep speed {sleep_speed_m_s:?})");
         let mut watch = Watch::default();
         let summaries = scene.simulate(&mut watch).expect("no blow-up");
         let w = &scene.runs[0].world;
@@ -186,11 +188,13 @@ fn inelastic_piles_keep_the_ledger_exact_with_no_push() {
 fn without_the_tc_rule_an_inelastic_pile_collapses_into_pushes() {
     // The guard for the test above: the same e = 0 pile with the TC rule off takes ever more
     // impulses at one instant where a falling cluster meets the floor, runs out of events and
-    // must push. So the pile above does exercise inelastic collapse.
+    // must push. So the pile above does exercise inelastic collapse. (Awake: a pile that
+    // sleeps follows more events per disc and step, and at this size never runs out.)
     let mut scene = common::scene("collisions", |p| {
         p.restitution = 0.0;
         p.duration_s = 1.5;
         p.log_every = Some(100);
+        p.sleep_speed_m_s = Some(0.0);
     });
     let c = scene.runs[0].world.collisions.as_mut().expect("collides");
     c.elastic_after_events = u32::MAX;

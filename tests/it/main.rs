@@ -29,6 +29,7 @@ mod property;
 mod recording;
 mod run_reporting;
 mod scene_files;
+mod sleeping;
 mod stability_limits;
 mod stokes_drag;
 mod threads;

@@ -48,7 +48,9 @@ pub const GAP_SAMPLES: u32 = 8;
 /// window.
 const BISECTIONS: u32 = 50;
 
-/// Events (contacts and wall bounces) followed per disc in one step, at most. Past it the disc
+/// Events (contacts and wall bounces) followed per disc in one step, at most, by default
+/// ([`Collisions::max_events_per_disc_step`]; [`crate::collide::sleep::MAX_EVENTS_WHEN_SLEEPING`]
+/// for a pile that sleeps). Past it the disc
 /// finishes the step on its own free path, with the walls' own located bounces
 /// ([`crate::walls::Walls::advance`]), and its remaining contacts in the step are left: a pair
 /// that ends the step overlapping is parted by its contact at the start of the next one, by
@@ -110,6 +112,9 @@ pub trait Dynamics {
     /// Whether two free discs move linearly relative to each other: true under uniform
     /// gravity or no force, false with drag or the central pull.
     fn uniform(&self) -> bool;
+    /// The acceleration of a disc at rest at `pos_m` (gravity and the central pull), in m/s²:
+    /// what its supports must hold for it to sleep ([`crate::collide::sleep`]).
+    fn rest_acceleration_m_s2(&self, pos_m: DVec2, body: Body) -> DVec2;
     /// The disc's potential energy at `pos_m`, in joules.
     fn potential_j(&self, pos_m: DVec2, body: Body) -> f64;
     /// |a| of the position-dependent force (the central pull) at `pos_m`, in m/s²: what
@@ -316,6 +321,11 @@ impl Collisions {
                 Other::Disc { j, .. } => &[i, j],
             };
             for &a in discs {
+                if !self.asleep_now(a, d) {
+                    self.retest_partners(a, ev.t_s, cx, d, &mut queue);
+                }
+            }
+            for a in std::mem::take(&mut self.woken_network) {
                 self.retest_partners(a, ev.t_s, cx, d, &mut queue);
             }
         }
@@ -332,6 +342,7 @@ impl Collisions {
     fn reset_segments(&mut self, n: usize) {
         self.segments.reset(n);
         self.events_log.clear();
+        self.reset_woken(n);
     }
 
     /// Drop the last step's extra partners and strays, for a step of `n` discs.
@@ -458,6 +469,8 @@ impl Collisions {
         // far larger than the two fields needed.)
         let (seg_t_s, seg_state) = match self.segments.get(k) {
             Some(seg) => (seg.t_s, seg.state),
+            // Asleep: it stays where it is, at rest.
+            None if self.asleep_now(k, d) => return Some(start_state(cx.start, k)),
             None if t_s >= cx.dt_s => {
                 // Never followed: its end state is the integrate stage's (compensated) one.
                 return Some(DiscState {
@@ -501,7 +514,7 @@ impl Collisions {
             tally,
         } = from;
         let body = d.body(k);
-        let given_up = tally.bounces + tally.contacts >= MAX_EVENTS_PER_DISC_STEP;
+        let given_up = tally.bounces + tally.contacts >= self.max_events_per_disc_step;
         // The free path's end, when finding that it meets no wall computed it already.
         let (hit, free_end) = match hit {
             _ if given_up => (None, None),
@@ -602,8 +615,31 @@ impl Collisions {
         if vn >= -round_off {
             return false;
         }
-        let (wi, wj) = (1.0 / d.mass_kg[i], 1.0 / d.mass_kg[j]);
         let approach = -vn;
+        // A sleeping disc struck above the wake speed wakes now, with its contact network;
+        // struck slower, it is an obstacle of infinite mass.
+        let sleeper = [i, j].into_iter().find(|&k| self.asleep_now(k, d));
+        let mut obstacle = None;
+        if let Some(k) = sleeper {
+            if approach > self.wake_speed_m_s {
+                let network = self.wake_network(k, d, cx.dynamics);
+                self.mark_woken(k);
+                for &w in &network {
+                    self.mark_woken(w);
+                }
+                self.woken_network = network;
+            } else {
+                obstacle = Some(k);
+            }
+        }
+        let weight = |k: usize| {
+            if obstacle == Some(k) {
+                0.0
+            } else {
+                1.0 / d.mass_kg[k]
+            }
+        };
+        let (wi, wj) = (weight(i), weight(j));
         let (si, sj) = (self.segment(i, cx.start), self.segment(j, cx.start));
         let e = if si.events().max(sj.events()) >= self.elastic_after_events {
             1.0
@@ -616,11 +652,17 @@ impl Collisions {
         let (vi, vj) = (a.vel_m_s, b.vel_m_s);
         a.vel_m_s -= n * (impulse * wi);
         b.vel_m_s += n * (impulse * wj);
-        self.stats.momentum_change_kg_m_s +=
-            (a.vel_m_s - vi) * d.mass_kg[i] + (b.vel_m_s - vj) * d.mass_kg[j];
+        if obstacle.is_none() {
+            // (A sleeping obstacle takes its impulse as a wall does.)
+            self.stats.momentum_change_kg_m_s +=
+                (a.vel_m_s - vi) * d.mass_kg[i] + (b.vel_m_s - vj) * d.mass_kg[j];
+        }
         res.loss_j +=
             before - (kinetic_j(d.mass_kg[i], a.vel_m_s) + kinetic_j(d.mass_kg[j], b.vel_m_s));
         for (k, state) in [(i, a), (j, b)] {
+            if obstacle == Some(k) {
+                continue;
+            }
             let seg = self.segment(k, cx.start);
             let from = SegmentStart {
                 t_s: t,
@@ -632,6 +674,19 @@ impl Collisions {
                 },
             };
             self.set_segment(k, from, cx, d, queue);
+        }
+        for w in self.woken_network.clone() {
+            // Woken at rest where it sleeps, to move on under the force from now on.
+            let from = SegmentStart {
+                t_s: t,
+                state: start_state(cx.start, w),
+                hit: None,
+                tally: Tally {
+                    woken: true,
+                    ..Tally::default()
+                },
+            };
+            self.set_segment(w, from, cx, d, queue);
         }
         self.events_log.push(Contact {
             i,
@@ -728,7 +783,7 @@ impl Collisions {
         self.changed.clear();
         for idx in 0..self.segments.len() {
             let (k, &seg) = self.segments.nth(idx);
-            if seg.tally.contacts == 0 {
+            if seg.tally.contacts == 0 && !seg.tally.woken {
                 continue;
             }
             let body = d.body(k);

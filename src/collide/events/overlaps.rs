@@ -10,7 +10,7 @@ use glam::DVec2;
 
 impl Collisions {
     /// Count the pairs left overlapping by more than [`OVERLAP_TOLERANCE`] of the smaller
-    /// radius (a disc past [`MAX_EVENTS_PER_DISC_STEP`], or a graze missed on a strongly curved
+    /// radius (a disc past [`Collisions::max_events_per_disc_step`], or a graze missed on a strongly curved
     /// path): the next step's contact parts them by velocity. Only an overlap deeper than
     /// [`PUSH_TOLERANCE`] is pushed apart, the pushed discs clamped into the box. Returns the
     /// potential energy the pushes changed.
@@ -50,7 +50,18 @@ impl Collisions {
             }
             let overlap = depth * ri.min(rj);
             let n = gap.try_normalize().unwrap_or(DVec2::X);
-            let (wi, wj) = (1.0 / d.mass_kg[i], 1.0 / d.mass_kg[j]);
+            // A sleeping disc stays where it is: the awake one is pushed clear of it.
+            let weight = |k: usize| {
+                if self.asleep_now(k, d) {
+                    0.0
+                } else {
+                    1.0 / d.mass_kg[k]
+                }
+            };
+            let (wi, wj) = (weight(i), weight(j));
+            if wi + wj == 0.0 {
+                continue;
+            }
             for (k, shift) in [
                 (i, -n * (overlap * wi / (wi + wj))),
                 (j, n * (overlap * wj / (wi + wj))),

@@ -16,7 +16,7 @@ pub(super) struct Segment {
     pub(super) tally: Tally,
     /// Bumped each time the segment is cut, so queued events that predate it are dropped.
     pub(super) generation: u32,
-    /// Past [`MAX_EVENTS_PER_DISC_STEP`] (or resting exactly on a wall): the rest of the step
+    /// Past [`crate::collide::Collisions::max_events_per_disc_step`] (or resting exactly on a wall): the rest of the step
     /// is taken with the walls' own bounces, and no longer tested for contacts.
     pub(super) given_up: bool,
 }
@@ -43,6 +43,10 @@ pub(super) struct Tally {
     /// Whether it is followed from the start of the step ([`Collisions::follow`]), its
     /// integrate stage's wall bounces replaced by events.
     pub(super) followed: bool,
+    /// Whether it was asleep at the start of the step and woken at rest by a blow to a
+    /// disc in contact with it: its path from then on replaces the integrate stage's, which
+    /// left it where it slept.
+    pub(super) woken: bool,
 }
 
 /// Each disc's cut segment in the current step. The pair tests ask for a disc's segment

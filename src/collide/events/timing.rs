@@ -35,7 +35,8 @@ impl Collisions {
             // elastic after ELASTIC_AFTER_EVENTS, so a touching cluster takes finitely many).
             return Some(t0);
         }
-        if cx.dynamics.uniform() {
+        // A sleeping disc does not fall with the other: their relative path is curved.
+        if cx.dynamics.uniform() && !self.asleep_now(i, d) && !self.asleep_now(j, d) {
             if touching {
                 return None; // parting on a straight line: they do not meet again
             }

@@ -1,0 +1,377 @@
+//! Sleeping discs: a settled inelastic pile at rest costs next to nothing, and needs no push.
+//!
+//! Under a force with e < 1 a pile comes to rest, and with the rest speed
+//! ([`super::Collisions::rest_speed_m_s`]) its discs would hop on each other for ever, each
+//! hop an event. Instead, at the end of a step, an awake disc falls asleep when
+//! - it has stayed put: it moved at most v_sleep·dt over the step (its mean speed over the
+//!   step is at most the sleep speed, [`Collisions::sleep_speed_m_s`]), and it is no faster
+//!   than the wake speed at the step's start and end, so a disc rattling in a cage of
+//!   sleeping discs counts as still while one in flight does not;
+//! - it overlaps no disc by more than the contact stage's
+//!   [`super::events::OVERLAP_TOLERANCE`], and was not woken in the step;
+//! - it is *supported*: the force on it at rest (gravity and the central pull) is held by its
+//!   contacts with walls, sleeping discs and other discs falling asleep in the same step. A
+//!   contact is a wall or disc within [`SUPPORT_GAP_PER_HOP`] hop heights v_sleep²/(2a) of
+//!   touching, and the force must lie in the cone of the contact normals, as for a
+//!   frictionless disc at rest: one normal straight against it, or two on either side of it
+//!   less than half a turn apart. The discs that are still are trimmed of each one so held
+//!   by neither, until all that remain are: a cluster whose discs hold each other up (an
+//!   arch) falls asleep together, while a disc at the top of its flight touches nothing and
+//!   stays awake.
+//!
+//! Its kinetic energy then goes into E_diss, so the ledger stays exact, and its velocity is
+//! set to zero. A sleeping disc does not move and is not integrated, and the broadphase skips
+//! its pairs with other sleeping discs. To an awake disc it is an obstacle of infinite mass,
+//! struck with the contact's own rebound rule, until an awake disc strikes it with a normal
+//! speed above the wake speed ([`Collisions::wake_speed_m_s`], [`WAKE_PER_SLEEP`] times the
+//! sleep speed). It then wakes at that moment, the contact is resolved between two free
+//! discs, and the sleeping discs in contact with it out to [`WAKE_DEPTH`] contacts wake with
+//! it, at rest. At the end of the step a sleeping disc wakes too when an awake disc overlaps
+//! it, or when the discs it rested on have woken and it is no longer supported, and so on up
+//! the pile: waking too many is safe, too few is not.
+//!
+//! Elastic piles never sleep: with e = 1 there is nothing to lose, and the default sleep
+//! speed is the rest speed, which is 0 for them. A pile that sleeps follows up to
+//! [`MAX_EVENTS_WHEN_SLEEPING`] events per disc and step, so that its collapse leaves no
+//! overlap that would keep its discs awake.
+
+use super::Collisions;
+use crate::collide::events::{Dynamics, StepStart, OVERLAP_TOLERANCE};
+use crate::energy::kinetic_j;
+use crate::store::Discs;
+use glam::DVec2;
+
+/// The wake speed is this many times the sleep speed: a disc hopping on a sleeping one at
+/// the rest speed leaves it asleep, a faster blow wakes it.
+pub const WAKE_PER_SLEEP: f64 = 8.0;
+
+/// A wall or a sleeping disc supports a disc within this many hop heights v_sleep²/(2a) of
+/// touching: a disc hopping at the sleep speed rises one hop height.
+pub const SUPPORT_GAP_PER_HOP: f64 = 2.0;
+
+/// …and within at most this fraction of the disc's radius, where the force is so weak that
+/// the hop height is large.
+pub const MAX_SUPPORT_GAP_PER_RADIUS: f64 = 0.01;
+
+/// A disc struck awake wakes the sleeping discs in contact with it, and theirs, out to this
+/// many contacts: the discs it rests on and those it supports, which the blow reaches first.
+/// Discs farther away wake when a woken disc strikes them, or when they lose their support.
+pub const WAKE_DEPTH: usize = 2;
+
+/// The events followed per disc in one step in a pile that sleeps
+/// ([`Collisions::max_events_per_disc_step`]): a disc that gives up on its contacts leaves an
+/// overlap, and a disc in an overlap never sleeps, so a pile that is to come to rest must
+/// resolve the jams of its collapse. With sleeping the cost of those events is paid only
+/// while the pile forms (`discs bench --pile`).
+pub const MAX_EVENTS_WHEN_SLEEPING: u32 = 1024;
+
+/// One support straight against the force holds a disc when its normal is within this cosine
+/// of the force's direction (a disc on the floor under gravity: exactly 1).
+const STRAIGHT_AGAINST: f64 = 1.0 - 1e-9;
+
+impl Collisions {
+    /// These collisions with sleeping at `sleep_speed_m_s` (0: off), as scenes set it: the
+    /// wake speed [`WAKE_PER_SLEEP`] times it, and, when discs may then sleep,
+    /// [`MAX_EVENTS_WHEN_SLEEPING`] events per disc and step.
+    #[must_use]
+    pub fn with_sleep(mut self, sleep_speed_m_s: f64) -> Self {
+        self.sleep_speed_m_s = sleep_speed_m_s;
+        self.wake_speed_m_s = WAKE_PER_SLEEP * sleep_speed_m_s;
+        if self.sleeps() {
+            self.max_events_per_disc_step = MAX_EVENTS_WHEN_SLEEPING;
+        }
+        self
+    }
+
+    /// Whether discs may fall asleep: a sleep speed above zero and e < 1.
+    #[must_use]
+    pub fn sleeps(&self) -> bool {
+        self.sleep_speed_m_s > 0.0 && self.restitution < 1.0
+    }
+
+    /// Whether disc `k` is asleep at this moment of the step: asleep at its start and not
+    /// woken since.
+    #[inline]
+    pub(super) fn asleep_now(&self, k: usize, d: &Discs) -> bool {
+        d.is_asleep(k) && !self.woken.get(k).copied().unwrap_or(false)
+    }
+
+    /// Clear the last step's woken discs, for a step of `n` discs.
+    pub(super) fn reset_woken(&mut self, n: usize) {
+        for &k in &self.woken_list {
+            self.woken[k as usize] = false;
+        }
+        self.woken_list.clear();
+        self.woken.resize(n, false);
+    }
+
+    /// Mark disc `k` woken in this step (it must be asleep now).
+    pub(super) fn mark_woken(&mut self, k: usize) {
+        self.woken[k] = true;
+        self.woken_list.push(k as u32);
+        self.stats.woken += 1;
+    }
+
+    /// The sleeping discs a blow to the sleeping disc `struck` wakes with it: those in
+    /// contact with it, and theirs, out to [`WAKE_DEPTH`] contacts, in the order found.
+    /// `struck` itself is not listed. None is marked woken here.
+    pub(super) fn wake_network(
+        &mut self,
+        struck: usize,
+        d: &Discs,
+        dynamics: &impl Dynamics,
+    ) -> Vec<usize> {
+        self.neighbours.index_partners();
+        let mut found = vec![struck];
+        let mut layer = vec![struck];
+        for _ in 0..WAKE_DEPTH {
+            let mut next = Vec::new();
+            for &a in &layer {
+                let gap_m = self.support_gap_m(a, d, dynamics);
+                for b in self.partners_of(a) {
+                    if self.asleep_now(b, d) && !found.contains(&b) && gap(a, b, d) <= gap_m {
+                        found.push(b);
+                        next.push(b);
+                    }
+                }
+            }
+            layer = next;
+        }
+        found.remove(0);
+        found
+    }
+
+    /// The listed partners of disc `a` (the by-disc index must be built).
+    fn partners_of(&self, a: usize) -> impl Iterator<Item = usize> + '_ {
+        let nb = &self.neighbours;
+        let (from, to) = (
+            nb.partner_start[a] as usize,
+            nb.partner_start[a + 1] as usize,
+        );
+        nb.partner[from..to].iter().map(|&b| b as usize)
+    }
+
+    /// How close to touching a support must be for disc `k`: [`SUPPORT_GAP_PER_HOP`] hop
+    /// heights at the sleep speed under the force at rest there, at most
+    /// [`MAX_SUPPORT_GAP_PER_RADIUS`] of its radius.
+    fn support_gap_m(&self, k: usize, d: &Discs, dynamics: &impl Dynamics) -> f64 {
+        let a = dynamics
+            .rest_acceleration_m_s2(d.pos_m[k], d.body(k))
+            .length();
+        let cap = MAX_SUPPORT_GAP_PER_RADIUS * d.radius_m[k];
+        if a > 0.0 {
+            (SUPPORT_GAP_PER_HOP * self.sleep_speed_m_s.powi(2) / (2.0 * a)).min(cap)
+        } else {
+            cap
+        }
+    }
+
+    /// Whether disc `k` is supported: the force on it at rest is held by walls and by the
+    /// discs in contact for which `holds_up` is true (see the module docs). Always with no
+    /// force on it.
+    fn supported(
+        &self,
+        k: usize,
+        d: &Discs,
+        dynamics: &impl Dynamics,
+        holds_up: impl Fn(usize) -> bool,
+    ) -> bool {
+        let body = d.body(k);
+        let p = d.pos_m[k];
+        let Some(against) = (-dynamics.rest_acceleration_m_s2(p, body)).try_normalize() else {
+            return true;
+        };
+        let gap_m = self.support_gap_m(k, d, dynamics);
+        let rect = dynamics.box_m();
+        let r = body.radius_m;
+        let mut normals: Vec<DVec2> = Vec::new();
+        for (clearance, normal) in [
+            (p.x - r, DVec2::X),
+            (rect.width_m - p.x - r, DVec2::NEG_X),
+            (p.y - r, DVec2::Y),
+            (rect.height_m - p.y - r, DVec2::NEG_Y),
+        ] {
+            if clearance <= gap_m {
+                normals.push(normal);
+            }
+        }
+        for b in self.partners_of(k) {
+            if holds_up(b) && gap(k, b, d) <= gap_m {
+                if let Some(n) = (p - d.pos_m[b]).try_normalize() {
+                    normals.push(n);
+                }
+            }
+        }
+        holds(against, &normals)
+    }
+
+    /// The end of a step's sleeping: the discs woken in it are awake from now on; a sleeping
+    /// disc left unsupported by them wakes, and so on; then every awake disc that was slow
+    /// over the whole step (`start_v` at its start, `d` at its end) and is supported falls
+    /// asleep. Returns the kinetic energy the discs that fell asleep had, which goes into
+    /// E_diss; [`Collisions::fell_asleep`] lists them.
+    pub fn settle(
+        &mut self,
+        start: &StepStart<'_>,
+        d: &mut Discs,
+        dynamics: &impl Dynamics,
+    ) -> f64 {
+        self.fell_asleep.clear();
+        if !self.sleeps() && self.woken_list.is_empty() && !d.asleep.contains(&true) {
+            return 0.0;
+        }
+        self.neighbours.index_partners();
+        let mut woken = std::mem::take(&mut self.woken_list);
+        for &k in &woken {
+            d.asleep[k as usize] = false;
+            self.woken[k as usize] = false;
+        }
+        // A sleeping disc that an awake one overlaps wakes, so the two part by velocity as
+        // free discs do (an immovable disc would trap it).
+        for a in 0..d.len() {
+            if d.asleep[a] {
+                continue;
+            }
+            let trapped: Vec<usize> = self
+                .partners_of(a)
+                .filter(|&b| d.asleep[b] && overlaps(a, b, d))
+                .collect();
+            for b in trapped {
+                d.asleep[b] = false;
+                self.stats.woken_unsupported += 1;
+                woken.push(b as u32);
+            }
+        }
+        // Sleeping discs that lost their support wake, at rest, up the pile.
+        let mut work = woken;
+        while let Some(a) = work.pop() {
+            let lost: Vec<usize> = self
+                .partners_of(a as usize)
+                .filter(|&b| d.asleep[b] && !self.supported(b, d, dynamics, |c| d.asleep[c]))
+                .collect();
+            for b in lost {
+                if d.asleep[b] {
+                    d.asleep[b] = false;
+                    self.stats.woken_unsupported += 1;
+                    work.push(b as u32);
+                }
+            }
+        }
+        self.woken.fill(false);
+        if !self.sleeps() {
+            return 0.0;
+        }
+        // The slow discs, less each that the walls, the sleeping discs and the other slow ones
+        // do not hold up, until every one left is held: a cluster whose discs hold each other
+        // up (an arch) falls asleep at once.
+        let (v_max, v_wake) = (self.sleep_speed_m_s, self.wake_speed_m_s);
+        let moved_max_m = v_max * dynamics.dt_s();
+        let slow: Vec<usize> = (0..d.len())
+            .filter(|&k| {
+                !d.asleep[k]
+                    && (d.pos_m[k] - start.pos_m[k]).length() <= moved_max_m
+                    && start.vel_m_s[k].length() <= v_wake
+                    && d.vel_m_s[k].length() <= v_wake
+                    && !self.partners_of(k).any(|b| overlaps(k, b, d))
+            })
+            .collect();
+        let mut falling_mark = vec![false; d.len()];
+        for &k in &slow {
+            falling_mark[k] = true;
+        }
+        let mut work = slow.clone();
+        while let Some(k) = work.pop() {
+            if !falling_mark[k] {
+                continue;
+            }
+            let held = self.supported(k, d, dynamics, |b| d.asleep[b] || falling_mark[b]);
+            if !held {
+                falling_mark[k] = false;
+                work.extend(self.partners_of(k).filter(|&b| falling_mark[b]));
+            }
+        }
+        let falling: Vec<usize> = slow.into_iter().filter(|&k| falling_mark[k]).collect();
+        let mut kinetic_j_total = 0.0;
+        for k in falling {
+            kinetic_j_total += kinetic_j(d.mass_kg[k], d.vel_m_s[k]);
+            d.vel_m_s[k] = DVec2::ZERO;
+            d.asleep[k] = true;
+            self.fell_asleep.push(k as u32);
+        }
+        self.stats.fell_asleep += self.fell_asleep.len() as u64;
+        kinetic_j_total
+    }
+
+    /// The discs that fell asleep at the end of the last step ([`Collisions::settle`]).
+    #[must_use]
+    pub fn fell_asleep(&self) -> &[u32] {
+        &self.fell_asleep
+    }
+}
+
+/// Whether discs `a` and `b` overlap by more than the contact stage's
+/// [`OVERLAP_TOLERANCE`] of the smaller radius: a sleeping disc never does.
+fn overlaps(a: usize, b: usize, d: &Discs) -> bool {
+    -gap(a, b, d) > OVERLAP_TOLERANCE * d.radius_m[a].min(d.radius_m[b])
+}
+
+/// The gap between discs `a` and `b`, in metres (negative when they overlap).
+fn gap(a: usize, b: usize, d: &Discs) -> f64 {
+    (d.pos_m[b] - d.pos_m[a]).length() - (d.radius_m[a] + d.radius_m[b])
+}
+
+/// Whether contacts with these unit normals (each pointing from the support into the disc)
+/// can hold a force pointing against `against`: `against` lies in their cone, which in the
+/// plane means one normal along it, or two on either side of it less than half a turn apart.
+fn holds(against: DVec2, normals: &[DVec2]) -> bool {
+    if normals.iter().any(|n| n.dot(against) >= STRAIGHT_AGAINST) {
+        return true;
+    }
+    normals.iter().any(|a| {
+        a.perp_dot(against) > 0.0
+            && normals
+                .iter()
+                .any(|b| against.perp_dot(*b) > 0.0 && a.perp_dot(*b) > 0.0)
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    //! The support test holds a disc at rest exactly when its contact normals can balance the
+    //! force on it (a frictionless disc in the plane).
+    use super::holds;
+    use glam::DVec2;
+
+    fn at(deg: f64) -> DVec2 {
+        let (s, c) = deg.to_radians().sin_cos();
+        DVec2::new(c, s)
+    }
+
+    #[test]
+    fn contacts_hold_a_disc_only_when_the_force_lies_in_their_cone() {
+        let up = DVec2::Y; // against gravity
+        assert!(holds(up, &[DVec2::Y]), "the floor alone holds a disc");
+        assert!(holds(up, &[at(60.0), at(120.0)]), "two discs below hold it");
+        assert!(
+            holds(up, &[DVec2::X, at(120.0)]),
+            "a side wall and a disc below on the other side hold it"
+        );
+        assert!(!holds(up, &[]), "nothing holds a disc in mid-air");
+        assert!(
+            !holds(up, &[at(60.0)]),
+            "one disc below to the side lets it roll off"
+        );
+        assert!(
+            !holds(up, &[at(30.0), at(70.0)]),
+            "two discs on the same side let it roll off"
+        );
+        assert!(
+            !holds(up, &[DVec2::X, DVec2::NEG_X]),
+            "two side walls do not hold it up"
+        );
+        assert!(
+            !holds(up, &[at(-30.0), at(210.0)]),
+            "discs above it do not hold it up"
+        );
+    }
+}
