@@ -223,6 +223,8 @@ pub struct Collisions {
     woken_network: Vec<usize>,
     /// The discs that fell asleep at the end of the last step.
     fell_asleep: Vec<u32>,
+    /// Which discs touch which, for the sleep pass ([`sleep`]).
+    touching: sleep::Touching,
 }
 
 impl PartialEq for Collisions {
@@ -268,6 +270,7 @@ impl Collisions {
             woken_list: Vec::new(),
             woken_network: Vec::new(),
             fell_asleep: Vec::new(),
+            touching: sleep::Touching::default(),
         }
     }
 
@@ -299,6 +302,7 @@ impl Collisions {
         }
         nb.grid.renumber(&new_index);
         nb.partner_start.clear();
+        self.touching.built_for = 0;
     }
 
     /// Bytes of scratch space held.

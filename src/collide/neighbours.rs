@@ -33,6 +33,9 @@ pub struct Neighbours {
     pub(super) box_m: Option<Rect>,
     /// Lists built so far: one per step would mean the skin buys nothing.
     pub builds: u64,
+    /// Under forces, the least skin as a multiple of R_max; `None` for [`SKIN_PER_RADIUS`]
+    /// (a pile that sleeps sets [`super::sleep::SKIN_PER_RADIUS_WHEN_SLEEPING`]).
+    pub(super) skin_per_radius: Option<f64>,
     pub(super) grid: grid::Grid,
     /// The list by disc, built from `pairs` when first asked for after a change
     /// ([`Neighbours::partners`]): disc i's partners are `partner[partner_start[i]..
@@ -61,7 +64,7 @@ impl Neighbours {
         own.clear();
         let mut listed_own = Vec::new();
         if let Some((start_m, end_m)) = own_moves {
-            self.skin_m = SKIN_PER_RADIUS * r_max;
+            self.skin_m = self.skin_per_radius.unwrap_or(SKIN_PER_RADIUS) * r_max;
             own.extend(
                 start_m
                     .iter()

@@ -65,6 +65,13 @@ pub const WAKE_DEPTH: usize = 2;
 /// while the pile forms (`discs bench --pile`).
 pub const MAX_EVENTS_WHEN_SLEEPING: u32 = 1024;
 
+/// The least skin of the neighbour list in a pile that sleeps, as a multiple of R_max, in
+/// place of [`super::SKIN_PER_RADIUS`]: a dense pile lists about twice the pairs per disc of
+/// the hot elastic one, and every event tests them all again. 1.5 ran the 2,000- and
+/// 10,000-disc piles (e = 0.5) 11% and 19% faster than 3 (`discs bench --pile`). Which
+/// pairs are listed changes no result below [`crate::world::REORDER_ABOVE`] discs.
+pub const SKIN_PER_RADIUS_WHEN_SLEEPING: f64 = 1.5;
+
 /// One support straight against the force holds a disc when its normal is within this cosine
 /// of the force's direction (a disc on the floor under gravity: exactly 1).
 const STRAIGHT_AGAINST: f64 = 1.0 - 1e-9;
@@ -72,13 +79,15 @@ const STRAIGHT_AGAINST: f64 = 1.0 - 1e-9;
 impl Collisions {
     /// These collisions with sleeping at `sleep_speed_m_s` (0: off), as scenes set it: the
     /// wake speed [`WAKE_PER_SLEEP`] times it, and, when discs may then sleep,
-    /// [`MAX_EVENTS_WHEN_SLEEPING`] events per disc and step.
+    /// [`MAX_EVENTS_WHEN_SLEEPING`] events per disc and step, and the neighbour list's least
+    /// skin [`SKIN_PER_RADIUS_WHEN_SLEEPING`].
     #[must_use]
     pub fn with_sleep(mut self, sleep_speed_m_s: f64) -> Self {
         self.sleep_speed_m_s = sleep_speed_m_s;
         self.wake_speed_m_s = WAKE_PER_SLEEP * sleep_speed_m_s;
         if self.sleeps() {
             self.max_events_per_disc_step = MAX_EVENTS_WHEN_SLEEPING;
+            self.neighbours.skin_per_radius = Some(SKIN_PER_RADIUS_WHEN_SLEEPING);
         }
         self
     }
@@ -121,14 +130,17 @@ impl Collisions {
         d: &Discs,
         dynamics: &impl Dynamics,
     ) -> Vec<usize> {
-        self.neighbours.index_partners();
+        if self.touching.built_for != d.len() {
+            // (Sleeping discs stay where the last build saw them; an awake disc is never taken.)
+            self.touching.build(d, dynamics.box_m());
+        }
         let mut found = vec![struck];
         let mut layer = vec![struck];
         for _ in 0..WAKE_DEPTH {
             let mut next = Vec::new();
             for &a in &layer {
                 let gap_m = self.support_gap_m(a, d, dynamics);
-                for b in self.partners_of(a) {
+                for b in self.touching.near(a, d) {
                     if self.asleep_now(b, d) && !found.contains(&b) && gap(a, b, d) <= gap_m {
                         found.push(b);
                         next.push(b);
@@ -139,16 +151,6 @@ impl Collisions {
         }
         found.remove(0);
         found
-    }
-
-    /// The listed partners of disc `a` (the by-disc index must be built).
-    fn partners_of(&self, a: usize) -> impl Iterator<Item = usize> + '_ {
-        let nb = &self.neighbours;
-        let (from, to) = (
-            nb.partner_start[a] as usize,
-            nb.partner_start[a + 1] as usize,
-        );
-        nb.partner[from..to].iter().map(|&b| b as usize)
     }
 
     /// How close to touching a support must be for disc `k`: [`SUPPORT_GAP_PER_HOP`] hop
@@ -195,7 +197,7 @@ impl Collisions {
                 normals.push(normal);
             }
         }
-        for b in self.partners_of(k) {
+        for b in self.touching.near(k, d) {
             if holds_up(b) && gap(k, b, d) <= gap_m {
                 if let Some(n) = (p - d.pos_m[b]).try_normalize() {
                     normals.push(n);
@@ -220,7 +222,7 @@ impl Collisions {
         if !self.sleeps() && self.woken_list.is_empty() && !d.asleep.contains(&true) {
             return 0.0;
         }
-        self.neighbours.index_partners();
+        self.touching.build(d, dynamics.box_m());
         let mut woken = std::mem::take(&mut self.woken_list);
         for &k in &woken {
             d.asleep[k as usize] = false;
@@ -233,7 +235,8 @@ impl Collisions {
                 continue;
             }
             let trapped: Vec<usize> = self
-                .partners_of(a)
+                .touching
+                .near(a, d)
                 .filter(|&b| d.asleep[b] && overlaps(a, b, d))
                 .collect();
             for b in trapped {
@@ -246,7 +249,8 @@ impl Collisions {
         let mut work = woken;
         while let Some(a) = work.pop() {
             let lost: Vec<usize> = self
-                .partners_of(a as usize)
+                .touching
+                .near(a as usize, d)
                 .filter(|&b| d.asleep[b] && !self.supported(b, d, dynamics, |c| d.asleep[c]))
                 .collect();
             for b in lost {
@@ -272,7 +276,7 @@ impl Collisions {
                     && (d.pos_m[k] - start.pos_m[k]).length() <= moved_max_m
                     && start.vel_m_s[k].length() <= v_wake
                     && d.vel_m_s[k].length() <= v_wake
-                    && !self.partners_of(k).any(|b| overlaps(k, b, d))
+                    && !self.touching.near(k, d).any(|b| overlaps(k, b, d))
             })
             .collect();
         let mut falling_mark = vec![false; d.len()];
@@ -287,7 +291,7 @@ impl Collisions {
             let held = self.supported(k, d, dynamics, |b| d.asleep[b] || falling_mark[b]);
             if !held {
                 falling_mark[k] = false;
-                work.extend(self.partners_of(k).filter(|&b| falling_mark[b]));
+                work.extend(self.touching.near(k, d).filter(|&b| falling_mark[b]));
             }
         }
         let falling: Vec<usize> = slow.into_iter().filter(|&k| falling_mark[k]).collect();
@@ -306,6 +310,91 @@ impl Collisions {
     #[must_use]
     pub fn fell_asleep(&self) -> &[u32] {
         &self.fell_asleep
+    }
+}
+
+/// Where every disc was when the sleep pass last looked, in a uniform grid: which discs a
+/// disc touches, found from the positions alone, so that whether a disc sleeps never depends
+/// on how the neighbour list was kept. Sleeping discs do not move, so between two builds their
+/// entries stay right; an awake disc's may not, and the event stage asks only about sleepers.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Touching {
+    /// The cell side, in metres: at least 2·R_max·(1 + [`MAX_SUPPORT_GAP_PER_RADIUS`]), so a
+    /// disc's touching discs lie in the 3 × 3 cells around its own.
+    cell_m: f64,
+    /// Cells across.
+    cols: usize,
+    /// Cells up.
+    rows: usize,
+    /// Where each cell's discs start in `index` (one more entry than cells).
+    start: Vec<u32>,
+    /// The discs, cell by cell.
+    index: Vec<u32>,
+    /// For how many discs it was built; 0 when it must be built again (the discs were
+    /// renumbered).
+    pub(crate) built_for: usize,
+}
+
+impl Touching {
+    /// Put every disc of `d` in the grid over `rect`, at its position now.
+    fn build(&mut self, d: &Discs, rect: crate::walls::Rect) {
+        let n = d.len();
+        let r_max = d.radius_m.iter().copied().fold(0.0, f64::max);
+        // At most about 2N cells, whatever the box: a large box only makes the cells wider.
+        let by_area = (rect.width_m * rect.height_m / (2.0 * n.max(1) as f64)).sqrt();
+        self.cell_m = (2.0 * r_max * (1.0 + MAX_SUPPORT_GAP_PER_RADIUS))
+            .max(by_area)
+            .max(f64::MIN_POSITIVE);
+        self.cols = ((rect.width_m / self.cell_m).ceil() as usize).max(1);
+        self.rows = ((rect.height_m / self.cell_m).ceil() as usize).max(1);
+        let cells = self.cols * self.rows;
+        self.start.clear();
+        self.start.resize(cells + 1, 0);
+        let cell: Vec<usize> = d.pos_m.iter().map(|&p| self.cell_of(p)).collect();
+        for &c in &cell {
+            self.start[c + 1] += 1;
+        }
+        for c in 0..cells {
+            self.start[c + 1] += self.start[c];
+        }
+        let mut fill: Vec<u32> = self.start[..cells].to_vec();
+        self.index.clear();
+        self.index.resize(n, 0);
+        for (k, &c) in cell.iter().enumerate() {
+            self.index[fill[c] as usize] = k as u32;
+            fill[c] += 1;
+        }
+        self.built_for = n;
+    }
+
+    /// The cell of position `p_m`, clamped to the grid.
+    fn cell_of(&self, p_m: DVec2) -> usize {
+        let (cx, cy) = self.col_row(p_m);
+        cy * self.cols + cx
+    }
+
+    /// The column and row of position `p_m`, clamped to the grid.
+    fn col_row(&self, p_m: DVec2) -> (usize, usize) {
+        let along =
+            |x: f64, cells: usize| ((x / self.cell_m).floor().max(0.0) as usize).min(cells - 1);
+        (along(p_m.x, self.cols), along(p_m.y, self.rows))
+    }
+
+    /// Every disc other than `k` in the 3 × 3 cells around disc `k`'s: a superset of the discs
+    /// within [`MAX_SUPPORT_GAP_PER_RADIUS`] of its radius of touching it.
+    fn near<'a>(&'a self, k: usize, d: &Discs) -> impl Iterator<Item = usize> + 'a {
+        let (cx, cy) = self.col_row(d.pos_m[k]);
+        let (x0, x1) = (cx.saturating_sub(1), (cx + 1).min(self.cols - 1));
+        let (y0, y1) = (cy.saturating_sub(1), (cy + 1).min(self.rows - 1));
+        (y0..=y1)
+            .flat_map(move |y| {
+                let (a, b) = (
+                    self.start[y * self.cols + x0] as usize,
+                    self.start[y * self.cols + x1 + 1] as usize,
+                );
+                self.index[a..b].iter().map(|&j| j as usize)
+            })
+            .filter(move |&j| j != k)
     }
 }
 

@@ -1,13 +1,15 @@
-//! Sleeping discs end a settled inelastic pile's cost without touching its ledger: a pile
-//! that settles (e = 0.5 under gravity) ends with at least 95% of its discs asleep, no
-//! overlap deeper than 1e-3 of a radius, a correction of exactly 0 and |drift| ≤ 1e-9, and
-//! the same pile with sleeping off fails on its correction, which shows the check can fail;
-//! a ball dropped on a sleeping pile wakes the discs it strikes, the ledger closes to 1e-9
-//! over the impact, and its rebound matches the same drop, from the same state a step before
-//! the blow, with the pile awake and sleeping off, to the 1e-2 m that one step of free fall of
-//! the struck disc allows, while a pile that the blow does not wake misses it by far; a disc at the top of its flight never sleeps;
-//! elastic piles never sleep; and sleeping off is today's contact stage bit for bit (the
-//! golden fingerprint's `-awake` rows).
+//! Sleeping discs end a settled inelastic pile's cost without touching its ledger:
+//! - a pile that settles (e = 0.5 under gravity) ends with at least 95% of its discs asleep,
+//!   no overlap deeper than 1e-3 of a radius, a correction of exactly 0 and |drift| ≤ 1e-9,
+//!   and the same pile with sleeping off fails on its correction, so the check can fail;
+//! - a ball dropped on a sleeping pile wakes the discs it strikes, the ledger closes to 1e-9
+//!   over the impact, and its rebound matches the same drop, from the same state a step
+//!   before the blow, with the pile awake and sleeping off, to the 1e-2 m that one step of
+//!   free fall of the struck disc allows, while a pile that no blow wakes misses it by far;
+//! - a disc at the top of its flight never sleeps, and elastic piles never sleep;
+//! - whether a disc sleeps never depends on how the neighbour list was kept;
+//! - sleeping off is today's contact stage bit for bit (the golden fingerprint's `-awake`
+//!   rows).
 
 use crate::common;
 
@@ -293,4 +295,55 @@ fn elastic_piles_never_sleep() {
     }
     scene.simulate(&mut Most(&mut most)).expect("no blow-up");
     assert_eq!(most, 0, "{most} discs of an elastic pile fell asleep");
+}
+
+#[test]
+fn whether_a_disc_sleeps_does_not_depend_on_how_the_neighbour_list_was_kept() {
+    // The same e = 0.5 pile twice, once keeping the list through steps in which a few discs
+    // left its reach (their partners found in the grid) and once building it again at every
+    // such step: which discs sleep, and so every state, must agree bit for bit. Asking the
+    // list which discs touch, the first differed at step 2,312, where a disc out of the
+    // list's reach missed a support it touched.
+    let pile = || {
+        common::scene("collisions", |p| {
+            p.n_discs = 1000;
+            p.restitution = 0.5;
+        })
+        .runs
+        .remove(0)
+        .world
+    };
+    let (mut kept, mut rebuilt) = (pile(), pile());
+    rebuilt
+        .collisions
+        .as_mut()
+        .expect("collides")
+        .stray_search_limit = 0.0;
+    for step in 1..=3000 {
+        kept.step().expect("no blow-up");
+        rebuilt.step().expect("no blow-up");
+        let (a, b) = (&kept.discs, &rebuilt.discs);
+        assert!(
+            a.pos_m == b.pos_m && a.vel_m_s == b.vel_m_s && a.asleep == b.asleep,
+            "step {step}: the two lists disagree on {} discs ({} and {} asleep)",
+            (0..a.len())
+                .filter(|&k| a.pos_m[k] != b.pos_m[k] || a.asleep[k] != b.asleep[k])
+                .count(),
+            a.sleeping(),
+            b.sleeping()
+        );
+    }
+    let searched = kept
+        .collisions
+        .as_ref()
+        .map_or(0, |c| c.stats.searched_paths);
+    assert!(
+        searched > 0,
+        "no path left the list's reach: the test proves nothing"
+    );
+    assert!(
+        kept.discs.sleeping() > 900,
+        "only {} discs fell asleep",
+        kept.discs.sleeping()
+    );
 }
