@@ -227,10 +227,15 @@ pub fn measure(n: usize, layout: Layout) -> anyhow::Result<Row> {
 pub struct PileRow {
     /// Discs.
     pub n: usize,
+    /// The restitution e of its contacts and walls.
+    pub restitution: f64,
     /// Steps taken (the whole default run).
     pub steps: u64,
     /// Disc-steps per second over the whole run, all threads.
     pub disc_steps_per_s: f64,
+    /// Disc-steps per second over the second half of the run (from 5 s in the default run):
+    /// a pile that has settled by then.
+    pub second_half_disc_steps_per_s: f64,
     /// Fractions of the step time: integration, broadphase, contact response.
     pub split: [f64; 3],
     /// Contacts resolved per step, averaged over the run.
@@ -256,22 +261,36 @@ pub struct PileRow {
     pub contact_bound_disc_steps_per_s: f64,
     /// The final relative drift of the run.
     pub final_drift: f64,
+    /// The overlap pushes' share of it: the correction ΔE_pot/|E0| at the end.
+    pub correction: f64,
+    /// The share of the discs asleep at the end.
+    pub asleep: f64,
 }
 
-/// Run `collisions` at `n` discs over its whole default run, timing every step: the cost of
-/// a pile as it forms and settles, not only of its first steps.
+/// Run `collisions` at `n` discs with restitution `restitution` over its whole default run,
+/// timing every step: the cost of a pile as it forms and settles, not only of its first steps.
 ///
 /// # Errors
 /// When the scene cannot be built or the run blows up.
-pub fn measure_pile(n: usize) -> anyhow::Result<PileRow> {
+pub fn measure_pile(n: usize, restitution: f64) -> anyhow::Result<PileRow> {
     let entry = scenes::find("collisions").expect("collisions is in the table");
     let mut p = (entry.defaults)();
     p.n_discs = n;
-    p.log_every = Some(u64::MAX);
+    p.restitution = restitution;
+    // A frame half way, to time the second half apart: a pile that has settled by then.
+    let half = (p.steps() / 2).max(1);
+    p.log_every = Some(half);
     let mut scene = entry.build(p)?;
+    let mut half_way = HalfWay {
+        step: half,
+        at: None,
+    };
     let started = Instant::now();
-    let summary = scene.simulate(&mut ())?.remove(0);
+    let summary = scene.simulate(&mut half_way)?.remove(0);
     let wall = started.elapsed();
+    let second_half_s = half_way
+        .at
+        .map_or(f64::NAN, |at| at.elapsed().as_secs_f64());
     let world = &scene.runs[0].world;
     let c = world.collisions.as_ref().expect("collisions collides");
     let integrate = world.timings.integrate.as_secs_f64();
@@ -282,10 +301,17 @@ pub fn measure_pile(n: usize) -> anyhow::Result<PileRow> {
     let total = (integrate + broadphase + response).max(f64::MIN_POSITIVE);
     let ns_per_contact = 1e9 * response / c.stats.total_contacts.max(1) as f64;
     let contacts_per_step = c.stats.total_contacts as f64 / summary.steps.max(1) as f64;
+    let e0 = summary
+        .initial_energy
+        .total_j()
+        .abs()
+        .max(f64::MIN_POSITIVE);
     Ok(PileRow {
         n,
+        restitution,
         steps: summary.steps,
         disc_steps_per_s: n as f64 * summary.steps as f64 / wall.as_secs_f64(),
+        second_half_disc_steps_per_s: n as f64 * (summary.steps - half) as f64 / second_half_s,
         split: [integrate / total, broadphase / total, response / total],
         contacts_per_step,
         steps_per_build: summary.steps as f64 / c.neighbours.builds.max(1) as f64,
@@ -295,16 +321,35 @@ pub fn measure_pile(n: usize) -> anyhow::Result<PileRow> {
         ns_per_contact,
         contact_bound_disc_steps_per_s: 1e9 / (ns_per_contact * contacts_per_step / n as f64),
         final_drift: summary.final_drift,
+        correction: world.correction_j / e0,
+        asleep: world.discs.sleeping() as f64 / n.max(1) as f64,
     })
+}
+
+/// Notes the time at which a run passes its frame at `step`.
+struct HalfWay {
+    step: u64,
+    at: Option<Instant>,
+}
+
+impl crate::simulate::Observer for HalfWay {
+    fn frame(&mut self, f: &crate::simulate::Frame<'_>) -> anyhow::Result<()> {
+        if f.world.step == self.step {
+            self.at = Some(Instant::now());
+        }
+        Ok(())
+    }
 }
 
 /// The pile benchmark's table, Markdown.
 #[must_use]
 pub fn pile_table(rows: &[PileRow]) -> String {
     let mut t = record::markdown_head(&[
+        "e",
         "N",
         "steps",
         &format!("disc-steps/s ({} threads)", rayon::current_num_threads()),
+        "in its second half",
         "ns per disc-step",
         "integrate / broadphase / contacts",
         "contacts per step",
@@ -314,14 +359,18 @@ pub fn pile_table(rows: &[PileRow]) -> String {
         "ns per contact",
         "disc-steps/s with only the contact stage",
         "final drift",
+        "of it, pushes",
+        "asleep at the end",
     ]);
     for r in rows {
         let _ = writeln!(
             t,
-            "| {} | {} | {:.2e} | {:.0} | {} | {:.0} | {:.1} | {} / {} | {:.2} | {:.0} | {:.2e} | {:+.1e} |",
+            "| {} | {} | {} | {:.2e} | {:.2e} | {:.0} | {} | {:.0} | {:.1} | {} / {} | {:.2} | {:.0} | {:.2e} | {:+.1e} | {:+.1e} | {:.1}% |",
+            r.restitution,
             r.n,
             r.steps,
             r.disc_steps_per_s,
+            r.second_half_disc_steps_per_s,
             1e9 / r.disc_steps_per_s,
             split_cell(r.split),
             r.contacts_per_step,
@@ -331,7 +380,9 @@ pub fn pile_table(rows: &[PileRow]) -> String {
             r.pairs_per_disc,
             r.ns_per_contact,
             r.contact_bound_disc_steps_per_s,
-            r.final_drift
+            r.final_drift,
+            r.correction,
+            100.0 * r.asleep
         );
     }
     t

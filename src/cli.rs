@@ -23,6 +23,9 @@ pub struct RunArgs {
     /// Print the scene as a scene file (TOML) on stdout and exit without running, to start a file of your own: `discs bounce --print-scene > my.toml`
     #[arg(long)]
     pub print_scene: bool,
+    /// Print the scene as a scene file with every disc listed as a `[[disc]]` entry, random groups drawn, and exit: the same discs for another program to read
+    #[arg(long, conflicts_with = "print_scene")]
+    pub print_discs: bool,
     #[command(flatten)]
     pub common: CommonArgs,
 }
@@ -70,7 +73,12 @@ pub enum Action {
     /// Run the long-run memory benchmark.
     BenchLongRuns,
     /// Run the collisions scene's whole default run at these sizes.
-    BenchPile(Vec<usize>),
+    BenchPile {
+        /// Disc counts.
+        sizes: Vec<usize>,
+        /// Restitutions, a row per size each.
+        restitutions: Vec<f64>,
+    },
     /// Run the accuracy lab for these integrators, writing into this folder.
     Accuracy {
         /// The output folder: an existing folder, or a path where nothing is yet.
@@ -188,8 +196,14 @@ pub fn command() -> Command {
                         .value_parser(whole(1, MAX_DISCS as u64)),
                 )
                 .arg(clap::arg!(--"long-runs" "instead: memory through one logged 10^7-step run of bounce, and of recording gas at N = 10^6"))
-                .arg(clap::arg!(--pile "instead: the collisions scene (gravity, e = 1) over its whole default 10 s at --sizes [default: 200,10000]")
-                    .conflicts_with("long-runs")),
+                .arg(clap::arg!(--pile "instead: the collisions scene (gravity) over its whole default 10 s at --sizes [default: 200,10000], for each --restitution")
+                    .conflicts_with("long-runs"))
+                .arg(
+                    clap::arg!(--restitution <LIST> "with --pile: comma-separated restitutions in [0, 1], each a row per size; an inelastic pile settles and sleeps [default: 1,0.5]")
+                        .value_delimiter(',')
+                        .value_parser(restitution)
+                        .requires("pile"),
+                ),
         )
         .subcommand(
             Command::new("inspect")
@@ -476,10 +490,18 @@ pub fn parse(args: impl IntoIterator<Item = std::ffi::OsString>) -> Result<Actio
         }
         "bench" if sub.get_flag("long-runs") => Ok(Action::BenchLongRuns),
         "bench" if sub.get_flag("pile") => {
-            Ok(Action::BenchPile(match sub.get_many::<u64>("sizes") {
+            let sizes = match sub.get_many::<u64>("sizes") {
                 None => vec![200, 10_000],
                 Some(sizes) => sizes.map(|&n| n as usize).collect(),
-            }))
+            };
+            let restitutions = match sub.get_many::<f64>("restitution") {
+                None => vec![1.0, 0.5],
+                Some(list) => list.copied().collect(),
+            };
+            Ok(Action::BenchPile {
+                sizes,
+                restitutions,
+            })
         }
         "bench" => Ok(Action::Bench(match sub.get_many::<u64>("sizes") {
             None => vec![1_000, 10_000, 100_000, 1_000_000],
@@ -501,10 +523,16 @@ fn scene_action(name: &str, sub: &clap::ArgMatches) -> Result<Action, CliError> 
     let given = Given::of(sub);
     given.check_one_dt(name)?;
     let params = given.apply((entry.defaults)())?;
-    if args.print_scene {
-        let file = SceneFile::of_builtin(entry, &params)?;
+    if args.print_scene || args.print_discs {
+        let mut file = SceneFile::of_builtin(entry, &params)?;
+        let flag = if args.print_discs {
+            file = file.listing(&entry.build(params)?);
+            "--print-discs"
+        } else {
+            "--print-scene"
+        };
         return Ok(Action::PrintScene(
-            file.to_toml(&format!("discs {name} --print-scene"))?,
+            file.to_toml(&format!("discs {name} {flag}"))?,
         ));
     }
     run_job(entry.build(params)?, &args.common)
@@ -540,11 +568,17 @@ fn file_action(sub: &clap::ArgMatches) -> Result<Action, CliError> {
     let params = given.apply(file.params(&source)?)?;
     let flags = GroupFlags::of(&given.values);
     let scene = file.build(&source, &stem, params.clone(), &flags, |p| given.sets(p))?;
-    if args.print_scene {
-        let merged = file.with_flags(&source, &params, &flags)?;
+    if args.print_scene || args.print_discs {
+        let mut merged = file.with_flags(&source, &params, &flags)?;
+        let flag = if args.print_discs {
+            merged = merged.listing(&scene);
+            "--print-discs"
+        } else {
+            "--print-scene"
+        };
         let shown = path.display();
         return Ok(Action::PrintScene(
-            merged.to_toml(&format!("discs run {shown} --print-scene"))?,
+            merged.to_toml(&format!("discs run {shown} {flag}"))?,
         ));
     }
     run_job(scene, &args.common)
@@ -601,6 +635,16 @@ fn integrator_list(sub: &clap::ArgMatches, default: &[Integrator]) -> Vec<Integr
     match sub.get_many::<Integrator>("integrators") {
         None => default.to_vec(),
         Some(list) => list.copied().collect(),
+    }
+}
+
+/// A parser for a restitution, in `--restitution`'s range.
+fn restitution(text: &str) -> Result<f64, String> {
+    let spec = Param::Restitution.spec();
+    let range = spec.kind.describe(spec.unit).unwrap_or_default();
+    match (text.parse::<f64>(), spec.kind) {
+        (Ok(v), discs::param::Kind::Real(bounds)) if bounds.holds(v) => Ok(v),
+        _ => Err(format!("must be a number {range}")),
     }
 }
 

@@ -23,19 +23,25 @@ pub fn bench(sizes: &[usize]) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// The `collisions` scene's whole default run at each of `sizes`.
+/// The `collisions` scene's whole default run at each of `sizes`, for each of
+/// `restitutions`.
 ///
 /// # Errors
 /// When a scene cannot be built or a run blows up.
-pub fn pile(sizes: &[usize]) -> anyhow::Result<()> {
+pub fn pile(sizes: &[usize], restitutions: &[f64]) -> anyhow::Result<()> {
     let mut rows = Vec::new();
-    for &n in sizes {
-        let row = bench::measure_pile(n)?;
-        tell!("N = {n}: {:.2e} disc-steps/s", row.disc_steps_per_s);
-        rows.push(row);
+    for &e in restitutions {
+        for &n in sizes {
+            let row = bench::measure_pile(n, e)?;
+            tell!(
+                "e = {e}, N = {n}: {:.2e} disc-steps/s",
+                row.disc_steps_per_s
+            );
+            rows.push(row);
+        }
     }
     say!(
-        "`collisions` (gravity 9.81 m/s², e = 1, Verlet, dt 1 ms), its whole default 10 s:\n\n{}",
+        "`collisions` (gravity 9.81 m/s², Verlet, dt 1 ms), its whole default 10 s; with e < 1 the pile settles and its discs sleep:\n\n{}",
         bench::pile_table(&rows)
     );
     Ok(())

@@ -50,9 +50,12 @@ pub fn dispatch(action: Action) -> Result<(), Failure> {
             discs::interrupt::exit_on_signal(Vec::new());
             Ok(bench::long_runs()?)
         }
-        Action::BenchPile(sizes) => {
+        Action::BenchPile {
+            sizes,
+            restitutions,
+        } => {
             discs::interrupt::exit_on_signal(Vec::new());
-            Ok(bench::pile(&sizes)?)
+            Ok(bench::pile(&sizes, &restitutions)?)
         }
         Action::Accuracy { out, integrators } => accuracy::accuracy(&out, &integrators),
         Action::Run(job) => Ok(run::run(job)?),

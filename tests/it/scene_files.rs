@@ -2,7 +2,8 @@
 //! the closed form it states (Newton's cradle passes the motion down the line, the light disc
 //! of the stacked drop rises to the height momentum exchange predicts, the orbit has
 //! eccentricity 0.6 and its Kepler period, the break keeps its energy ledger). A built-in
-//! scene written with `--print-scene` and run back reproduces the built-in scene bit for bit.
+//! scene written with `--print-scene`, or with every disc listed by `--print-discs`, and run
+//! back reproduces the built-in scene bit for bit.
 //! A broken file is rejected in one line naming the file, the line and the field, with exit 2,
 //! and no recording is written; over 300 random files, mangled or not, every file is either
 //! built and run or rejected naming one of its lines, and none panics. A group option set in
@@ -386,17 +387,31 @@ fn the_round_trip_check_would_catch_a_value_printed_short() {
 #[test]
 fn print_scene_piped_into_run_reproduces_the_builtin_run() {
     let dir = common::scratch("scene-files-pipe");
-    for (scene, extra) in [("bounce", &[][..]), ("discs", &["--steps", "3000"][..])] {
+    // (`--print-discs` lists every disc drawn from the groups: the same discs, so the same
+    // run, for a program that reads only `[[disc]]` entries.)
+    let sleeping_pile = &["--restitution", "0.5", "--n", "300", "--steps", "1500"][..];
+    for (scene, extra, print) in [
+        ("bounce", &[][..], "--print-scene"),
+        ("discs", &["--steps", "3000"][..], "--print-scene"),
+        ("collisions", sleeping_pile, "--print-discs"),
+    ] {
         let direct = common::discs(
             &dir,
             &[&[scene, "--save", "direct.rrd"][..], extra].concat(),
         );
-        let printed = common::discs(&dir, &[&[scene, "--print-scene"][..], extra].concat());
+        let printed = common::discs(&dir, &[&[scene, print][..], extra].concat());
         assert!(printed.status.success());
         assert!(
             !dir.join(format!("{scene}.rrd")).exists(),
-            "--print-scene must not run the scene"
+            "{print} must not run the scene"
         );
+        if print == "--print-discs" {
+            let text = String::from_utf8_lossy(&printed.stdout);
+            assert!(
+                text.matches("[[disc]]").count() == 300 && !text.contains("[[random]]"),
+                "--print-discs should list the 300 discs and no group"
+            );
+        }
         let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_discs"))
             .args(["run", "-", "--save", "piped.rrd"])
             .current_dir(&dir)
@@ -432,7 +447,7 @@ fn print_scene_piped_into_run_reproduces_the_builtin_run() {
             "{}",
             String::from_utf8_lossy(&piped.stderr)
         );
-        assert_eq!(summary(&direct), summary(&piped), "{scene}");
+        assert_eq!(summary(&direct), summary(&piped), "{scene} {print}");
         assert!(!summary(&direct).1.is_empty(), "{scene}: no summary line");
     }
 }

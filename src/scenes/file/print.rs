@@ -25,19 +25,7 @@ impl SceneFile {
         };
         file.set_tables(p)?;
         match entry.layout {
-            Layout::Ball | Layout::Bounce => {
-                let d = &scene.runs[0].world.discs;
-                file.disc = (0..d.len())
-                    .map(|i| DiscTable {
-                        position_m: d.pos_m[i].to_array(),
-                        velocity_m_s: Some(d.vel_m_s[i].to_array()),
-                        mass_kg: Some(d.mass_kg[i]),
-                        radius_m: Some(d.radius_m[i]),
-                        color_rgb: Some(d.color_rgb[i]),
-                        label: None,
-                    })
-                    .collect();
-            }
+            Layout::Ball | Layout::Bounce => file = file.listing(&scene),
             layout => {
                 let layout = match layout {
                     Layout::Lanes => RandomLayout::Lanes,
@@ -58,6 +46,37 @@ impl SceneFile {
             }
         }
         Ok(file)
+    }
+
+    /// This file with every disc of `scene`'s first run listed as a `[[disc]]` entry, in
+    /// identity order, in place of its discs and groups: `--print-discs`, the same discs for
+    /// another program to read (the comparison harness in `comparisons/rapier`).
+    #[must_use]
+    pub fn listing(mut self, scene: &crate::scenes::Scene) -> SceneFile {
+        self.random.clear();
+        self.disc.clear();
+        let Some(run) = scene.runs.first() else {
+            return self;
+        };
+        let d = &run.world.discs;
+        let mut slots: Vec<usize> = (0..d.len()).collect();
+        slots.sort_by_key(|&k| d.id[k]);
+        self.disc = slots
+            .into_iter()
+            .map(|k| DiscTable {
+                position_m: d.pos_m[k].to_array(),
+                velocity_m_s: Some(d.vel_m_s[k].to_array()),
+                mass_kg: Some(d.mass_kg[k]),
+                radius_m: Some(d.radius_m[k]),
+                color_rgb: Some(d.color_rgb[k]),
+                label: d
+                    .label_by_id
+                    .get(d.id[k] as usize)
+                    .filter(|l| !l.is_empty())
+                    .cloned(),
+            })
+            .collect();
+        self
     }
 
     /// Its `[run]`, `[box]` and `[forces]` tables set to every value of `p` that is set.
