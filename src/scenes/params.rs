@@ -395,7 +395,11 @@ impl SceneParams {
             } else {
                 ""
             };
-            return format!("{v} m/s{from}, waking at {wake} m/s");
+            return format!(
+                "{} m/s{from}, waking at {} m/s",
+                significant(v),
+                significant(wake)
+            );
         }
         let why = if self.sleep_speed_m_s == Some(0.0) {
             ""
@@ -587,6 +591,17 @@ impl Value {
             }
             _ => Ok(()),
         }
+    }
+}
+
+/// `x` to four significant digits, plainly from 0.001 to 10⁴ (`0.03924`), else in scientific
+/// notation (`3.924e-5`): a derived speed, which would print as 0.039240000000000004.
+fn significant(x: f64) -> String {
+    if x > 0.0 && (1e-3..1e4).contains(&x) {
+        let decimals = (3 - x.log10().floor() as i32).max(0) as usize;
+        format!("{x:.decimals$}")
+    } else {
+        format!("{x:.3e}")
     }
 }
 

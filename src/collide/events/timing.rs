@@ -35,8 +35,14 @@ impl Collisions {
             // elastic after ELASTIC_AFTER_EVENTS, so a touching cluster takes finitely many).
             return Some(t0);
         }
-        // A sleeping disc does not fall with the other: their relative path is curved.
-        if cx.dynamics.uniform() && !self.asleep_now(i, d) && !self.asleep_now(j, d) {
+        let (asleep_i, asleep_j) = (self.asleep_now(i, d), self.asleep_now(j, d));
+        if cx.dynamics.uniform() && asleep_i != asleep_j {
+            // A sleeping disc does not fall with the other: the awake one's path relative to it
+            // is the integrator's parabola.
+            let (awake, sleeper) = if asleep_i { (j, i) } else { (i, j) };
+            return self.parabola_contact_time(awake, sleeper, t0, t1, cx, d);
+        }
+        if cx.dynamics.uniform() {
             if touching {
                 return None; // parting on a straight line: they do not meet again
             }
@@ -61,6 +67,47 @@ impl Collisions {
             return Some(t0 + frac * (t1 - t0));
         }
         self.curved_contact_time(i, j, t0, t1, cx, d)
+    }
+
+    /// [`Collisions::contact_time`] of an awake disc and a sleeping one under uniform gravity
+    /// (or no force), apart or parting at `t0`: the awake disc's free path over [t0, t1] is
+    /// a polynomial of degree at most 2 in time for every integrator (each stage is, under a
+    /// constant acceleration), so it is fitted through its states at t0, the middle and t1,
+    /// and the gap along the fit is sampled and bisected as [`Collisions::curved_contact_time`]
+    /// does along the path itself, at three integrator calls instead of one per sample.
+    fn parabola_contact_time<D: Dynamics>(
+        &self,
+        awake: usize,
+        sleeper: usize,
+        t0: f64,
+        t1: f64,
+        cx: &Ctx<'_, '_, D>,
+        d: &Discs,
+    ) -> Option<f64> {
+        let reach = d.radius_m[awake] + d.radius_m[sleeper];
+        let q = self.state_at(sleeper, t0, cx, d)?.pos_m;
+        let h = t1 - t0;
+        let at = |t: f64| self.state_at(awake, t, cx, d).map(|s| s.pos_m - q);
+        let (p0, pm, p1) = (at(t0)?, at(t0 + 0.5 * h)?, at(t1)?);
+        // p(τ) = p0 + b·τ + c·τ² through the three points.
+        let b = (4.0 * pm - 3.0 * p0 - p1) / h;
+        let c = 2.0 * (p1 - 2.0 * pm + p0) / (h * h);
+        if p0.length() <= reach {
+            // Overlapping and parting: on a curved path the pair can turn back.
+            return self.turning_time(awake.min(sleeper), awake.max(sleeper), t0, t1, cx, d);
+        }
+        let touching = |t: f64| {
+            let tau = t - t0;
+            let sep = p0 + b * tau + c * (tau * tau);
+            if !sep.is_finite() {
+                Sample::NonFinite
+            } else if sep.length() <= reach {
+                Sample::Hit
+            } else {
+                Sample::Before
+            }
+        };
+        bracket_first(t0, t1, touching).map(|(apart, _)| apart)
     }
 
     /// [`Collisions::contact_time`] on curved relative motion (drag, the central pull): the
