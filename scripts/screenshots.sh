@@ -40,3 +40,7 @@ echo docs/compare-orbit.png
 target/release/discs run scenes/billiard-break.toml --open-at-end --quiet --save "$work/billiard-break.rrd" 2>/dev/null
 shoot "$work/billiard-break.rrd" docs/billiard-break.png
 echo docs/billiard-break.png
+# A settled inelastic pile, its sleeping discs dimmed.
+target/release/discs collisions --restitution 0.5 --n 2000 --open-at-end --quiet --save "$work/pile-asleep.rrd" 2>/dev/null
+shoot "$work/pile-asleep.rrd" docs/pile-asleep.png
+echo docs/pile-asleep.png
