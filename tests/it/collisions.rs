@@ -13,7 +13,7 @@ use crate::common;
 use discs::collide::Collisions;
 use discs::forces::{Body, ForceSet, Gravity};
 use discs::integrators::Integrator;
-use discs::simulate::{simulate, Frame, Observer, Schedule};
+use discs::simulate::{simulate, Schedule};
 use discs::walls::{WallModel, Walls};
 use discs::world::{Discs, World};
 use glam::DVec2;
@@ -191,27 +191,6 @@ fn momentum_is_conserved_over_a_hundred_thousand_collisions() {
     assert!(drift < MOMENTUM_REL, "after {} contacts the contact stage changed momentum by {drift:.2e} of Σm|v|, allowed {MOMENTUM_REL:e}", c.stats.total_contacts);
 }
 
-/// Tracks the deepest overlap (as a fraction of the smaller radius) and the largest drift.
-#[derive(Default)]
-struct Watch {
-    deepest: f64,
-    max_drift: f64,
-}
-
-impl Observer for Watch {
-    fn frame(&mut self, f: &Frame<'_>) -> anyhow::Result<()> {
-        let d = &f.world.discs;
-        for i in 0..d.len() {
-            for j in i + 1..d.len() {
-                let depth = d.radius_m[i] + d.radius_m[j] - (d.pos_m[i] - d.pos_m[j]).length();
-                self.deepest = self.deepest.max(depth / d.radius_m[i].min(d.radius_m[j]));
-            }
-        }
-        self.max_drift = self.max_drift.max(f.drift.abs());
-        Ok(())
-    }
-}
-
 #[test]
 fn the_elastic_gas_keeps_its_energy_and_overlaps_stay_shallow() {
     let mut scene = common::scene("gas", |p| {
@@ -221,7 +200,7 @@ fn the_elastic_gas_keeps_its_energy_and_overlaps_stay_shallow() {
         p.duration_s = 10.0;
         p.log_every = Some(20);
     });
-    let mut watch = Watch::default();
+    let mut watch = common::OverlapWatch::default();
     scene.simulate(&mut watch).expect("no blow-up");
     assert!(
         watch.max_drift < GAS_ENERGY_REL,
@@ -312,7 +291,7 @@ fn a_dense_packing_settles_under_gravity_without_exploding() {
     world.collisions = Some(c);
     let e0 = world.energy().mechanical_j();
     let ledger0 = world.energy();
-    let mut watch = Watch::default();
+    let mut watch = common::OverlapWatch::default();
     simulate(
         "packing",
         &mut world,

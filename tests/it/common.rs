@@ -183,3 +183,31 @@ pub fn has(c: &discs::rrd::Contents, entity: &str, components: &[&str]) {
         );
     }
 }
+
+/// Watches a run's frames: the deepest overlap of any pair (as a fraction of the smaller
+/// radius), the last and the largest |drift|, the last correction, and the frames seen.
+#[derive(Default)]
+pub struct OverlapWatch {
+    pub deepest: f64,
+    pub drift: f64,
+    pub max_drift: f64,
+    pub correction: f64,
+    pub frames: u64,
+}
+
+impl discs::simulate::Observer for OverlapWatch {
+    fn frame(&mut self, f: &discs::simulate::Frame<'_>) -> anyhow::Result<()> {
+        let d = &f.world.discs;
+        for i in 0..d.len() {
+            for j in i + 1..d.len() {
+                let depth = d.radius_m[i] + d.radius_m[j] - (d.pos_m[j] - d.pos_m[i]).length();
+                self.deepest = self.deepest.max(depth / d.radius_m[i].min(d.radius_m[j]));
+            }
+        }
+        self.drift = f.drift;
+        self.max_drift = self.max_drift.max(f.drift.abs());
+        self.correction = f.correction;
+        self.frames += 1;
+        Ok(())
+    }
+}

@@ -7,8 +7,6 @@
 
 use crate::common;
 
-use discs::simulate::{Frame, Observer};
-
 /// The goal for the elastic pile's |final drift| (Verlet is exact under constant gravity, so
 /// anything above round-off would be the contact stage's).
 const ELASTIC_DRIFT: f64 = 1e-10;
@@ -21,37 +19,11 @@ const INELASTIC_DRIFT: f64 = 1e-9;
 /// smaller radius: measured 4.1e-3 at e = 0 and 1.7e-4 at e = 0.8.
 const INELASTIC_OVERLAP: f64 = 1e-2;
 
-/// Watches the deepest overlap at every frame, and the last drift and correction.
-#[derive(Default)]
-struct Watch {
-    deepest: f64,
-    drift: f64,
-    correction: f64,
-    frames: u64,
-}
-
-impl Observer for Watch {
-    fn frame(&mut self, f: &Frame<'_>) -> anyhow::Result<()> {
-        let d = &f.world.discs;
-        for i in 0..d.len() {
-            for j in i + 1..d.len() {
-                let gap = (d.pos_m[j] - d.pos_m[i]).length();
-                let overlap = d.radius_m[i] + d.radius_m[j] - gap;
-                self.deepest = self.deepest.max(overlap / d.radius_m[i].min(d.radius_m[j]));
-            }
-        }
-        self.drift = f.drift;
-        self.correction = f.correction;
-        self.frames += 1;
-        Ok(())
-    }
-}
-
 #[test]
 fn the_elastic_pile_under_gravity_keeps_its_energy_to_round_off() {
     let mut scene = common::scene("collisions", |p| p.log_every = Some(1));
     assert!(scene.params.gravity_m_s2 > 0.0 && scene.params.restitution == 1.0);
-    let mut watch = Watch::default();
+    let mut watch = common::OverlapWatch::default();
     let summaries = scene.simulate(&mut watch).expect("no blow-up");
     let c = scene.runs[0].world.collisions.as_ref().expect("collides");
     assert!(
@@ -145,7 +117,7 @@ fn inelastic_piles_keep_the_ledger_exact_with_no_push() {
             p.sleep_speed_m_s = sleep_speed_m_s;
         });
         let e = format!("{e} (sleep speed {sleep_speed_m_s:?})");
-        let mut watch = Watch::default();
+        let mut watch = common::OverlapWatch::default();
         let summaries = scene.simulate(&mut watch).expect("no blow-up");
         let w = &scene.runs[0].world;
         let c = w.collisions.as_ref().expect("collides");
@@ -171,7 +143,7 @@ fn inelastic_piles_keep_the_ledger_exact_with_no_push() {
             c.stats.overlap_pushes, 0,
             "e = {e}: no contact may be left to a push"
         );
-        // Overlaps left to the next step are documented for e < 1 (README, Limits).
+        // Overlaps left to the next step are documented for e < 1 (`docs/physics.md`, Limits).
         println!(
             "e = {e}: {} overlaps left, the deepest {:e} of a radius",
             c.stats.overlaps_left, c.stats.deepest_overlap
@@ -198,7 +170,7 @@ fn without_the_tc_rule_an_inelastic_pile_collapses_into_pushes() {
     });
     let c = scene.runs[0].world.collisions.as_mut().expect("collides");
     c.elastic_after_events = u32::MAX;
-    let mut watch = Watch::default();
+    let mut watch = common::OverlapWatch::default();
     scene.simulate(&mut watch).expect("no blow-up");
     let c = scene.runs[0].world.collisions.as_ref().expect("collides");
     assert!(
@@ -219,7 +191,7 @@ fn a_long_elastic_pile_keeps_its_energy_over_a_hundred_thousand_steps() {
         p.log_every = Some(1000);
     });
     assert_eq!(scene.params.steps(), 100_000);
-    let mut watch = Watch::default();
+    let mut watch = common::OverlapWatch::default();
     let summaries = scene.simulate(&mut watch).expect("no blow-up");
     let worst = summaries[0].max_abs_drift;
     let c = scene.runs[0].world.collisions.as_ref().expect("collides");
@@ -240,7 +212,7 @@ fn a_vertical_newtons_cradle_under_gravity_passes_the_blow_down_and_keeps_its_en
     // sixth moving 2 m/s faster: the impact runs down the chain within one step, and the
     // bottom disc leaves with the striker's relative speed while the rest fall on together.
     // (A column resting on the floor is resting contact, which the contact model does not
-    // resolve exactly yet; see the README.)
+    // resolve exactly yet; see `docs/physics.md`.)
     use discs::forces::Body;
     use discs::world::Discs;
     use glam::DVec2;

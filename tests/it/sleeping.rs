@@ -39,30 +39,6 @@ const REBOUND_M: f64 = 1e-2;
 const G_M_S2: f64 = 9.81;
 const DT_S: f64 = 1e-3;
 
-/// Watches the deepest overlap of every frame, and the last drift and correction.
-#[derive(Default)]
-struct Watch {
-    deepest: f64,
-    drift: f64,
-    correction: f64,
-}
-
-impl Observer for Watch {
-    fn frame(&mut self, f: &Frame<'_>) -> anyhow::Result<()> {
-        let d = &f.world.discs;
-        for i in 0..d.len() {
-            for j in i + 1..d.len() {
-                let gap = (d.pos_m[j] - d.pos_m[i]).length();
-                let overlap = d.radius_m[i] + d.radius_m[j] - gap;
-                self.deepest = self.deepest.max(overlap / d.radius_m[i].min(d.radius_m[j]));
-            }
-        }
-        self.drift = f.drift;
-        self.correction = f.correction;
-        Ok(())
-    }
-}
-
 /// The `collisions` pile at N = 600 and e = 0.5, settled for 3 s (it is at rest by about
 /// 2 s), with `sleep_speed_m_s` (`None`: the default, the rest speed). Every failed goal of a
 /// settled pile, in words; empty when it meets them all.
@@ -74,7 +50,7 @@ fn settled_pile_failures(sleep_speed_m_s: Option<f64>) -> Vec<String> {
         p.log_every = Some(10);
         p.sleep_speed_m_s = sleep_speed_m_s;
     });
-    let mut watch = Watch::default();
+    let mut watch = common::OverlapWatch::default();
     scene.simulate(&mut watch).expect("no blow-up");
     let d = &scene.runs[0].world.discs;
     let asleep = d.sleeping() as f64 / d.len() as f64;
