@@ -4,7 +4,7 @@
 //! [`PARAMS`] drives every place a parameter shows: the command line's arguments (built from
 //! it, and whether a flag was given comes from clap itself), the scene-file schema and the
 //! places its errors name, validation, `--print-scene`, a recording's parameters document,
-//! the `--help` defaults and the README's flag table (`discs flags`). Each scene's defaults
+//! the `--help` defaults and the guide's flag table (`discs flags`). Each scene's defaults
 //! are its own [`crate::scenes::SceneParams`] function; `--help` lists them from there.
 //!
 //! Adding a parameter means one entry here, its field in [`crate::scenes::SceneParams`] with

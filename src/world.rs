@@ -253,7 +253,7 @@ pub const REORDER_EVERY: u64 = 16;
 /// ([`REORDER_EVERY`]). From here the discs' data outgrows the fastest caches, and the
 /// partners a contact re-tests, read in creation order, are scattered through it: the
 /// `collisions` pile at N = 10⁴ runs about 7% faster in cell order (`discs bench --pile`,
-/// README). Force-free worlds start at [`parallel::PARALLEL_ABOVE`] instead: the `gas` showed
+/// `docs/performance.md`). Force-free worlds start at [`parallel::PARALLEL_ABOVE`] instead: the `gas` showed
 /// no gain below it, and its contacts are taken in storage order, so reordering would move
 /// its results for nothing.
 pub const REORDER_ABOVE: usize = 4096;

@@ -1,4 +1,4 @@
-//! The lab's outputs: Markdown tables for the terminal and the README, CSV files, the
+//! The lab's outputs: Markdown tables for the terminal and `docs/accuracy.md`, CSV files, the
 //! work-precision plot (PNG) and a Rerun recording of the same curves.
 
 use super::limits::Measured;

@@ -1,5 +1,5 @@
 //! Every entity path of a scene's recording, named once: the recorder logs to them, the
-//! blueprint's views point at them, and the tests and the README's entity table read them.
+//! blueprint's views point at them, and the tests and the guide's entity table read them.
 //!
 //! `<run>` is a run's label: the integrator's name for a single run, `mu_<viscosity>` in a
 //! viscosity sweep, and in `discs compare` the integrator and, in a dt sweep, `dt_<dt>`.
@@ -174,7 +174,7 @@ impl Entities {
 }
 
 /// The entities of a scene's recording as a Markdown table (entity, archetype, when), the
-/// paths from [`Entities`] with `<run>` for a run's label. The README's entity table is this
+/// paths from [`Entities`] with `<run>` for a run's label. The entity table of `docs/guide.md` is this
 /// output, and a test keeps the two equal.
 #[must_use]
 pub fn markdown_table() -> String {
@@ -265,8 +265,8 @@ pub fn markdown_table() -> String {
 
 #[cfg(test)]
 mod tests {
-    //! The README's entity table is the one [`Entities`] writes, so the paths the recorder
-    //! logs to and the paths the README names cannot drift apart.
+    //! The guide's entity table is the one [`Entities`] writes, so the paths the recorder
+    //! logs to and the paths the guide names cannot drift apart.
 
     #[test]
     fn the_readme_entity_table_is_written_from_the_entity_paths() {

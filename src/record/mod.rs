@@ -1,7 +1,7 @@
 //! The Rerun observer: turns frames into a `.rrd` recording (or a live viewer stream).
 //!
 //! Every entity path is named once, by [`Entities`]; [`entities::markdown_table`] lists them
-//! with what each holds (the README's entity table is its output). The 2D view is y-down, so
+//! with what each holds (the entity table of `docs/guide.md` is its output). The 2D view is y-down, so
 //! y is flipped to H − y when logged.
 //!
 //! The parts: this file holds the [`Recorder`]; `blueprint` the default layout; `parameters`

@@ -149,7 +149,7 @@ impl Scene {
 }
 
 /// Disc-steps per second that [`Scene::estimate`] assumes on 2 cores, from `discs bench` and the
-/// README's runs: a force-free colliding gas, discs without collisions, and colliding discs
+/// runs in `docs/performance.md`: a force-free colliding gas, discs without collisions, and colliding discs
 /// under forces (an inelastic pile runs slower still).
 pub const ASSUMED_DISC_STEPS_PER_S: [f64; 3] = [2e7, 1e7, 3e6];
 

@@ -606,7 +606,7 @@ fn significant(x: f64) -> String {
 }
 
 /// The scene parameters as a Markdown table: flag, scene-file key, allowed values and meaning,
-/// from the parameter table. `discs flags` prints it, and the README's flag table is this.
+/// from the parameter table. `discs flags` prints it, and the flag table of `docs/guide.md` is this.
 #[must_use]
 pub fn flags_markdown() -> String {
     let mut md = String::from(
@@ -655,7 +655,7 @@ fn names<'a>(names: impl IntoIterator<Item = &'a str>) -> String {
 
 #[cfg(test)]
 mod tests {
-    //! The README's scene-parameter table is the one the parameter table writes, so the two
+    //! The guide's scene-parameter table is the one the parameter table writes, so the two
     //! cannot drift apart.
 
     #[test]

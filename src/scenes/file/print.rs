@@ -126,7 +126,7 @@ impl SceneFile {
         let _ = writeln!(out, "# A discs scene file, written by `{origin}`.");
         let _ = writeln!(
             out,
-            "# Run it with `discs run FILE.toml`; every field is described in the README's \"Scene files\"."
+            "# Run it with `discs run FILE.toml`; every field is described in docs/guide.md, \"Scene files\"."
         );
         out.push('\n');
         out.push_str(&body);
