@@ -3,7 +3,8 @@
 //! where it meets the floor. So with restitution 1 every bounce must return to the drop
 //! height, to 1e-9 relative over 1000 bounces, for every integrator of order ≥ 2; and with
 //! e = 0.3, 0.5, 0.8 and 0.95 each apex must be e² times the one before, to 1e-6. The
-//! lecture's flip at the end of the step, kept for teaching, must visibly gain energy.
+//! lecture's flip at the end of the step, kept for teaching, must gain more than 10% of the
+//! height over 100 bounces, where the exact walls keep the same ball's.
 
 use discs::integrators::Integrator;
 use discs::lab::{self, bounce};
@@ -49,12 +50,24 @@ fn each_inelastic_bounce_keeps_e_squared_of_the_height() {
     }
 }
 
+/// The least relative gain of the apex over 100 bounces with the lecture's flip: the clamp to
+/// the wall at the step's end adds potential energy at every bounce (measured +22%).
+const LECTURE_FLIP_GAIN: f64 = 0.1;
+
 #[test]
-fn the_lectures_end_of_step_flip_changes_the_energy() {
+fn the_lectures_end_of_step_flip_gains_energy() {
     let h = bounce::bounce_heights(Integrator::Rk4, 1.0, 1e-3, 100, WallModel::Lecture);
     let change = h.last().unwrap() / h[0] - 1.0;
     assert!(
-        change.abs() > 1e-3,
-        "100 bounces with the lecture's flip changed the height by only {change:+.2e}"
+        change > LECTURE_FLIP_GAIN,
+        "100 bounces with the lecture's flip changed the height by {change:+.2e}; it should gain \
+         more than {LECTURE_FLIP_GAIN:+e}"
+    );
+    // The exact walls, on the same ball, keep it: the gain is the flip's.
+    let exact = bounce::bounce_heights(Integrator::Rk4, 1.0, 1e-3, 100, WallModel::Exact);
+    let kept = exact.last().unwrap() / exact[0] - 1.0;
+    assert!(
+        kept.abs() < 1e-3 * LECTURE_FLIP_GAIN,
+        "the exact walls changed the same ball's height by {kept:+.2e}"
     );
 }

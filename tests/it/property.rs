@@ -103,8 +103,8 @@ fn any_configuration_is_rejected_clearly_or_runs_finite() {
         }
     }
     assert!(
-        rejected > 20 && ran > 20,
-        "the generator should produce both: {rejected} rejected, {ran} ran, {blew_up} blew up"
+        rejected > 20 && ran > 20 && blew_up > 0,
+        "the generator should produce all three: {rejected} rejected, {ran} ran, {blew_up} blew up"
     );
 }
 

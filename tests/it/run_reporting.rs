@@ -230,8 +230,20 @@ fn every_example_runs_and_writes_its_recording() {
         "task4_collisions",
         "task5_orbit",
     ];
+    // `cargo test --test it` alone builds no example: one older than the library it links
+    // would test old code, so say how to build them instead of running it.
+    let library = examples.with_file_name("libdiscs.rlib");
+    let modified = |p: &std::path::Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
     for name in names {
-        let out = std::process::Command::new(examples.join(name))
+        let binary = examples.join(name);
+        let (built, lib) = (modified(&binary), modified(&library));
+        assert!(
+            built.is_some() && built >= lib,
+            "example {name} is missing or older than the library ({}); `cargo test --release` \
+             builds the examples, or `cargo build --release --examples`",
+            binary.display()
+        );
+        let out = std::process::Command::new(&binary)
             .current_dir(&dir)
             .output()
             .unwrap_or_else(|e| panic!("run example {name}: {e}"));
