@@ -1,6 +1,8 @@
 //! `discs bench`: the speed and memory of the `gas` scene at growing N, with logging off,
 //! and the cost of logging. A benchmark, not a test: it measures and reports.
 
+pub mod doc;
+
 use crate::record;
 use crate::scenes::{self, Scene, SceneParams};
 use crate::simulate::{Frame, Observer};
@@ -399,24 +401,30 @@ fn split_cell(split: [f64; 3]) -> String {
 }
 
 /// The cost of logging: `gas` at `n` discs for `steps` steps, logged every 10 steps to an
-/// `.rrd` in `folder`, against the same run unlogged. Returns (slowdown factor, bytes per disc
+/// `.rrd` in `folder`, against the same run unlogged, the fastest of [`REPEATS`] of each. Returns (slowdown factor, bytes per disc
 /// per logged frame).
 ///
 /// # Errors
 /// When the file cannot be written or a run blows up.
 pub fn logging_cost(n: usize, steps: u64, folder: &Path) -> anyhow::Result<(f64, f64)> {
     let log_every = 10;
-    let mut quiet = gas(n, Layout::SameBox, logged_for(steps, log_every))?;
-    let mut logged = quiet.clone();
-    let started = Instant::now();
-    quiet.simulate(&mut ())?;
-    let quiet_s = started.elapsed().as_secs_f64();
-    let path = folder.join(format!("bench-gas-{n}.rrd"));
-    let started = Instant::now();
-    record::save_scene(&mut logged, &path)?;
-    let logged_s = started.elapsed().as_secs_f64();
-    let bytes = std::fs::metadata(&path)?.len() as f64;
-    let _ = std::fs::remove_file(&path);
+    let scene = gas(n, Layout::SameBox, logged_for(steps, log_every))?;
+    let path = folder.join(format!("bench-gas-{n}-{}.rrd", std::process::id()));
+    // Alternated, and the fastest of each kept, as the speed table does: on a shared machine
+    // noise only ever slows a run down, and one run of each can read either way.
+    let (mut quiet_s, mut logged_s, mut bytes) = (f64::INFINITY, f64::INFINITY, 0.0);
+    for _ in 0..REPEATS {
+        let mut quiet = scene.clone();
+        let started = Instant::now();
+        quiet.simulate(&mut ())?;
+        quiet_s = quiet_s.min(started.elapsed().as_secs_f64());
+        let mut logged = scene.clone();
+        let started = Instant::now();
+        record::save_scene(&mut logged, &path)?;
+        logged_s = logged_s.min(started.elapsed().as_secs_f64());
+        bytes = std::fs::metadata(&path)?.len() as f64;
+        let _ = std::fs::remove_file(&path);
+    }
     let frames = (steps / log_every + 1) as f64;
     Ok((logged_s / quiet_s, bytes / (n as f64 * frames)))
 }

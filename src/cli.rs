@@ -69,15 +69,25 @@ pub enum Action {
     /// Print what a recording holds.
     Inspect(PathBuf),
     /// Run the benchmark at these sizes.
-    Bench(Vec<usize>),
+    Bench {
+        /// Disc counts.
+        sizes: Vec<usize>,
+        /// The folder whose `performance.md` gets the tables, if any.
+        out: Option<PathBuf>,
+    },
     /// Run the long-run memory benchmark.
-    BenchLongRuns,
+    BenchLongRuns {
+        /// The folder whose `performance.md` gets the tables, if any.
+        out: Option<PathBuf>,
+    },
     /// Run the collisions scene's whole default run at these sizes.
     BenchPile {
         /// Disc counts.
         sizes: Vec<usize>,
         /// Restitutions, a row per size each.
         restitutions: Vec<f64>,
+        /// The folder whose `performance.md` gets the tables, if any.
+        out: Option<PathBuf>,
     },
     /// Run the accuracy lab for these integrators, writing into this folder.
     Accuracy {
@@ -160,7 +170,7 @@ pub fn command() -> Command {
             Command::new("accuracy")
                 .about("Run every integrator on reference problems with known answers: convergence, cost, stability limits, bounce exactness")
                 .arg(
-                    clap::arg!(--out <DIR> "folder for accuracy.csv, stability.csv, long_runs.csv, accuracy.png and accuracy.rrd; created if missing")
+                    clap::arg!(--out <DIR> "folder for accuracy.md, its CSVs (accuracy.csv, stability.csv, …), its plots and accuracy.rrd; created if missing")
                         .value_parser(clap::value_parser!(PathBuf))
                         .default_value("."),
                 )
@@ -194,6 +204,10 @@ pub fn command() -> Command {
                     clap::arg!(--sizes <LIST> "comma-separated disc counts [default: 1000,10000,100000,1000000]")
                         .value_delimiter(',')
                         .value_parser(whole(1, MAX_DISCS as u64)),
+                )
+                .arg(
+                    clap::arg!(--out <DIR> "also write the tables into DIR/performance.md, each part (gas, --pile, --long-runs) in its own section, the other sections kept; DIR is created if missing")
+                        .value_parser(clap::value_parser!(PathBuf)),
                 )
                 .arg(clap::arg!(--"long-runs" "instead: memory through one logged 10^7-step run of bounce, and of recording gas at N = 10^6"))
                 .arg(clap::arg!(--pile "instead: the collisions scene (gravity) over its whole default 10 s at --sizes [default: 200,10000], for each --restitution")
@@ -488,7 +502,9 @@ pub fn parse(args: impl IntoIterator<Item = std::ffi::OsString>) -> Result<Actio
             let integrators = integrator_list(sub, &Integrator::ALL);
             Ok(Action::Accuracy { out, integrators })
         }
-        "bench" if sub.get_flag("long-runs") => Ok(Action::BenchLongRuns),
+        "bench" if sub.get_flag("long-runs") => Ok(Action::BenchLongRuns {
+            out: bench_out(sub)?,
+        }),
         "bench" if sub.get_flag("pile") => {
             let sizes = match sub.get_many::<u64>("sizes") {
                 None => vec![200, 10_000],
@@ -501,18 +517,32 @@ pub fn parse(args: impl IntoIterator<Item = std::ffi::OsString>) -> Result<Actio
             Ok(Action::BenchPile {
                 sizes,
                 restitutions,
+                out: bench_out(sub)?,
             })
         }
-        "bench" => Ok(Action::Bench(match sub.get_many::<u64>("sizes") {
-            None => vec![1_000, 10_000, 100_000, 1_000_000],
-            Some(sizes) => sizes.map(|&n| n as usize).collect(),
-        })),
+        "bench" => Ok(Action::Bench {
+            sizes: match sub.get_many::<u64>("sizes") {
+                None => vec![1_000, 10_000, 100_000, 1_000_000],
+                Some(sizes) => sizes.map(|&n| n as usize).collect(),
+            },
+            out: bench_out(sub)?,
+        }),
         "compare" => compare_action(sub),
         "run" => file_action(sub),
         "inspect" => Ok(Action::Inspect(
             sub.get_one::<PathBuf>("FILE").expect("required").clone(),
         )),
         _ => scene_action(name, sub),
+    }
+}
+
+/// `bench --out DIR`: a folder, or a path where nothing is yet.
+fn bench_out(sub: &clap::ArgMatches) -> Result<Option<PathBuf>, CliError> {
+    match sub.get_one::<PathBuf>("out") {
+        Some(out) if out.exists() && !out.is_dir() => {
+            Err(InputError::new("--out", format!("'{}' is not a folder", out.display())).into())
+        }
+        out => Ok(out.cloned()),
     }
 }
 

@@ -1,42 +1,58 @@
 //! Test support: the generated tables of the docs (the flag and entity tables of
-//! `docs/guide.md`), checked against the code that generates them, and rewritten in place
-//! when `DISCS_BLESS=1` is set.
+//! `docs/guide.md`, the README's headline table), checked against the code or the guides
+//! that generate them, and rewritten in place when `DISCS_BLESS=1` is set.
 
+use crate::gendoc;
 use std::path::PathBuf;
 
-/// The file that holds the generated tables, from the crate's root.
+/// The file that holds the generated flag and entity tables, from the crate's root.
 pub const GENERATED_IN: &str = "docs/guide.md";
 
-/// Check that [`GENERATED_IN`]'s block between `<!-- NAME:begin -->` and `<!-- NAME:end -->`
-/// is `expected`; with `DISCS_BLESS=1`, write `expected` there instead.
+/// The guides whose headline rows the README's headline table quotes, in its order.
+pub const HEADLINES_FROM: [&str; 2] = ["docs/accuracy.md", "docs/performance.md"];
+
+/// [`check_block_in`] on [`GENERATED_IN`].
+pub fn check_block(name: &str, expected: &str) {
+    check_block_in(GENERATED_IN, name, expected);
+}
+
+/// Check that `file`'s block between `<!-- NAME:begin -->` and `<!-- NAME:end -->` is
+/// `expected`; with `DISCS_BLESS=1`, write `expected` there instead.
 ///
 /// # Panics
 /// When the block is missing or differs (and blessing is off), naming the command to fix it.
-pub fn check_block(name: &str, expected: &str) {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(GENERATED_IN);
-    let readme = std::fs::read_to_string(&path).expect("the guide reads");
-    let (begin, end) = (
-        format!("<!-- {name}:begin -->\n"),
-        format!("<!-- {name}:end -->"),
-    );
-    let start = readme
-        .find(&begin)
-        .unwrap_or_else(|| panic!("{GENERATED_IN} has no {begin:?} marker"))
-        + begin.len();
-    let stop = start
-        + readme[start..]
-            .find(&end)
-            .unwrap_or_else(|| panic!("{GENERATED_IN} has no {end:?} marker"));
-    let block = &readme[start..stop];
+pub fn check_block_in(file: &str, name: &str, expected: &str) {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(file);
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{file} reads: {e}"));
+    let block = gendoc::block(&text, name)
+        .unwrap_or_else(|| panic!("{file} has no <!-- {name}:begin/end --> markers"));
     if block == expected {
         return;
     }
     if std::env::var_os("DISCS_BLESS").is_some_and(|v| v == "1") {
-        let blessed = format!("{}{expected}{}", &readme[..start], &readme[stop..]);
-        std::fs::write(&path, blessed).expect("the guide writes");
+        let blessed = gendoc::with_block(&text, name, expected).expect("the block is there");
+        std::fs::write(&path, blessed).unwrap_or_else(|e| panic!("{file} writes: {e}"));
         return;
     }
     panic!(
-        "the {name} table of {GENERATED_IN} is stale; rerun the tests with DISCS_BLESS=1 to rewrite it.\n{GENERATED_IN}:\n{block}\ngenerated:\n{expected}"
+        "the {name} table of {file} is stale; rerun the tests with DISCS_BLESS=1 to rewrite it.\n{file}:\n{block}\ngenerated:\n{expected}"
     );
+}
+
+/// The README's headline table says what the generated guides say: it is their headline
+/// rows, in [`HEADLINES_FROM`]'s order, quoted whole.
+#[test]
+fn the_readme_headline_quotes_the_guides() {
+    let mut table = gendoc::HEADLINE_HEAD.to_owned();
+    for guide in HEADLINES_FROM {
+        let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(guide);
+        let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{guide}: {e}"));
+        let rows = gendoc::headline_rows(&text);
+        assert!(!rows.is_empty(), "{guide} has no headline rows");
+        for r in rows {
+            table.push_str(&r);
+            table.push('\n');
+        }
+    }
+    check_block_in("README.md", gendoc::HEADLINE, &table);
 }

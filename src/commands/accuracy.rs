@@ -1,4 +1,5 @@
-//! `discs accuracy`: the accuracy lab, written as tables, CSV, a PNG and a recording.
+//! `discs accuracy`: the accuracy lab, written as tables, CSV, PNGs, a recording and its guide,
+//! `accuracy.md`.
 
 use super::Failure;
 use discs::error::InputError;
@@ -31,31 +32,25 @@ pub fn accuracy(out: &Path, integrators: &[Integrator]) -> Result<(), Failure> {
     );
     let started = Instant::now();
     let report = lab::run(integrators);
-    let tables = [
-        ("accuracy", output::convergence_table(&report)),
-        ("stability", output::stability_table(&report)),
-        ("long_runs", output::long_run_table(&report)),
-        ("energy_growth_table", output::growth_table(&report)),
-        ("collisions", output::many_discs_table(&report)),
-    ];
+    let tables = lab::doc::tables(&report);
     for (_, table) in &tables {
-        say!("{table}");
+        say!("{}", table.markdown());
     }
     let write = |name: &str, text: String| -> anyhow::Result<()> {
         std::fs::write(out.join(name), text)
             .map_err(|e| anyhow::anyhow!("cannot write {}: {e}", out.join(name).display()))
     };
     write("accuracy.csv", output::samples_csv(&report))?;
-    for (name, table) in &tables[1..] {
-        write(&format!("{name}.csv"), output::table_csv(table))?;
+    for (name, table) in &tables {
+        write(name, table.csv())?;
     }
-    write("accuracy_table.csv", output::table_csv(&tables[0].1))?;
     write("energy_growth.csv", output::growth_csv(&report))?;
+    write("accuracy.md", lab::doc::markdown(&report))?;
     output::plot(&report, &out.join("accuracy.png"))?;
     output::plot_growth(&report, &out.join("energy_growth.png"))?;
     rrd.record(output::blueprint(), |rec| output::record(&report, &rec))?;
     say!(
-        "wrote accuracy.csv, accuracy_table.csv, stability.csv, long_runs.csv, energy_growth.csv, energy_growth_table.csv, collisions.csv, accuracy.png, energy_growth.png and accuracy.rrd to {} in {:.1} s",
+        "wrote accuracy.csv, accuracy_table.csv, stability.csv, long_runs.csv, energy_growth.csv, energy_growth_table.csv, collisions.csv, accuracy.png, energy_growth.png, accuracy.rrd and accuracy.md to {} in {:.1} s",
         out.display(),
         started.elapsed().as_secs_f64()
     );

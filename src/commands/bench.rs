@@ -1,13 +1,44 @@
 //! `discs bench`: speed, time split and memory of `gas` at growing N; `--long-runs`: memory
 //! through long recorded runs.
 
-use discs::bench;
+use discs::bench::{self, doc};
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// `a,b,c` of a list of numbers, as a flag takes it.
+fn list<T: ToString>(items: &[T]) -> String {
+    items
+        .iter()
+        .map(ToString::to_string)
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
+/// Where a part's headline rows say they come from.
+const BY: &str = "docs/performance.md";
+
+/// Print `section`, and write it as `part`'s section of `out/performance.md` when asked.
+fn report(out: Option<&Path>, part: doc::Part, section: &str) -> anyhow::Result<()> {
+    if let Some(dir) = out {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| anyhow::anyhow!("--out: cannot create folder '{}': {e}", dir.display()))?;
+        doc::write(dir, part, section)?;
+        say!(
+            "wrote its section of {}",
+            dir.join("performance.md").display()
+        );
+    }
+    Ok(())
+}
 
 /// The speed table for both layouts at `sizes`, then the cost of logging.
 ///
 /// # Errors
 /// When a scene cannot be built, a run blows up or a file cannot be written.
-pub fn bench(sizes: &[usize]) -> anyhow::Result<()> {
+pub fn bench(sizes: &[usize], out: Option<&Path>) -> anyhow::Result<()> {
+    let command = format!("discs bench --sizes {}", list(sizes));
+    let mut section = doc::measured_by(&command);
+    let mut headline = Vec::new();
     for layout in bench::Layout::ALL {
         let mut rows = Vec::new();
         for &n in sizes {
@@ -15,12 +46,45 @@ pub fn bench(sizes: &[usize]) -> anyhow::Result<()> {
             tell!("N = {n}: {:.2e} disc-steps/s", row.disc_steps_per_s);
             rows.push(row);
         }
-        say!("`gas`, {}:\n\n{}", layout.title(), bench::table(&rows));
+        let table = bench::table(&rows);
+        say!("`gas`, {}:\n\n{table}", layout.title());
+        let _ = write!(section, "`gas`, {}:\n\n{table}\n", layout.title());
+        let threads = rayon::current_num_threads();
+        match layout {
+            bench::Layout::SameBox => {
+                let r = rows
+                    .iter()
+                    .rev()
+                    .find(|r| r.n <= 100_000)
+                    .unwrap_or(&rows[0]);
+                headline.push(format!(
+                    "| `discs gas --n {}`, logging off, {threads} threads | {:.2e} disc-steps/s | `{command}`, {BY} |",
+                    r.n, r.disc_steps_per_s
+                ));
+            }
+            bench::Layout::SameDensity => {
+                let ns: Vec<f64> = rows.iter().map(|r| 1e9 / r.disc_steps_per_s).collect();
+                let (lo, hi) = ns
+                    .iter()
+                    .fold((f64::MAX, 0.0_f64), |(lo, hi), &t| (lo.min(t), hi.max(t)));
+                headline.push(format!(
+                    "| time per disc-step of the same gas from N = {} to {} | {lo:.0} to {hi:.0} ns | `{command}`, {BY} |",
+                    rows[0].n,
+                    rows[rows.len() - 1].n
+                ));
+            }
+        }
     }
     let n = 100_000.min(*sizes.iter().max().unwrap_or(&100_000));
     let (slowdown, bytes) = bench::logging_cost(n, 200, &std::env::temp_dir())?;
-    say!("logging gas at N = {n} every 10 steps: {slowdown:.2}× the unlogged time, {bytes:.1} bytes of .rrd per disc per logged frame");
-    Ok(())
+    let logging = format!("Logging `gas` at N = {n} every 10 steps: {slowdown:.2}× the unlogged time, {bytes:.1} bytes of .rrd per disc per logged frame.");
+    say!("{logging}");
+    let _ = write!(
+        section,
+        "{logging}\n\nIn short:\n\n{}",
+        discs::gendoc::headline(&headline)
+    );
+    report(out, doc::Part::Gas, &section)
 }
 
 /// The `collisions` scene's whole default run at each of `sizes`, for each of
@@ -28,7 +92,7 @@ pub fn bench(sizes: &[usize]) -> anyhow::Result<()> {
 ///
 /// # Errors
 /// When a scene cannot be built or a run blows up.
-pub fn pile(sizes: &[usize], restitutions: &[f64]) -> anyhow::Result<()> {
+pub fn pile(sizes: &[usize], restitutions: &[f64], out: Option<&Path>) -> anyhow::Result<()> {
     let mut rows = Vec::new();
     for &e in restitutions {
         for &n in sizes {
@@ -40,11 +104,42 @@ pub fn pile(sizes: &[usize], restitutions: &[f64]) -> anyhow::Result<()> {
             rows.push(row);
         }
     }
+    let table = bench::pile_table(&rows);
     say!(
-        "`collisions` (gravity 9.81 m/s², Verlet, dt 1 ms), its whole default 10 s; with e < 1 the pile settles and its discs sleep:\n\n{}",
-        bench::pile_table(&rows)
+        "`collisions` (gravity 9.81 m/s², Verlet, dt 1 ms), its whole default 10 s; with e < 1 the pile settles and its discs sleep:\n\n{table}"
     );
-    Ok(())
+    let command = format!(
+        "discs bench --pile --sizes {} --restitution {}",
+        list(sizes),
+        list(restitutions)
+    );
+    let mut headline = Vec::new();
+    for &e in restitutions {
+        if let Some(r) = rows
+            .iter()
+            .filter(|r| r.restitution == e)
+            .max_by_key(|r| r.n)
+        {
+            let rest = if e < 1.0 {
+                format!(
+                    " ({:.2e} in its second half)",
+                    r.second_half_disc_steps_per_s
+                )
+            } else {
+                String::new()
+            };
+            headline.push(format!(
+                "| `discs collisions --restitution {e} --n {}`, its whole 10 s, logging off | {:.2e} disc-steps/s{rest}, drift {:+.1e}, pushes {:+.1e}, {:.0}% asleep | `{command}`, {BY} |",
+                r.n, r.disc_steps_per_s, r.final_drift, r.correction, 100.0 * r.asleep
+            ));
+        }
+    }
+    let section = format!(
+        "{}{table}\nIn short:\n\n{}",
+        doc::measured_by(&command),
+        discs::gendoc::headline(&headline)
+    );
+    report(out, doc::Part::Pile, &section)
 }
 
 /// Memory through one logged 10⁷-step run of `bounce`, then the peak of recording `gas` at
@@ -52,21 +147,23 @@ pub fn pile(sizes: &[usize], restitutions: &[f64]) -> anyhow::Result<()> {
 ///
 /// # Errors
 /// When a file cannot be written or a run fails.
-pub fn long_runs() -> anyhow::Result<()> {
+pub fn long_runs(out: Option<&Path>) -> anyhow::Result<()> {
     let folder = std::env::temp_dir();
     let log_every = 100;
     let at = [
         10_000, 100_000, 200_000, 500_000, 1_000_000, 2_000_000, 5_000_000, 10_000_000,
     ];
     let (samples, bytes) = bench::long_run(&at, log_every, &folder)?;
-    say!(
-        "One `bounce` run of {} steps, logged every {log_every} steps ({:.1} MB of .rrd):\n",
+    let mut section = format!(
+        "{}One `bounce` run of {} steps, logged every {log_every} steps ({:.1} MB of .rrd):\n\n",
+        doc::measured_by("discs bench --long-runs"),
         at[at.len() - 1],
         bytes as f64 / 1e6
     );
-    say!("| steps so far | logged frames | wall time (s) | resident memory (MiB) | peak so far (MiB) |\n|---|---|---|---|---|");
-    for s in samples {
-        say!(
+    section.push_str("| steps so far | logged frames | wall time (s) | resident memory (MiB) | peak so far (MiB) |\n|---|---|---|---|---|\n");
+    for s in &samples {
+        let _ = writeln!(
+            section,
             "| {} | {} | {:.1} | {:.0} | {:.0} |",
             s.step,
             s.step / log_every + 1,
@@ -76,10 +173,28 @@ pub fn long_runs() -> anyhow::Result<()> {
         );
     }
     let (n, steps, every) = (1_000_000, 100, 10);
-    let (peak, bytes) = bench::large_scene_peak(n, steps, every, &folder)?;
-    say!(
-        "\n`gas` at N = {n}, {steps} steps logged every {every}: peak memory {peak:.0} MiB, {:.1} MB of .rrd",
-        bytes as f64 / 1e6
+    let (peak, large_bytes) = bench::large_scene_peak(n, steps, every, &folder)?;
+    let _ = writeln!(
+        section,
+        "\n`gas` at N = {n}, {steps} steps logged every {every}: peak memory {peak:.0} MiB, {:.1} MB of .rrd.\n",
+        large_bytes as f64 / 1e6
     );
-    Ok(())
+    say!("{section}");
+    let mut headline = Vec::new();
+    if let (Some(first), Some(last)) = (samples.first(), samples.last()) {
+        headline.push(format!(
+            "| resident memory of one logged `bounce` run, {} to {} steps | {:.0} to {:.0} MiB ({:.1} MB of .rrd) | `discs bench --long-runs`, {BY} |",
+            first.step,
+            last.step,
+            first.resident_mib,
+            last.resident_mib,
+            bytes as f64 / 1e6
+        ));
+    }
+    let _ = write!(
+        section,
+        "In short:\n\n{}",
+        discs::gendoc::headline(&headline)
+    );
+    report(out, doc::Part::LongRuns, &section)
 }

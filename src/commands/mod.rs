@@ -42,20 +42,21 @@ pub fn dispatch(action: Action) -> Result<(), Failure> {
             Ok(())
         }
         Action::Inspect(path) => Ok(inspect::inspect(&path)?),
-        Action::Bench(sizes) => {
+        Action::Bench { sizes, out } => {
             discs::interrupt::exit_on_signal(Vec::new());
-            Ok(bench::bench(&sizes)?)
+            Ok(bench::bench(&sizes, out.as_deref())?)
         }
-        Action::BenchLongRuns => {
+        Action::BenchLongRuns { out } => {
             discs::interrupt::exit_on_signal(Vec::new());
-            Ok(bench::long_runs()?)
+            Ok(bench::long_runs(out.as_deref())?)
         }
         Action::BenchPile {
             sizes,
             restitutions,
+            out,
         } => {
             discs::interrupt::exit_on_signal(Vec::new());
-            Ok(bench::pile(&sizes, &restitutions)?)
+            Ok(bench::pile(&sizes, &restitutions, out.as_deref())?)
         }
         Action::Accuracy { out, integrators } => accuracy::accuracy(&out, &integrators),
         Action::Run(job) => Ok(run::run(job)?),

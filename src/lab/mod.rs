@@ -10,6 +10,7 @@
 //! - [`output`]: the printed tables, the CSV files, the work-precision PNG and the `.rrd`.
 
 pub mod bounce;
+pub mod doc;
 pub mod limits;
 pub mod output;
 pub mod problems;

@@ -6,6 +6,7 @@ use super::problems::Problem;
 use super::{Report, LECTURE_BOUNCES, LONG_ORBITS, RESTITUTIONS};
 use crate::integrators::Integrator;
 use crate::stability::{self, Limit};
+use crate::table::Table;
 use anyhow::Context as _;
 use plotters::prelude::*;
 use std::fmt::Write as _;
@@ -48,45 +49,56 @@ fn opt(v: Option<f64>) -> String {
 
 /// The convergence table: one row per problem and integrator.
 #[must_use]
-pub fn convergence_table(report: &Report) -> String {
-    let mut t = String::from(
-        "| problem | integrator | theory order | fitted order | state error at finest dt | energy error at finest dt: at the end | largest over the run | force evaluations per step | ns per disc-step |\n|---|---|---|---|---|---|---|---|---|\n",
-    );
+pub fn convergence_table(report: &Report) -> Table {
+    let mut t = Table::new(&[
+        "problem",
+        "integrator",
+        "theory order",
+        "fitted order",
+        "state error at finest dt",
+        "energy error at finest dt: at the end",
+        "largest over the run",
+        "force evaluations per step",
+        "ns per disc-step",
+    ]);
     for c in &report.convergence {
         let finest = c.samples.last().expect("a sweep has samples");
-        let _ = writeln!(
-            t,
-            "| {} | {} | {} | {} | {:.2e} | {:.2e} | {:.2e} | {:.1} | {:.0} |",
-            c.problem.name(),
-            c.integrator,
+        t.push(vec![
+            c.problem.name().to_owned(),
+            c.integrator.to_string(),
             theory_order(c.problem, c.integrator),
             opt(c.order),
-            finest.state_error(),
-            finest.energy_error,
-            finest.max_energy_error,
-            finest.force_evaluations as f64 / finest.steps as f64,
-            finest.ns_per_disc_step
-        );
+            format!("{:.2e}", finest.state_error()),
+            format!("{:.2e}", finest.energy_error),
+            format!("{:.2e}", finest.max_energy_error),
+            format!(
+                "{:.1}",
+                finest.force_evaluations as f64 / finest.steps as f64
+            ),
+            format!("{:.0}", finest.ns_per_disc_step),
+        ]);
     }
     t
 }
 
 /// The stability table: measured and theoretical limits.
 #[must_use]
-pub fn stability_table(report: &Report) -> String {
-    let mut t = String::from(
-        "| integrator | drag: largest stable dt/τ, measured | theory | orbit: largest stable ω·dt, measured | theory |\n|---|---|---|---|---|\n",
-    );
+pub fn stability_table(report: &Report) -> Table {
+    let mut t = Table::new(&[
+        "integrator",
+        "drag: largest stable dt/τ, measured",
+        "theory",
+        "orbit: largest stable ω·dt, measured",
+        "theory",
+    ]);
     for s in &report.stability {
-        let _ = writeln!(
-            t,
-            "| {} | {} | {} | {} | {} |",
-            s.integrator,
+        t.push(vec![
+            s.integrator.to_string(),
             measured(s.drag),
             theory_limit(stability::drag_limit(s.integrator)),
             measured(s.orbit),
-            theory_limit(stability::orbit_limit(s.integrator))
-        );
+            theory_limit(stability::orbit_limit(s.integrator)),
+        ]);
     }
     t
 }
@@ -94,33 +106,28 @@ pub fn stability_table(report: &Report) -> String {
 /// The growth study: the largest |ΔE/E| within orbit 1, 10, …, 10,000 of the Kepler ellipse,
 /// and the fitted growth exponent.
 #[must_use]
-pub fn growth_table(report: &Report) -> String {
+pub fn growth_table(report: &Report) -> Table {
     let orbits: Vec<String> = super::GROWTH_ORBITS
         .iter()
         .map(|n| format!("orbit {n}"))
         .collect();
-    let first = format!("max \\|ΔE/E\\| within {}", orbits[0]);
-    let mut columns = vec!["integrator", &first];
-    columns.extend(orbits[1..].iter().map(String::as_str));
-    columns.push("growth exponent");
-    let mut t = crate::record::markdown_head(&columns);
+    let mut columns = vec![
+        "integrator".to_owned(),
+        format!("max |ΔE/E| within {}", orbits[0]),
+    ];
+    columns.extend(orbits[1..].iter().cloned());
+    columns.push("growth exponent".to_owned());
+    let mut t = Table::new(&columns);
     for r in &report.long_runs {
-        let cells: Vec<String> = super::GROWTH_ORBITS
-            .iter()
-            .map(|&n| {
-                r.growth
-                    .iter()
-                    .find(|(m, _)| *m == n)
-                    .map_or("blew up".to_owned(), |(_, e)| format!("{e:.2e}"))
-            })
-            .collect();
-        let _ = writeln!(
-            t,
-            "| {} | {} | {} |",
-            r.integrator,
-            cells.join(" | "),
-            opt(r.growth_exponent)
-        );
+        let mut row = vec![r.integrator.to_string()];
+        row.extend(super::GROWTH_ORBITS.iter().map(|&n| {
+            r.growth
+                .iter()
+                .find(|(m, _)| *m == n)
+                .map_or("blew up".to_owned(), |(_, e)| format!("{e:.2e}"))
+        }));
+        row.push(opt(r.growth_exponent));
+        t.push(row);
     }
     t
 }
@@ -128,16 +135,22 @@ pub fn growth_table(report: &Report) -> String {
 /// The many-disc problem: final drift, contacts per step and disc-steps/s per integrator and
 /// dt on the `collisions` scene.
 #[must_use]
-pub fn many_discs_table(report: &Report) -> String {
-    let mut t = String::from(
-        "| integrator | dt (s) | final drift | contacts per step | disc-steps/s |\n|---|---|---|---|---|\n",
-    );
+pub fn many_discs_table(report: &Report) -> Table {
+    let mut t = Table::new(&[
+        "integrator",
+        "dt (s)",
+        "final drift",
+        "contacts per step",
+        "disc-steps/s",
+    ]);
     for m in &report.many_discs {
-        let _ = writeln!(
-            t,
-            "| {} | {} | {:+.2e} | {:.2} | {:.2e} |",
-            m.integrator, m.dt_s, m.final_drift, m.contacts_per_step, m.disc_steps_per_s
-        );
+        t.push(vec![
+            m.integrator.to_string(),
+            m.dt_s.to_string(),
+            format!("{:+.2e}", m.final_drift),
+            format!("{:.2}", m.contacts_per_step),
+            format!("{:.2e}", m.disc_steps_per_s),
+        ]);
     }
     t
 }
@@ -156,12 +169,20 @@ pub fn growth_csv(report: &Report) -> String {
 
 /// The long-run table: Kepler energy over 100 orbits and the bounce checks.
 #[must_use]
-pub fn long_run_table(report: &Report) -> String {
+pub fn long_run_table(report: &Report) -> Table {
     let restitutions: Vec<String> = RESTITUTIONS.iter().map(f64::to_string).collect();
-    let mut t = format!(
-        "| integrator | Kepler energy error, max over orbit 10 | over orbit {LONG_ORBITS} | verdict | e = 1: worst height error (bounces) | e = {}: worst error of h'/h against e² | lecture walls: energy change after {LECTURE_BOUNCES} bounces |\n|---|---|---|---|---|---|---|\n",
-        restitutions.join(", ")
-    );
+    let mut t = Table::new(&[
+        "integrator".to_owned(),
+        "Kepler energy error, max over orbit 10".to_owned(),
+        format!("over orbit {LONG_ORBITS}"),
+        "verdict".to_owned(),
+        "e = 1: worst height error (bounces)".to_owned(),
+        format!(
+            "e = {}: worst error of h'/h against e²",
+            restitutions.join(", ")
+        ),
+        format!("lecture walls: energy change after {LECTURE_BOUNCES} bounces"),
+    ]);
     for r in &report.long_runs {
         let at = |k: usize| {
             r.kepler_energy
@@ -173,22 +194,18 @@ pub fn long_run_table(report: &Report) -> String {
             .iter()
             .map(|e| format!("{e:.0e}"))
             .collect();
-        let verdict = if r.energy_grows {
-            "**grows**"
-        } else {
-            "bounded"
-        };
-        let _ = writeln!(
-            t,
-            "| {} | {} | {} | {verdict} | {:.1e} ({} bounces) | {} | {:+.2e} |",
-            r.integrator,
+        t.push(vec![
+            r.integrator.to_string(),
             at(9),
             at(LONG_ORBITS as usize - 1),
-            r.elastic_height_error,
-            r.elastic_bounces,
+            if r.energy_grows { "grows" } else { "bounded" }.to_owned(),
+            format!(
+                "{:.1e} ({} bounces)",
+                r.elastic_height_error, r.elastic_bounces
+            ),
             ratios.join(", "),
-            r.lecture_energy_change
-        );
+            format!("{:+.2e}", r.lecture_energy_change),
+        ]);
     }
     t
 }
@@ -220,23 +237,6 @@ pub fn samples_csv(report: &Report) -> String {
         );
     }
     csv
-}
-
-/// A Markdown table as CSV (the same cells, comma-separated).
-#[must_use]
-pub fn table_csv(markdown: &str) -> String {
-    markdown
-        .lines()
-        .filter(|l| !l.starts_with("|---"))
-        .map(|l| {
-            let cells: Vec<String> = l
-                .trim_matches('|')
-                .split('|')
-                .map(|c| c.trim().replace("**", "").replace(',', ";"))
-                .collect();
-            cells.join(",") + "\n"
-        })
-        .collect()
 }
 
 /// One colour per integrator, in [`crate::integrators::Integrator::ALL`]'s order.
@@ -531,9 +531,9 @@ pub fn record(report: &Report, rec: &rerun::RecordingStream) -> anyhow::Result<(
         "tables",
         &rerun::TextDocument::from_markdown(format!(
             "{}\n\n{}\n\n{}",
-            convergence_table(report),
-            stability_table(report),
-            long_run_table(report)
+            convergence_table(report).markdown(),
+            stability_table(report).markdown(),
+            long_run_table(report).markdown()
         )),
     )?;
     Ok(())

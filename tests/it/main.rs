@@ -14,6 +14,7 @@ mod containment;
 mod convergence_order;
 mod determinism;
 mod disk_full;
+mod docs_tables;
 mod energy_drift;
 mod extremes;
 mod free_fall;

@@ -1,0 +1,267 @@
+//! `performance.md`, the performance guide, written by `discs bench --out DIR`. Each part of
+//! the benchmark (the gas, `--pile`, `--long-runs`) writes its own section, its tables with
+//! the machine and the date they were measured on, and keeps the sections it did not run;
+//! the prose around them is this module's, rewritten each time. The committed
+//! `docs/performance.md` is what [`Part::COMMANDS`] write into `docs`.
+
+use crate::gendoc;
+use std::path::Path;
+
+/// A part of the benchmark, with its own section of `performance.md`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Part {
+    /// `discs bench`: the gas at growing N.
+    Gas,
+    /// `discs bench --pile`: the `collisions` scene's whole run.
+    Pile,
+    /// `discs bench --long-runs`: memory through long recorded runs.
+    LongRuns,
+}
+
+impl Part {
+    /// Every part, in the guide's order.
+    pub const ALL: [Part; 3] = [Part::Gas, Part::Pile, Part::LongRuns];
+
+    /// The commands that write the committed `docs/performance.md`, one per part.
+    pub const COMMANDS: [&'static str; 3] = [
+        "cargo run --release -- bench --out docs",
+        "cargo run --release -- bench --pile --sizes 1000,2000,10000 --out docs",
+        "cargo run --release -- bench --long-runs --out docs",
+    ];
+
+    /// The name of the part's block in `performance.md`.
+    #[must_use]
+    pub fn block(self) -> &'static str {
+        match self {
+            Part::Gas => "bench-gas",
+            Part::Pile => "bench-pile",
+            Part::LongRuns => "bench-long-runs",
+        }
+    }
+
+    /// The command that fills the part's section, for a section not measured yet.
+    fn command(self) -> &'static str {
+        match self {
+            Part::Gas => "discs bench --out DIR",
+            Part::Pile => "discs bench --pile --out DIR",
+            Part::LongRuns => "discs bench --long-runs --out DIR",
+        }
+    }
+}
+
+/// The machine, as the guide names it: the CPU model, the threads this process may use and
+/// the memory, as far as the system tells them.
+#[must_use]
+pub fn machine() -> String {
+    let cpu = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|t| {
+            t.lines()
+                .find(|l| l.starts_with("model name"))
+                .and_then(|l| l.split(':').nth(1))
+                .map(|m| m.trim().to_owned())
+        })
+        .unwrap_or_else(|| std::env::consts::ARCH.to_owned());
+    let threads = std::thread::available_parallelism().map_or(1, std::num::NonZero::get);
+    let memory = std::fs::read_to_string("/proc/meminfo").ok().and_then(|t| {
+        let kib: f64 = t
+            .lines()
+            .find(|l| l.starts_with("MemTotal:"))?
+            .split_whitespace()
+            .nth(1)?
+            .parse()
+            .ok()?;
+        Some(format!(", {:.0} GiB", kib / 1024.0 / 1024.0))
+    });
+    format!(
+        "{cpu}, {threads} thread{}{}, {}",
+        if threads == 1 { "" } else { "s" },
+        memory.unwrap_or_default(),
+        std::env::consts::OS
+    )
+}
+
+/// Today's date (UTC), `YYYY-MM-DD`, from the system clock.
+#[must_use]
+pub fn today() -> String {
+    let secs = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_secs());
+    let (y, m, d) = civil_from_days((secs / 86_400) as i64);
+    format!("{y:04}-{m:02}-{d:02}")
+}
+
+/// The proleptic Gregorian date of `days` since 1970-01-01 (Howard Hinnant's algorithm).
+fn civil_from_days(days: i64) -> (i64, u32, u32) {
+    let z = days + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z.rem_euclid(146_097);
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let d = (doy - (153 * mp + 2) / 5 + 1) as u32;
+    let m = if mp < 10 { mp + 3 } else { mp - 9 } as u32;
+    (yoe + era * 400 + i64::from(m <= 2), m, d)
+}
+
+/// The line that opens a measured section: where, when and by what command.
+#[must_use]
+pub fn measured_by(command: &str) -> String {
+    format!(
+        "Measured on {} on {}, by `{command}`.\n\n",
+        machine(),
+        today()
+    )
+}
+
+/// Write `content` as `part`'s section of `dir/performance.md`, keeping the other parts'
+/// sections of the file already there, and the prose of this build.
+///
+/// # Errors
+/// When the file cannot be read (other than missing) or written.
+pub fn write(dir: &Path, part: Part, content: &str) -> anyhow::Result<()> {
+    let path = dir.join("performance.md");
+    let old = match std::fs::read_to_string(&path) {
+        Ok(text) => text,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => String::new(),
+        Err(e) => anyhow::bail!("cannot read {}: {e}", path.display()),
+    };
+    let sections = Part::ALL.map(|p| {
+        if p == part {
+            content.to_owned()
+        } else {
+            gendoc::block(&old, p.block()).map_or_else(
+                || format!("Not measured yet: `{}` writes this section.\n", p.command()),
+                str::to_owned,
+            )
+        }
+    });
+    std::fs::write(&path, document(&sections))
+        .map_err(|e| anyhow::anyhow!("cannot write {}: {e}", path.display()))
+}
+
+/// The whole guide around the three sections' contents, in [`Part::ALL`]'s order.
+#[must_use]
+pub fn document(sections: &[String; 3]) -> String {
+    let [gas, pile, long] = sections.each_ref().map(|s| s.as_str());
+    let commands = Part::COMMANDS.join("\n");
+    let gas = gendoc::wrapped(Part::Gas.block(), gas);
+    let pile = gendoc::wrapped(Part::Pile.block(), pile);
+    let long = gendoc::wrapped(Part::LongRuns.block(), long);
+    format!(
+        r"# Performance
+
+Speed and memory, `discs bench`; the [README](../README.md) is the front page. This file is
+written by the benchmark itself: `discs bench --out DIR` writes its part into
+`DIR/performance.md`, with the machine and the date, and keeps the other parts. This copy is
+what these write into `docs`:
+
+```sh
+{commands}
+```
+
+Every figure below is a timing of this machine, so a rerun elsewhere gives other figures; the
+columns that are not timings (contacts, list builds, drift, the bit-identical check) are the
+same anywhere.
+
+## The gas at growing N: `discs bench`
+
+This runs the `gas` scene (15% area fraction, dt = 1 ms, no forces, e = 1) with logging off,
+in two layouts. Each size is timed three times on all threads and three times on one thread,
+from the same warmed-up state (10⁷ disc-steps, at least 50 steps per run), and the fastest run
+of each is reported, since on a shared machine noise only ever slows a run down. All six runs
+must end bit-identical. `--sizes` picks the disc counts (default 10³ … 10⁶).
+
+- **The same gas, more of it.** The box side grows as 10 m·√(N/1000), so the disc sizes, the
+  density and each disc's collision rate stay those of N = 10³. This layout shows whether
+  the cost is O(N): its time per disc-step stays flat exactly when it is. Any row can be run
+  as a scene, for example `discs gas --n 1000000 --width 316.2 --height 316.2` for N = 10⁶.
+- **`discs gas --n N` as it runs.** The 10 m box, with radii shrinking as 1/√N to keep 15% of
+  it covered. Radii shrink while speeds stay put, so each disc collides √N times more often
+  per step, and a disc-step is more work at larger N.
+
+{gas}
+The time split is integration / broadphase (neighbour-list upkeep, builds and pair tests) /
+impulses and position fixes. *Steps per list build* is how long the neighbour list lasts.
+*Peak memory* is the VmHWM while measuring that size. It is reset before each size, and
+includes the warmed-up world, the copy each timed run works on and the process's baseline.
+The logging line times the same gas logged every 10 steps against the run unlogged; the
+positions, as f32, are the only per-frame data, since radii and colours are static, and above
+10,000 discs no velocity arrows are logged.
+
+Above 16,384 discs a world with collisions keeps its discs stored in the grid's cell order,
+re-sorted every 16 steps, so that building the list and testing pairs read memory nearly in
+sequence; a world with collisions under forces does so from 4,097 discs (`REORDER_ABOVE` in
+`src/world.rs`). Each disc keeps its identity (`Discs::id`), which the recorder and blow-up
+reports use (`tests/it/broadphase.rs`). The skin of the neighbour list is `SKIN_PER_RADIUS`
+in `src/collide/mod.rs`; `bench --sizes 100000` is the run to time a change of it with.
+
+## A pile under gravity: `discs bench --pile`
+
+This times the `collisions` scene (gravity, Verlet, dt = 1 ms) over its whole default 10 s at
+each of `--sizes` (default 200 and 10⁴) and each of `--restitution` (default 1 and 0.5), with
+logging off: contacts, list builds, sleep and drift included. An e = 1 pile never settles and
+never sleeps; an e = 0.5 pile collapses in its first seconds and then sleeps, so its rate *in
+its second half*, from 5 s on, is the rate of a pile at rest.
+
+{pile}
+*Listed pairs per disc* is the neighbour list's length over N at the end of the run. *Paths
+out of reach* counts the paths that left the list's reach over the whole run, where the
+contact stage searched the grid for their partners (see the physics guide): first the
+integrate stage's paths, in steps that kept the list, then the paths contacts set. *ns per
+contact* is the contact stage's time over the contacts it resolved; the next column is the
+speed the run would reach if integration and the broadphase cost nothing, 10⁹ / (ns per
+contact × contacts per disc-step). *Of it, pushes* is the part of the drift that position
+corrections put there; it reads 0 when every contact is resolved exactly.
+
+`comparisons/rapier/` runs the same discs in rapier2d-f64, a separate Cargo project that this
+crate and its tests never build: `discs collisions --restitution 0.5 --n N --print-discs >
+pile.toml` lists the discs, `cargo run --release --manifest-path
+comparisons/rapier/Cargo.toml -- pile.toml` runs them in rapier with its defaults (sleeping
+on, frictionless), and `discs run pile.toml` runs them here. Each prints one summary line with
+its rate and how many bodies sleep at the end. Rapier keeps no ledger of what it dissipates,
+so its energy change mixes the inelastic losses with its solver's own.
+
+## Long runs: `discs bench --long-runs`
+
+This records one run of 10⁷ steps of `bounce`, logged every 100 steps, and samples the
+process's resident memory (VmRSS) as the run passes each checkpoint. It then records `gas` at
+N = 10⁶ for 100 steps logged every 10, and reports that run's peak.
+
+{long}
+Neither the loop nor the stream holds the run, so resident memory levels off once rerun's
+batching and writer threads have filled their buffers. The one thing that grows is the footer
+index rerun's file sink keeps, one small entry per chunk written; `scripts/rss.sh
+target/release/discs bounce --duration 100000 --log-every 100 --save /tmp/long.rrd --quiet`
+follows it over a 10⁸-step run. Rerun's `write_footer: false` would remove it; the footer stays,
+since rerun warns that a file without it is much slower to access at random and that some of
+its tools may not read it.
+"
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn dates_are_the_calendar_s() {
+        assert_eq!(civil_from_days(0), (1970, 1, 1));
+        assert_eq!(civil_from_days(11_016), (2000, 2, 29));
+        assert_eq!(civil_from_days(20_808), (2026, 12, 21));
+    }
+
+    #[test]
+    fn a_part_keeps_the_other_parts() {
+        let dir = std::env::temp_dir().join(format!("discs-perfdoc-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).expect("a temporary folder");
+        write(&dir, Part::Pile, "pile table\n").expect("writes");
+        write(&dir, Part::Gas, "gas table\n").expect("writes");
+        let text = std::fs::read_to_string(dir.join("performance.md")).expect("reads");
+        let _ = std::fs::remove_dir_all(&dir);
+        assert_eq!(gendoc::block(&text, "bench-gas"), Some("gas table\n"));
+        assert_eq!(gendoc::block(&text, "bench-pile"), Some("pile table\n"));
+        assert!(gendoc::block(&text, "bench-long-runs")
+            .is_some_and(|b| b.starts_with("Not measured yet")));
+    }
+}
