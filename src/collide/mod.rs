@@ -14,9 +14,9 @@
 //! at most [`Collisions::stray_search_limit`] of the discs have left it in a step, the list is
 //! kept, and each such disc's partners along its path are found in the last build's grid
 //! (`Collisions::find_extra_partners`), as they are for a disc that a contact knocks out of
-//! it. Which pairs are tested never changes a result, only its cost. [`brute_force_pairs`]
-//! tests every pair and exists for the tests, which prove the list finds exactly the same
-//! pairs, step after step.
+//! it. Which pairs are tested never changes a result, only its cost. The tests
+//! (`broadphase_tests`) prove it against a brute-force search of every pair: the list finds
+//! exactly the same pairs, step after step.
 //!
 //! **Response** ([`events`]): contacts are resolved one by one in time order, each at its own
 //! moment on the integrator's trajectories, with an impulse along the contact normal n,
@@ -53,6 +53,8 @@
 //! [`events::PUSH_TOLERANCE`] of a radius; such a push's ΔE_pot is logged as a correction,
 //! never counted as dissipation.
 
+#[cfg(test)]
+mod broadphase_tests;
 pub mod events;
 pub mod grid;
 mod impulses;
@@ -362,6 +364,7 @@ enum Paths<'a> {
     },
 }
 
+#[cfg(test)]
 /// Every contact among all pairs, O(N²): the reference the grid is tested against.
 #[must_use]
 pub fn brute_force_pairs(start_m: &[DVec2], d: &Discs) -> Vec<(usize, usize)> {
@@ -372,12 +375,14 @@ pub fn brute_force_pairs(start_m: &[DVec2], d: &Discs) -> Vec<(usize, usize)> {
         .collect()
 }
 
+#[cfg(test)]
 /// Every contact a new neighbour list finds, as (lower, higher) index pairs in the list's order.
 #[must_use]
 pub fn grid_pairs(start_m: &[DVec2], d: &Discs, rect: Rect) -> Vec<(usize, usize)> {
     listed_pairs(&mut Collisions::new(1.0), start_m, d, rect)
 }
 
+#[cfg(test)]
 /// The contacts the neighbour list finds in one step of `c` from `start_m` to `d`'s
 /// positions, as (lower, higher) index pairs in the list's order. The list is kept in `c`, so
 /// calling this step after step exercises its reuse exactly as a run does.
@@ -392,7 +397,8 @@ pub fn listed_pairs(
     c.found.iter().map(|k| (k.i, k.j)).collect()
 }
 
-/// [`listed_pairs`] with the detection worlds under forces use: each disc's path widened
+#[cfg(test)]
+/// `listed_pairs` with the detection worlds under forces use: each disc's path widened
 /// for its change of velocity from `start_v`, and each disc listed with its own skin
 /// ([`SKIN_PER_OWN_MOVE`]). Only swept contacts are returned, not the pairs passed on for a
 /// closer look because a disc may have met a wall.

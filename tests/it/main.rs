@@ -6,7 +6,6 @@ mod common;
 
 mod bad_input;
 mod bounce_heights;
-mod broadphase;
 mod collisions;
 mod contact_convergence;
 mod contact_ledger;

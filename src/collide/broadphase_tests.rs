@@ -9,17 +9,24 @@
 //! cell order must not change which disc is which (under forces from 4,097 discs; a
 //! force-free gas, whose contacts are taken in storage order, only from 16,385).
 
-use crate::common;
-
-use discs::collide::{
-    brute_force_pairs, grid_pairs, listed_pairs, listed_pairs_under_forces, Collisions,
-};
-use discs::forces::Body;
-use discs::walls::Rect;
-use discs::world::Discs;
+use super::{brute_force_pairs, grid_pairs, listed_pairs, listed_pairs_under_forces, Collisions};
+use crate::forces::Body;
+use crate::scenes::{Scene, SceneParams};
+use crate::walls::Rect;
+use crate::world::Discs;
 use glam::DVec2;
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
+
+/// The named scene with its defaults changed by `edit`.
+fn built(name: &str, edit: impl FnOnce(&mut SceneParams)) -> Scene {
+    let entry = crate::scenes::find(name).unwrap_or_else(|| panic!("no scene named {name}"));
+    let mut params = (entry.defaults)();
+    edit(&mut params);
+    entry
+        .build(params)
+        .unwrap_or_else(|e| panic!("scene {name} rejected its parameters: {e}"))
+}
 
 fn random_configuration(seed: u64, n: usize, max_move_m: f64) -> (Vec<DVec2>, Discs) {
     let mut rng = Pcg64::seed_from_u64(seed);
@@ -139,7 +146,7 @@ fn strays_found_in_the_grid_keep_the_list_exact() {
         "the list was built {} times, not once",
         never.builds
     );
-    let default = list_stays_exact(Skin::Own, discs::collide::STRAY_SEARCH_LIMIT);
+    let default = list_stays_exact(Skin::Own, super::STRAY_SEARCH_LIMIT);
     assert_reused_and_rebuilt(Skin::Own, &default);
     assert!(
         default.widest > 0,
@@ -240,12 +247,12 @@ fn list_stays_exact(skin: Skin, stray_search_limit: f64) -> ListRun {
 
 #[test]
 fn a_scene_without_collisions_builds_no_grid() {
-    let s = common::scene("discs", |_| {});
+    let s = built("discs", |_| {});
     assert!(
         s.runs.iter().all(|r| r.world.collisions.is_none()),
         "discs without --collide must carry no collision stage"
     );
-    let g = common::scene("gas", |_| {});
+    let g = built("gas", |_| {});
     assert!(
         g.runs.iter().all(|r| r.world.collisions.is_some()),
         "gas must collide"
@@ -258,13 +265,13 @@ fn cell_order_storage_keeps_every_discs_identity() {
     // PARALLEL_ABOVE) permute their storage into cell order every REORDER_EVERY steps.
     // Identity must survive: the ids stay a permutation, each id keeps its mass, radius and
     // colour, and the recorder's identity-order view matches the storage.
-    let n = discs::world::REORDER_ABOVE + 1000;
+    let n = crate::world::REORDER_ABOVE + 1000;
     assert!(
-        n <= discs::parallel::PARALLEL_ABOVE,
+        n <= crate::parallel::PARALLEL_ABOVE,
         "{n} discs would be reordered by the parallel rule; the force rule is not tested"
     );
-    let steps = 3 * discs::world::REORDER_EVERY;
-    let mut scene = common::scene("collisions", |p| {
+    let steps = 3 * crate::world::REORDER_EVERY;
+    let mut scene = built("collisions", |p| {
         p.n_discs = n;
         p.duration_s = steps as f64 * p.dt_s;
     });
@@ -307,7 +314,7 @@ fn cell_order_storage_keeps_every_discs_identity() {
     );
     // A force-free gas of the same size, whose contacts are taken in storage order, keeps
     // creation order below the parallel threshold.
-    let mut gas = common::scene("gas", |p| {
+    let mut gas = built("gas", |p| {
         p.n_discs = n;
         p.duration_s = steps as f64 * p.dt_s;
     });
