@@ -44,3 +44,7 @@ echo docs/billiard-break.png
 target/release/discs collisions --restitution 0.5 --n 2000 --open-at-end --quiet --save "$work/pile-asleep.rrd" 2>/dev/null
 shoot "$work/pile-asleep.rrd" docs/pile-asleep.png
 echo docs/pile-asleep.png
+# Equal discs at 30% cover: the thermodynamics tab, Z from the virial and the walls.
+target/release/discs gas --n 10000 --radius-ratio 1 --area-fraction 0.3 --open-at-end --quiet --save "$work/gas-thermo.rrd" 2>/dev/null
+shoot "$work/gas-thermo.rrd" docs/gas-thermo.png
+echo docs/gas-thermo.png

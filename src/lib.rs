@@ -13,6 +13,7 @@
 //! - [`forces`] and [`integrators`]: one file per force and per method;
 //! - [`walls`]: reflection that keeps every disc inside the box;
 //! - [`collide`]: disc–disc contacts, with a neighbour-list broadphase built on a uniform grid;
+//! - [`thermo`]: a force-free gas's temperature, pressure (virial and walls) and Z;
 //! - [`simulate`]: the one loop, reporting frames to an [`simulate::Observer`];
 //! - [`stability`]: each integrator's stability limits and the warning for a dt past them;
 //! - [`record`]: the Rerun observer, the default layout and the parameters document;
@@ -21,7 +22,8 @@
 //! - [`rrd`]: reading a recording back;
 //! - [`lab`]: the accuracy lab behind `discs accuracy`;
 //! - [`fingerprint`]: a bit-level fingerprint of the scenes' final states, the golden test's;
-//! - [`mod@bench`]: the speed and memory benchmark behind `discs bench`.
+//! - [`mod@bench`]: the speed and memory benchmark behind `discs bench`;
+//! - [`table`] and [`gendoc`]: the tables and generated blocks of the guides.
 
 pub mod bench;
 pub mod collide;
@@ -45,5 +47,6 @@ pub mod simulate;
 pub mod stability;
 pub mod store;
 pub mod table;
+pub mod thermo;
 pub mod walls;
 pub mod world;

@@ -279,8 +279,11 @@ pub const MAX_DISCS: usize = 10_000_000;
 /// Largest box side in metres.
 pub const MAX_BOX_SIDE_M: f64 = 1.0e6;
 /// The densest `--area-fraction` the jittered-lattice placement can reach with radii in
-/// [R/2, R]: π/4 · 7/12 ≈ 0.458.
+/// [R/2, R]: π/4 · 7/12 ≈ 0.458. It holds for every `--radius-ratio` below 1.
 pub const MAX_AREA_FRACTION: f64 = 0.45;
+/// The densest `--area-fraction` of equal discs (`--radius-ratio 1`), which the lattice
+/// places up to π/4 ≈ 0.785: below the hard-disc fluid's freezing, near 0.70.
+pub const MAX_AREA_FRACTION_EQUAL: f64 = 0.7;
 /// Most entries in a `--viscosity` list.
 pub const MAX_VISCOSITIES: usize = 16;
 
@@ -511,9 +514,9 @@ pub const PARAMS: [Spec; 24] = [
         flag: "--area-fraction",
         value_name: "PHI",
         unit: "",
-        kind: Kind::Real(Bounds::open_closed(0.0, MAX_AREA_FRACTION)),
+        kind: Kind::Real(Bounds::open_closed(0.0, MAX_AREA_FRACTION_EQUAL)),
         key: FileKey::Group("area_fraction"),
-        help: "Fraction of the box covered by discs; sets the largest radius from the number of discs, overriding the radius",
+        help: "Fraction of the box covered by discs; sets the largest radius from the number of discs, overriding the radius. At most 0.45 unless --radius-ratio is 1",
     },
 ];
 

@@ -137,6 +137,9 @@ pub struct World {
     /// ([`Integrator::keeps_memory`]); empty otherwise. Reset with the carry wherever a state is
     /// changed outside the integrator (a bounce, a contact).
     memory: Vec<Memory>,
+    /// The temperature, pressure and Z of a force-free colliding world, from its first such
+    /// step on ([`crate::thermo`]); `None` otherwise. It reads the run and changes nothing.
+    pub thermo: Option<crate::thermo::Meter>,
 }
 
 /// The rounding error of a compensated sum, to be added to the next increment.
@@ -291,7 +294,7 @@ impl ChunkContext<'_> {
     /// impact, and add plain steps with compensated summation. Returns the wall bounces' loss
     /// and the force evaluations, or the storage index of the first disc whose state stopped
     /// being finite.
-    fn advance(&self, chunk: Chunk<'_>) -> Result<(f64, u64), NonFinite> {
+    fn advance(&self, chunk: Chunk<'_>) -> Result<(f64, u64, f64), NonFinite> {
         let Chunk {
             first,
             pos,
@@ -303,6 +306,9 @@ impl ChunkContext<'_> {
         let (mass_kg, radius_m) = (self.mass_kg, self.radius_m);
         let stepper = Stepper::new(self.integrator, self.forces);
         let mut inelastic_loss_j = 0.0;
+        // Free flight: the walls' impulse per length a centre can reach ([`crate::thermo`]).
+        let mut wall_n_s_per_m = 0.0;
+        let rect = self.walls.rect();
         for k in 0..pos.len() {
             let i = first + k;
             if self.asleep[i] {
@@ -361,6 +367,12 @@ impl ChunkContext<'_> {
                 .advance(start, self.dt_s, body, |s, h| stepper.path_step(s, h, body));
             let (after, loss_j) = advanced.ok_or(NonFinite(i))?;
             inelastic_loss_j += loss_j;
+            if self.free_flight {
+                // Without forces only the walls change a velocity in this stage.
+                let dp = (after.vel_m_s - start.vel_m_s).abs() * body.mass_kg;
+                let r2 = 2.0 * body.radius_m;
+                wall_n_s_per_m += dp.x / (rect.height_m - r2) + dp.y / (rect.width_m - r2);
+            }
             carry[k] = Carry::default();
             if let Some(w) = memory.as_deref_mut() {
                 // Bounced: the memory of the path before the wall no longer applies.
@@ -370,7 +382,7 @@ impl ChunkContext<'_> {
             vel[k] = after.vel_m_s;
             diss[k] = after.dissipated_j;
         }
-        Ok((inelastic_loss_j, stepper.evaluations.get()))
+        Ok((inelastic_loss_j, stepper.evaluations.get(), wall_n_s_per_m))
     }
 }
 
@@ -512,6 +524,7 @@ impl World {
             inelastic_loss_j: 0.0,
             carry,
             memory: Vec::new(),
+            thermo: None,
         }
     }
 
@@ -566,7 +579,7 @@ impl World {
                 self.start_diss.clone_from(&self.discs.dissipated_j);
             }
         }
-        let (loss_j, evaluations) = self
+        let (loss_j, evaluations, wall_n_s_per_m) = self
             .integrate()
             .map_err(|NonFinite(index)| BlowUp::new(self, index, BlowUpKind::NonFinite))?;
         self.inelastic_loss_j += loss_j;
@@ -576,7 +589,28 @@ impl World {
         if let (Some(ContactMode::Impulses), Some(c)) = (mode, self.collisions.as_mut()) {
             // Straight lines: the contact stage needs no events and no integrator.
             let rect = self.walls.rect();
+            let meter = self.thermo.get_or_insert_with(|| {
+                crate::thermo::Meter::new(rect.width_m, rect.height_m, &self.discs.radius_m)
+            });
+            c.virial_region = Some(meter.inner_region());
             self.inelastic_loss_j += c.resolve(&self.start_m, &mut self.discs, rect, self.dt_s);
+            meter.step(
+                self.dt_s,
+                c.stats.virial_inner_j_s,
+                wall_n_s_per_m,
+                c.stats.total_contacts,
+            );
+            if meter.wants_sample(self.step) {
+                let d = &self.discs;
+                let inner = d.pos_m.iter().filter(|&&p| meter.is_inner(p)).count();
+                let kinetic_j: f64 = d
+                    .mass_kg
+                    .iter()
+                    .zip(&d.vel_m_s)
+                    .map(|(&m, v)| crate::energy::kinetic_j(m, *v))
+                    .sum();
+                meter.sample(inner, kinetic_j / d.len().max(1) as f64);
+            }
         } else if let (Some(ContactMode::Events), Some(c)) = (mode, self.collisions.as_mut()) {
             let motion = Motion {
                 stepper: Stepper::new(self.integrator, &self.forces),
@@ -650,7 +684,7 @@ impl World {
     /// Integrate every disc, in chunks of [`CHUNK`] discs through [`parallel::map_ordered`].
     /// Each chunk's sums are combined in chunk order, so the result is bit-identical whatever
     /// the number of threads.
-    fn integrate(&mut self) -> Result<(f64, u64), NonFinite> {
+    fn integrate(&mut self) -> Result<(f64, u64, f64), NonFinite> {
         let n = self.discs.len();
         if self.integrator.keeps_memory() {
             // Cold for discs added since, and for a world that has just changed integrator.
@@ -699,13 +733,22 @@ impl World {
             memory,
         });
         let results = parallel::map_ordered(n, chunks, |chunk| ctx.advance(chunk));
-        let (mut loss_j, mut evaluations) = (0.0, 0);
+        let (mut loss_j, mut evaluations, mut wall_n_s_per_m) = (0.0, 0, 0.0);
         for r in results {
-            let (l, e) = r?;
+            let (l, e, w) = r?;
             loss_j += l;
             evaluations += e;
+            wall_n_s_per_m += w;
         }
-        Ok((loss_j, evaluations))
+        Ok((loss_j, evaluations, wall_n_s_per_m))
+    }
+
+    /// What [`World::thermo`] read: `None` for a world that is not a force-free colliding
+    /// one, else its reading or why it has none ([`crate::thermo::Meter::reading`]).
+    #[must_use]
+    pub fn thermo_reading(&self) -> Option<Result<crate::thermo::Reading, String>> {
+        let contacts = self.collisions.as_ref()?.stats.total_contacts;
+        Some(self.thermo.as_ref()?.reading(contacts))
     }
 
     /// A dt that would be stable for this world whatever its state, for a run that blew up

@@ -33,6 +33,7 @@ impl Collisions {
     }
 
     fn respond(&mut self, start_m: &[DVec2], d: &mut Discs, rect: Rect, dt_s: f64) -> f64 {
+        self.stats.virial_inner_j_s = 0.0;
         if self.found.is_empty() {
             return 0.0;
         }
@@ -41,6 +42,8 @@ impl Collisions {
         };
         let mut loss_j = 0.0;
         let e = self.restitution;
+        let region = self.virial_region;
+        let mut virial_j_s = 0.0;
         for _ in 0..FREE_FLIGHT_SWEEPS {
             let mut any = false;
             for k in &self.found {
@@ -52,6 +55,13 @@ impl Collisions {
                 any = true;
                 let before = ke(d, k);
                 let impulse = -(1.0 + e) * vn / (wi + wj);
+                if let Some((lo, hi)) = region {
+                    // The collision virial of the bulk (crate::thermo): r_ij·Δp_i.
+                    let mid = (start_m[k.i] + start_m[k.j]) * 0.5;
+                    if mid.cmpge(lo).all() && mid.cmple(hi).all() {
+                        virial_j_s += (d.radius_m[k.i] + d.radius_m[k.j]) * impulse;
+                    }
+                }
                 let (vi, vj) = (d.vel_m_s[k.i], d.vel_m_s[k.j]);
                 d.vel_m_s[k.i] -= k.normal * (impulse * wi);
                 d.vel_m_s[k.j] += k.normal * (impulse * wj);
@@ -65,6 +75,7 @@ impl Collisions {
                 break;
             }
         }
+        self.stats.virial_inner_j_s = virial_j_s;
         for k in &self.found {
             if k.at < 1.0 {
                 // Crossed during the step: back to the moment of contact, then on with the

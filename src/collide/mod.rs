@@ -150,6 +150,9 @@ pub struct ContactStats {
     /// The change of total momentum made by the contact stage, summed over all steps, in
     /// kg·m/s: zero up to round-off, since every impulse is equal and opposite.
     pub momentum_change_kg_m_s: DVec2,
+    /// The collision virial of the last force-free step's contacts whose midpoint lies in
+    /// [`Collisions::virial_region`], Σ (R_i + R_j)·J, in J·s ([`crate::thermo`]).
+    pub virial_inner_j_s: f64,
     /// Discs that fell asleep so far ([`sleep`]); a disc that wakes and sleeps again counts
     /// each time.
     pub fell_asleep: u64,
@@ -196,6 +199,9 @@ pub struct Collisions {
     pub stray_search_limit: f64,
     /// The neighbour list and its grid.
     pub neighbours: Neighbours,
+    /// Without forces: the region, as its lower and upper corners, whose contacts count in
+    /// [`ContactStats::virial_inner_j_s`]; `None` counts none. It changes no result.
+    pub virial_region: Option<(DVec2, DVec2)>,
     near: Vec<Near>,
     /// Without forces: the step's contacts from the swept test, with the normals and times
     /// the impulses use.
@@ -259,6 +265,7 @@ impl Collisions {
             stats: ContactStats::default(),
             stray_search_limit: STRAY_SEARCH_LIMIT,
             neighbours: Neighbours::default(),
+            virial_region: None,
             near: Vec::new(),
             found: Vec::new(),
             candidates: Vec::new(),

@@ -192,10 +192,11 @@ fn summary_line(
     };
     let simulated_s = scene.runs.first().map_or(0.0, |r| r.world.time_s());
     let mut line = format!(
-        "{}: {counted}, {simulated_s:.3} s simulated in {wall_s:.2} s ({:.2e} disc-steps/s), final drift {drift}{}; {place}",
+        "{}: {counted}, {simulated_s:.3} s simulated in {wall_s:.2} s ({:.2e} disc-steps/s), final drift {drift}{}{}; {place}",
         scene.name,
         disc_steps / wall_s.max(1e-9),
-        asleep_note(scene)
+        asleep_note(scene),
+        thermo_note(scene)
     );
     for (r, s) in scene.runs.iter().zip(summaries) {
         if let Some(warning) = drift_warning(r, s) {
@@ -204,6 +205,29 @@ fn summary_line(
         }
     }
     line
+}
+
+/// The compressibility factor of each force-free colliding run, or why it has none:
+/// `; Z = 2.063 ± 0.004, walls … (hard discs at bulk η = 0.300: …)` (each run's label first
+/// when there are several).
+fn thermo_note(scene: &Scene) -> String {
+    let several = scene.runs.len() > 1;
+    scene
+        .runs
+        .iter()
+        .filter_map(|r| {
+            let reading = r.world.thermo_reading()?;
+            let label = if several {
+                format!("{} ", r.label)
+            } else {
+                String::new()
+            };
+            Some(format!(
+                "; {label}{}",
+                reading.map_or_else(|why| why, |z| z.line())
+            ))
+        })
+        .collect()
 }
 
 /// How many discs are asleep at the end, for the runs that sleep: `, 1950 of 2000 discs

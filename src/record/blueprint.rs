@@ -47,10 +47,15 @@ pub fn scene_blueprint(playback: Playback, scene: &Scene) -> Layout {
         .runs
         .iter()
         .any(|r| r.world.collisions.as_ref().is_some_and(|c| c.sleeps()));
+    let gas = scene
+        .runs
+        .iter()
+        .any(|r| r.world.contact_mode() == Some(crate::collide::ContactMode::Impulses));
     let shown = Shown::Scene {
         phase: scene.phase,
         contacts,
         sleeping,
+        gas,
     };
     let blueprint = layout(playback, (scene.runs.len() > 1).then_some(totals), shown);
     Layout {
@@ -96,6 +101,9 @@ enum Shown {
         /// Whether any run's discs may sleep, so that the sleeping count has data, beside
         /// the contacts.
         sleeping: bool,
+        /// Whether any run is a force-free colliding one, whose gas is metered
+        /// ([`crate::thermo`]), so that the thermodynamics tab has data.
+        gas: bool,
     },
 }
 
@@ -150,7 +158,10 @@ fn layout(playback: Playback, energy_contents: Option<Vec<String>>, shown: Shown
                 match shown {
                     // A scene's recording: the other series and the parameters, one tab away.
                     Shown::Scene {
-                        contacts, sleeping, ..
+                        contacts,
+                        sleeping,
+                        gas,
+                        ..
                     } => {
                         let mut tabs: Vec<ContainerLike> = vec![
                             TimeSeriesView::new("Speed (m/s)")
@@ -177,6 +188,17 @@ fn layout(playback: Playback, energy_contents: Option<Vec<String>>, shown: Shown
                             );
                         } else if contacts {
                             tabs.push(per_step().into());
+                        }
+                        if gas {
+                            // A gas opens on its thermodynamics: the first tab is the one shown.
+                            tabs.insert(
+                                0,
+                                TimeSeriesView::new(
+                                    "Thermodynamics: Z = PA/(NkT) from the virial and the walls, beside hard discs",
+                                )
+                                .with_origin(Entities::origin(Entities::Z))
+                                .into(),
+                            );
                         }
                         tabs.push(
                             TextDocumentView::new("Parameters")

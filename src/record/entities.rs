@@ -79,6 +79,10 @@ impl Entities {
     pub const CONTACTS: &'static str = "contacts";
     /// The sleeping-discs plot's root.
     pub const SLEEPING: &'static str = "sleeping";
+    /// The temperature plot's root (force-free colliding runs).
+    pub const TEMPERATURE: &'static str = "thermo/temperature";
+    /// The compressibility-factor plot's root (force-free colliding runs).
+    pub const Z: &'static str = "thermo/z";
     /// The parameters document.
     pub const PARAMETERS: &'static str = "parameters";
 
@@ -171,6 +175,66 @@ impl Entities {
     pub fn sleeping(run: &str) -> String {
         format!("{}/{run}", Self::SLEEPING)
     }
+
+    /// A run's temperature, kT = E_kin/N.
+    #[must_use]
+    pub fn temperature(run: &str) -> String {
+        format!("{}/{run}", Self::TEMPERATURE)
+    }
+
+    /// One of a run's compressibility-factor series, `thermo/z/<run>/<part>`.
+    #[must_use]
+    pub fn z(run: &str, part: ZPart) -> String {
+        format!("{}/{run}/{}", Self::Z, part.name())
+    }
+}
+
+/// One of a run's compressibility-factor series ([`crate::thermo`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ZPart {
+    /// From the collision virial.
+    Virial,
+    /// From the walls' momentum.
+    Wall,
+    /// The hard-disc reference at the bulk area fraction: Kolafa–Rottner's in their range,
+    /// else Henderson's.
+    Reference,
+}
+
+impl ZPart {
+    /// Every part, in the order the recording declares them.
+    pub const ALL: [ZPart; 3] = [ZPart::Virial, ZPart::Wall, ZPart::Reference];
+
+    /// Its name in the path.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            ZPart::Virial => "virial",
+            ZPart::Wall => "wall",
+            ZPart::Reference => "reference",
+        }
+    }
+
+    /// Its colour, apart from the others (Okabe and Ito's bluish green and vermillion; the
+    /// reference near-white, as the energy plot's total).
+    #[must_use]
+    pub fn color(self) -> [u8; 3] {
+        match self {
+            ZPart::Virial => [0, 158, 115],
+            ZPart::Wall => [213, 94, 0],
+            ZPart::Reference => [240, 240, 240],
+        }
+    }
+
+    /// Its legend, for run `run`.
+    #[must_use]
+    pub fn legend(self, run: &str) -> String {
+        match self {
+            ZPart::Virial => format!("Z, collision virial ({run})"),
+            ZPart::Wall => format!("Z, walls ({run})"),
+            ZPart::Reference => format!("Z, hard discs at the bulk η ({run})"),
+        }
+    }
 }
 
 /// The entities of a scene's recording as a Markdown table (entity, archetype, when), the
@@ -214,6 +278,16 @@ pub fn markdown_table() -> String {
             Entities::sleeping(run),
             "`Scalars`: discs asleep at the end of the step (when discs may sleep: e < 1 under a force, with collisions); sleeping discs are drawn dimmed in `world/<run>/discs`".to_owned(),
             every.to_owned(),
+        ],
+        [
+            Entities::temperature(run),
+            "`Scalars`: kT = E_kin/N in J, the 2D gas's temperature (force-free runs with collisions)".to_owned(),
+            every.to_owned(),
+        ],
+        [
+            Entities::z(run, ZPart::Virial).replace("/virial", "/{virial,wall,reference}"),
+            "`Scalars`: the compressibility factor Z = P·A/(N·kT) of the bulk, from the collision virial and from the walls' momentum, and the hard-disc reference at the bulk area fraction (Kolafa–Rottner, else Henderson), once the discs have equilibrated".to_owned(),
+            "every logged frame after equilibration".to_owned(),
         ],
         [
             Entities::correction(run),

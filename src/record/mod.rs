@@ -19,7 +19,7 @@ mod parameters;
 pub use blueprint::{
     blueprint, box_bounds_m, scene_blueprint, tile_offset_m, Playback, BOX_MARGIN,
 };
-pub use entities::{EnergyPart, Entities};
+pub use entities::{EnergyPart, Entities, ZPart};
 pub use parameters::{markdown_head, parameters_markdown, RunCost};
 
 use crate::output::{Destination, Output};
@@ -306,6 +306,16 @@ impl Observer for Recorder {
             )?;
             self.drawn_asleep.insert(run.to_owned(), None);
         }
+        if metered(world) {
+            self.series(
+                Entities::temperature(run),
+                format!("kT = E_kin/N ({run})"),
+                None,
+            )?;
+            for part in ZPart::ALL {
+                self.series(Entities::z(run, part), part.legend(run), Some(part.color()))?;
+            }
+        }
         Ok(())
     }
 
@@ -367,8 +377,25 @@ impl Observer for Recorder {
             self.scalar(Entities::sleeping(run), d.sleeping() as f64)?;
             self.draw_asleep(run, d)?;
         }
+        if metered(world) {
+            self.scalar(
+                Entities::temperature(run),
+                e.kinetic_j / d.len().max(1) as f64,
+            )?;
+            if let Some(Ok(z)) = world.thermo_reading() {
+                self.scalar(Entities::z(run, ZPart::Virial), z.z_virial.0)?;
+                self.scalar(Entities::z(run, ZPart::Wall), z.z_wall.0)?;
+                let reference = z.kolafa_rottner().unwrap_or_else(|| z.henderson());
+                self.scalar(Entities::z(run, ZPart::Reference), reference)?;
+            }
+        }
         Ok(())
     }
+}
+
+/// Whether `world` is a force-free colliding one, whose gas [`crate::thermo`] meters.
+fn metered(world: &World) -> bool {
+    world.contact_mode() == Some(crate::collide::ContactMode::Impulses)
 }
 
 /// Whether `world`'s discs may sleep ([`crate::collide::sleep`]).

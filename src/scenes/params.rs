@@ -458,7 +458,27 @@ impl SceneParams {
                 self.validate_schedule()?;
             }
         }
-        Ok(())
+        self.validate_area_fraction()
+    }
+
+    /// Unequal discs pack less densely than equal ones: above [`MAX_AREA_FRACTION`] the
+    /// area fraction needs `--radius-ratio 1`.
+    fn validate_area_fraction(&self) -> Result<(), InputError> {
+        match self.area_fraction {
+            Some(phi) if phi > MAX_AREA_FRACTION && self.radius_ratio < 1.0 => {
+                Err(InputError::param(
+                    Param::AreaFraction,
+                    format!(
+                        "must be at most {MAX_AREA_FRACTION} when the radii differ ({} {}), got {phi}; equal discs ({} 1) reach {}",
+                        Param::RadiusRatio,
+                        self.radius_ratio,
+                        Param::RadiusRatio,
+                        crate::param::MAX_AREA_FRACTION_EQUAL
+                    ),
+                ))
+            }
+            _ => Ok(()),
+        }
     }
 
     /// dt against the duration, and the number of steps they give.

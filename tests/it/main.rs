@@ -17,6 +17,7 @@ mod docs_tables;
 mod energy_drift;
 mod extremes;
 mod free_fall;
+mod gas_thermo;
 mod golden;
 mod ias15;
 mod interruption;
