@@ -56,12 +56,17 @@ pub fn henderson_z(eta: f64) -> f64 {
     (1.0 + eta * eta / 8.0) / ((1.0 - eta) * (1.0 - eta))
 }
 
-/// Kolafa & Rottner's compressibility factor at `eta` in [0, 0.6]: Henderson's times their
-/// ratio to it, a quadratic through the three nearest of (0, 1) and [`KOLAFA_ROTTNER`]'s
-/// points; `None` outside that range.
+/// The largest area fraction [`kolafa_rottner_z`] answers for: their last point, 0.6, and a
+/// hundredth beyond it on the same quadratic, since a gas asked for 0.6 has a bulk a little
+/// denser.
+pub const KOLAFA_ROTTNER_MAX_ETA: f64 = 0.61;
+
+/// Kolafa & Rottner's compressibility factor at `eta` in [0, [`KOLAFA_ROTTNER_MAX_ETA`]]:
+/// Henderson's times their ratio to it, a quadratic through the three nearest of (0, 1) and
+/// [`KOLAFA_ROTTNER`]'s points; `None` outside that range.
 #[must_use]
 pub fn kolafa_rottner_z(eta: f64) -> Option<f64> {
-    if !(0.0..=0.6).contains(&eta) {
+    if !(0.0..=KOLAFA_ROTTNER_MAX_ETA).contains(&eta) {
         return None;
     }
     let mut nodes = vec![(0.0, 1.0)];
@@ -394,5 +399,6 @@ mod tests {
         let kr = kolafa_rottner_z(0.1 * std::f64::consts::PI).expect("in range");
         assert!((kr / 2.151_439_3 - 1.0).abs() < 2e-4, "η = 0.314: {kr}");
         assert_eq!(kolafa_rottner_z(0.65), None);
+        assert!(kolafa_rottner_z(0.605).is_some_and(|z| z > 6.45535));
     }
 }

@@ -50,7 +50,7 @@ pub fn accuracy(out: &Path, integrators: &[Integrator]) -> Result<(), Failure> {
     output::plot_growth(&report, &out.join("energy_growth.png"))?;
     rrd.record(output::blueprint(), |rec| output::record(&report, &rec))?;
     say!(
-        "wrote accuracy.csv, accuracy_table.csv, stability.csv, long_runs.csv, energy_growth.csv, energy_growth_table.csv, collisions.csv, accuracy.png, energy_growth.png, accuracy.rrd and accuracy.md to {} in {:.1} s",
+        "wrote accuracy.csv, accuracy_table.csv, stability.csv, long_runs.csv, energy_growth.csv, energy_growth_table.csv, collisions.csv, eos.csv, accuracy.png, energy_growth.png, accuracy.rrd and accuracy.md to {} in {:.1} s",
         out.display(),
         started.elapsed().as_secs_f64()
     );

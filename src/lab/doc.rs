@@ -12,23 +12,25 @@ use crate::table::Table;
 /// The lab's tables, each with the CSV file it is written to (every column, timings
 /// included), in the guide's order.
 #[must_use]
-pub fn tables(report: &Report) -> [(&'static str, Table); 5] {
+pub fn tables(report: &Report) -> [(&'static str, Table); 6] {
     [
         ("accuracy_table.csv", output::convergence_table(report)),
         ("stability.csv", output::stability_table(report)),
         ("long_runs.csv", output::long_run_table(report)),
         ("energy_growth_table.csv", output::growth_table(report)),
         ("collisions.csv", output::many_discs_table(report)),
+        ("eos.csv", output::eos_table(report)),
     ]
 }
 
 /// The CSV files of [`tables`], in the same order, for a reader of the committed files.
-pub const TABLE_FILES: [&str; 5] = [
+pub const TABLE_FILES: [&str; 6] = [
     "accuracy_table.csv",
     "stability.csv",
     "long_runs.csv",
     "energy_growth_table.csv",
     "collisions.csv",
+    "eos.csv",
 ];
 
 /// The fitted order of `integrator` on `problem`, as the table prints it.
@@ -103,13 +105,27 @@ fn headline(report: &Report, miss: &str) -> String {
             m.final_drift
         ));
     }
+    let worst_eos = report
+        .eos
+        .iter()
+        .filter_map(|p| {
+            let r = p.reading.as_ref().ok()?;
+            Some((r.z_virial.0 / r.kolafa_rottner()? - 1.0).abs())
+        })
+        .reduce(f64::max);
+    if let Some(worst) = worst_eos {
+        rows.push(format!(
+            "| Z of a hard-disc gas from its collision virial, equal discs at η = 0.1 … 0.6 | within {:.1}% of Kolafa–Rottner | {by} |",
+            100.0 * worst
+        ));
+    }
     crate::gendoc::headline(&rows)
 }
 
 /// The guide `docs/accuracy.md` for `report`.
 #[must_use]
 pub fn markdown(report: &Report) -> String {
-    let [convergence, stability, long_runs, growth, collisions] =
+    let [convergence, stability, long_runs, growth, collisions, eos] =
         tables(report).map(|(_, t)| t.untimed().markdown());
     let miss = worst_order_miss(report).map_or("–".to_owned(), |m| format!("{m:.2}"));
     let kepler = |i| fitted(report, Problem::Kepler, i);
@@ -237,6 +253,19 @@ the disc-steps/s of each run, a run of a tenth of a second or less):
 Since the contacts are exact, the drift is the integrator's own: explicit and semi-implicit
 Euler drift at first order, and every method exact under constant gravity stays at round-off.
 A smaller dt costs more steps but fewer contacts per step.
+
+## The equation of state
+
+A force-free gas of {eos_discs} equal discs (`discs gas --n {eos_discs} --radius-ratio 1
+--area-fraction η --duration {eos_duration}`) at each area fraction, read by the gas's meter
+(`src/thermo.rs`, [the physics](physics.md)): the compressibility factor Z = P·A/(N·kT) from
+the collision virial and from the walls' momentum, each with its standard error, in the bulk
+(the box inset by five diameters from the walls), at the bulk's own area fraction, beside
+Henderson's (1 + η²/8)/(1 − η)² and Kolafa & Rottner's values (2006) at that η:
+
+{eos}
+The virial reads Z to a fraction of a percent; the walls see fewer impulses and carry the
+larger error. Henderson's formula lies above Kolafa–Rottner's from η ≈ 0.4 on.
 "#,
         sie = kepler(Integrator::SemiImplicitEuler),
         sie_drag = fitted(report, Problem::DragFall, Integrator::SemiImplicitEuler),
@@ -244,5 +273,7 @@ A smaller dt costs more steps but fewer contacts per step.
         bm4 = kepler(Integrator::BlanesMoan4),
         bm6 = kepler(Integrator::BlanesMoan6),
         lecture_rk4 = lecture_gain_percent(report, Integrator::Rk4),
+        eos_discs = super::EOS_DISCS,
+        eos_duration = super::EOS_DURATION_S,
     )
 }

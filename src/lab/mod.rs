@@ -149,6 +149,46 @@ pub fn many_discs(integrator: Integrator, dt_s: f64) -> ManyDiscs {
     }
 }
 
+/// The equation of state: a force-free gas of [`EOS_DISCS`] equal discs at each of these
+/// area fractions, for [`EOS_DURATION_S`] ([`crate::thermo`]).
+pub const EOS_ETAS: [f64; 6] = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6];
+/// See [`EOS_ETAS`].
+pub const EOS_DISCS: usize = 4000;
+/// See [`EOS_ETAS`].
+pub const EOS_DURATION_S: f64 = 10.0;
+
+/// One area fraction of the equation of state.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EosPoint {
+    /// The area fraction asked for (`--area-fraction`).
+    pub eta: f64,
+    /// What the meter read, or why it read nothing.
+    pub reading: Result<crate::thermo::Reading, String>,
+}
+
+/// The equation of state at `eta`: `gas` with [`EOS_DISCS`] equal discs covering `eta` of the
+/// box, for [`EOS_DURATION_S`].
+#[must_use]
+pub fn eos_point(eta: f64) -> EosPoint {
+    let entry = crate::scenes::find("gas").expect("the gas scene");
+    let mut params = (entry.defaults)();
+    params.n_discs = EOS_DISCS;
+    params.radius_ratio = 1.0;
+    params.area_fraction = Some(eta);
+    params.duration_s = EOS_DURATION_S;
+    let reading = entry
+        .build(params)
+        .map_err(|e| e.to_string())
+        .and_then(|mut scene| {
+            scene.simulate(&mut ()).map_err(|e| e.to_string())?;
+            scene.runs[0]
+                .world
+                .thermo_reading()
+                .unwrap_or_else(|| Err("no meter".to_owned()))
+        });
+    EosPoint { eta, reading }
+}
+
 /// Everything `discs accuracy` measures.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Report {
@@ -160,6 +200,8 @@ pub struct Report {
     pub long_runs: Vec<LongRun>,
     /// Per integrator and dt.
     pub many_discs: Vec<ManyDiscs>,
+    /// Per area fraction of [`EOS_ETAS`].
+    pub eos: Vec<EosPoint>,
 }
 
 /// One integrator on one problem, over the problem's whole dt sweep.
@@ -257,5 +299,10 @@ pub fn run(integrators: &[Integrator]) -> Report {
                     .map(move |&dt_s| many_discs(i, dt_s))
             })
             .collect(),
+        // Independent runs, one per core; each is the same whatever the thread.
+        eos: {
+            use rayon::prelude::*;
+            EOS_ETAS.par_iter().map(|&eta| eos_point(eta)).collect()
+        },
     }
 }

@@ -155,6 +155,46 @@ pub fn many_discs_table(report: &Report) -> Table {
     t
 }
 
+/// The equation of state: Z from the virial and the walls, with their standard errors, and
+/// the hard-disc references, per area fraction.
+#[must_use]
+pub fn eos_table(report: &Report) -> Table {
+    let mut t = Table::new(&[
+        "eta",
+        "eta_bulk",
+        "Z_virial",
+        "stderr_virial",
+        "Z_wall",
+        "stderr_wall",
+        "Z_henderson",
+        "Z_kolafa_rottner",
+        "collisions_per_disc",
+    ]);
+    for p in &report.eos {
+        let row = match &p.reading {
+            Ok(r) => vec![
+                p.eta.to_string(),
+                format!("{:.4}", r.eta_bulk),
+                format!("{:.4}", r.z_virial.0),
+                format!("{:.4}", r.z_virial.1),
+                format!("{:.4}", r.z_wall.0),
+                format!("{:.4}", r.z_wall.1),
+                format!("{:.4}", r.henderson()),
+                r.kolafa_rottner()
+                    .map_or("–".to_owned(), |z| format!("{z:.4}")),
+                format!("{:.0}", r.collisions_per_disc),
+            ],
+            Err(why) => {
+                let mut row = vec![p.eta.to_string(), why.clone()];
+                row.resize(9, "–".to_owned());
+                row
+            }
+        };
+        t.push(row);
+    }
+    t
+}
+
 /// The growth study as CSV: `integrator,orbits,energy_error`.
 #[must_use]
 pub fn growth_csv(report: &Report) -> String {
