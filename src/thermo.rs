@@ -364,9 +364,133 @@ impl Meter {
     }
 }
 
+/// Bins of the speed histogram.
+pub const SPEED_BINS: usize = 30;
+/// The histogram reaches this many thermal speeds √(kT/m̄), m̄ the mean mass.
+pub const SPEED_RANGE_THERMAL: f64 = 4.5;
+
+/// The 2D Maxwell–Boltzmann (Rayleigh) distribution of speeds for discs of masses `mass_kg`
+/// at temperature `kt_j`, each disc with its own mass: F(v) = 1 − mean exp(−m·v²/(2kT)).
+#[must_use]
+pub fn maxwell_cdf(speed_m_s: f64, mass_kg: &[f64], kt_j: f64) -> f64 {
+    let n = mass_kg.len().max(1) as f64;
+    1.0 - mass_kg
+        .iter()
+        .map(|&m| (-m * speed_m_s * speed_m_s / (2.0 * kt_j)).exp())
+        .sum::<f64>()
+        / n
+}
+
+/// The Kolmogorov–Smirnov distance between the discs' speeds and [`maxwell_cdf`] at
+/// `kt_j`: the largest gap between the empirical and the expected distribution. Speeds drawn
+/// from the law give √N·D below 1.36 in 95% of draws.
+#[must_use]
+pub fn ks_distance(vel_m_s: &[DVec2], mass_kg: &[f64], kt_j: f64) -> f64 {
+    let mut speeds: Vec<f64> = vel_m_s.iter().map(|v| v.length()).collect();
+    speeds.sort_by(f64::total_cmp);
+    let n = speeds.len() as f64;
+    speeds
+        .iter()
+        .enumerate()
+        .map(|(k, &v)| {
+            let f = maxwell_cdf(v, mass_kg, kt_j);
+            (f - k as f64 / n).abs().max((f - (k + 1) as f64 / n).abs())
+        })
+        .fold(0.0, f64::max)
+}
+
+/// The speed histogram of a frame, as densities (per m/s) over [`SPEED_BINS`] bins from 0 to
+/// [`SPEED_RANGE_THERMAL`] thermal speeds, beside the Maxwell–Boltzmann densities of the same
+/// bins, and Boltzmann's H ([`boltzmann_h`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SpeedHistogram {
+    /// The bins' centres, in m/s.
+    pub centres_m_s: Vec<f64>,
+    /// The bins' width, in m/s.
+    pub width_m_s: f64,
+    /// The measured densities (fraction of discs per m/s).
+    pub measured: Vec<f64>,
+    /// The Maxwell–Boltzmann densities over the same bins.
+    pub expected: Vec<f64>,
+    /// Boltzmann's H of the velocities ([`boltzmann_h`]).
+    pub h: f64,
+}
+
+/// Boltzmann's H of the 2D Gaussian with ⟨u²⟩ = 2, the equilibrium: −ln 2π − 1.
+pub const GAUSSIAN_H: f64 = -2.837_877_066_409_345_5;
+
+/// Boltzmann's H = ∫ f ln f d²u of the discs' velocities, each scaled by its own thermal
+/// speed, u = v·√(m/kT), so that discs of every mass share one equilibrium: the 2D Gaussian,
+/// which has the least H of all distributions with ⟨u²⟩ = 2 (as E_kin = N·kT makes it). The
+/// density in the plane is the speed histogram's over 2πu ([`SPEED_BINS`] bins up to
+/// [`SPEED_RANGE_THERMAL`]), assuming isotropy. It falls from the uniform start to the
+/// Gaussian's [`GAUSSIAN_H`], less the histogram's bias.
+#[must_use]
+pub fn boltzmann_h(vel_m_s: &[DVec2], mass_kg: &[f64], kt_j: f64) -> f64 {
+    let n = vel_m_s.len().max(1) as f64;
+    let width = SPEED_RANGE_THERMAL / SPEED_BINS as f64;
+    let mut counts = vec![0.0; SPEED_BINS];
+    for (v, &m) in vel_m_s.iter().zip(mass_kg) {
+        let u = v.length() * (m / kt_j).sqrt();
+        if let Some(c) = counts.get_mut((u / width) as usize) {
+            *c += 1.0;
+        }
+    }
+    counts
+        .iter()
+        .enumerate()
+        .filter(|(_, &c)| c > 0.0)
+        .map(|(k, &c)| {
+            let g = c / (n * width); // density in u
+            let u = (k as f64 + 0.5) * width;
+            g * (g / (std::f64::consts::TAU * u)).ln() * width
+        })
+        .sum()
+}
+
+impl SpeedHistogram {
+    /// The histogram of the speeds of discs with velocities `vel_m_s` and masses `mass_kg`
+    /// at temperature `kt_j`, the law averaged over the masses `law_mass_kg` (all of
+    /// `mass_kg`, or an even sample of them).
+    #[must_use]
+    pub fn of(vel_m_s: &[DVec2], mass_kg: &[f64], law_mass_kg: &[f64], kt_j: f64) -> Self {
+        let n = vel_m_s.len().max(1) as f64;
+        let mean_mass = mass_kg.iter().sum::<f64>() / mass_kg.len().max(1) as f64;
+        let top = SPEED_RANGE_THERMAL * (kt_j / mean_mass).sqrt();
+        let width = top / SPEED_BINS as f64;
+        let mut counts = vec![0.0; SPEED_BINS];
+        for v in vel_m_s {
+            let k = (v.length() / width) as usize;
+            if let Some(c) = counts.get_mut(k) {
+                *c += 1.0;
+            }
+        }
+        let measured: Vec<f64> = counts.iter().map(|c| c / (n * width)).collect();
+        let expected = (0..SPEED_BINS)
+            .map(|k| {
+                let (lo, hi) = (k as f64 * width, (k + 1) as f64 * width);
+                (maxwell_cdf(hi, law_mass_kg, kt_j) - maxwell_cdf(lo, law_mass_kg, kt_j)) / width
+            })
+            .collect();
+        let h = boltzmann_h(vel_m_s, mass_kg, kt_j);
+        Self {
+            centres_m_s: (0..SPEED_BINS).map(|k| (k as f64 + 0.5) * width).collect(),
+            width_m_s: width,
+            measured,
+            expected,
+            h,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_gaussian_h_is_minus_ln_two_pi_minus_one() {
+        assert!((GAUSSIAN_H - (-std::f64::consts::TAU.ln() - 1.0)).abs() < 1e-15);
+    }
 
     #[test]
     fn errors_keep_two_significant_digits() {

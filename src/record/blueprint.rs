@@ -4,8 +4,8 @@ use super::Entities;
 use crate::output::Layout;
 use crate::scenes::{Phase, Scene};
 use rerun::blueprint::{
-    Blueprint, ContainerLike, Horizontal, Spatial2DView, Tabs, TextDocumentView, TimeSeriesView,
-    Vertical,
+    BarChartView, Blueprint, ContainerLike, Horizontal, Spatial2DView, Tabs, TextDocumentView,
+    TimeSeriesView, Vertical,
 };
 
 /// How the viewer starts playing a recording.
@@ -193,10 +193,25 @@ fn layout(playback: Playback, energy_contents: Option<Vec<String>>, shown: Shown
                             // A gas opens on its thermodynamics: the first tab is the one shown.
                             tabs.insert(
                                 0,
+                                Horizontal::new([
+                                    TimeSeriesView::new("Z = PA/(NkT): virial, walls, hard discs")
+                                        .with_origin(Entities::origin(Entities::Z))
+                                        .into(),
+                                    BarChartView::new(
+                                        "Speeds (per m/s), orange, and Maxwell–Boltzmann, grey",
+                                    )
+                                    .with_origin(Entities::origin(Entities::SPEEDS))
+                                    .into(),
+                                ])
+                                .with_name("Thermodynamics")
+                                .into(),
+                            );
+                            tabs.insert(
+                                1,
                                 TimeSeriesView::new(
-                                    "Thermodynamics: Z = PA/(NkT) from the virial and the walls, beside hard discs",
+                                    "Boltzmann's H of v·√(m/kT): falls to −ln 2π − 1 = −2.84",
                                 )
-                                .with_origin(Entities::origin(Entities::Z))
+                                .with_origin(Entities::origin(Entities::BOLTZMANN_H))
                                 .into(),
                             );
                         }

@@ -83,6 +83,10 @@ impl Entities {
     pub const TEMPERATURE: &'static str = "thermo/temperature";
     /// The compressibility-factor plot's root (force-free colliding runs).
     pub const Z: &'static str = "thermo/z";
+    /// The speed histogram's root (force-free colliding runs).
+    pub const SPEEDS: &'static str = "thermo/speeds";
+    /// Boltzmann's H plot's root (force-free colliding runs).
+    pub const BOLTZMANN_H: &'static str = "thermo/h";
     /// The parameters document.
     pub const PARAMETERS: &'static str = "parameters";
 
@@ -180,6 +184,24 @@ impl Entities {
     #[must_use]
     pub fn temperature(run: &str) -> String {
         format!("{}/{run}", Self::TEMPERATURE)
+    }
+
+    /// A run's measured speed histogram.
+    #[must_use]
+    pub fn speeds(run: &str) -> String {
+        format!("{}/{run}/measured", Self::SPEEDS)
+    }
+
+    /// The Maxwell–Boltzmann histogram at a run's temperature.
+    #[must_use]
+    pub fn maxwell_boltzmann(run: &str) -> String {
+        format!("{}/{run}/maxwell_boltzmann", Self::SPEEDS)
+    }
+
+    /// A run's Boltzmann H.
+    #[must_use]
+    pub fn boltzmann_h(run: &str) -> String {
+        format!("{}/{run}", Self::BOLTZMANN_H)
     }
 
     /// One of a run's compressibility-factor series, `thermo/z/<run>/<part>`.
@@ -288,6 +310,16 @@ pub fn markdown_table() -> String {
             Entities::z(run, ZPart::Virial).replace("/virial", "/{virial,wall,reference}"),
             "`Scalars`: the compressibility factor Z = P·A/(N·kT) of the bulk, from the collision virial and from the walls' momentum, and the hard-disc reference at the bulk area fraction (Kolafa–Rottner, else Henderson), once the discs have equilibrated".to_owned(),
             "every logged frame after equilibration".to_owned(),
+        ],
+        [
+            format!("{}`, `{}", Entities::speeds(run), Entities::maxwell_boltzmann(run)),
+            "`BarChart`: the speed histogram (fraction of discs per m/s, 30 bins to 4.5 thermal speeds) and the 2D Maxwell–Boltzmann law at the frame's kT, each disc with its own mass (force-free runs with collisions)".to_owned(),
+            every.to_owned(),
+        ],
+        [
+            Entities::boltzmann_h(run),
+            "`Scalars`: Boltzmann's H = ∫ f ln f d²u of the velocities scaled by each disc's thermal speed, u = v·√(m/kT), which falls from the uniform start and levels off at the 2D Gaussian's −ln 2π − 1".to_owned(),
+            every.to_owned(),
         ],
         [
             Entities::correction(run),

@@ -54,6 +54,11 @@ pub struct Recorder {
     /// Each run's sleeping discs as last drawn, in identity order (runs whose discs may
     /// sleep only): the colours are logged again when it changes.
     drawn_asleep: std::collections::HashMap<String, Option<Vec<bool>>>,
+    /// Each metered run's kT when its Maxwell–Boltzmann histogram was last logged: it is
+    /// logged again only when kT moves (an elastic gas logs it once).
+    laws_at_kt: std::collections::HashMap<String, f64>,
+    /// Each metered run's simulated time when its speed histogram was last logged.
+    speeds_at_s: std::collections::HashMap<String, f64>,
 }
 
 impl Recorder {
@@ -68,6 +73,8 @@ impl Recorder {
             phase: scene.phase,
             trails: std::collections::HashMap::new(),
             drawn_asleep: std::collections::HashMap::new(),
+            laws_at_kt: std::collections::HashMap::new(),
+            speeds_at_s: std::collections::HashMap::new(),
         };
         if !recorder.rec.is_enabled() {
             return Ok(recorder);
@@ -312,6 +319,11 @@ impl Observer for Recorder {
                 format!("kT = E_kin/N ({run})"),
                 None,
             )?;
+            self.series(
+                Entities::boltzmann_h(run),
+                format!("Boltzmann's H ({run})"),
+                None,
+            )?;
             for part in ZPart::ALL {
                 self.series(Entities::z(run, part), part.legend(run), Some(part.color()))?;
             }
@@ -377,11 +389,17 @@ impl Observer for Recorder {
             self.scalar(Entities::sleeping(run), d.sleeping() as f64)?;
             self.draw_asleep(run, d)?;
         }
-        if metered(world) {
-            self.scalar(
-                Entities::temperature(run),
-                e.kinetic_j / d.len().max(1) as f64,
-            )?;
+        let due = metered(world)
+            && self
+                .speeds_at_s
+                .get(run)
+                .is_none_or(|&t| world.time_s() - t >= SPEEDS_EVERY_S - 1e-12);
+        if due {
+            // The thermodynamics move slowly: logged every SPEEDS_EVERY_S of simulated time.
+            let kt_j = e.kinetic_j / d.len().max(1) as f64;
+            self.scalar(Entities::temperature(run), kt_j)?;
+            self.log_speeds(run, d, kt_j)?;
+            self.speeds_at_s.insert(run.to_owned(), world.time_s());
             if let Some(Ok(z)) = world.thermo_reading() {
                 self.scalar(Entities::z(run, ZPart::Virial), z.z_virial.0)?;
                 self.scalar(Entities::z(run, ZPart::Wall), z.z_wall.0)?;
@@ -392,6 +410,53 @@ impl Observer for Recorder {
         Ok(())
     }
 }
+
+impl Recorder {
+    /// The speed histogram, Boltzmann's H and, when kT has moved by more than
+    /// [`LAW_KT_TOLERANCE`] since it was last logged, the Maxwell–Boltzmann histogram at the
+    /// frame's kT, averaged over at most [`MB_MASSES`] of the discs' masses, evenly spaced in
+    /// storage ([`crate::thermo`]).
+    fn log_speeds(&mut self, run: &str, d: &crate::store::Discs, kt_j: f64) -> anyhow::Result<()> {
+        if kt_j.is_nan() || kt_j <= 0.0 {
+            return Ok(());
+        }
+        let hist = crate::thermo::SpeedHistogram::of(&d.vel_m_s, &d.mass_kg, &[], kt_j);
+        let widths = vec![hist.width_m_s as f32; hist.centres_m_s.len()];
+        self.rec.log(
+            Entities::speeds(run),
+            &rerun::BarChart::new(hist.measured.clone())
+                .with_abscissa(hist.centres_m_s.clone())
+                .with_widths(widths.clone())
+                .with_color(rerun::Color::from_rgb(230, 159, 0)),
+        )?;
+        let moved = self
+            .laws_at_kt
+            .get(run)
+            .is_none_or(|&kt| (kt_j / kt - 1.0).abs() > LAW_KT_TOLERANCE);
+        if moved {
+            let stride = d.len().div_ceil(MB_MASSES).max(1);
+            let masses: Vec<f64> = d.mass_kg.iter().step_by(stride).copied().collect();
+            let law = crate::thermo::SpeedHistogram::of(&[], &d.mass_kg, &masses, kt_j);
+            self.rec.log(
+                Entities::maxwell_boltzmann(run),
+                &rerun::BarChart::new(law.expected)
+                    .with_abscissa(hist.centres_m_s)
+                    .with_widths(widths)
+                    .with_color(rerun::Color::from_unmultiplied_rgba(240, 240, 240, 110)),
+            )?;
+            self.laws_at_kt.insert(run.to_owned(), kt_j);
+        }
+        self.scalar(Entities::boltzmann_h(run), hist.h)
+    }
+}
+
+/// The most masses the Maxwell–Boltzmann histogram averages over.
+pub const MB_MASSES: usize = 1000;
+/// Simulated time between two logged values of a gas's thermodynamics (kT, Z, the speed
+/// histogram and H): enough for the relaxation to play, at a small cost per logged frame.
+pub const SPEEDS_EVERY_S: f64 = 0.05;
+/// The relative change of kT that logs the Maxwell–Boltzmann histogram again.
+pub const LAW_KT_TOLERANCE: f64 = 1e-3;
 
 /// Whether `world` is a force-free colliding one, whose gas [`crate::thermo`] meters.
 fn metered(world: &World) -> bool {

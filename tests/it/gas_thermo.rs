@@ -4,11 +4,15 @@
 //! match Kolafa & Rottner (2006) within [`Z_TOLERANCE`], the two measurements agree within
 //! [`AGREE_SIGMAS`] of their joint error, and a dilute gas (η ≈ 0.01) gives Henderson's Z,
 //! about 1.02 and not 1, within [`DILUTE_TOLERANCE`]: even a dilute gas of discs has its
-//! excluded area. A run too short to equilibrate says so instead of reading a Z, and an area
+//! excluded area. The speeds relax from the uniform draw to the 2D Maxwell–Boltzmann law
+//! (each disc with its own mass): a Kolmogorov–Smirnov test rejects the law at t = 0 and
+//! accepts it after equilibration, and Boltzmann's H falls, never rises beyond [`H_NOISE`],
+//! and levels off at the Gaussian's −ln 2π − 1. A run too short to equilibrate says so instead of reading a Z, and an area
 //! fraction that only equal discs reach is refused for unequal ones.
 
 use crate::common;
-use discs::thermo::Reading;
+use discs::simulate::{Frame, Observer};
+use discs::thermo::{ks_distance, Reading, SpeedHistogram};
 
 /// Relative tolerance of Z against Kolafa & Rottner at η = 0.3 and 0.5.
 const Z_TOLERANCE: f64 = 0.01;
@@ -16,6 +20,13 @@ const Z_TOLERANCE: f64 = 0.01;
 const DILUTE_TOLERANCE: f64 = 0.005;
 /// The virial and the walls must agree within this many joint standard errors.
 const AGREE_SIGMAS: f64 = 3.0;
+/// Kolmogorov–Smirnov's critical √N·D at the 5% level.
+const KS_CRITICAL: f64 = 1.36;
+/// How far H, averaged over each [`H_BLOCK_S`], may rise above its lowest block so far: the
+/// noise of a 30-bin histogram of 4000 speeds, averaged over a block's frames.
+const H_NOISE: f64 = 0.01;
+/// The blocks H is averaged over, in seconds.
+const H_BLOCK_S: f64 = 0.5;
 
 /// The reading of `n` equal discs covering `eta` of the `gas` box for `duration_s`.
 fn equal_gas(n: usize, eta: f64, duration_s: f64) -> Reading {
@@ -117,4 +128,84 @@ fn only_equal_discs_pack_above_0_45() {
     p.radius_ratio = 1.0;
     p.area_fraction = Some(0.7);
     assert!(entry.build(p).is_ok(), "equal discs at 0.7 are placed");
+}
+
+/// Boltzmann's H of every logged frame.
+struct HWatch(Vec<(f64, f64)>);
+
+impl Observer for HWatch {
+    fn frame(&mut self, f: &Frame<'_>) -> anyhow::Result<()> {
+        let d = &f.world.discs;
+        let kt = f.energy.kinetic_j / d.len() as f64;
+        let h = SpeedHistogram::of(&d.vel_m_s, &d.mass_kg, &d.mass_kg, kt).h;
+        self.0.push((f.world.time_s(), h));
+        Ok(())
+    }
+}
+
+#[test]
+fn the_speeds_relax_to_maxwell_boltzmann() {
+    let mut scene = common::scene("gas", |p| {
+        p.n_discs = 4000;
+        p.radius_ratio = 1.0;
+        p.area_fraction = Some(0.3);
+        p.duration_s = 10.0;
+    });
+    let ks = |scene: &discs::scenes::Scene| {
+        let d = &scene.runs[0].world.discs;
+        let kt = scene.runs[0].world.energy().kinetic_j / d.len() as f64;
+        ks_distance(&d.vel_m_s, &d.mass_kg, kt) * (d.len() as f64).sqrt()
+    };
+    let start = ks(&scene);
+    assert!(
+        start > KS_CRITICAL,
+        "the uniform draw passes for Maxwell–Boltzmann: √N·D = {start:.2}"
+    );
+    let mut watch = HWatch(Vec::new());
+    scene.simulate(&mut watch).expect("an elastic gas runs");
+    let end = ks(&scene);
+    println!("√N·D: {start:.2} at t = 0, {end:.2} at t = 10 s");
+    assert!(
+        end < KS_CRITICAL,
+        "after equilibration the speeds fail Maxwell–Boltzmann: √N·D = {end:.3}"
+    );
+    let mut blocks: Vec<(f64, usize)> = Vec::new();
+    for &(t, h) in &watch.0 {
+        let k = (t / H_BLOCK_S) as usize;
+        if blocks.len() <= k {
+            blocks.resize(k + 1, (0.0, 0));
+        }
+        blocks[k].0 += h;
+        blocks[k].1 += 1;
+    }
+    let means: Vec<f64> = blocks
+        .iter()
+        .filter(|b| b.1 > 0)
+        .map(|&(sum, n)| sum / n as f64)
+        .collect();
+    let (first, last) = (watch.0[0].1, means[means.len() - 1]);
+    let mut lowest = means[0];
+    let mut worst_rise = 0.0_f64;
+    for &h in &means {
+        worst_rise = worst_rise.max(h - lowest);
+        lowest = lowest.min(h);
+    }
+    let shown: Vec<String> = means.iter().map(|h| format!("{h:.4}")).collect();
+    println!(
+        "H: {first:.4} at t = 0; per {H_BLOCK_S} s: {}; largest rise {worst_rise:.4}",
+        shown.join(" ")
+    );
+    assert!(
+        last < first - 5.0 * H_NOISE,
+        "H did not fall: {first:.4} to {last:.4}"
+    );
+    assert!(
+        worst_rise <= H_NOISE,
+        "H rose by {worst_rise:.4} above its lowest value"
+    );
+    assert!(
+        (last - discs::thermo::GAUSSIAN_H).abs() <= 3.0 * H_NOISE,
+        "H levels off at {last:.4}, not at the Gaussian's {:.4}",
+        discs::thermo::GAUSSIAN_H
+    );
 }
