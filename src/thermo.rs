@@ -91,6 +91,30 @@ pub fn kolafa_rottner_z(eta: f64) -> Option<f64> {
     Some(henderson_z(eta) * ratio)
 }
 
+/// An axis-aligned region of the box: the meter's bulk.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Region {
+    /// The lower corner, in m.
+    pub lo_m: DVec2,
+    /// The upper corner, in m.
+    pub hi_m: DVec2,
+}
+
+impl Region {
+    /// Whether `p` lies in the region (its edges included).
+    #[must_use]
+    pub fn contains(&self, p: DVec2) -> bool {
+        p.cmpge(self.lo_m).all() && p.cmple(self.hi_m).all()
+    }
+
+    /// Its area, in m² (0 when empty).
+    #[must_use]
+    pub fn area_m2(&self) -> f64 {
+        let side = (self.hi_m - self.lo_m).max(DVec2::ZERO);
+        side.x * side.y
+    }
+}
+
 /// Sums over one block of samples.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 struct Block {
@@ -138,9 +162,8 @@ impl Block {
 /// The thermodynamics meter of one force-free colliding world (see the module's notes).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Meter {
-    /// The inner region's corners.
-    lo_m: DVec2,
-    hi_m: DVec2,
+    /// The inner region, the bulk.
+    inner: Region,
     /// Contacts before the window opens.
     open_after_contacts: u64,
     /// Whether the window is open.
@@ -232,8 +255,10 @@ impl Meter {
         let inset = INSET_PER_DIAMETER * 2.0 * r_max;
         let n = radius_m.len();
         Self {
-            lo_m: DVec2::splat(inset),
-            hi_m: DVec2::new(width_m - inset, height_m - inset),
+            inner: Region {
+                lo_m: DVec2::splat(inset),
+                hi_m: DVec2::new(width_m - inset, height_m - inset),
+            },
             open_after_contacts: (EQUILIBRATION_COLLISIONS_PER_DISC * n as f64 / 2.0).ceil() as u64,
             open: false,
             window_contacts: 0,
@@ -247,23 +272,11 @@ impl Meter {
         }
     }
 
-    /// The inner region's area, in m².
+    /// The inner region, the bulk: where the discs are counted and the contacts' virial
+    /// summed (by the contact stage, [`crate::collide::Collisions::virial_region`]).
     #[must_use]
-    pub fn inner_area_m2(&self) -> f64 {
-        let side = (self.hi_m - self.lo_m).max(DVec2::ZERO);
-        side.x * side.y
-    }
-
-    /// The inner region's corners, for the contact stage's virial.
-    #[must_use]
-    pub fn inner_region(&self) -> (DVec2, DVec2) {
-        (self.lo_m, self.hi_m)
-    }
-
-    /// Whether `p` lies in the inner region.
-    #[must_use]
-    pub fn is_inner(&self, p: DVec2) -> bool {
-        p.cmpge(self.lo_m).all() && p.cmple(self.hi_m).all()
+    pub fn inner_region(&self) -> Region {
+        self.inner
     }
 
     /// One step's contribution: its length, the virial of its inner contacts, the walls'
@@ -336,7 +349,7 @@ impl Meter {
                 self.blocks.len()
             ));
         }
-        let area = self.inner_area_m2();
+        let area = self.inner.area_m2();
         let mut all = Block::default();
         for b in &self.blocks {
             all.add(b);

@@ -602,7 +602,8 @@ impl World {
             );
             if meter.wants_sample(self.step) {
                 let d = &self.discs;
-                let inner = d.pos_m.iter().filter(|&&p| meter.is_inner(p)).count();
+                let bulk = meter.inner_region();
+                let inner = d.pos_m.iter().filter(|&&p| bulk.contains(p)).count();
                 let kinetic_j: f64 = d
                     .mass_kg
                     .iter()

@@ -55,10 +55,9 @@ impl Collisions {
                 any = true;
                 let before = ke(d, k);
                 let impulse = -(1.0 + e) * vn / (wi + wj);
-                if let Some((lo, hi)) = region {
+                if let Some(bulk) = region {
                     // The collision virial of the bulk (crate::thermo): r_ij·Δp_i.
-                    let mid = (start_m[k.i] + start_m[k.j]) * 0.5;
-                    if mid.cmpge(lo).all() && mid.cmple(hi).all() {
+                    if bulk.contains((start_m[k.i] + start_m[k.j]) * 0.5) {
                         virial_j_s += (d.radius_m[k.i] + d.radius_m[k.j]) * impulse;
                     }
                 }

@@ -199,9 +199,9 @@ pub struct Collisions {
     pub stray_search_limit: f64,
     /// The neighbour list and its grid.
     pub neighbours: Neighbours,
-    /// Without forces: the region, as its lower and upper corners, whose contacts count in
-    /// [`ContactStats::virial_inner_j_s`]; `None` counts none. It changes no result.
-    pub virial_region: Option<(DVec2, DVec2)>,
+    /// Without forces: the region whose contacts count in [`ContactStats::virial_inner_j_s`];
+    /// `None` counts none. It changes no result.
+    pub virial_region: Option<crate::thermo::Region>,
     near: Vec<Near>,
     /// Without forces: the step's contacts from the swept test, with the normals and times
     /// the impulses use.
