@@ -412,21 +412,68 @@ pub fn ks_distance(vel_m_s: &[DVec2], mass_kg: &[f64], kt_j: f64) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// The speed histogram of a frame, as densities (per m/s) over [`SPEED_BINS`] bins from 0 to
-/// [`SPEED_RANGE_THERMAL`] thermal speeds, beside the Maxwell–Boltzmann densities of the same
-/// bins, and Boltzmann's H ([`boltzmann_h`]).
-#[derive(Clone, Debug, PartialEq)]
-pub struct SpeedHistogram {
-    /// The bins' centres, in m/s.
-    pub centres_m_s: Vec<f64>,
+/// The bins of a speed histogram: [`SPEED_BINS`] bins from 0 to [`SPEED_RANGE_THERMAL`]
+/// thermal speeds √(kT/m̄), m̄ the discs' mean mass. The measured speeds and the
+/// Maxwell–Boltzmann law are densities (per m/s) over the same bins.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpeedBins {
     /// The bins' width, in m/s.
     pub width_m_s: f64,
-    /// The measured densities (fraction of discs per m/s).
-    pub measured: Vec<f64>,
-    /// The Maxwell–Boltzmann densities over the same bins.
-    pub expected: Vec<f64>,
-    /// Boltzmann's H of the velocities ([`boltzmann_h`]).
-    pub h: f64,
+}
+
+impl SpeedBins {
+    /// The bins for discs of masses `mass_kg` at temperature `kt_j`.
+    #[must_use]
+    pub fn new(mass_kg: &[f64], kt_j: f64) -> Self {
+        let mean_mass = mass_kg.iter().sum::<f64>() / mass_kg.len().max(1) as f64;
+        Self {
+            width_m_s: SPEED_RANGE_THERMAL * (kt_j / mean_mass).sqrt() / SPEED_BINS as f64,
+        }
+    }
+
+    /// The bins' centres, in m/s.
+    #[must_use]
+    pub fn centres_m_s(&self) -> Vec<f64> {
+        (0..SPEED_BINS)
+            .map(|k| (k as f64 + 0.5) * self.width_m_s)
+            .collect()
+    }
+
+    /// The measured densities of the speeds of `vel_m_s` (fraction of discs per m/s).
+    #[must_use]
+    pub fn measured(&self, vel_m_s: &[DVec2]) -> Vec<f64> {
+        densities(
+            vel_m_s.iter().map(|v| v.length()),
+            vel_m_s.len(),
+            self.width_m_s,
+        )
+    }
+
+    /// The Maxwell–Boltzmann densities at `kt_j` ([`maxwell_cdf`]), averaged over the masses
+    /// `law_mass_kg` (all of the discs', or an even sample of them).
+    #[must_use]
+    pub fn law(&self, law_mass_kg: &[f64], kt_j: f64) -> Vec<f64> {
+        let w = self.width_m_s;
+        (0..SPEED_BINS)
+            .map(|k| {
+                let (lo, hi) = (k as f64 * w, (k + 1) as f64 * w);
+                (maxwell_cdf(hi, law_mass_kg, kt_j) - maxwell_cdf(lo, law_mass_kg, kt_j)) / w
+            })
+            .collect()
+    }
+}
+
+/// The densities of `n` values over [`SPEED_BINS`] bins of `width` from 0: each bin's count
+/// over n·width. Values past the last bin count in none.
+fn densities(values: impl Iterator<Item = f64>, n: usize, width: f64) -> Vec<f64> {
+    let mut counts = vec![0.0; SPEED_BINS];
+    for x in values {
+        if let Some(c) = counts.get_mut((x / width) as usize) {
+            *c += 1.0;
+        }
+    }
+    let scale = 1.0 / (n.max(1) as f64 * width);
+    counts.iter().map(|c| c * scale).collect()
 }
 
 /// Boltzmann's H of the 2D Gaussian with ⟨u²⟩ = 2, the equilibrium: −ln 2π − 1.
@@ -440,60 +487,20 @@ pub const GAUSSIAN_H: f64 = -2.837_877_066_409_345_5;
 /// Gaussian's [`GAUSSIAN_H`], less the histogram's bias.
 #[must_use]
 pub fn boltzmann_h(vel_m_s: &[DVec2], mass_kg: &[f64], kt_j: f64) -> f64 {
-    let n = vel_m_s.len().max(1) as f64;
     let width = SPEED_RANGE_THERMAL / SPEED_BINS as f64;
-    let mut counts = vec![0.0; SPEED_BINS];
-    for (v, &m) in vel_m_s.iter().zip(mass_kg) {
-        let u = v.length() * (m / kt_j).sqrt();
-        if let Some(c) = counts.get_mut((u / width) as usize) {
-            *c += 1.0;
-        }
-    }
-    counts
+    let scaled = vel_m_s
+        .iter()
+        .zip(mass_kg)
+        .map(|(v, &m)| v.length() * (m / kt_j).sqrt());
+    densities(scaled, vel_m_s.len(), width)
         .iter()
         .enumerate()
-        .filter(|(_, &c)| c > 0.0)
-        .map(|(k, &c)| {
-            let g = c / (n * width); // density in u
+        .filter(|(_, &g)| g > 0.0)
+        .map(|(k, &g)| {
             let u = (k as f64 + 0.5) * width;
             g * (g / (std::f64::consts::TAU * u)).ln() * width
         })
         .sum()
-}
-
-impl SpeedHistogram {
-    /// The histogram of the speeds of discs with velocities `vel_m_s` and masses `mass_kg`
-    /// at temperature `kt_j`, the law averaged over the masses `law_mass_kg` (all of
-    /// `mass_kg`, or an even sample of them).
-    #[must_use]
-    pub fn of(vel_m_s: &[DVec2], mass_kg: &[f64], law_mass_kg: &[f64], kt_j: f64) -> Self {
-        let n = vel_m_s.len().max(1) as f64;
-        let mean_mass = mass_kg.iter().sum::<f64>() / mass_kg.len().max(1) as f64;
-        let top = SPEED_RANGE_THERMAL * (kt_j / mean_mass).sqrt();
-        let width = top / SPEED_BINS as f64;
-        let mut counts = vec![0.0; SPEED_BINS];
-        for v in vel_m_s {
-            let k = (v.length() / width) as usize;
-            if let Some(c) = counts.get_mut(k) {
-                *c += 1.0;
-            }
-        }
-        let measured: Vec<f64> = counts.iter().map(|c| c / (n * width)).collect();
-        let expected = (0..SPEED_BINS)
-            .map(|k| {
-                let (lo, hi) = (k as f64 * width, (k + 1) as f64 * width);
-                (maxwell_cdf(hi, law_mass_kg, kt_j) - maxwell_cdf(lo, law_mass_kg, kt_j)) / width
-            })
-            .collect();
-        let h = boltzmann_h(vel_m_s, mass_kg, kt_j);
-        Self {
-            centres_m_s: (0..SPEED_BINS).map(|k| (k as f64 + 0.5) * width).collect(),
-            width_m_s: width,
-            measured,
-            expected,
-            h,
-        }
-    }
 }
 
 #[cfg(test)]

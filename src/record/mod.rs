@@ -420,12 +420,13 @@ impl Recorder {
         if kt_j.is_nan() || kt_j <= 0.0 {
             return Ok(());
         }
-        let hist = crate::thermo::SpeedHistogram::of(&d.vel_m_s, &d.mass_kg, &[], kt_j);
-        let widths = vec![hist.width_m_s as f32; hist.centres_m_s.len()];
+        let bins = crate::thermo::SpeedBins::new(&d.mass_kg, kt_j);
+        let centres = bins.centres_m_s();
+        let widths = vec![bins.width_m_s as f32; centres.len()];
         self.rec.log(
             Entities::speeds(run),
-            &rerun::BarChart::new(hist.measured.clone())
-                .with_abscissa(hist.centres_m_s.clone())
+            &rerun::BarChart::new(bins.measured(&d.vel_m_s))
+                .with_abscissa(centres.clone())
                 .with_widths(widths.clone())
                 .with_color(rerun::Color::from_rgb(230, 159, 0)),
         )?;
@@ -436,17 +437,19 @@ impl Recorder {
         if moved {
             let stride = d.len().div_ceil(MB_MASSES).max(1);
             let masses: Vec<f64> = d.mass_kg.iter().step_by(stride).copied().collect();
-            let law = crate::thermo::SpeedHistogram::of(&[], &d.mass_kg, &masses, kt_j);
             self.rec.log(
                 Entities::maxwell_boltzmann(run),
-                &rerun::BarChart::new(law.expected)
-                    .with_abscissa(hist.centres_m_s)
+                &rerun::BarChart::new(bins.law(&masses, kt_j))
+                    .with_abscissa(centres)
                     .with_widths(widths)
                     .with_color(rerun::Color::from_unmultiplied_rgba(240, 240, 240, 110)),
             )?;
             self.laws_at_kt.insert(run.to_owned(), kt_j);
         }
-        self.scalar(Entities::boltzmann_h(run), hist.h)
+        self.scalar(
+            Entities::boltzmann_h(run),
+            crate::thermo::boltzmann_h(&d.vel_m_s, &d.mass_kg, kt_j),
+        )
     }
 }
 

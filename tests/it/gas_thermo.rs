@@ -12,7 +12,7 @@
 
 use crate::common;
 use discs::simulate::{Frame, Observer};
-use discs::thermo::{ks_distance, Reading, SpeedHistogram};
+use discs::thermo::{boltzmann_h, ks_distance, Reading};
 
 /// Relative tolerance of Z against Kolafa & Rottner at η = 0.3 and 0.5.
 const Z_TOLERANCE: f64 = 0.01;
@@ -137,7 +137,7 @@ impl Observer for HWatch {
     fn frame(&mut self, f: &Frame<'_>) -> anyhow::Result<()> {
         let d = &f.world.discs;
         let kt = f.energy.kinetic_j / d.len() as f64;
-        let h = SpeedHistogram::of(&d.vel_m_s, &d.mass_kg, &d.mass_kg, kt).h;
+        let h = boltzmann_h(&d.vel_m_s, &d.mass_kg, kt);
         self.0.push((f.world.time_s(), h));
         Ok(())
     }
