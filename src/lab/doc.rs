@@ -9,21 +9,8 @@ use super::Report;
 use crate::integrators::Integrator;
 use crate::table::Table;
 
-/// The lab's tables, each with the CSV file it is written to (every column, timings
-/// included), in the guide's order.
-#[must_use]
-pub fn tables(report: &Report) -> [(&'static str, Table); 6] {
-    [
-        ("accuracy_table.csv", output::convergence_table(report)),
-        ("stability.csv", output::stability_table(report)),
-        ("long_runs.csv", output::long_run_table(report)),
-        ("energy_growth_table.csv", output::growth_table(report)),
-        ("collisions.csv", output::many_discs_table(report)),
-        ("eos.csv", output::eos_table(report)),
-    ]
-}
-
-/// The CSV files of [`tables`], in the same order, for a reader of the committed files.
+/// The CSV file each of [`tables`] is written to (every column, timings included), in the
+/// guide's order; a reader of the committed files finds them by these names.
 pub const TABLE_FILES: [&str; 6] = [
     "accuracy_table.csv",
     "stability.csv",
@@ -32,6 +19,20 @@ pub const TABLE_FILES: [&str; 6] = [
     "collisions.csv",
     "eos.csv",
 ];
+
+/// The lab's tables, each with its file of [`TABLE_FILES`], in the guide's order.
+#[must_use]
+pub fn tables(report: &Report) -> [(&'static str, Table); 6] {
+    let [accuracy, stability, long_runs, growth, collisions, eos] = TABLE_FILES;
+    [
+        (accuracy, output::convergence_table(report)),
+        (stability, output::stability_table(report)),
+        (long_runs, output::long_run_table(report)),
+        (growth, output::growth_table(report)),
+        (collisions, output::many_discs_table(report)),
+        (eos, output::eos_table(report)),
+    ]
+}
 
 /// The fitted order of `integrator` on `problem`, as the table prints it.
 fn fitted(report: &Report, problem: Problem, integrator: Integrator) -> String {

@@ -166,17 +166,29 @@ pub struct EosPoint {
     pub reading: Result<crate::thermo::Reading, String>,
 }
 
-/// The equation of state at `eta`: `gas` with [`EOS_DISCS`] equal discs covering `eta` of the
-/// box, for [`EOS_DURATION_S`].
+/// The equation of state at `eta`: [`equal_gas`] with [`EOS_DISCS`] discs for
+/// [`EOS_DURATION_S`].
 #[must_use]
 pub fn eos_point(eta: f64) -> EosPoint {
+    EosPoint {
+        eta,
+        reading: equal_gas(EOS_DISCS, eta, EOS_DURATION_S),
+    }
+}
+
+/// What the meter reads of `gas` with `n` equal discs covering `eta` of the box for
+/// `duration_s`, or why it reads nothing (the scene refused, the run failed, no Z).
+///
+/// # Errors
+/// The reason there is no reading, as a phrase.
+pub fn equal_gas(n: usize, eta: f64, duration_s: f64) -> Result<crate::thermo::Reading, String> {
     let entry = crate::scenes::find("gas").expect("the gas scene");
     let mut params = (entry.defaults)();
-    params.n_discs = EOS_DISCS;
+    params.n_discs = n;
     params.radius_ratio = 1.0;
     params.area_fraction = Some(eta);
-    params.duration_s = EOS_DURATION_S;
-    let reading = entry
+    params.duration_s = duration_s;
+    entry
         .build(params)
         .map_err(|e| e.to_string())
         .and_then(|mut scene| {
@@ -185,8 +197,7 @@ pub fn eos_point(eta: f64) -> EosPoint {
                 .world
                 .thermo_reading()
                 .unwrap_or_else(|| Err("no meter".to_owned()))
-        });
-    EosPoint { eta, reading }
+        })
 }
 
 /// Everything `discs accuracy` measures.

@@ -30,18 +30,7 @@ const H_BLOCK_S: f64 = 0.5;
 
 /// The reading of `n` equal discs covering `eta` of the `gas` box for `duration_s`.
 fn equal_gas(n: usize, eta: f64, duration_s: f64) -> Reading {
-    let mut scene = common::scene("gas", |p| {
-        p.n_discs = n;
-        p.radius_ratio = 1.0;
-        p.area_fraction = Some(eta);
-        p.duration_s = duration_s;
-    });
-    scene.simulate(&mut ()).expect("an elastic gas runs");
-    let reading = scene.runs[0]
-        .world
-        .thermo_reading()
-        .expect("a force-free gas is metered");
-    reading.unwrap_or_else(|why| panic!("η = {eta}: {why}"))
+    discs::lab::equal_gas(n, eta, duration_s).unwrap_or_else(|why| panic!("η = {eta}: {why}"))
 }
 
 fn agree(r: &Reading) {
