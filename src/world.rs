@@ -744,6 +744,13 @@ impl World {
         Ok((loss_j, evaluations, wall_n_s_per_m))
     }
 
+    /// Whether this world is a force-free colliding one, a gas whose thermodynamics
+    /// [`World::thermo`] meters from its first step.
+    #[must_use]
+    pub fn is_metered_gas(&self) -> bool {
+        self.contact_mode() == Some(ContactMode::Impulses)
+    }
+
     /// What [`World::thermo`] read: `None` for a world that is not a force-free colliding
     /// one, else its reading or why it has none ([`crate::thermo::Meter::reading`]).
     #[must_use]

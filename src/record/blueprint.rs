@@ -47,10 +47,7 @@ pub fn scene_blueprint(playback: Playback, scene: &Scene) -> Layout {
         .runs
         .iter()
         .any(|r| r.world.collisions.as_ref().is_some_and(|c| c.sleeps()));
-    let gas = scene
-        .runs
-        .iter()
-        .any(|r| r.world.contact_mode() == Some(crate::collide::ContactMode::Impulses));
+    let gas = scene.runs.iter().any(|r| r.world.is_metered_gas());
     let shown = Shown::Scene {
         phase: scene.phase,
         contacts,

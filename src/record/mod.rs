@@ -313,7 +313,7 @@ impl Observer for Recorder {
             )?;
             self.drawn_asleep.insert(run.to_owned(), None);
         }
-        if metered(world) {
+        if world.is_metered_gas() {
             self.series(
                 Entities::temperature(run),
                 format!("kT = E_kin/N ({run})"),
@@ -389,7 +389,7 @@ impl Observer for Recorder {
             self.scalar(Entities::sleeping(run), d.sleeping() as f64)?;
             self.draw_asleep(run, d)?;
         }
-        let due = metered(world)
+        let due = world.is_metered_gas()
             && self
                 .speeds_at_s
                 .get(run)
@@ -460,11 +460,6 @@ pub const MB_MASSES: usize = 1000;
 pub const SPEEDS_EVERY_S: f64 = 0.05;
 /// The relative change of kT that logs the Maxwell–Boltzmann histogram again.
 pub const LAW_KT_TOLERANCE: f64 = 1e-3;
-
-/// Whether `world` is a force-free colliding one, whose gas [`crate::thermo`] meters.
-fn metered(world: &World) -> bool {
-    world.contact_mode() == Some(crate::collide::ContactMode::Impulses)
-}
 
 /// Whether `world`'s discs may sleep ([`crate::collide::sleep`]).
 fn sleeps(world: &World) -> bool {
