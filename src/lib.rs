@@ -14,6 +14,8 @@
 //! - [`walls`]: reflection that keeps every disc inside the box;
 //! - [`collide`]: disc–disc contacts, with a neighbour-list broadphase built on a uniform grid;
 //! - [`thermo`]: a force-free gas's temperature, pressure (virial and walls) and Z;
+//! - [`granular`]: a gas that loses energy or falls: its granular temperature, dissipation
+//!   rate and density against height beside the barometric law;
 //! - [`simulate`]: the one loop, reporting frames to an [`simulate::Observer`];
 //! - [`stability`]: each integrator's stability limits and the warning for a dt past them;
 //! - [`record`]: the Rerun observer, the default layout and the parameters document;
@@ -32,6 +34,7 @@ pub mod error;
 pub mod fingerprint;
 pub mod forces;
 pub mod gendoc;
+pub mod granular;
 pub mod integrators;
 pub mod interrupt;
 pub mod lab;

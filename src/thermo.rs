@@ -446,6 +446,7 @@ impl SpeedBins {
             vel_m_s.iter().map(|v| v.length()),
             vel_m_s.len(),
             self.width_m_s,
+            SPEED_BINS,
         )
     }
 
@@ -463,12 +464,17 @@ impl SpeedBins {
     }
 }
 
-/// The densities of `n` values over [`SPEED_BINS`] bins of `width` from 0: each bin's count
-/// over n·width. Values past the last bin count in none.
-fn densities(values: impl Iterator<Item = f64>, n: usize, width: f64) -> Vec<f64> {
-    let mut counts = vec![0.0; SPEED_BINS];
+/// The densities of `n` values over `bins` bins of `width` from 0: each bin's count over
+/// n·width. Values below 0 or past the last bin count in none.
+pub(crate) fn densities(
+    values: impl Iterator<Item = f64>,
+    n: usize,
+    width: f64,
+    bins: usize,
+) -> Vec<f64> {
+    let mut counts = vec![0.0; bins];
     for x in values {
-        if let Some(c) = counts.get_mut((x / width) as usize) {
+        if let (true, Some(c)) = (x >= 0.0, counts.get_mut((x / width) as usize)) {
             *c += 1.0;
         }
     }
@@ -492,7 +498,7 @@ pub fn boltzmann_h(vel_m_s: &[DVec2], mass_kg: &[f64], kt_j: f64) -> f64 {
         .iter()
         .zip(mass_kg)
         .map(|(v, &m)| v.length() * (m / kt_j).sqrt());
-    densities(scaled, vel_m_s.len(), width)
+    densities(scaled, vel_m_s.len(), width, SPEED_BINS)
         .iter()
         .enumerate()
         .filter(|(_, &g)| g > 0.0)

@@ -751,6 +751,32 @@ impl World {
         self.contact_mode() == Some(ContactMode::Impulses)
     }
 
+    /// Gravity's g, in m/s²: 0 without gravity.
+    #[must_use]
+    pub fn gravity_m_s2(&self) -> f64 {
+        self.forces.gravity.map_or(0.0, |g| g.g_m_s2)
+    }
+
+    /// Whether this world's colliding discs are a granular gas: they lose energy in their
+    /// contacts (e < 1) or fall (gravity), so that the recording logs their granular
+    /// temperature, their dissipation rate and, under gravity, their density against height
+    /// ([`crate::granular`]).
+    #[must_use]
+    pub fn is_granular(&self) -> bool {
+        self.collisions.is_some() && (self.dissipates() || self.gravity_m_s2() > 0.0)
+    }
+
+    /// Whether anything in this world can take energy out of the discs: inelastic contacts
+    /// or walls (e < 1), or drag. An elastic world's ledger books only round-off.
+    #[must_use]
+    pub fn dissipates(&self) -> bool {
+        self.collisions
+            .as_ref()
+            .is_some_and(|c| c.restitution < 1.0)
+            || self.walls.restitution < 1.0
+            || self.forces.drag.is_some()
+    }
+
     /// What [`World::thermo`] read: `None` for a world that is not a force-free colliding
     /// one, else its reading or why it has none ([`crate::thermo::Meter::reading`]).
     #[must_use]

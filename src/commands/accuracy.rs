@@ -48,9 +48,10 @@ pub fn accuracy(out: &Path, integrators: &[Integrator]) -> Result<(), Failure> {
     write("accuracy.md", lab::doc::markdown(&report))?;
     output::plot(&report, &out.join("accuracy.png"))?;
     output::plot_growth(&report, &out.join("energy_growth.png"))?;
+    output::plot_eos(&report, &out.join("eos.png"))?;
     rrd.record(output::blueprint(), |rec| output::record(&report, &rec))?;
     say!(
-        "wrote accuracy.csv, accuracy_table.csv, stability.csv, long_runs.csv, energy_growth.csv, energy_growth_table.csv, collisions.csv, eos.csv, accuracy.png, energy_growth.png, accuracy.rrd and accuracy.md to {} in {:.1} s",
+        "wrote accuracy.csv, accuracy_table.csv, stability.csv, long_runs.csv, energy_growth.csv, energy_growth_table.csv, collisions.csv, eos.csv, accuracy.png, energy_growth.png, eos.png, accuracy.rrd and accuracy.md to {} in {:.1} s",
         out.display(),
         started.elapsed().as_secs_f64()
     );

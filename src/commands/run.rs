@@ -222,8 +222,18 @@ fn thermo_note(scene: &Scene) -> String {
             } else {
                 String::new()
             };
+            // A gas that loses energy cools and is out of equilibrium: its Z is no
+            // equation of state's.
+            let cooling = if r.world.dissipates() {
+                format!(
+                    " [e < 1: a cooling gas, out of equilibrium, so the hard-disc references do not apply; granular temperature {:.4e} J]",
+                    discs::granular::granular_temperature_j(&r.world.discs.vel_m_s, &r.world.discs.mass_kg)
+                )
+            } else {
+                String::new()
+            };
             Some(format!(
-                "; {label}{}",
+                "; {label}{}{cooling}",
                 reading.map_or_else(|why| why, |z| z.line())
             ))
         })

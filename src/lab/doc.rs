@@ -265,6 +265,8 @@ the collision virial and from the walls' momentum, each with its standard error,
 Henderson's (1 + η²/8)/(1 − η)² and Kolafa & Rottner's values (2006) at that η:
 
 {eos}
+![The equation of state: Z against η from the virial and the walls, beside Henderson's and Kolafa–Rottner's curves, and each reading's departure from Kolafa–Rottner](eos.png)
+
 The virial reads Z to a fraction of a percent; the walls see fewer impulses and carry the
 larger error. Henderson's formula lies above Kolafa–Rottner's from η ≈ 0.4 on.
 "#,

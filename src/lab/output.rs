@@ -490,6 +490,168 @@ pub fn plot_growth(report: &Report, path: &Path) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// Draw the equation of state: above, Z against the bulk area fraction η, the virial's and
+/// the walls' readings as points beside Henderson's and Kolafa–Rottner's curves; below, each
+/// reading's departure from Kolafa–Rottner in percent, with its standard error as a bar.
+///
+/// # Errors
+/// When the PNG cannot be written.
+pub fn plot_eos(report: &Report, path: &Path) -> anyhow::Result<()> {
+    use crate::thermo::{henderson_z, kolafa_rottner_z, KOLAFA_ROTTNER_MAX_ETA};
+    static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
+    let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
+    let err = |e: DrawingAreaErrorKind<_>| anyhow::anyhow!("{e}");
+    let root = BitMapBackend::new(path, (1000, 800)).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    let (top, bottom) = root.split_vertically(520);
+    let readings: Vec<&crate::thermo::Reading> = report
+        .eos
+        .iter()
+        .filter_map(|p| p.reading.as_ref().ok())
+        .collect();
+    let eta_max = 0.65;
+    let z_max = readings
+        .iter()
+        .map(|r| r.z_virial.0.max(r.z_wall.0))
+        .fold(henderson_z(KOLAFA_ROTTNER_MAX_ETA), f64::max)
+        * 1.05;
+    let mut chart = ChartBuilder::on(&top)
+        .caption(
+            format!(
+                "Hard-disc equation of state: {} equal discs, {} s per area fraction",
+                super::EOS_DISCS,
+                super::EOS_DURATION_S
+            ),
+            ("sans-serif", 24),
+        )
+        .margin(16)
+        .x_label_area_size(40)
+        .y_label_area_size(70)
+        .build_cartesian_2d(0.0f64..eta_max, 0.8f64..z_max)
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc("bulk area fraction η")
+        .y_desc("Z = PA/(NkT)")
+        .label_style(("sans-serif", 16))
+        .draw()
+        .map_err(err)?;
+    let curve = |f: &dyn Fn(f64) -> Option<f64>, to: f64| -> Vec<(f64, f64)> {
+        (0..=200)
+            .map(|k| to * f64::from(k) / 200.0)
+            .filter_map(|eta| f(eta).map(|z| (eta, z)))
+            .take_while(|&(_, z)| z <= z_max)
+            .collect()
+    };
+    let (grey, blue, orange, green) = (
+        RGBColor(120, 120, 120),
+        RGBColor(0, 114, 178),
+        RGBColor(230, 159, 0),
+        RGBColor(0, 158, 115),
+    );
+    chart
+        .draw_series(LineSeries::new(
+            curve(&|eta| Some(henderson_z(eta)), eta_max),
+            grey.stroke_width(2),
+        ))
+        .map_err(err)?
+        .label("Henderson (1975)")
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], grey.stroke_width(3)));
+    chart
+        .draw_series(LineSeries::new(
+            curve(&kolafa_rottner_z, KOLAFA_ROTTNER_MAX_ETA),
+            green.stroke_width(2),
+        ))
+        .map_err(err)?
+        .label("Kolafa & Rottner (2006)")
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], green.stroke_width(3)));
+    let virial: Vec<(f64, f64)> = readings
+        .iter()
+        .map(|r| (r.eta_bulk, r.z_virial.0))
+        .collect();
+    let wall: Vec<(f64, f64)> = readings.iter().map(|r| (r.eta_bulk, r.z_wall.0)).collect();
+    chart
+        .draw_series(virial.iter().map(|&p| Circle::new(p, 6, blue.filled())))
+        .map_err(err)?
+        .label("virial")
+        .legend(move |(x, y)| Circle::new((x + 10, y), 6, blue.filled()));
+    chart
+        .draw_series(
+            wall.iter()
+                .map(|&p| TriangleMarker::new(p, 7, orange.filled())),
+        )
+        .map_err(err)?
+        .label("walls")
+        .legend(move |(x, y)| TriangleMarker::new((x + 10, y), 7, orange.filled()));
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 15))
+        .position(SeriesLabelPosition::UpperLeft)
+        .draw()
+        .map_err(err)?;
+    // Below: each reading against Kolafa–Rottner, in percent, ± its standard error.
+    let departures = |pick: fn(&crate::thermo::Reading) -> (f64, f64)| -> Vec<(f64, f64, f64)> {
+        readings
+            .iter()
+            .filter_map(|r| {
+                let kr = r.kolafa_rottner()?;
+                let (z, se) = pick(r);
+                Some((r.eta_bulk, 100.0 * (z / kr - 1.0), 100.0 * se / kr))
+            })
+            .collect()
+    };
+    let (dv, dw) = (departures(|r| r.z_virial), departures(|r| r.z_wall));
+    let spread = dv
+        .iter()
+        .chain(&dw)
+        .map(|&(_, d, se)| d.abs() + se)
+        .fold(0.5, f64::max)
+        * 1.2;
+    let mut chart = ChartBuilder::on(&bottom)
+        .margin(16)
+        .x_label_area_size(40)
+        .y_label_area_size(70)
+        .build_cartesian_2d(0.0f64..eta_max, -spread..spread)
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc("bulk area fraction η")
+        .y_desc("Z / Z_Kolafa–Rottner − 1 (%)")
+        .label_style(("sans-serif", 16))
+        .draw()
+        .map_err(err)?;
+    chart
+        .draw_series(LineSeries::new(
+            vec![(0.0, 0.0), (eta_max, 0.0)],
+            green.stroke_width(2),
+        ))
+        .map_err(err)?;
+    // The walls' points sit a little right of the virial's, so both bars show.
+    let nudge = 0.004;
+    for (points, color, dx) in [(&dv, blue, -nudge), (&dw, orange, nudge)] {
+        chart
+            .draw_series(points.iter().map(|&(eta, d, se)| {
+                PathElement::new(
+                    vec![(eta + dx, d - se), (eta + dx, d + se)],
+                    color.stroke_width(2),
+                )
+            }))
+            .map_err(err)?;
+        chart
+            .draw_series(
+                points
+                    .iter()
+                    .map(|&(eta, d, _)| Circle::new((eta + dx, d), 4, color.filled())),
+            )
+            .map_err(err)?;
+    }
+    root.present()
+        .with_context(|| format!("cannot write {}", path.display()))?;
+    Ok(())
+}
+
 /// Units of x per decade of force evaluations in the recording's work-precision curves (y is
 /// one unit per decade of error): evaluations span about 6 decades and errors 16, so the
 /// curves are drawn about as wide as they are tall.

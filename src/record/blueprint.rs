@@ -48,11 +48,23 @@ pub fn scene_blueprint(playback: Playback, scene: &Scene) -> Layout {
         .iter()
         .any(|r| r.world.collisions.as_ref().is_some_and(|c| c.sleeps()));
     let gas = scene.runs.iter().any(|r| r.world.is_metered_gas());
+    let granular = scene.runs.iter().any(|r| r.world.is_granular());
+    let heights = scene
+        .runs
+        .iter()
+        .any(|r| r.world.is_granular() && r.world.gravity_m_s2() > 0.0);
+    let dissipates = scene
+        .runs
+        .iter()
+        .any(|r| r.world.is_granular() && r.world.dissipates());
     let shown = Shown::Scene {
         phase: scene.phase,
         contacts,
         sleeping,
         gas,
+        granular,
+        heights,
+        dissipates,
     };
     let blueprint = layout(playback, (scene.runs.len() > 1).then_some(totals), shown);
     Layout {
@@ -101,6 +113,13 @@ enum Shown {
         /// Whether any run is a force-free colliding one, whose gas is metered
         /// ([`crate::thermo`]), so that the thermodynamics tab has data.
         gas: bool,
+        /// Whether any run is a granular gas ([`crate::world::World::is_granular`]), so that the granular
+        /// tab has data.
+        granular: bool,
+        /// Whether a granular run falls, so that the height histogram has data.
+        heights: bool,
+        /// Whether a granular run can dissipate, so that the dissipation rate has data.
+        dissipates: bool,
     },
 }
 
@@ -158,6 +177,9 @@ fn layout(playback: Playback, energy_contents: Option<Vec<String>>, shown: Shown
                         contacts,
                         sleeping,
                         gas,
+                        granular,
+                        heights,
+                        dissipates,
                         ..
                     } => {
                         let mut tabs: Vec<ContainerLike> = vec![
@@ -211,6 +233,35 @@ fn layout(playback: Playback, energy_contents: Option<Vec<String>>, shown: Shown
                                 .with_origin(Entities::origin(Entities::BOLTZMANN_H))
                                 .into(),
                             );
+                        }
+                        if granular {
+                            // A granular run opens on its temperature, its dissipation and,
+                            // under gravity, its heights.
+                            let temperature: ContainerLike =
+                                TimeSeriesView::new("Granular temperature (J)")
+                                    .with_origin(Entities::origin(Entities::GRANULAR_TEMPERATURE))
+                                    .into();
+                            let mut views: Vec<ContainerLike> = vec![if dissipates {
+                                Vertical::new([
+                                    temperature,
+                                    TimeSeriesView::new("Dissipation rate (W)")
+                                        .with_origin(Entities::origin(Entities::DISSIPATION))
+                                        .into(),
+                                ])
+                                .into()
+                            } else {
+                                temperature
+                            }];
+                            if heights {
+                                views.push(
+                                    BarChartView::new(
+                                        "Heights (per m, floor left), blue, and the barometric law, grey",
+                                    )
+                                    .with_origin(Entities::origin(Entities::HEIGHTS))
+                                    .into(),
+                                );
+                            }
+                            tabs.insert(0, Horizontal::new(views).with_name("Granular gas").into());
                         }
                         tabs.push(
                             TextDocumentView::new("Parameters")

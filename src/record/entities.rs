@@ -87,6 +87,12 @@ impl Entities {
     pub const SPEEDS: &'static str = "thermo/speeds";
     /// Boltzmann's H plot's root (force-free colliding runs).
     pub const BOLTZMANN_H: &'static str = "thermo/h";
+    /// The granular temperature plot's root (colliding runs under gravity or with e < 1).
+    pub const GRANULAR_TEMPERATURE: &'static str = "thermo/granular_temperature";
+    /// The dissipation rate plot's root (colliding runs under gravity or with e < 1).
+    pub const DISSIPATION: &'static str = "thermo/dissipation";
+    /// The height histogram's root (colliding runs under gravity).
+    pub const HEIGHTS: &'static str = "thermo/heights";
     /// The parameters document.
     pub const PARAMETERS: &'static str = "parameters";
 
@@ -204,6 +210,30 @@ impl Entities {
         format!("{}/{run}", Self::BOLTZMANN_H)
     }
 
+    /// A run's granular temperature ([`crate::granular::granular_temperature_j`]).
+    #[must_use]
+    pub fn granular_temperature(run: &str) -> String {
+        format!("{}/{run}", Self::GRANULAR_TEMPERATURE)
+    }
+
+    /// The rate at which a run's ledger gains dissipated energy.
+    #[must_use]
+    pub fn dissipation(run: &str) -> String {
+        format!("{}/{run}", Self::DISSIPATION)
+    }
+
+    /// A run's measured height histogram.
+    #[must_use]
+    pub fn heights(run: &str) -> String {
+        format!("{}/{run}/measured", Self::HEIGHTS)
+    }
+
+    /// The barometric law at a run's granular temperature.
+    #[must_use]
+    pub fn barometric(run: &str) -> String {
+        format!("{}/{run}/barometric", Self::HEIGHTS)
+    }
+
     /// One of a run's compressibility-factor series, `thermo/z/<run>/<part>`.
     #[must_use]
     pub fn z(run: &str, part: ZPart) -> String {
@@ -319,6 +349,21 @@ pub fn markdown_table() -> String {
         [
             Entities::boltzmann_h(run),
             "`Scalars`: Boltzmann's H = ∫ f ln f d²u of the velocities scaled by each disc's thermal speed, u = v·√(m/kT), which falls from the uniform start and levels off at the 2D Gaussian's −ln 2π − 1".to_owned(),
+            every.to_owned(),
+        ],
+        [
+            Entities::granular_temperature(run),
+            "`Scalars`: the granular temperature (1/N)·Σ ½·m·\\|v − u\\|² in J, u the centre-of-mass velocity (runs with collisions under gravity or with e < 1)".to_owned(),
+            every.to_owned(),
+        ],
+        [
+            Entities::dissipation(run),
+            "`Scalars`: the energy the ledger booked as dissipated per second since the last value, in W (runs with collisions under gravity or with e < 1, that can dissipate: e < 1 or drag)".to_owned(),
+            every.to_owned(),
+        ],
+        [
+            format!("{}`, `{}", Entities::heights(run), Entities::barometric(run)),
+            "`BarChart`: the discs' heights (fraction of discs per m, 30 bins from floor to ceiling) and the isothermal barometric law of a dilute gas at the granular temperature, each disc with its own mass and radius (runs with collisions under gravity)".to_owned(),
             every.to_owned(),
         ],
         [

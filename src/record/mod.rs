@@ -59,6 +59,9 @@ pub struct Recorder {
     laws_at_kt: std::collections::HashMap<String, f64>,
     /// Each metered run's simulated time when its speed histogram was last logged.
     speeds_at_s: std::collections::HashMap<String, f64>,
+    /// Each granular run's simulated time and dissipated energy when its granular
+    /// thermodynamics were last logged ([`crate::granular`]).
+    granular_at: std::collections::HashMap<String, (f64, f64)>,
 }
 
 impl Recorder {
@@ -75,6 +78,7 @@ impl Recorder {
             drawn_asleep: std::collections::HashMap::new(),
             laws_at_kt: std::collections::HashMap::new(),
             speeds_at_s: std::collections::HashMap::new(),
+            granular_at: std::collections::HashMap::new(),
         };
         if !recorder.rec.is_enabled() {
             return Ok(recorder);
@@ -328,6 +332,20 @@ impl Observer for Recorder {
                 self.series(Entities::z(run, part), part.legend(run), Some(part.color()))?;
             }
         }
+        if world.is_granular() {
+            self.series(
+                Entities::granular_temperature(run),
+                format!("granular temperature ({run})"),
+                None,
+            )?;
+            if world.dissipates() {
+                self.series(
+                    Entities::dissipation(run),
+                    format!("dissipation rate ({run})"),
+                    None,
+                )?;
+            }
+        }
         Ok(())
     }
 
@@ -407,6 +425,9 @@ impl Observer for Recorder {
                 self.scalar(Entities::z(run, ZPart::Reference), reference)?;
             }
         }
+        if world.is_granular() {
+            self.log_granular(run, world, e.dissipated_j)?;
+        }
         Ok(())
     }
 }
@@ -450,6 +471,59 @@ impl Recorder {
             Entities::boltzmann_h(run),
             crate::thermo::boltzmann_h(&d.vel_m_s, &d.mass_kg, kt_j),
         )
+    }
+}
+
+impl Recorder {
+    /// A granular run's temperature, dissipation rate and, under gravity, its height
+    /// histogram beside the barometric law ([`crate::granular`]), every [`SPEEDS_EVERY_S`] of
+    /// simulated time. The law averages over at most [`MB_MASSES`] of the discs, evenly
+    /// spaced in storage.
+    fn log_granular(&mut self, run: &str, world: &World, dissipated_j: f64) -> anyhow::Result<()> {
+        let now_s = world.time_s();
+        let last = self.granular_at.get(run).copied();
+        if last.is_some_and(|(t, _)| now_s - t < SPEEDS_EVERY_S - 1e-12) {
+            return Ok(());
+        }
+        self.granular_at
+            .insert(run.to_owned(), (now_s, dissipated_j));
+        let d = &world.discs;
+        let t_j = crate::granular::granular_temperature_j(&d.vel_m_s, &d.mass_kg);
+        self.scalar(Entities::granular_temperature(run), t_j)?;
+        if let Some((t, e)) = last.filter(|_| world.dissipates()) {
+            self.scalar(Entities::dissipation(run), (dissipated_j - e) / (now_s - t))?;
+        }
+        let g = world.gravity_m_s2();
+        if g <= 0.0 {
+            return Ok(());
+        }
+        let bins = crate::granular::HeightBins::new(world.walls.height_m);
+        let centres = bins.centres_m();
+        let widths = vec![bins.width_m as f32; centres.len()];
+        self.rec.log(
+            Entities::heights(run),
+            &rerun::BarChart::new(bins.measured(&d.pos_m))
+                .with_abscissa(centres.clone())
+                .with_widths(widths.clone())
+                .with_color(rerun::Color::from_rgb(86, 180, 233)),
+        )?;
+        let stride = d.len().div_ceil(MB_MASSES).max(1);
+        let masses: Vec<f64> = d.mass_kg.iter().step_by(stride).copied().collect();
+        let radii: Vec<f64> = d.radius_m.iter().step_by(stride).copied().collect();
+        match bins.law(&masses, &radii, g, t_j) {
+            Some(law) => self.rec.log(
+                Entities::barometric(run),
+                &rerun::BarChart::new(law)
+                    .with_abscissa(centres)
+                    .with_widths(widths)
+                    .with_color(rerun::Color::from_unmultiplied_rgba(240, 240, 240, 110)),
+            )?,
+            // At rest the law has no width: no stale law stays drawn.
+            None => self
+                .rec
+                .log(Entities::barometric(run), &rerun::Clear::flat())?,
+        }
+        Ok(())
     }
 }
 

@@ -19,6 +19,7 @@ mod extremes;
 mod free_fall;
 mod gas_thermo;
 mod golden;
+mod granular;
 mod ias15;
 mod interruption;
 mod kepler_long_run;
