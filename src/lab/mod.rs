@@ -155,7 +155,7 @@ pub const EOS_ETAS: [f64; 6] = [0.1, 0.2, 0.3, 0.4, 0.5, 0.6];
 /// See [`EOS_ETAS`].
 pub const EOS_DISCS: usize = 4000;
 /// See [`EOS_ETAS`].
-pub const EOS_DURATION_S: f64 = 10.0;
+pub const EOS_DURATION_S: f64 = 40.0;
 
 /// One area fraction of the equation of state.
 #[derive(Clone, Debug, PartialEq)]
