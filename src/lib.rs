@@ -49,6 +49,7 @@ pub mod scenes;
 pub mod simulate;
 pub mod stability;
 pub mod store;
+pub mod sweep;
 pub mod table;
 pub mod thermo;
 pub mod walls;

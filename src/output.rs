@@ -558,6 +558,9 @@ pub struct Layout {
     /// Per 2D view, named by its origin (`/world`), the rectangle it shows:
     /// [x_min, x_max, y_min, y_max] in the view's units.
     pub bounds: Vec<(String, [f64; 4])>,
+    /// The time-series views, named by their origin (`/energy`), whose legend is hidden
+    /// (`PlotLegend` not visible): a legend of many series covers the data.
+    pub hidden_legends: Vec<String>,
 }
 
 impl From<rerun::blueprint::Blueprint> for Layout {
@@ -565,19 +568,21 @@ impl From<rerun::blueprint::Blueprint> for Layout {
         Layout {
             blueprint,
             bounds: Vec::new(),
+            hidden_legends: Vec::new(),
         }
     }
 }
 
 /// Send `layout` on `rec` as the active (and default) blueprint, so the viewer shows it on
-/// every load, never its own. rerun 0.36.3's Rust views have no visual-bounds setter (its
-/// Python views do), so the blueprint is rendered to messages first, each 2D view is found by
-/// its origin, and its `VisualBounds2D` property is logged into the same blueprint store, at
-/// the path the viewer reads it from (`view/<id>/VisualBounds2D`), before the activation.
+/// every load, never its own. rerun 0.36.3's Rust views have no setters for their properties
+/// (its Python views do), so the blueprint is rendered to messages first, each view is found
+/// by its origin, and its `VisualBounds2D` (2D views) or `PlotLegend` (time series) is
+/// logged into the same blueprint store, at the path the viewer reads it from
+/// (`view/<id>/VisualBounds2D`), before the activation.
 fn send_layout(rec: &RecordingStream, layout: &Layout) -> anyhow::Result<()> {
     use rerun::datatypes::{Range1D, Range2D};
     use rerun::external::re_log_types::LogMsg;
-    use rerun::external::re_sdk_types::blueprint::archetypes::VisualBounds2D;
+    use rerun::external::re_sdk_types::blueprint::archetypes::{PlotLegend, VisualBounds2D};
     let activation = rerun::blueprint::BlueprintActivation {
         make_active: true,
         make_default: true,
@@ -590,7 +595,7 @@ fn send_layout(rec: &RecordingStream, layout: &Layout) -> anyhow::Result<()> {
         anyhow::bail!("the layout could not be prepared (no activation)");
     };
     msgs.retain(|m| *m.store_id() == command.blueprint_id);
-    if !layout.bounds.is_empty() {
+    if !layout.bounds.is_empty() || !layout.hidden_legends.is_empty() {
         let (props, props_storage) = RecordingStreamBuilder::new(APP_ID)
             .recording_id(command.blueprint_id.recording_id().clone())
             .blueprint()
@@ -609,6 +614,14 @@ fn send_layout(rec: &RecordingStream, layout: &Layout) -> anyhow::Result<()> {
                 format!("{view}/VisualBounds2D"),
                 &VisualBounds2D::new(range),
             )?;
+        }
+        for origin in &layout.hidden_legends {
+            for (view, _) in views.iter().filter(|(_, o)| o == origin) {
+                props.log(
+                    format!("{view}/PlotLegend"),
+                    &PlotLegend::new().with_visible(false),
+                )?;
+            }
         }
         props.flush_blocking()?;
         msgs.extend(

@@ -16,6 +16,9 @@ pub struct Contents {
     pub rows: BTreeMap<String, usize>,
     /// Entity paths that hold static data.
     pub static_entities: BTreeSet<String>,
+    /// `entity:component` (such as `/sweep/dt/rk4/final:Points2D:positions`) → the number
+    /// of instances of its last static value.
+    pub static_instances: BTreeMap<String, u64>,
     /// Timeline names.
     pub timelines: BTreeSet<String>,
     /// Chunks in the blueprint store (the default layout); 0 means none was sent.
@@ -133,6 +136,14 @@ pub fn read_partial(path: &Path) -> anyhow::Result<Reading> {
                 .map(|d| d.component.to_string()),
         );
         if chunk.is_static() {
+            let components: Vec<_> = chunk.component_descriptors().map(|d| d.component).collect();
+            if let Some(unit) = chunk.clone().into_unit() {
+                for c in components {
+                    contents
+                        .static_instances
+                        .insert(format!("{entity}:{c}"), unit.num_instances(c));
+                }
+            }
             contents.static_entities.insert(entity);
         } else {
             *contents.rows.entry(entity).or_default() += chunk.num_rows();

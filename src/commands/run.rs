@@ -70,6 +70,7 @@ pub fn run(job: Job) -> anyhow::Result<()> {
             .map(|((r, s), &wall_s)| (s.final_drift, RunCost::of(r, wall_s)))
             .collect();
         recorder.log_results(&scene, &results)?;
+        recorder.log_sweep(&scene, &results, &discs::sweep::points(&scene, &summaries))?;
         if to_stderr {
             recorder.flush().map_err(reader_gone)?;
         }
@@ -203,6 +204,11 @@ fn summary_line(
             line.push_str("; ");
             line.push_str(&warning);
         }
+    }
+    // A dt sweep ends with each integrator's observed order on the scene.
+    for family in discs::sweep::families(&discs::sweep::points(scene, summaries)) {
+        line.push_str("\n  ");
+        line.push_str(&family.line());
     }
     line
 }

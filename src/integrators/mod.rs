@@ -339,6 +339,27 @@ impl Integrator {
         }
     }
 
+    /// Its colour in a recording that compares integrators (`discs compare`): one hue per
+    /// integrator, apart from the others on the viewer's dark background (midpoint's green
+    /// and semi-implicit Euler's yellow included); a sweep shades it by dt
+    /// ([`shaded`]).
+    #[must_use]
+    pub fn color_rgb(self) -> [u8; 3] {
+        match self {
+            Integrator::Euler => [240, 80, 40],
+            Integrator::SemiImplicitEuler => [255, 225, 25],
+            Integrator::Midpoint => [60, 190, 75],
+            Integrator::Rk4 => [40, 140, 255],
+            Integrator::Verlet => [240, 60, 230],
+            Integrator::Yoshida4 => [70, 240, 240],
+            Integrator::BlanesMoan4 => [175, 120, 255],
+            Integrator::BlanesMoan6 => [250, 170, 200],
+            Integrator::ExpLeapfrog => [170, 255, 195],
+            Integrator::Dopri5 { .. } => [200, 245, 60],
+            Integrator::Ias15 { .. } => [255, 150, 110],
+        }
+    }
+
     /// Global order of accuracy for smooth forces, with drag too (the symplectic compositions
     /// switch to compositions of exponential leapfrog, which keep their order).
     #[must_use]
@@ -605,4 +626,19 @@ impl FromStr for Integrator {
             format!("unknown integrator '{s}' (allowed: {})", names.join(", "))
         })
     }
+}
+
+/// The darkest shade a sweep gives its smallest dt, as a fraction of the colour's brightness.
+pub const DARKEST_SHADE: f64 = 0.45;
+
+/// `rgb` shaded for step `rank` of `count` time steps, ranked from the largest dt (0, the
+/// colour itself) to the smallest ([`DARKEST_SHADE`] of it): darker is finer.
+#[must_use]
+pub fn shaded(rgb: [u8; 3], rank: usize, count: usize) -> [u8; 3] {
+    let f = if count > 1 {
+        1.0 - (1.0 - DARKEST_SHADE) * rank as f64 / (count - 1) as f64
+    } else {
+        1.0
+    };
+    rgb.map(|c| (f64::from(c) * f).round() as u8)
 }

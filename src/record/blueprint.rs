@@ -23,7 +23,7 @@ pub enum Playback {
 /// side panels collapsed, playing on `sim_time`.
 #[must_use]
 pub fn blueprint(playback: Playback) -> Blueprint {
-    layout(playback, None, Shown::Plain)
+    layout(playback, None, Shown::Plain, false)
 }
 
 /// [`blueprint`] for `scene`, with its phase-space view below the box, and the box view
@@ -48,6 +48,12 @@ pub fn scene_blueprint(playback: Playback, scene: &Scene) -> Layout {
         .iter()
         .any(|r| r.world.collisions.as_ref().is_some_and(|c| c.sleeps()));
     let gas = scene.runs.iter().any(|r| r.world.is_metered_gas());
+    let sweep = scene.runs.iter().any(|r| {
+        scene
+            .runs
+            .first()
+            .is_some_and(|f| f.world.dt_s != r.world.dt_s)
+    });
     let granular = scene.runs.iter().any(|r| r.world.is_granular());
     let heights = scene
         .runs
@@ -65,13 +71,36 @@ pub fn scene_blueprint(playback: Playback, scene: &Scene) -> Layout {
         granular,
         heights,
         dissipates,
+        sweep,
     };
-    let blueprint = layout(playback, (scene.runs.len() > 1).then_some(totals), shown);
+    let many = scene.runs.len() > MAX_LEGEND_SERIES;
+    let blueprint = layout(
+        playback,
+        (scene.runs.len() > 1).then_some(totals),
+        shown,
+        many,
+    );
+    let hidden_legends = if many {
+        [Entities::ENERGY, Entities::LOG_DRIFT, Entities::DRIFT]
+            .iter()
+            .map(|root| Entities::origin(root))
+            .collect()
+    } else {
+        Vec::new()
+    };
     Layout {
         blueprint,
         bounds: vec![(Entities::origin(Entities::WORLD), box_bounds_m(scene))],
+        hidden_legends,
     }
 }
+
+/// A plot with more series than this hides its legend, which would cover the data and still
+/// not name them all; its name says how to read the colours, and each box names its run.
+pub const MAX_LEGEND_SERIES: usize = 6;
+
+/// How a plot of many runs reads its colours, in its name.
+const COLOUR_KEY: &str = "colour: integrator, darker: smaller dt; each box names its run";
 
 /// The box view's margin around the walls, as a fraction of the larger extent: room for the
 /// velocity arrows of discs at the walls.
@@ -120,12 +149,27 @@ enum Shown {
         heights: bool,
         /// Whether a granular run can dissipate, so that the dissipation rate has data.
         dissipates: bool,
+        /// Whether the runs sweep dt (`discs compare --dt A,B,…`), so that the
+        /// work-precision charts have data ([`crate::sweep`]).
+        sweep: bool,
     },
 }
 
 /// The layout, with the energy plot limited to `energy_contents` when given, showing what
-/// `shown` says.
-fn layout(playback: Playback, energy_contents: Option<Vec<String>>, shown: Shown) -> Blueprint {
+/// `shown` says; the plots of `many` runs say in their names how to read the colours.
+fn layout(
+    playback: Playback,
+    energy_contents: Option<Vec<String>>,
+    shown: Shown,
+    many: bool,
+) -> Blueprint {
+    let keyed = |name: &str| {
+        if many {
+            format!("{name} ({COLOUR_KEY})")
+        } else {
+            name.to_owned()
+        }
+    };
     use rerun::blueprint::components::{LoopMode, PanelState, PlayState};
     use rerun::blueprint::{BlueprintPanel, SelectionPanel, TimePanel};
     let time_panel = TimePanel::new()
@@ -141,6 +185,28 @@ fn layout(playback: Playback, energy_contents: Option<Vec<String>>, shown: Shown
     Blueprint::new(
         Horizontal::new([
             match shown {
+                // A sweep shows its work-precision charts below the boxes; the phase space
+                // of many runs moves to a tab.
+                Shown::Scene { sweep: true, .. } => Vertical::new([
+                    Spatial2DView::new("Box")
+                        .with_origin(Entities::origin(Entities::WORLD))
+                        .into(),
+                    Horizontal::new([
+                        Spatial2DView::new(
+                            "log₁₀ |drift| (up: larger) against log₁₀ dt: thick final, thin largest, darker dot: smaller dt",
+                        )
+                        .with_origin(Entities::origin(Entities::SWEEP_DT))
+                        .into(),
+                        Spatial2DView::new(
+                            "log₁₀ |drift| against log₁₀ force evaluations (right: costlier)",
+                        )
+                        .with_origin(Entities::origin(Entities::SWEEP_COST))
+                        .into(),
+                    ])
+                    .into(),
+                ])
+                .with_row_shares([0.55, 0.45])
+                .into(),
                 Shown::Scene { phase, .. } => Vertical::new([
                     Spatial2DView::new("Box")
                         .with_origin(Entities::origin(Entities::WORLD))
@@ -157,7 +223,7 @@ fn layout(playback: Playback, energy_contents: Option<Vec<String>>, shown: Shown
             },
             Vertical::new([
                 match energy_contents {
-                    Some(totals) => TimeSeriesView::new("Total energy per run (J)")
+                    Some(totals) => TimeSeriesView::new(keyed("Total energy per run (J)"))
                         .with_origin(Entities::origin(Entities::ENERGY))
                         .with_contents(totals)
                         .into(),
@@ -165,10 +231,10 @@ fn layout(playback: Playback, energy_contents: Option<Vec<String>>, shown: Shown
                         .with_origin(Entities::origin(Entities::ENERGY))
                         .into(),
                 },
-                TimeSeriesView::new("log₁₀ |drift| (floor 1e-17: exact)")
+                TimeSeriesView::new(keyed("log₁₀ |drift| (floor 1e-17: exact)"))
                     .with_origin(Entities::origin(Entities::LOG_DRIFT))
                     .into(),
-                TimeSeriesView::new("Relative drift (E - E0)/|E0|")
+                TimeSeriesView::new(keyed("Relative drift (E - E0)/|E0|"))
                     .with_origin(Entities::origin(Entities::DRIFT))
                     .into(),
                 match shown {
@@ -180,7 +246,8 @@ fn layout(playback: Playback, energy_contents: Option<Vec<String>>, shown: Shown
                         granular,
                         heights,
                         dissipates,
-                        ..
+                        sweep,
+                        phase,
                     } => {
                         let mut tabs: Vec<ContainerLike> = vec![
                             TimeSeriesView::new("Speed (m/s)")
@@ -262,6 +329,19 @@ fn layout(playback: Playback, energy_contents: Option<Vec<String>>, shown: Shown
                                 );
                             }
                             tabs.insert(0, Horizontal::new(views).with_name("Granular gas").into());
+                        }
+                        if sweep {
+                            tabs.insert(
+                                0,
+                                BarChartView::new("Force evaluations per run, in the boxes' order")
+                                    .with_origin(Entities::origin(Entities::SWEEP_EVALUATIONS))
+                                    .into(),
+                            );
+                            tabs.push(
+                                Spatial2DView::new(phase.title())
+                                    .with_origin(Entities::origin(Entities::PHASE))
+                                    .into(),
+                            );
                         }
                         tabs.push(
                             TextDocumentView::new("Parameters")

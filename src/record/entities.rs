@@ -93,6 +93,12 @@ impl Entities {
     pub const DISSIPATION: &'static str = "thermo/dissipation";
     /// The height histogram's root (colliding runs under gravity).
     pub const HEIGHTS: &'static str = "thermo/heights";
+    /// A dt sweep's chart of |drift| against dt ([`crate::sweep`]).
+    pub const SWEEP_DT: &'static str = "sweep/dt";
+    /// A dt sweep's chart of |drift| against force evaluations.
+    pub const SWEEP_COST: &'static str = "sweep/cost";
+    /// A dt sweep's force evaluations per run, as a bar chart in run order.
+    pub const SWEEP_EVALUATIONS: &'static str = "sweep/force_evaluations";
     /// The parameters document.
     pub const PARAMETERS: &'static str = "parameters";
 
@@ -112,6 +118,12 @@ impl Entities {
     #[must_use]
     pub fn run_box(run: &str) -> String {
         format!("{}/{run}/box", Self::WORLD)
+    }
+
+    /// A run's name above its box, in `discs compare`.
+    #[must_use]
+    pub fn run_name(run: &str) -> String {
+        format!("{}/{run}/name", Self::WORLD)
     }
 
     /// A run's discs.
@@ -310,6 +322,11 @@ pub fn markdown_table() -> String {
             "static".to_owned(),
         ],
         [
+            Entities::run_name(run),
+            "`Points2D`: the run's name (integrator, and dt in a sweep) above its box in `discs compare`, in the run's colour".to_owned(),
+            "static".to_owned(),
+        ],
+        [
             Entities::discs(run),
             "`Points2D`: positions per frame; radii and colours static".to_owned(),
             every.to_owned(),
@@ -365,6 +382,16 @@ pub fn markdown_table() -> String {
             format!("{}`, `{}", Entities::heights(run), Entities::barometric(run)),
             "`BarChart`: the discs' heights (fraction of discs per m, 30 bins from floor to ceiling) and the isothermal barometric law of a dilute gas at the granular temperature, each disc with its own mass and radius (runs with collisions under gravity)".to_owned(),
             every.to_owned(),
+        ],
+        [
+            format!("{}/<integrator>/{{final,largest}}`, `{}/<integrator>/…", Entities::SWEEP_DT, Entities::SWEEP_COST),
+            "`LineStrips2D` and `Points2D` (in `discs compare` with several `--dt`): each integrator's final \\|drift\\| (thick, a marker per run in its shade) and largest \\|drift\\| (thin), log₁₀ up, against log₁₀ dt and against log₁₀ force evaluations, on a labelled grid (`…/grid`)".to_owned(),
+            "static, once the runs are done".to_owned(),
+        ],
+        [
+            Entities::SWEEP_EVALUATIONS.to_owned(),
+            "`BarChart`: each run's force evaluations, in the boxes' order (in `discs compare` with several `--dt`)".to_owned(),
+            "static, once the runs are done".to_owned(),
         ],
         [
             Entities::correction(run),

@@ -15,6 +15,7 @@
 mod blueprint;
 pub mod entities;
 mod parameters;
+mod sweep;
 
 pub use blueprint::{
     blueprint, box_bounds_m, scene_blueprint, tile_offset_m, Playback, BOX_MARGIN,
@@ -103,6 +104,21 @@ impl Recorder {
                 recorder
                     .rec
                     .log_static(Entities::run_box(&run.label), &walls_strip())?;
+                // Each box says whose it is, in its run's colour, centred above it.
+                let [r, g, b] = run
+                    .world
+                    .discs
+                    .color_rgb
+                    .first()
+                    .copied()
+                    .unwrap_or([200; 3]);
+                recorder.rec.log_static(
+                    Entities::run_name(&run.label),
+                    &rerun::Points2D::new([[0.5 * w, -0.04 * h]])
+                        .with_labels([run.label.replace('/', " ").replace("dt_", "dt ")])
+                        .with_colors([rerun::Color::from_rgb(r, g, b)])
+                        .with_radii([0.02 * h.min(w)]),
+                )?;
             }
         } else {
             recorder.rec.log_static(Entities::BOX, &walls_strip())?;
@@ -127,6 +143,49 @@ impl Recorder {
             )?;
         }
         Ok(())
+    }
+
+    /// Log the work-precision views of a dt sweep ([`crate::sweep`]), and the parameters
+    /// document again with each integrator's observed order: `points` holds each run's final
+    /// and largest drift and cost, in run order, and `results` what
+    /// [`Recorder::log_results`] took. Nothing for a single dt.
+    ///
+    /// # Errors
+    /// When the stream rejects the data.
+    pub fn log_sweep(
+        &self,
+        scene: &Scene,
+        results: &[(f64, RunCost)],
+        points: &[crate::sweep::Point],
+    ) -> anyhow::Result<()> {
+        let families = crate::sweep::families(points);
+        if families.is_empty() || !self.rec.is_enabled() {
+            return Ok(());
+        }
+        // The parameters document ends with each integrator's observed order.
+        let mut doc = parameters_markdown(scene, Some(results));
+        doc.push_str("\n## Observed order on this scene\n\nThe slope of log₁₀ of the largest |drift| against log₁₀ dt (`src/sweep.rs`):\n\n");
+        for f in &families {
+            doc.push_str(&format!("- {}\n", f.line()));
+        }
+        self.rec.log_static(
+            Entities::PARAMETERS,
+            &rerun::TextDocument::from_markdown(doc),
+        )?;
+        let colour_of = |p: &crate::sweep::Point| {
+            scene
+                .runs
+                .iter()
+                .find(|r| r.world.integrator == p.integrator && r.world.dt_s == p.dt_s)
+                .and_then(|r| r.world.discs.color_rgb.first().copied())
+                .unwrap_or([200, 200, 200])
+        };
+        let colours: Vec<Vec<[u8; 3]>> = families
+            .iter()
+            .map(|f| f.points.iter().map(colour_of).collect())
+            .collect();
+        let evaluations: Vec<u64> = points.iter().map(|p| p.force_evaluations).collect();
+        sweep::log(&self.rec, &families, &colours, &evaluations)
     }
 
     /// Check, every [`WRITE_CHECK_EVERY`] of wall time, that the stream's file writer is still

@@ -472,20 +472,20 @@ pub fn compare(
             format!("lists {} s twice; give each time step once", dup.1),
         ));
     }
-    let total = integrators.len() * dts.len();
     let mut runs = Vec::new();
     let mut built_params = None;
-    for (k, (integrator, dt_s)) in integrators
+    for (integrator, dt_s) in integrators
         .iter()
         .flat_map(|&i| dts.iter().map(move |&dt| (i, dt)))
-        .enumerate()
     {
         let mut p = params.clone();
         p.integrator = integrator;
         p.dt_s = dt_s;
         let scene = entry.build(p)?;
         built_params = Some(scene.params.clone());
-        let color = random::hsv_to_rgb(k as f64 / total as f64, 0.75, 0.95);
+        // One hue per integrator, darker for a finer dt: a method's runs read as one family.
+        let finer = dts.iter().filter(|&&d| d > dt_s).count();
+        let color = crate::integrators::shaded(integrator.color_rgb(), finer, dts.len());
         let sweep = scene.runs.len() > 1;
         for mut run in scene.runs {
             let mut parts = Vec::new();

@@ -34,4 +34,5 @@ mod scene_files;
 mod sleeping;
 mod stability_limits;
 mod stokes_drag;
+mod sweep;
 mod threads;

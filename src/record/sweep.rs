@@ -1,0 +1,197 @@
+//! The work-precision views of a dt sweep ([`crate::sweep`]), drawn as 2D charts with their
+//! own labelled grid: log₁₀ |drift| up, against log₁₀ dt (`sweep/dt/…`) and against log₁₀
+//! force evaluations (`sweep/cost/…`), one colour per integrator; and the force evaluations
+//! of every run as a bar chart (`sweep/force_evaluations`). A time-series view plots against
+//! the viewer's one active timeline, so these are charts in the 2D view instead, which need
+//! no timeline and show the whole sweep at once.
+
+use super::Entities;
+use crate::sweep::{Family, Point};
+use rerun::RecordingStream;
+
+/// A chart's width over its height, in the view's units.
+pub const ASPECT: f64 = 1.4;
+/// The chart's height in the view's units, whatever the decades it spans.
+pub const HEIGHT: f64 = 100.0;
+/// The grid's grey.
+const GRID_RGB: [u8; 3] = [90, 90, 90];
+/// The gap between the grid and its labels, as a fraction of the axis's span.
+const LABEL_GAP: f64 = 0.06;
+/// The labels' grey.
+const LABEL_RGB: [u8; 3] = [200, 200, 200];
+
+/// One axis of a chart, in log₁₀ of its quantity: its range and where its grid lines go.
+struct Axis {
+    lo: f64,
+    hi: f64,
+    ticks: Vec<f64>,
+}
+
+impl Axis {
+    /// The axis over `values` (log₁₀ already), padded by a tenth of the span, with grid lines
+    /// at every decade, or at 1, 2 and 5 of each decade when the span is under two decades.
+    fn over(values: impl Iterator<Item = f64>) -> Option<Self> {
+        let (lo, hi) = values
+            .filter(|v| v.is_finite())
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+                (lo.min(v), hi.max(v))
+            });
+        if !lo.is_finite() {
+            return None;
+        }
+        let pad = 0.1 * (hi - lo).max(0.3);
+        let (lo, hi) = (lo - pad, hi + pad);
+        let steps: &[f64] = if hi - lo < 2.0 {
+            &[1.0, 2.0, 5.0]
+        } else {
+            &[1.0]
+        };
+        let mut ticks = Vec::new();
+        for decade in (lo.floor() as i32)..=(hi.ceil() as i32) {
+            for &m in steps {
+                let t = f64::from(decade) + m.log10();
+                if (lo..=hi).contains(&t) {
+                    ticks.push(t);
+                }
+            }
+        }
+        Some(Self { lo, hi, ticks })
+    }
+}
+
+/// Where a point (log₁₀ x, log₁₀ y) lands in the view (y down, so larger errors are drawn
+/// higher): the x axis spans `ASPECT·HEIGHT`, the y axis `HEIGHT`.
+fn place(x: &Axis, y: &Axis, (px, py): (f64, f64)) -> [f32; 2] {
+    let sx = ASPECT * HEIGHT / (x.hi - x.lo);
+    let sy = HEIGHT / (y.hi - y.lo);
+    [((px - x.lo) * sx) as f32, ((y.hi - py) * sy) as f32]
+}
+
+/// `1e-6`, or `2e-3` for 2·10⁻³: a tick's label.
+fn tick_label(t: f64) -> String {
+    format!("{:.0e}", 10f64.powf(t))
+}
+
+/// Draw one chart under `root`: its grid with labels (`x_name` below the axis), then per
+/// family its final |drift| (a thick line with a marker per run, in the run's colour) and its
+/// largest |drift| (a thin line), at x = `x_of` a run.
+fn chart(
+    rec: &RecordingStream,
+    root: &str,
+    families: &[Family],
+    colours: &[Vec<[u8; 3]>],
+    x_name: &str,
+    x_of: fn(&Point) -> f64,
+) -> anyhow::Result<()> {
+    let drift = |p: &Point, largest: bool| {
+        let d = if largest {
+            p.largest_drift
+        } else {
+            p.final_drift.abs()
+        };
+        d.max(super::DRIFT_FLOOR).log10()
+    };
+    let points = || families.iter().flat_map(|f| f.points.iter());
+    let (Some(x), Some(y)) = (
+        Axis::over(points().map(x_of)),
+        Axis::over(points().flat_map(|p| [drift(p, false), drift(p, true)])),
+    ) else {
+        return Ok(());
+    };
+    let mut grid = Vec::new();
+    let mut labels = Vec::new();
+    let mut at = Vec::new();
+    // Labels sit outside the grid: the x ticks' below it, the y ticks' to its left.
+    let (below, left) = (LABEL_GAP * (y.hi - y.lo), 2.0 * LABEL_GAP * (x.hi - x.lo));
+    for &t in &x.ticks {
+        grid.push(vec![place(&x, &y, (t, y.lo)), place(&x, &y, (t, y.hi))]);
+        labels.push(format!("{x_name} {}", tick_label(t)));
+        at.push(place(&x, &y, (t, y.lo - below)));
+    }
+    for &t in &y.ticks {
+        grid.push(vec![place(&x, &y, (x.lo, t)), place(&x, &y, (x.hi, t))]);
+        labels.push(tick_label(t));
+        at.push(place(&x, &y, (x.lo - left, t)));
+    }
+    let [r, g, b] = GRID_RGB;
+    rec.log_static(
+        format!("{root}/grid"),
+        &rerun::LineStrips2D::new(grid)
+            .with_colors([rerun::Color::from_rgb(r, g, b)])
+            .with_radii([0.15]),
+    )?;
+    let [r, g, b] = LABEL_RGB;
+    rec.log_static(
+        format!("{root}/grid/labels"),
+        &rerun::Points2D::new(at)
+            .with_labels(labels)
+            .with_colors([rerun::Color::from_rgb(r, g, b)])
+            .with_radii([0.4]),
+    )?;
+    for (f, shades) in families.iter().zip(colours) {
+        let base = format!("{root}/{}", f.integrator);
+        let line = |largest: bool| -> Vec<[f32; 2]> {
+            f.points
+                .iter()
+                .map(|p| place(&x, &y, (x_of(p), drift(p, largest))))
+                .collect()
+        };
+        let [r, g, b] = shades[0];
+        let colour = rerun::Color::from_rgb(r, g, b);
+        rec.log_static(
+            format!("{base}/largest"),
+            &rerun::LineStrips2D::new([line(true)])
+                .with_colors([colour])
+                .with_radii([0.25]),
+        )?;
+        let finals = line(false);
+        rec.log_static(
+            format!("{base}/final"),
+            &rerun::LineStrips2D::new([finals.clone()])
+                .with_colors([colour])
+                .with_radii([0.7])
+                .with_labels([f.integrator.name()]),
+        )?;
+        rec.log_static(
+            format!("{base}/final/runs"),
+            &rerun::Points2D::new(finals)
+                .with_colors(
+                    shades
+                        .iter()
+                        .map(|&[r, g, b]| rerun::Color::from_rgb(r, g, b)),
+                )
+                .with_radii([1.6]),
+        )?;
+    }
+    Ok(())
+}
+
+/// Log the sweep's views: the two charts and the bar chart of force evaluations, each run's
+/// bar in run order. `colours` holds each family's runs' colours, in the family's order.
+///
+/// # Errors
+/// When the stream rejects the data.
+pub fn log(
+    rec: &RecordingStream,
+    families: &[Family],
+    colours: &[Vec<[u8; 3]>],
+    evaluations_in_run_order: &[u64],
+) -> anyhow::Result<()> {
+    chart(rec, Entities::SWEEP_DT, families, colours, "dt", |p| {
+        p.dt_s.log10()
+    })?;
+    chart(rec, Entities::SWEEP_COST, families, colours, "evals", |p| {
+        (p.force_evaluations.max(1) as f64).log10()
+    })?;
+    rec.log_static(
+        Entities::SWEEP_EVALUATIONS,
+        &rerun::BarChart::new(
+            evaluations_in_run_order
+                .iter()
+                .map(|&e| e as f64)
+                .collect::<Vec<f64>>(),
+        )
+        .with_color(rerun::Color::from_rgb(150, 150, 150)),
+    )?;
+    Ok(())
+}

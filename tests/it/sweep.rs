@@ -1,0 +1,144 @@
+//! A dt sweep measures each integrator's order on the user's own scene: the slope of its
+//! largest |drift| against dt is the method's global order, within [`ORDER_TOLERANCE`], for
+//! Euler, semi-implicit Euler, midpoint, RK4 and Verlet on `orbit` while the drift stays
+//! small (the first two seconds: one pericentre passage). Euler's energy error at the sweep's
+//! coarse steps is over [`EULER_LINEAR_DRIFT`], past the regime where it is proportional to
+//! dt, so Euler's order is read on a finer sweep. The recording of a sweep holds the
+//! work-precision charts, with one point per dt for every integrator, and hides the legends
+//! of its crowded plots; a single-dt comparison holds neither.
+
+use crate::common;
+use discs::integrators::Integrator;
+use discs::rrd;
+use discs::sweep::{families, points};
+
+/// How far an observed order may stray from the method's.
+const ORDER_TOLERANCE: f64 = 0.3;
+/// A relative energy error above this is no longer proportional to dt for Euler.
+const EULER_LINEAR_DRIFT: f64 = 0.05;
+/// The sweep of the issue, and the finer one Euler needs.
+const SWEEP_DTS_S: [f64; 3] = [0.002, 0.001, 0.0005];
+const EULER_DTS_S: [f64; 3] = [1e-4, 5e-5, 2.5e-5];
+/// The simulated time of both: one pericentre passage.
+const SWEEP_DURATION_S: f64 = 2.0;
+
+fn orders(integrators: &[Integrator], dts_s: &[f64]) -> Vec<(Integrator, Option<f64>, f64)> {
+    let entry = discs::scenes::find("orbit").expect("the orbit scene");
+    let mut params = (entry.defaults)();
+    params.duration_s = SWEEP_DURATION_S;
+    let mut scene =
+        discs::scenes::compare(entry, &params, integrators, dts_s).expect("a valid sweep");
+    let summaries = scene.simulate(&mut ()).expect("the sweep runs");
+    families(&points(&scene, &summaries))
+        .iter()
+        .map(|f| {
+            println!("{}", f.line());
+            let worst = f.points.iter().map(|p| p.largest_drift).fold(0.0, f64::max);
+            (f.integrator, f.order(), worst)
+        })
+        .collect()
+}
+
+#[test]
+fn a_sweep_observes_each_methods_order() {
+    let lecture = [
+        Integrator::Euler,
+        Integrator::SemiImplicitEuler,
+        Integrator::Midpoint,
+        Integrator::Rk4,
+        Integrator::Verlet,
+    ];
+    for (integrator, order, worst) in orders(&lecture, &SWEEP_DTS_S) {
+        if integrator == Integrator::Euler {
+            assert!(
+                worst > EULER_LINEAR_DRIFT,
+                "Euler's drift {worst:.2e} is small enough to read its order on the coarse sweep"
+            );
+            continue;
+        }
+        let order = order.unwrap_or_else(|| panic!("{integrator} has no order"));
+        let theory = f64::from(integrator.order());
+        assert!(
+            (order - theory).abs() <= ORDER_TOLERANCE,
+            "{integrator}: observed order {order:.2}, theory {theory}"
+        );
+    }
+    let euler = orders(&[Integrator::Euler], &EULER_DTS_S);
+    let (_, order, _) = euler[0];
+    let order = order.expect("Euler has an order");
+    assert!(
+        (order - 1.0).abs() <= ORDER_TOLERANCE,
+        "Euler: observed order {order:.2} on the fine sweep, theory 1"
+    );
+}
+
+#[test]
+fn a_sweep_records_its_work_precision_and_a_single_dt_does_not() {
+    let dir = common::scratch("sweep-recording");
+    let dts = SWEEP_DTS_S.map(|d| d.to_string()).join(",");
+    let run = common::discs(
+        &dir,
+        &[
+            "compare",
+            "orbit",
+            "--dt",
+            &dts,
+            "--duration",
+            "0.5",
+            "--quiet",
+        ],
+    );
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let c = rrd::read(&dir.join("compare-orbit.rrd")).expect("saved");
+    for integrator in Integrator::LECTURE {
+        for chart in ["dt", "cost"] {
+            let key = format!("/sweep/{chart}/{integrator}/final/runs:Points2D:positions");
+            assert_eq!(
+                c.static_instances.get(&key).copied(),
+                Some(SWEEP_DTS_S.len() as u64),
+                "{key}: {:?}",
+                c.static_instances.get(&key)
+            );
+        }
+    }
+    common::has(&c, "/sweep/force_evaluations", &["BarChart:values"]);
+    let legends = c
+        .blueprint_components
+        .keys()
+        .filter(|k| k.ends_with("/PlotLegend"))
+        .count();
+    assert_eq!(
+        legends,
+        3,
+        "hidden legends: {:?}",
+        c.blueprint_components.keys()
+    );
+
+    let single = common::scratch("sweep-single-dt");
+    let run = common::discs(
+        &single,
+        &["compare", "orbit", "--duration", "0.5", "--quiet"],
+    );
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let c = rrd::read(&single.join("compare-orbit.rrd")).expect("saved");
+    let swept: Vec<&String> = c
+        .components
+        .keys()
+        .filter(|k| k.starts_with("/sweep"))
+        .collect();
+    assert!(swept.is_empty(), "a single dt logged {swept:?}");
+    assert!(
+        !c.blueprint_components
+            .keys()
+            .any(|k| k.ends_with("/PlotLegend")),
+        "five runs hide a legend"
+    );
+}
