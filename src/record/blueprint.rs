@@ -364,6 +364,25 @@ fn layout(
     .with_time_panel(time_panel)
 }
 
+/// Each run's place in the grid of a tiled recording. Where the plots show their legends (at
+/// most [`MAX_LEGEND_SERIES`] runs), its rank when the runs are sorted as the viewer sorts
+/// their entity paths (naturally: `midpoint` before `rk4` before `semi-implicit-euler`), so
+/// that the boxes and the legends list the runs in one order; with more runs, where the
+/// legends are hidden, the runs' own order (a sweep's dt as given).
+#[must_use]
+pub fn tile_ranks(scene: &Scene) -> Vec<usize> {
+    let path = |k: usize| rerun::EntityPath::from(Entities::run(&scene.runs[k].label));
+    let mut order: Vec<usize> = (0..scene.runs.len()).collect();
+    if scene.runs.len() <= MAX_LEGEND_SERIES {
+        order.sort_by_key(|&k| path(k));
+    }
+    let mut ranks = vec![0; order.len()];
+    for (rank, &k) in order.iter().enumerate() {
+        ranks[k] = rank;
+    }
+    ranks
+}
+
 /// Where run `k` of `n` is drawn in a tiled recording ([`Scene::tiled`]): a grid of
 /// ⌈√n⌉ columns of W×H boxes with a gap of 5% of the larger side, in the view's y-down
 /// coordinates.

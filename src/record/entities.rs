@@ -156,6 +156,16 @@ impl Entities {
         format!("{}/{run}", Self::DRIFT)
     }
 
+    /// The drift plot's two invisible bounds, `drift/least_range/{upper,lower}`, with the
+    /// sign of each ([`super::DRIFT_LEAST_RANGE`]).
+    #[must_use]
+    pub fn drift_least_range() -> [(String, &'static str); 2] {
+        [
+            (format!("{}/least_range/upper", Self::DRIFT), "+"),
+            (format!("{}/least_range/lower", Self::DRIFT), "−"),
+        ]
+    }
+
     /// A run's contact correction, drawn in the drift plot.
     #[must_use]
     pub fn correction(run: &str) -> String {
@@ -403,6 +413,11 @@ pub fn markdown_table() -> String {
             Entities::drift(run),
             "`Scalars`: (E_kin + E_pot + E_diss − E0)/\\|E0\\|".to_owned(),
             every.to_owned(),
+        ],
+        [
+            format!("{}/least_range/{{upper,lower}}", Entities::DRIFT),
+            "`Scalars`: ±1e-12, drawn invisible, so that the linear drift plot never shows less than that range and round-off looks flat".to_owned(),
+            "every logged frame of the first run".to_owned(),
         ],
         [
             Entities::log_drift(run),

@@ -18,7 +18,7 @@ mod parameters;
 mod sweep;
 
 pub use blueprint::{
-    blueprint, box_bounds_m, scene_blueprint, tile_offset_m, Playback, BOX_MARGIN,
+    blueprint, box_bounds_m, scene_blueprint, tile_offset_m, tile_ranks, Playback, BOX_MARGIN,
 };
 pub use entities::{EnergyPart, Entities, ZPart};
 pub use parameters::{markdown_head, parameters_markdown, RunCost};
@@ -63,6 +63,9 @@ pub struct Recorder {
     /// Each granular run's simulated time and dissipated energy when its granular
     /// thermodynamics were last logged ([`crate::granular`]).
     granular_at: std::collections::HashMap<String, (f64, f64)>,
+    /// The run whose frames carry the drift plot's least range ([`DRIFT_LEAST_RANGE`]): the
+    /// first, as the runs share one timeline.
+    scale_run: Option<String>,
 }
 
 impl Recorder {
@@ -80,6 +83,7 @@ impl Recorder {
             laws_at_kt: std::collections::HashMap::new(),
             speeds_at_s: std::collections::HashMap::new(),
             granular_at: std::collections::HashMap::new(),
+            scale_run: None,
         };
         if !recorder.rec.is_enabled() {
             return Ok(recorder);
@@ -95,8 +99,9 @@ impl Recorder {
         if scene.tiled {
             // One box per run, in a grid, so that no run hides another.
             let n = scene.runs.len();
+            let ranks = tile_ranks(scene);
             for (k, run) in scene.runs.iter().enumerate() {
-                let [x, y] = tile_offset_m(k, n, w, h);
+                let [x, y] = tile_offset_m(ranks[k], n, w, h);
                 recorder.rec.log_static(
                     Entities::run(&run.label),
                     &rerun::Transform3D::from_translation([x, y, 0.0]),
@@ -184,7 +189,12 @@ impl Recorder {
             .iter()
             .map(|f| f.points.iter().map(colour_of).collect())
             .collect();
-        let evaluations: Vec<u64> = points.iter().map(|p| p.force_evaluations).collect();
+        // In the boxes' order.
+        let ranks = tile_ranks(scene);
+        let mut evaluations = vec![0; ranks.len()];
+        for (p, &rank) in points.iter().zip(&ranks) {
+            evaluations[rank] = p.force_evaluations;
+        }
         sweep::log(&self.rec, &families, &colours, &evaluations)
     }
 
@@ -279,6 +289,18 @@ impl Observer for Recorder {
     fn begin_run(&mut self, run: &str, world: &World) -> anyhow::Result<()> {
         if !self.rec.is_enabled() {
             return Ok(());
+        }
+        if self.scale_run.is_none() {
+            self.scale_run = Some(run.to_owned());
+            let clear = rerun::Color::from_unmultiplied_rgba(0, 0, 0, 0);
+            for (path, sign) in Entities::drift_least_range() {
+                self.rec.log_static(
+                    path,
+                    &rerun::SeriesLines::new()
+                        .with_names([format!("{sign}{DRIFT_LEAST_RANGE:e}: least range shown")])
+                        .with_colors([clear]),
+                )?;
+            }
         }
         let d = &world.discs;
         // In identity order, as the positions are logged.
@@ -448,6 +470,12 @@ impl Observer for Recorder {
         )?;
         self.scalar(Entities::energy(run, EnergyPart::Total), e.total_j())?;
         self.scalar(Entities::drift(run), f.drift)?;
+        if self.scale_run.as_deref() == Some(run) {
+            for (path, sign) in Entities::drift_least_range() {
+                let value = if sign == "+" { 1.0 } else { -1.0 } * DRIFT_LEAST_RANGE;
+                self.scalar(path, value)?;
+            }
+        }
         self.scalar(
             Entities::log_drift(run),
             f.drift.abs().max(DRIFT_FLOOR).log10(),
@@ -585,6 +613,12 @@ impl Recorder {
         Ok(())
     }
 }
+
+/// The least range the linear drift plot shows, ±this: two invisible series at ±1e-12 keep
+/// its autoscale from blowing round-off (1e-16) up to fill the plot as a loud band, so an
+/// exact run looks flat; larger drifts widen it as before, and the log plot carries the
+/// small numbers.
+pub const DRIFT_LEAST_RANGE: f64 = 1e-12;
 
 /// The most masses the Maxwell–Boltzmann histogram averages over.
 pub const MB_MASSES: usize = 1000;

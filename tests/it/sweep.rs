@@ -5,7 +5,8 @@
 //! coarse steps is over [`EULER_LINEAR_DRIFT`], past the regime where it is proportional to
 //! dt, so Euler's order is read on a finer sweep. The recording of a sweep holds the
 //! work-precision charts, with one point per dt for every integrator, and hides the legends
-//! of its crowded plots; a single-dt comparison holds neither.
+//! of its crowded plots; a single-dt comparison holds neither, and lays its boxes out in its
+//! legends' order. Every recording's linear drift plot carries its least range, ±1e-12.
 
 use crate::common;
 use discs::integrators::Integrator;
@@ -140,5 +141,25 @@ fn a_sweep_records_its_work_precision_and_a_single_dt_does_not() {
             .keys()
             .any(|k| k.ends_with("/PlotLegend")),
         "five runs hide a legend"
+    );
+    common::has(&c, "/drift/least_range/upper", &["Scalars:scalars"]);
+    common::has(&c, "/drift/least_range/lower", &["Scalars:scalars"]);
+}
+
+#[test]
+fn the_boxes_follow_the_legends_order() {
+    let entry = discs::scenes::find("orbit").expect("the orbit scene");
+    let scene = discs::scenes::compare(entry, &(entry.defaults)(), &Integrator::LECTURE, &[])
+        .expect("a comparison");
+    let mut by_rank: Vec<(usize, &str)> = discs::record::tile_ranks(&scene)
+        .into_iter()
+        .zip(scene.runs.iter().map(|r| r.label.as_str()))
+        .collect();
+    by_rank.sort_unstable();
+    let labels: Vec<&str> = by_rank.iter().map(|&(_, l)| l).collect();
+    assert_eq!(
+        labels,
+        ["euler", "midpoint", "rk4", "semi-implicit-euler", "verlet"],
+        "the boxes' order"
     );
 }
