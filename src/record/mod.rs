@@ -19,6 +19,7 @@ mod sweep;
 
 pub use blueprint::{
     blueprint, box_bounds_m, scene_blueprint, tile_offset_m, tile_ranks, Playback, BOX_MARGIN,
+    MAX_LEGEND_SERIES,
 };
 pub use entities::{EnergyPart, Entities, ZPart};
 pub use parameters::{markdown_head, parameters_markdown, RunCost};
