@@ -3,34 +3,13 @@
 //! logged as series over x so the viewer draws them against f. Near π they hug f; far from
 //! it the low orders peel away first.
 //!
-//! The k-th derivative is f⁽ᵏ⁾(x) = 2^(k/2)·e^(−x)·sin(x + 3kπ/4), since
-//! f = Im(e^((−1+i)x)) and −1 + i = √2·e^(3iπ/4).
+//! f, its derivatives and its polynomials are [`discs::lecture`]'s, the ones `discs lecture`
+//! draws in its first chapter.
 //!
 //! Run with `cargo run --release --example taylor_series`, then `rerun taylor_series.rrd`.
 
+use discs::lecture::{f, taylor};
 use std::f64::consts::PI;
-
-fn f(x: f64) -> f64 {
-    x.sin() * (-x).exp()
-}
-
-/// The k-th derivative of f at x.
-fn derivative(k: u32, x: f64) -> f64 {
-    2f64.powf(f64::from(k) / 2.0) * (-x).exp() * (x + 3.0 * f64::from(k) * PI / 4.0).sin()
-}
-
-/// The Taylor polynomial of f around a, up to degree n, at x.
-fn taylor(n: u32, a: f64, x: f64) -> f64 {
-    let mut factorial = 1.0;
-    (0..=n)
-        .map(|k| {
-            if k > 0 {
-                factorial *= f64::from(k);
-            }
-            derivative(k, a) * (x - a).powi(k as i32) / factorial
-        })
-        .sum()
-}
 
 fn main() -> anyhow::Result<()> {
     use rerun::blueprint::components::PlayState;

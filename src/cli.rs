@@ -64,6 +64,13 @@ pub struct OutputArgs {
 pub enum Action {
     /// Print the scene table.
     List,
+    /// Write the lecture's recording.
+    Lecture {
+        /// Where it goes, checked.
+        output: Output,
+        /// The one chapter to show (1-based), or all of them.
+        chapter: Option<usize>,
+    },
     /// Print the scene parameters as a Markdown table.
     Flags,
     /// Print what a recording holds.
@@ -150,6 +157,19 @@ pub fn command() -> Command {
         .subcommand_required(true)
         .arg_required_else_help(true)
         .subcommand(Command::new("list").about("List the scenes"))
+        .subcommand(
+            Command::new("lecture")
+                .about("Write the lecture 'Taylor series in practice' as one recording, a tab per chapter (start here)")
+                .arg(
+                    clap::arg!(--save <PATH> "where the recording goes")
+                        .value_parser(clap::value_parser!(PathBuf))
+                        .default_value("lecture.rrd"),
+                )
+                .arg(
+                    clap::arg!(--chapter <N> "show only chapter N, 1 to 4 [default: all, a tab each]")
+                        .value_parser(clap::value_parser!(String)),
+                ),
+        )
         .subcommand(Command::new("flags").about(
             "Print the scene parameters as a Markdown table: flag, scene-file key, allowed values, meaning",
         ))
@@ -486,6 +506,30 @@ pub fn parse(args: impl IntoIterator<Item = std::ffi::OsString>) -> Result<Actio
     let (name, sub) = matches.subcommand().expect("subcommand_required");
     match name {
         "list" => Ok(Action::List),
+        "lecture" => {
+            let path = sub
+                .get_one::<PathBuf>("save")
+                .expect("has a default")
+                .clone();
+            let chapters = discs::lecture::CHAPTERS.len();
+            let chapter = match sub.get_one::<String>("chapter") {
+                None => None,
+                Some(text) => match text.parse::<usize>() {
+                    Ok(n) if (1..=chapters).contains(&n) => Some(n),
+                    _ => {
+                        return Err(InputError::new(
+                            "--chapter",
+                            format!("must be a chapter number from 1 to {chapters}, not '{text}'"),
+                        )
+                        .into())
+                    }
+                },
+            };
+            Ok(Action::Lecture {
+                output: Output::prepare(&Destination::File(path))?,
+                chapter,
+            })
+        }
         "flags" => Ok(Action::Flags),
         "accuracy" => {
             let out = sub

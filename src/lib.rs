@@ -16,6 +16,7 @@
 //! - [`thermo`]: a force-free gas's temperature, pressure (virial and walls) and Z;
 //! - [`granular`]: a gas that loses energy or falls: its granular temperature, dissipation
 //!   rate and density against height beside the barometric law;
+//! - [`lecture`]: `discs lecture`, the lecture in one recording, a tab per chapter;
 //! - [`simulate`]: the one loop, reporting frames to an [`simulate::Observer`];
 //! - [`stability`]: each integrator's stability limits and the warning for a dt past them;
 //! - [`record`]: the Rerun observer, the default layout and the parameters document;
@@ -38,6 +39,7 @@ pub mod granular;
 pub mod integrators;
 pub mod interrupt;
 pub mod lab;
+pub mod lecture;
 pub mod output;
 pub mod parallel;
 pub mod param;

@@ -4,6 +4,7 @@ mod accuracy;
 mod bench;
 mod compare;
 mod inspect;
+mod lecture;
 mod run;
 
 use crate::cli::Action;
@@ -42,6 +43,7 @@ pub fn dispatch(action: Action) -> Result<(), Failure> {
             Ok(())
         }
         Action::Inspect(path) => Ok(inspect::inspect(&path)?),
+        Action::Lecture { output, chapter } => Ok(lecture::lecture(output, chapter)?),
         Action::Bench { sizes, out } => {
             discs::interrupt::exit_on_signal(Vec::new());
             Ok(bench::bench(&sizes, out.as_deref())?)

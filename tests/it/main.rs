@@ -25,6 +25,7 @@ mod interruption;
 mod kepler_long_run;
 mod knocked_disc;
 mod lab_recording;
+mod lecture;
 mod optimized_symplectic;
 mod output_targets;
 mod property;
