@@ -178,13 +178,12 @@ impl Observer for Chapter<'_> {
         }
         let run = f.run;
         self.rec.set_duration_secs("sim_time", world.time_s());
-        let d = &world.discs;
-        let h = world.walls.height_m;
-        let positions: Vec<[f32; 2]> =
-            d.by_id(d.pos_m.iter().map(|p| [p.x as f32, (h - p.y) as f32]));
         self.rec.log(
             format!("{}/world/{run}/discs", self.root),
-            &rerun::Points2D::update_fields().with_positions(positions),
+            &rerun::Points2D::update_fields().with_positions(crate::record::view_positions(
+                &world.discs,
+                world.walls.height_m,
+            )),
         )?;
         self.rec.log(
             format!("{}/energy/{run}", self.root),

@@ -441,9 +441,7 @@ impl Observer for Recorder {
         self.rec.set_duration_secs("sim_time", world.time_s());
         let d = &world.discs;
         let h = world.walls.height_m;
-        // In identity order: the static radii and colours are, and storage order may change.
-        let positions: Vec<[f32; 2]> =
-            d.by_id(d.pos_m.iter().map(|p| [p.x as f32, (h - p.y) as f32]));
+        let positions = view_positions(d, h);
         self.rec.log(
             Entities::discs(run),
             &rerun::Points2D::update_fields().with_positions(positions.iter().copied()),
@@ -531,13 +529,12 @@ impl Recorder {
         }
         let bins = crate::thermo::SpeedBins::new(&d.mass_kg, kt_j);
         let centres = bins.centres_m_s();
-        let widths = vec![bins.width_m_s as f32; centres.len()];
-        self.rec.log(
+        self.histogram(
             Entities::speeds(run),
-            &rerun::BarChart::new(bins.measured(&d.vel_m_s))
-                .with_abscissa(centres.clone())
-                .with_widths(widths.clone())
-                .with_color(rerun::Color::from_rgb(230, 159, 0)),
+            bins.measured(&d.vel_m_s),
+            &centres,
+            bins.width_m_s,
+            MEASURED_RGBA,
         )?;
         let moved = self
             .laws_at_kt
@@ -546,12 +543,12 @@ impl Recorder {
         if moved {
             let stride = d.len().div_ceil(MB_MASSES).max(1);
             let masses: Vec<f64> = d.mass_kg.iter().step_by(stride).copied().collect();
-            self.rec.log(
+            self.histogram(
                 Entities::maxwell_boltzmann(run),
-                &rerun::BarChart::new(bins.law(&masses, kt_j))
-                    .with_abscissa(centres)
-                    .with_widths(widths)
-                    .with_color(rerun::Color::from_unmultiplied_rgba(240, 240, 240, 110)),
+                bins.law(&masses, kt_j),
+                &centres,
+                bins.width_m_s,
+                LAW_RGBA,
             )?;
             self.laws_at_kt.insert(run.to_owned(), kt_j);
         }
@@ -563,6 +560,25 @@ impl Recorder {
 }
 
 impl Recorder {
+    /// A histogram as a bar chart: `values` over bins at `centres`, each `width` wide.
+    fn histogram(
+        &self,
+        path: String,
+        values: Vec<f64>,
+        centres: &[f64],
+        width: f64,
+        [r, g, b, a]: [u8; 4],
+    ) -> anyhow::Result<()> {
+        self.rec.log(
+            path,
+            &rerun::BarChart::new(values)
+                .with_abscissa(centres.to_vec())
+                .with_widths(vec![width as f32; centres.len()])
+                .with_color(rerun::Color::from_unmultiplied_rgba(r, g, b, a)),
+        )?;
+        Ok(())
+    }
+
     /// A granular run's temperature, dissipation rate and, under gravity, its height
     /// histogram beside the barometric law ([`crate::granular`]), every [`SPEEDS_EVERY_S`] of
     /// simulated time. The law averages over at most [`MB_MASSES`] of the discs, evenly
@@ -587,25 +603,26 @@ impl Recorder {
         }
         let bins = crate::granular::HeightBins::new(world.walls.height_m);
         let centres = bins.centres_m();
-        let widths = vec![bins.width_m as f32; centres.len()];
-        self.rec.log(
+        self.histogram(
             Entities::heights(run),
-            &rerun::BarChart::new(bins.measured(&d.pos_m))
-                .with_abscissa(centres.clone())
-                .with_widths(widths.clone())
-                .with_color(rerun::Color::from_rgb(86, 180, 233)),
+            bins.measured(&d.pos_m),
+            &centres,
+            bins.width_m,
+            HEIGHTS_RGBA,
         )?;
         let stride = d.len().div_ceil(MB_MASSES).max(1);
         let masses: Vec<f64> = d.mass_kg.iter().step_by(stride).copied().collect();
         let radii: Vec<f64> = d.radius_m.iter().step_by(stride).copied().collect();
         match bins.law(&masses, &radii, g, t_j) {
-            Some(law) => self.rec.log(
-                Entities::barometric(run),
-                &rerun::BarChart::new(law)
-                    .with_abscissa(centres)
-                    .with_widths(widths)
-                    .with_color(rerun::Color::from_unmultiplied_rgba(240, 240, 240, 110)),
-            )?,
+            Some(law) => {
+                self.histogram(
+                    Entities::barometric(run),
+                    law,
+                    &centres,
+                    bins.width_m,
+                    LAW_RGBA,
+                )?;
+            }
             // At rest the law has no width: no stale law stays drawn.
             None => self
                 .rec
@@ -620,6 +637,24 @@ impl Recorder {
 /// exact run looks flat; larger drifts widen it as before, and the log plot carries the
 /// small numbers.
 pub const DRIFT_LEAST_RANGE: f64 = 1e-12;
+
+/// The discs' centres in the 2D view's coordinates (y down from the ceiling at `height_m`),
+/// in identity order: the static radii and colours are, and storage order may change.
+#[must_use]
+pub fn view_positions(d: &crate::store::Discs, height_m: f64) -> Vec<[f32; 2]> {
+    d.by_id(
+        d.pos_m
+            .iter()
+            .map(|p| [p.x as f32, (height_m - p.y) as f32]),
+    )
+}
+
+/// The measured speeds' bars (orange).
+const MEASURED_RGBA: [u8; 4] = [230, 159, 0, 255];
+/// The measured heights' bars (sky blue).
+const HEIGHTS_RGBA: [u8; 4] = [86, 180, 233, 255];
+/// A law's bars, grey and half transparent over the measured ones.
+const LAW_RGBA: [u8; 4] = [240, 240, 240, 110];
 
 /// The most masses the Maxwell–Boltzmann histogram averages over.
 pub const MB_MASSES: usize = 1000;
