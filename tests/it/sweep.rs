@@ -3,7 +3,10 @@
 //! Euler, semi-implicit Euler, midpoint, RK4 and Verlet on `orbit` while the drift stays
 //! small (the first two seconds: one pericentre passage). Euler's energy error at the sweep's
 //! coarse steps is over [`EULER_LINEAR_DRIFT`], past the regime where it is proportional to
-//! dt, so Euler's order is read on a finer sweep. The recording of a sweep holds the
+//! dt, so Euler's order is read on a finer sweep. Midpoint's energy error is of order 2 on
+//! eccentric orbits but of order 3 on near-circular ones, where its leading dt² term
+//! vanishes (per step on an oscillator, |1 + iωh − ω²h²/2|² = 1 + ω⁴h⁴/4): the scene's 20
+//! discs read 2.06, and 200 discs of the same scene, more of them near-circular, 2.49. The recording of a sweep holds the
 //! work-precision charts, with one point per dt for every integrator, and hides the legends
 //! of its crowded plots; a single-dt comparison holds neither, and lays its boxes out in its
 //! legends' order. Every recording's linear drift plot carries its least range, ±1e-12.
