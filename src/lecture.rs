@@ -56,10 +56,18 @@ pub const BOUNCES: usize = 10;
 
 /// The chapters, in the lecture's order: (root, tab title, the lecture's Polish heading).
 pub const CHAPTERS: [(&str, &str, &str); 4] = [
-    ("taylor", "1. The Taylor series", "Szereg Taylora"),
-    ("step", "2. From the series to a step", "Metoda Eulera"),
-    ("better", "3. Better steps", "Lepsze metody"),
-    ("tasks", "4. The assignment", "Zadanie: Dyski"),
+    ("taylor", "1. The Taylor series", "Teoria: Szereg Taylora"),
+    (
+        "step",
+        "2. From the series to a step",
+        "Metoda Eulera · Aplikacja w animacji (odbijająca się piłka)",
+    ),
+    (
+        "better",
+        "3. Better steps",
+        "Dalej: Metoda MidPoint · Metoda RK4 · Metoda Verleta",
+    ),
+    ("tasks", "4. The assignment", "Zadania „Dyski”"),
 ];
 
 /// One run's figures: its label, largest |drift| over its frames, final drift and force
@@ -517,8 +525,16 @@ Each term more wins a factor; the error dips to round-off only at π itself.\n\n
         }
         1 => format!(
             "Cut the series after the first term and it becomes a step: with a = g, \
-p(t₀ + dt) = p(t₀) + v·dt + g·dt²/2 + …, and dropping dt² gives explicit Euler. The \
-lecture's loop is\n\n```\ny = y + v*dt\nv = v + g*dt\nif (y < R) v = -v\n```\n\n\
+p(t₀ + dt) = p(t₀) + v·dt + g·dt²/2 + …, and dropping dt² gives explicit Euler, a first-order \
+method. The lecture's algorithm:\n\n\
+1. set the position y(0) and the velocity v(0);\n\
+2. loop:\n\
+3. y = y + v·dt;\n\
+4. v = v + g·dt;\n\
+5. if y < R, v = −v (the bounce);\n\
+6. draw the ball;\n\
+7. back to 2.\n\n\
+and its code:\n\n```\ny = y + v*dt;\nv = v + g*dt;\nif (y < RADIUS) v = -v;\n```\n\n\
 Left box: that loop (dt = 0.01 s). Right box: Verlet with the bounce located in time \
 (`--walls exact`), from the same drop. After {BOUNCES} bounces the lecture loop's energy \
 has changed by **{}** of its start: Euler's drift and the flip at the end of the step \
