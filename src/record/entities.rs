@@ -320,6 +320,7 @@ pub fn markdown_table() -> String {
     let parts: Vec<&str> = EnergyPart::ALL.iter().map(|p| p.name()).collect();
     let energy = format!("{}/{run}/{{{}}}", Entities::ENERGY, parts.join(","));
     let every = "every logged frame";
+    let slow = format!("every {} s of simulated time", super::SPEEDS_EVERY_S);
     let rows: Vec<[String; 3]> = vec![
         [
             Entities::BOX.to_owned(),
@@ -361,37 +362,37 @@ pub fn markdown_table() -> String {
         [
             Entities::temperature(run),
             "`Scalars`: kT = E_kin/N in J, the 2D gas's temperature (force-free runs with collisions)".to_owned(),
-            every.to_owned(),
+            slow.clone(),
         ],
         [
             Entities::z(run, ZPart::Virial).replace("/virial", "/{virial,wall,reference}"),
             "`Scalars`: the compressibility factor Z = P·A/(N·kT) of the bulk, from the collision virial and from the walls' momentum, and the hard-disc reference at the bulk area fraction (Kolafa–Rottner, else Henderson), once the discs have equilibrated".to_owned(),
-            "every logged frame after equilibration".to_owned(),
+            format!("{slow}, after equilibration"),
         ],
         [
             format!("{}`, `{}", Entities::speeds(run), Entities::maxwell_boltzmann(run)),
             "`BarChart`: the speed histogram (fraction of discs per m/s, 30 bins to 4.5 thermal speeds) and the 2D Maxwell–Boltzmann law at the frame's kT, each disc with its own mass (force-free runs with collisions)".to_owned(),
-            every.to_owned(),
+            slow.clone(),
         ],
         [
             Entities::boltzmann_h(run),
             "`Scalars`: Boltzmann's H = ∫ f ln f d²u of the velocities scaled by each disc's thermal speed, u = v·√(m/kT), which falls from the uniform start and levels off at the 2D Gaussian's −ln 2π − 1".to_owned(),
-            every.to_owned(),
+            slow.clone(),
         ],
         [
             Entities::granular_temperature(run),
             "`Scalars`: the granular temperature (1/N)·Σ ½·m·\\|v − u\\|² in J, u the centre-of-mass velocity (runs with collisions under gravity or with e < 1)".to_owned(),
-            every.to_owned(),
+            slow.clone(),
         ],
         [
             Entities::dissipation(run),
             "`Scalars`: the energy the ledger booked as dissipated per second since the last value, in W (runs with collisions under gravity or with e < 1, that can dissipate: e < 1 or drag)".to_owned(),
-            every.to_owned(),
+            slow.clone(),
         ],
         [
             format!("{}`, `{}", Entities::heights(run), Entities::barometric(run)),
             "`BarChart`: the discs' heights (fraction of discs per m, 30 bins from floor to ceiling) and the isothermal barometric law of a dilute gas at the granular temperature, each disc with its own mass and radius (runs with collisions under gravity)".to_owned(),
-            every.to_owned(),
+            slow.clone(),
         ],
         [
             format!("{}/<integrator>/{{final,largest}}`, `{}/<integrator>/…", Entities::SWEEP_DT, Entities::SWEEP_COST),
