@@ -82,6 +82,8 @@ pub struct RunFigures {
     pub final_drift: f64,
     /// Force evaluations.
     pub force_evaluations: u64,
+    /// Discs asleep at the end, of how many.
+    pub asleep: (usize, usize),
 }
 
 /// Every figure the chapters' texts quote.
@@ -238,6 +240,7 @@ fn play<'a>(
             largest_drift: s.max_abs_drift,
             final_drift: s.final_drift,
             force_evaluations: r.world.force_evaluations,
+            asleep: (r.world.discs.sleeping(), r.world.discs.len()),
         })
         .collect();
     Ok((figures, chapter))
@@ -584,7 +587,13 @@ The cost is the column on the right: RK4 pays four force evaluations per step.\n
                 let what = about.iter().find(|(t, _)| t == task).map_or("", |(_, w)| w);
                 let drifts: Vec<String> = runs
                     .iter()
-                    .map(|r| format!("{} {}", r.label, figure(r.final_drift)))
+                    .map(|r| {
+                        let asleep = match r.asleep {
+                            (0, _) => String::new(),
+                            (k, n) => format!(" ({k} of {n} discs asleep)"),
+                        };
+                        format!("{} {}{asleep}", r.label, figure(r.final_drift))
+                    })
                     .collect();
                 list.push_str(&format!(
                     "- **{task}**: {what} Final drift: {}.\n",

@@ -120,8 +120,14 @@ fn every_quoted_figure_is_an_independent_runs() {
             p.log_every = lecture::log_every(p.duration_s, p.dt_s);
         });
         let summaries = again.simulate(&mut ()).expect("runs");
-        for (s, quoted) in summaries.iter().zip(figures) {
+        for ((s, r), quoted) in summaries.iter().zip(&again.runs).zip(figures) {
             assert_eq!(s.final_drift, quoted.final_drift, "{task} {}", quoted.label);
+            let asleep = (r.world.discs.sleeping(), r.world.discs.len());
+            assert_eq!(asleep, quoted.asleep, "{task} {}", quoted.label);
+            if asleep.0 > 0 {
+                let said = format!("{} of {} discs asleep", asleep.0, asleep.1);
+                assert!(texts[3].contains(&said), "chapter 4 lacks {task}: {said}");
+            }
             let cell = format!("{} {}", quoted.label, figure(s.final_drift));
             assert!(texts[3].contains(&cell), "chapter 4 lacks {task}: {cell}");
         }
