@@ -24,6 +24,7 @@
 //!   to finish;
 //! - [`rrd`]: reading a recording back;
 //! - [`lab`]: the accuracy lab behind `discs accuracy`;
+//! - [`fit`]: the least-squares line the lab, the sweeps and the tests fit;
 //! - [`fingerprint`]: a bit-level fingerprint of the scenes' final states, the golden test's;
 //! - [`mod@bench`]: the speed and memory benchmark behind `discs bench`;
 //! - [`table`] and [`gendoc`]: the tables and generated blocks of the guides.
@@ -33,6 +34,7 @@ pub mod collide;
 pub mod energy;
 pub mod error;
 pub mod fingerprint;
+pub mod fit;
 pub mod forces;
 pub mod gendoc;
 pub mod granular;

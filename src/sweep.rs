@@ -49,17 +49,7 @@ impl Family {
             .filter(|p| p.largest_drift.is_finite() && p.largest_drift > ROUND_OFF)
             .map(|p| (p.dt_s.log10(), p.largest_drift.log10()))
             .collect();
-        if xy.len() < 2 {
-            return None;
-        }
-        let n = xy.len() as f64;
-        let (mx, my) = (
-            xy.iter().map(|p| p.0).sum::<f64>() / n,
-            xy.iter().map(|p| p.1).sum::<f64>() / n,
-        );
-        let sxy: f64 = xy.iter().map(|(x, y)| (x - mx) * (y - my)).sum();
-        let sxx: f64 = xy.iter().map(|(x, _)| (x - mx) * (x - mx)).sum();
-        (sxx > 0.0).then(|| sxy / sxx)
+        crate::fit::line(&xy).map(|(_, b)| b)
     }
 
     /// `verlet: order 2.00 (largest |drift| 3.6e-6 → 9.0e-7 → 2.2e-7)`, or `… at round-off`

@@ -208,17 +208,12 @@ pub fn fitted_order(samples: &[Sample]) -> Option<f64> {
     slope(&points[points.len().saturating_sub(FIT_POINTS)..])
 }
 
-/// The least-squares slope of y against x over `points`; `None` with fewer than three.
+/// The least-squares slope of y against x over `points` ([`crate::fit::line`]); `None` with
+/// fewer than three.
 #[must_use]
 pub fn slope(points: &[(f64, f64)]) -> Option<f64> {
     if points.len() < 3 {
         return None;
     }
-    let n = points.len() as f64;
-    let (mx, my) = points
-        .iter()
-        .fold((0.0, 0.0), |(a, b), (x, y)| (a + x / n, b + y / n));
-    let sxy: f64 = points.iter().map(|(x, y)| (x - mx) * (y - my)).sum();
-    let sxx: f64 = points.iter().map(|(x, _)| (x - mx) * (x - mx)).sum();
-    Some(sxy / sxx)
+    crate::fit::line(points).map(|(_, b)| b)
 }

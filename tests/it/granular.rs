@@ -50,20 +50,6 @@ impl Observer for Cooling {
     }
 }
 
-/// The least-squares line y = a + b·x through `points`: (a, b).
-fn line_fit(points: &[(f64, f64)]) -> (f64, f64) {
-    let n = points.len() as f64;
-    let (sx, sy) = points
-        .iter()
-        .fold((0.0, 0.0), |(sx, sy), (x, y)| (sx + x, sy + y));
-    let (mx, my) = (sx / n, sy / n);
-    let (sxy, sxx) = points.iter().fold((0.0, 0.0), |(sxy, sxx), (x, y)| {
-        (sxy + (x - mx) * (y - my), sxx + (x - mx) * (x - mx))
-    });
-    let b = sxy / sxx;
-    (my - b * mx, b)
-}
-
 #[test]
 fn an_inelastic_gas_cools_by_haffs_law() {
     let (n, eta, e) = (4000, 0.1, 0.9);
@@ -100,7 +86,7 @@ fn an_inelastic_gas_cools_by_haffs_law() {
         cooling.0.last().expect("frames").1 < HAFF_END_FRACTION * t_start,
         "the gas did not cool to {HAFF_END_FRACTION} of {t_start:.4} J"
     );
-    let (a, b) = line_fit(&window);
+    let (a, b) = discs::fit::line(&window).expect("a cooling window");
     let worst = window
         .iter()
         .map(|&(s, y)| ((a + b * s) / y).powi(-2) - 1.0)
