@@ -117,13 +117,26 @@ impl Entities {
     /// A run's own walls, in `discs compare`.
     #[must_use]
     pub fn run_box(run: &str) -> String {
-        format!("{}/{run}/box", Self::WORLD)
+        Self::tile_box(&Self::run(run))
     }
 
     /// A run's name above its box, in `discs compare`.
     #[must_use]
     pub fn run_name(run: &str) -> String {
-        format!("{}/{run}/name", Self::WORLD)
+        Self::tile_name(&Self::run(run))
+    }
+
+    /// The walls of the tile whose root is `tile` (a run's `world/<run>`, or a lecture
+    /// run's): `<tile>/box`.
+    #[must_use]
+    pub fn tile_box(tile: &str) -> String {
+        format!("{tile}/box")
+    }
+
+    /// The name above the tile whose root is `tile`: `<tile>/name`.
+    #[must_use]
+    pub fn tile_name(tile: &str) -> String {
+        format!("{tile}/name")
     }
 
     /// A run's discs.

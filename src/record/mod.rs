@@ -93,41 +93,22 @@ impl Recorder {
         // Every run of a scene shares one box; draw the walls the physics uses.
         let walls = scene.runs.first().map(|r| r.world.walls);
         let (w, h) = walls.map_or((0.0, 0.0), |b| (b.width_m as f32, b.height_m as f32));
-        let walls_strip = || {
-            rerun::LineStrips2D::new([[[0.0, 0.0], [w, 0.0], [w, h], [0.0, h], [0.0, 0.0]]])
-                .with_colors([rerun::Color::from_rgb(200, 200, 200)])
-        };
         if scene.tiled {
             // One box per run, in a grid, so that no run hides another.
             let n = scene.runs.len();
             let ranks = tile_ranks(scene);
             for (k, run) in scene.runs.iter().enumerate() {
-                let [x, y] = tile_offset_m(ranks[k], n, w, h);
-                recorder.rec.log_static(
-                    Entities::run(&run.label),
-                    &rerun::Transform3D::from_translation([x, y, 0.0]),
-                )?;
-                recorder
-                    .rec
-                    .log_static(Entities::run_box(&run.label), &walls_strip())?;
-                // Each box says whose it is, in its run's colour, centred above it.
-                let [r, g, b] = run
-                    .world
-                    .discs
-                    .color_rgb
-                    .first()
-                    .copied()
-                    .unwrap_or([200; 3]);
-                recorder.rec.log_static(
-                    Entities::run_name(&run.label),
-                    &rerun::Points2D::new([[0.5 * w, -0.04 * h]])
-                        .with_labels([run.label.replace('/', " ").replace("dt_", "dt ")])
-                        .with_colors([rerun::Color::from_rgb(r, g, b)])
-                        .with_radii([0.02 * h.min(w)]),
+                log_tile(
+                    &recorder.rec,
+                    &Entities::run(&run.label),
+                    &run.label.replace('/', " ").replace("dt_", "dt "),
+                    run.world.discs.color_rgb.first().copied(),
+                    tile_offset_m(ranks[k], n, w, h),
+                    (w, h),
                 )?;
             }
         } else {
-            recorder.rec.log_static(Entities::BOX, &walls_strip())?;
+            recorder.rec.log_static(Entities::BOX, &walls_strip(w, h))?;
         }
         recorder.rec.log_static(
             Entities::PARAMETERS,
@@ -637,6 +618,39 @@ impl Recorder {
 /// exact run looks flat; larger drifts widen it as before, and the log plot carries the
 /// small numbers.
 pub const DRIFT_LEAST_RANGE: f64 = 1e-12;
+
+/// The walls of a `w`×`h` box, in the view's coordinates, grey.
+fn walls_strip(w: f32, h: f32) -> rerun::LineStrips2D {
+    rerun::LineStrips2D::new([[[0.0, 0.0], [w, 0.0], [w, h], [0.0, h], [0.0, 0.0]]])
+        .with_colors([rerun::Color::from_rgb(200, 200, 200)])
+}
+
+/// One tile of a grid of boxes, rooted at `tile`: its static translation by `offset`, its
+/// walls ([`Entities::tile_box`]) and `name` centred above it in `rgb`
+/// ([`Entities::tile_name`]), so that each box says whose it is.
+///
+/// # Errors
+/// When the stream rejects the data.
+pub fn log_tile(
+    rec: &RecordingStream,
+    tile: &str,
+    name: &str,
+    rgb: Option<[u8; 3]>,
+    [x, y]: [f32; 2],
+    (w, h): (f32, f32),
+) -> anyhow::Result<()> {
+    rec.log_static(tile, &rerun::Transform3D::from_translation([x, y, 0.0]))?;
+    rec.log_static(Entities::tile_box(tile), &walls_strip(w, h))?;
+    let [r, g, b] = rgb.unwrap_or([200; 3]);
+    rec.log_static(
+        Entities::tile_name(tile),
+        &rerun::Points2D::new([[0.5 * w, -0.04 * h]])
+            .with_labels([name])
+            .with_colors([rerun::Color::from_rgb(r, g, b)])
+            .with_radii([0.02 * h.min(w)]),
+    )?;
+    Ok(())
+}
 
 /// The discs' centres in the 2D view's coordinates (y down from the ceiling at `height_m`),
 /// in identity order: the static radii and colours are, and storage order may change.
