@@ -108,17 +108,28 @@ struct Chapter<'a> {
     root: String,
     /// What the series' names say before the run's label (`task 3: `), or nothing.
     tag: String,
-    /// Per run: bounces seen, drift at the [`BOUNCES`]-th, last v_y of disc 0.
-    bounces: Vec<(String, usize, Option<f64>, f64)>,
-    largest: Vec<(String, f64)>,
+    /// Per run, in run order: disc 0's bounces.
+    bounces: Vec<Bounces>,
     run_index: usize,
     runs: usize,
 }
 
+/// Disc 0's bounces in one run, and the drift over the first [`BOUNCES`] of them.
+#[derive(Default)]
+struct Bounces {
+    /// Bounces seen: v_y turned from down to up.
+    count: usize,
+    /// Disc 0's last v_y.
+    last_vy_m_s: f64,
+    /// The drift at the [`BOUNCES`]-th bounce.
+    drift_at_last: Option<f64>,
+    /// The largest |drift| before it.
+    largest_drift: f64,
+}
+
 impl Observer for Chapter<'_> {
     fn begin_run(&mut self, run: &str, world: &World) -> anyhow::Result<()> {
-        self.bounces.push((run.to_owned(), 0, None, 0.0));
-        self.largest.push((run.to_owned(), 0.0));
+        self.bounces.push(Bounces::default());
         if !self.rec.is_enabled() {
             self.run_index += 1;
             return Ok(());
@@ -128,23 +139,9 @@ impl Observer for Chapter<'_> {
         let [x, y] = crate::record::tile_offset_m(self.run_index, self.runs, w, h);
         self.run_index += 1;
         let base = format!("{}/world/{run}", self.root);
-        self.rec.log_static(
-            base.clone(),
-            &rerun::Transform3D::from_translation([x, y, 0.0]),
-        )?;
-        self.rec.log_static(
-            format!("{base}/box"),
-            &rerun::LineStrips2D::new([[[0.0, 0.0], [w, 0.0], [w, h], [0.0, h], [0.0, 0.0]]])
-                .with_colors([rerun::Color::from_rgb(200, 200, 200)]),
-        )?;
-        let [r, g, b] = d.color_rgb.first().copied().unwrap_or([200; 3]);
-        self.rec.log_static(
-            format!("{base}/name"),
-            &rerun::Points2D::new([[0.5 * w, -0.04 * h]])
-                .with_labels([run])
-                .with_colors([rerun::Color::from_rgb(r, g, b)])
-                .with_radii([0.02 * w.min(h)]),
-        )?;
+        let rgb = d.color_rgb.first().copied();
+        crate::record::log_tile(self.rec, &base, run, rgb, [x, y], (w, h))?;
+        let [r, g, b] = rgb.unwrap_or([200; 3]);
         self.rec.log_static(
             format!("{base}/discs"),
             &rerun::Points2D::update_fields()
@@ -170,17 +167,15 @@ impl Observer for Chapter<'_> {
         let world = f.world;
         if let Some(b) = self.bounces.last_mut() {
             let vy = world.discs.vel_m_s[0].y;
-            if b.3 < 0.0 && vy > 0.0 {
-                b.1 += 1;
-                if b.1 == BOUNCES {
-                    b.2 = Some(f.drift);
+            if b.last_vy_m_s < 0.0 && vy > 0.0 {
+                b.count += 1;
+                if b.count == BOUNCES {
+                    b.drift_at_last = Some(f.drift);
                 }
             }
-            b.3 = vy;
-        }
-        if let Some(l) = self.largest.last_mut() {
-            if b_count_open(&self.bounces) {
-                l.1 = l.1.max(f.drift.abs());
+            b.last_vy_m_s = vy;
+            if b.count < BOUNCES {
+                b.largest_drift = b.largest_drift.max(f.drift.abs());
             }
         }
         if !self.rec.is_enabled() {
@@ -207,12 +202,6 @@ impl Observer for Chapter<'_> {
     }
 }
 
-/// Whether the current run has not yet passed [`BOUNCES`] bounces: chapter 2's largest
-/// drift is over its first ten.
-fn b_count_open(bounces: &[(String, usize, Option<f64>, f64)]) -> bool {
-    bounces.last().is_none_or(|b| b.1 < BOUNCES)
-}
-
 /// Run `scene` with its frames logged under `root`, returning each run's figures and the
 /// chapter observer (for the bounces).
 fn play<'a>(
@@ -226,7 +215,6 @@ fn play<'a>(
         root,
         tag,
         bounces: Vec::new(),
-        largest: Vec::new(),
         run_index: 0,
         runs: scene.runs.len(),
     };
@@ -313,9 +301,8 @@ pub fn run(rec: &RecordingStream) -> anyhow::Result<Facts> {
     lecture.runs.append(&mut exact.runs);
     lecture.tiled = true;
     let (_, chapter) = play(rec, "step".to_owned(), String::new(), &mut lecture)?;
-    let drift_at = |k: usize| chapter.bounces[k].2.unwrap_or(f64::NAN);
-    let lecture_gain = drift_at(0);
-    let exact_drift = chapter.largest[1].1;
+    let lecture_gain = chapter.bounces[0].drift_at_last.unwrap_or(f64::NAN);
+    let exact_drift = chapter.bounces[1].largest_drift;
     // 3. Better steps, on the ball and on the orbit.
     let methods = [Integrator::Midpoint, Integrator::Rk4, Integrator::Verlet];
     let mut better = Vec::new();
