@@ -2,6 +2,7 @@
 //! and the cost of logging. A benchmark, not a test: it measures and reports.
 
 pub mod doc;
+pub mod rapier;
 
 use crate::record;
 use crate::scenes::{self, Scene, SceneParams};
@@ -242,6 +243,9 @@ pub struct PileRow {
     pub split: [f64; 3],
     /// Contacts resolved per step, averaged over the run.
     pub contacts_per_step: f64,
+    /// The share of the run's contacts resolved in its first half: where the cost of an
+    /// e < 1 pile lies.
+    pub first_half_contacts: f64,
     /// Steps per neighbour-list build.
     pub steps_per_build: f64,
     /// Paths of the integrate stage that left the neighbour list's reach in a step that kept
@@ -286,6 +290,7 @@ pub fn measure_pile(n: usize, restitution: f64) -> anyhow::Result<PileRow> {
     let mut half_way = HalfWay {
         step: half,
         at: None,
+        contacts: 0,
     };
     let started = Instant::now();
     let summary = scene.simulate(&mut half_way)?.remove(0);
@@ -316,6 +321,7 @@ pub fn measure_pile(n: usize, restitution: f64) -> anyhow::Result<PileRow> {
         second_half_disc_steps_per_s: n as f64 * (summary.steps - half) as f64 / second_half_s,
         split: [integrate / total, broadphase / total, response / total],
         contacts_per_step,
+        first_half_contacts: half_way.contacts as f64 / c.stats.total_contacts.max(1) as f64,
         steps_per_build: summary.steps as f64 / c.neighbours.builds.max(1) as f64,
         searched_paths: c.stats.searched_paths,
         strayed_paths: c.stats.strayed_paths,
@@ -328,16 +334,23 @@ pub fn measure_pile(n: usize, restitution: f64) -> anyhow::Result<PileRow> {
     })
 }
 
-/// Notes the time at which a run passes its frame at `step`.
+/// Notes the time at which a run passes its frame at `step`, and the contacts resolved by
+/// then.
 struct HalfWay {
     step: u64,
     at: Option<Instant>,
+    contacts: u64,
 }
 
 impl crate::simulate::Observer for HalfWay {
     fn frame(&mut self, f: &crate::simulate::Frame<'_>) -> anyhow::Result<()> {
         if f.world.step == self.step {
             self.at = Some(Instant::now());
+            self.contacts = f
+                .world
+                .collisions
+                .as_ref()
+                .map_or(0, |c| c.stats.total_contacts);
         }
         Ok(())
     }
@@ -355,6 +368,7 @@ pub fn pile_table(rows: &[PileRow]) -> String {
         "ns per disc-step",
         "integrate / broadphase / contacts",
         "contacts per step",
+        "of them, in the first half",
         "steps per list build",
         "paths out of reach (integrate / contacts)",
         "listed pairs per disc",
@@ -367,7 +381,7 @@ pub fn pile_table(rows: &[PileRow]) -> String {
     for r in rows {
         let _ = writeln!(
             t,
-            "| {} | {} | {} | {:.2e} | {:.2e} | {:.0} | {} | {:.0} | {:.1} | {} / {} | {:.2} | {:.0} | {:.2e} | {:+.1e} | {:+.1e} | {:.1}% |",
+            "| {} | {} | {} | {:.2e} | {:.2e} | {:.0} | {} | {:.0} | {:.1}% | {:.1} | {} / {} | {:.2} | {:.0} | {:.2e} | {:+.1e} | {:+.1e} | {:.1}% |",
             r.restitution,
             r.n,
             r.steps,
@@ -376,6 +390,7 @@ pub fn pile_table(rows: &[PileRow]) -> String {
             1e9 / r.disc_steps_per_s,
             split_cell(r.split),
             r.contacts_per_step,
+            100.0 * r.first_half_contacts,
             r.steps_per_build,
             r.searched_paths,
             r.strayed_paths,

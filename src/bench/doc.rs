@@ -14,18 +14,22 @@ pub enum Part {
     Gas,
     /// `discs bench --pile`: the `collisions` scene's whole run.
     Pile,
+    /// `discs bench --vs-rapier BIN`: the pile here and in rapier2d-f64, side by side.
+    VsRapier,
     /// `discs bench --long-runs`: memory through long recorded runs.
     LongRuns,
 }
 
 impl Part {
     /// Every part, in the guide's order.
-    pub const ALL: [Part; 3] = [Part::Gas, Part::Pile, Part::LongRuns];
+    pub const ALL: [Part; 4] = [Part::Gas, Part::Pile, Part::VsRapier, Part::LongRuns];
 
-    /// The commands that write the committed `docs/performance.md`, one per part.
-    pub const COMMANDS: [&'static str; 3] = [
+    /// The commands that write the committed `docs/performance.md`, one per part (the rapier
+    /// harness built first: [`RAPIER_BUILD`]).
+    pub const COMMANDS: [&'static str; 4] = [
         "cargo run --release -- bench --out docs",
         "cargo run --release -- bench --pile --sizes 1000,2000,10000 --out docs",
+        "cargo run --release -- bench --vs-rapier comparisons/rapier/target/release/discs-vs-rapier --out docs",
         "cargo run --release -- bench --long-runs --out docs",
     ];
 
@@ -35,6 +39,7 @@ impl Part {
         match self {
             Part::Gas => "bench-gas",
             Part::Pile => "bench-pile",
+            Part::VsRapier => "bench-vs-rapier",
             Part::LongRuns => "bench-long-runs",
         }
     }
@@ -44,6 +49,7 @@ impl Part {
         match self {
             Part::Gas => "discs bench --out DIR",
             Part::Pile => "discs bench --pile --out DIR",
+            Part::VsRapier => "discs bench --vs-rapier BIN --out DIR",
             Part::LongRuns => "discs bench --long-runs --out DIR",
         }
     }
@@ -140,13 +146,19 @@ pub fn write(dir: &Path, part: Part, content: &str) -> anyhow::Result<()> {
         .map_err(|e| anyhow::anyhow!("cannot write {}: {e}", path.display()))
 }
 
-/// The whole guide around the three sections' contents, in [`Part::ALL`]'s order.
+/// How the rapier harness is built, once, before `--vs-rapier` (its own Cargo project, which
+/// this crate never builds).
+pub const RAPIER_BUILD: &str =
+    "cargo build --release --manifest-path comparisons/rapier/Cargo.toml";
+
+/// The whole guide around the sections' contents, in [`Part::ALL`]'s order.
 #[must_use]
-pub fn document(sections: &[String; 3]) -> String {
-    let [gas, pile, long] = sections.each_ref().map(|s| s.as_str());
+pub fn document(sections: &[String; 4]) -> String {
+    let [gas, pile, rapier, long] = sections.each_ref().map(|s| s.as_str());
     let commands = Part::COMMANDS.join("\n");
     let gas = gendoc::wrapped(Part::Gas.block(), gas);
     let pile = gendoc::wrapped(Part::Pile.block(), pile);
+    let rapier = gendoc::wrapped(Part::VsRapier.block(), rapier);
     let long = gendoc::wrapped(Part::LongRuns.block(), long);
     format!(
         r"# Performance
@@ -154,9 +166,10 @@ pub fn document(sections: &[String; 3]) -> String {
 Speed and memory, `discs bench`; the [README](../README.md) is the front page. This file is
 written by the benchmark itself: `discs bench --out DIR` writes its part into
 `DIR/performance.md`, with the machine and the date, and keeps the other parts. This copy is
-what these write into `docs`:
+what these write into `docs`, the rapier harness built first:
 
 ```sh
+{RAPIER_BUILD}
 {commands}
 ```
 
@@ -214,13 +227,30 @@ speed the run would reach if integration and the broadphase cost nothing, 10⁹ 
 contact × contacts per disc-step). *Of it, pushes* is the part of the drift that position
 corrections put there; it reads 0 when every contact is resolved exactly.
 
-`comparisons/rapier/` runs the same discs in rapier2d-f64, a separate Cargo project that this
-crate and its tests never build: `discs collisions --restitution 0.5 --n N --print-discs >
-pile.toml` lists the discs, `cargo run --release --manifest-path
-comparisons/rapier/Cargo.toml -- pile.toml` runs them in rapier with its defaults (sleeping
-on, frictionless), and `discs run pile.toml` runs them here. Each prints one summary line with
-its rate and how many bodies sleep at the end. Rapier keeps no ledger of what it dissipates,
-so its energy change mixes the inelastic losses with its solver's own.
+*Of them, in the first half* is the share of the run's contacts resolved in its first 5 s.
+An e = 0.5 pile resolves nearly all of its contacts in its collapse, the first 1–2 s, as the
+falling discs pile up on the floor, and its second half, asleep, runs an order of magnitude
+faster. The contact stage's column therefore bounds the whole run: at this many contacts, even
+free integration and a free broadphase would not run these piles faster than it says.
+
+## Beside rapier: `discs bench --vs-rapier BIN`
+
+This runs the same e = 0.5 piles in rapier2d-f64 and here. `comparisons/rapier/` is the
+harness, a separate Cargo project that this crate and its tests never build; `{RAPIER_BUILD}`
+builds it. For each of `--sizes` (default 10³, 2·10³, 10⁴) and `--restitution` (default 0.5)
+the benchmark writes the `collisions` pile as a scene file with every disc listed (what
+`discs collisions --n N --restitution E --print-discs` prints), runs the harness on it (rapier
+with its defaults: sleeping on, frictionless, the walls as fixed boxes), and runs the same
+file here as `discs run FILE` does, logging on to a recording in the temporary folder. Each
+side is timed over its whole 10 s: rapier's steps, and this side's whole recorded run. Each
+row is one run of each side, so its timings carry the machine's noise.
+
+{rapier}
+*E_kin + E_pot change* is what each run ends with against its start: the losses of the
+inelastic contacts, and any error. Rapier keeps no ledger of what it dissipates, so its change
+cannot be split into the two; this side's *drift* is the ledger's balance, E_kin + E_pot +
+E_diss against the start, which is the integrator's error alone. *Discs against rapier* is
+rapier's wall time over this side's.
 
 ## Long runs: `discs bench --long-runs`
 

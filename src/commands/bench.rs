@@ -142,6 +142,74 @@ pub fn pile(sizes: &[usize], restitutions: &[f64], out: Option<&Path>) -> anyhow
     report(out, doc::Part::Pile, &section)
 }
 
+/// The `collisions` pile at each of `sizes` and `restitutions`, run in the rapier harness
+/// `bin` and here on the same discs, side by side.
+///
+/// # Errors
+/// When a scene cannot be built, a file cannot be written, the harness fails or a run blows
+/// up.
+pub fn vs_rapier(
+    bin: &Path,
+    sizes: &[usize],
+    restitutions: &[f64],
+    out: Option<&Path>,
+) -> anyhow::Result<()> {
+    let folder = std::env::temp_dir();
+    let mut cleanup = Vec::new();
+    for &e in restitutions {
+        for &n in sizes {
+            cleanup.extend(bench::rapier::files(n, e, &folder));
+        }
+    }
+    discs::interrupt::exit_on_signal(cleanup);
+    let mut rows = Vec::new();
+    for &e in restitutions {
+        for &n in sizes {
+            let row = bench::rapier::measure(n, e, bin, &folder)?;
+            tell!("{}", row.rapier.summary);
+            tell!(
+                "discs: {n} discs, {} steps in {:.2} s, drift {:+.3e}, {} of {n} asleep at the end",
+                row.steps,
+                row.wall_s,
+                row.final_drift,
+                row.asleep
+            );
+            rows.push(row);
+        }
+    }
+    let table = bench::rapier::table(&rows);
+    say!("{table}");
+    let command = format!(
+        "discs bench --vs-rapier {} --sizes {} --restitution {}",
+        bin.display(),
+        list(sizes),
+        list(restitutions)
+    );
+    let mut headline = Vec::new();
+    for &e in restitutions {
+        if let Some(r) = rows
+            .iter()
+            .filter(|r| r.restitution == e)
+            .max_by_key(|r| r.n)
+        {
+            headline.push(format!(
+                "| `discs collisions --restitution {e} --n {}` beside rapier2d-f64 on the same discs, logging on | {:.1}× rapier's speed; E_kin + E_pot {:+.1}% here, at a drift of {:+.1e}, and {:+.1}% in rapier | `{command}`, {BY} |",
+                r.n,
+                r.rapier.wall_s / r.wall_s,
+                100.0 * r.mechanical_change,
+                r.final_drift,
+                100.0 * r.rapier.mechanical_change
+            ));
+        }
+    }
+    let section = format!(
+        "{}{table}\nIn short:\n\n{}",
+        doc::measured_by(&command),
+        discs::gendoc::headline(&headline)
+    );
+    report(out, doc::Part::VsRapier, &section)
+}
+
 /// Memory through one logged 10⁷-step run of `bounce`, then the peak of recording `gas` at
 /// 10⁶ discs.
 ///

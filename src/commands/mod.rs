@@ -60,6 +60,17 @@ pub fn dispatch(action: Action) -> Result<(), Failure> {
             discs::interrupt::exit_on_signal(Vec::new());
             Ok(bench::pile(&sizes, &restitutions, out.as_deref())?)
         }
+        Action::BenchVsRapier {
+            bin,
+            sizes,
+            restitutions,
+            out,
+        } => Ok(bench::vs_rapier(
+            &bin,
+            &sizes,
+            &restitutions,
+            out.as_deref(),
+        )?),
         Action::Accuracy { out, integrators } => accuracy::accuracy(&out, &integrators),
         Action::Run(job) => Ok(run::run(job)?),
         Action::Flags => dispatch(Action::PrintScene(discs::scenes::flags_markdown())),

@@ -39,6 +39,8 @@ const CASES: &[(&[&str], &str)] = &[
     (&["bounce", "--save", "missing-folder/out.rrd"], "--save"),
     (&["bounce", "--save", "."], "--save"),
     (&["pinball"], "pinball"),
+    (&["bench", "--vs-rapier", "no-such-harness"], "--vs-rapier"),
+    (&["bench", "--restitution", "0.5"], "--restitution"),
 ];
 
 #[test]

@@ -37,3 +37,4 @@ mod stability_limits;
 mod stokes_drag;
 mod sweep;
 mod threads;
+mod vs_rapier;

@@ -1,11 +1,12 @@
 //! A discs scene file, run in rapier2d-f64 with its defaults (sleeping on), for the
-//! side-by-side pile rows of `discs bench --pile`: the same discs, box, gravity, restitution,
+//! side-by-side pile rows of `discs bench --vs-rapier`: the same discs, box, gravity, restitution,
 //! step and duration, frictionless, with walls as fixed boxes. It prints the run's speed in
 //! disc-steps per second, how many bodies sleep at the end, and E_kin + E_pot at the start
 //! and the end (rapier keeps no ledger of what it dissipates, so with e < 1 the two differ by
 //! the inelastic losses and whatever else the solver adds or takes).
 //!
-//! Write the scene with every disc listed, then run both:
+//! `discs bench --vs-rapier target/release/discs-vs-rapier` writes the scenes, runs this on
+//! each and the same file in discs, and writes the table. By hand, for one pile:
 //!
 //! ```text
 //! discs collisions --restitution 0.5 --n 2000 --print-discs > pile.toml
@@ -125,6 +126,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
          {end_j:.6e} J at the end ({:+.3e} of it)",
         n as f64 * steps as f64 / wall_s,
         (end_j - start_j) / start_j.abs()
+    );
+    // The same figures for `discs bench --vs-rapier`, which reads this line.
+    println!(
+        "discs-vs-rapier n={n} steps={steps} wall_s={wall_s} asleep={asleep} start_j={start_j:e} end_j={end_j:e}"
     );
     Ok(())
 }

@@ -1,0 +1,245 @@
+//! `discs bench --vs-rapier BIN`: the `collisions` pile run here and in rapier2d-f64 on the
+//! same discs. The discs are written once as a scene file (what `--print-discs` writes); the
+//! comparison harness in `comparisons/rapier`, a separate Cargo project that this crate never
+//! builds, runs that file in rapier with its defaults (sleeping on, frictionless), and this
+//! crate runs the same file as `discs run FILE` does, logging on. Both are timed over their
+//! whole run; the harness times its own steps, this side its whole recorded run.
+
+use crate::record;
+use crate::scenes::{self, file::SceneFile, file::Source};
+use std::fmt::Write as _;
+use std::path::Path;
+use std::time::Instant;
+
+/// The line of the harness's output that this module reads: it starts with this word, and
+/// its fields are `key=value` pairs.
+pub const HARNESS_LINE: &str = "discs-vs-rapier";
+
+/// What the harness reports of one run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RapierRun {
+    /// Its whole line, as printed for people.
+    pub summary: String,
+    /// Bodies it ran.
+    pub n: usize,
+    /// Seconds its steps took.
+    pub wall_s: f64,
+    /// Bodies asleep at the end.
+    pub asleep: usize,
+    /// E_kin + E_pot at the end against the start, relative to the start: the inelastic
+    /// losses and whatever else the solver adds or takes (rapier keeps no ledger).
+    pub mechanical_change: f64,
+}
+
+/// One row of the side-by-side table.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Row {
+    /// Discs.
+    pub n: usize,
+    /// Restitution of the discs and the walls.
+    pub restitution: f64,
+    /// Steps, the same on both sides.
+    pub steps: u64,
+    /// Rapier's run.
+    pub rapier: RapierRun,
+    /// Seconds this crate's whole recorded run took.
+    pub wall_s: f64,
+    /// Our E_kin + E_pot change, relative, as [`RapierRun::mechanical_change`].
+    pub mechanical_change: f64,
+    /// Our final drift: (E_kin + E_pot + E_diss) against the start, relative, the ledger's
+    /// error.
+    pub final_drift: f64,
+    /// Of it, what position corrections put there, relative.
+    pub correction: f64,
+    /// Discs asleep at the end.
+    pub asleep: usize,
+}
+
+/// Parse the harness's [`HARNESS_LINE`] out of its standard output.
+///
+/// # Errors
+/// When the line is missing or a field is missing or not a number.
+pub fn parse_harness(stdout: &str) -> anyhow::Result<RapierRun> {
+    let summary = stdout
+        .lines()
+        .find(|l| l.starts_with("rapier2d"))
+        .unwrap_or_default()
+        .to_owned();
+    let line = stdout
+        .lines()
+        .find(|l| l.starts_with(HARNESS_LINE))
+        .ok_or_else(|| {
+            anyhow::anyhow!("--vs-rapier: the harness printed no '{HARNESS_LINE}' line")
+        })?;
+    let field = |key: &str| -> anyhow::Result<f64> {
+        line.split_whitespace()
+            .find_map(|kv| kv.strip_prefix(key)?.strip_prefix('='))
+            .and_then(|v| v.parse::<f64>().ok())
+            .ok_or_else(|| anyhow::anyhow!("--vs-rapier: the harness's line has no number {key}"))
+    };
+    let (start_j, end_j) = (field("start_j")?, field("end_j")?);
+    Ok(RapierRun {
+        summary,
+        n: field("n")? as usize,
+        wall_s: field("wall_s")?,
+        asleep: field("asleep")? as usize,
+        mechanical_change: (end_j - start_j) / start_j.abs().max(f64::MIN_POSITIVE),
+    })
+}
+
+/// The scene file and the recording [`measure`] keeps in `folder` while it runs the pile of
+/// `n` discs at restitution `e`, named for this process: what an interrupted run removes.
+#[must_use]
+pub fn files(n: usize, e: f64, folder: &Path) -> [std::path::PathBuf; 2] {
+    let stem = format!("vs-rapier-{n}-{e}-{}", std::process::id());
+    [
+        folder.join(format!("{stem}.toml")),
+        folder.join(format!("{stem}.rrd")),
+    ]
+}
+
+/// The `collisions` pile of `n` discs at restitution `e`, run in the harness `bin` and here,
+/// its scene file and recording kept in `folder` while they run.
+///
+/// # Errors
+/// When the scene cannot be built, a file cannot be written, the harness fails or a run
+/// blows up.
+pub fn measure(n: usize, e: f64, bin: &Path, folder: &Path) -> anyhow::Result<Row> {
+    let entry = scenes::find("collisions").expect("collisions is in the table");
+    let mut p = (entry.defaults)();
+    p.n_discs = n;
+    p.restitution = e;
+    let built = entry.build(p.clone())?;
+    let text = SceneFile::of_builtin(entry, &p)?
+        .listing(&built)
+        .to_toml(&format!(
+            "discs collisions --n {n} --restitution {e} --print-discs"
+        ))?;
+    let [path, rrd] = files(n, e, folder);
+    std::fs::write(&path, &text)
+        .map_err(|err| anyhow::anyhow!("cannot write '{}': {err}", path.display()))?;
+    let ran = std::process::Command::new(bin).arg(&path).output();
+    let rapier = match ran {
+        Ok(out) if out.status.success() => parse_harness(&String::from_utf8_lossy(&out.stdout))
+            .and_then(|run| {
+                if run.n == n {
+                    Ok(run)
+                } else {
+                    Err(anyhow::anyhow!(
+                        "--vs-rapier: the harness ran {} discs, not the {n} of its scene file",
+                        run.n
+                    ))
+                }
+            }),
+        Ok(out) => Err(anyhow::anyhow!(
+            "--vs-rapier: '{}' failed ({}): {}",
+            bin.display(),
+            out.status,
+            String::from_utf8_lossy(&out.stderr).trim()
+        )),
+        Err(err) => Err(anyhow::anyhow!(
+            "--vs-rapier: cannot run '{}': {err}",
+            bin.display()
+        )),
+    };
+    let ours = rapier.and_then(|rapier| {
+        let source = Source {
+            file: path.display().to_string(),
+            text,
+        };
+        let mut scene = source.scene("pile")?;
+        let started = Instant::now();
+        let summary = record::save_scene(&mut scene, &rrd);
+        let wall_s = started.elapsed().as_secs_f64();
+        let _ = std::fs::remove_file(&rrd);
+        let summary = summary?.remove(0);
+        let world = &scene.runs[0].world;
+        let e0 = summary
+            .initial_energy
+            .total_j()
+            .abs()
+            .max(f64::MIN_POSITIVE);
+        let m0 = summary.initial_energy.mechanical_j();
+        Ok(Row {
+            n,
+            restitution: e,
+            steps: summary.steps,
+            rapier,
+            wall_s,
+            mechanical_change: (summary.final_energy.mechanical_j() - m0)
+                / m0.abs().max(f64::MIN_POSITIVE),
+            final_drift: summary.final_drift,
+            correction: world.correction_j / e0,
+            asleep: world.discs.sleeping(),
+        })
+    });
+    let _ = std::fs::remove_file(&path);
+    ours
+}
+
+/// The side-by-side table, Markdown.
+#[must_use]
+pub fn table(rows: &[Row]) -> String {
+    let mut t = record::markdown_head(&[
+        "e",
+        "N",
+        "steps",
+        "rapier: wall time (s)",
+        "rapier: disc-steps/s",
+        "rapier: asleep at the end",
+        "rapier: E_kin + E_pot change",
+        "discs: wall time (s)",
+        "discs: disc-steps/s",
+        "discs: asleep at the end",
+        "discs: E_kin + E_pot change",
+        "discs: drift (its error)",
+        "discs: of it, pushes",
+        "discs against rapier",
+    ]);
+    for r in rows {
+        let disc_steps = r.n as f64 * r.steps as f64;
+        let _ = writeln!(
+            t,
+            "| {} | {} | {} | {:.2} | {:.2e} | {} | {:+.3e} | {:.2} | {:.2e} | {} | {:+.3e} | {:+.1e} | {:+.1e} | {:.1}× |",
+            r.restitution,
+            r.n,
+            r.steps,
+            r.rapier.wall_s,
+            disc_steps / r.rapier.wall_s,
+            r.rapier.asleep,
+            r.rapier.mechanical_change,
+            r.wall_s,
+            disc_steps / r.wall_s,
+            r.asleep,
+            r.mechanical_change,
+            r.final_drift,
+            r.correction,
+            r.rapier.wall_s / r.wall_s
+        );
+    }
+    t
+}
+
+#[cfg(test)]
+mod tests {
+    //! The harness's line is read field by field, and a line without its numbers is an error
+    //! that names the flag, not a zero.
+    use super::*;
+
+    #[test]
+    fn the_harness_line_is_read_and_a_broken_one_is_refused() {
+        let out = "rapier2d-f64 0.36: 2 discs\ndiscs-vs-rapier n=2 steps=10 wall_s=1.5 asleep=2 start_j=-4 end_j=-5\n";
+        let run = parse_harness(out).expect("a whole line parses");
+        assert_eq!(run.wall_s, 1.5);
+        assert_eq!(run.asleep, 2);
+        assert_eq!(run.mechanical_change, -0.25, "(-5 - -4) / |-4|");
+        assert_eq!(run.summary, "rapier2d-f64 0.36: 2 discs");
+        let broken = parse_harness("discs-vs-rapier n=2 wall_s=x asleep=2 start_j=1 end_j=1")
+            .expect_err("wall_s is not a number");
+        assert!(
+            broken.to_string().starts_with("--vs-rapier:"),
+            "names the flag: {broken}"
+        );
+        assert!(parse_harness("nothing here").is_err());
+    }
+}

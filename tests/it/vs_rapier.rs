@@ -1,0 +1,107 @@
+//! The side-by-side with rapier (`discs bench --vs-rapier BIN`) runs both engines on the
+//! same discs: the harness is handed a scene file listing every disc of the pile, this side
+//! runs that same file, and a harness that ran another number of discs is refused. Checked
+//! with a stand-in harness (a shell script) that counts the discs of the file it is given,
+//! so that no test builds rapier; the scene file and the recording leave no trace.
+
+use crate::common;
+use std::path::Path;
+use std::process::{Command, Output};
+
+/// Discs in the piles these tests run: the whole default 10 s takes about a second.
+const N: usize = 200;
+
+/// A stand-in harness in `dir` that reports `discs_reported` discs (a shell expression run on
+/// the scene file `$1`), 2 s of steps, every body asleep and half its energy lost.
+fn stand_in(dir: &Path, discs_reported: &str) -> std::path::PathBuf {
+    let path = dir.join("harness.sh");
+    let script = format!(
+        "#!/bin/sh\nn={discs_reported}\necho \"rapier2d-f64 0.36: a stand-in, $n discs\"\necho \"discs-vs-rapier n=$n steps=10000 wall_s=2 asleep=$n start_j=100 end_j=50\"\n"
+    );
+    std::fs::write(&path, script).expect("write the stand-in");
+    use std::os::unix::fs::PermissionsExt as _;
+    std::fs::set_permissions(&path, std::fs::Permissions::from_mode(0o755)).expect("chmod");
+    path
+}
+
+/// `discs bench --vs-rapier harness --sizes N --out out` in `dir`, its temporary files in
+/// `dir/tmp`.
+fn bench(dir: &Path, harness: &Path) -> Output {
+    let tmp = dir.join("tmp");
+    std::fs::create_dir_all(&tmp).expect("tmp");
+    Command::new(env!("CARGO_BIN_EXE_discs"))
+        .args(["bench", "--vs-rapier"])
+        .arg(harness)
+        .args(["--sizes", &N.to_string(), "--out", "out"])
+        .env("TMPDIR", &tmp)
+        .current_dir(dir)
+        .output()
+        .expect("run discs")
+}
+
+#[test]
+fn both_sides_run_the_same_discs_and_the_table_says_so() {
+    let dir = common::scratch("vs-rapier");
+    let harness = stand_in(&dir, r#"$(grep -c '^\[\[disc\]\]' "$1")"#);
+    let out = bench(&dir, &harness);
+    assert!(
+        out.status.success(),
+        "bench --vs-rapier failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let doc = std::fs::read_to_string(dir.join("out/performance.md")).expect("performance.md");
+    let block = discs::gendoc::block(&doc, "bench-vs-rapier").expect("its section");
+    let row: Vec<&str> = block
+        .lines()
+        .find(|l| l.starts_with("| 0.5 |"))
+        .unwrap_or_else(|| panic!("no e = 0.5 row in {block}"))
+        .split('|')
+        .map(str::trim)
+        .collect();
+    // | e | N | steps | rapier: wall, rate, asleep, ΔE | discs: wall, rate, asleep, ΔE, drift, pushes | ratio |
+    assert_eq!(&row[1..4], ["0.5", &N.to_string(), "10000"], "row {row:?}");
+    assert_eq!(row[4], "2.00", "the harness's own wall time: {row:?}");
+    assert_eq!(
+        row[6],
+        N.to_string(),
+        "the stand-in counted the file's discs: {row:?}"
+    );
+    assert_eq!(
+        row[7], "-5.000e-1",
+        "rapier's E_kin + E_pot change: {row:?}"
+    );
+    assert_eq!(
+        row[10],
+        N.to_string(),
+        "this side's pile sleeps whole: {row:?}"
+    );
+    let drift: f64 = row[12].parse().expect("drift");
+    assert!(
+        drift.abs() < 1e-12,
+        "this side's drift is round-off: {drift:e}"
+    );
+    assert_eq!(row[13], "+0.0e0", "and no push: {row:?}");
+    assert!(
+        common::files_in(&dir.join("tmp")).is_empty(),
+        "left behind: {:?}",
+        common::files_in(&dir.join("tmp"))
+    );
+}
+
+#[test]
+fn a_harness_that_ran_other_discs_is_refused() {
+    let dir = common::scratch("vs-rapier-other");
+    let harness = stand_in(&dir, "7");
+    let out = bench(&dir, &harness);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "7 discs against {N} must fail");
+    assert!(
+        stderr.contains("--vs-rapier") && stderr.contains(&format!("not the {N}")),
+        "one line naming the flag and the count: {stderr}"
+    );
+    assert!(
+        !dir.join("out/performance.md").exists(),
+        "nothing written for a refused comparison"
+    );
+    assert!(common::files_in(&dir.join("tmp")).is_empty());
+}
