@@ -14,6 +14,23 @@ fn list<T: ToString>(items: &[T]) -> String {
         .join(",")
 }
 
+/// For each of `restitutions`, the row of the most discs among `rows`, whose restitution and
+/// disc count `key` gives: the row a part's headline quotes.
+fn largest_per_restitution<'a, R>(
+    rows: &'a [R],
+    restitutions: &[f64],
+    key: impl Fn(&R) -> (f64, usize),
+) -> Vec<&'a R> {
+    restitutions
+        .iter()
+        .filter_map(|&e| {
+            rows.iter()
+                .filter(|r| key(r).0 == e)
+                .max_by_key(|r| key(r).1)
+        })
+        .collect()
+}
+
 /// Where a part's headline rows say they come from.
 const BY: &str = "docs/performance.md";
 
@@ -114,25 +131,20 @@ pub fn pile(sizes: &[usize], restitutions: &[f64], out: Option<&Path>) -> anyhow
         list(restitutions)
     );
     let mut headline = Vec::new();
-    for &e in restitutions {
-        if let Some(r) = rows
-            .iter()
-            .filter(|r| r.restitution == e)
-            .max_by_key(|r| r.n)
-        {
-            let rest = if e < 1.0 {
-                format!(
-                    " ({:.2e} in its second half)",
-                    r.second_half_disc_steps_per_s
-                )
-            } else {
-                String::new()
-            };
-            headline.push(format!(
-                "| `discs collisions --restitution {e} --n {}`, its whole 10 s, logging off | {:.2e} disc-steps/s{rest}, drift {:+.1e}, pushes {:+.1e}, {:.0}% asleep | `{command}`, {BY} |",
-                r.n, r.disc_steps_per_s, r.final_drift, r.correction, 100.0 * r.asleep
-            ));
-        }
+    for r in largest_per_restitution(&rows, restitutions, |r| (r.restitution, r.n)) {
+        let e = r.restitution;
+        let rest = if e < 1.0 {
+            format!(
+                " ({:.2e} in its second half)",
+                r.second_half_disc_steps_per_s
+            )
+        } else {
+            String::new()
+        };
+        headline.push(format!(
+            "| `discs collisions --restitution {e} --n {}`, its whole 10 s, logging off | {:.2e} disc-steps/s{rest}, drift {:+.1e}, pushes {:+.1e}, {:.0}% asleep | `{command}`, {BY} |",
+            r.n, r.disc_steps_per_s, r.final_drift, r.correction, 100.0 * r.asleep
+        ));
     }
     let section = format!(
         "{}{table}\nIn short:\n\n{}",
@@ -186,21 +198,16 @@ pub fn vs_rapier(
         list(restitutions)
     );
     let mut headline = Vec::new();
-    for &e in restitutions {
-        if let Some(r) = rows
-            .iter()
-            .filter(|r| r.restitution == e)
-            .max_by_key(|r| r.n)
-        {
-            headline.push(format!(
-                "| `discs collisions --restitution {e} --n {}` beside rapier2d-f64 on the same discs, logging on | {:.1}× rapier's speed; E_kin + E_pot {:+.1}% here, at a drift of {:+.1e}, and {:+.1}% in rapier | `{command}`, {BY} |",
-                r.n,
-                r.rapier.wall_s / r.wall_s,
-                100.0 * r.mechanical_change,
-                r.final_drift,
-                100.0 * r.rapier.mechanical_change
-            ));
-        }
+    for r in largest_per_restitution(&rows, restitutions, |r| (r.restitution, r.n)) {
+        headline.push(format!(
+            "| `discs collisions --restitution {} --n {}` beside rapier2d-f64 on the same discs, logging on | {:.1}× rapier's speed; E_kin + E_pot {:+.1}% here, at a drift of {:+.1e}, and {:+.1}% in rapier | `{command}`, {BY} |",
+            r.restitution,
+            r.n,
+            r.rapier.wall_s / r.wall_s,
+            100.0 * r.mechanical_change,
+            r.final_drift,
+            100.0 * r.rapier.mechanical_change
+        ));
     }
     let section = format!(
         "{}{table}\nIn short:\n\n{}",
