@@ -11,9 +11,11 @@ use discs::output::{Destination, Output, DEFAULT_VIEWER_URL};
 use discs::param::{compact, FileKey, Kind, Param, Spec, PARAMS};
 use discs::record::Playback;
 use discs::scenes::file::{GroupFlags, SceneFile, Source};
-use discs::scenes::{self, Scene, SceneEntry, SceneParams, Value, MAX_DISCS};
+use discs::scenes::{self, Scene, SceneEntry, SceneParams, Value};
 use discs::walls::WallModel;
 use std::path::PathBuf;
+
+mod bench;
 
 // The flags of a scene run that are not scene parameters: those come from the parameter
 // table (`param_args`). (A plain comment: a doc comment here would replace each scene's own
@@ -228,32 +230,7 @@ pub fn command() -> Command {
             ))
             .long_about(None),
         )
-        .subcommand(
-            Command::new("bench")
-                .about("Benchmark the gas scene at growing N with logging off: speed, time split, memory, logging cost")
-                .arg(
-                    clap::arg!(--sizes <LIST> "comma-separated disc counts [default: 1000,10000,100000,1000000; with --pile 200,10000; with --vs-rapier 1000,2000,10000]")
-                        .value_delimiter(',')
-                        .value_parser(whole(1, MAX_DISCS as u64)),
-                )
-                .arg(
-                    clap::arg!(--out <DIR> "also write the tables into DIR/performance.md, each part (gas, --pile, --vs-rapier, --long-runs) in its own section, the other sections kept; DIR is created if missing")
-                        .value_parser(clap::value_parser!(PathBuf)),
-                )
-                .arg(clap::arg!(--"long-runs" "instead: memory through one logged 10^7-step run of bounce, and of recording gas at N = 10^6"))
-                .arg(clap::arg!(--pile "instead: the collisions scene (gravity) over its whole default 10 s at --sizes, for each --restitution")
-                    .conflicts_with("long-runs"))
-                .arg(
-                    clap::arg!(--"vs-rapier" <BIN> "instead: the collisions pile at --sizes [default: 1000,2000,10000] and each --restitution [default: 0.5], written as a scene file and run in the rapier harness BIN (comparisons/rapier, built apart) and here with logging on, side by side")
-                        .value_parser(clap::value_parser!(PathBuf))
-                        .conflicts_with_all(["long-runs", "pile"]),
-                )
-                .arg(
-                    clap::arg!(--restitution <LIST> "with --pile or --vs-rapier: comma-separated restitutions in [0, 1], each a row per size; an inelastic pile settles and sleeps [default: 1,0.5 with --pile]")
-                        .value_delimiter(',')
-                        .value_parser(restitution),
-                ),
-        )
+        .subcommand(bench::command())
         .subcommand(
             Command::new("inspect")
                 .about("Print the entities, components and timelines of an .rrd recording")
@@ -561,79 +538,13 @@ pub fn parse(args: impl IntoIterator<Item = std::ffi::OsString>) -> Result<Actio
             let integrators = integrator_list(sub, &Integrator::ALL);
             Ok(Action::Accuracy { out, integrators })
         }
-        "bench" if sub.get_flag("long-runs") => Ok(Action::BenchLongRuns {
-            out: bench_out(sub)?,
-        }),
-        "bench"
-            if sub.contains_id("restitution")
-                && !sub.get_flag("pile")
-                && !sub.contains_id("vs-rapier") =>
-        {
-            Err(InputError::new("--restitution", "is taken only with --pile or --vs-rapier").into())
-        }
-        "bench" if sub.contains_id("vs-rapier") => {
-            let bin = sub.get_one::<PathBuf>("vs-rapier").expect("given").clone();
-            if !bin.is_file() {
-                return Err(InputError::new(
-                    "--vs-rapier",
-                    format!(
-                        "'{}' is not a file: build the harness with `cargo build --release --manifest-path comparisons/rapier/Cargo.toml` and give comparisons/rapier/target/release/discs-vs-rapier",
-                        bin.display()
-                    ),
-                )
-                .into());
-            }
-            Ok(Action::BenchVsRapier {
-                bin,
-                sizes: match sub.get_many::<u64>("sizes") {
-                    None => vec![1_000, 2_000, 10_000],
-                    Some(sizes) => sizes.map(|&n| n as usize).collect(),
-                },
-                restitutions: match sub.get_many::<f64>("restitution") {
-                    None => vec![0.5],
-                    Some(list) => list.copied().collect(),
-                },
-                out: bench_out(sub)?,
-            })
-        }
-        "bench" if sub.get_flag("pile") => {
-            let sizes = match sub.get_many::<u64>("sizes") {
-                None => vec![200, 10_000],
-                Some(sizes) => sizes.map(|&n| n as usize).collect(),
-            };
-            let restitutions = match sub.get_many::<f64>("restitution") {
-                None => vec![1.0, 0.5],
-                Some(list) => list.copied().collect(),
-            };
-            Ok(Action::BenchPile {
-                sizes,
-                restitutions,
-                out: bench_out(sub)?,
-            })
-        }
-        "bench" => Ok(Action::Bench {
-            sizes: match sub.get_many::<u64>("sizes") {
-                None => vec![1_000, 10_000, 100_000, 1_000_000],
-                Some(sizes) => sizes.map(|&n| n as usize).collect(),
-            },
-            out: bench_out(sub)?,
-        }),
+        "bench" => bench::action(sub),
         "compare" => compare_action(sub),
         "run" => file_action(sub),
         "inspect" => Ok(Action::Inspect(
             sub.get_one::<PathBuf>("FILE").expect("required").clone(),
         )),
         _ => scene_action(name, sub),
-    }
-}
-
-/// `bench --out DIR`: a folder, or a path where nothing is yet.
-fn bench_out(sub: &clap::ArgMatches) -> Result<Option<PathBuf>, CliError> {
-    match sub.get_one::<PathBuf>("out") {
-        Some(out) if out.exists() && !out.is_dir() => {
-            Err(InputError::new("--out", format!("'{}' is not a folder", out.display())).into())
-        }
-        out => Ok(out.cloned()),
     }
 }
 

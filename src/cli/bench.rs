@@ -1,0 +1,102 @@
+//! `discs bench`: its flags, and the checked [`Action`] they make: the gas, `--pile`,
+//! `--vs-rapier` or `--long-runs`, with each part's default sizes and restitutions.
+
+use super::{restitution, whole, Action, CliError};
+use clap::{ArgMatches, Command};
+use discs::error::InputError;
+use discs::scenes::MAX_DISCS;
+use std::path::PathBuf;
+
+/// The `bench` subcommand.
+pub(super) fn command() -> Command {
+    Command::new("bench")
+        .about("Benchmark the gas scene at growing N with logging off: speed, time split, memory, logging cost")
+        .arg(
+            clap::arg!(--sizes <LIST> "comma-separated disc counts [default: 1000,10000,100000,1000000; with --pile 200,10000; with --vs-rapier 1000,2000,10000]")
+                .value_delimiter(',')
+                .value_parser(whole(1, MAX_DISCS as u64)),
+        )
+        .arg(
+            clap::arg!(--out <DIR> "also write the tables into DIR/performance.md, each part (gas, --pile, --vs-rapier, --long-runs) in its own section, the other sections kept; DIR is created if missing")
+                .value_parser(clap::value_parser!(PathBuf)),
+        )
+        .arg(clap::arg!(--"long-runs" "instead: memory through one logged 10^7-step run of bounce, and of recording gas at N = 10^6"))
+        .arg(clap::arg!(--pile "instead: the collisions scene (gravity) over its whole default 10 s at --sizes, for each --restitution")
+            .conflicts_with("long-runs"))
+        .arg(
+            clap::arg!(--"vs-rapier" <BIN> "instead: the collisions pile at --sizes [default: 1000,2000,10000] and each --restitution [default: 0.5], written as a scene file and run in the rapier harness BIN (comparisons/rapier, built apart) and here with logging on, side by side")
+                .value_parser(clap::value_parser!(PathBuf))
+                .conflicts_with_all(["long-runs", "pile"]),
+        )
+        .arg(
+            clap::arg!(--restitution <LIST> "with --pile or --vs-rapier: comma-separated restitutions in [0, 1], each a row per size; an inelastic pile settles and sleeps [default: 1,0.5 with --pile]")
+                .value_delimiter(',')
+                .value_parser(restitution),
+        )
+}
+
+/// The part of the benchmark `sub` asks for, its flags checked.
+pub(super) fn action(sub: &ArgMatches) -> Result<Action, CliError> {
+    let out = bench_out(sub)?;
+    let (pile, vs_rapier) = (sub.get_flag("pile"), sub.get_one::<PathBuf>("vs-rapier"));
+    if sub.contains_id("restitution") && !pile && vs_rapier.is_none() {
+        return Err(
+            InputError::new("--restitution", "is taken only with --pile or --vs-rapier").into(),
+        );
+    }
+    if sub.get_flag("long-runs") {
+        return Ok(Action::BenchLongRuns { out });
+    }
+    if let Some(bin) = vs_rapier {
+        if !bin.is_file() {
+            return Err(InputError::new(
+                "--vs-rapier",
+                format!(
+                    "'{}' is not a file: build the harness with `{}` and give comparisons/rapier/target/release/discs-vs-rapier",
+                    bin.display(),
+                    discs::bench::doc::RAPIER_BUILD
+                ),
+            )
+            .into());
+        }
+        return Ok(Action::BenchVsRapier {
+            bin: bin.clone(),
+            sizes: sizes(sub, &[1_000, 2_000, 10_000]),
+            restitutions: restitutions(sub, &[0.5]),
+            out,
+        });
+    }
+    if pile {
+        return Ok(Action::BenchPile {
+            sizes: sizes(sub, &[200, 10_000]),
+            restitutions: restitutions(sub, &[1.0, 0.5]),
+            out,
+        });
+    }
+    Ok(Action::Bench {
+        sizes: sizes(sub, &[1_000, 10_000, 100_000, 1_000_000]),
+        out,
+    })
+}
+
+/// `--sizes`, or `default`.
+fn sizes(sub: &ArgMatches, default: &[usize]) -> Vec<usize> {
+    sub.get_many::<u64>("sizes")
+        .map_or_else(|| default.to_vec(), |s| s.map(|&n| n as usize).collect())
+}
+
+/// `--restitution`, or `default`.
+fn restitutions(sub: &ArgMatches, default: &[f64]) -> Vec<f64> {
+    sub.get_many::<f64>("restitution")
+        .map_or_else(|| default.to_vec(), |list| list.copied().collect())
+}
+
+/// `bench --out DIR`: a folder, or a path where nothing is yet.
+fn bench_out(sub: &ArgMatches) -> Result<Option<PathBuf>, CliError> {
+    match sub.get_one::<PathBuf>("out") {
+        Some(out) if out.exists() && !out.is_dir() => {
+            Err(InputError::new("--out", format!("'{}' is not a folder", out.display())).into())
+        }
+        out => Ok(out.cloned()),
+    }
+}
