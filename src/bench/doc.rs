@@ -243,7 +243,8 @@ the benchmark writes the `collisions` pile as a scene file with every disc liste
 with its defaults: sleeping on, frictionless, the walls as fixed boxes), and runs the same
 file here as `discs run FILE` does, logging on to a recording in the temporary folder. Each
 side is timed over its whole 10 s: rapier's steps, and this side's whole recorded run. Each
-row is one run of each side, so its timings carry the machine's noise.
+side runs three times, in turns, and its fastest run is reported, since on a shared machine
+noise only ever slows a run down; this side's three runs must end in the same bits.
 
 {rapier}
 *E_kin + E_pot change* is what each run ends with against its start: the losses of the

@@ -3,7 +3,8 @@
 //! comparison harness in `comparisons/rapier`, a separate Cargo project that this crate never
 //! builds, runs that file in rapier with its defaults (sleeping on, frictionless), and this
 //! crate runs the same file as `discs run FILE` does, logging on. Both are timed over their
-//! whole run; the harness times its own steps, this side its whole recorded run.
+//! whole run, the fastest of [`crate::bench::REPEATS`] runs each, in turns; the harness times
+//! its own steps, this side its whole recorded run.
 
 use crate::record;
 use crate::scenes::{self, file::SceneFile, file::Source};
@@ -98,13 +99,15 @@ pub fn files(n: usize, e: f64, folder: &Path) -> [std::path::PathBuf; 2] {
     ]
 }
 
-/// The `collisions` pile of `n` discs at restitution `e`, run in the harness `bin` and here,
-/// its scene file and recording kept in `folder` while they run.
+/// The `collisions` pile of `n` discs at restitution `e`, run `repeats` times in the harness
+/// `bin` and here, in turns (harness, here, harness, here, …), its scene file and recording
+/// kept in `folder` while they run. Each side's fastest run is kept, since on a shared machine
+/// noise only ever slows a run down; this side's runs must end in the same bits.
 ///
 /// # Errors
-/// When the scene cannot be built, a file cannot be written, the harness fails or a run
-/// blows up.
-pub fn measure(n: usize, e: f64, bin: &Path, folder: &Path) -> anyhow::Result<Row> {
+/// When the scene cannot be built, a file cannot be written, the harness fails, a run blows
+/// up, or this side's repeats differ.
+pub fn measure(n: usize, e: f64, bin: &Path, folder: &Path, repeats: usize) -> anyhow::Result<Row> {
     let entry = scenes::find("collisions").expect("collisions is in the table");
     let mut p = (entry.defaults)();
     p.n_discs = n;
@@ -118,63 +121,95 @@ pub fn measure(n: usize, e: f64, bin: &Path, folder: &Path) -> anyhow::Result<Ro
     let [path, rrd] = files(n, e, folder);
     std::fs::write(&path, &text)
         .map_err(|err| anyhow::anyhow!("cannot write '{}': {err}", path.display()))?;
-    let ran = std::process::Command::new(bin).arg(&path).output();
-    let rapier = match ran {
-        Ok(out) if out.status.success() => parse_harness(&String::from_utf8_lossy(&out.stdout))
-            .and_then(|run| {
-                if run.n == n {
-                    Ok(run)
-                } else {
-                    Err(anyhow::anyhow!(
-                        "--vs-rapier: the harness ran {} discs, not the {n} of its scene file",
-                        run.n
-                    ))
+    let source = Source {
+        file: path.display().to_string(),
+        text,
+    };
+    let mut best: Option<Row> = None;
+    let mut result = Ok(());
+    for _ in 0..repeats.max(1) {
+        let row = run_harness(bin, &path, n).and_then(|rapier| run_here(&source, &rrd, e, rapier));
+        match (row, &mut best) {
+            (Err(err), _) => {
+                result = Err(err);
+                break;
+            }
+            (Ok(row), None) => best = Some(row),
+            (Ok(row), Some(kept)) => {
+                if row.final_drift.to_bits() != kept.final_drift.to_bits()
+                    || row.asleep != kept.asleep
+                {
+                    result = Err(anyhow::anyhow!(
+                        "--vs-rapier: two runs of the same {n} discs here ended apart (drift {:e} against {:e})",
+                        row.final_drift,
+                        kept.final_drift
+                    ));
+                    break;
                 }
-            }),
-        Ok(out) => Err(anyhow::anyhow!(
+                if row.rapier.wall_s < kept.rapier.wall_s {
+                    kept.rapier = row.rapier;
+                }
+                kept.wall_s = kept.wall_s.min(row.wall_s);
+            }
+        }
+    }
+    let _ = std::fs::remove_file(&path);
+    result?;
+    Ok(best.expect("at least one run"))
+}
+
+/// One run of the harness `bin` on the scene file at `path`, which lists `n` discs.
+fn run_harness(bin: &Path, path: &Path, n: usize) -> anyhow::Result<RapierRun> {
+    let out = std::process::Command::new(bin)
+        .arg(path)
+        .output()
+        .map_err(|err| anyhow::anyhow!("--vs-rapier: cannot run '{}': {err}", bin.display()))?;
+    if !out.status.success() {
+        anyhow::bail!(
             "--vs-rapier: '{}' failed ({}): {}",
             bin.display(),
             out.status,
             String::from_utf8_lossy(&out.stderr).trim()
-        )),
-        Err(err) => Err(anyhow::anyhow!(
-            "--vs-rapier: cannot run '{}': {err}",
-            bin.display()
-        )),
-    };
-    let ours = rapier.and_then(|rapier| {
-        let source = Source {
-            file: path.display().to_string(),
-            text,
-        };
-        let mut scene = source.scene("pile")?;
-        let started = Instant::now();
-        let summary = record::save_scene(&mut scene, &rrd);
-        let wall_s = started.elapsed().as_secs_f64();
-        let _ = std::fs::remove_file(&rrd);
-        let summary = summary?.remove(0);
-        let world = &scene.runs[0].world;
-        let e0 = summary
-            .initial_energy
-            .total_j()
-            .abs()
-            .max(f64::MIN_POSITIVE);
-        let m0 = summary.initial_energy.mechanical_j();
-        Ok(Row {
-            n,
-            restitution: e,
-            steps: summary.steps,
-            rapier,
-            wall_s,
-            mechanical_change: (summary.final_energy.mechanical_j() - m0)
-                / m0.abs().max(f64::MIN_POSITIVE),
-            final_drift: summary.final_drift,
-            correction: world.correction_j / e0,
-            asleep: world.discs.sleeping(),
-        })
-    });
-    let _ = std::fs::remove_file(&path);
-    ours
+        );
+    }
+    let run = parse_harness(&String::from_utf8_lossy(&out.stdout))?;
+    if run.n != n {
+        anyhow::bail!(
+            "--vs-rapier: the harness ran {} discs, not the {n} of its scene file",
+            run.n
+        );
+    }
+    Ok(run)
+}
+
+/// One run here of the scene file `source`, as `discs run FILE` does, recorded to `rrd`
+/// (removed after), beside the harness's run `rapier`.
+fn run_here(source: &Source, rrd: &Path, e: f64, rapier: RapierRun) -> anyhow::Result<Row> {
+    let mut scene = source.scene("pile")?;
+    let started = Instant::now();
+    let summary = record::save_scene(&mut scene, rrd);
+    let wall_s = started.elapsed().as_secs_f64();
+    let _ = std::fs::remove_file(rrd);
+    let summary = summary?.remove(0);
+    let world = &scene.runs[0].world;
+    let e0 = summary
+        .initial_energy
+        .total_j()
+        .abs()
+        .max(f64::MIN_POSITIVE);
+    let m0 = summary.initial_energy.mechanical_j();
+    Ok(Row {
+        n: world.discs.len(),
+        restitution: e,
+        steps: summary.steps,
+        rapier,
+        wall_s,
+        mechanical_change: (summary.final_energy.mechanical_j() - m0)
+            / m0.abs().max(f64::MIN_POSITIVE),
+        final_drift: summary.final_drift,
+        correction: world.correction_j / e0,
+        asleep: world.discs.sleeping(),
+    })
 }
 
 /// The side-by-side table, Markdown.

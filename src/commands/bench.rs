@@ -177,7 +177,7 @@ pub fn vs_rapier(
     let mut rows = Vec::new();
     for &e in restitutions {
         for &n in sizes {
-            let row = bench::rapier::measure(n, e, bin, &folder)?;
+            let row = bench::rapier::measure(n, e, bin, &folder, bench::REPEATS)?;
             tell!("{}", row.rapier.summary);
             tell!(
                 "discs: {n} discs, {} steps in {:.2} s, drift {:+.3e}, {} of {n} asleep at the end",
