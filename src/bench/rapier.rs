@@ -125,37 +125,33 @@ pub fn measure(n: usize, e: f64, bin: &Path, folder: &Path, repeats: usize) -> a
         file: path.display().to_string(),
         text,
     };
-    let mut best: Option<Row> = None;
-    let mut result = Ok(());
-    for _ in 0..repeats.max(1) {
-        let row = run_harness(bin, &path, n).and_then(|rapier| run_here(&source, &rrd, e, rapier));
-        match (row, &mut best) {
-            (Err(err), _) => {
-                result = Err(err);
-                break;
-            }
-            (Ok(row), None) => best = Some(row),
-            (Ok(row), Some(kept)) => {
-                if row.final_drift.to_bits() != kept.final_drift.to_bits()
-                    || row.asleep != kept.asleep
-                {
-                    result = Err(anyhow::anyhow!(
-                        "--vs-rapier: two runs of the same {n} discs here ended apart (drift {:e} against {:e})",
-                        row.final_drift,
-                        kept.final_drift
-                    ));
-                    break;
-                }
-                if row.rapier.wall_s < kept.rapier.wall_s {
-                    kept.rapier = row.rapier;
-                }
-                kept.wall_s = kept.wall_s.min(row.wall_s);
-            }
-        }
-    }
+    let fastest = fastest_of(repeats, || {
+        run_harness(bin, &path, n).and_then(|rapier| run_here(&source, &rrd, e, rapier))
+    });
     let _ = std::fs::remove_file(&path);
-    result?;
-    Ok(best.expect("at least one run"))
+    fastest
+}
+
+/// The fastest of `repeats` (at least one) calls of `run`, each side's wall time apart: the
+/// first error, or an error when two of this side's runs end in different states.
+fn fastest_of(repeats: usize, mut run: impl FnMut() -> anyhow::Result<Row>) -> anyhow::Result<Row> {
+    let mut best = run()?;
+    for _ in 1..repeats {
+        let row = run()?;
+        if row.final_drift.to_bits() != best.final_drift.to_bits() || row.asleep != best.asleep {
+            anyhow::bail!(
+                "--vs-rapier: two runs of the same {} discs here ended apart (drift {:e} against {:e})",
+                row.n,
+                row.final_drift,
+                best.final_drift
+            );
+        }
+        if row.rapier.wall_s < best.rapier.wall_s {
+            best.rapier = row.rapier;
+        }
+        best.wall_s = best.wall_s.min(row.wall_s);
+    }
+    Ok(best)
 }
 
 /// One run of the harness `bin` on the scene file at `path`, which lists `n` discs.
@@ -276,5 +272,42 @@ mod tests {
             "names the flag: {broken}"
         );
         assert!(parse_harness("nothing here").is_err());
+    }
+
+    fn row(rapier_s: f64, here_s: f64, drift: f64) -> Row {
+        Row {
+            n: 2,
+            restitution: 0.5,
+            steps: 10,
+            rapier: RapierRun {
+                summary: format!("{rapier_s}"),
+                n: 2,
+                wall_s: rapier_s,
+                asleep: 2,
+                mechanical_change: -0.5,
+            },
+            wall_s: here_s,
+            mechanical_change: -0.5,
+            final_drift: drift,
+            correction: 0.0,
+            asleep: 2,
+        }
+    }
+
+    #[test]
+    fn each_side_keeps_its_fastest_run_and_this_side_must_repeat_itself() {
+        let mut runs = vec![
+            row(3.0, 1.0, 1e-15),
+            row(2.0, 1.5, 1e-15),
+            row(4.0, 0.5, 1e-15),
+        ]
+        .into_iter();
+        let best = fastest_of(3, || Ok(runs.next().expect("three runs"))).expect("all agree");
+        assert_eq!(best.rapier.wall_s, 2.0, "rapier's fastest");
+        assert_eq!(best.rapier.summary, "2", "with its own line");
+        assert_eq!(best.wall_s, 0.5, "this side's fastest, from another repeat");
+        let mut apart = vec![row(3.0, 1.0, 1e-15), row(3.0, 1.0, 2e-15)].into_iter();
+        let err = fastest_of(2, || Ok(apart.next().expect("two runs"))).expect_err("drifts differ");
+        assert!(err.to_string().contains("ended apart"), "{err}");
     }
 }
