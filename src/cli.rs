@@ -210,7 +210,7 @@ pub fn command() -> Command {
                 .arg(
                     clap::arg!(--integrators <LIST>)
                         .help(format!("comma-separated integrators to include [default: all {all}]"))
-                        .value_parser(clap::value_parser!(Integrator))
+                        .value_parser(integrators())
                         .value_delimiter(','),
                 ),
         )
@@ -223,7 +223,7 @@ pub fn command() -> Command {
                         clap::arg!(--integrators <LIST>)
                             .help(format!("comma-separated integrators [default: {}]", lecture.join(",")))
                             .visible_alias("integrator")
-                            .value_parser(clap::value_parser!(Integrator))
+                            .value_parser(integrators())
                             .value_delimiter(','),
                     ),
                 Defaults::Scenes,
@@ -325,12 +325,10 @@ fn param_arg(spec: &Spec, default: Option<String>) -> Arg {
             .value_parser(clap::value_parser!(f64)),
         Kind::Reals { .. } => real_list(arg, spec),
         Kind::Whole { lo, hi } => arg.value_name(spec.value_name).value_parser(whole(lo, hi)),
-        Kind::Name if spec.param == Param::Walls => arg
-            .value_name(spec.value_name)
-            .value_parser(clap::value_parser!(WallModel)),
-        Kind::Name => arg
-            .value_name(spec.value_name)
-            .value_parser(clap::value_parser!(Integrator)),
+        Kind::Name if spec.param == Param::Walls => {
+            arg.value_name(spec.value_name).value_parser(wall_models())
+        }
+        Kind::Name => arg.value_name(spec.value_name).value_parser(integrators()),
     };
     if spec.param == Param::Steps {
         arg.conflicts_with(Param::Duration.spec().long())
@@ -719,4 +717,26 @@ impl OutputArgs {
             Playback::FromStart
         }
     }
+}
+
+/// The parser of an integrator's name: the names, aliases and help come from the engine's
+/// table ([`Integrator::ALL`]).
+fn integrators() -> impl clap::builder::TypedValueParser<Value = Integrator> {
+    use clap::builder::TypedValueParser;
+    let values = Integrator::ALL.map(|i| {
+        clap::builder::PossibleValue::new(i.name())
+            .aliases(i.aliases().iter().copied())
+            .help(i.summary())
+    });
+    clap::builder::PossibleValuesParser::new(values)
+        .map(|name| name.parse::<Integrator>().expect("a listed integrator"))
+}
+
+/// The parser of `--walls`: the names and help come from the engine's [`WallModel::ALL`].
+fn wall_models() -> impl clap::builder::TypedValueParser<Value = WallModel> {
+    use clap::builder::TypedValueParser;
+    let values =
+        WallModel::ALL.map(|m| clap::builder::PossibleValue::new(m.name()).help(m.summary()));
+    clap::builder::PossibleValuesParser::new(values)
+        .map(|name| name.parse::<WallModel>().expect("a listed wall model"))
 }

@@ -5,6 +5,8 @@
 //! async-signal-safe; the simulation loop polls it between steps (see
 //! [`crate::simulate::Observer::stop_signal`]).
 
+use discs_engine::simulate::signal_name;
+pub use discs_engine::simulate::Interrupted;
 use std::sync::atomic::{AtomicI32, AtomicU32, AtomicU8, Ordering};
 use std::time::{Duration, Instant};
 
@@ -115,40 +117,3 @@ fn abandon(signal: i32, cleanup: &[std::path::PathBuf], line: &str) -> ! {
 
 /// How often the watchers' threads look for a signal, in milliseconds.
 const WATCH_EVERY_MS: u64 = 20;
-
-/// A run stopped by a signal at a step boundary.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Interrupted {
-    /// The signal number.
-    pub signal: i32,
-    /// The last step completed.
-    pub step: u64,
-}
-
-impl Interrupted {
-    /// The conventional exit code, 128 + signal: 130 for SIGINT, 143 for SIGTERM.
-    #[must_use]
-    pub fn exit_code(&self) -> u8 {
-        (128 + self.signal).clamp(0, 255) as u8
-    }
-
-    fn name(&self) -> &'static str {
-        signal_name(self.signal)
-    }
-}
-
-impl std::fmt::Display for Interrupted {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "interrupted by {} after step {}", self.name(), self.step)
-    }
-}
-
-impl std::error::Error for Interrupted {}
-
-fn signal_name(signal: i32) -> &'static str {
-    match signal {
-        libc::SIGINT => "SIGINT",
-        libc::SIGTERM => "SIGTERM",
-        _ => "a signal",
-    }
-}

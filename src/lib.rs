@@ -1,10 +1,10 @@
 //! `discs`: 2D discs in a box, simulated the way the computer-animation lecture "Taylor series
 //! in practice" teaches it, and recorded to Rerun `.rrd` files.
 //!
-//! The pieces, in the order a frame flows through them:
+//! The physics is the `discs-engine` crate, which knows nothing of Rerun; its modules are
+//! re-exported here under the same names:
 //! - [`param`]: the parameter table, every scene parameter's flag, file key, unit and range
 //!   declared once;
-//! - [`scenes`]: the table of named scenes, each built from plain [`scenes::SceneParams`];
 //! - [`store`]: the discs, one array per property;
 //! - [`world`]: the discs, forces, walls and integrator of one run, and one [`world::World::step`];
 //! - [`energy`]: the energy ledger (kinetic, potential, dissipated) and the drift;
@@ -16,45 +16,42 @@
 //! - [`thermo`]: a force-free gas's temperature, pressure (virial and walls) and Z;
 //! - [`granular`]: a gas that loses energy or falls: its granular temperature, dissipation
 //!   rate and density against height beside the barometric law;
-//! - [`lecture`]: `discs lecture`, the lecture in one recording, a tab per chapter;
 //! - [`simulate`]: the one loop, reporting frames to an [`simulate::Observer`];
-//! - [`stability`]: each integrator's stability limits and the warning for a dt past them;
+//! - [`stability`]: each integrator's stability limits and the warning for a dt past them.
+//!
+//! This crate builds on it, in the order a run flows through them:
+//! - [`scenes`]: the table of named scenes, each built from plain [`scenes::SceneParams`],
+//!   and scene files;
+//! - [`interrupt`]: SIGINT and SIGTERM, so a run stops at a step and keeps its file;
 //! - [`record`]: the Rerun observer, the default layout and the parameters document;
 //! - [`output`]: where a recording goes (file, device, FIFO, stdout, viewer), owned from open
 //!   to finish;
 //! - [`rrd`]: reading a recording back;
+//! - [`lecture`]: `discs lecture`, the lecture in one recording, a tab per chapter;
 //! - [`lab`]: the accuracy lab behind `discs accuracy`;
 //! - [`fit`]: the least-squares line the lab, the sweeps and the tests fit;
+//! - [`sweep`]: the dt sweep of `discs compare` at a glance;
 //! - [`fingerprint`]: a bit-level fingerprint of the scenes' final states, the golden test's;
 //! - [`mod@bench`]: the speed and memory benchmark behind `discs bench`;
 //! - [`table`] and [`gendoc`]: the tables and generated blocks of the guides.
 
+pub use discs_engine::{
+    collide, energy, error, forces, granular, integrators, parallel, param, simulate, stability,
+    store, thermo, walls, world,
+};
+
 pub mod bench;
-pub mod collide;
-pub mod energy;
-pub mod error;
 pub mod fingerprint;
 pub mod fit;
-pub mod forces;
 pub mod gendoc;
-pub mod granular;
-pub mod integrators;
 pub mod interrupt;
 pub mod lab;
 pub mod lecture;
 pub mod output;
-pub mod parallel;
-pub mod param;
 #[cfg(test)]
 mod readme;
 pub mod record;
 pub mod rrd;
 pub mod scenes;
-pub mod simulate;
-pub mod stability;
-pub mod store;
 pub mod sweep;
 pub mod table;
-pub mod thermo;
-pub mod walls;
-pub mod world;

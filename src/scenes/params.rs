@@ -562,9 +562,7 @@ impl Value {
     pub fn named(param: Param, name: &str) -> Result<Value, String> {
         match param {
             Param::Integrator => name.parse().map(Value::Integrator),
-            Param::Walls => <WallModel as clap::ValueEnum>::from_str(name, false)
-                .map(Value::Walls)
-                .map_err(|_| format!("unknown wall model '{name}' (allowed: exact, lecture)")),
+            Param::Walls => name.parse().map(Value::Walls),
             _ => Err(format!("{param} takes no name")),
         }
     }
@@ -645,7 +643,7 @@ pub fn flags_markdown() -> String {
         };
         let allowed = match spec.param {
             Param::Integrator => names(Integrator::ALL.iter().map(|i| i.name())),
-            Param::Walls => names([WallModel::Exact, WallModel::Lecture].map(WallModel::name)),
+            Param::Walls => names(WallModel::ALL.map(WallModel::name)),
             _ => spec.kind.describe(spec.unit).unwrap_or_default(),
         };
         let default = match spec.param {

@@ -6,6 +6,7 @@ mod common;
 
 mod bad_input;
 mod bounce_heights;
+mod cell_order;
 mod collisions;
 mod contact_convergence;
 mod contact_ledger;

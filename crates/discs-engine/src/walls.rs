@@ -41,18 +41,7 @@ const BISECTIONS: u32 = 50;
 pub const MAX_EXACT_REFLECTIONS: u32 = 4;
 
 /// How a bounce is handled. The command line's `--walls` names and help come from here.
-#[derive(
-    Clone,
-    Copy,
-    Debug,
-    Default,
-    PartialEq,
-    Eq,
-    clap::ValueEnum,
-    serde::Serialize,
-    serde::Deserialize,
-)]
-#[serde(rename_all = "lowercase")]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum WallModel {
     /// Locate the moment of impact inside the step and reflect there (the default)
     #[default]
@@ -63,6 +52,9 @@ pub enum WallModel {
 }
 
 impl WallModel {
+    /// Every model, in the order `--help` lists them.
+    pub const ALL: [WallModel; 2] = [WallModel::Exact, WallModel::Lecture];
+
     /// The name used on the command line.
     #[must_use]
     pub fn name(self) -> &'static str {
@@ -70,6 +62,29 @@ impl WallModel {
             WallModel::Exact => "exact",
             WallModel::Lecture => "lecture",
         }
+    }
+
+    /// One line for `--help`: what the model does.
+    #[must_use]
+    pub fn summary(self) -> &'static str {
+        match self {
+            WallModel::Exact => {
+                "Locate the moment of impact inside the step and reflect there (the default)"
+            }
+            WallModel::Lecture => {
+                "The lecture's `if (y < R) v = -v` at the end of the step, with the position clamped to the wall: every bounce gains or loses energy; kept for teaching"
+            }
+        }
+    }
+}
+
+impl std::str::FromStr for WallModel {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        WallModel::ALL
+            .into_iter()
+            .find(|m| m.name() == s)
+            .ok_or_else(|| format!("unknown wall model '{s}' (allowed: exact, lecture)"))
     }
 }
 

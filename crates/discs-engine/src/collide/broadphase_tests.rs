@@ -4,29 +4,15 @@
 //! discs (the force-free gas) and with each disc's own (worlds under forces), so that its
 //! speed costs no contact. Under forces a step in which a few discs left the list's reach keeps
 //! the list and finds those discs' partners in the grid, and must still find every pair; a
-//! list built without forces is built again once the world has them. A
-//! scene without collisions must build no grid at all, and keeping a large world's discs in
-//! cell order must not change which disc is which (under forces from 4,097 discs; a
-//! force-free gas, whose contacts are taken in storage order, only from 16,385).
+//! list built without forces is built again once the world has them.
 
 use super::{brute_force_pairs, grid_pairs, listed_pairs, listed_pairs_under_forces, Collisions};
 use crate::forces::Body;
-use crate::scenes::{Scene, SceneParams};
 use crate::walls::Rect;
 use crate::world::Discs;
 use glam::DVec2;
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
-
-/// The named scene with its defaults changed by `edit`.
-fn built(name: &str, edit: impl FnOnce(&mut SceneParams)) -> Scene {
-    let entry = crate::scenes::find(name).unwrap_or_else(|| panic!("no scene named {name}"));
-    let mut params = (entry.defaults)();
-    edit(&mut params);
-    entry
-        .build(params)
-        .unwrap_or_else(|e| panic!("scene {name} rejected its parameters: {e}"))
-}
 
 fn random_configuration(seed: u64, n: usize, max_move_m: f64) -> (Vec<DVec2>, Discs) {
     let mut rng = Pcg64::seed_from_u64(seed);
@@ -243,91 +229,6 @@ fn list_stays_exact(skin: Skin, stray_search_limit: f64) -> ListRun {
         widest,
         searched_paths: c.stats.searched_paths,
     }
-}
-
-#[test]
-fn a_scene_without_collisions_builds_no_grid() {
-    let s = built("discs", |_| {});
-    assert!(
-        s.runs.iter().all(|r| r.world.collisions.is_none()),
-        "discs without --collide must carry no collision stage"
-    );
-    let g = built("gas", |_| {});
-    assert!(
-        g.runs.iter().all(|r| r.world.collisions.is_some()),
-        "gas must collide"
-    );
-}
-
-#[test]
-fn cell_order_storage_keeps_every_discs_identity() {
-    // Worlds under forces above REORDER_ABOVE discs (and every world with collisions above
-    // PARALLEL_ABOVE) permute their storage into cell order every REORDER_EVERY steps.
-    // Identity must survive: the ids stay a permutation, each id keeps its mass, radius and
-    // colour, and the recorder's identity-order view matches the storage.
-    let n = crate::world::REORDER_ABOVE + 1000;
-    assert!(
-        n <= crate::parallel::PARALLEL_ABOVE,
-        "{n} discs would be reordered by the parallel rule; the force rule is not tested"
-    );
-    let steps = 3 * crate::world::REORDER_EVERY;
-    let mut scene = built("collisions", |p| {
-        p.n_discs = n;
-        p.duration_s = steps as f64 * p.dt_s;
-    });
-    assert!(
-        scene.runs[0].world.keeps_cell_order(),
-        "a {n}-disc pile keeps creation order"
-    );
-    let before = scene.runs[0].world.discs.clone();
-    scene.simulate(&mut ()).expect("no blow-up");
-    let after = &scene.runs[0].world.discs;
-    assert_ne!(
-        after.id, before.id,
-        "the storage was never reordered; the test proves nothing"
-    );
-    let mut ids: Vec<u32> = after.id.clone();
-    ids.sort_unstable();
-    assert!(
-        ids.iter().enumerate().all(|(k, &id)| id as usize == k),
-        "ids are no longer a permutation"
-    );
-    for (slot, &id) in after.id.iter().enumerate() {
-        let id = id as usize;
-        assert_eq!(
-            after.mass_kg[slot], before.mass_kg[id],
-            "disc {id} changed mass"
-        );
-        assert_eq!(
-            after.radius_m[slot], before.radius_m[id],
-            "disc {id} changed radius"
-        );
-        assert_eq!(
-            after.color_rgb[slot], before.color_rgb[id],
-            "disc {id} changed colour"
-        );
-    }
-    let masses_by_id = after.by_id(after.mass_kg.iter().copied());
-    assert_eq!(
-        masses_by_id, before.mass_kg,
-        "by_id does not restore identity order"
-    );
-    // A force-free gas of the same size, whose contacts are taken in storage order, keeps
-    // creation order below the parallel threshold.
-    let mut gas = built("gas", |p| {
-        p.n_discs = n;
-        p.duration_s = steps as f64 * p.dt_s;
-    });
-    let before = gas.runs[0].world.discs.id.clone();
-    gas.simulate(&mut ()).expect("no blow-up");
-    assert!(
-        !gas.runs[0].world.keeps_cell_order(),
-        "a {n}-disc gas keeps cell order"
-    );
-    assert_eq!(
-        gas.runs[0].world.discs.id, before,
-        "a {n}-disc gas was reordered"
-    );
 }
 
 /// A disc knocked out of the list's reach toward a wide disc (one listed with a skin wider than

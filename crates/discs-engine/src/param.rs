@@ -5,9 +5,9 @@
 //! it, and whether a flag was given comes from clap itself), the scene-file schema and the
 //! places its errors name, validation, `--print-scene`, a recording's parameters document,
 //! the `--help` defaults and the guide's flag table (`discs flags`). Each scene's defaults
-//! are its own [`crate::scenes::SceneParams`] function; `--help` lists them from there.
+//! are its own `discs::scenes::SceneParams` function; `--help` lists them from there.
 //!
-//! Adding a parameter means one entry here, its field in [`crate::scenes::SceneParams`] with
+//! Adding a parameter means one entry here, its field in `discs::scenes::SceneParams` with
 //! its arm in `SceneParams::get`/`set`, and its physics.
 //!
 //! This module is data only: it depends on no other module of the crate.

@@ -1,7 +1,7 @@
 //! The one simulation loop, shared by the CLI, the examples and the tests.
 //!
 //! It knows nothing about Rerun: it hands frames to an [`Observer`]. The Rerun recorder is one
-//! observer ([`crate::record::Recorder`]); `()` is the no-op observer the tests use.
+//! observer (the `discs` crate's `record::Recorder`); `()` is the no-op observer the tests use.
 
 use crate::energy::Energy;
 use crate::world::{BlowUp, BlowUpKind, World, RUNAWAY_FACTOR};
@@ -45,7 +45,7 @@ pub trait Observer {
     }
 
     /// Asked before every step; `Some(signal)` stops the run there with
-    /// [`crate::interrupt::Interrupted`]. Default: never stop.
+    /// [`Interrupted`]. Default: never stop.
     fn stop_signal(&mut self) -> Option<i32> {
         None
     }
@@ -135,7 +135,7 @@ pub fn simulate(
     for step in 1..=schedule.steps {
         if let Some(signal) = observer.stop_signal() {
             let done = step - 1;
-            return Err(crate::interrupt::Interrupted { signal, step: done }.into());
+            return Err(Interrupted { signal, step: done }.into());
         }
         world.step()?;
         summary.steps = step;
@@ -169,5 +169,46 @@ fn frame<'a>(run: &'a str, world: &'a World, energy: Energy, initial: &Energy) -
         } else {
             correction_j / e0
         },
+    }
+}
+
+/// A run stopped by a signal at a step boundary.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Interrupted {
+    /// The signal number.
+    pub signal: i32,
+    /// The last step completed.
+    pub step: u64,
+}
+
+impl Interrupted {
+    /// The conventional exit code, 128 + signal: 130 for SIGINT, 143 for SIGTERM.
+    #[must_use]
+    pub fn exit_code(&self) -> u8 {
+        (128 + self.signal).clamp(0, 255) as u8
+    }
+}
+
+impl std::fmt::Display for Interrupted {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "interrupted by {} after step {}",
+            signal_name(self.signal),
+            self.step
+        )
+    }
+}
+
+impl std::error::Error for Interrupted {}
+
+/// The name of a stop signal: `SIGINT` (2) and `SIGTERM` (15), the two the CLI handles, by
+/// their POSIX numbers; "a signal" for any other.
+#[must_use]
+pub fn signal_name(signal: i32) -> &'static str {
+    match signal {
+        2 => "SIGINT",
+        15 => "SIGTERM",
+        _ => "a signal",
     }
 }

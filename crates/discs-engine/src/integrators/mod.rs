@@ -603,28 +603,16 @@ impl Integrator {
     }
 }
 
-/// The command line's names, help and "possible values" all come from here.
-impl clap::ValueEnum for Integrator {
-    fn value_variants<'a>() -> &'a [Self] {
-        &Integrator::ALL
-    }
-
-    fn to_possible_value(&self) -> Option<clap::builder::PossibleValue> {
-        Some(
-            clap::builder::PossibleValue::new(self.name())
-                .aliases(self.aliases().iter().copied())
-                .help(self.summary()),
-        )
-    }
-}
-
 impl FromStr for Integrator {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, Self::Err> {
-        <Integrator as clap::ValueEnum>::from_str(s, false).map_err(|_| {
-            let names: Vec<&str> = Integrator::ALL.iter().map(|i| i.name()).collect();
-            format!("unknown integrator '{s}' (allowed: {})", names.join(", "))
-        })
+        Integrator::ALL
+            .into_iter()
+            .find(|i| i.name() == s || i.aliases().contains(&s))
+            .ok_or_else(|| {
+                let names: Vec<&str> = Integrator::ALL.iter().map(|i| i.name()).collect();
+                format!("unknown integrator '{s}' (allowed: {})", names.join(", "))
+            })
     }
 }
 
