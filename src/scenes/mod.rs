@@ -427,7 +427,7 @@ pub(crate) fn build_runs(
             if params.collide {
                 let mut c =
                     Collisions::new(params.restitution).with_sleep(params.sleep_speed_m_s());
-                c.rest_speed_m_s = params.rest_speed_m_s();
+                c.settings.rest_speed_m_s = params.rest_speed_m_s();
                 world.collisions = Some(c);
             }
             Ok(Run { label, world })

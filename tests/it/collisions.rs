@@ -287,7 +287,7 @@ fn a_dense_packing_settles_under_gravity_without_exploding() {
     };
     let mut world = World::new(discs, forces, walls, Integrator::Verlet, 1e-3);
     let mut c = Collisions::new(0.5);
-    c.rest_speed_m_s = rest_speed_m_s;
+    c.settings.rest_speed_m_s = rest_speed_m_s;
     world.collisions = Some(c);
     let e0 = world.energy().mechanical_j();
     let ledger0 = world.energy();

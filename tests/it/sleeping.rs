@@ -115,7 +115,7 @@ fn inelastic_box(discs: Discs) -> World {
     };
     let mut w = World::new(discs, forces, walls, Integrator::Verlet, DT_S);
     let mut c = Collisions::new(0.5).with_sleep(rest_speed_m_s);
-    c.rest_speed_m_s = rest_speed_m_s;
+    c.settings.rest_speed_m_s = rest_speed_m_s;
     w.collisions = Some(c);
     w
 }
@@ -176,12 +176,12 @@ fn a_ball_dropped_on_a_sleeping_pile_wakes_it_and_rebounds_as_from_an_awake_one(
     let mut awake = w.clone();
     awake.discs.asleep.fill(false);
     if let Some(c) = awake.collisions.as_mut() {
-        c.sleep_speed_m_s = 0.0;
+        c.settings.sleep_speed_m_s = 0.0;
     }
     // And the fault the test must catch: a pile that no blow wakes, struck as a wall.
     let mut unwakeable = w.clone();
     if let Some(c) = unwakeable.collisions.as_mut() {
-        c.wake_speed_m_s = f64::INFINITY;
+        c.settings.wake_speed_m_s = f64::INFINITY;
     }
     let woken_before = w.collisions.as_ref().map_or(0, |c| c.stats.woken);
     let apex_m = rebound_apex_m(&mut w);
@@ -294,6 +294,7 @@ fn whether_a_disc_sleeps_does_not_depend_on_how_the_neighbour_list_was_kept() {
         .collisions
         .as_mut()
         .expect("collides")
+        .settings
         .stray_search_limit = 0.0;
     for step in 1..=3000 {
         kept.step().expect("no blow-up");

@@ -772,7 +772,7 @@ impl World {
     pub fn dissipates(&self) -> bool {
         self.collisions
             .as_ref()
-            .is_some_and(|c| c.restitution < 1.0)
+            .is_some_and(|c| c.settings.restitution < 1.0)
             || self.walls.restitution < 1.0
             || self.forces.drag.is_some()
     }

@@ -168,7 +168,7 @@ fn list_stays_exact(skin: Skin, stray_search_limit: f64) -> ListRun {
         *v = DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
     }
     let mut c = Collisions::new(1.0);
-    c.stray_search_limit = stray_search_limit;
+    c.settings.stray_search_limit = stray_search_limit;
     let mut total = 0;
     let mut widest = 0;
     for step in 0..LIST_STEPS {

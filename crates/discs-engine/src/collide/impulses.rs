@@ -41,7 +41,7 @@ impl Collisions {
             kinetic_j(d.mass_kg[k.i], d.vel_m_s[k.i]) + kinetic_j(d.mass_kg[k.j], d.vel_m_s[k.j])
         };
         let mut loss_j = 0.0;
-        let e = self.restitution;
+        let e = self.settings.restitution;
         let region = self.virial_region;
         let mut virial_j_s = 0.0;
         for _ in 0..FREE_FLIGHT_SWEEPS {

@@ -11,7 +11,7 @@
 //! two discs each within skin/2 of their listed positions have closed a gap of at most skin.
 //! A step then costs O(N) for a uniform gas, and the grid is built only every few steps
 //! ([`Neighbours`]). Under forces a disc that leaves that reach need not cost a build: while
-//! at most [`Collisions::stray_search_limit`] of the discs have left it in a step, the list is
+//! at most [`ContactSettings::stray_search_limit`] of the discs have left it in a step, the list is
 //! kept, and each such disc's partners along its path are found in the last build's grid
 //! (`Collisions::find_extra_partners`), as they are for a disc that a contact knocks out of
 //! it. Which pairs are tested never changes a result, only its cost. The tests
@@ -31,13 +31,13 @@
 //! infinitely many contacts in finite time, each one slower, and a cluster pressed into the
 //! floor would take ever more impulses at one instant. Two rules end that, both from DynamO:
 //! - *A rest speed*, as in `ElasticV`: no contact or wall bounce returns slower than v_rest
-//!   ([`Collisions::rest_speed_m_s`]), so discs never come to an exact, degenerate rest and a
+//!   ([`ContactSettings::rest_speed_m_s`]), so discs never come to an exact, degenerate rest and a
 //!   settled pile stays a hopping one, its gaps open. Scenes set v_rest to
 //!   [`REST_SPEED_PER_G_DT`]·a·dt under a force with e < 1 (a settled disc hops by about
 //!   8·g·dt² every few steps), and 0 otherwise.
 //! - *The TC rule*: once a disc has had [`events::ELASTIC_AFTER_EVENTS`] events in one step,
 //!   its further contacts and bounces in that step are elastic
-//!   ([`Collisions::elastic_after_events`]), so a blow passes through a touching cluster as
+//!   ([`ContactSettings::elastic_after_events`]), so a blow passes through a touching cluster as
 //!   through Newton's cradle, in a few events.
 //!
 //! A pile that has come to rest then *sleeps* ([`sleep`]): a still, supported disc stops
@@ -46,7 +46,7 @@
 //!
 //! **Limits.** Detection assumes the chord between the start and end of a segment bounds it,
 //! which holds exactly for linear relative motion and to O(a·dt²) otherwise. A disc is
-//! followed for at most [`Collisions::max_events_per_disc_step`] events per step (a jammed
+//! followed for at most [`ContactSettings::max_events_per_disc_step`] events per step (a jammed
 //! crystal can ask for more); it then finishes the step on its own path, and a pair that ends
 //! the step overlapping is counted ([`ContactStats::overlaps_left`]) and parted by velocity at
 //! the next step's contact. Positions are never moved, unless an overlap is deeper than
@@ -59,12 +59,14 @@ pub mod events;
 pub mod grid;
 mod impulses;
 mod neighbours;
+mod settings;
 pub mod sleep;
 mod swept;
 
 pub use events::{Dynamics, FreePath, Resolution, StepStart, WallHit};
 pub use impulses::FREE_FLIGHT_SWEEPS;
 pub use neighbours::Neighbours;
+pub use settings::ContactSettings;
 pub use swept::{contact, swept_contact, Candidate, Contact, Reason};
 use swept::{test_pairs, PairTest};
 
@@ -115,7 +117,7 @@ impl Near {
     }
 }
 
-/// The default [`Collisions::stray_search_limit`]. Tuned with `discs bench --pile`.
+/// The default [`ContactSettings::stray_search_limit`]. Tuned with `discs bench --pile`.
 pub const STRAY_SEARCH_LIMIT: f64 = 0.01;
 
 /// The rest speed is this many times g·dt under gravity with e < 1 (see the module docs).
@@ -145,7 +147,7 @@ pub struct ContactStats {
     pub strayed_paths: u64,
     /// Paths of the integrate stage that left the neighbour list's reach, so far, whose
     /// partners were found in the grid instead of building the list again
-    /// ([`Collisions::stray_search_limit`]).
+    /// ([`ContactSettings::stray_search_limit`]).
     pub searched_paths: u64,
     /// The change of total momentum made by the contact stage, summed over all steps, in
     /// kg·m/s: zero up to round-off, since every impulse is equal and opposite.
@@ -170,33 +172,10 @@ pub struct ContactStats {
 /// Settings and scratch space of the contact stage.
 #[derive(Clone, Debug)]
 pub struct Collisions {
-    /// Restitution e of disc–disc impacts, in [0, 1]. CLI: `--restitution` (default 1).
-    pub restitution: f64,
-    /// Rest speed v_rest in m/s, ≥ 0: no contact or bounce of the event stage rebounds slower
-    /// than v_rest. Default 0; scenes set [`REST_SPEED_PER_G_DT`]·a·dt under a force with
-    /// e < 1.
-    pub rest_speed_m_s: f64,
-    /// Sleep speed v_sleep in m/s, ≥ 0: with e < 1, a supported disc whose mean speed over
-    /// a whole step is below it falls asleep ([`sleep`]). 0 (the default) turns sleeping off;
-    /// scenes set the rest speed unless `--sleep-speed` says otherwise.
-    pub sleep_speed_m_s: f64,
-    /// Wake speed in m/s: a sleeping disc struck faster than this along the contact normal
-    /// wakes. Scenes set [`sleep::WAKE_PER_SLEEP`] times the sleep speed.
-    pub wake_speed_m_s: f64,
-    /// Events (contacts and wall bounces) followed per disc in one step, at most; past it the
-    /// disc finishes the step on its own path. Default [`events::MAX_EVENTS_PER_DISC_STEP`];
-    /// scenes whose discs sleep set [`sleep::MAX_EVENTS_WHEN_SLEEPING`].
-    pub max_events_per_disc_step: u32,
-    /// The TC rule: a disc's contacts and bounces after this many events within one step are
-    /// elastic. Default [`events::ELASTIC_AFTER_EVENTS`]; `u32::MAX` turns the rule off.
-    pub elastic_after_events: u32,
+    /// The contact law and the limits on the stage's work.
+    pub settings: ContactSettings,
     /// What the contact stage has counted and timed.
     pub stats: ContactStats,
-    /// Under forces, a step in which at most this fraction of the discs (rounded up to a
-    /// whole disc) left the neighbour list's reach keeps the list, and finds those discs'
-    /// partners in the last build's grid; with more, the list is built again. In [0, 1]; 0
-    /// builds it whenever any disc has left. Default [`STRAY_SEARCH_LIMIT`].
-    pub stray_search_limit: f64,
     /// The neighbour list and its grid.
     pub neighbours: Neighbours,
     /// Without forces: the region whose contacts count in [`ContactStats::virial_inner_j_s`];
@@ -238,13 +217,7 @@ pub struct Collisions {
 impl PartialEq for Collisions {
     /// Settings, counters and the neighbour list; scratch space is not compared.
     fn eq(&self, other: &Self) -> bool {
-        self.restitution == other.restitution
-            && self.rest_speed_m_s == other.rest_speed_m_s
-            && self.sleep_speed_m_s == other.sleep_speed_m_s
-            && self.wake_speed_m_s == other.wake_speed_m_s
-            && self.max_events_per_disc_step == other.max_events_per_disc_step
-            && self.elastic_after_events == other.elastic_after_events
-            && self.stray_search_limit == other.stray_search_limit
+        self.settings == other.settings
             && self.stats.total_contacts == other.stats.total_contacts
             && self.stats.momentum_change_kg_m_s == other.stats.momentum_change_kg_m_s
             && self.neighbours == other.neighbours
@@ -252,18 +225,18 @@ impl PartialEq for Collisions {
 }
 
 impl Collisions {
-    /// Collisions with restitution `e` and the default iterations.
+    /// Collisions with restitution `e` and the other settings at their defaults.
     #[must_use]
     pub fn new(restitution: f64) -> Self {
+        Collisions::with_settings(ContactSettings::with_restitution(restitution))
+    }
+
+    /// Collisions with these settings.
+    #[must_use]
+    pub fn with_settings(settings: ContactSettings) -> Self {
         Collisions {
-            restitution,
-            rest_speed_m_s: 0.0,
-            sleep_speed_m_s: 0.0,
-            wake_speed_m_s: 0.0,
-            max_events_per_disc_step: events::MAX_EVENTS_PER_DISC_STEP,
-            elastic_after_events: events::ELASTIC_AFTER_EVENTS,
+            settings,
             stats: ContactStats::default(),
-            stray_search_limit: STRAY_SEARCH_LIMIT,
             neighbours: Neighbours::default(),
             virial_region: None,
             near: Vec::new(),
@@ -598,7 +571,7 @@ impl Collisions {
 
     /// `strays`, the discs whose paths in this step (from `start_m` with velocities
     /// `start_v`, over `dt_s`, to `d`'s positions) left the list's reach (as the scan found
-    /// them, in disc order), when they are few enough ([`Collisions::stray_search_limit`]):
+    /// them, in disc order), when they are few enough ([`ContactSettings::stray_search_limit`]):
     /// their partners along those paths are found in the last build's grid as extra partners
     /// for the step. False, with nothing found, when they are too many and the list must be
     /// built again.
@@ -610,7 +583,7 @@ impl Collisions {
         dt_s: f64,
         d: &Discs,
     ) -> bool {
-        let limit = (self.stray_search_limit * d.len() as f64).ceil();
+        let limit = (self.settings.stray_search_limit * d.len() as f64).ceil();
         if strays.len() as f64 > limit {
             return false;
         }

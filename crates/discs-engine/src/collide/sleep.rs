@@ -1,10 +1,10 @@
 //! Sleeping discs: a settled inelastic pile at rest costs next to nothing, and needs no push.
 //!
 //! Under a force with e < 1 a pile comes to rest, and with the rest speed
-//! ([`super::Collisions::rest_speed_m_s`]) its discs would hop on each other for ever, each
+//! ([`super::ContactSettings::rest_speed_m_s`]) its discs would hop on each other for ever, each
 //! hop an event. Instead, at the end of a step, an awake disc falls asleep when
 //! - it has stayed put: it moved at most v_sleep·dt over the step (its mean speed over the
-//!   step is at most the sleep speed, [`Collisions::sleep_speed_m_s`]), and it is no faster
+//!   step is at most the sleep speed, [`super::ContactSettings::sleep_speed_m_s`]), and it is no faster
 //!   than the wake speed at the step's start and end, so a disc rattling in a cage of
 //!   sleeping discs counts as still while one in flight does not;
 //! - it overlaps no disc by more than the contact stage's
@@ -23,7 +23,7 @@
 //! set to zero. A sleeping disc does not move and is not integrated, and the broadphase skips
 //! its pairs with other sleeping discs. To an awake disc it is an obstacle of infinite mass,
 //! struck with the contact's own rebound rule, until an awake disc strikes it with a normal
-//! speed above the wake speed ([`Collisions::wake_speed_m_s`], [`WAKE_PER_SLEEP`] times the
+//! speed above the wake speed ([`super::ContactSettings::wake_speed_m_s`], [`WAKE_PER_SLEEP`] times the
 //! sleep speed). It then wakes at that moment, the contact is resolved between two free
 //! discs, and the sleeping discs in contact with it out to [`WAKE_DEPTH`] contacts wake with
 //! it, at rest. At the end of the step a sleeping disc wakes too when an awake disc overlaps
@@ -59,7 +59,7 @@ pub const MAX_SUPPORT_GAP_PER_RADIUS: f64 = 0.01;
 pub const WAKE_DEPTH: usize = 2;
 
 /// The events followed per disc in one step in a pile that sleeps
-/// ([`Collisions::max_events_per_disc_step`]): a disc that gives up on its contacts leaves an
+/// ([`super::ContactSettings::max_events_per_disc_step`]): a disc that gives up on its contacts leaves an
 /// overlap, and a disc in an overlap never sleeps, so a pile that is to come to rest must
 /// resolve the jams of its collapse. With sleeping the cost of those events is paid only
 /// while the pile forms (`discs bench --pile`).
@@ -77,25 +77,22 @@ pub const SKIN_PER_RADIUS_WHEN_SLEEPING: f64 = 1.5;
 const STRAIGHT_AGAINST: f64 = 1.0 - 1e-9;
 
 impl Collisions {
-    /// These collisions with sleeping at `sleep_speed_m_s` (0: off), as scenes set it: the
-    /// wake speed [`WAKE_PER_SLEEP`] times it, and, when discs may then sleep,
-    /// [`MAX_EVENTS_WHEN_SLEEPING`] events per disc and step, and the neighbour list's least
-    /// skin [`SKIN_PER_RADIUS_WHEN_SLEEPING`].
+    /// These collisions with sleeping at `sleep_speed_m_s` (0: off), as scenes set it
+    /// ([`super::ContactSettings::with_sleep`]), and, when discs may then sleep, the neighbour list's
+    /// least skin [`SKIN_PER_RADIUS_WHEN_SLEEPING`].
     #[must_use]
     pub fn with_sleep(mut self, sleep_speed_m_s: f64) -> Self {
-        self.sleep_speed_m_s = sleep_speed_m_s;
-        self.wake_speed_m_s = WAKE_PER_SLEEP * sleep_speed_m_s;
+        self.settings = self.settings.with_sleep(sleep_speed_m_s);
         if self.sleeps() {
-            self.max_events_per_disc_step = MAX_EVENTS_WHEN_SLEEPING;
             self.neighbours.skin_per_radius = Some(SKIN_PER_RADIUS_WHEN_SLEEPING);
         }
         self
     }
 
-    /// Whether discs may fall asleep: a sleep speed above zero and e < 1.
+    /// Whether discs may fall asleep ([`super::ContactSettings::sleeps`]).
     #[must_use]
     pub fn sleeps(&self) -> bool {
-        self.sleep_speed_m_s > 0.0 && self.restitution < 1.0
+        self.settings.sleeps()
     }
 
     /// Whether disc `k` is asleep at this moment of the step: asleep at its start and not
@@ -162,7 +159,7 @@ impl Collisions {
             .length();
         let cap = MAX_SUPPORT_GAP_PER_RADIUS * d.radius_m[k];
         if a > 0.0 {
-            (SUPPORT_GAP_PER_HOP * self.sleep_speed_m_s.powi(2) / (2.0 * a)).min(cap)
+            (SUPPORT_GAP_PER_HOP * self.settings.sleep_speed_m_s.powi(2) / (2.0 * a)).min(cap)
         } else {
             cap
         }
@@ -268,7 +265,7 @@ impl Collisions {
         // The slow discs, less each that the walls, the sleeping discs and the other slow ones
         // do not hold up, until every one left is held: a cluster whose discs hold each other
         // up (an arch) falls asleep at once.
-        let (v_max, v_wake) = (self.sleep_speed_m_s, self.wake_speed_m_s);
+        let (v_max, v_wake) = (self.settings.sleep_speed_m_s, self.settings.wake_speed_m_s);
         let moved_max_m = v_max * dynamics.dt_s();
         let slow: Vec<usize> = (0..d.len())
             .filter(|&k| {

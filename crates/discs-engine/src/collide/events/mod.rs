@@ -49,7 +49,7 @@ pub const GAP_SAMPLES: u32 = 8;
 const BISECTIONS: u32 = 50;
 
 /// Events (contacts and wall bounces) followed per disc in one step, at most, by default
-/// ([`Collisions::max_events_per_disc_step`]; [`crate::collide::sleep::MAX_EVENTS_WHEN_SLEEPING`]
+/// ([`crate::collide::ContactSettings::max_events_per_disc_step`]; [`crate::collide::sleep::MAX_EVENTS_WHEN_SLEEPING`]
 /// for a pile that sleeps). Past it the disc
 /// finishes the step on its own free path, with the walls' own located bounces
 /// ([`crate::walls::Walls::advance`]), and its remaining contacts in the step are left: a pair
@@ -514,7 +514,7 @@ impl Collisions {
             tally,
         } = from;
         let body = d.body(k);
-        let given_up = tally.bounces + tally.contacts >= self.max_events_per_disc_step;
+        let given_up = tally.bounces + tally.contacts >= self.settings.max_events_per_disc_step;
         // The free path's end, when finding that it meets no wall computed it already.
         let (hit, free_end) = match hit {
             _ if given_up => (None, None),
@@ -621,7 +621,7 @@ impl Collisions {
         let sleeper = [i, j].into_iter().find(|&k| self.asleep_now(k, d));
         let mut obstacle = None;
         if let Some(k) = sleeper {
-            if approach > self.wake_speed_m_s {
+            if approach > self.settings.wake_speed_m_s {
                 let network = self.wake_network(k, d, cx.dynamics);
                 self.mark_woken(k);
                 for &w in &network {
@@ -641,11 +641,9 @@ impl Collisions {
         };
         let (wi, wj) = (weight(i), weight(j));
         let (si, sj) = (self.segment(i, cx.start), self.segment(j, cx.start));
-        let e = if si.events().max(sj.events()) >= self.elastic_after_events {
-            1.0
-        } else {
-            self.restitution
-        };
+        let e = self
+            .settings
+            .restitution_after(si.events().max(sj.events()));
         let rebound = (e * approach).max(self.rest_speed_at(a.pos_m, b.pos_m, i, j, cx, d));
         let impulse = (approach + rebound) / (wi + wj);
         let before = kinetic_j(d.mass_kg[i], a.vel_m_s) + kinetic_j(d.mass_kg[j], b.vel_m_s);
@@ -697,7 +695,7 @@ impl Collisions {
         true
     }
 
-    /// The rest speed of a contact at these positions: [`Collisions::rest_speed_m_s`], raised
+    /// The rest speed of a contact at these positions: [`crate::collide::ContactSettings::rest_speed_m_s`], raised
     /// where the central pull that presses the pair together is stronger than the scene's
     /// characteristic one (near the centre) to
     /// [`super::REST_SPEED_PER_G_DT`]·|a|·dt for the larger |a| of the two discs. 0 when the
@@ -711,14 +709,15 @@ impl Collisions {
         cx: &Ctx<'_, '_, D>,
         d: &Discs,
     ) -> f64 {
-        if self.rest_speed_m_s == 0.0 {
+        if self.settings.rest_speed_m_s == 0.0 {
             return 0.0;
         }
         let pull_m_s2 = cx
             .dynamics
             .pull_m_s2(pos_i_m, d.body(i))
             .max(cx.dynamics.pull_m_s2(pos_j_m, d.body(j)));
-        self.rest_speed_m_s
+        self.settings
+            .rest_speed_m_s
             .max(super::REST_SPEED_PER_G_DT * pull_m_s2 * cx.dt_s)
     }
 
@@ -738,7 +737,7 @@ impl Collisions {
         let body = d.body(k);
         let vel_m_s = cx
             .dynamics
-            .bounce(&hit, body, seg.events() >= self.elastic_after_events);
+            .bounce(&hit, body, self.settings.elastic_after(seg.events()));
         if hit.at_s == 0.0 && vel_m_s == hit.contact.vel_m_s {
             // No progress possible (resting exactly on a wall, no rest speed): finish the step
             // with the walls' own fallback.

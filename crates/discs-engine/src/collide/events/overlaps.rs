@@ -10,7 +10,7 @@ use glam::DVec2;
 
 impl Collisions {
     /// Count the pairs left overlapping by more than [`OVERLAP_TOLERANCE`] of the smaller
-    /// radius (a disc past [`Collisions::max_events_per_disc_step`], or a graze missed on a strongly curved
+    /// radius (a disc past [`crate::collide::ContactSettings::max_events_per_disc_step`], or a graze missed on a strongly curved
     /// path): the next step's contact parts them by velocity. Only an overlap deeper than
     /// [`PUSH_TOLERANCE`] is pushed apart, the pushed discs clamped into the box. Returns the
     /// potential energy the pushes changed.

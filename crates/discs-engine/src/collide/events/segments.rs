@@ -16,7 +16,7 @@ pub(super) struct Segment {
     pub(super) tally: Tally,
     /// Bumped each time the segment is cut, so queued events that predate it are dropped.
     pub(super) generation: u32,
-    /// Past [`crate::collide::Collisions::max_events_per_disc_step`] (or resting exactly on a wall): the rest of the step
+    /// Past [`crate::collide::ContactSettings::max_events_per_disc_step`] (or resting exactly on a wall): the rest of the step
     /// is taken with the walls' own bounces, and no longer tested for contacts.
     pub(super) given_up: bool,
 }

@@ -1,0 +1,103 @@
+//! The contact stage's settings, in one place, each documented with its default (as rapier's
+//! `IntegrationParameters`): the contact law (restitution, rest speed, the TC rule), the sleep
+//! rule, and the limits on the stage's work.
+
+use super::events::{ELASTIC_AFTER_EVENTS, MAX_EVENTS_PER_DISC_STEP};
+use super::sleep::{MAX_EVENTS_WHEN_SLEEPING, WAKE_PER_SLEEP};
+use super::STRAY_SEARCH_LIMIT;
+
+/// How the contact stage resolves contacts and how much work it may do. Every rule that decides
+/// a contact's outcome reads it here: [`ContactSettings::restitution_after`] for the rebound,
+/// [`ContactSettings::sleeps`] for whether discs may fall asleep.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContactSettings {
+    /// Restitution e of disc–disc impacts, in [0, 1]. Default 1; CLI `--restitution`.
+    pub restitution: f64,
+    /// Rest speed v_rest in m/s, ≥ 0: no contact or bounce of the event stage rebounds slower
+    /// than v_rest. Default 0; scenes set [`super::REST_SPEED_PER_G_DT`]·a·dt under a force
+    /// with e < 1.
+    pub rest_speed_m_s: f64,
+    /// Sleep speed v_sleep in m/s, ≥ 0: with e < 1, a supported disc whose mean speed over a
+    /// whole step is below it falls asleep ([`super::sleep`]). Default 0, which turns sleeping
+    /// off; scenes set the rest speed unless `--sleep-speed` says otherwise
+    /// ([`ContactSettings::with_sleep`]).
+    pub sleep_speed_m_s: f64,
+    /// Wake speed in m/s: a sleeping disc struck faster than this along the contact normal
+    /// wakes. Default 0; [`ContactSettings::with_sleep`] sets [`WAKE_PER_SLEEP`] times the
+    /// sleep speed.
+    pub wake_speed_m_s: f64,
+    /// Events (contacts and wall bounces) followed per disc in one step, at most; past it the
+    /// disc finishes the step on its own path. Default [`MAX_EVENTS_PER_DISC_STEP`]; a pile
+    /// that sleeps follows [`MAX_EVENTS_WHEN_SLEEPING`].
+    pub max_events_per_disc_step: u32,
+    /// The TC rule: a disc's contacts and bounces after this many events within one step are
+    /// elastic. Default `Some(`[`ELASTIC_AFTER_EVENTS`]`)`; `None` turns the rule off.
+    pub elastic_after_events: Option<u32>,
+    /// Under forces, a step in which at most this fraction of the discs (rounded up to a
+    /// whole disc) left the neighbour list's reach keeps the list, and finds those discs'
+    /// partners in the last build's grid; with more, the list is built again. In [0, 1]; 0
+    /// builds it whenever any disc has left. Default [`STRAY_SEARCH_LIMIT`].
+    pub stray_search_limit: f64,
+}
+
+impl Default for ContactSettings {
+    fn default() -> Self {
+        ContactSettings {
+            restitution: 1.0,
+            rest_speed_m_s: 0.0,
+            sleep_speed_m_s: 0.0,
+            wake_speed_m_s: 0.0,
+            max_events_per_disc_step: MAX_EVENTS_PER_DISC_STEP,
+            elastic_after_events: Some(ELASTIC_AFTER_EVENTS),
+            stray_search_limit: STRAY_SEARCH_LIMIT,
+        }
+    }
+}
+
+impl ContactSettings {
+    /// The defaults with restitution `e`.
+    #[must_use]
+    pub fn with_restitution(restitution: f64) -> Self {
+        ContactSettings {
+            restitution,
+            ..ContactSettings::default()
+        }
+    }
+
+    /// These settings with sleeping at `sleep_speed_m_s` (0: off), as scenes set it: the wake
+    /// speed [`WAKE_PER_SLEEP`] times it, and, when discs may then sleep,
+    /// [`MAX_EVENTS_WHEN_SLEEPING`] events per disc and step.
+    #[must_use]
+    pub fn with_sleep(mut self, sleep_speed_m_s: f64) -> Self {
+        self.sleep_speed_m_s = sleep_speed_m_s;
+        self.wake_speed_m_s = WAKE_PER_SLEEP * sleep_speed_m_s;
+        if self.sleeps() {
+            self.max_events_per_disc_step = MAX_EVENTS_WHEN_SLEEPING;
+        }
+        self
+    }
+
+    /// Whether discs may fall asleep: a sleep speed above zero and e < 1.
+    #[must_use]
+    pub fn sleeps(&self) -> bool {
+        self.sleep_speed_m_s > 0.0 && self.restitution < 1.0
+    }
+
+    /// Whether the TC rule makes a contact or bounce elastic for a disc that has had `events`
+    /// events in the step so far.
+    #[must_use]
+    pub fn elastic_after(&self, events: u32) -> bool {
+        self.elastic_after_events.is_some_and(|n| events >= n)
+    }
+
+    /// The restitution of a disc–disc contact between discs that have had `events` events in
+    /// the step so far (the larger of the two): 1 under the TC rule, e otherwise.
+    #[must_use]
+    pub fn restitution_after(&self, events: u32) -> f64 {
+        if self.elastic_after(events) {
+            1.0
+        } else {
+            self.restitution
+        }
+    }
+}
