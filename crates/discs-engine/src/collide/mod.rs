@@ -201,17 +201,8 @@ pub struct Collisions {
     events_log: Vec<Contact>,
     /// Per disc, whether it may have met a wall in the step (worlds with forces only).
     kinked: Vec<bool>,
-    /// Per disc, whether it was asleep at the start of the step and has been woken in it.
-    woken: Vec<bool>,
-    /// The discs woken in the current step, in order.
-    woken_list: Vec<u32>,
-    /// The discs a blow woke with the struck disc in the contact just resolved, whose
-    /// partners the event loop tests next.
-    woken_network: Vec<usize>,
-    /// The discs that fell asleep at the end of the last step.
-    fell_asleep: Vec<u32>,
-    /// Which discs touch which, for the sleep pass ([`sleep`]).
-    touching: sleep::Touching,
+    /// What the sleep pass keeps ([`sleep`]).
+    sleep: sleep::SleepState,
 }
 
 impl PartialEq for Collisions {
@@ -248,12 +239,47 @@ impl Collisions {
             extra: neighbours::ExtraPartners::default(),
             events_log: Vec::new(),
             kinked: Vec::new(),
-            woken: Vec::new(),
-            woken_list: Vec::new(),
-            woken_network: Vec::new(),
-            fell_asleep: Vec::new(),
-            touching: sleep::Touching::default(),
+            sleep: sleep::SleepState::default(),
         }
+    }
+
+    /// These collisions with sleeping at `sleep_speed_m_s` (0: off), as scenes set it
+    /// ([`ContactSettings::with_sleep`]), and, when discs may then sleep, the neighbour list's
+    /// least skin [`sleep::SKIN_PER_RADIUS_WHEN_SLEEPING`].
+    #[must_use]
+    pub fn with_sleep(mut self, sleep_speed_m_s: f64) -> Self {
+        self.settings = self.settings.with_sleep(sleep_speed_m_s);
+        if self.sleeps() {
+            self.neighbours.skin_per_radius = Some(sleep::SKIN_PER_RADIUS_WHEN_SLEEPING);
+        }
+        self
+    }
+
+    /// Whether discs may fall asleep ([`ContactSettings::sleeps`]).
+    #[must_use]
+    pub fn sleeps(&self) -> bool {
+        self.settings.sleeps()
+    }
+
+    /// The end of a step's sleeping ([`sleep`]): the discs woken in it are awake from now
+    /// on, a sleeping disc left unsupported by them wakes, and every awake disc that was slow
+    /// over the whole step (`start` at its start, `d` at its end) and is supported falls
+    /// asleep. Returns the kinetic energy the discs that fell asleep had, which goes into
+    /// E_diss; [`Collisions::fell_asleep`] lists them.
+    pub fn settle(
+        &mut self,
+        start: &StepStart<'_>,
+        d: &mut Discs,
+        dynamics: &impl Dynamics,
+    ) -> f64 {
+        let stage = (&self.settings, &mut self.stats);
+        self.sleep.settle(stage, start, d, dynamics)
+    }
+
+    /// The discs that fell asleep at the end of the last step ([`Collisions::settle`]).
+    #[must_use]
+    pub fn fell_asleep(&self) -> &[u32] {
+        self.sleep.fell_asleep()
     }
 
     /// The disc indices in the grid's cell order, as of the last grid built.
@@ -284,7 +310,7 @@ impl Collisions {
         }
         nb.grid.renumber(&new_index);
         nb.partner_start.clear();
-        self.touching.built_for = 0;
+        self.sleep.forget_touching();
     }
 
     /// Bytes of scratch space held.

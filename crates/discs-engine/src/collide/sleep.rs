@@ -35,7 +35,7 @@
 //! [`MAX_EVENTS_WHEN_SLEEPING`] events per disc and step, so that its collapse leaves no
 //! overlap that would keep its discs awake.
 
-use super::Collisions;
+use super::{ContactSettings, ContactStats};
 use crate::collide::events::{Dynamics, StepStart, OVERLAP_TOLERANCE};
 use crate::energy::kinetic_j;
 use crate::store::Discs;
@@ -76,25 +76,25 @@ pub const SKIN_PER_RADIUS_WHEN_SLEEPING: f64 = 1.5;
 /// of the force's direction (a disc on the floor under gravity: exactly 1).
 const STRAIGHT_AGAINST: f64 = 1.0 - 1e-9;
 
-impl Collisions {
-    /// These collisions with sleeping at `sleep_speed_m_s` (0: off), as scenes set it
-    /// ([`super::ContactSettings::with_sleep`]), and, when discs may then sleep, the neighbour list's
-    /// least skin [`SKIN_PER_RADIUS_WHEN_SLEEPING`].
-    #[must_use]
-    pub fn with_sleep(mut self, sleep_speed_m_s: f64) -> Self {
-        self.settings = self.settings.with_sleep(sleep_speed_m_s);
-        if self.sleeps() {
-            self.neighbours.skin_per_radius = Some(SKIN_PER_RADIUS_WHEN_SLEEPING);
-        }
-        self
-    }
+/// What the sleep pass keeps: which discs were woken in the current step, which fell asleep
+/// at the end of the last one, and which touch which. It owns no setting: the sleep and wake
+/// speeds come from the stage's [`ContactSettings`] with each call that needs them.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct SleepState {
+    /// Per disc, whether it was asleep at the start of the step and has been woken in it.
+    woken: Vec<bool>,
+    /// The discs woken in the current step, in order.
+    woken_list: Vec<u32>,
+    /// The discs a blow woke with the struck disc in the contact just resolved, whose
+    /// partners the event loop tests next.
+    pub(super) woken_network: Vec<usize>,
+    /// The discs that fell asleep at the end of the last step.
+    fell_asleep: Vec<u32>,
+    /// Which discs touch which.
+    touching: Touching,
+}
 
-    /// Whether discs may fall asleep ([`super::ContactSettings::sleeps`]).
-    #[must_use]
-    pub fn sleeps(&self) -> bool {
-        self.settings.sleeps()
-    }
-
+impl SleepState {
     /// Whether disc `k` is asleep at this moment of the step: asleep at its start and not
     /// woken since.
     #[inline]
@@ -111,11 +111,16 @@ impl Collisions {
         self.woken.resize(n, false);
     }
 
-    /// Mark disc `k` woken in this step (it must be asleep now).
-    pub(super) fn mark_woken(&mut self, k: usize) {
+    /// Mark disc `k` woken in this step (it must be asleep now), counting it in `stats`.
+    pub(super) fn mark_woken(&mut self, k: usize, stats: &mut ContactStats) {
         self.woken[k] = true;
         self.woken_list.push(k as u32);
-        self.stats.woken += 1;
+        stats.woken += 1;
+    }
+
+    /// Forget which discs touch which, after the discs were renumbered.
+    pub(super) fn forget_touching(&mut self) {
+        self.touching.built_for = 0;
     }
 
     /// The sleeping discs a blow to the sleeping disc `struck` wakes with it: those in
@@ -126,6 +131,7 @@ impl Collisions {
         struck: usize,
         d: &Discs,
         dynamics: &impl Dynamics,
+        sleep_speed_m_s: f64,
     ) -> Vec<usize> {
         if self.touching.built_for != d.len() {
             // (Sleeping discs stay where the last build saw them; an awake disc is never taken.)
@@ -136,7 +142,7 @@ impl Collisions {
         for _ in 0..WAKE_DEPTH {
             let mut next = Vec::new();
             for &a in &layer {
-                let gap_m = self.support_gap_m(a, d, dynamics);
+                let gap_m = support_gap_m(a, d, dynamics, sleep_speed_m_s);
                 for b in self.touching.near(a, d) {
                     if self.asleep_now(b, d) && !found.contains(&b) && gap(a, b, d) <= gap_m {
                         found.push(b);
@@ -150,21 +156,6 @@ impl Collisions {
         found
     }
 
-    /// How close to touching a support must be for disc `k`: [`SUPPORT_GAP_PER_HOP`] hop
-    /// heights at the sleep speed under the force at rest there, at most
-    /// [`MAX_SUPPORT_GAP_PER_RADIUS`] of its radius.
-    fn support_gap_m(&self, k: usize, d: &Discs, dynamics: &impl Dynamics) -> f64 {
-        let a = dynamics
-            .rest_acceleration_m_s2(d.pos_m[k], d.body(k))
-            .length();
-        let cap = MAX_SUPPORT_GAP_PER_RADIUS * d.radius_m[k];
-        if a > 0.0 {
-            (SUPPORT_GAP_PER_HOP * self.settings.sleep_speed_m_s.powi(2) / (2.0 * a)).min(cap)
-        } else {
-            cap
-        }
-    }
-
     /// Whether disc `k` is supported: the force on it at rest is held by walls and by the
     /// discs in contact for which `holds_up` is true (see the module docs). Always with no
     /// force on it.
@@ -173,6 +164,7 @@ impl Collisions {
         k: usize,
         d: &Discs,
         dynamics: &impl Dynamics,
+        sleep_speed_m_s: f64,
         holds_up: impl Fn(usize) -> bool,
     ) -> bool {
         let body = d.body(k);
@@ -180,7 +172,7 @@ impl Collisions {
         let Some(against) = (-dynamics.rest_acceleration_m_s2(p, body)).try_normalize() else {
             return true;
         };
-        let gap_m = self.support_gap_m(k, d, dynamics);
+        let gap_m = support_gap_m(k, d, dynamics, sleep_speed_m_s);
         let rect = dynamics.box_m();
         let r = body.radius_m;
         let mut normals: Vec<DVec2> = Vec::new();
@@ -207,18 +199,21 @@ impl Collisions {
     /// The end of a step's sleeping: the discs woken in it are awake from now on; a sleeping
     /// disc left unsupported by them wakes, and so on; then every awake disc that was slow
     /// over the whole step (`start_v` at its start, `d` at its end) and is supported falls
-    /// asleep. Returns the kinetic energy the discs that fell asleep had, which goes into
-    /// E_diss; [`Collisions::fell_asleep`] lists them.
-    pub fn settle(
+    /// asleep, by the sleep rule of `rule`, counted in `stats`. Returns the kinetic energy the
+    /// discs that fell asleep had, which goes into E_diss; [`SleepState::fell_asleep`] lists
+    /// them.
+    pub(super) fn settle(
         &mut self,
+        (rule, stats): (&ContactSettings, &mut ContactStats),
         start: &StepStart<'_>,
         d: &mut Discs,
         dynamics: &impl Dynamics,
     ) -> f64 {
         self.fell_asleep.clear();
-        if !self.sleeps() && self.woken_list.is_empty() && !d.asleep.contains(&true) {
+        if !rule.sleeps() && self.woken_list.is_empty() && !d.asleep.contains(&true) {
             return 0.0;
         }
+        let v_sleep = rule.sleep_speed_m_s;
         self.touching.build(d, dynamics.box_m());
         let mut woken = std::mem::take(&mut self.woken_list);
         for &k in &woken {
@@ -238,7 +233,7 @@ impl Collisions {
                 .collect();
             for b in trapped {
                 d.asleep[b] = false;
-                self.stats.woken_unsupported += 1;
+                stats.woken_unsupported += 1;
                 woken.push(b as u32);
             }
         }
@@ -248,24 +243,26 @@ impl Collisions {
             let lost: Vec<usize> = self
                 .touching
                 .near(a as usize, d)
-                .filter(|&b| d.asleep[b] && !self.supported(b, d, dynamics, |c| d.asleep[c]))
+                .filter(|&b| {
+                    d.asleep[b] && !self.supported(b, d, dynamics, v_sleep, |c| d.asleep[c])
+                })
                 .collect();
             for b in lost {
                 if d.asleep[b] {
                     d.asleep[b] = false;
-                    self.stats.woken_unsupported += 1;
+                    stats.woken_unsupported += 1;
                     work.push(b as u32);
                 }
             }
         }
         self.woken.fill(false);
-        if !self.sleeps() {
+        if !rule.sleeps() {
             return 0.0;
         }
         // The slow discs, less each that the walls, the sleeping discs and the other slow ones
         // do not hold up, until every one left is held: a cluster whose discs hold each other
         // up (an arch) falls asleep at once.
-        let (v_max, v_wake) = (self.settings.sleep_speed_m_s, self.settings.wake_speed_m_s);
+        let (v_max, v_wake) = (v_sleep, rule.wake_speed_m_s);
         let moved_max_m = v_max * dynamics.dt_s();
         let slow: Vec<usize> = (0..d.len())
             .filter(|&k| {
@@ -285,7 +282,7 @@ impl Collisions {
             if !falling_mark[k] {
                 continue;
             }
-            let held = self.supported(k, d, dynamics, |b| d.asleep[b] || falling_mark[b]);
+            let held = self.supported(k, d, dynamics, v_sleep, |b| d.asleep[b] || falling_mark[b]);
             if !held {
                 falling_mark[k] = false;
                 work.extend(self.touching.near(k, d).filter(|&b| falling_mark[b]));
@@ -299,14 +296,29 @@ impl Collisions {
             d.asleep[k] = true;
             self.fell_asleep.push(k as u32);
         }
-        self.stats.fell_asleep += self.fell_asleep.len() as u64;
+        stats.fell_asleep += self.fell_asleep.len() as u64;
         kinetic_j_total
     }
 
-    /// The discs that fell asleep at the end of the last step ([`Collisions::settle`]).
+    /// The discs that fell asleep at the end of the last step ([`SleepState::settle`]).
     #[must_use]
     pub fn fell_asleep(&self) -> &[u32] {
         &self.fell_asleep
+    }
+}
+
+/// How close to touching a support must be for disc `k`: [`SUPPORT_GAP_PER_HOP`] hop
+/// heights at the sleep speed under the force at rest there, at most
+/// [`MAX_SUPPORT_GAP_PER_RADIUS`] of its radius.
+fn support_gap_m(k: usize, d: &Discs, dynamics: &impl Dynamics, sleep_speed_m_s: f64) -> f64 {
+    let a = dynamics
+        .rest_acceleration_m_s2(d.pos_m[k], d.body(k))
+        .length();
+    let cap = MAX_SUPPORT_GAP_PER_RADIUS * d.radius_m[k];
+    if a > 0.0 {
+        (SUPPORT_GAP_PER_HOP * sleep_speed_m_s.powi(2) / (2.0 * a)).min(cap)
+    } else {
+        cap
     }
 }
 

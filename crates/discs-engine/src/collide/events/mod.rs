@@ -321,11 +321,11 @@ impl Collisions {
                 Other::Disc { j, .. } => &[i, j],
             };
             for &a in discs {
-                if !self.asleep_now(a, d) {
+                if !self.sleep.asleep_now(a, d) {
                     self.retest_partners(a, ev.t_s, cx, d, &mut queue);
                 }
             }
-            for a in std::mem::take(&mut self.woken_network) {
+            for a in std::mem::take(&mut self.sleep.woken_network) {
                 self.retest_partners(a, ev.t_s, cx, d, &mut queue);
             }
         }
@@ -342,7 +342,7 @@ impl Collisions {
     fn reset_segments(&mut self, n: usize) {
         self.segments.reset(n);
         self.events_log.clear();
-        self.reset_woken(n);
+        self.sleep.reset_woken(n);
     }
 
     /// Drop the last step's extra partners and strays, for a step of `n` discs.
@@ -470,7 +470,7 @@ impl Collisions {
         let (seg_t_s, seg_state) = match self.segments.get(k) {
             Some(seg) => (seg.t_s, seg.state),
             // Asleep: it stays where it is, at rest.
-            None if self.asleep_now(k, d) => return Some(start_state(cx.start, k)),
+            None if self.sleep.asleep_now(k, d) => return Some(start_state(cx.start, k)),
             None if t_s >= cx.dt_s => {
                 // Never followed: its end state is the integrate stage's (compensated) one.
                 return Some(DiscState {
@@ -618,16 +618,17 @@ impl Collisions {
         let approach = -vn;
         // A sleeping disc struck above the wake speed wakes now, with its contact network;
         // struck slower, it is an obstacle of infinite mass.
-        let sleeper = [i, j].into_iter().find(|&k| self.asleep_now(k, d));
+        let sleeper = [i, j].into_iter().find(|&k| self.sleep.asleep_now(k, d));
         let mut obstacle = None;
         if let Some(k) = sleeper {
             if approach > self.settings.wake_speed_m_s {
-                let network = self.wake_network(k, d, cx.dynamics);
-                self.mark_woken(k);
+                let v_sleep = self.settings.sleep_speed_m_s;
+                let network = self.sleep.wake_network(k, d, cx.dynamics, v_sleep);
+                self.sleep.mark_woken(k, &mut self.stats);
                 for &w in &network {
-                    self.mark_woken(w);
+                    self.sleep.mark_woken(w, &mut self.stats);
                 }
-                self.woken_network = network;
+                self.sleep.woken_network = network;
             } else {
                 obstacle = Some(k);
             }
@@ -673,7 +674,7 @@ impl Collisions {
             };
             self.set_segment(k, from, cx, d, queue);
         }
-        for w in self.woken_network.clone() {
+        for w in self.sleep.woken_network.clone() {
             // Woken at rest where it sleeps, to move on under the force from now on.
             let from = SegmentStart {
                 t_s: t,

@@ -52,7 +52,7 @@ impl Collisions {
             let n = gap.try_normalize().unwrap_or(DVec2::X);
             // A sleeping disc stays where it is: the awake one is pushed clear of it.
             let weight = |k: usize| {
-                if self.asleep_now(k, d) {
+                if self.sleep.asleep_now(k, d) {
                     0.0
                 } else {
                     1.0 / d.mass_kg[k]

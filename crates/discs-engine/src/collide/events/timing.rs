@@ -35,7 +35,7 @@ impl Collisions {
             // elastic after ELASTIC_AFTER_EVENTS, so a touching cluster takes finitely many).
             return Some(t0);
         }
-        let (asleep_i, asleep_j) = (self.asleep_now(i, d), self.asleep_now(j, d));
+        let (asleep_i, asleep_j) = (self.sleep.asleep_now(i, d), self.sleep.asleep_now(j, d));
         if cx.dynamics.uniform() && asleep_i != asleep_j {
             // A sleeping disc does not fall with the other: the awake one's path relative to it
             // is the integrator's parabola.
