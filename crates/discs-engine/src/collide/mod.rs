@@ -282,6 +282,31 @@ impl Collisions {
         self.sleep.fell_asleep()
     }
 
+    /// Find and resolve the contacts of one step in a world without forces, where every disc
+    /// moves on a straight line: impulses over the step's contacts in the list's order
+    /// ([`FREE_FLIGHT_SWEEPS`] sweeps, so chains settle), crossed pairs put back to their
+    /// moment of contact. `start_m` holds the positions at the start of the step, `dt_s` its
+    /// length. Returns the kinetic energy lost (0 for e = 1, up to round-off). Worlds with
+    /// forces use [`Collisions::resolve_events`].
+    pub fn resolve(&mut self, start_m: &[DVec2], d: &mut Discs, rect: Rect, dt_s: f64) -> f64 {
+        let started = std::time::Instant::now();
+        self.detect(start_m, d, rect);
+        let detected = std::time::Instant::now();
+        self.stats.broadphase += detected - started;
+        self.stats.contacts = self.found.len();
+        self.stats.total_contacts += self.found.len() as u64;
+        let step = impulses::FreeStep {
+            start_m,
+            rect,
+            dt_s,
+            restitution: self.settings.restitution,
+            virial_region: self.virial_region,
+        };
+        let loss_j = impulses::respond(&self.found, &step, &mut self.stats, d);
+        self.stats.response += detected.elapsed();
+        loss_j
+    }
+
     /// The disc indices in the grid's cell order, as of the last grid built.
     #[must_use]
     pub fn cell_order(&self) -> &[u32] {
