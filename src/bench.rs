@@ -271,6 +271,10 @@ pub struct PileRow {
     pub correction: f64,
     /// The share of the discs asleep at the end.
     pub asleep: f64,
+    /// Events (contacts and wall bounces) per disc in one step, over the disc-steps the
+    /// event stage followed: the median, the 99th percentile and the largest
+    /// ([`crate::collide::ContactStats::events_per_disc_step`]); 0 when it followed none.
+    pub events_per_disc_step: [u32; 3],
 }
 
 /// Run `collisions` at `n` discs with restitution `restitution` over its whole default run,
@@ -331,6 +335,10 @@ pub fn measure_pile(n: usize, restitution: f64) -> anyhow::Result<PileRow> {
         final_drift: summary.final_drift,
         correction: world.correction_j / e0,
         asleep: world.discs.sleeping() as f64 / n.max(1) as f64,
+        events_per_disc_step: {
+            let h = &c.stats.events_per_disc_step;
+            [h.quantile(0.5), h.quantile(0.99), h.largest()].map(|q| q.unwrap_or(0))
+        },
     })
 }
 
@@ -369,6 +377,7 @@ pub fn pile_table(rows: &[PileRow]) -> String {
         "integrate / broadphase / contacts",
         "contacts per step",
         "of them, in the first half",
+        "events per disc-step (median / 99th pct / largest)",
         "steps per list build",
         "paths out of reach (integrate / contacts)",
         "listed pairs per disc",
@@ -381,7 +390,7 @@ pub fn pile_table(rows: &[PileRow]) -> String {
     for r in rows {
         let _ = writeln!(
             t,
-            "| {} | {} | {} | {:.2e} | {:.2e} | {:.0} | {} | {:.0} | {:.1}% | {:.1} | {} / {} | {:.2} | {:.0} | {:.2e} | {:+.1e} | {:+.1e} | {:.1}% |",
+            "| {} | {} | {} | {:.2e} | {:.2e} | {:.0} | {} | {:.0} | {:.1}% | {} / {} / {} | {:.1} | {} / {} | {:.2} | {:.0} | {:.2e} | {:+.1e} | {:+.1e} | {:.1}% |",
             r.restitution,
             r.n,
             r.steps,
@@ -391,6 +400,9 @@ pub fn pile_table(rows: &[PileRow]) -> String {
             split_cell(r.split),
             r.contacts_per_step,
             100.0 * r.first_half_contacts,
+            r.events_per_disc_step[0],
+            r.events_per_disc_step[1],
+            r.events_per_disc_step[2],
             r.steps_per_build,
             r.searched_paths,
             r.strayed_paths,

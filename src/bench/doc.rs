@@ -233,6 +233,11 @@ falling discs pile up on the floor, and its second half, asleep, runs an order o
 faster. The contact stage's column therefore bounds the whole run: at this many contacts, even
 free integration and a free broadphase would not run these piles faster than it says.
 
+*Events per disc-step* counts, for each disc the event stage followed in a step, the
+contacts and wall bounces it had in that step, and gives their median, 99th percentile and
+largest over the run. A disc caught in a collapse has hundreds in one step, each one slower
+than the last.
+
 ## Beside rapier: `discs bench --vs-rapier BIN`
 
 This runs the same e = 0.5 piles in rapier2d-f64 and here. `comparisons/rapier/` is the

@@ -783,6 +783,7 @@ impl Collisions {
         self.changed.clear();
         for idx in 0..self.segments.len() {
             let (k, &seg) = self.segments.nth(idx);
+            self.stats.events_per_disc_step.add(seg.events());
             if seg.tally.contacts == 0 && !seg.tally.woken {
                 continue;
             }
