@@ -10,6 +10,8 @@
 //! a file (`radius_ratio`) draws the same discs as its flag on the built-in scene, and a
 //! radius ratio of 1 makes equal discs that cover exactly the asked area fraction. A TOML
 //! syntax error names the field on its line, and says what a value of that field looks like.
+//! A disc's vector takes exactly its length: a longer or shorter array (`[2,1, 3,0]`, decimal
+//! commas) is rejected quoting every value written, never cut short to run as `[2, 1]`.
 
 use crate::common;
 
@@ -499,6 +501,7 @@ const BROKEN: &[(&str, usize, &str)] = &[
         "disc[0].color_rgb",
     ),
     ("[[disc]]\nvelocity_m_s = [1, 0]\n", 1, "disc"),
+    ("[[disc]]\nposition_m = [5, 5, 5]\n", 2, "disc[0].position_m"),
     ("[[random]]\nn = 0\n", 2, "random[0].n"),
     (
         "[[random]]\nn = 10\nlayout = \"spiral\"\n",
@@ -568,6 +571,42 @@ fn each_broken_file_is_rejected_in_one_line_naming_its_line_and_field() {
             std::fs::read(dir.join("bad.rrd")).expect("still there"),
             b"keep me",
             "{text:?}: the existing recording was touched"
+        );
+    }
+}
+
+/// (a disc field as written, what the error must quote): each array of the wrong length.
+const WRONG_LENGTH: &[(&str, &str)] = &[
+    ("position_m = [2,1, 3,0]", "got 4 ([2, 1, 3, 0])"),
+    ("position_m = [4,0, 2,0]", "got 4 ([4, 0, 2, 0])"),
+    ("position_m = [4.0]", "got 1 ([4])"),
+    (
+        "position_m = [4.0, 2.0]\nvelocity_m_s = [4.0, 2.0, 7.0]",
+        "got 3 ([4, 2, 7])",
+    ),
+    (
+        "position_m = [4.0, 2.0]\ncolor_rgb = [255,200,0,9]",
+        "got 4 ([255, 200, 0, 9])",
+    ),
+];
+
+#[test]
+fn a_vector_takes_exactly_its_length_and_the_error_quotes_it() {
+    let dir = common::scratch("scene-files-lengths");
+    for (fields, quoted) in WRONG_LENGTH {
+        let text = format!("[[disc]]\n{fields}\n");
+        std::fs::write(dir.join("bad.toml"), &text).expect("write the file");
+        let out = common::discs(&dir, &["run", "bad.toml", "--save", "bad.rrd"]);
+        let stderr = common::rejected(&out, &format!("{text:?}"));
+        let field = fields.lines().last().and_then(|l| l.split(' ').next());
+        let field = format!("disc[0].{}", field.expect("a field"));
+        assert!(
+            stderr.contains(&field) && stderr.contains("exactly") && stderr.contains(quoted),
+            "{text:?}: expected {field}: … exactly … {quoted}, got {stderr}"
+        );
+        assert!(
+            !dir.join("bad.rrd").exists(),
+            "{text:?}: a recording was written"
         );
     }
 }

@@ -88,9 +88,14 @@ pub struct SceneFile {
 pub struct DiscTable {
     /// Its centre `[x, y]` in metres, y up from the floor; the whole disc must lie inside the
     /// box. Required.
+    #[serde(deserialize_with = "exactly")]
     pub position_m: [f64; 2],
     /// Its velocity `[v_x, v_y]` in m/s, finite. Default at rest.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "exactly_if_given"
+    )]
     pub velocity_m_s: Option<[f64; 2]>,
     /// Its mass in kilograms, in (0, 10³⁰]. Default 1.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -99,11 +104,47 @@ pub struct DiscTable {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub radius_m: Option<f64>,
     /// Its colour `[r, g, b]`, sRGB bytes 0–255. Default: a hue spread over the listed discs.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "exactly_if_given"
+    )]
     pub color_rgb: Option<[u8; 3]>,
     /// A label the viewer shows beside it. Default none.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub label: Option<String>,
+}
+
+/// A vector field of exactly `N` values. Serde's own arrays take the first `N` values of a
+/// longer array and drop the rest without a word (the TOML reader does not check for
+/// trailing ones), so `[2,1, 3,0]`, decimal commas, would run as `[2, 1]`: here any other
+/// length is an error that quotes what was written.
+fn exactly<'de, D, T, const N: usize>(d: D) -> Result<[T; N], D::Error>
+where
+    D: serde::Deserializer<'de>,
+    T: Deserialize<'de> + std::fmt::Display,
+{
+    let values = Vec::<T>::deserialize(d)?;
+    if values.len() != N {
+        let written: Vec<String> = values.iter().map(ToString::to_string).collect();
+        return Err(serde::de::Error::custom(format!(
+            "must hold exactly {N} values, got {} ([{}])",
+            values.len(),
+            written.join(", ")
+        )));
+    }
+    Ok(values
+        .try_into()
+        .unwrap_or_else(|_| unreachable!("the length was checked")))
+}
+
+/// [`exactly`] for a field that may be left out.
+fn exactly_if_given<'de, D, T, const N: usize>(d: D) -> Result<Option<[T; N]>, D::Error>
+where
+    D: serde::Deserializer<'de>,
+    T: Deserialize<'de> + std::fmt::Display,
+{
+    exactly(d).map(Some)
 }
 
 /// `[[random]]`: a group of discs drawn by one of the built-in random scenes' generators,
@@ -284,7 +325,12 @@ fn value_hint(key: &str) -> Option<String> {
         (Some(Kind::Whole { .. }), ..) => "a whole number, such as 100",
         (Some(Kind::Switch), ..) => "true or false",
         (Some(Kind::Name), ..) => "a name in quotes, such as \"verlet\" or \"exact\"",
-        (None, "disc", "position_m" | "velocity_m_s") => "an array [x, y], such as [1.0, 2.5]",
+        (None, "disc", "position_m") => {
+            "an array [x, y], such as [1.0, 2.5] (decimal points, not commas)"
+        }
+        (None, "disc", "velocity_m_s") => {
+            "an array [v_x, v_y], such as [1.0, -2.5] (decimal points, not commas)"
+        }
         (None, "disc", "mass_kg" | "radius_m") => {
             "a number, such as 0.25 (with a decimal point, not a comma)"
         }
