@@ -70,6 +70,23 @@ impl std::fmt::Display for Damage {
     }
 }
 
+/// The error for a file whose first message does not decode, with the decoder's reason in one
+/// line: its causes joined by ": ", each left out whose text the ones before it already hold
+/// (the decoder's errors repeat their source in their own message).
+fn not_a_recording(path: &Path, e: &anyhow::Error) -> anyhow::Error {
+    let mut reason = String::new();
+    for cause in e.chain() {
+        let text = cause.to_string();
+        if !reason.contains(&text) {
+            if !reason.is_empty() {
+                reason.push_str(": ");
+            }
+            reason.push_str(&text);
+        }
+    }
+    anyhow::anyhow!("{} is not an .rrd recording: {reason}", path.display())
+}
+
 /// Decode the file at `path` as far as it reads: the contents of every message before the
 /// first that fails to decode, and the damage, if any (a message that fails, or the missing
 /// footer of a file cut short).
@@ -82,7 +99,7 @@ pub fn read_partial(path: &Path) -> anyhow::Result<Reading> {
         std::fs::File::open(path).with_context(|| format!("cannot open {}", path.display()))?;
     let bytes = file.metadata()?.len();
     let messages = DecoderApp::decode_eager(std::io::BufReader::new(file))
-        .with_context(|| format!("{} is not an .rrd recording", path.display()))?;
+        .map_err(|e| not_a_recording(path, &e.into()))?;
     let mut contents = Contents::default();
     let mut decoded = 0;
     let mut damage = None;
@@ -97,9 +114,7 @@ pub fn read_partial(path: &Path) -> anyhow::Result<Reading> {
                 decoded += 1;
                 continue;
             }
-            Err(e) if decoded == 0 => {
-                return Err(e.context(format!("{} is not an .rrd recording", path.display())))
-            }
+            Err(e) if decoded == 0 => return Err(not_a_recording(path, &e)),
             Err(e) => {
                 let reason = format!("{e:#}")
                     .lines()

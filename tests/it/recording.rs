@@ -6,7 +6,7 @@
 //! forces; and in `compare`, one colour per run on its arrows and its drift, log-drift, total
 //! energy and speed series, and one box per run, side by side. With no flags, a run saves `<scene>.rrd` in the current folder.
 //! `discs inspect` summarises a recording cut short as far as it reads, then says in one
-//! line that it is truncated, with exit 1; a complete one exits 0, and random bytes exit 1.
+//! line that it is truncated, with exit 1; a complete one exits 0, random bytes exit 1, and a text file is refused with the decoder's reason said once.
 
 use crate::common;
 
@@ -305,4 +305,18 @@ fn inspect_reports_a_recording_cut_short_at_any_offset() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(1), "{stderr}");
     assert!(stderr.contains("not an .rrd recording"), "{stderr}");
+    // A text file: the decoder's reason, said once.
+    std::fs::write(
+        dir.join("notes.txt"),
+        "# discs\n\nA text file, not a recording.\n",
+    )
+    .expect("write text");
+    let out = common::discs(&dir, &["inspect", "notes.txt"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert_eq!(
+        stderr.matches("Not an RRD file").count(),
+        1,
+        "the reason once, in one line: {stderr}"
+    );
 }
