@@ -364,8 +364,8 @@ impl SceneEntry {
                 return Err(InputError::param(
                     Param::N,
                     format!(
-                        "scene '{}' has exactly {n} disc, got {}",
-                        self.name, params.n_discs
+                        "scene '{}' has exactly {n} disc, got {}; `discs discs --n {}` has that many",
+                        self.name, params.n_discs, params.n_discs
                     ),
                 ));
             }

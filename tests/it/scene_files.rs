@@ -612,6 +612,19 @@ fn a_vector_takes_exactly_its_length_and_the_error_quotes_it() {
 }
 
 #[test]
+fn a_groups_radius_error_names_its_region_not_the_box() {
+    let dir = common::scratch("scene-files-region");
+    let text = "[[random]]\nn = 5\nradius_m = 0.8\nregion_m = [0, 0, 6, 1]\n";
+    std::fs::write(dir.join("bad.toml"), text).expect("write the file");
+    let out = common::discs(&dir, &["run", "bad.toml", "--save", "bad.rrd"]);
+    let stderr = common::rejected(&out, text);
+    assert!(
+        stderr.contains("random[0].radius_m") && stderr.contains("the 6 × 1 m region"),
+        "expected the group's 6 × 1 m region, got {stderr}"
+    );
+}
+
+#[test]
 fn flags_override_the_file_and_their_errors_name_the_flag() {
     let dir = common::scratch("scene-files-flags");
     let file = scenes_dir().join("two-drops.toml");

@@ -142,11 +142,17 @@ impl SceneFile {
                     p.set(param, Some(value.clone()))?;
                 }
                 let origin_m = group_region(source, k, g, &mut p)?;
+                // A group with a region is checked as a scene whose box is the region, so
+                // its errors speak of the region.
+                let area = |message: String| match g.region_m {
+                    Some(_) => message.replace(" m box", " m region"),
+                    None => message,
+                };
                 let checked =
                     p.check()
                         .map_err(|e| match e.param_named().map(|p| (p, p.spec().key)) {
                             Some((param, FileKey::Group(key))) if !given(param) => {
-                                source.error_at(&format!("random[{k}].{key}"), e.message)
+                                source.error_at(&format!("random[{k}].{key}"), area(e.message))
                             }
                             _ => e,
                         })?;
