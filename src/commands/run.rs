@@ -97,14 +97,19 @@ pub fn run(job: Job) -> anyhow::Result<()> {
 }
 
 /// Above this many bytes of recording, or seconds of run, the run is announced.
-const WARN_ABOVE: (f64, f64) = (1e9, 60.0);
+const WARN_ABOVE: (f64, f64) = (1e8, 60.0);
+
+/// Above this many bytes of recording, the announcement names the `--log-every` that keeps
+/// the file near the default size.
+const SUGGEST_ABOVE: f64 = 1e9;
 
 /// One line before a run that would write more than [`WARN_ABOVE`] or take longer, with the
-/// estimate and the `--log-every` that keeps the file near the default size.
+/// estimate and, past [`SUGGEST_ABOVE`], the `--log-every` that keeps the file near the
+/// default size.
 fn size_warning(scene: &Scene, to_file: bool) -> Option<String> {
     let e = scene.estimate();
-    let big = to_file && e.bytes > WARN_ABOVE.0;
-    if !big && e.seconds <= WARN_ABOVE.1 {
+    let big = to_file && e.bytes > SUGGEST_ABOVE;
+    if !(to_file && e.bytes > WARN_ABOVE.0) && e.seconds <= WARN_ABOVE.1 {
         return None;
     }
     let every = scene.schedule().log_every;
@@ -122,12 +127,19 @@ fn size_warning(scene: &Scene, to_file: bool) -> Option<String> {
     } else {
         String::new()
     };
+    let advice = if e.seconds > WARN_ABOVE.1 {
+        format!(
+            "lower {}, {} or {} to shorten it",
+            Param::N,
+            Param::Duration,
+            Param::Steps
+        )
+    } else {
+        format!("raise {} to write less", Param::LogEvery)
+    };
     Some(format!(
-        "this run will take about {}{size}; lower {}, {} or {} to shorten it",
-        human_seconds(e.seconds),
-        Param::N,
-        Param::Duration,
-        Param::Steps
+        "this run will take about {}{size}; {advice}",
+        human_seconds(e.seconds)
     ))
 }
 

@@ -90,13 +90,21 @@ impl Scene {
 
     /// How large the recording and how long the run will be, roughly, before it starts: the
     /// frames times [`BYTES_PER_DISC_FRAME`] (plus [`PHASE_TRAIL_BYTES`] per run), and the
-    /// disc-steps at [`ASSUMED_DISC_STEPS_PER_S`].
+    /// disc-steps at [`ASSUMED_DISC_STEPS_PER_S`], plus, for an inelastic pile under gravity,
+    /// the contacts of its collapse ([`COLLAPSE_CONTACTS_PER_DISC`] at
+    /// [`ASSUMED_S_PER_COLLAPSE_CONTACT`] each, over the time a disc takes to fall the box).
     #[must_use]
     pub fn estimate(&self) -> Estimate {
         let rate = |r: &Run| {
             let k = match r.world.contact_mode() {
                 Some(ContactMode::Impulses) => 0,
                 None => 1,
+                Some(ContactMode::Events)
+                    if collapses(&r.world)
+                        && r.world.collisions.as_ref().is_some_and(Collisions::sleeps) =>
+                {
+                    3
+                }
                 Some(ContactMode::Events) => 2,
             };
             ASSUMED_DISC_STEPS_PER_S[k]
@@ -111,6 +119,9 @@ impl Scene {
             let frames = (s.steps / s.log_every.max(1) + 1) as f64;
             e.bytes += frames * (discs as f64 * bytes_per_disc_frame(discs) + PHASE_TRAIL_BYTES);
             e.seconds += discs as f64 * s.steps as f64 / rate(r);
+            if collapses(&r.world) {
+                e.seconds += collapse_seconds(&r.world, s.steps);
+            }
         }
         e
     }
@@ -149,9 +160,41 @@ impl Scene {
 }
 
 /// Disc-steps per second that [`Scene::estimate`] assumes on 2 cores, from `discs bench` and the
-/// runs in `docs/performance.md`: a force-free colliding gas, discs without collisions, and colliding discs
-/// under forces (an inelastic pile runs slower still).
-pub const ASSUMED_DISC_STEPS_PER_S: [f64; 3] = [2e7, 1e7, 3e6];
+/// runs in `docs/performance.md`: a force-free colliding gas, discs without collisions,
+/// colliding discs under forces, and an inelastic pile that sleeps once its collapse is over
+/// (whose collapse [`Scene::estimate`] counts apart).
+pub const ASSUMED_DISC_STEPS_PER_S: [f64; 4] = [2e7, 1e7, 3e6, 2e7];
+
+/// The contacts per disc of an inelastic pile's collapse, c₀·(N/10³)^γ as (c₀, γ):
+/// `discs bench --pile` counts about 1,700, 2,200 and 2,650 per disc in the e = 0.5
+/// `collisions` pile at N = 10³, 2·10³ and 10⁴, nearly all in its collapse.
+pub const COLLAPSE_CONTACTS_PER_DISC: (f64, f64) = (1700.0, 0.2);
+
+/// Seconds per contact of a collapse on 2 cores (`discs bench --pile` measures 1.6 to 2.0 µs).
+pub const ASSUMED_S_PER_COLLAPSE_CONTACT: f64 = 2e-6;
+
+/// Whether `world` is a pile that collapses: colliding under gravity with e < 1, so that its
+/// discs fall and pile up in a burst of contacts that costs far more than its disc-steps.
+fn collapses(world: &World) -> bool {
+    world.gravity_m_s2() > 0.0
+        && world
+            .collisions
+            .as_ref()
+            .is_some_and(|c| c.settings.restitution < 1.0)
+}
+
+/// The time that a collapsing pile's contacts take over `steps` steps: the contacts of
+/// [`COLLAPSE_CONTACTS_PER_DISC`] at [`ASSUMED_S_PER_COLLAPSE_CONTACT`] each, spread evenly
+/// over the time a disc takes to fall the box's height, √(2H/g), of which the run covers
+/// what its duration reaches.
+fn collapse_seconds(world: &World, steps: u64) -> f64 {
+    let n = world.discs.len() as f64;
+    let (c0, gamma) = COLLAPSE_CONTACTS_PER_DISC;
+    let contacts = n * c0 * (n / 1000.0).powf(gamma);
+    let fall_s = (2.0 * world.walls.height_m / world.gravity_m_s2()).sqrt();
+    let share = (steps as f64 * world.dt_s / fall_s).min(1.0);
+    contacts * share * ASSUMED_S_PER_COLLAPSE_CONTACT
+}
 
 /// A run's rough size and duration, for the warning before a large run.
 #[derive(Clone, Copy, Debug, PartialEq)]

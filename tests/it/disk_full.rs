@@ -27,6 +27,9 @@ fn run_on_full_disk(name: &str, duration_s: &str) -> (Output, std::path::PathBuf
             "2000",
             "--duration",
             duration_s,
+            // Under the 100 MB at which a run is announced, and still far above the limit.
+            "--log-every",
+            "100",
             "--save",
             "out.rrd",
         ])

@@ -4,7 +4,8 @@
 //! second, final drift, output path) that `--quiet` silences; and a viewer that cannot be
 //! started or reached is reported in one line with a non-zero exit, never a panic. `compare`
 //! works for every scene, and every example runs and writes a readable recording. A run that
-//! would take over a minute or write over a gigabyte is announced first, with its estimate.
+//! would take over a minute (counting the contacts of an inelastic pile's collapse) or write over
+//! 100 MB is announced first, with its estimate, and no default scene is.
 //! A run whose energy ends more than 10% from its start says so on its summary line, with
 //! advice, and still exits 0; a run within 10% says nothing of it.
 
@@ -293,6 +294,70 @@ fn a_long_run_is_announced_with_its_estimate_before_it_starts() {
         !String::from_utf8_lossy(&out.stderr).contains("this run will take"),
         "a short run must not be announced"
     );
+}
+
+/// How long a run may take to say its first line on stderr.
+const FIRST_LINE_WITHIN: std::time::Duration = std::time::Duration::from_secs(30);
+
+/// The first line a run writes on stderr within [`FIRST_LINE_WITHIN`] (empty if none), after
+/// which it is stopped.
+fn first_stderr_line(dir: &std::path::Path, args: &[&str]) -> String {
+    use std::io::BufRead as _;
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_discs"))
+        .args(args)
+        .current_dir(dir)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("start discs");
+    let stderr = child.stderr.take().expect("stderr");
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let mut first = String::new();
+        let _ = std::io::BufReader::new(stderr).read_line(&mut first);
+        let _ = tx.send(first);
+    });
+    let first = rx.recv_timeout(FIRST_LINE_WITHIN).unwrap_or_default();
+    let _ = child.kill();
+    let _ = child.wait();
+    first
+}
+
+/// The longest run, in seconds, and the largest recording, in bytes, that may start unannounced.
+const UNANNOUNCED: (f64, f64) = (60.0, 1e8);
+
+#[test]
+fn a_collapsing_pile_is_announced_by_its_contacts_and_no_default_scene_is() {
+    // 10⁵ discs at e = 0.5 for 1 s: 10⁸ disc-steps, half a minute at the rate of colliding
+    // discs under gravity, but a collapse of some 4·10⁸ contacts, which take minutes.
+    let dir = common::scratch("run-reporting-collapse");
+    let args = [
+        "collisions",
+        "--restitution",
+        "0.5",
+        "--n",
+        "100000",
+        "--duration",
+        "1",
+        "--save",
+        "pile.rrd",
+    ];
+    let first = first_stderr_line(&dir, &args);
+    assert!(
+        first.starts_with("warning: this run will take about") && first.contains(" min "),
+        "expected the collapse announced in minutes, got {first:?}"
+    );
+    for entry in discs::scenes::SCENES {
+        let scene = entry.build((entry.defaults)()).expect("the defaults build");
+        let e = scene.estimate();
+        assert!(
+            e.seconds <= UNANNOUNCED.0 && e.bytes <= UNANNOUNCED.1,
+            "default {} would be announced: {:.0} s, {:.0} bytes",
+            entry.name,
+            e.seconds,
+            e.bytes
+        );
+    }
 }
 
 #[test]
