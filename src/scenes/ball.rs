@@ -6,7 +6,7 @@ use super::{Lane, SceneParams};
 use crate::error::InputError;
 use crate::forces::Body;
 use crate::integrators::Integrator;
-use crate::world::Discs;
+use crate::store::Discs;
 use glam::DVec2;
 
 pub(super) fn defaults() -> SceneParams {

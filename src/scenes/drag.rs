@@ -13,7 +13,7 @@ use crate::error::InputError;
 use crate::forces::Body;
 use crate::integrators::Integrator;
 use crate::param::Param;
-use crate::world::Discs;
+use crate::store::Discs;
 use glam::DVec2;
 
 pub(super) fn defaults() -> SceneParams {

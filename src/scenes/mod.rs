@@ -26,8 +26,9 @@ use crate::forces::{CentralPull, ForceSet, Gravity, StokesDrag};
 use crate::integrators::Integrator;
 use crate::param::Param;
 use crate::simulate::{simulate, Observer, RunSummary, Schedule};
+use crate::store::Discs;
 use crate::walls::Walls;
-use crate::world::{Discs, World};
+use crate::world::World;
 use glam::DVec2;
 
 /// One simulation inside a scene.

@@ -5,7 +5,7 @@
 
 use super::{random, Lane, SceneParams};
 use crate::error::InputError;
-use crate::world::Discs;
+use crate::store::Discs;
 use glam::DVec2;
 use rand::Rng;
 

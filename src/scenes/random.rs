@@ -12,7 +12,7 @@ use super::SceneParams;
 use crate::error::InputError;
 use crate::forces::Body;
 use crate::param::Param;
-use crate::world::Discs;
+use crate::store::Discs;
 use glam::DVec2;
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;

@@ -3,7 +3,7 @@
 
 use super::{random, Lane, SceneParams};
 use crate::error::InputError;
-use crate::world::Discs;
+use crate::store::Discs;
 
 pub(super) fn defaults() -> SceneParams {
     SceneParams {

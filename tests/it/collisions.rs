@@ -14,8 +14,9 @@ use discs::collide::Collisions;
 use discs::forces::{Body, ForceSet, Gravity};
 use discs::integrators::Integrator;
 use discs::simulate::{simulate, Schedule};
+use discs::store::Discs;
 use discs::walls::{WallModel, Walls};
-use discs::world::{Discs, World};
+use discs::world::World;
 use glam::DVec2;
 
 /// Allowed relative error of a post-collision velocity against the textbook formula.

@@ -14,7 +14,7 @@ use std::process::Output;
 /// `discs` under gravity (9.81 m/s²) in a `width_m × height_m` box with elastic walls located
 /// in time, stepped by Verlet at `dt_s`, colliding with restitution `restitution`.
 pub fn colliding_under_gravity(
-    discs: discs::world::Discs,
+    discs: discs::store::Discs,
     (width_m, height_m): (f64, f64),
     dt_s: f64,
     restitution: f64,

@@ -53,7 +53,7 @@ fn two_discs_dropped_onto_each_other_collide_at_the_closed_form_time() {
     // Disc A at rest on nothing (it falls), disc B below it falling faster: under uniform
     // gravity their separation closes linearly, so they touch at t = gap / closing speed.
     use discs::forces::Body;
-    use discs::world::Discs;
+    use discs::store::Discs;
     use glam::DVec2;
     let body = Body {
         mass_kg: 1.0,
@@ -214,7 +214,7 @@ fn a_vertical_newtons_cradle_under_gravity_passes_the_blow_down_and_keeps_its_en
     // (A column resting on the floor is resting contact, which the contact model does not
     // resolve exactly yet; see `docs/physics.md`.)
     use discs::forces::Body;
-    use discs::world::Discs;
+    use discs::store::Discs;
     use glam::DVec2;
     let body = Body {
         mass_kg: 1.0,

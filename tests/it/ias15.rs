@@ -177,8 +177,9 @@ fn two_discs_from_one_state_each_bounce_on_their_own_path() {
     // discs share, so a path kept for the wrong disc would be used there.)
     use discs::forces::{Body, ForceSet, Gravity, StokesDrag};
     use discs::simulate::{simulate, Schedule};
+    use discs::store::Discs;
     use discs::walls::{WallModel, Walls};
-    use discs::world::{Discs, World};
+    use discs::world::World;
     use glam::DVec2;
     let forces = ForceSet {
         gravity: Some(Gravity { g_m_s2: 9.81 }),

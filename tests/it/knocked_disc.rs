@@ -18,7 +18,8 @@
 use crate::common;
 
 use discs::forces::Body;
-use discs::world::{Discs, World};
+use discs::store::Discs;
+use discs::world::World;
 use glam::DVec2;
 
 /// Radius of every disc, metres (the list's common skin is 3 of them).

@@ -17,8 +17,9 @@ use discs::collide::Collisions;
 use discs::forces::{Body, ForceSet, Gravity};
 use discs::integrators::Integrator;
 use discs::simulate::{Frame, Observer};
+use discs::store::Discs;
 use discs::walls::{WallModel, Walls};
-use discs::world::{Discs, World};
+use discs::world::World;
 use glam::DVec2;
 
 /// Share of a settled pile's discs that must be asleep at the end.

@@ -9,7 +9,7 @@ use crate::integrators::{
 };
 use crate::parallel::{self, CHUNK};
 use crate::param::Param;
-pub use crate::store::Discs;
+use crate::store::Discs;
 use crate::walls::{Rect, WallModel, Walls};
 use glam::DVec2;
 use std::cell::{Cell, RefCell};
@@ -289,12 +289,24 @@ struct ChunkContext<'a> {
     free_flight: bool,
 }
 
+/// What integrating the discs, or one chunk of them, adds up to.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Integrated {
+    /// Kinetic energy lost in inelastic wall bounces, in joules.
+    wall_loss_j: f64,
+    /// Force evaluations.
+    force_evaluations: u64,
+    /// The momentum the walls took, each bounce's |Δp| over the length of wall it can strike,
+    /// in N·s/m: the gas meter's wall pressure, summed over the step.
+    wall_n_s_per_m: f64,
+}
+
 impl ChunkContext<'_> {
     /// Advance the discs of one chunk: integrate, bounce off the walls at the moment of
     /// impact, and add plain steps with compensated summation. Returns the wall bounces' loss
     /// and the force evaluations, or the storage index of the first disc whose state stopped
     /// being finite.
-    fn advance(&self, chunk: Chunk<'_>) -> Result<(f64, u64, f64), NonFinite> {
+    fn advance(&self, chunk: Chunk<'_>) -> Result<Integrated, NonFinite> {
         let Chunk {
             first,
             pos,
@@ -382,7 +394,11 @@ impl ChunkContext<'_> {
             vel[k] = after.vel_m_s;
             diss[k] = after.dissipated_j;
         }
-        Ok((inelastic_loss_j, stepper.evaluations.get(), wall_n_s_per_m))
+        Ok(Integrated {
+            wall_loss_j: inelastic_loss_j,
+            force_evaluations: stepper.evaluations.get(),
+            wall_n_s_per_m,
+        })
     }
 }
 
@@ -579,11 +595,11 @@ impl World {
                 self.start_diss.clone_from(&self.discs.dissipated_j);
             }
         }
-        let (loss_j, evaluations, wall_n_s_per_m) = self
+        let integrated = self
             .integrate()
             .map_err(|NonFinite(index)| BlowUp::new(self, index, BlowUpKind::NonFinite))?;
-        self.inelastic_loss_j += loss_j;
-        self.force_evaluations += evaluations;
+        self.inelastic_loss_j += integrated.wall_loss_j;
+        self.force_evaluations += integrated.force_evaluations;
         let integrated_at = Instant::now();
         self.timings.integrate += integrated_at - started;
         if let (Some(ContactMode::Impulses), Some(c)) = (mode, self.collisions.as_mut()) {
@@ -597,7 +613,7 @@ impl World {
             meter.step(
                 self.dt_s,
                 c.stats.virial_inner_j_s,
-                wall_n_s_per_m,
+                integrated.wall_n_s_per_m,
                 c.stats.total_contacts,
             );
             if meter.wants_sample(self.step) {
@@ -685,7 +701,7 @@ impl World {
     /// Integrate every disc, in chunks of [`CHUNK`] discs through [`parallel::map_ordered`].
     /// Each chunk's sums are combined in chunk order, so the result is bit-identical whatever
     /// the number of threads.
-    fn integrate(&mut self) -> Result<(f64, u64, f64), NonFinite> {
+    fn integrate(&mut self) -> Result<Integrated, NonFinite> {
         let n = self.discs.len();
         if self.integrator.keeps_memory() {
             // Cold for discs added since, and for a world that has just changed integrator.
@@ -734,14 +750,14 @@ impl World {
             memory,
         });
         let results = parallel::map_ordered(n, chunks, |chunk| ctx.advance(chunk));
-        let (mut loss_j, mut evaluations, mut wall_n_s_per_m) = (0.0, 0, 0.0);
+        let mut sum = Integrated::default();
         for r in results {
-            let (l, e, w) = r?;
-            loss_j += l;
-            evaluations += e;
-            wall_n_s_per_m += w;
+            let r = r?;
+            sum.wall_loss_j += r.wall_loss_j;
+            sum.force_evaluations += r.force_evaluations;
+            sum.wall_n_s_per_m += r.wall_n_s_per_m;
         }
-        Ok((loss_j, evaluations, wall_n_s_per_m))
+        Ok(sum)
     }
 
     /// Whether this world is a force-free colliding one, a gas whose thermodynamics

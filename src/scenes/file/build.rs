@@ -7,7 +7,7 @@ use crate::error::InputError;
 use crate::forces::Body;
 use crate::param::{FileKey, Param, MAX_DISCS};
 use crate::scenes::{build_runs, random, CheckedParams, Lane, Layout, Phase, Scene, SceneParams};
-use crate::world::Discs;
+use crate::store::Discs;
 use glam::DVec2;
 
 impl SceneFile {

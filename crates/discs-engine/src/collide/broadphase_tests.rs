@@ -8,8 +8,8 @@
 
 use super::{brute_force_pairs, grid_pairs, listed_pairs, listed_pairs_under_forces, Collisions};
 use crate::forces::Body;
+use crate::store::Discs;
 use crate::walls::Rect;
-use crate::world::Discs;
 use glam::DVec2;
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
