@@ -309,13 +309,70 @@ fn drift_warning(r: &discs::scenes::Run, s: &RunSummary) -> Option<String> {
 }
 
 /// A progress bar on stderr, shown only once a run has taken more than a second and only
-/// when stderr is a terminal.
+/// when stderr is a terminal, with the time left from a smoothed rate ([`TimeLeft`]).
 struct Progress {
     bar: indicatif::ProgressBar,
     started: Instant,
     shown: bool,
     /// Steps of the runs already done.
     offset: u64,
+    /// The time left.
+    left: TimeLeft,
+}
+
+/// The time left of a run from a smoothed rate of steps (simulated time, within a run): an
+/// exponential average over [`TimeLeft::SMOOTHING_S`] of wall time, updated at most every
+/// [`TimeLeft::SAMPLE_EVERY_S`], and none said until it has averaged
+/// [`TimeLeft::SETTLES_AFTER_S`]. A pile's collapse runs ten times slower than its rest, and a
+/// rate taken over the last few steps alone swung from seconds to minutes and back.
+#[derive(Clone, Debug, PartialEq)]
+struct TimeLeft {
+    /// Steps per wall second, smoothed; `None` before the first sample.
+    rate: Option<f64>,
+    /// Wall seconds averaged so far.
+    averaged_s: f64,
+    /// The last sample: wall seconds since the start, and steps done.
+    last: (f64, u64),
+}
+
+impl TimeLeft {
+    /// The averaging time of the rate, in wall seconds.
+    const SMOOTHING_S: f64 = 10.0;
+    /// The least wall time between two samples, in seconds.
+    const SAMPLE_EVERY_S: f64 = 0.5;
+    /// The wall time averaged before an estimate is said, in seconds.
+    const SETTLES_AFTER_S: f64 = 3.0;
+
+    fn new() -> Self {
+        TimeLeft {
+            rate: None,
+            averaged_s: 0.0,
+            last: (0.0, 0),
+        }
+    }
+
+    /// Take the progress `done` steps at `wall_s` seconds since the start.
+    fn sample(&mut self, wall_s: f64, done: u64) {
+        let dt_s = wall_s - self.last.0;
+        if dt_s < Self::SAMPLE_EVERY_S {
+            return;
+        }
+        let rate = done.saturating_sub(self.last.1) as f64 / dt_s;
+        let keep = (-dt_s / Self::SMOOTHING_S).exp();
+        self.rate = Some(self.rate.map_or(rate, |r| keep * r + (1.0 - keep) * rate));
+        self.averaged_s += dt_s;
+        self.last = (wall_s, done);
+    }
+
+    /// What the bar says of the time left with `remaining` steps to go.
+    fn say(&self, remaining: u64) -> String {
+        match self.rate {
+            Some(rate) if self.averaged_s >= Self::SETTLES_AFTER_S && rate > 0.0 => {
+                format!("about {} left", human_seconds(remaining as f64 / rate))
+            }
+            _ => "estimating…".to_owned(),
+        }
+    }
 }
 
 impl Progress {
@@ -326,15 +383,17 @@ impl Progress {
             indicatif::ProgressDrawTarget::hidden(),
         );
         if let Ok(style) =
-            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} steps, {eta} left")
+            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} steps, {msg}")
         {
             bar.set_style(style);
         }
+        bar.set_message(TimeLeft::new().say(total));
         Progress {
             bar,
             started: Instant::now(),
             shown: false,
             offset: 0,
+            left: TimeLeft::new(),
         }
     }
 }
@@ -357,7 +416,12 @@ impl Observer for Progress {
                 .set_draw_target(indicatif::ProgressDrawTarget::stderr());
             self.shown = true;
         }
-        self.bar.set_position(self.offset + f.world.step);
+        let done = self.offset + f.world.step;
+        self.bar.set_position(done);
+        self.left.sample(self.started.elapsed().as_secs_f64(), done);
+        let total = self.bar.length().unwrap_or(done);
+        self.bar
+            .set_message(self.left.say(total.saturating_sub(done)));
         Ok(())
     }
 }
@@ -382,5 +446,38 @@ impl Observer for RunClock {
         self.stop();
         self.started = Some(Instant::now());
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    //! The time left is said only once the rate has settled, and follows the rate's average,
+    //! not its last swing: a run that slows tenfold for a second moves its estimate by far
+    //! less than tenfold.
+    use super::TimeLeft;
+
+    #[test]
+    fn the_time_left_waits_to_settle_and_follows_the_average_rate() {
+        let mut left = TimeLeft::new();
+        // 1,000 steps a second for 10 s, 100,000 steps to go at the end.
+        for k in 1..=20_u64 {
+            left.sample(0.5 * k as f64, 500 * k);
+            if k < 6 {
+                assert_eq!(left.say(1_000), "estimating…", "at {} s", 0.5 * k as f64);
+            }
+        }
+        assert_eq!(left.say(100_000), "about 2 min left", "at 1,000 steps/s");
+        // One second at a tenth of the rate: the smoothed rate falls by under 10%.
+        left.sample(10.5, 10_050);
+        left.sample(11.0, 10_100);
+        let rate = left.rate.expect("a rate");
+        assert!(
+            rate > 900.0 && rate < 1_000.0,
+            "one slow second moved the rate to {rate} steps/s"
+        );
+        // Samples closer than half a second apart are not taken.
+        let before = left.clone();
+        left.sample(11.1, 10_110);
+        assert_eq!(left, before, "a sample 0.1 s after the last was taken");
     }
 }
