@@ -2,6 +2,7 @@
 //! and the cost of logging. A benchmark, not a test: it measures and reports.
 
 pub mod doc;
+pub mod fidelity;
 pub mod rapier;
 
 use crate::record;
@@ -312,11 +313,6 @@ pub fn measure_pile(n: usize, restitution: f64) -> anyhow::Result<PileRow> {
     let total = (integrate + broadphase + response).max(f64::MIN_POSITIVE);
     let ns_per_contact = 1e9 * response / c.stats.total_contacts.max(1) as f64;
     let contacts_per_step = c.stats.total_contacts as f64 / summary.steps.max(1) as f64;
-    let e0 = summary
-        .initial_energy
-        .total_j()
-        .abs()
-        .max(f64::MIN_POSITIVE);
     Ok(PileRow {
         n,
         restitution,
@@ -333,13 +329,25 @@ pub fn measure_pile(n: usize, restitution: f64) -> anyhow::Result<PileRow> {
         ns_per_contact,
         contact_bound_disc_steps_per_s: 1e9 / (ns_per_contact * contacts_per_step / n as f64),
         final_drift: summary.final_drift,
-        correction: world.correction_j / e0,
+        correction: correction_share(world, &summary),
         asleep: world.discs.sleeping() as f64 / n.max(1) as f64,
         events_per_disc_step: {
             let h = &c.stats.events_per_disc_step;
             [h.quantile(0.5), h.quantile(0.99), h.largest()].map(|q| q.unwrap_or(0))
         },
     })
+}
+
+/// The share of a run's drift that the contact stage's overlap pushes put there: the
+/// correction ΔE_pot over |E0| at the end of the run `summary` reports on `world`.
+#[must_use]
+pub fn correction_share(world: &crate::world::World, summary: &crate::simulate::RunSummary) -> f64 {
+    let e0 = summary
+        .initial_energy
+        .total_j()
+        .abs()
+        .max(f64::MIN_POSITIVE);
+    world.correction_j / e0
 }
 
 /// Notes the time at which a run passes its frame at `step`, and the contacts resolved by

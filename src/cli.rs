@@ -98,6 +98,17 @@ pub enum Action {
         /// The folder whose `performance.md` gets the tables, if any.
         out: Option<PathBuf>,
     },
+    /// Measure the settled collisions pile at these sizes, restitutions and seeds.
+    BenchFidelity {
+        /// Disc counts.
+        sizes: Vec<usize>,
+        /// Restitutions, a row per size each.
+        restitutions: Vec<f64>,
+        /// Seeds, a row per size and restitution each.
+        seeds: Vec<u64>,
+        /// The folder whose `physics.md` gets the table, if any.
+        out: Option<PathBuf>,
+    },
     /// Run the collisions pile here and in the rapier harness, side by side.
     BenchVsRapier {
         /// The harness's executable.

@@ -188,11 +188,6 @@ fn run_here(source: &Source, rrd: &Path, e: f64, rapier: RapierRun) -> anyhow::R
     let _ = std::fs::remove_file(rrd);
     let summary = summary?.remove(0);
     let world = &scene.runs[0].world;
-    let e0 = summary
-        .initial_energy
-        .total_j()
-        .abs()
-        .max(f64::MIN_POSITIVE);
     let m0 = summary.initial_energy.mechanical_j();
     Ok(Row {
         n: world.discs.len(),
@@ -203,7 +198,7 @@ fn run_here(source: &Source, rrd: &Path, e: f64, rapier: RapierRun) -> anyhow::R
         mechanical_change: (summary.final_energy.mechanical_j() - m0)
             / m0.abs().max(f64::MIN_POSITIVE),
         final_drift: summary.final_drift,
-        correction: world.correction_j / e0,
+        correction: super::correction_share(world, &summary),
         asleep: world.discs.sleeping(),
     })
 }

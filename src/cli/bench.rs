@@ -28,8 +28,15 @@ pub(super) fn command() -> Command {
                 .value_parser(clap::value_parser!(PathBuf))
                 .conflicts_with_all(["long-runs", "pile"]),
         )
+        .arg(clap::arg!(--fidelity "instead: the settled collisions pile at --sizes [default: 2000,10000], each --restitution [default: 0,0.5,0.8] and --seeds: its centre-of-mass height, bulk area fraction, time until 95% of its discs sleep and ledger; with --out, into DIR/physics.md")
+            .conflicts_with_all(["long-runs", "pile", "vs-rapier"]))
         .arg(
-            clap::arg!(--restitution <LIST> "with --pile or --vs-rapier: comma-separated restitutions in [0, 1], each a row per size; an inelastic pile settles and sleeps [default: 1,0.5 with --pile]")
+            clap::arg!(--seeds <LIST> "with --fidelity: comma-separated seeds, each a row per size and restitution [default: 1,2,3]")
+                .value_delimiter(',')
+                .value_parser(clap::value_parser!(u64)),
+        )
+        .arg(
+            clap::arg!(--restitution <LIST> "with --pile, --fidelity or --vs-rapier: comma-separated restitutions in [0, 1], each a row per size; an inelastic pile settles and sleeps [default: 1,0.5 with --pile]")
                 .value_delimiter(',')
                 .value_parser(restitution),
         )
@@ -39,10 +46,27 @@ pub(super) fn command() -> Command {
 pub(super) fn action(sub: &ArgMatches) -> Result<Action, CliError> {
     let out = bench_out(sub)?;
     let (pile, vs_rapier) = (sub.get_flag("pile"), sub.get_one::<PathBuf>("vs-rapier"));
-    if sub.contains_id("restitution") && !pile && vs_rapier.is_none() {
-        return Err(
-            InputError::new("--restitution", "is taken only with --pile or --vs-rapier").into(),
-        );
+    let fidelity = sub.get_flag("fidelity");
+    if sub.contains_id("restitution") && !pile && !fidelity && vs_rapier.is_none() {
+        return Err(InputError::new(
+            "--restitution",
+            "is taken only with --pile, --fidelity or --vs-rapier",
+        )
+        .into());
+    }
+    if sub.contains_id("seeds") && !fidelity {
+        return Err(InputError::new("--seeds", "is taken only with --fidelity").into());
+    }
+    if fidelity {
+        let seeds = sub
+            .get_many::<u64>("seeds")
+            .map_or_else(|| vec![1, 2, 3], |s| s.copied().collect());
+        return Ok(Action::BenchFidelity {
+            sizes: sizes(sub, &[2_000, 10_000]),
+            restitutions: restitutions(sub, &[0.0, 0.5, 0.8]),
+            seeds,
+            out,
+        });
     }
     if sub.get_flag("long-runs") {
         return Ok(Action::BenchLongRuns { out });

@@ -154,6 +154,59 @@ pub fn pile(sizes: &[usize], restitutions: &[f64], out: Option<&Path>) -> anyhow
     report(out, doc::Part::Pile, &section)
 }
 
+/// The settled `collisions` pile at each of `sizes`, `restitutions` and `seeds`: what a model
+/// of its collapse must keep ([`bench::fidelity`]).
+///
+/// # Errors
+/// When a scene cannot be built, a run blows up or a file cannot be written.
+pub fn fidelity(
+    sizes: &[usize],
+    restitutions: &[f64],
+    seeds: &[u64],
+    out: Option<&Path>,
+) -> anyhow::Result<()> {
+    let mut rows = Vec::new();
+    for &n in sizes {
+        for &e in restitutions {
+            for &seed in seeds {
+                let row = bench::fidelity::measure(n, e, seed)?;
+                tell!(
+                    "N = {n}, e = {e}, seed {seed}: centre of mass at {:.4} m",
+                    row.com_height_m
+                );
+                rows.push(row);
+            }
+        }
+    }
+    let table = bench::fidelity::table(&rows);
+    say!("{table}");
+    if let Some(dir) = out {
+        let command = format!(
+            "discs bench --fidelity --sizes {} --restitution {} --seeds {}",
+            list(sizes),
+            list(restitutions),
+            list(seeds)
+        );
+        let path = dir.join("physics.md");
+        let text = std::fs::read_to_string(&path)
+            .map_err(|e| anyhow::anyhow!("--out: cannot read '{}': {e}", path.display()))?;
+        let content = format!("Written by `{command}`.\n\n{table}");
+        let text = discs::gendoc::with_block(&text, bench::fidelity::BLOCK, &content).ok_or_else(
+            || {
+                anyhow::anyhow!(
+                    "--out: '{}' has no {} block to write into",
+                    path.display(),
+                    bench::fidelity::BLOCK
+                )
+            },
+        )?;
+        std::fs::write(&path, text)
+            .map_err(|e| anyhow::anyhow!("--out: cannot write '{}': {e}", path.display()))?;
+        say!("wrote its block of {}", path.display());
+    }
+    Ok(())
+}
+
 /// The `collisions` pile at each of `sizes` and `restitutions`, run in the rapier harness
 /// `bin` and here on the same discs, side by side.
 ///

@@ -60,6 +60,20 @@ pub fn dispatch(action: Action) -> Result<(), Failure> {
             discs::interrupt::exit_on_signal(Vec::new());
             Ok(bench::pile(&sizes, &restitutions, out.as_deref())?)
         }
+        Action::BenchFidelity {
+            sizes,
+            restitutions,
+            seeds,
+            out,
+        } => {
+            discs::interrupt::exit_on_signal(Vec::new());
+            Ok(bench::fidelity(
+                &sizes,
+                &restitutions,
+                &seeds,
+                out.as_deref(),
+            )?)
+        }
         Action::BenchVsRapier {
             bin,
             sizes,

@@ -41,6 +41,9 @@ const CASES: &[(&[&str], &str)] = &[
     (&["pinball"], "pinball"),
     (&["bench", "--vs-rapier", "no-such-harness"], "--vs-rapier"),
     (&["bench", "--restitution", "0.5"], "--restitution"),
+    (&["bench", "--seeds", "1"], "--seeds"),
+    (&["bench", "--fidelity", "--seeds", "x"], "--seeds"),
+    (&["bench", "--fidelity", "--pile"], "--fidelity"),
 ];
 
 #[test]

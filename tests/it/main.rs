@@ -29,6 +29,7 @@ mod lab_recording;
 mod lecture;
 mod optimized_symplectic;
 mod output_targets;
+mod pile_fidelity;
 mod property;
 mod recording;
 mod run_reporting;

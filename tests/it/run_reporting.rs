@@ -261,10 +261,10 @@ fn every_example_runs_and_writes_its_recording() {
 #[test]
 fn a_long_run_is_announced_with_its_estimate_before_it_starts() {
     // 2·10⁹ steps of one disc, one frame in 10 steps: minutes of work and gigabytes of file.
-    use std::io::BufRead as _;
     let dir = common::scratch("run-reporting-estimate");
-    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_discs"))
-        .args([
+    let first = first_stderr_line(
+        &dir,
+        &[
             "bounce",
             "--steps",
             "2000000000",
@@ -272,18 +272,8 @@ fn a_long_run_is_announced_with_its_estimate_before_it_starts() {
             "10",
             "--save",
             "big.rrd",
-        ])
-        .current_dir(&dir)
-        .stdout(std::process::Stdio::null())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .expect("start discs");
-    let mut first = String::new();
-    std::io::BufReader::new(child.stderr.take().expect("stderr"))
-        .read_line(&mut first)
-        .expect("read stderr");
-    let _ = child.kill();
-    let _ = child.wait();
+        ],
+    );
     assert!(
         first.starts_with("warning: this run will take about") && first.contains("--log-every"),
         "expected the estimate with the flag that shrinks the file, got {first:?}"
