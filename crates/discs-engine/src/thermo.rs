@@ -246,6 +246,21 @@ fn plus_minus((value, error): (f64, f64)) -> String {
     format!("{value:.decimals$} ± {error:.decimals$}")
 }
 
+/// What one force-free step did, as the meter reads it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepReport {
+    /// The step just taken (its number, from 1).
+    pub step: u64,
+    /// Its length in seconds.
+    pub dt_s: f64,
+    /// The collision virial of its contacts in the inner region, Σ (R_i + R_j)·J, in J·s.
+    pub virial_inner_j_s: f64,
+    /// The walls' impulse per accessible length over the step, in N·s/m.
+    pub wall_n_s_per_m: f64,
+    /// The world's contacts so far.
+    pub contacts_so_far: u64,
+}
+
 impl Meter {
     /// A meter for a `w`×`h` box whose discs have these radii.
     #[must_use]
@@ -273,10 +288,26 @@ impl Meter {
     }
 
     /// The inner region, the bulk: where the discs are counted and the contacts' virial
-    /// summed (by the contact stage, [`crate::collide::Collisions::virial_region`]).
+    /// summed (by the contact stage, [`crate::collide::FreeStep::virial_region`]).
     #[must_use]
     pub fn inner_region(&self) -> Region {
         self.inner
+    }
+
+    /// Observe one force-free step: take its contribution, and when the meter wants a sample
+    /// at this step, `sample` it (the discs in the inner region and the mean kinetic energy
+    /// per disc, kT, which `sample` is asked for only then).
+    pub fn observe(&mut self, report: &StepReport, sample: impl FnOnce(Region) -> (usize, f64)) {
+        self.step(
+            report.dt_s,
+            report.virial_inner_j_s,
+            report.wall_n_s_per_m,
+            report.contacts_so_far,
+        );
+        if self.wants_sample(report.step) {
+            let (inner_discs, kt_j) = sample(self.inner);
+            self.sample(inner_discs, kt_j);
+        }
     }
 
     /// One step's contribution: its length, the virial of its inner contacts, the walls'

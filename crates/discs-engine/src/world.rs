@@ -608,17 +608,23 @@ impl World {
             let meter = self.thermo.get_or_insert_with(|| {
                 crate::thermo::Meter::new(rect.width_m, rect.height_m, &self.discs.radius_m)
             });
-            c.virial_region = Some(meter.inner_region());
-            self.inelastic_loss_j += c.resolve(&self.start_m, &mut self.discs, rect, self.dt_s);
-            meter.step(
-                self.dt_s,
-                c.stats.virial_inner_j_s,
-                integrated.wall_n_s_per_m,
-                c.stats.total_contacts,
-            );
-            if meter.wants_sample(self.step) {
-                let d = &self.discs;
-                let bulk = meter.inner_region();
+            let free = crate::collide::FreeStep {
+                start_m: &self.start_m,
+                rect,
+                dt_s: self.dt_s,
+                virial_region: Some(meter.inner_region()),
+            };
+            self.inelastic_loss_j += c.resolve(&free, &mut self.discs);
+            // The gas meter observes the step; it changes nothing.
+            let report = crate::thermo::StepReport {
+                step: self.step,
+                dt_s: self.dt_s,
+                virial_inner_j_s: c.stats.virial_inner_j_s,
+                wall_n_s_per_m: integrated.wall_n_s_per_m,
+                contacts_so_far: c.stats.total_contacts,
+            };
+            let d = &self.discs;
+            meter.observe(&report, |bulk| {
                 let inner = d.pos_m.iter().filter(|&&p| bulk.contains(p)).count();
                 let kinetic_j: f64 = d
                     .mass_kg
@@ -626,8 +632,8 @@ impl World {
                     .zip(&d.vel_m_s)
                     .map(|(&m, v)| crate::energy::kinetic_j(m, *v))
                     .sum();
-                meter.sample(inner, kinetic_j / d.len().max(1) as f64);
-            }
+                (inner, kinetic_j / d.len().max(1) as f64)
+            });
         } else if let (Some(ContactMode::Events), Some(c)) = (mode, self.collisions.as_mut()) {
             let motion = Motion {
                 stepper: Stepper::new(self.integrator, &self.forces),

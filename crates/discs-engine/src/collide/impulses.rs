@@ -12,27 +12,27 @@ use glam::DVec2;
 /// Sweeps of impulses over a force-free step's contacts ([`super::Collisions::resolve`]).
 pub const FREE_FLIGHT_SWEEPS: u32 = 4;
 
-/// A force-free step, as its impulses see it.
-pub(super) struct FreeStep<'a> {
+/// A force-free step, as its contact stage sees it ([`super::Collisions::resolve`]).
+#[derive(Clone, Copy, Debug)]
+pub struct FreeStep<'a> {
     /// The positions at the start of the step.
     pub start_m: &'a [DVec2],
     /// The box.
     pub rect: Rect,
     /// The step's length, in seconds.
     pub dt_s: f64,
-    /// Restitution e of the contacts.
-    pub restitution: f64,
-    /// The region whose contacts count in [`ContactStats::virial_inner_j_s`], if any.
+    /// The region whose contacts count in [`ContactStats::virial_inner_j_s`], if any (the
+    /// gas meter's bulk, [`crate::thermo::Meter::inner_region`]). It changes no result.
     pub virial_region: Option<Region>,
 }
 
-/// Resolve the step's contacts `found` as impulses ([`FREE_FLIGHT_SWEEPS`] sweeps, so chains
+/// Resolve the step's contacts `found` with restitution `e` as impulses ([`FREE_FLIGHT_SWEEPS`] sweeps, so chains
 /// settle), put crossed pairs back to their moment of contact and move them on with their new
 /// velocities (exact for free flight), and push any remaining overlap apart, which changes no
 /// energy since there is no potential; counted in `stats`. Returns the kinetic energy lost
 /// (0 for e = 1, up to round-off).
 pub(super) fn respond(
-    found: &[Contact],
+    (found, e): (&[Contact], f64),
     step: &FreeStep<'_>,
     stats: &mut ContactStats,
     d: &mut Discs,
@@ -41,7 +41,6 @@ pub(super) fn respond(
         start_m,
         rect,
         dt_s,
-        restitution: e,
         virial_region: region,
     } = *step;
     stats.virial_inner_j_s = 0.0;

@@ -64,7 +64,7 @@ pub mod sleep;
 mod swept;
 
 pub use events::{Dynamics, FreePath, Resolution, StepStart, WallHit};
-pub use impulses::FREE_FLIGHT_SWEEPS;
+pub use impulses::{FreeStep, FREE_FLIGHT_SWEEPS};
 pub use neighbours::Neighbours;
 pub use settings::ContactSettings;
 pub use swept::{contact, swept_contact, Candidate, Contact, Reason};
@@ -153,7 +153,7 @@ pub struct ContactStats {
     /// kg·m/s: zero up to round-off, since every impulse is equal and opposite.
     pub momentum_change_kg_m_s: DVec2,
     /// The collision virial of the last force-free step's contacts whose midpoint lies in
-    /// [`Collisions::virial_region`], Σ (R_i + R_j)·J, in J·s ([`crate::thermo`]).
+    /// [`FreeStep::virial_region`], Σ (R_i + R_j)·J, in J·s ([`crate::thermo`]).
     pub virial_inner_j_s: f64,
     /// Discs that fell asleep so far ([`sleep`]); a disc that wakes and sleeps again counts
     /// each time.
@@ -234,9 +234,6 @@ pub struct Collisions {
     pub stats: ContactStats,
     /// The neighbour list and its grid.
     pub neighbours: Neighbours,
-    /// Without forces: the region whose contacts count in [`ContactStats::virial_inner_j_s`];
-    /// `None` counts none. It changes no result.
-    pub virial_region: Option<crate::thermo::Region>,
     near: Vec<Near>,
     /// Without forces: the step's contacts from the swept test, with the normals and times
     /// the impulses use.
@@ -285,7 +282,6 @@ impl Collisions {
             settings,
             stats: ContactStats::default(),
             neighbours: Neighbours::default(),
-            virial_region: None,
             near: Vec::new(),
             found: Vec::new(),
             candidates: Vec::new(),
@@ -341,24 +337,18 @@ impl Collisions {
     /// Find and resolve the contacts of one step in a world without forces, where every disc
     /// moves on a straight line: impulses over the step's contacts in the list's order
     /// ([`FREE_FLIGHT_SWEEPS`] sweeps, so chains settle), crossed pairs put back to their
-    /// moment of contact. `start_m` holds the positions at the start of the step, `dt_s` its
-    /// length. Returns the kinetic energy lost (0 for e = 1, up to round-off). Worlds with
-    /// forces use [`Collisions::resolve_events`].
-    pub fn resolve(&mut self, start_m: &[DVec2], d: &mut Discs, rect: Rect, dt_s: f64) -> f64 {
+    /// moment of contact; `step` gives the positions at its start, the box and its length.
+    /// Returns the kinetic energy lost (0 for e = 1, up to round-off). Worlds with forces use
+    /// [`Collisions::resolve_events`].
+    pub fn resolve(&mut self, step: &FreeStep<'_>, d: &mut Discs) -> f64 {
         let started = std::time::Instant::now();
-        self.detect(start_m, d, rect);
+        self.detect(step.start_m, d, step.rect);
         let detected = std::time::Instant::now();
         self.stats.broadphase += detected - started;
         self.stats.contacts = self.found.len();
         self.stats.total_contacts += self.found.len() as u64;
-        let step = impulses::FreeStep {
-            start_m,
-            rect,
-            dt_s,
-            restitution: self.settings.restitution,
-            virial_region: self.virial_region,
-        };
-        let loss_j = impulses::respond(&self.found, &step, &mut self.stats, d);
+        let contacts = (self.found.as_slice(), self.settings.restitution);
+        let loss_j = impulses::respond(contacts, step, &mut self.stats, d);
         self.stats.response += detected.elapsed();
         loss_j
     }
