@@ -2,7 +2,8 @@
 //! contacts are resolved as impulses over the step's contacts, and crossed pairs are put back
 //! to their moment of contact.
 
-use super::{Contact, ContactStats};
+use super::stats::ContactStats;
+use super::swept::Contact;
 use crate::energy::kinetic_j;
 use crate::store::Discs;
 use crate::thermo::Region;

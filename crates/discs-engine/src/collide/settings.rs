@@ -2,9 +2,37 @@
 //! `IntegrationParameters`): the contact law (restitution, rest speed, the TC rule), the sleep
 //! rule, and the limits on the stage's work.
 
-use super::events::{ELASTIC_AFTER_EVENTS, MAX_EVENTS_PER_DISC_STEP};
-use super::sleep::{MAX_EVENTS_WHEN_SLEEPING, WAKE_PER_SLEEP};
-use super::STRAY_SEARCH_LIMIT;
+/// Events (contacts and wall bounces) followed per disc in one step, at most, by default
+/// ([`crate::collide::ContactSettings::max_events_per_disc_step`]; [`crate::collide::sleep::MAX_EVENTS_WHEN_SLEEPING`]
+/// for a pile that sleeps). Past it the disc
+/// finishes the step on its own free path, with the walls' own located bounces
+/// ([`crate::walls::Walls::advance`]), and its remaining contacts in the step are left: a pair
+/// that ends the step overlapping is parted by its contact at the start of the next one, by
+/// velocity alone. This bounds the cost of a jammed crystal, where one contact after another
+/// falls at the same instant (sequential impulses through a stack converge slowly).
+pub const MAX_EVENTS_PER_DISC_STEP: u32 = 64;
+
+/// The TC rule against inelastic collapse (DynamO's TC model, with tc one step counted in
+/// events): once a disc has had this many events (contacts and wall bounces) within the
+/// current step, its further contacts and bounces in that step are elastic. A cluster pressed
+/// into a wall or the floor with e < 1 would otherwise take ever more impulses at one instant,
+/// each returning only the rest speed; elastic, the push passes through it as through Newton's
+/// cradle. The elastic contacts lose nothing, so the ledger stays exact.
+pub const ELASTIC_AFTER_EVENTS: u32 = 8;
+
+/// The wake speed is this many times the sleep speed: a disc hopping on a sleeping one at
+/// the rest speed leaves it asleep, a faster blow wakes it.
+pub const WAKE_PER_SLEEP: f64 = 8.0;
+
+/// The events followed per disc in one step in a pile that sleeps
+/// ([`super::ContactSettings::max_events_per_disc_step`]): a disc that gives up on its contacts leaves an
+/// overlap, and a disc in an overlap never sleeps, so a pile that is to come to rest must
+/// resolve the jams of its collapse. With sleeping the cost of those events is paid only
+/// while the pile forms (`discs bench --pile`).
+pub const MAX_EVENTS_WHEN_SLEEPING: u32 = 1024;
+
+/// The default [`ContactSettings::stray_search_limit`]. Tuned with `discs bench --pile`.
+pub const STRAY_SEARCH_LIMIT: f64 = 0.01;
 
 /// How the contact stage resolves contacts and how much work it may do. Every rule that decides
 /// a contact's outcome reads it here: [`ContactSettings::restitution_after`] for the rebound,

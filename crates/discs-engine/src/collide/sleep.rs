@@ -35,15 +35,13 @@
 //! [`MAX_EVENTS_WHEN_SLEEPING`] events per disc and step, so that its collapse leaves no
 //! overlap that would keep its discs awake.
 
-use super::{ContactSettings, ContactStats};
+use super::settings::ContactSettings;
+pub use super::settings::{MAX_EVENTS_WHEN_SLEEPING, WAKE_PER_SLEEP};
+use super::stats::ContactStats;
 use crate::collide::events::{Dynamics, StepStart, OVERLAP_TOLERANCE};
 use crate::energy::kinetic_j;
 use crate::store::Discs;
 use glam::DVec2;
-
-/// The wake speed is this many times the sleep speed: a disc hopping on a sleeping one at
-/// the rest speed leaves it asleep, a faster blow wakes it.
-pub const WAKE_PER_SLEEP: f64 = 8.0;
 
 /// A wall or a sleeping disc supports a disc within this many hop heights v_sleep²/(2a) of
 /// touching: a disc hopping at the sleep speed rises one hop height.
@@ -57,13 +55,6 @@ pub const MAX_SUPPORT_GAP_PER_RADIUS: f64 = 0.01;
 /// many contacts: the discs it rests on and those it supports, which the blow reaches first.
 /// Discs farther away wake when a woken disc strikes them, or when they lose their support.
 pub const WAKE_DEPTH: usize = 2;
-
-/// The events followed per disc in one step in a pile that sleeps
-/// ([`super::ContactSettings::max_events_per_disc_step`]): a disc that gives up on its contacts leaves an
-/// overlap, and a disc in an overlap never sleeps, so a pile that is to come to rest must
-/// resolve the jams of its collapse. With sleeping the cost of those events is paid only
-/// while the pile forms (`discs bench --pile`).
-pub const MAX_EVENTS_WHEN_SLEEPING: u32 = 1024;
 
 /// The least skin of the neighbour list in a pile that sleeps, as a multiple of R_max, in
 /// place of [`super::SKIN_PER_RADIUS`]: a dense pile lists about twice the pairs per disc of

@@ -30,6 +30,7 @@ mod timing;
 pub(super) use segments::Segments;
 use segments::{Segment, SegmentStart, Tally};
 
+pub use super::settings::{ELASTIC_AFTER_EVENTS, MAX_EVENTS_PER_DISC_STEP};
 use super::{Candidate, Collisions, Contact, CONTACT_SLOP};
 use crate::energy::{kinetic_j, kinetic_loss_j};
 use crate::forces::Body;
@@ -47,24 +48,6 @@ pub const GAP_SAMPLES: u32 = 8;
 /// Bisection iterations for a contact time on curved relative motion: 2⁻⁵⁰ ≈ 8.9e-16 of the
 /// window.
 const BISECTIONS: u32 = 50;
-
-/// Events (contacts and wall bounces) followed per disc in one step, at most, by default
-/// ([`crate::collide::ContactSettings::max_events_per_disc_step`]; [`crate::collide::sleep::MAX_EVENTS_WHEN_SLEEPING`]
-/// for a pile that sleeps). Past it the disc
-/// finishes the step on its own free path, with the walls' own located bounces
-/// ([`crate::walls::Walls::advance`]), and its remaining contacts in the step are left: a pair
-/// that ends the step overlapping is parted by its contact at the start of the next one, by
-/// velocity alone. This bounds the cost of a jammed crystal, where one contact after another
-/// falls at the same instant (sequential impulses through a stack converge slowly).
-pub const MAX_EVENTS_PER_DISC_STEP: u32 = 64;
-
-/// The TC rule against inelastic collapse (DynamO's TC model, with tc one step counted in
-/// events): once a disc has had this many events (contacts and wall bounces) within the
-/// current step, its further contacts and bounces in that step are elastic. A cluster pressed
-/// into a wall or the floor with e < 1 would otherwise take ever more impulses at one instant,
-/// each returning only the rest speed; elastic, the push passes through it as through Newton's
-/// cradle. The elastic contacts lose nothing, so the ledger stays exact.
-pub const ELASTIC_AFTER_EVENTS: u32 = 8;
 
 /// An overlap deeper than this fraction of the smaller radius at the end of a step is counted
 /// ([`super::ContactStats::overlaps_left`]) and left to the next step's contact to part, by velocity.
