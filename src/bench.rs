@@ -360,7 +360,7 @@ struct HalfWay {
 
 impl crate::simulate::Observer for HalfWay {
     fn frame(&mut self, f: &crate::simulate::Frame<'_>) -> anyhow::Result<()> {
-        if f.world.step == self.step {
+        if f.world.steps_taken == self.step {
             self.at = Some(Instant::now());
             self.contacts = f
                 .world
@@ -501,9 +501,9 @@ struct MemoryProbe {
 
 impl Observer for MemoryProbe {
     fn frame(&mut self, f: &Frame<'_>) -> anyhow::Result<()> {
-        if self.at_steps.contains(&f.world.step) {
+        if self.at_steps.contains(&f.world.steps_taken) {
             self.samples.push(MemorySample {
-                step: f.world.step,
+                step: f.world.steps_taken,
                 wall_s: self.started.elapsed().as_secs_f64(),
                 resident_mib: resident_mib(),
                 peak_mib: peak_mib(),

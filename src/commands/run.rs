@@ -170,7 +170,7 @@ fn summary_line(
     let disc_steps: f64 = scene
         .runs
         .iter()
-        .map(|r| r.world.discs.len() as f64 * r.world.step as f64)
+        .map(|r| r.world.discs.len() as f64 * r.world.steps_taken as f64)
         .sum();
     let runs = scene.runs.len();
     let steps = summaries.first().map_or(0, |s| s.steps);
@@ -416,7 +416,7 @@ impl Observer for Progress {
                 .set_draw_target(indicatif::ProgressDrawTarget::stderr());
             self.shown = true;
         }
-        let done = self.offset + f.world.step;
+        let done = self.offset + f.world.steps_taken;
         self.bar.set_position(done);
         self.left.sample(self.started.elapsed().as_secs_f64(), done);
         let total = self.bar.length().unwrap_or(done);

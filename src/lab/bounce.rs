@@ -107,10 +107,10 @@ struct OrbitMaxima {
 
 impl Observer for OrbitMaxima {
     fn frame(&mut self, f: &Frame<'_>) -> anyhow::Result<()> {
-        if f.world.step == 0 {
+        if f.world.steps_taken == 0 {
             return Ok(());
         }
-        let orbit = ((f.world.step - 1) / self.steps_per_orbit) as usize;
+        let orbit = ((f.world.steps_taken - 1) / self.steps_per_orbit) as usize;
         if self.maxima.len() <= orbit {
             self.maxima.push(0.0);
         }

@@ -144,8 +144,8 @@ pub fn many_discs(integrator: Integrator, dt_s: f64) -> ManyDiscs {
         integrator,
         dt_s,
         final_drift: summary.map_or(f64::INFINITY, |s| s.final_drift),
-        contacts_per_step: contacts as f64 / w.step.max(1) as f64,
-        disc_steps_per_s: w.discs.len() as f64 * w.step as f64 / wall_s,
+        contacts_per_step: contacts as f64 / w.steps_taken.max(1) as f64,
+        disc_steps_per_s: w.discs.len() as f64 * w.steps_taken as f64 / wall_s,
     }
 }
 

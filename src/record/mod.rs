@@ -417,8 +417,8 @@ impl Observer for Recorder {
             return Ok(());
         }
         let (run, world) = (f.run, f.world);
-        self.check_writes(world.step)?;
-        self.rec.set_time_sequence("step", world.step as i64);
+        self.check_writes(world.steps_taken)?;
+        self.rec.set_time_sequence("step", world.steps_taken as i64);
         self.rec.set_duration_secs("sim_time", world.time_s());
         let d = &world.discs;
         let h = world.walls.height_m;

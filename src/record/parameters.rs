@@ -19,7 +19,7 @@ impl RunCost {
         let w = &run.world;
         RunCost {
             force_evaluations: w.force_evaluations,
-            disc_steps_per_s: w.discs.len() as f64 * w.step as f64 / wall_s.max(1e-9),
+            disc_steps_per_s: w.discs.len() as f64 * w.steps_taken as f64 / wall_s.max(1e-9),
         }
     }
 }

@@ -24,7 +24,7 @@ impl Observer for Containment {
             if self.violation.is_none() && !f.world.walls.contains(d.pos_m[i], d.radius_m[i]) {
                 self.violation = Some(format!(
                     "disc {i} (R = {} m) at {:?} m after step {}",
-                    d.radius_m[i], d.pos_m[i], f.world.step
+                    d.radius_m[i], d.pos_m[i], f.world.steps_taken
                 ));
             }
         }

@@ -47,7 +47,11 @@ fn same_seed_gives_an_identical_final_state() {
         let (_, a) = run(scene, 42);
         let (_, b) = run(scene, 42);
         for (ra, rb) in a.runs.iter().zip(&b.runs) {
-            assert_eq!(ra.world.step, STEPS, "{scene}: ran {} steps", ra.world.step);
+            assert_eq!(
+                ra.world.steps_taken, STEPS,
+                "{scene}: ran {} steps",
+                ra.world.steps_taken
+            );
             assert!(
                 bits(&ra.world) == bits(&rb.world),
                 "{scene}: two runs with seed 42 differ"

@@ -307,7 +307,7 @@ fn a_recorded_blow_up_ends_at_the_first_non_finite_state() {
             "{integrator}: {blow_up:?}"
         );
         assert_eq!(
-            blow_up.step, scene.runs[0].world.step,
+            blow_up.step, scene.runs[0].world.steps_taken,
             "{integrator}: the report names the step that failed"
         );
         assert!(

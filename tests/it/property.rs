@@ -65,7 +65,7 @@ impl Observer for Finite {
         let finite = d.pos_m.iter().chain(&d.vel_m_s).all(|v| v.is_finite())
             && f.energy.total_j().is_finite();
         if !finite && self.bad_frame.is_none() {
-            self.bad_frame = Some(f.world.step);
+            self.bad_frame = Some(f.world.steps_taken);
         }
         Ok(())
     }

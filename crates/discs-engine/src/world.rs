@@ -80,7 +80,7 @@ impl BlowUp {
     #[must_use]
     pub fn new(world: &World, index: usize, kind: BlowUpKind) -> Self {
         BlowUp {
-            step: world.step,
+            step: world.steps_taken,
             disc: world.discs.id.get(index).map_or(index, |&id| id as usize),
             integrator: world.integrator,
             dt_s: world.dt_s,
@@ -108,7 +108,7 @@ pub struct World {
     /// Time step in seconds, > 0.
     pub dt_s: f64,
     /// Steps taken so far.
-    pub step: u64,
+    pub steps_taken: u64,
     /// Kinetic energy lost so far in inelastic wall bounces and disc–disc contacts, in
     /// joules: the dissipation that no disc's own ledger holds (drag's is in
     /// [`Discs::dissipated_j`]).
@@ -536,7 +536,7 @@ impl World {
             start_diss: Vec::new(),
             correction_j: 0.0,
             dt_s,
-            step: 0,
+            steps_taken: 0,
             inelastic_loss_j: 0.0,
             carry,
             memory: Vec::new(),
@@ -570,7 +570,7 @@ impl World {
     /// Simulated time in seconds, step · dt (computed, not accumulated, so it does not drift).
     #[must_use]
     pub fn time_s(&self) -> f64 {
-        self.step as f64 * self.dt_s
+        self.steps_taken as f64 * self.dt_s
     }
 
     /// Advance every disc by one step: integrate the forces, bouncing off the walls at the
@@ -584,7 +584,7 @@ impl World {
     /// [`BlowUp`] when a position or velocity stops being finite. The world is left at the
     /// failed step, so the caller can report it; the previous frame is the last good one.
     pub fn step(&mut self) -> Result<(), BlowUp> {
-        self.step += 1;
+        self.steps_taken += 1;
         let started = Instant::now();
         let mode = self.contact_mode();
         if let Some(mode) = mode {
@@ -617,7 +617,7 @@ impl World {
             self.inelastic_loss_j += c.resolve(&free, &mut self.discs);
             // The gas meter observes the step; it changes nothing.
             let report = crate::thermo::StepReport {
-                step: self.step,
+                step: self.steps_taken,
                 dt_s: self.dt_s,
                 virial_inner_j_s: c.stats.virial_inner_j_s,
                 wall_n_s_per_m: integrated.wall_n_s_per_m,
@@ -661,7 +661,7 @@ impl World {
                 }
             }
         }
-        let reorder = self.keeps_cell_order() && self.step.is_multiple_of(REORDER_EVERY);
+        let reorder = self.keeps_cell_order() && self.steps_taken.is_multiple_of(REORDER_EVERY);
         if let Some(c) = &mut self.collisions {
             if reorder {
                 let order = c.cell_order().to_vec();
