@@ -469,8 +469,8 @@ pub(crate) fn build_runs(
             let mut world = World::new(discs, forces, walls, params.integrator, params.dt_s);
             world.allow_blowup = params.allow_blowup;
             if params.collide {
-                let mut c =
-                    Collisions::new(params.restitution).with_sleep(params.sleep_speed_m_s());
+                let mut c = Collisions::new(params.restitution)
+                    .with_sleep(params.effective_sleep_speed_m_s());
                 c.settings.rest_speed_m_s = params.rest_speed_m_s();
                 world.collisions = Some(c);
             }

@@ -89,7 +89,7 @@ pub struct SceneParams {
     /// `E[r²] = R²(1 + a + a²)/3`, 7R²/12 at the default a = 1/2), overriding `radius_m`.
     pub area_fraction: Option<f64>,
     /// Sleep speed in m/s ([`crate::collide::sleep`]); `None` takes the rest speed
-    /// ([`SceneParams::sleep_speed_m_s`]), 0 turns sleeping off.
+    /// ([`SceneParams::rest_speed_m_s`]; the speed used is [`SceneParams::effective_sleep_speed_m_s`]), 0 turns sleeping off.
     pub sleep_speed_m_s: Option<f64>,
     /// Record a runaway instead of stopping at it.
     pub allow_blowup: bool,
@@ -374,7 +374,7 @@ impl SceneParams {
     /// The sleep speed the contact stage uses ([`crate::collide::sleep`]): as given, or the
     /// rest speed; 0 (off) without contacts, with e = 1, or without a force to settle under.
     #[must_use]
-    pub fn sleep_speed_m_s(&self) -> f64 {
+    pub fn effective_sleep_speed_m_s(&self) -> f64 {
         let forced = self.gravity_m_s2 > 0.0
             || self.central_strength_m3_s2 > 0.0
             || self.viscosities_pa_s.iter().any(|&mu| mu > 0.0);
@@ -387,7 +387,7 @@ impl SceneParams {
 
     /// The sleep speed as the parameters document and `--help` show it, with the wake speed.
     fn sleep_shown(&self) -> String {
-        let v = self.sleep_speed_m_s();
+        let v = self.effective_sleep_speed_m_s();
         if v > 0.0 {
             let wake = crate::collide::sleep::WAKE_PER_SLEEP * v;
             let from = if self.sleep_speed_m_s.is_none() {
