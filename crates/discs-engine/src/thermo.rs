@@ -312,7 +312,7 @@ impl Meter {
 
     /// One step's contribution: its length, the virial of its inner contacts, the walls'
     /// impulse per accessible length, and the world's contacts so far.
-    pub fn step(&mut self, dt_s: f64, virial_j_s: f64, wall_n_s_per_m: f64, contacts_so_far: u64) {
+    fn step(&mut self, dt_s: f64, virial_j_s: f64, wall_n_s_per_m: f64, contacts_so_far: u64) {
         if !self.open {
             if contacts_so_far < self.open_after_contacts {
                 return;
@@ -329,13 +329,13 @@ impl Meter {
     /// Whether the meter wants a sample at this step (every [`SAMPLE_EVERY`] steps of an
     /// open window).
     #[must_use]
-    pub fn wants_sample(&self, step: u64) -> bool {
+    fn wants_sample(&self, step: u64) -> bool {
         self.open && step.is_multiple_of(SAMPLE_EVERY)
     }
 
     /// A sample: the discs in the inner region and kT, closing the pending sums into the
     /// current block.
-    pub fn sample(&mut self, inner_discs: usize, kt_j: f64) {
+    fn sample(&mut self, inner_discs: usize, kt_j: f64) {
         self.pending.inner_discs = inner_discs as f64;
         self.pending.kt_j = kt_j;
         self.pending.samples = 1;
