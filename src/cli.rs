@@ -730,24 +730,31 @@ impl OutputArgs {
     }
 }
 
+/// The parser of a name from a closed set: `values` gives the names, aliases and help, and
+/// each one clap accepts is parsed by the type's own `FromStr`.
+fn listed<T>(
+    values: impl IntoIterator<Item = clap::builder::PossibleValue>,
+) -> impl clap::builder::TypedValueParser<Value = T>
+where
+    T: std::str::FromStr + Clone + Send + Sync + 'static,
+    T::Err: std::fmt::Debug,
+{
+    use clap::builder::TypedValueParser;
+    clap::builder::PossibleValuesParser::new(values)
+        .map(|name| name.parse::<T>().expect("a listed name parses"))
+}
+
 /// The parser of an integrator's name: the names, aliases and help come from the engine's
 /// table ([`Integrator::ALL`]).
 fn integrators() -> impl clap::builder::TypedValueParser<Value = Integrator> {
-    use clap::builder::TypedValueParser;
-    let values = Integrator::ALL.map(|i| {
+    listed(Integrator::ALL.map(|i| {
         clap::builder::PossibleValue::new(i.name())
             .aliases(i.aliases().iter().copied())
             .help(i.summary())
-    });
-    clap::builder::PossibleValuesParser::new(values)
-        .map(|name| name.parse::<Integrator>().expect("a listed integrator"))
+    }))
 }
 
 /// The parser of `--walls`: the names and help come from the engine's [`WallModel::ALL`].
 fn wall_models() -> impl clap::builder::TypedValueParser<Value = WallModel> {
-    use clap::builder::TypedValueParser;
-    let values =
-        WallModel::ALL.map(|m| clap::builder::PossibleValue::new(m.name()).help(m.summary()));
-    clap::builder::PossibleValuesParser::new(values)
-        .map(|name| name.parse::<WallModel>().expect("a listed wall model"))
+    listed(WallModel::ALL.map(|m| clap::builder::PossibleValue::new(m.name()).help(m.summary())))
 }

@@ -84,7 +84,10 @@ impl std::str::FromStr for WallModel {
         WallModel::ALL
             .into_iter()
             .find(|m| m.name() == s)
-            .ok_or_else(|| format!("unknown wall model '{s}' (allowed: exact, lecture)"))
+            .ok_or_else(|| {
+                let names: Vec<&str> = WallModel::ALL.iter().map(|m| m.name()).collect();
+                format!("unknown wall model '{s}' (allowed: {})", names.join(", "))
+            })
     }
 }
 
