@@ -5,6 +5,7 @@ pub mod doc;
 pub mod fidelity;
 pub mod rapier;
 
+use crate::collide::TcRule;
 use crate::record;
 use crate::scenes::{self, Scene, SceneParams};
 use crate::simulate::{Frame, Observer};
@@ -229,6 +230,8 @@ pub fn measure(n: usize, layout: Layout) -> anyhow::Result<Row> {
 /// One size of the pile benchmark: `collisions` over its whole default run.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PileRow {
+    /// The TC rule of its contacts.
+    pub tc_rule: TcRule,
     /// Discs.
     pub n: usize,
     /// The restitution e of its contacts and walls.
@@ -278,12 +281,13 @@ pub struct PileRow {
     pub events_per_disc_step: [u32; 3],
 }
 
-/// Run `collisions` at `n` discs with restitution `restitution` over its whole default run,
-/// timing every step: the cost of a pile as it forms and settles, not only of its first steps.
+/// Run `collisions` at `n` discs with restitution `restitution` over its whole default run
+/// under the TC rule `tc_rule`, timing every step: the cost of a pile as it forms and
+/// settles, not only of its first steps.
 ///
 /// # Errors
 /// When the scene cannot be built or the run blows up.
-pub fn measure_pile(n: usize, restitution: f64) -> anyhow::Result<PileRow> {
+pub fn measure_pile(n: usize, restitution: f64, tc_rule: TcRule) -> anyhow::Result<PileRow> {
     let entry = scenes::find("collisions").expect("collisions is in the table");
     let mut p = (entry.defaults)();
     p.n_discs = n;
@@ -292,6 +296,7 @@ pub fn measure_pile(n: usize, restitution: f64) -> anyhow::Result<PileRow> {
     let half = (p.steps() / 2).max(1);
     p.log_every = Some(half);
     let mut scene = entry.build(p)?;
+    set_tc_rule(&mut scene, tc_rule);
     let mut half_way = HalfWay {
         step: half,
         at: None,
@@ -314,6 +319,7 @@ pub fn measure_pile(n: usize, restitution: f64) -> anyhow::Result<PileRow> {
     let ns_per_contact = 1e9 * response / c.stats.total_contacts.max(1) as f64;
     let contacts_per_step = c.stats.total_contacts as f64 / summary.steps.max(1) as f64;
     Ok(PileRow {
+        tc_rule,
         n,
         restitution,
         steps: summary.steps,
@@ -336,6 +342,15 @@ pub fn measure_pile(n: usize, restitution: f64) -> anyhow::Result<PileRow> {
             [h.quantile(0.5), h.quantile(0.99), h.largest()].map(|q| q.unwrap_or(0))
         },
     })
+}
+
+/// Give every run of `scene` that collides the TC rule `tc_rule`.
+pub fn set_tc_rule(scene: &mut Scene, tc_rule: TcRule) {
+    for run in &mut scene.runs {
+        if let Some(c) = run.world.collisions.as_mut() {
+            c.settings.tc = tc_rule;
+        }
+    }
 }
 
 /// The share of a run's drift that the contact stage's overlap pushes put there: the
@@ -376,6 +391,7 @@ impl crate::simulate::Observer for HalfWay {
 #[must_use]
 pub fn pile_table(rows: &[PileRow]) -> String {
     let mut t = record::markdown_head(&[
+        "TC rule",
         "e",
         "N",
         "steps",
@@ -398,7 +414,8 @@ pub fn pile_table(rows: &[PileRow]) -> String {
     for r in rows {
         let _ = writeln!(
             t,
-            "| {} | {} | {} | {:.2e} | {:.2e} | {:.0} | {} | {:.0} | {:.1}% | {} / {} / {} | {:.1} | {} / {} | {:.2} | {:.0} | {:.2e} | {:+.1e} | {:+.1e} | {:.1}% |",
+            "| {} | {} | {} | {} | {:.2e} | {:.2e} | {:.0} | {} | {:.0} | {:.1}% | {} / {} / {} | {:.1} | {} / {} | {:.2} | {:.0} | {:.2e} | {:+.1e} | {:+.1e} | {:.1}% |",
+            r.tc_rule.name(),
             r.restitution,
             r.n,
             r.steps,

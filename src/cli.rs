@@ -95,6 +95,8 @@ pub enum Action {
         sizes: Vec<usize>,
         /// Restitutions, a row per size each.
         restitutions: Vec<f64>,
+        /// TC rules, a row per size and restitution each.
+        tc_rules: Vec<discs::collide::TcRule>,
         /// The folder whose `performance.md` gets the tables, if any.
         out: Option<PathBuf>,
     },
@@ -106,6 +108,9 @@ pub enum Action {
         restitutions: Vec<f64>,
         /// Seeds, a row per size and restitution each.
         seeds: Vec<u64>,
+        /// TC rules, a row per size, restitution and seed each; with two, the second's means
+        /// are set against the first's.
+        tc_rules: Vec<discs::collide::TcRule>,
         /// The folder whose `physics.md` gets the table, if any.
         out: Option<PathBuf>,
     },

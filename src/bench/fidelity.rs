@@ -1,8 +1,11 @@
 //! `discs bench --fidelity`: what a settled `collisions` pile looks like, so that a change to
 //! the model of its collapse can be held to today's pile. For each size, restitution and seed:
 //! the pile's centre-of-mass height, its bulk area fraction, the time until 95% of its discs
-//! sleep, and its ledger (drift and pushes), over the scene's whole default run.
+//! sleep, and its ledger (drift and pushes), over the scene's whole default run. Given two TC
+//! rules ([`TcRule`]), it runs both on the same piles and sets the second's means against the
+//! first's, within the bounds a new model must keep.
 
+use crate::collide::TcRule;
 use crate::record;
 use crate::scenes;
 use crate::simulate::{Frame, Observer};
@@ -25,9 +28,18 @@ pub const BULK_MARGIN_RADII: f64 = 4.0;
 /// The pile's surface is where this share of the disc centres lie below.
 pub const SURFACE_SHARE: f64 = 0.98;
 
+/// A new model may move the centre of mass's mean height by this fraction of the old one's.
+pub const HEIGHT_TOL: f64 = 0.005;
+/// …its mean bulk area fraction by this much.
+pub const AREA_FRACTION_TOL: f64 = 0.005;
+/// …and its mean time until 95% sleep by this fraction.
+pub const ASLEEP_AT_TOL: f64 = 0.2;
+
 /// One settled pile.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FidelityRow {
+    /// The TC rule of its contacts.
+    pub tc_rule: TcRule,
     /// Discs.
     pub n: usize,
     /// Restitution e of its contacts and walls.
@@ -65,11 +77,16 @@ impl Observer for SleepWatch {
 }
 
 /// Run `collisions` with `n` discs, restitution `restitution` and seed `seed` over its whole
-/// default run, and measure the pile it leaves.
+/// default run under the TC rule `tc_rule`, and measure the pile it leaves.
 ///
 /// # Errors
 /// When the scene cannot be built or the run blows up.
-pub fn measure(n: usize, restitution: f64, seed: u64) -> anyhow::Result<FidelityRow> {
+pub fn measure(
+    n: usize,
+    restitution: f64,
+    seed: u64,
+    tc_rule: TcRule,
+) -> anyhow::Result<FidelityRow> {
     let entry = scenes::find("collisions").expect("collisions is in the table");
     let mut p = (entry.defaults)();
     p.n_discs = n;
@@ -77,6 +94,7 @@ pub fn measure(n: usize, restitution: f64, seed: u64) -> anyhow::Result<Fidelity
     p.seed = seed;
     p.log_every = Some(WATCH_EVERY);
     let mut scene = entry.build(p)?;
+    super::set_tc_rule(&mut scene, tc_rule);
     let mut watch = SleepWatch { asleep_at_s: None };
     let summary = scene.simulate(&mut watch)?.remove(0);
     let world = &scene.runs[0].world;
@@ -90,6 +108,7 @@ pub fn measure(n: usize, restitution: f64, seed: u64) -> anyhow::Result<Fidelity
         .sum::<f64>()
         / mass_kg;
     Ok(FidelityRow {
+        tc_rule,
         n,
         restitution,
         seed,
@@ -134,11 +153,44 @@ fn mean_spread(values: &[f64]) -> (f64, f64) {
     (mean, hi - lo)
 }
 
-/// The fidelity table, Markdown: a row per pile, then per size and restitution the mean over
-/// its seeds with their spread (largest less smallest).
+/// The means and spreads of the rows of one TC rule, size and restitution: (height, area
+/// fraction, time until 95% sleep), each (mean, spread).
+type Means = [(f64, f64); 3];
+
+/// Per TC rule, size and restitution in `rows`, in their order: the means over the seeds and
+/// their spreads.
+fn means(rows: &[FidelityRow]) -> Vec<(TcRule, usize, f64, usize, Means)> {
+    let mut groups: Vec<(TcRule, usize, f64)> = rows
+        .iter()
+        .map(|r| (r.tc_rule, r.n, r.restitution))
+        .collect();
+    groups.dedup();
+    groups
+        .into_iter()
+        .map(|(rule, n, e)| {
+            let of: Vec<&FidelityRow> = rows
+                .iter()
+                .filter(|r| r.tc_rule == rule && r.n == n && r.restitution == e)
+                .collect();
+            let pick = |f: &dyn Fn(&FidelityRow) -> f64| {
+                mean_spread(&of.iter().map(|r| f(r)).collect::<Vec<_>>())
+            };
+            let m = [
+                pick(&|r| r.com_height_m),
+                pick(&|r| r.bulk_area_fraction),
+                pick(&|r| r.asleep_at_s.unwrap_or(f64::NAN)),
+            ];
+            (rule, n, e, of.len(), m)
+        })
+        .collect()
+}
+
+/// The fidelity table, Markdown: a row per pile, then per TC rule, size and restitution the
+/// mean over its seeds with their spread (largest less smallest).
 #[must_use]
 pub fn table(rows: &[FidelityRow]) -> String {
     let mut t = record::markdown_head(&[
+        "TC rule",
         "N",
         "e",
         "seed",
@@ -152,7 +204,8 @@ pub fn table(rows: &[FidelityRow]) -> String {
     for r in rows {
         let _ = writeln!(
             t,
-            "| {} | {} | {} | {:.4} | {:.4} | {} | {:+.1e} | {:+.1e} |",
+            "| {} | {} | {} | {} | {:.4} | {:.4} | {} | {:+.1e} | {:+.1e} |",
+            r.tc_rule.name(),
             r.n,
             r.restitution,
             r.seed,
@@ -163,24 +216,59 @@ pub fn table(rows: &[FidelityRow]) -> String {
             r.correction
         );
     }
-    let mut groups: Vec<(usize, f64)> = rows.iter().map(|r| (r.n, r.restitution)).collect();
-    groups.dedup();
-    for (n, e) in groups {
-        let of: Vec<&FidelityRow> = rows
-            .iter()
-            .filter(|r| r.n == n && r.restitution == e)
-            .collect();
-        let pick = |f: &dyn Fn(&FidelityRow) -> f64| {
-            mean_spread(&of.iter().map(|r| f(r)).collect::<Vec<_>>())
-        };
-        let (h, dh) = pick(&|r| r.com_height_m);
-        let (phi, dphi) = pick(&|r| r.bulk_area_fraction);
-        let (t95, dt95) = pick(&|r| r.asleep_at_s.unwrap_or(f64::NAN));
+    for (rule, n, e, seeds, [(h, dh), (phi, dphi), (t95, dt95)]) in means(rows) {
         let _ = writeln!(
             t,
-            "| {n} | {e} | mean of {} (spread) | {h:.4} ({dh:.4}) | {phi:.4} ({dphi:.4}) | {t95:.2} ({dt95:.2}) | | |",
-            of.len()
+            "| {} | {n} | {e} | mean of {seeds} (spread) | {h:.4} ({dh:.4}) | {phi:.4} ({dphi:.4}) | {t95:.2} ({dt95:.2}) | | |",
+            rule.name()
         );
     }
     t
+}
+
+/// With piles of exactly two TC rules in `rows`, the second against the first, Markdown: per
+/// size and restitution, how far the second's means moved, against the bounds
+/// ([`HEIGHT_TOL`], [`AREA_FRACTION_TOL`], [`ASLEEP_AT_TOL`]), and whether every one is kept.
+#[must_use]
+pub fn comparison(rows: &[FidelityRow]) -> Option<String> {
+    let mut rules: Vec<TcRule> = rows.iter().map(|r| r.tc_rule).collect();
+    rules.dedup();
+    let [before, after] = rules[..] else {
+        return None;
+    };
+    let m = means(rows);
+    let mut t = record::markdown_head(&[
+        "N",
+        "e",
+        &format!(
+            "centre of mass height, change (bound ±{}%)",
+            100.0 * HEIGHT_TOL
+        ),
+        &format!("bulk area fraction, change (bound ±{AREA_FRACTION_TOL})"),
+        &format!("95% asleep at, change (bound ±{}%)", 100.0 * ASLEEP_AT_TOL),
+        "within every bound",
+    ]);
+    for &(_, n, e, _, old) in m.iter().filter(|g| g.0 == before) {
+        let Some(&(_, _, _, _, new)) = m.iter().find(|g| g.0 == after && g.1 == n && g.2 == e)
+        else {
+            continue;
+        };
+        let dh = new[0].0 / old[0].0 - 1.0;
+        let dphi = new[1].0 - old[1].0;
+        let dt = new[2].0 / old[2].0 - 1.0;
+        let within =
+            dh.abs() <= HEIGHT_TOL && dphi.abs() <= AREA_FRACTION_TOL && dt.abs() <= ASLEEP_AT_TOL;
+        let _ = writeln!(
+            t,
+            "| {n} | {e} | {:+.2}% | {dphi:+.4} | {:+.1}% | {} |",
+            100.0 * dh,
+            100.0 * dt,
+            if within { "yes" } else { "no" }
+        );
+    }
+    Some(format!(
+        "`{}` against `{}`, mean against mean:\n\n{t}",
+        after.name(),
+        before.name()
+    ))
 }

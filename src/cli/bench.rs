@@ -3,6 +3,7 @@
 
 use super::{restitution, whole, Action, CliError};
 use clap::{ArgMatches, Command};
+use discs::collide::TcRule;
 use discs::error::InputError;
 use discs::scenes::MAX_DISCS;
 use std::path::PathBuf;
@@ -36,6 +37,11 @@ pub(super) fn command() -> Command {
                 .value_parser(clap::value_parser!(u64)),
         )
         .arg(
+            clap::arg!(--"tc-rule" <LIST> "with --pile or --fidelity: comma-separated TC rules against inelastic collapse, each a row per size and restitution: window (today's), per-step (the rule before it) or off; with --fidelity and two rules, the second's means are set against the first's [default: window]")
+                .value_delimiter(',')
+                .value_parser(tc_rule),
+        )
+        .arg(
             clap::arg!(--restitution <LIST> "with --pile, --fidelity or --vs-rapier: comma-separated restitutions in [0, 1], each a row per size; an inelastic pile settles and sleeps [default: 1,0.5 with --pile]")
                 .value_delimiter(',')
                 .value_parser(restitution),
@@ -57,6 +63,12 @@ pub(super) fn action(sub: &ArgMatches) -> Result<Action, CliError> {
     if sub.contains_id("seeds") && !fidelity {
         return Err(InputError::new("--seeds", "is taken only with --fidelity").into());
     }
+    if sub.contains_id("tc-rule") && !fidelity && !pile {
+        return Err(InputError::new("--tc-rule", "is taken only with --pile or --fidelity").into());
+    }
+    let tc_rules = sub
+        .get_many::<TcRule>("tc-rule")
+        .map_or_else(|| vec![TcRule::default()], |r| r.copied().collect());
     if fidelity {
         let seeds = sub
             .get_many::<u64>("seeds")
@@ -65,6 +77,7 @@ pub(super) fn action(sub: &ArgMatches) -> Result<Action, CliError> {
             sizes: sizes(sub, &[2_000, 10_000]),
             restitutions: restitutions(sub, &[0.0, 0.5, 0.8]),
             seeds,
+            tc_rules,
             out,
         });
     }
@@ -94,6 +107,7 @@ pub(super) fn action(sub: &ArgMatches) -> Result<Action, CliError> {
         return Ok(Action::BenchPile {
             sizes: sizes(sub, &[200, 10_000]),
             restitutions: restitutions(sub, &[1.0, 0.5]),
+            tc_rules,
             out,
         });
     }
@@ -123,4 +137,15 @@ fn bench_out(sub: &ArgMatches) -> Result<Option<PathBuf>, CliError> {
         }
         out => Ok(out.cloned()),
     }
+}
+
+/// A parser for a TC rule's name in `--tc-rule`.
+fn tc_rule(text: &str) -> Result<TcRule, String> {
+    TcRule::named(text).ok_or_else(|| {
+        let names: Vec<&str> = TcRule::ALL.iter().map(|(name, _)| *name).collect();
+        format!(
+            "'{text}' is not a TC rule; the rules are {}",
+            names.join(", ")
+        )
+    })
 }

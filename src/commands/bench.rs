@@ -2,6 +2,7 @@
 //! through long recorded runs.
 
 use discs::bench::{self, doc};
+use discs::collide::TcRule;
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -109,16 +110,24 @@ pub fn bench(sizes: &[usize], out: Option<&Path>) -> anyhow::Result<()> {
 ///
 /// # Errors
 /// When a scene cannot be built or a run blows up.
-pub fn pile(sizes: &[usize], restitutions: &[f64], out: Option<&Path>) -> anyhow::Result<()> {
+pub fn pile(
+    sizes: &[usize],
+    restitutions: &[f64],
+    tc_rules: &[TcRule],
+    out: Option<&Path>,
+) -> anyhow::Result<()> {
     let mut rows = Vec::new();
-    for &e in restitutions {
-        for &n in sizes {
-            let row = bench::measure_pile(n, e)?;
-            tell!(
-                "e = {e}, N = {n}: {:.2e} disc-steps/s",
-                row.disc_steps_per_s
-            );
-            rows.push(row);
+    for &rule in tc_rules {
+        for &e in restitutions {
+            for &n in sizes {
+                let row = bench::measure_pile(n, e, rule)?;
+                tell!(
+                    "TC rule {}, e = {e}, N = {n}: {:.2e} disc-steps/s",
+                    rule.name(),
+                    row.disc_steps_per_s
+                );
+                rows.push(row);
+            }
         }
     }
     let table = bench::pile_table(&rows);
@@ -126,9 +135,10 @@ pub fn pile(sizes: &[usize], restitutions: &[f64], out: Option<&Path>) -> anyhow
         "`collisions` (gravity 9.81 m/s², Verlet, dt 1 ms), its whole default 10 s; with e < 1 the pile settles and its discs sleep:\n\n{table}"
     );
     let command = format!(
-        "discs bench --pile --sizes {} --restitution {}",
+        "discs bench --pile --sizes {} --restitution {}{}",
         list(sizes),
-        list(restitutions)
+        list(restitutions),
+        tc_rule_flag(tc_rules)
     );
     let mut headline = Vec::new();
     for r in largest_per_restitution(&rows, restitutions, |r| (r.restitution, r.n)) {
@@ -163,29 +173,37 @@ pub fn fidelity(
     sizes: &[usize],
     restitutions: &[f64],
     seeds: &[u64],
+    tc_rules: &[TcRule],
     out: Option<&Path>,
 ) -> anyhow::Result<()> {
     let mut rows = Vec::new();
-    for &n in sizes {
-        for &e in restitutions {
-            for &seed in seeds {
-                let row = bench::fidelity::measure(n, e, seed)?;
-                tell!(
-                    "N = {n}, e = {e}, seed {seed}: centre of mass at {:.4} m",
-                    row.com_height_m
-                );
-                rows.push(row);
+    for &rule in tc_rules {
+        for &n in sizes {
+            for &e in restitutions {
+                for &seed in seeds {
+                    let row = bench::fidelity::measure(n, e, seed, rule)?;
+                    tell!(
+                        "TC rule {}, N = {n}, e = {e}, seed {seed}: centre of mass at {:.4} m",
+                        rule.name(),
+                        row.com_height_m
+                    );
+                    rows.push(row);
+                }
             }
         }
     }
-    let table = bench::fidelity::table(&rows);
+    let mut table = bench::fidelity::table(&rows);
+    if let Some(comparison) = bench::fidelity::comparison(&rows) {
+        table = format!("{table}\n{comparison}");
+    }
     say!("{table}");
     if let Some(dir) = out {
         let command = format!(
-            "discs bench --fidelity --sizes {} --restitution {} --seeds {}",
+            "discs bench --fidelity --sizes {} --restitution {} --seeds {}{}",
             list(sizes),
             list(restitutions),
-            list(seeds)
+            list(seeds),
+            tc_rule_flag(tc_rules)
         );
         let path = dir.join("physics.md");
         let text = std::fs::read_to_string(&path)
@@ -325,4 +343,14 @@ pub fn long_runs(out: Option<&Path>) -> anyhow::Result<()> {
         discs::gendoc::headline(&headline)
     );
     report(out, doc::Part::LongRuns, &section)
+}
+
+/// The `--tc-rule` flag that asks for `tc_rules`, with its leading space; empty for the
+/// default rule alone.
+fn tc_rule_flag(tc_rules: &[TcRule]) -> String {
+    if tc_rules == [TcRule::default()] {
+        return String::new();
+    }
+    let names: Vec<&str> = tc_rules.iter().map(TcRule::name).collect();
+    format!(" --tc-rule {}", names.join(","))
 }

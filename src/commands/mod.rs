@@ -55,15 +55,22 @@ pub fn dispatch(action: Action) -> Result<(), Failure> {
         Action::BenchPile {
             sizes,
             restitutions,
+            tc_rules,
             out,
         } => {
             discs::interrupt::exit_on_signal(Vec::new());
-            Ok(bench::pile(&sizes, &restitutions, out.as_deref())?)
+            Ok(bench::pile(
+                &sizes,
+                &restitutions,
+                &tc_rules,
+                out.as_deref(),
+            )?)
         }
         Action::BenchFidelity {
             sizes,
             restitutions,
             seeds,
+            tc_rules,
             out,
         } => {
             discs::interrupt::exit_on_signal(Vec::new());
@@ -71,6 +78,7 @@ pub fn dispatch(action: Action) -> Result<(), Failure> {
                 &sizes,
                 &restitutions,
                 &seeds,
+                &tc_rules,
                 out.as_deref(),
             )?)
         }

@@ -1,9 +1,11 @@
 //! Contacts under drag and the central pull do not spoil the integrator's order: with e = 0.5,
 //! the `collisions` pile's largest |energy drift| over the run (E_kin + E_pot + E_diss against
-//! E0; the final value can pass through zero) falls by at least 2^(p − 0.3) as dt halves,
-//! p = 2 for velocity Verlet, both with Stokes drag (`--viscosity 1`) and with the central
-//! pull (`--central-strength 50`). A contact stage that pushed discs, or
-//! located contacts to a fixed tolerance, would leave a floor that does not shrink with dt.
+//! E0; the final value can pass through zero) falls by at least 2^(p − 0.3) per halving of dt
+//! over a sweep of three dt (4× in all), and by at least 2 at each halving, p = 2 for velocity
+//! Verlet, both with Stokes drag (`--viscosity 1`) and with the central pull
+//! (`--central-strength 50`). A contact stage that pushed discs, or located contacts to a
+//! fixed tolerance, would leave a floor that does not shrink with dt: a rate near 0 at the
+//! finer halving.
 //! On the accuracy lab's many-disc problem (e = 1), explicit Euler's drift is first order and
 //! Verlet's stays at round-off.
 
@@ -11,9 +13,13 @@ use crate::common;
 
 /// Verlet's order.
 const VERLET_ORDER: f64 = 2.0;
-/// How far below the order a measured rate may fall (the pile's contacts reorder as dt
-/// changes, so the drift is not exactly a power of dt).
+/// How far below the order the rate over the whole sweep may fall (the pile's contacts
+/// reorder as dt changes, so the drift is not exactly a power of dt).
 const ORDER_SLACK: f64 = 0.3;
+/// The least rate of any one halving: the reordering moves a single halving's rate by up to
+/// half an order either way (1.5 and 2.9 in turn for the central pull with gravity), while a
+/// floor in the drift brings it near 0.
+const LEAST_HALVING_RATE: f64 = 1.0;
 /// Simulated seconds per run: long enough for the pile to form and take thousands of contacts.
 const DURATION_S: f64 = 2.0;
 
@@ -51,15 +57,25 @@ fn assert_converges(name: &str, dts_s: [f64; 3], force: impl Fn(&mut discs::scen
     for k in 1..d.len() {
         let rate = (d[k - 1].0 / d[k].0).log2();
         assert!(
-            rate >= VERLET_ORDER - ORDER_SLACK,
-            "{name}: largest |drift| {:e} at dt {} s, {:e} at dt {} s: rate {rate:.2}, expected ≥ {}",
+            rate >= LEAST_HALVING_RATE,
+            "{name}: largest |drift| {:e} at dt {} s, {:e} at dt {} s: rate {rate:.2}, expected ≥ {LEAST_HALVING_RATE}",
             d[k - 1].0,
             dts_s[k - 1],
             d[k].0,
             dts_s[k],
-            VERLET_ORDER - ORDER_SLACK
         );
     }
+    let last = d.len() - 1;
+    let rate = (d[0].0 / d[last].0).log2() / last as f64;
+    assert!(
+        rate >= VERLET_ORDER - ORDER_SLACK,
+        "{name}: largest |drift| {:e} at dt {} s, {:e} at dt {} s: {rate:.2} per halving, expected ≥ {}",
+        d[0].0,
+        dts_s[0],
+        d[last].0,
+        dts_s[last],
+        VERLET_ORDER - ORDER_SLACK
+    );
 }
 
 #[test]

@@ -169,7 +169,7 @@ fn without_the_tc_rule_an_inelastic_pile_collapses_into_pushes() {
         p.sleep_speed_m_s = Some(0.0);
     });
     let c = scene.runs[0].world.collisions.as_mut().expect("collides");
-    c.settings.elastic_after_events = None;
+    c.settings.tc = discs::collide::TcRule::Off;
     let mut watch = common::OverlapWatch::default();
     scene.simulate(&mut watch).expect("no blow-up");
     let c = scene.runs[0].world.collisions.as_ref().expect("collides");

@@ -7,6 +7,7 @@ mod common;
 mod bad_input;
 mod bounce_heights;
 mod cell_order;
+mod collapse_cost;
 mod collisions;
 mod contact_convergence;
 mod contact_ledger;

@@ -1,7 +1,7 @@
 //! Sleeping discs end a settled inelastic pile's cost without touching its ledger:
 //! - a pile that settles (e = 0.5 under gravity) ends with at least 95% of its discs asleep,
 //!   no overlap deeper than 1e-3 of a radius, a correction of exactly 0 and |drift| ≤ 1e-9,
-//!   and the same pile with sleeping off fails on its correction, so the check can fail;
+//!   and the same pile with sleeping off fails on its share asleep, so the check can fail;
 //! - a ball dropped on a sleeping pile wakes the discs it strikes, the ledger closes to 1e-9
 //!   over the impact, and its rebound matches the same drop, from the same state a step
 //!   before the blow, with the pile awake and sleeping off, to the 1e-2 m that one step of
@@ -89,13 +89,13 @@ fn a_pile_that_settles_falls_asleep_without_a_push() {
 
 #[test]
 fn the_settled_pile_check_fails_with_sleeping_off() {
-    // Today's contact stage, awake to the end: its collapse leaves overlaps that are pushed,
-    // and the pushes show in the correction. If sleeping did nothing, the test above would
-    // fail the same way.
+    // The same pile awake to the end: it settles without a push too (the TC rule over a
+    // sliding window leaves no overlap to push), but no disc sleeps, so it fails on its share
+    // asleep. If sleeping did nothing, the test above would fail the same way.
     let failures = settled_pile_failures(Some(0.0));
     assert!(
-        failures.iter().any(|f| f.contains("correction")),
-        "with sleeping off the pile should fail on its correction, but has {failures:?}"
+        failures.iter().any(|f| f.contains("asleep")),
+        "with sleeping off the pile should fail on its share asleep, but has {failures:?}"
     );
 }
 

@@ -35,10 +35,11 @@
 //!   settled pile stays a hopping one, its gaps open. Scenes set v_rest to
 //!   [`REST_SPEED_PER_G_DT`]·a·dt under a force with e < 1 (a settled disc hops by about
 //!   8·g·dt² every few steps), and 0 otherwise.
-//! - *The TC rule*: once a disc has had [`events::ELASTIC_AFTER_EVENTS`] events in one step,
-//!   its further contacts and bounces in that step are elastic
-//!   ([`ContactSettings::elastic_after_events`]), so a blow passes through a touching cluster as
-//!   through Newton's cradle, in a few events.
+//! - *The TC rule*: once a disc's recent events, each weighed e^(−age/τ) over a window of
+//!   [`TC_WINDOW_STEPS`] steps, reach [`events::ELASTIC_AFTER_EVENTS`], its further contacts
+//!   and bounces are elastic until they thin out ([`TcRule::Window`],
+//!   [`recent`]), so a blow passes through a touching cluster as through Newton's cradle, in a
+//!   few events.
 //!
 //! A pile that has come to rest then *sleeps* ([`sleep`]): a still, supported disc stops
 //! moving and costs nothing per step, its last kinetic energy counted into E_diss, until a
@@ -59,6 +60,7 @@ pub mod events;
 pub mod grid;
 mod impulses;
 mod neighbours;
+pub mod recent;
 mod settings;
 pub mod sleep;
 mod stats;
@@ -67,7 +69,7 @@ mod swept;
 pub use events::{Dynamics, FreePath, Resolution, StepStart, WallHit};
 pub use impulses::{FreeStep, FREE_FLIGHT_SWEEPS};
 pub use neighbours::Neighbours;
-pub use settings::{ContactSettings, STRAY_SEARCH_LIMIT};
+pub use settings::{ContactSettings, TcRule, STRAY_SEARCH_LIMIT, TC_WINDOW_STEPS};
 pub use stats::{ContactStats, EventCounts};
 pub use swept::{contact, swept_contact, Candidate, Contact, Reason};
 use swept::{test_pairs, PairTest};
@@ -153,6 +155,9 @@ pub struct Collisions {
     kinked: Vec<bool>,
     /// What the sleep pass keeps ([`sleep`]).
     sleep: sleep::SleepState,
+    /// What the TC rule remembers of each disc's recent events, from step to step
+    /// ([`recent`]).
+    recent: recent::RecentEvents,
 }
 
 impl PartialEq for Collisions {
@@ -189,6 +194,7 @@ impl Collisions {
             events_log: Vec::new(),
             kinked: Vec::new(),
             sleep: sleep::SleepState::default(),
+            recent: recent::RecentEvents::default(),
         }
     }
 
@@ -279,6 +285,7 @@ impl Collisions {
         nb.grid.renumber(&new_index);
         nb.partner_start.clear();
         self.sleep.forget_touching();
+        self.recent.renumber(order);
     }
 
     /// Bytes of scratch space held.
@@ -296,6 +303,7 @@ impl Collisions {
             + std::mem::size_of::<Near>() * self.near.capacity()
             + self.found.capacity() * std::mem::size_of::<Contact>()
             + self.candidates.capacity() * std::mem::size_of::<Candidate>()
+            + self.recent.bytes()
     }
 }
 

@@ -12,13 +12,110 @@
 /// falls at the same instant (sequential impulses through a stack converge slowly).
 pub const MAX_EVENTS_PER_DISC_STEP: u32 = 64;
 
-/// The TC rule against inelastic collapse (DynamO's TC model, with tc one step counted in
-/// events): once a disc has had this many events (contacts and wall bounces) within the
-/// current step, its further contacts and bounces in that step are elastic. A cluster pressed
-/// into a wall or the floor with e < 1 would otherwise take ever more impulses at one instant,
-/// each returning only the rest speed; elastic, the push passes through it as through Newton's
-/// cradle. The elastic contacts lose nothing, so the ledger stays exact.
-pub const ELASTIC_AFTER_EVENTS: u32 = 8;
+/// The default TC rule's threshold ([`TcRule::Window`]): a disc whose recent events weigh
+/// this many has its further contacts and bounces made elastic. Chosen with
+/// `discs bench --pile` and `discs bench --fidelity` (docs/physics.md).
+pub const ELASTIC_AFTER_EVENTS: u32 = 4;
+
+/// The default TC rule's window τ, in steps ([`TcRule::Window`]).
+pub const TC_WINDOW_STEPS: f64 = 2.0;
+
+/// The events per step of the rule the sliding window replaced ([`TcRule::PerStep`]), kept
+/// so that `discs bench --tc-rule per-step` measures the model before it.
+pub const PER_STEP_ELASTIC_AFTER_EVENTS: u32 = 8;
+
+/// The TC rule against inelastic collapse (Luding and McNamara's TC model): which contacts
+/// and wall bounces are made elastic because their discs have been busy. A cluster pressed
+/// into a wall or the floor with e < 1 would otherwise take ever more impulses at one
+/// instant, each returning only the rest speed; elastic, the push passes through it as
+/// through Newton's cradle. The elastic contacts lose nothing, so the ledger stays exact.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum TcRule {
+    /// No contact is made elastic.
+    Off,
+    /// A disc's contacts and bounces after `events` events within the current step are
+    /// elastic; the count starts again each step. The rule before [`TcRule::Window`]: a disc
+    /// caught in a collapse takes its full share of inelastic events again every step.
+    PerStep {
+        /// Events per step before the rule applies.
+        events: u32,
+    },
+    /// A disc's contacts and bounces are elastic once its recent events, each weighed
+    /// e^(−age/τ), weigh at least `events` ([`crate::collide::recent`]); for a contact, the
+    /// busier disc decides. The window slides across steps.
+    Window {
+        /// The weight at which the rule applies.
+        events: u32,
+        /// τ, in steps (> 0).
+        window_steps: f64,
+    },
+}
+
+impl Default for TcRule {
+    /// [`TcRule::Window`] with [`ELASTIC_AFTER_EVENTS`] and [`TC_WINDOW_STEPS`].
+    fn default() -> Self {
+        TcRule::ALL[0].1
+    }
+}
+
+impl TcRule {
+    /// Every rule, by the name `discs bench --tc-rule` takes.
+    pub const ALL: [(&'static str, TcRule); 3] = [
+        (
+            "window",
+            TcRule::Window {
+                events: ELASTIC_AFTER_EVENTS,
+                window_steps: TC_WINDOW_STEPS,
+            },
+        ),
+        (
+            "per-step",
+            TcRule::PerStep {
+                events: PER_STEP_ELASTIC_AFTER_EVENTS,
+            },
+        ),
+        ("off", TcRule::Off),
+    ];
+
+    /// The rule's name in [`TcRule::ALL`], or "custom" for other parameters.
+    #[must_use]
+    pub fn name(&self) -> &'static str {
+        TcRule::ALL
+            .iter()
+            .find(|(_, r)| r == self)
+            .map_or("custom", |(name, _)| name)
+    }
+
+    /// The rule named `name` in [`TcRule::ALL`].
+    #[must_use]
+    pub fn named(name: &str) -> Option<TcRule> {
+        TcRule::ALL
+            .iter()
+            .find(|(n, _)| *n == name)
+            .map(|&(_, r)| r)
+    }
+
+    /// Whether a contact or bounce is elastic for a disc that has had `events_in_step`
+    /// events so far in the step and whose recent events weigh `recent` (0 unless the rule
+    /// is [`TcRule::Window`]; [`TcRule::window_s`]).
+    #[must_use]
+    pub fn elastic(&self, events_in_step: u32, recent: f64) -> bool {
+        match *self {
+            TcRule::Off => false,
+            TcRule::PerStep { events } => events_in_step >= events,
+            TcRule::Window { events, .. } => recent >= f64::from(events),
+        }
+    }
+
+    /// The window τ in seconds for steps of `dt_s`, when the rule weighs recent events.
+    #[must_use]
+    pub fn window_s(&self, dt_s: f64) -> Option<f64> {
+        match *self {
+            TcRule::Window { window_steps, .. } => Some(window_steps * dt_s),
+            TcRule::Off | TcRule::PerStep { .. } => None,
+        }
+    }
+}
 
 /// The wake speed is this many times the sleep speed: a disc hopping on a sleeping one at
 /// the rest speed leaves it asleep, a faster blow wakes it.
@@ -58,9 +155,9 @@ pub struct ContactSettings {
     /// disc finishes the step on its own path. Default [`MAX_EVENTS_PER_DISC_STEP`]; a pile
     /// that sleeps follows [`MAX_EVENTS_WHEN_SLEEPING`].
     pub max_events_per_disc_step: u32,
-    /// The TC rule: a disc's contacts and bounces after this many events within one step are
-    /// elastic. Default `Some(`[`ELASTIC_AFTER_EVENTS`]`)`; `None` turns the rule off.
-    pub elastic_after_events: Option<u32>,
+    /// The TC rule against inelastic collapse. Default [`TcRule::Window`] with
+    /// [`ELASTIC_AFTER_EVENTS`] and [`TC_WINDOW_STEPS`].
+    pub tc: TcRule,
     /// Under forces, a step in which at most this fraction of the discs (rounded up to a
     /// whole disc) left the neighbour list's reach keeps the list, and finds those discs'
     /// partners in the last build's grid; with more, the list is built again. In [0, 1]; 0
@@ -76,7 +173,7 @@ impl Default for ContactSettings {
             sleep_speed_m_s: 0.0,
             wake_speed_m_s: 0.0,
             max_events_per_disc_step: MAX_EVENTS_PER_DISC_STEP,
-            elastic_after_events: Some(ELASTIC_AFTER_EVENTS),
+            tc: TcRule::default(),
             stray_search_limit: STRAY_SEARCH_LIMIT,
         }
     }
@@ -111,18 +208,12 @@ impl ContactSettings {
         self.sleep_speed_m_s > 0.0 && self.restitution < 1.0
     }
 
-    /// Whether the TC rule makes a contact or bounce elastic for a disc that has had `events`
-    /// events in the step so far.
+    /// The restitution of a disc–disc contact whose busier disc has had `events_in_step`
+    /// events in the step and has recent events weighing `recent`: 1 under the TC rule, e
+    /// otherwise.
     #[must_use]
-    pub fn elastic_after(&self, events: u32) -> bool {
-        self.elastic_after_events.is_some_and(|n| events >= n)
-    }
-
-    /// The restitution of a disc–disc contact between discs that have had `events` events in
-    /// the step so far (the larger of the two): 1 under the TC rule, e otherwise.
-    #[must_use]
-    pub fn restitution_after(&self, events: u32) -> f64 {
-        if self.elastic_after(events) {
+    pub fn restitution_after(&self, events_in_step: u32, recent: f64) -> f64 {
+        if self.tc.elastic(events_in_step, recent) {
             1.0
         } else {
             self.restitution

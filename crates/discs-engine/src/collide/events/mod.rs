@@ -20,8 +20,8 @@
 //! the path it keeps, so E_kin + E_pot + E_diss holds to the integrator's order. A disc that
 //! was followed for a wall bounce but met no other disc keeps the integrate stage's state,
 //! rounding carry and losses, so a pair looked at closer for nothing changes no result. The
-//! rest speed and the TC rule ([`ELASTIC_AFTER_EVENTS`]) keep an inelastic pile from
-//! collapsing; see [`crate::collide`].
+//! rest speed and the TC rule ([`ELASTIC_AFTER_EVENTS`], [`crate::collide::recent`]) keep an
+//! inelastic pile from collapsing; see [`crate::collide`].
 
 mod overlaps;
 mod segments;
@@ -252,7 +252,9 @@ impl Collisions {
         };
         let mut res = Resolution::default();
         let found = std::mem::take(&mut self.candidates);
+        self.recent.begin_step(d.len());
         self.run_events(&found, &cx, d, &mut res);
+        self.recent.end_step(dt_s);
         self.finish_segments(&cx, d, &mut res);
         self.stats.contacts = self.events_log.len();
         self.stats.total_contacts += self.events_log.len() as u64;
@@ -625,9 +627,10 @@ impl Collisions {
         };
         let (wi, wj) = (weight(i), weight(j));
         let (si, sj) = (self.segment(i, cx.start), self.segment(j, cx.start));
+        let recent = self.recent_events([i, j], t, obstacle, cx);
         let e = self
             .settings
-            .restitution_after(si.events().max(sj.events()));
+            .restitution_after(si.events().max(sj.events()), recent);
         let rebound = (e * approach).max(self.rest_speed_at(a.pos_m, b.pos_m, i, j, cx, d));
         let impulse = (approach + rebound) / (wi + wj);
         let before = kinetic_j(d.mass_kg[i], a.vel_m_s) + kinetic_j(d.mass_kg[j], b.vel_m_s);
@@ -679,6 +682,29 @@ impl Collisions {
         true
     }
 
+    /// The weight of the busier disc's recent events in the contact of `discs` at `t_s` into
+    /// the step, and this contact counted into each disc's that is not a sleeping
+    /// `obstacle`; 0, with nothing counted, unless the TC rule weighs recent events.
+    fn recent_events<D: Dynamics>(
+        &mut self,
+        discs: [usize; 2],
+        t_s: f64,
+        obstacle: Option<usize>,
+        cx: &Ctx<'_, '_, D>,
+    ) -> f64 {
+        let Some(window_s) = self.settings.tc.window_s(cx.dt_s) else {
+            return 0.0;
+        };
+        let now_s = self.recent.now_s(t_s);
+        let weights = discs.map(|k| self.recent.weight(k, now_s, window_s));
+        for (k, weight) in discs.into_iter().zip(weights) {
+            if obstacle != Some(k) {
+                self.recent.record(k, now_s, weight);
+            }
+        }
+        weights[0].max(weights[1])
+    }
+
     /// The rest speed of a contact at these positions: [`crate::collide::ContactSettings::rest_speed_m_s`], raised
     /// where the central pull that presses the pair together is stronger than the scene's
     /// characteristic one (near the centre) to
@@ -719,9 +745,11 @@ impl Collisions {
             return false;
         };
         let body = d.body(k);
-        let vel_m_s = cx
-            .dynamics
-            .bounce(&hit, body, self.settings.elastic_after(seg.events()));
+        let now_s = self.recent.now_s(t_s);
+        let window_s = self.settings.tc.window_s(cx.dt_s);
+        let recent = window_s.map_or(0.0, |w| self.recent.weight(k, now_s, w));
+        let elastic = self.settings.tc.elastic(seg.events(), recent);
+        let vel_m_s = cx.dynamics.bounce(&hit, body, elastic);
         if hit.at_s == 0.0 && vel_m_s == hit.contact.vel_m_s {
             // No progress possible (resting exactly on a wall, no rest speed): finish the step
             // with the walls' own fallback.
@@ -731,6 +759,9 @@ impl Collisions {
                 s.generation += 1;
             }
             return false;
+        }
+        if window_s.is_some() {
+            self.recent.record(k, now_s, recent);
         }
         let bounce_loss_j = kinetic_loss_j(body.mass_kg, hit.contact.vel_m_s, vel_m_s);
         let state = DiscState {

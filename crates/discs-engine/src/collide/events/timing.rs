@@ -32,7 +32,7 @@ impl Collisions {
         let touching = d0.length_squared() <= touch * touch;
         if touching && approaching(d0, b0.vel_m_s - a0.vel_m_s) {
             // Touching and closing: a contact now (it leaves at least the rest speed, or
-            // elastic after ELASTIC_AFTER_EVENTS, so a touching cluster takes finitely many).
+            // elastic under the TC rule, so a touching cluster takes finitely many).
             return Some(t0);
         }
         let (asleep_i, asleep_j) = (self.sleep.asleep_now(i, d), self.sleep.asleep_now(j, d));

@@ -1,0 +1,44 @@
+//! The collapse of an inelastic pile costs a few events per disc: over the whole 10 s of a
+//! 600-disc `collisions` pile at e = 0.5, the 99th percentile of the events (contacts and
+//! wall bounces) a disc has in one step is at most 16, with the ledger exact. The guard: the
+//! TC rule that counted events per step and forgot them at each step's start, the rule before
+//! the sliding window, brings the per-step bursts back and misses that bound.
+
+use discs::bench::measure_pile;
+use discs::collide::TcRule;
+
+/// Discs in the pile.
+const N: usize = 600;
+/// Its restitution.
+const E: f64 = 0.5;
+/// The 99th percentile of events per disc and step may be at most this.
+const P99_EVENTS: u32 = 16;
+/// The ledger's bound.
+const DRIFT_TOL: f64 = 1e-9;
+
+#[test]
+fn the_collapse_costs_a_few_events_per_disc_and_step() {
+    let r = measure_pile(N, E, TcRule::default()).expect("the pile runs");
+    let [median, p99, largest] = r.events_per_disc_step;
+    assert!(
+        p99 <= P99_EVENTS,
+        "events per disc-step: median {median}, 99th percentile {p99} (goal ≤ {P99_EVENTS}), largest {largest}"
+    );
+    assert!(
+        r.final_drift.abs() <= DRIFT_TOL && r.correction == 0.0,
+        "drift {:e}, pushes {:e}",
+        r.final_drift,
+        r.correction
+    );
+}
+
+#[test]
+fn the_per_step_tc_rule_brings_the_bursts_back() {
+    let per_step = TcRule::named("per-step").expect("the rule before the window");
+    let r = measure_pile(N, E, per_step).expect("the pile runs");
+    let [median, p99, largest] = r.events_per_disc_step;
+    assert!(
+        p99 > P99_EVENTS,
+        "with the per-step TC rule the 99th percentile of events per disc-step is {p99} (median {median}, largest {largest}), within the goal {P99_EVENTS}: the test above would not catch it"
+    );
+}
