@@ -204,6 +204,11 @@ impl SleepState {
         if !rule.sleeps() && self.woken_list.is_empty() && !d.asleep.contains(&true) {
             return 0.0;
         }
+        if self.woken_list.is_empty() && !d.asleep.contains(&false) {
+            // Every disc asleep and none woken: no disc moved, so none overlaps, loses its
+            // support or falls asleep, and the touching discs need not be found.
+            return 0.0;
+        }
         let v_sleep = rule.sleep_speed_m_s;
         self.touching.build(d, dynamics.box_m());
         let mut woken = std::mem::take(&mut self.woken_list);
