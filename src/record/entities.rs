@@ -145,6 +145,12 @@ impl Entities {
         format!("{}/{run}/discs", Self::WORLD)
     }
 
+    /// A run's sleeping discs, when its discs may sleep; `discs` then holds the awake ones.
+    #[must_use]
+    pub fn asleep(run: &str) -> String {
+        format!("{}/{run}/asleep", Self::WORLD)
+    }
+
     /// A run's velocity arrows.
     #[must_use]
     pub fn velocity(run: &str) -> String {
@@ -352,8 +358,13 @@ pub fn markdown_table() -> String {
         ],
         [
             Entities::discs(run),
-            "`Points2D`: positions per frame; radii and colours static".to_owned(),
+            "`Points2D`: positions per frame; radii and colours static. When discs may sleep, the awake discs only: positions per frame while any is awake, radii and colours again whenever which discs sleep changes".to_owned(),
             every.to_owned(),
+        ],
+        [
+            Entities::asleep(run),
+            "`Points2D`: the sleeping discs, dimmed (when discs may sleep), logged only when which discs sleep changes, so a settled pile costs nothing per frame".to_owned(),
+            "when it changes".to_owned(),
         ],
         [
             Entities::velocity(run),
@@ -369,7 +380,7 @@ pub fn markdown_table() -> String {
         ],
         [
             Entities::sleeping(run),
-            "`Scalars`: discs asleep at the end of the step (when discs may sleep: e < 1 under a force, with collisions); sleeping discs are drawn dimmed in `world/<run>/discs`".to_owned(),
+            "`Scalars`: discs asleep at the end of the step (when discs may sleep: e < 1 under a force, with collisions); sleeping discs are drawn dimmed in `world/<run>/asleep`".to_owned(),
             every.to_owned(),
         ],
         [

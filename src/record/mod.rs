@@ -54,7 +54,7 @@ pub struct Recorder {
     /// Each run's phase-space trail, oldest first, in the view's coordinates.
     trails: std::collections::HashMap<String, std::collections::VecDeque<[f32; 2]>>,
     /// Each run's sleeping discs as last drawn, in identity order (runs whose discs may
-    /// sleep only): the colours are logged again when it changes.
+    /// sleep only): the awake and sleeping discs are logged whole again when it changes.
     drawn_asleep: std::collections::HashMap<String, Option<Vec<bool>>>,
     /// Each metered run's kT when its Maxwell–Boltzmann histogram was last logged: it is
     /// logged again only when kT moves (an elastic gas logs it once).
@@ -253,7 +253,12 @@ impl Recorder {
         let [q, p] = self.phase.point(d.pos_m[k], d.vel_m_s[k], centre_m);
         let trail = self.trails.entry(run.to_owned()).or_default();
         // The view is y-down: velocity is drawn upward.
-        push_bounded(trail, [q as f32, -p as f32], PHASE_TRAIL_POINTS);
+        let point = [q as f32, -p as f32];
+        if d.is_asleep(k) && trail.back() == Some(&point) {
+            // Asleep where the trail ends: the trail stays as it was, its last point at rest.
+            return Ok(());
+        }
+        push_bounded(trail, point, PHASE_TRAIL_POINTS);
         self.rec.log(
             Entities::phase(run),
             &rerun::LineStrips2D::update_fields().with_strips([trail.iter().copied()]),
@@ -291,19 +296,19 @@ impl Observer for Recorder {
             .into_iter()
             .map(|[r, g, b]| rerun::Color::from_rgb(r, g, b))
             .collect();
-        let mut styled = rerun::Points2D::update_fields()
-            .with_radii(d.by_id(d.radius_m.iter().map(|&r| r as f32)));
         if !sleeps(world) {
-            // (Discs that may sleep change colour: theirs are logged per frame, since a static
-            // colour would hide them.)
-            styled = styled.with_colors(colors.iter().copied());
+            // (Discs that may sleep are split between `discs` and `asleep`, each styled
+            // whenever the split changes: [`Recorder::draw_discs`].)
+            let mut styled = rerun::Points2D::update_fields()
+                .with_radii(d.by_id(d.radius_m.iter().map(|&r| r as f32)))
+                .with_colors(colors.iter().copied());
+            if !d.label_by_id.is_empty() {
+                styled = styled
+                    .with_labels(d.label_by_id.iter().map(String::as_str))
+                    .with_show_labels(true);
+            }
+            self.rec.log_static(Entities::discs(run), &styled)?;
         }
-        if !d.label_by_id.is_empty() {
-            styled = styled
-                .with_labels(d.label_by_id.iter().map(String::as_str))
-                .with_show_labels(true);
-        }
-        self.rec.log_static(Entities::discs(run), &styled)?;
         if let Some([r, g, b]) = d.slot_of(0).map(|k| d.color_rgb[k]) {
             self.rec.log_static(
                 Entities::phase(run),
@@ -423,10 +428,14 @@ impl Observer for Recorder {
         let d = &world.discs;
         let h = world.walls.height_m;
         let positions = view_positions(d, h);
-        self.rec.log(
-            Entities::discs(run),
-            &rerun::Points2D::update_fields().with_positions(positions.iter().copied()),
-        )?;
+        if sleeps(world) {
+            self.draw_discs(run, d, &positions)?;
+        } else {
+            self.rec.log(
+                Entities::discs(run),
+                &rerun::Points2D::update_fields().with_positions(positions.iter().copied()),
+            )?;
+        }
         if d.len() <= MAX_ARROW_DISCS {
             let arrows = d.by_id(
                 d.vel_m_s
@@ -472,7 +481,6 @@ impl Observer for Recorder {
         }
         if sleeps(world) {
             self.scalar(Entities::sleeping(run), d.sleeping() as f64)?;
-            self.draw_asleep(run, d)?;
         }
         let due = world.is_metered_gas()
             && self
@@ -693,28 +701,60 @@ pub fn dimmed([r, g, b]: [u8; 3]) -> [u8; 3] {
 }
 
 impl Recorder {
-    /// Log the discs' colours again, sleeping ones dimmed, when which discs sleep has
-    /// changed since they were last drawn.
-    fn draw_asleep(&mut self, run: &str, d: &crate::store::Discs) -> anyhow::Result<()> {
+    /// Draw the discs of a run whose discs may sleep, `positions` in identity order: the
+    /// awake ones in `discs`, every frame while any is awake, and the sleeping ones, dimmed,
+    /// in `asleep`. Whenever which discs sleep has changed since the last frame, both are
+    /// logged whole (positions, radii, colours, labels); otherwise the sleepers are not
+    /// logged again, so a settled pile costs nothing per frame.
+    fn draw_discs(
+        &mut self,
+        run: &str,
+        d: &crate::store::Discs,
+        positions: &[[f32; 2]],
+    ) -> anyhow::Result<()> {
         let asleep = d.by_id(d.asleep.iter().copied());
         let Some(drawn) = self.drawn_asleep.get_mut(run) else {
             return Ok(());
         };
+        let awake_positions = || {
+            positions
+                .iter()
+                .zip(&asleep)
+                .filter(|(_, &sleeping)| !sleeping)
+                .map(|(p, _)| *p)
+        };
         if drawn.as_ref() == Some(&asleep) {
+            if asleep.contains(&false) {
+                self.rec.log(
+                    Entities::discs(run),
+                    &rerun::Points2D::update_fields().with_positions(awake_positions()),
+                )?;
+            }
             return Ok(());
         }
-        let colors = d
-            .by_id(d.color_rgb.iter().copied())
-            .into_iter()
-            .zip(&asleep)
-            .map(|(rgb, &sleeping)| {
-                let [r, g, b] = if sleeping { dimmed(rgb) } else { rgb };
-                rerun::Color::from_rgb(r, g, b)
-            });
-        self.rec.log(
-            Entities::discs(run),
-            &rerun::Points2D::update_fields().with_colors(colors),
-        )?;
+        let radii = d.by_id(d.radius_m.iter().map(|&r| r as f32));
+        let colors = d.by_id(d.color_rgb.iter().copied());
+        for (entity, sleeping) in [(Entities::discs(run), false), (Entities::asleep(run), true)] {
+            let pick = |k: &usize| asleep[*k] == sleeping;
+            let ids: Vec<usize> = (0..asleep.len()).filter(pick).collect();
+            let mut points = rerun::Points2D::update_fields()
+                .with_positions(ids.iter().map(|&k| positions[k]))
+                .with_radii(ids.iter().map(|&k| radii[k]))
+                .with_colors(ids.iter().map(|&k| {
+                    let [r, g, b] = if sleeping {
+                        dimmed(colors[k])
+                    } else {
+                        colors[k]
+                    };
+                    rerun::Color::from_rgb(r, g, b)
+                }));
+            if !d.label_by_id.is_empty() {
+                points = points
+                    .with_labels(ids.iter().map(|&k| d.label_by_id[k].as_str()))
+                    .with_show_labels(true);
+            }
+            self.rec.log(entity, &points)?;
+        }
         *drawn = Some(asleep);
         Ok(())
     }

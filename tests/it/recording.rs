@@ -320,3 +320,55 @@ fn inspect_reports_a_recording_cut_short_at_any_offset() {
         "the reason once, in one line: {stderr}"
     );
 }
+
+#[test]
+fn a_settled_pile_logs_its_sleepers_only_when_they_change() {
+    // A 600-disc e = 0.5 pile logged every 50 steps over its 10 s is 95% asleep by about
+    // 2.4 s and wholly asleep well before the end: from then on no frame logs a disc, while
+    // the sleepers stay drawn, dimmed, in their own entity, and disc 0's phase-space trail
+    // stays as it was when it fell asleep.
+    let dir = common::scratch("recording-settled-pile");
+    let args = [
+        "collisions",
+        "--restitution",
+        "0.5",
+        "--n",
+        "600",
+        "--log-every",
+        "50",
+    ];
+    let run = common::discs(&dir, &args);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let c = rrd::read(&dir.join("collisions.rrd")).expect("collisions.rrd saved");
+    let frames = 201;
+    /// The share of the frames that may log the discs: the collapse's, about a quarter.
+    const LOGGED_SHARE: f64 = 0.5;
+    let (awake, asleep) = (
+        at(Entities::discs("verlet")),
+        at(Entities::asleep("verlet")),
+    );
+    for entity in [&awake, &asleep] {
+        has(
+            &c,
+            entity,
+            &["Points2D:positions", "Points2D:radii", "Points2D:colors"],
+        );
+    }
+    // Logged only while some disc is awake, or when which discs sleep changes.
+    let (awake_rows, asleep_rows) = (rows(&c, &awake), rows(&c, &asleep));
+    let most = (LOGGED_SHARE * frames as f64) as usize;
+    assert!(
+        awake_rows <= most && asleep_rows <= most,
+        "awake discs in {awake_rows} rows, sleeping discs in {asleep_rows}, of {frames} frames: a settled pile still logs every frame"
+    );
+    let phase = at(Entities::phase("verlet"));
+    let phase_rows = rows(&c, &phase);
+    assert!(
+        phase_rows > 0 && phase_rows <= most,
+        "disc 0's trail in {phase_rows} rows of {frames} frames"
+    );
+}
