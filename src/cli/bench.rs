@@ -37,7 +37,7 @@ pub(super) fn command() -> Command {
                 .value_parser(clap::value_parser!(u64)),
         )
         .arg(
-            clap::arg!(--"tc-rule" <LIST> "with --pile or --fidelity: comma-separated TC rules against inelastic collapse, each a row per size and restitution: window (today's), per-step (the rule before it) or off; with --fidelity and two rules, the second's means are set against the first's [default: window]")
+            clap::arg!(--"tc-rule" <LIST> "with --pile or --fidelity: comma-separated TC rules against inelastic collapse, each a row per size and restitution: window (today's), per-step (the rule before it), off, or window:EVENTS:STEPS and per-step:EVENTS for other parameters; with --fidelity and two rules, the second's means are set against the first's [default: window]")
                 .value_delimiter(',')
                 .value_parser(tc_rule),
         )
@@ -144,7 +144,7 @@ fn tc_rule(text: &str) -> Result<TcRule, String> {
     TcRule::named(text).ok_or_else(|| {
         let names: Vec<&str> = TcRule::ALL.iter().map(|(name, _)| *name).collect();
         format!(
-            "'{text}' is not a TC rule; the rules are {}",
+            "'{text}' is not a TC rule; the rules are {}, window:EVENTS:STEPS (EVENTS ≥ 1, STEPS > 0) and per-step:EVENTS (≥ 1)",
             names.join(", ")
         )
     })

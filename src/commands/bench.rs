@@ -351,6 +351,6 @@ fn tc_rule_flag(tc_rules: &[TcRule]) -> String {
     if tc_rules == [TcRule::default()] {
         return String::new();
     }
-    let names: Vec<&str> = tc_rules.iter().map(TcRule::name).collect();
+    let names: Vec<String> = tc_rules.iter().map(TcRule::name).collect();
     format!(" --tc-rule {}", names.join(","))
 }

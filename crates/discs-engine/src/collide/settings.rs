@@ -77,22 +77,45 @@ impl TcRule {
         ("off", TcRule::Off),
     ];
 
-    /// The rule's name in [`TcRule::ALL`], or "custom" for other parameters.
+    /// The rule's name: its name in [`TcRule::ALL`], or for other parameters
+    /// `window:EVENTS:STEPS` or `per-step:EVENTS`, as [`TcRule::named`] reads them.
     #[must_use]
-    pub fn name(&self) -> &'static str {
-        TcRule::ALL
-            .iter()
-            .find(|(_, r)| r == self)
-            .map_or("custom", |(name, _)| name)
+    pub fn name(&self) -> String {
+        if let Some((name, _)) = TcRule::ALL.iter().find(|(_, r)| r == self) {
+            return (*name).to_owned();
+        }
+        match *self {
+            TcRule::Window {
+                events,
+                window_steps,
+            } => format!("window:{events}:{window_steps}"),
+            TcRule::PerStep { events } => format!("per-step:{events}"),
+            TcRule::Off => "off".to_owned(),
+        }
     }
 
-    /// The rule named `name` in [`TcRule::ALL`].
+    /// The rule named `name`: a name in [`TcRule::ALL`], or `window:EVENTS:STEPS` (a whole
+    /// threshold ≥ 1 and a window > 0 steps) or `per-step:EVENTS` (≥ 1) for other parameters.
     #[must_use]
     pub fn named(name: &str) -> Option<TcRule> {
-        TcRule::ALL
-            .iter()
-            .find(|(n, _)| *n == name)
-            .map(|&(_, r)| r)
+        if let Some(&(_, r)) = TcRule::ALL.iter().find(|(n, _)| *n == name) {
+            return Some(r);
+        }
+        let mut parts = name.split(':');
+        let rule = match (parts.next(), parts.next(), parts.next()) {
+            (Some("window"), Some(events), Some(steps)) => TcRule::Window {
+                events: events.parse().ok().filter(|&n: &u32| n >= 1)?,
+                window_steps: steps
+                    .parse()
+                    .ok()
+                    .filter(|&w: &f64| w > 0.0 && w.is_finite())?,
+            },
+            (Some("per-step"), Some(events), None) => TcRule::PerStep {
+                events: events.parse().ok().filter(|&n: &u32| n >= 1)?,
+            },
+            _ => return None,
+        };
+        parts.next().is_none().then_some(rule)
     }
 
     /// Whether a contact or bounce is elastic for a disc that has had `events_in_step`
