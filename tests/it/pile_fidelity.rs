@@ -18,9 +18,9 @@ const N: usize = 600;
 /// --seeds 1` prints them: (e, centre-of-mass height in m, bulk area fraction, 95% asleep at
 /// in s).
 const TODAY: [(f64, f64, f64, f64); 3] = [
-    (0.0, 1.4968, 0.8345, 2.55),
-    (0.5, 1.4949, 0.8486, 2.44),
-    (0.8, 1.4835, 0.8346, 3.27),
+    (0.0, 1.4962, 0.8379, 2.25),
+    (0.5, 1.4960, 0.8285, 2.20),
+    (0.8, 1.4871, 0.8460, 3.32),
 ];
 /// The ledger's bound.
 const DRIFT_TOL: f64 = 1e-9;

@@ -15,10 +15,10 @@ pub const MAX_EVENTS_PER_DISC_STEP: u32 = 64;
 /// The default TC rule's threshold ([`TcRule::Window`]): a disc whose recent events weigh
 /// this many has its further contacts and bounces made elastic. Chosen with
 /// `discs bench --pile` and `discs bench --fidelity` (docs/physics.md).
-pub const ELASTIC_AFTER_EVENTS: u32 = 4;
+pub const ELASTIC_AFTER_EVENTS: u32 = 6;
 
 /// The default TC rule's window τ, in steps ([`TcRule::Window`]).
-pub const TC_WINDOW_STEPS: f64 = 2.0;
+pub const TC_WINDOW_STEPS: f64 = 1.0;
 
 /// The events per step of the rule the sliding window replaced ([`TcRule::PerStep`]), kept
 /// so that `discs bench --tc-rule per-step` measures the model before it.
