@@ -149,7 +149,7 @@ pub fn write(dir: &Path, part: Part, content: &str) -> anyhow::Result<()> {
 /// How the rapier harness is built, once, before `--vs-rapier` (its own Cargo project, which
 /// this crate never builds).
 pub const RAPIER_BUILD: &str =
-    "cargo build --release --manifest-path comparisons/rapier/Cargo.toml";
+    "cargo build --release --locked --manifest-path comparisons/rapier/Cargo.toml";
 
 /// The whole guide around the sections' contents, in [`Part::ALL`]'s order.
 #[must_use]
@@ -235,8 +235,9 @@ free integration and a free broadphase would not run these piles faster than it 
 
 *Events per disc-step* counts, for each disc the event stage followed in a step, the
 contacts and wall bounces it had in that step, and gives their median, 99th percentile and
-largest over the run. A disc caught in a collapse has hundreds in one step, each one slower
-than the last.
+largest over the run. A disc caught in a collapse can have well over a hundred in one step,
+each one slower than the last; the TC rule (the first column, `--tc-rule`; see the physics
+guide) turns a busy disc's contacts elastic, and keeps the 99th percentile to a few dozen.
 
 ## Beside rapier: `discs bench --vs-rapier BIN`
 

@@ -167,11 +167,11 @@ impl Scene {
 pub const ASSUMED_DISC_STEPS_PER_S: [f64; 4] = [2e7, 1e7, 3e6, 2e7];
 
 /// The contacts per disc of an inelastic pile's collapse, c₀·(N/10³)^γ as (c₀, γ):
-/// `discs bench --pile` counts about 1,700, 2,200 and 2,650 per disc in the e = 0.5
+/// `discs bench --pile` counts about 1,000, 1,300 and 2,200 per disc in the e = 0.5
 /// `collisions` pile at N = 10³, 2·10³ and 10⁴, nearly all in its collapse.
-pub const COLLAPSE_CONTACTS_PER_DISC: (f64, f64) = (1700.0, 0.2);
+pub const COLLAPSE_CONTACTS_PER_DISC: (f64, f64) = (1000.0, 0.33);
 
-/// Seconds per contact of a collapse on 2 cores (`discs bench --pile` measures 1.6 to 2.0 µs).
+/// Seconds per contact of a collapse on 2 cores (`discs bench --pile` measures 1.3 to 1.6 µs; the estimate errs long).
 pub const ASSUMED_S_PER_COLLAPSE_CONTACT: f64 = 2e-6;
 
 /// Whether `world` is a pile that collapses: colliding under gravity with e < 1, so that its
