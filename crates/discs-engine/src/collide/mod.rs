@@ -158,6 +158,8 @@ pub struct Collisions {
     /// What the TC rule remembers of each disc's recent events, from step to step
     /// ([`recent`]).
     recent: recent::RecentEvents,
+    /// The event loop's queue, kept for its room from step to step.
+    queue: events::EventQueue,
 }
 
 impl PartialEq for Collisions {
@@ -195,6 +197,7 @@ impl Collisions {
             kinked: Vec::new(),
             sleep: sleep::SleepState::default(),
             recent: recent::RecentEvents::default(),
+            queue: events::EventQueue::default(),
         }
     }
 

@@ -12,7 +12,8 @@
 //! bounce) changes the velocities there, the segments are cut and continue from the new state,
 //! every listed neighbour is tested again, and the next event in time is taken, until none is
 //! left in the step (as event-driven molecular dynamics does; DynamO, Bannerman, Sargant and
-//! Lue 2011).
+//! Lue 2011). The events wait in a bounded priority queue over the step (`events/queue.rs`), which
+//! pops them in the order one heap would.
 //!
 //! Positions therefore never need pushing: discs touch at the contact time and leave it on
 //! the integrator's trajectory. The kinetic energy an impulse changes is counted into E_diss
@@ -24,9 +25,12 @@
 //! inelastic pile from collapsing; see [`crate::collide`].
 
 mod overlaps;
+mod queue;
 mod segments;
 mod timing;
 
+pub(crate) use queue::EventQueue;
+use queue::DISCS_PER_BUCKET;
 pub(super) use segments::Segments;
 use segments::{Segment, SegmentStart, Tally};
 
@@ -39,7 +43,6 @@ use crate::store::Discs;
 use crate::walls::Rect;
 use glam::DVec2;
 use std::cmp::Ordering;
-use std::collections::BinaryHeap;
 
 /// Times at which the gap of a pair on curved relative motion (drag, the central pull) is
 /// sampled within a segment window, to find the first touch that follows a moment apart.
@@ -275,7 +278,8 @@ impl Collisions {
         res: &mut Resolution,
     ) {
         self.reset_segments(d.len());
-        let mut queue = BinaryHeap::new();
+        let mut queue = std::mem::take(&mut self.queue);
+        queue.reset(cx.dt_s, d.len() / DISCS_PER_BUCKET);
         for k in found {
             for disc in [k.i, k.j] {
                 if self.kinked[disc] && !self.segments.is_cut(disc) {
@@ -314,6 +318,7 @@ impl Collisions {
                 self.retest_partners(a, ev.t_s, cx, d, &mut queue);
             }
         }
+        self.queue = queue;
     }
 
     /// The discs whose end state the last [`Collisions::resolve_events`] changed.
@@ -346,7 +351,7 @@ impl Collisions {
         t_s: f64,
         cx: &Ctx<'_, '_, D>,
         d: &mut Discs,
-        queue: &mut BinaryHeap<Event>,
+        queue: &mut EventQueue,
     ) {
         // The by-disc index is lent out of the list for the loop (following a disc and
         // queueing a pair never read it), so a's partners are read in place, not copied.
@@ -371,7 +376,7 @@ impl Collisions {
         t_s: f64,
         cx: &Ctx<'_, '_, D>,
         d: &mut Discs,
-        queue: &mut BinaryHeap<Event>,
+        queue: &mut EventQueue,
     ) {
         let mut e = self.extra.first(a);
         while let Some((b, next)) = self.extra.entry(e) {
@@ -389,7 +394,7 @@ impl Collisions {
         t_s: f64,
         cx: &Ctx<'_, '_, D>,
         d: &mut Discs,
-        queue: &mut BinaryHeap<Event>,
+        queue: &mut EventQueue,
     ) {
         if self.kinked[b] && !self.segments.is_cut(b) {
             self.follow(b, cx, d, queue);
@@ -405,7 +410,7 @@ impl Collisions {
         k: usize,
         cx: &Ctx<'_, '_, D>,
         d: &mut Discs,
-        queue: &mut BinaryHeap<Event>,
+        queue: &mut EventQueue,
     ) {
         let state = start_state(cx.start, k);
         let body = d.body(k);
@@ -490,7 +495,7 @@ impl Collisions {
         from: SegmentStart,
         cx: &Ctx<'_, '_, D>,
         d: &Discs,
-        queue: &mut BinaryHeap<Event>,
+        queue: &mut EventQueue,
     ) {
         let SegmentStart {
             t_s,
@@ -548,7 +553,7 @@ impl Collisions {
         t_min: f64,
         cx: &Ctx<'_, '_, D>,
         d: &Discs,
-        queue: &mut BinaryHeap<Event>,
+        queue: &mut EventQueue,
     ) {
         if self.near[i].may_meet(self.near[j]) {
             self.queue_contact(i, j, t_min, cx, d, queue);
@@ -564,7 +569,7 @@ impl Collisions {
         t_min: f64,
         cx: &Ctx<'_, '_, D>,
         d: &Discs,
-        queue: &mut BinaryHeap<Event>,
+        queue: &mut EventQueue,
     ) {
         if let Some(t_s) = self.contact_time(i, j, t_min, cx, d) {
             let (gen_i, gen_j) = (self.generation(i), self.generation(j));
@@ -580,7 +585,7 @@ impl Collisions {
         cx: &Ctx<'_, '_, D>,
         d: &Discs,
         res: &mut Resolution,
-        queue: &mut BinaryHeap<Event>,
+        queue: &mut EventQueue,
     ) -> bool {
         let Other::Disc { j, .. } = ev.other() else {
             return false;
@@ -738,7 +743,7 @@ impl Collisions {
         t_s: f64,
         cx: &Ctx<'_, '_, D>,
         d: &Discs,
-        queue: &mut BinaryHeap<Event>,
+        queue: &mut EventQueue,
     ) -> bool {
         let seg = self.segment(k, cx.start);
         let Some(hit) = seg.hit else {
