@@ -2,7 +2,7 @@
 //! exactly [`Event`]'s order, as a bounded priority queue (Paul, J. Comput. Phys. 221:615,
 //! 2007; DynamO's `BoundedPQ`). Every event of a step falls in [0, dt], so the step is cut
 //! into buckets of equal length: only the current bucket is a heap, and a later bucket is a
-//! plain list until its turn comes. A collapsing pile queues some ten events for each one
+//! plain list until its turn comes. A collapsing pile queues about eight events for each one
 //! it resolves, most of them left stale by an earlier contact of one of their discs; in one
 //! heap of the whole step each of them cost a sift through a heap too large for the cache.
 //!
@@ -18,7 +18,7 @@ use std::collections::BinaryHeap;
 pub(super) const DISCS_PER_BUCKET: usize = 8;
 
 /// At most this many buckets in a step.
-pub(super) const MAX_BUCKETS: usize = 1 << 16;
+const MAX_BUCKETS: usize = 1 << 16;
 
 /// The queue of one step ([`EventQueue::reset`] starts one), reused from step to step.
 #[derive(Clone, Debug, Default)]
@@ -96,8 +96,8 @@ impl EventQueue {
 #[cfg(test)]
 mod tests {
     //! The bucketed queue pops every event in the order one heap of the whole step pops it,
-    //! with events pushed while it is popped, at times at and after the one just popped,
-    //! including times outside the step and NaNs.
+    //! with events pushed while it is popped: at and after the one just popped, and after one
+    //! outside the step (before 0, past dt, ±∞, ±NaN) anywhere inside it.
     use super::{Event, EventQueue};
     use std::collections::BinaryHeap;
 
