@@ -112,6 +112,12 @@ struct Chapter<'a> {
     bounces: Vec<Bounces>,
     run_index: usize,
     runs: usize,
+    /// The colour of every run's curves and box name, when the chapter gives one (a task of
+    /// chapter 4, so that no two tasks share a colour); else each run's discs' first colour.
+    colour: Option<[u8; 3]>,
+    /// Per run whose discs may sleep, which slept when its colours were last logged: the
+    /// sleeping discs are drawn dimmed, as in a scene's recording.
+    drawn_asleep: std::collections::HashMap<String, Vec<bool>>,
 }
 
 /// Disc 0's bounces in one run, and the drift over the first [`BOUNCES`] of them.
@@ -139,19 +145,23 @@ impl Observer for Chapter<'_> {
         let [x, y] = crate::record::tile_offset_m(self.run_index, self.runs, w, h);
         self.run_index += 1;
         let base = format!("{}/world/{run}", self.root);
-        let rgb = d.color_rgb.first().copied();
-        crate::record::log_tile(self.rec, &base, run, rgb, [x, y], (w, h))?;
+        let rgb = self.colour.or_else(|| d.color_rgb.first().copied());
+        crate::record::log_tile(self.rec, &base, Some(run), rgb, [x, y], (w, h))?;
         let [r, g, b] = rgb.unwrap_or([200; 3]);
-        self.rec.log_static(
-            format!("{base}/discs"),
-            &rerun::Points2D::update_fields()
-                .with_radii(d.by_id(d.radius_m.iter().map(|&r| r as f32)))
-                .with_colors(
-                    d.by_id(d.color_rgb.iter().copied())
-                        .into_iter()
-                        .map(|[r, g, b]| rerun::Color::from_rgb(r, g, b)),
-                ),
-        )?;
+        let radii = rerun::Points2D::update_fields()
+            .with_radii(d.by_id(d.radius_m.iter().map(|&r| r as f32)));
+        // Discs that may sleep take their colours per frame, dimmed while asleep: static
+        // colours would hide those.
+        let styled = if world.collisions.as_ref().is_some_and(|c| c.sleeps()) {
+            radii
+        } else {
+            radii.with_colors(
+                d.by_id(d.color_rgb.iter().copied())
+                    .into_iter()
+                    .map(|[r, g, b]| rerun::Color::from_rgb(r, g, b)),
+            )
+        };
+        self.rec.log_static(format!("{base}/discs"), &styled)?;
         for (what, name) in [("energy", "total energy"), ("log_drift", "log₁₀|drift|")] {
             self.rec.log_static(
                 format!("{}/{what}/{run}", self.root),
@@ -183,6 +193,27 @@ impl Observer for Chapter<'_> {
         }
         let run = f.run;
         self.rec.set_duration_secs("sim_time", world.time_s());
+        if world.collisions.as_ref().is_some_and(|c| c.sleeps()) {
+            let d = &world.discs;
+            let asleep = d.by_id(d.asleep.iter().copied());
+            if self.drawn_asleep.get(run) != Some(&asleep) {
+                let colours = d.by_id(d.color_rgb.iter().copied());
+                self.rec.log(
+                    format!("{}/world/{run}/discs", self.root),
+                    &rerun::Points2D::update_fields().with_colors(colours.iter().zip(&asleep).map(
+                        |(&c, &sleeping)| {
+                            let [r, g, b] = if sleeping {
+                                crate::record::dimmed(c)
+                            } else {
+                                c
+                            };
+                            rerun::Color::from_rgb(r, g, b)
+                        },
+                    )),
+                )?;
+                self.drawn_asleep.insert(run.to_owned(), asleep);
+            }
+        }
         self.rec.log(
             format!("{}/world/{run}/discs", self.root),
             &rerun::Points2D::update_fields().with_positions(crate::record::view_positions(
@@ -208,6 +239,7 @@ fn play<'a>(
     rec: &'a RecordingStream,
     root: String,
     tag: String,
+    colour: Option<[u8; 3]>,
     scene: &mut Scene,
 ) -> anyhow::Result<(Vec<RunFigures>, Chapter<'a>)> {
     let mut chapter = Chapter {
@@ -217,6 +249,8 @@ fn play<'a>(
         bounces: Vec::new(),
         run_index: 0,
         runs: scene.runs.len(),
+        colour,
+        drawn_asleep: std::collections::HashMap::new(),
     };
     let summaries = scene.simulate(&mut chapter)?;
     let figures = scene
@@ -262,6 +296,17 @@ pub const TASKS: [(&str, &str, Option<f64>); 6] = [
     ("5", "orbit", None),
 ];
 
+/// Each task's colour in chapter 4's drift plot and on its box's name, no two alike: white,
+/// orange, the drag lanes' own (red, green, blue), yellow, pink and cyan.
+pub const TASK_COLOURS: [Option<[u8; 3]>; 6] = [
+    Some([240, 240, 240]),
+    Some([230, 159, 0]),
+    None,
+    Some([240, 228, 66]),
+    Some([204, 121, 167]),
+    Some([0, 200, 200]),
+];
+
 /// The frames a lecture run logs, at most: enough to play smoothly, few enough that the
 /// whole recording stays small.
 pub const FRAMES_PER_RUN: u64 = 600;
@@ -300,7 +345,7 @@ pub fn run(rec: &RecordingStream) -> anyhow::Result<Facts> {
     exact.runs[0].world.discs.color_rgb.fill([80, 160, 255]);
     lecture.runs.append(&mut exact.runs);
     lecture.tiled = true;
-    let (_, chapter) = play(rec, "step".to_owned(), String::new(), &mut lecture)?;
+    let (_, chapter) = play(rec, "step".to_owned(), String::new(), None, &mut lecture)?;
     let lecture_gain = chapter.bounces[0].drift_at_last.unwrap_or(f64::NAN);
     let exact_drift = chapter.bounces[1].largest_drift;
     // 3. Better steps, on the ball and on the orbit.
@@ -310,12 +355,18 @@ pub fn run(rec: &RecordingStream) -> anyhow::Result<Facts> {
         let mut scene = build(name, &methods, |p| {
             p.log_every = log_every(p.duration_s, p.dt_s);
         })?;
-        let (figures, _) = play(rec, format!("better/{name}"), String::new(), &mut scene)?;
+        let (figures, _) = play(
+            rec,
+            format!("better/{name}"),
+            String::new(),
+            None,
+            &mut scene,
+        )?;
         better.push((name.to_owned(), figures));
     }
     // 4. The assignment: each task as a short run.
     let mut tasks = Vec::new();
-    for (task, name, restitution) in TASKS {
+    for ((task, name, restitution), colour) in TASKS.into_iter().zip(TASK_COLOURS) {
         let mut scene = build(name, &[], |p| {
             if let Some(e) = restitution {
                 p.restitution = e;
@@ -329,6 +380,7 @@ pub fn run(rec: &RecordingStream) -> anyhow::Result<Facts> {
             rec,
             format!("tasks/{label}"),
             format!("task {task}: "),
+            colour,
             &mut scene,
         )?;
         tasks.push((label, figures));
@@ -368,7 +420,11 @@ fn log_taylor(rec: &RecordingStream) -> anyhow::Result<()> {
     for n in DEGREES {
         curves.push((format!("{n} term{}", if n > 1 { "s" } else { "" }), Some(n)));
     }
-    for (k, (name, degree)) in curves.iter().enumerate() {
+    // Each curve's name right of its plot, level with where the curve leaves it, moved
+    // apart where two would overlap ([`crate::record::spread`]).
+    let mut curve_ends = Vec::new();
+    let mut error_ends = Vec::new();
+    for (k, (_, degree)) in curves.iter().enumerate() {
         let g = |x: f64| degree.map_or_else(|| f(x), |n| taylor(n, PI, x));
         let [r, gr, b] = colours[k];
         let colour = rerun::Color::from_rgb(r, gr, b);
@@ -386,12 +442,14 @@ fn log_taylor(rec: &RecordingStream) -> anyhow::Result<()> {
             }
         }
         strips.retain(|s| s.len() > 1);
+        if let Some(&[_, y]) = strips.last().and_then(|s| s.last()) {
+            curve_ends.push((k, f64::from(y)));
+        }
         rec.log_static(
             format!("taylor/curves/{k}"),
             &rerun::LineStrips2D::new(strips)
                 .with_colors([colour])
-                .with_radii([0.04])
-                .with_labels([name.as_str()]),
+                .with_radii([0.04]),
         )?;
         if k > 0 {
             let errors: Vec<[f32; 2]> = xs
@@ -401,12 +459,31 @@ fn log_taylor(rec: &RecordingStream) -> anyhow::Result<()> {
                     [px(x), (-e * TAYLOR_ERROR_SCALE) as f32]
                 })
                 .collect();
+            if let Some(&[_, y]) = errors.last() {
+                error_ends.push((k, f64::from(y)));
+            }
             rec.log_static(
                 format!("taylor/errors/{k}"),
                 &rerun::LineStrips2D::new([errors])
                     .with_colors([colour])
-                    .with_radii([0.04])
-                    .with_labels([name.as_str()]),
+                    .with_radii([0.04]),
+            )?;
+        }
+    }
+    for (root, ends) in [
+        ("taylor/curves", &curve_ends),
+        ("taylor/errors", &error_ends),
+    ] {
+        let wanted: Vec<f64> = ends.iter().map(|&(_, y)| y).collect();
+        let at = crate::record::spread(&wanted, TAYLOR_NAME_GAP);
+        for (&(k, _), y) in ends.iter().zip(at) {
+            let [r, gr, b] = colours[k];
+            rec.log_static(
+                format!("{root}/{k}/name"),
+                &rerun::Points2D::new([[px(PI + 3.0) + TAYLOR_NAME_RIGHT, y as f32]])
+                    .with_labels([curves[k].0.as_str()])
+                    .with_colors([rerun::Color::from_rgb(r, gr, b)])
+                    .with_radii([0.0]),
             )?;
         }
     }
@@ -445,6 +522,18 @@ fn log_taylor(rec: &RecordingStream) -> anyhow::Result<()> {
         .with_radii([0.01]),
     )?;
     labels("taylor/curves", (hi * 1.08) as f32)?;
+    let values = [-0.2, -0.1, 0.0, 0.1, 0.2];
+    rec.log_static(
+        "taylor/curves/grid/y",
+        &rerun::Points2D::new(
+            values
+                .iter()
+                .map(|&v| [px(PI - 3.3), (-v * TAYLOR_Y_SCALE) as f32]),
+        )
+        .with_labels(values.iter().map(|v| format!("{v}")))
+        .with_colors([rerun::Color::from_rgb(200, 200, 200)])
+        .with_radii([0.02]),
+    )?;
     let decades: Vec<i32> = (-16..=0).step_by(2).collect();
     let top = 0.0;
     let bottom = 16.0 * TAYLOR_ERROR_SCALE;
@@ -477,6 +566,13 @@ fn log_taylor(rec: &RecordingStream) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// The least distance between two of chapter 1's curve names, in view units: a label's
+/// height.
+const TAYLOR_NAME_GAP: f64 = 0.3;
+/// How far right of chapter 1's plots the curves' names are centred, in view units: half
+/// the longest name's width.
+const TAYLOR_NAME_RIGHT: f32 = 1.4;
+
 /// Chapter 1's view units per unit of x.
 const TAYLOR_X_SCALE: f64 = 1.0;
 /// Chapter 1's view units per unit of f.
@@ -502,8 +598,8 @@ pub fn text(k: usize, facts: &Facts) -> String {
             format!(
                 "The lecture starts from Taylor's expansion: a smooth f near x₀ is a polynomial in \
 (x − x₀), f(x₀ + h) = f(x₀) + f′(x₀)·h + f″(x₀)·h²/2 + …, and a few terms already do.\n\n\
-Here f(x) = sin(x)·e^(−x), expanded around π with 1, 2 and 5 terms past f(π). Left: f \
-(white) and the polynomials; right: their error |f − Tₙ|, log₁₀. \"The near neighbourhood \
+Here f(x) = sin(x)·e^(−x), expanded around π with 1, 2 and 5 terms past f(π). Top: f \
+(white) and the polynomials; below: their error |f − Tₙ|, log₁₀. \"The near neighbourhood \
 need not be so near\": one unit from π the errors are\n\n\
 | x | 1 term | 2 terms | 5 terms |\n|---|---|---|---|\n\
 | π − 1 | {} | {} | {} |\n| π + 1 | {} | {} | {} |\n\n\
@@ -598,8 +694,44 @@ take:\n\n{list}\n\
     format!("# {title}\n\n*{polish}*\n\n{body}\n")
 }
 
+/// The lecture's plots, by origin: none shows its legend, which covers the curves; each
+/// view's name says which colour is which.
+pub const PLOTS: [&str; 5] = [
+    "/step/energy",
+    "/step/log_drift",
+    "/better/ball/log_drift",
+    "/better/orbit/log_drift",
+    "/tasks",
+];
+
 /// The lecture's layout: one tab per chapter, each its views beside its text; only chapter
-/// `only` (1-based) when given.
+/// `only` (1-based) when given. Chapter 1's plots are framed to show their axes' numbers and
+/// their curves' names; no plot shows a legend ([`PLOTS`]).
+#[must_use]
+pub fn layout(only: Option<usize>) -> crate::output::Layout {
+    let (lo, hi) = (
+        -TAYLOR_Y_CLIP * TAYLOR_Y_SCALE,
+        TAYLOR_Y_CLIP * TAYLOR_Y_SCALE,
+    );
+    let right = 3.0 * TAYLOR_X_SCALE + 2.0 * f64::from(TAYLOR_NAME_RIGHT) + 0.3;
+    let bottom = 16.0 * TAYLOR_ERROR_SCALE;
+    crate::output::Layout {
+        blueprint: blueprint(only),
+        bounds: vec![
+            (
+                "/taylor/curves".to_owned(),
+                [-3.9, right, lo - 0.2, hi * 1.2],
+            ),
+            (
+                "/taylor/errors".to_owned(),
+                [-3.9, right, -0.3, bottom * 1.12],
+            ),
+        ],
+        hidden_legends: PLOTS.iter().map(|&p| p.to_owned()).collect(),
+    }
+}
+
+/// The lecture's views and panels ([`layout`]).
 #[must_use]
 pub fn blueprint(only: Option<usize>) -> rerun::blueprint::Blueprint {
     use rerun::blueprint::components::{LoopMode, PanelState, PlayState};
@@ -637,10 +769,12 @@ pub fn blueprint(only: Option<usize>) -> rerun::blueprint::Blueprint {
                 Spatial2DView::new("The lecture's loop (left) and the event bounce (right)")
                     .with_origin("/step/world")
                     .into(),
-                TimeSeriesView::new("Total energy (J)")
-                    .with_origin("/step/energy")
-                    .into(),
-                TimeSeriesView::new("log₁₀ |drift|")
+                TimeSeriesView::new(
+                    "Total energy (J): the lecture's loop red, the event bounce blue",
+                )
+                .with_origin("/step/energy")
+                .into(),
+                TimeSeriesView::new("log₁₀ |drift|: the lecture's loop red, the event bounce blue")
                     .with_origin("/step/log_drift")
                     .into(),
             ],
@@ -648,12 +782,14 @@ pub fn blueprint(only: Option<usize>) -> rerun::blueprint::Blueprint {
         chapter(
             2,
             vec![
-                TimeSeriesView::new("Ball: log₁₀ |drift|")
+                TimeSeriesView::new("Ball: log₁₀ |drift| of midpoint green, rk4 blue, verlet pink")
                     .with_origin("/better/ball/log_drift")
                     .into(),
-                TimeSeriesView::new("Orbit: log₁₀ |drift|")
-                    .with_origin("/better/orbit/log_drift")
-                    .into(),
+                TimeSeriesView::new(
+                    "Orbit: log₁₀ |drift| of midpoint green, rk4 blue, verlet pink",
+                )
+                .with_origin("/better/orbit/log_drift")
+                .into(),
             ],
         ),
         chapter(
@@ -666,10 +802,12 @@ pub fn blueprint(only: Option<usize>) -> rerun::blueprint::Blueprint {
                     )
                 }))
                 .into(),
-                TimeSeriesView::new("log₁₀ |drift| of every task")
-                    .with_origin("/tasks")
-                    .with_contents(TASKS.map(|(t, _, _)| format!("+ /tasks/task_{t}/log_drift/**")))
-                    .into(),
+                TimeSeriesView::new(
+                    "log₁₀ |drift| of every task, in the colour of its box's names",
+                )
+                .with_origin("/tasks")
+                .with_contents(TASKS.map(|(t, _, _)| format!("+ /tasks/task_{t}/log_drift/**")))
+                .into(),
             ],
         ),
     ];

@@ -18,7 +18,7 @@ pub fn lecture(output: Output, chapter: Option<usize>) -> Result<(), Failure> {
             .collect(),
     );
     let started = Instant::now();
-    let recorded = output.record(discs::lecture::blueprint(chapter), |rec| {
+    let recorded = output.record(discs::lecture::layout(chapter), |rec| {
         rec.set_log_time_enabled(false);
         discs::lecture::run(&rec)
     })?;

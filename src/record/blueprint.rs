@@ -23,7 +23,7 @@ pub enum Playback {
 /// side panels collapsed, playing on `sim_time`.
 #[must_use]
 pub fn blueprint(playback: Playback) -> Blueprint {
-    layout(playback, None, Shown::Plain, false)
+    layout(playback, None, Shown::Plain, 1, "Box".to_owned())
 }
 
 /// [`blueprint`] for `scene`, with its phase-space view below the box, and the box view
@@ -63,8 +63,13 @@ pub fn scene_blueprint(playback: Playback, scene: &Scene) -> Layout {
         .runs
         .iter()
         .any(|r| r.world.is_granular() && r.world.dissipates());
+    let terminal = scene
+        .runs
+        .iter()
+        .any(|r| r.world.terminal_speed_m_s().is_some());
     let shown = Shown::Scene {
-        phase: scene.phase,
+        phase: phase_name(scene),
+        terminal,
         contacts,
         sleeping,
         gas,
@@ -73,38 +78,137 @@ pub fn scene_blueprint(playback: Playback, scene: &Scene) -> Layout {
         dissipates,
         sweep,
     };
-    let many = scene.runs.len() > MAX_LEGEND_SERIES;
+    let runs = scene.runs.len();
     let blueprint = layout(
         playback,
-        (scene.runs.len() > 1).then_some(totals),
+        (runs > 1).then_some(totals),
         shown,
-        many,
+        runs,
+        box_name(scene),
     );
-    let hidden_legends = if many {
-        [Entities::ENERGY, Entities::LOG_DRIFT, Entities::DRIFT]
-            .iter()
-            .map(|root| Entities::origin(root))
-            .collect()
-    } else {
-        Vec::new()
-    };
     Layout {
         blueprint,
         bounds: vec![(Entities::origin(Entities::WORLD), box_bounds_m(scene))],
-        hidden_legends,
+        hidden_legends: PLOTS.iter().map(|root| Entities::origin(root)).collect(),
     }
 }
 
-/// A plot with more series than this hides its legend, which would cover the data and still
-/// not name them all; its name says how to read the colours, and each box names its run.
-pub const MAX_LEGEND_SERIES: usize = 6;
+/// Every plot of a scene's recording. None shows its legend, which covers the data: each
+/// view's name says which colour is which series, and with several runs each run's curves
+/// take its discs' colour, and the box names each run in it.
+pub const PLOTS: [&str; 12] = [
+    Entities::ENERGY,
+    Entities::LOG_DRIFT,
+    Entities::DRIFT,
+    Entities::SPEED,
+    Entities::MOMENTUM,
+    Entities::CONTACTS,
+    Entities::SLEEPING,
+    Entities::Z,
+    Entities::BOLTZMANN_H,
+    Entities::GRANULAR_TEMPERATURE,
+    Entities::DISSIPATION,
+    Entities::HEIGHTS,
+];
 
-/// How a plot of many runs reads its colours, in its name.
-const COLOUR_KEY: &str = "colour: integrator, darker: smaller dt; each box names its run";
+/// With more runs than this, the runs are a sweep's grid, and the boxes list them in the
+/// runs' own order rather than by name ([`tile_ranks`]).
+pub const MAX_NAMED_ORDER_RUNS: usize = 6;
+
+/// How the plots of a sweep read their colours, in their names.
+const SWEEP_KEY: &str = "colour: integrator, darker: smaller dt";
+
+/// How much the phase-space view scales disc 0's velocity, so that its portrait fills the
+/// wide view rather than standing in it as a thin stroke: the view keeps one scale on both
+/// axes, and a pile's fall spans 10 m of height but ±14 m/s. The largest speed expected
+/// (the fastest disc's, plus a fall through the whole box under gravity) is drawn at
+/// 1/[`PHASE_ASPECT`] of the box's extent along the plotted coordinate, rounded down to 1, 2
+/// or 5 times a power of ten; a factor within [0.5, 2] is taken as 1.
+#[must_use]
+pub fn phase_scale(scene: &Scene) -> f64 {
+    let Some(world) = scene.runs.first().map(|r| &r.world) else {
+        return 1.0;
+    };
+    let (w, h) = (world.walls.width_m, world.walls.height_m);
+    let extent_m = match scene.phase {
+        Phase::Vertical => h,
+        Phase::Horizontal => w,
+        Phase::Radial => 0.5 * w.min(h),
+    };
+    let fastest = world
+        .discs
+        .vel_m_s
+        .iter()
+        .map(|v| v.length_squared())
+        .fold(0.0, f64::max);
+    let v_m_s = (fastest + 2.0 * world.gravity_m_s2().max(0.0) * h).sqrt();
+    if !(v_m_s > 0.0 && extent_m > 0.0) {
+        return 1.0;
+    }
+    let raw = extent_m / (2.0 * PHASE_ASPECT * v_m_s);
+    if (0.5..=2.0).contains(&raw) {
+        return 1.0;
+    }
+    let decade = 10f64.powf(raw.log10().floor());
+    let mantissa = [5.0, 2.0, 1.0]
+        .into_iter()
+        .find(|&m| m * decade <= raw)
+        .unwrap_or(1.0);
+    mantissa * decade
+}
+
+/// The phase-space view's width over its height, about, at 1400×800 and 1920×1080: what
+/// [`phase_scale`] aims the portrait at.
+pub const PHASE_ASPECT: f64 = 3.0;
+
+/// The phase-space view's name: [`Phase::title`], with the velocity's scale when it is not 1.
+fn phase_name(scene: &Scene) -> String {
+    let k = phase_scale(scene);
+    if k == 1.0 {
+        scene.phase.title().to_owned()
+    } else {
+        scene
+            .phase
+            .title()
+            .replacen(" (m/s)", &format!(" (m/s) × {k}"), 1)
+    }
+}
+
+/// The box view's name: `Box`; for a dt sweep, how its grid reads; and when the runs have
+/// more than [`super::MAX_ARROW_DISCS`] discs, that their velocity arrows are not drawn.
+fn box_name(scene: &Scene) -> String {
+    let mut name = "Box".to_owned();
+    if let (true, Some(per)) = (scene.tiled, Grid::of(scene).per_column) {
+        let dts: Vec<String> = scene
+            .runs
+            .iter()
+            .take(per)
+            .map(|r| format!("{}", r.world.dt_s))
+            .collect();
+        name.push_str(&format!(
+            ": a column per integrator, rows dt {} s",
+            dts.join(", ")
+        ));
+    }
+    if scene
+        .runs
+        .iter()
+        .any(|r| r.world.discs.len() > super::MAX_ARROW_DISCS)
+    {
+        name.push_str(&format!(
+            " (no velocity arrows above {} discs)",
+            super::MAX_ARROW_DISCS
+        ));
+    }
+    name
+}
+
+/// The energy plot of one run, its series named by colour ([`super::EnergyPart::color`]).
+const ENERGY_KEY: &str = "Energy (J): total white, kinetic orange, potential blue, dissipated pink";
 
 /// The box view's margin around the walls, as a fraction of the larger extent: room for the
-/// velocity arrows of discs at the walls.
-pub const BOX_MARGIN: f64 = 0.08;
+/// velocity arrows of discs at the walls, and for the names above the boxes.
+pub const BOX_MARGIN: f64 = 0.14;
 
 /// What the box view shows: [x_min, x_max, y_min, y_max] in the view's coordinates, the box
 /// (or, in a tiled recording, the grid of boxes) plus [`BOX_MARGIN`].
@@ -115,9 +219,10 @@ pub fn box_bounds_m(scene: &Scene) -> [f64; 4] {
     };
     let (w, h) = (walls.width_m as f32, walls.height_m as f32);
     let n = if scene.tiled { scene.runs.len() } else { 1 };
+    let grid = Grid::of(scene);
     let (mut x1, mut y1) = (w, h);
     for k in 0..n {
-        let [x, y] = tile_offset_m(k, n, w, h);
+        let [x, y] = grid.offset_m(k, w, h);
         (x1, y1) = (x1.max(x + w), y1.max(y + h));
     }
     let m = BOX_MARGIN * f64::from(x1.max(y1));
@@ -125,15 +230,17 @@ pub fn box_bounds_m(scene: &Scene) -> [f64; 4] {
 }
 
 /// What a layout shows beside the plots every recording has.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 enum Shown {
     /// The box and the plots alone ([`blueprint`]).
     Plain,
     /// A scene's recording: the phase-space view below the box, and the speed plot sharing
     /// tabs with momentum, the contact counts (when `contacts`) and the parameters document.
     Scene {
-        /// What the phase-space view plots.
-        phase: Phase,
+        /// The phase-space view's name: what it plots ([`phase_name`]).
+        phase: String,
+        /// Whether any run has a terminal speed (drag), plotted beside the mean speed.
+        terminal: bool,
         /// Whether any run has collisions, so that a contacts plot has data.
         contacts: bool,
         /// Whether any run's discs may sleep, so that the sleeping count has data, beside
@@ -155,20 +262,40 @@ enum Shown {
     },
 }
 
-/// The layout, with the energy plot limited to `energy_contents` when given, showing what
-/// `shown` says; the plots of `many` runs say in their names how to read the colours.
+/// The layout of `runs` runs, with the energy plot limited to `energy_contents` when given,
+/// showing what `shown` says. Each plot's name says which colour is which series: with one
+/// run, each series has its own colour; with several, each run's curves take its discs'
+/// colour, and a sweep's names say how its shades read.
 fn layout(
     playback: Playback,
     energy_contents: Option<Vec<String>>,
     shown: Shown,
-    many: bool,
+    runs: usize,
+    box_name: String,
 ) -> Blueprint {
-    let keyed = |name: &str| {
-        if many {
-            format!("{name} ({COLOUR_KEY})")
-        } else {
-            name.to_owned()
-        }
+    let keyed = |name: &str| match runs {
+        0 | 1 => name.to_owned(),
+        n if n <= MAX_NAMED_ORDER_RUNS => format!("{name}, per run in its colour"),
+        _ => format!("{name} ({SWEEP_KEY})"),
+    };
+    let (contacts_shown, terminal_shown, gas_shown) = match &shown {
+        Shown::Scene {
+            contacts,
+            terminal,
+            gas,
+            ..
+        } => (*contacts, *terminal, *gas),
+        Shown::Plain => (false, false, false),
+    };
+    let drift_name = if contacts_shown {
+        keyed("Relative drift (E - E0)/|E0|; grey: contact correction")
+    } else {
+        keyed("Relative drift (E - E0)/|E0|")
+    };
+    let speed_name = if terminal_shown {
+        keyed("Mean speed (m/s); dim: terminal speed")
+    } else {
+        keyed("Mean speed (m/s)")
     };
     use rerun::blueprint::components::{LoopMode, PanelState, PlayState};
     use rerun::blueprint::{BlueprintPanel, SelectionPanel, TimePanel};
@@ -184,21 +311,21 @@ fn layout(
     };
     Blueprint::new(
         Horizontal::new([
-            match shown {
+            match &shown {
                 // A sweep shows its work-precision charts below the boxes; the phase space
                 // of many runs moves to a tab.
                 Shown::Scene { sweep: true, .. } => Vertical::new([
-                    Spatial2DView::new("Box")
+                    Spatial2DView::new(box_name.as_str())
                         .with_origin(Entities::origin(Entities::WORLD))
                         .into(),
                     Horizontal::new([
                         Spatial2DView::new(
-                            "log₁₀ |drift| (up: larger) against log₁₀ dt: thick final, thin largest, darker dot: smaller dt",
+                            "|drift| against dt: thick final, thin largest",
                         )
                         .with_origin(Entities::origin(Entities::SWEEP_DT))
                         .into(),
                         Spatial2DView::new(
-                            "log₁₀ |drift| against log₁₀ force evaluations (right: costlier)",
+                            "|drift| against force evaluations",
                         )
                         .with_origin(Entities::origin(Entities::SWEEP_COST))
                         .into(),
@@ -208,33 +335,33 @@ fn layout(
                 .with_row_shares([0.55, 0.45])
                 .into(),
                 Shown::Scene { phase, .. } => Vertical::new([
-                    Spatial2DView::new("Box")
+                    Spatial2DView::new(box_name.as_str())
                         .with_origin(Entities::origin(Entities::WORLD))
                         .into(),
-                    Spatial2DView::new(phase.title())
+                    Spatial2DView::new(phase.as_str())
                         .with_origin(Entities::origin(Entities::PHASE))
                         .into(),
                 ])
                 .with_row_shares([0.65, 0.35])
                 .into(),
-                Shown::Plain => Spatial2DView::new("Box")
+                Shown::Plain => Spatial2DView::new(box_name.as_str())
                     .with_origin(Entities::origin(Entities::WORLD))
                     .into(),
             },
             Vertical::new([
                 match energy_contents {
-                    Some(totals) => TimeSeriesView::new(keyed("Total energy per run (J)"))
+                    Some(totals) => TimeSeriesView::new(keyed("Total energy (J)"))
                         .with_origin(Entities::origin(Entities::ENERGY))
                         .with_contents(totals)
                         .into(),
-                    None => TimeSeriesView::new("Energy (J)")
+                    None => TimeSeriesView::new(ENERGY_KEY)
                         .with_origin(Entities::origin(Entities::ENERGY))
                         .into(),
                 },
                 TimeSeriesView::new(keyed("log₁₀ |drift| (floor 1e-17: exact)"))
                     .with_origin(Entities::origin(Entities::LOG_DRIFT))
                     .into(),
-                TimeSeriesView::new(keyed("Relative drift (E - E0)/|E0|"))
+                TimeSeriesView::new(drift_name)
                     .with_origin(Entities::origin(Entities::DRIFT))
                     .into(),
                 match shown {
@@ -248,28 +375,29 @@ fn layout(
                         dissipates,
                         sweep,
                         phase,
+                        ..
                     } => {
                         let mut tabs: Vec<ContainerLike> = vec![
-                            TimeSeriesView::new("Speed (m/s)")
+                            TimeSeriesView::new(speed_name)
                                 .with_origin(Entities::origin(Entities::SPEED))
                                 .into(),
-                            TimeSeriesView::new("Momentum (kg·m/s)")
+                            TimeSeriesView::new(keyed("Momentum (kg·m/s): p_x bright, p_y dim"))
                                 .with_origin(Entities::origin(Entities::MOMENTUM))
                                 .into(),
                         ];
                         let per_step = || {
-                            TimeSeriesView::new("Contacts per step")
+                            TimeSeriesView::new(keyed("Contacts per step"))
                                 .with_origin(Entities::origin(Entities::CONTACTS))
                         };
                         if contacts && sleeping {
                             tabs.push(
                                 Vertical::new([
                                     per_step().into(),
-                                    TimeSeriesView::new("Sleeping discs")
+                                    TimeSeriesView::new(keyed("Sleeping discs"))
                                         .with_origin(Entities::origin(Entities::SLEEPING))
                                         .into(),
                                 ])
-                                .with_name("Contacts and sleeping discs")
+                                .with_name("Contacts, sleep")
                                 .into(),
                             );
                         } else if contacts {
@@ -279,12 +407,14 @@ fn layout(
                             // A gas opens on its thermodynamics: the first tab is the one shown.
                             tabs.insert(
                                 0,
-                                Horizontal::new([
-                                    TimeSeriesView::new("Z = PA/(NkT): virial, walls, hard discs")
+                                Vertical::new([
+                                    TimeSeriesView::new(
+                                        "Z = PA/(NkT): virial green, walls red, hard-disc law white",
+                                    )
                                         .with_origin(Entities::origin(Entities::Z))
                                         .into(),
-                                    BarChartView::new(
-                                        "Speeds (per m/s), orange, and Maxwell–Boltzmann, grey",
+                                    Spatial2DView::new(
+                                        "Speeds (fraction of discs per m/s): measured orange, Maxwell–Boltzmann white",
                                     )
                                     .with_origin(Entities::origin(Entities::SPEEDS))
                                     .into(),
@@ -322,7 +452,7 @@ fn layout(
                             if heights {
                                 views.push(
                                     BarChartView::new(
-                                        "Heights (per m, floor left), blue, and the barometric law, grey",
+                                        "Heights per m; grey: barometric law",
                                     )
                                     .with_origin(Entities::origin(Entities::HEIGHTS))
                                     .into(),
@@ -331,14 +461,8 @@ fn layout(
                             tabs.insert(0, Horizontal::new(views).with_name("Granular gas").into());
                         }
                         if sweep {
-                            tabs.insert(
-                                0,
-                                BarChartView::new("Force evaluations per run, in the boxes' order")
-                                    .with_origin(Entities::origin(Entities::SWEEP_EVALUATIONS))
-                                    .into(),
-                            );
                             tabs.push(
-                                Spatial2DView::new(phase.title())
+                                Spatial2DView::new(phase.as_str())
                                     .with_origin(Entities::origin(Entities::PHASE))
                                     .into(),
                             );
@@ -350,11 +474,17 @@ fn layout(
                         );
                         Tabs::new(tabs).into()
                     }
-                    Shown::Plain => TimeSeriesView::new("Speed (m/s)")
+                    Shown::Plain => TimeSeriesView::new("Mean speed (m/s)")
                         .with_origin(Entities::origin(Entities::SPEED))
                         .into(),
                 },
             ])
+            .with_row_shares(if gas_shown {
+                // A gas's thermodynamics take half the column: Z and the speeds need room.
+                [0.17, 0.17, 0.16, 0.5]
+            } else {
+                [0.25; 4]
+            })
             .into(),
         ])
         .with_column_shares([0.55, 0.45]),
@@ -364,16 +494,16 @@ fn layout(
     .with_time_panel(time_panel)
 }
 
-/// Each run's place in the grid of a tiled recording. Where the plots show their legends (at
-/// most [`MAX_LEGEND_SERIES`] runs), its rank when the runs are sorted as the viewer sorts
-/// their entity paths (naturally: `midpoint` before `rk4` before `semi-implicit-euler`), so
-/// that the boxes and the legends list the runs in one order; with more runs, where the
-/// legends are hidden, the runs' own order (a sweep's dt as given).
+/// Each run's place in the grid of a tiled recording. With at most [`MAX_NAMED_ORDER_RUNS`]
+/// runs, its rank when the runs are sorted as the viewer sorts their entity paths
+/// (naturally: `midpoint` before `rk4` before `semi-implicit-euler`), so that the boxes and
+/// the viewer's entity tree list the runs in one order; with more, the runs' own order (a
+/// sweep's dt as given).
 #[must_use]
 pub fn tile_ranks(scene: &Scene) -> Vec<usize> {
     let path = |k: usize| rerun::EntityPath::from(Entities::run(&scene.runs[k].label));
     let mut order: Vec<usize> = (0..scene.runs.len()).collect();
-    if scene.runs.len() <= MAX_LEGEND_SERIES {
+    if scene.runs.len() <= MAX_NAMED_ORDER_RUNS {
         order.sort_by_key(|&k| path(k));
     }
     let mut ranks = vec![0; order.len()];
@@ -388,7 +518,78 @@ pub fn tile_ranks(scene: &Scene) -> Vec<usize> {
 /// coordinates.
 #[must_use]
 pub fn tile_offset_m(k: usize, n: usize, w: f32, h: f32) -> [f32; 2] {
-    let cols = (n as f64).sqrt().ceil().max(1.0) as usize;
-    let gap = 0.05 * w.max(h);
-    [(k % cols) as f32 * (w + gap), (k / cols) as f32 * (h + gap)]
+    Grid::square(n).offset_m(k, w, h)
+}
+
+/// The grid of a tiled recording's boxes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Grid {
+    /// Boxes per row.
+    pub columns: usize,
+    /// For a dt sweep, the runs of each integrator: a column each, one row per dt, the
+    /// column named once above its top box and its boxes not. `None`: a row-major grid, each
+    /// box named above it.
+    pub per_column: Option<usize>,
+}
+
+/// The gap between two boxes, as a fraction of the larger side.
+const TILE_GAP: f32 = 0.05;
+/// The gap between two rows whose boxes are each named, as a fraction of the larger side:
+/// room for the names of the lower row.
+const NAMED_ROW_GAP: f32 = 0.18;
+
+impl Grid {
+    /// ⌈√n⌉ columns, row-major, each box named above it.
+    #[must_use]
+    pub fn square(n: usize) -> Self {
+        Grid {
+            columns: (n as f64).sqrt().ceil().max(1.0) as usize,
+            per_column: None,
+        }
+    }
+
+    /// The grid of `scene`'s boxes: a dt sweep's one column per integrator and one row per
+    /// dt, so that only the top row is named and no name runs into another; else
+    /// [`Grid::square`].
+    #[must_use]
+    pub fn of(scene: &Scene) -> Self {
+        let n = scene.runs.len();
+        let Some(first) = scene.runs.first() else {
+            return Self::square(n);
+        };
+        let sweeps = scene.runs.iter().any(|r| r.world.dt_s != first.world.dt_s);
+        let per = scene
+            .runs
+            .iter()
+            .take_while(|r| r.world.integrator == first.world.integrator)
+            .count();
+        if sweeps && per > 1 && n.is_multiple_of(per) {
+            Grid {
+                columns: n / per,
+                per_column: Some(per),
+            }
+        } else {
+            Self::square(n)
+        }
+    }
+
+    /// Whether box `k` carries a name: every box, or a sweep's top row.
+    #[must_use]
+    pub fn named(self, k: usize) -> bool {
+        self.per_column.is_none_or(|per| k.is_multiple_of(per))
+    }
+
+    /// Where box `k` goes, for W×H boxes, in the view's y-down coordinates.
+    #[must_use]
+    pub fn offset_m(self, k: usize, w: f32, h: f32) -> [f32; 2] {
+        let side = w.max(h);
+        let (column, row, row_gap) = match self.per_column {
+            Some(per) => (k / per, k % per, TILE_GAP),
+            None => (k % self.columns, k / self.columns, NAMED_ROW_GAP),
+        };
+        [
+            column as f32 * (w + TILE_GAP * side),
+            row as f32 * (h + row_gap * side),
+        ]
+    }
 }

@@ -97,8 +97,6 @@ impl Entities {
     pub const SWEEP_DT: &'static str = "sweep/dt";
     /// A dt sweep's chart of |drift| against force evaluations.
     pub const SWEEP_COST: &'static str = "sweep/cost";
-    /// A dt sweep's force evaluations per run, as a bar chart in run order.
-    pub const SWEEP_EVALUATIONS: &'static str = "sweep/force_evaluations";
     /// The parameters document.
     pub const PARAMETERS: &'static str = "parameters";
 
@@ -149,6 +147,12 @@ impl Entities {
     #[must_use]
     pub fn asleep(run: &str) -> String {
         format!("{}/{run}/asleep", Self::WORLD)
+    }
+
+    /// A run's sleeping count below its box: `dim: asleep (k of N)`.
+    #[must_use]
+    pub fn asleep_count(run: &str) -> String {
+        format!("{}/{run}/asleep_count", Self::WORLD)
     }
 
     /// A run's velocity arrows.
@@ -353,7 +357,7 @@ pub fn markdown_table() -> String {
         ],
         [
             Entities::run_name(run),
-            "`Points2D`: the run's name (integrator, and dt in a sweep) above its box in `discs compare`, in the run's colour".to_owned(),
+            "`Points2D`: the run's name (integrator, and dt in a sweep) above its box in `discs compare`, or above its discs where runs share one box (the lanes of `drag`), in the run's colour".to_owned(),
             "static".to_owned(),
         ],
         [
@@ -364,6 +368,11 @@ pub fn markdown_table() -> String {
         [
             Entities::asleep(run),
             "`Points2D`: the sleeping discs, dimmed (when discs may sleep), logged only when which discs sleep changes, so a settled pile costs nothing per frame".to_owned(),
+            "when it changes".to_owned(),
+        ],
+        [
+            Entities::asleep_count(run),
+            "`Points2D`: a label below the box, `dim: asleep (k of N)`, the discs asleep (when discs may sleep), logged when which discs sleep changes".to_owned(),
             "when it changes".to_owned(),
         ],
         [
@@ -395,7 +404,7 @@ pub fn markdown_table() -> String {
         ],
         [
             format!("{}`, `{}", Entities::speeds(run), Entities::maxwell_boltzmann(run)),
-            "`BarChart`: the speed histogram (fraction of discs per m/s, 30 bins to 4.5 thermal speeds) and the 2D Maxwell–Boltzmann law at the frame's kT, each disc with its own mass (force-free runs with collisions)".to_owned(),
+            "`LineStrips2D`, a chart on its own labelled grid (`…/grid`): the speed histogram as a step outline (fraction of discs per m/s, 30 bins to 4.5 thermal speeds), and the 2D Maxwell–Boltzmann law as a curve, at the kT it was last logged at (again when kT moves by 0.1%), each disc with its own mass (force-free runs with collisions)".to_owned(),
             slow.clone(),
         ],
         [
@@ -421,11 +430,6 @@ pub fn markdown_table() -> String {
         [
             format!("{}/<integrator>/{{final,largest}}`, `{}/<integrator>/…", Entities::SWEEP_DT, Entities::SWEEP_COST),
             "`LineStrips2D` and `Points2D` (in `discs compare` with several `--dt`): each integrator's final \\|drift\\| (thick, a marker per run in its shade) and largest \\|drift\\| (thin), log₁₀ up, against log₁₀ dt and against log₁₀ force evaluations, on a labelled grid (`…/grid`)".to_owned(),
-            "static, once the runs are done".to_owned(),
-        ],
-        [
-            Entities::SWEEP_EVALUATIONS.to_owned(),
-            "`BarChart`: each run's force evaluations, in the boxes' order (in `discs compare` with several `--dt`)".to_owned(),
             "static, once the runs are done".to_owned(),
         ],
         [
@@ -464,7 +468,7 @@ pub fn markdown_table() -> String {
         [
             Entities::phase(run),
             format!(
-                "`LineStrips2D`: disc 0's phase-space trail over the last {PHASE_TRAIL_POINTS} frames, velocity upward against position (v_y against y, v_x against x, or v_r against r from the centre, as the scene's phase says); in the run's colour (static)"
+                "`LineStrips2D`: disc 0's phase-space trail over the last {PHASE_TRAIL_POINTS} frames, velocity upward against position (v_y against y, v_x against x, or v_r against r from the centre, as the scene's phase says), the velocity scaled by the factor the view's name gives, so that the trail fills the wide view; in the run's colour (static)"
             ),
             format!("{every} (the whole trail, at most {PHASE_TRAIL_POINTS} points)"),
         ],

@@ -15,11 +15,12 @@
 mod blueprint;
 pub mod entities;
 mod parameters;
+pub mod speeds;
 mod sweep;
 
 pub use blueprint::{
-    blueprint, box_bounds_m, scene_blueprint, tile_offset_m, tile_ranks, Playback, BOX_MARGIN,
-    MAX_LEGEND_SERIES,
+    blueprint, box_bounds_m, scene_blueprint, tile_offset_m, tile_ranks, Grid, Playback,
+    BOX_MARGIN, MAX_NAMED_ORDER_RUNS, PLOTS,
 };
 pub use entities::{EnergyPart, Entities, ZPart};
 pub use parameters::{markdown_head, parameters_markdown, RunCost};
@@ -51,6 +52,8 @@ pub struct Recorder {
     write_checked: Option<std::time::Instant>,
     /// What the phase-space view plots.
     phase: Phase,
+    /// The factor its velocity is drawn at ([`blueprint::phase_scale`]).
+    phase_scale: f64,
     /// Each run's phase-space trail, oldest first, in the view's coordinates.
     trails: std::collections::HashMap<String, std::collections::VecDeque<[f32; 2]>>,
     /// Each run's sleeping discs as last drawn, in identity order (runs whose discs may
@@ -59,6 +62,9 @@ pub struct Recorder {
     /// Each metered run's kT when its Maxwell–Boltzmann histogram was last logged: it is
     /// logged again only when kT moves (an elastic gas logs it once).
     laws_at_kt: std::collections::HashMap<String, f64>,
+    /// Each metered run's speed chart and the bins it was drawn for, as its law was last
+    /// logged ([`speeds`]).
+    speed_charts: std::collections::HashMap<String, (speeds::SpeedChart, crate::thermo::SpeedBins)>,
     /// Each metered run's simulated time when its speed histogram was last logged.
     speeds_at_s: std::collections::HashMap<String, f64>,
     /// Each granular run's simulated time and dissipated energy when its granular
@@ -67,6 +73,8 @@ pub struct Recorder {
     /// The run whose frames carry the drift plot's least range ([`DRIFT_LEAST_RANGE`]): the
     /// first, as the runs share one timeline.
     scale_run: Option<String>,
+    /// Whether the scene has one run, whose energy plot shows every part, the total white.
+    single_run: bool,
 }
 
 impl Recorder {
@@ -79,12 +87,15 @@ impl Recorder {
             rec,
             write_checked: None,
             phase: scene.phase,
+            phase_scale: blueprint::phase_scale(scene),
             trails: std::collections::HashMap::new(),
             drawn_asleep: std::collections::HashMap::new(),
             laws_at_kt: std::collections::HashMap::new(),
             speeds_at_s: std::collections::HashMap::new(),
+            speed_charts: std::collections::HashMap::new(),
             granular_at: std::collections::HashMap::new(),
             scale_run: None,
+            single_run: scene.runs.len() == 1,
         };
         if !recorder.rec.is_enabled() {
             return Ok(recorder);
@@ -95,20 +106,44 @@ impl Recorder {
         let (w, h) = walls.map_or((0.0, 0.0), |b| (b.width_m as f32, b.height_m as f32));
         if scene.tiled {
             // One box per run, in a grid, so that no run hides another.
-            let n = scene.runs.len();
+            let grid = Grid::of(scene);
             let ranks = tile_ranks(scene);
             for (k, run) in scene.runs.iter().enumerate() {
+                // A sweep's column is named once, by its integrator, above its top box; the
+                // view's name gives the rows' dt.
+                let name = if grid.per_column.is_some() {
+                    run.world.integrator.name().to_owned()
+                } else {
+                    run.label.replace('/', " ").replace("dt_", "dt ")
+                };
+                let name = grid.named(ranks[k]).then_some(name.as_str());
                 log_tile(
                     &recorder.rec,
                     &Entities::run(&run.label),
-                    &run.label.replace('/', " ").replace("dt_", "dt "),
+                    name,
                     run.world.discs.color_rgb.first().copied(),
-                    tile_offset_m(ranks[k], n, w, h),
+                    grid.offset_m(ranks[k], w, h),
                     (w, h),
                 )?;
             }
         } else {
             recorder.rec.log_static(Entities::BOX, &walls_strip(w, h))?;
+            if scene.runs.len() > 1 {
+                // Runs that share the box (the lanes of a viscosity sweep): each named above
+                // its discs, in its colour, as its curves are.
+                for run in &scene.runs {
+                    let d = &run.world.discs;
+                    let x_m = d.pos_m.iter().map(|p| p.x).sum::<f64>() / d.len().max(1) as f64;
+                    let [r, g, b] = run_color(&run.world);
+                    recorder.rec.log_static(
+                        Entities::run_name(&run.label),
+                        &rerun::Points2D::new([[x_m as f32, -NAME_ABOVE * h]])
+                            .with_labels([run.label.as_str()])
+                            .with_colors([rerun::Color::from_rgb(r, g, b)])
+                            .with_radii([0.0]),
+                    )?;
+                }
+            }
         }
         recorder.rec.log_static(
             Entities::PARAMETERS,
@@ -171,13 +206,7 @@ impl Recorder {
             .iter()
             .map(|f| f.points.iter().map(colour_of).collect())
             .collect();
-        // In the boxes' order.
-        let ranks = tile_ranks(scene);
-        let mut evaluations = vec![0; ranks.len()];
-        for (p, &rank) in points.iter().zip(&ranks) {
-            evaluations[rank] = p.force_evaluations;
-        }
-        sweep::log(&self.rec, &families, &colours, &evaluations)
+        sweep::log(&self.rec, &families, &colours)
     }
 
     /// Check, every [`WRITE_CHECK_EVERY`] of wall time, that the stream's file writer is still
@@ -225,21 +254,16 @@ impl Recorder {
         Ok(())
     }
 
-    /// A series drawn in the run's disc colour, when all its discs share one (the lanes of a
-    /// viscosity sweep, the integrators of `discs compare`), so curve and discs match; in
-    /// `otherwise` when given, or the viewer's own colour, when they do not.
-    fn run_series(
-        &self,
-        path: String,
-        name: String,
-        world: &World,
-        otherwise: Option<[u8; 3]>,
-    ) -> anyhow::Result<()> {
-        let colors = &world.discs.color_rgb;
-        let shared = colors
-            .first()
-            .filter(|_| colors.iter().all(|c| *c == colors[0]));
-        self.series(path, name, shared.copied().or(otherwise))
+    /// A series drawn in the run's colour ([`run_color`]), so curve and discs match.
+    fn run_series(&self, path: String, name: String, world: &World) -> anyhow::Result<()> {
+        self.series(path, name, Some(run_color(world)))
+    }
+
+    /// A series drawn in the run's colour dimmed to [`SECOND_SERIES_BRIGHTNESS`]: the second
+    /// series of a view (the terminal speed beside the mean, p_y beside p_x).
+    fn dim_series(&self, path: String, name: String, world: &World) -> anyhow::Result<()> {
+        let dim = run_color(world).map(|c| (f64::from(c) * SECOND_SERIES_BRIGHTNESS) as u8);
+        self.series(path, name, Some(dim))
     }
 
     /// Add disc 0's phase-space point to the run's trail, drop the oldest past
@@ -253,7 +277,7 @@ impl Recorder {
         let [q, p] = self.phase.point(d.pos_m[k], d.vel_m_s[k], centre_m);
         let trail = self.trails.entry(run.to_owned()).or_default();
         // The view is y-down: velocity is drawn upward.
-        let point = [q as f32, -p as f32];
+        let point = [q as f32, (-p * self.phase_scale) as f32];
         if d.is_asleep(k) && trail.back() == Some(&point) {
             // Asleep where the trail ends: the trail stays as it was, its last point at rest.
             return Ok(());
@@ -332,56 +356,53 @@ impl Observer for Recorder {
             let name = format!("{} ({run})", part.name());
             self.series(Entities::energy(run, part), name, Some(part.color()))?;
         }
-        self.run_series(
+        let total_rgb = if self.single_run {
+            EnergyPart::Total.color()
+        } else {
+            run_color(world)
+        };
+        self.series(
             Entities::energy(run, EnergyPart::Total),
             format!("total ({run})"),
-            world,
-            Some(EnergyPart::Total.color()),
+            Some(total_rgb),
         )?;
-        self.run_series(Entities::drift(run), format!("drift ({run})"), world, None)?;
+        self.run_series(Entities::drift(run), format!("drift ({run})"), world)?;
         self.run_series(
             Entities::log_drift(run),
             format!("log₁₀|drift| ({run})"),
             world,
-            None,
         )?;
-        for axis in ["x", "y"] {
-            self.series(
-                Entities::momentum(run, axis),
-                format!("p_{axis} ({run})"),
-                None,
-            )?;
-        }
+        self.run_series(Entities::momentum(run, "x"), format!("p_x ({run})"), world)?;
+        self.dim_series(Entities::momentum(run, "y"), format!("p_y ({run})"), world)?;
         self.run_series(
             Entities::mean_speed(run),
             format!("mean speed ({run})"),
             world,
-            None,
         )?;
         if world.terminal_speed_m_s().is_some() {
-            self.series(
+            self.dim_series(
                 Entities::terminal_speed(run),
                 format!("terminal speed ({run})"),
-                None,
+                world,
             )?;
         }
         if world.collisions.is_some() {
-            self.series(
+            self.run_series(
                 Entities::contacts(run),
                 format!("contacts per step ({run})"),
-                None,
+                world,
             )?;
             self.series(
                 Entities::correction(run),
                 format!("contact correction ΔE_pot/|E0| ({run})"),
-                None,
+                Some(CORRECTION_RGB),
             )?;
         }
         if sleeps(world) {
-            self.series(
+            self.run_series(
                 Entities::sleeping(run),
                 format!("sleeping discs ({run})"),
-                None,
+                world,
             )?;
             self.drawn_asleep.insert(run.to_owned(), None);
         }
@@ -391,26 +412,26 @@ impl Observer for Recorder {
                 format!("kT = E_kin/N ({run})"),
                 None,
             )?;
-            self.series(
+            self.run_series(
                 Entities::boltzmann_h(run),
                 format!("Boltzmann's H ({run})"),
-                None,
+                world,
             )?;
             for part in ZPart::ALL {
                 self.series(Entities::z(run, part), part.legend(run), Some(part.color()))?;
             }
         }
         if world.is_granular() {
-            self.series(
+            self.run_series(
                 Entities::granular_temperature(run),
                 format!("granular temperature ({run})"),
-                None,
+                world,
             )?;
             if world.dissipates() {
-                self.series(
+                self.run_series(
                     Entities::dissipation(run),
                     format!("dissipation rate ({run})"),
-                    None,
+                    world,
                 )?;
             }
         }
@@ -429,7 +450,7 @@ impl Observer for Recorder {
         let h = world.walls.height_m;
         let positions = view_positions(d, h);
         if sleeps(world) {
-            self.draw_discs(run, d, &positions)?;
+            self.draw_discs(run, world, &positions)?;
         } else {
             self.rec.log(
                 Entities::discs(run),
@@ -517,29 +538,29 @@ impl Recorder {
             return Ok(());
         }
         let bins = crate::thermo::SpeedBins::new(&d.mass_kg, kt_j);
-        let centres = bins.centres_m_s();
-        self.histogram(
-            Entities::speeds(run),
-            bins.measured(&d.vel_m_s),
-            &centres,
-            bins.width_m_s,
-            MEASURED_RGBA,
-        )?;
         let moved = self
             .laws_at_kt
             .get(run)
             .is_none_or(|&kt| (kt_j / kt - 1.0).abs() > LAW_KT_TOLERANCE);
         if moved {
+            // The law, and the chart scaled to it: logged again only when kT moves.
             let stride = d.len().div_ceil(MB_MASSES).max(1);
             let masses: Vec<f64> = d.mass_kg.iter().step_by(stride).copied().collect();
-            self.histogram(
+            let peak = bins.law(&masses, kt_j).into_iter().fold(0.0, f64::max);
+            let chart = speeds::SpeedChart::new(bins, peak);
+            chart.log_grid(&self.rec, &format!("{}/{run}", Entities::SPEEDS))?;
+            self.rec.log(
                 Entities::maxwell_boltzmann(run),
-                bins.law(&masses, kt_j),
-                &centres,
-                bins.width_m_s,
-                LAW_RGBA,
+                &speeds::law_strip(chart.law_curve(&masses, kt_j)),
             )?;
             self.laws_at_kt.insert(run.to_owned(), kt_j);
+            self.speed_charts.insert(run.to_owned(), (chart, bins));
+        }
+        if let Some(&(chart, chart_bins)) = self.speed_charts.get(run) {
+            self.rec.log(
+                Entities::speeds(run),
+                &speeds::measured_strip(chart.steps(chart_bins, &chart_bins.measured(&d.vel_m_s))),
+            )?;
         }
         self.scalar(
             Entities::boltzmann_h(run),
@@ -627,22 +648,42 @@ impl Recorder {
 /// small numbers.
 pub const DRIFT_LEAST_RANGE: f64 = 1e-12;
 
+/// Where labels wanted at heights `wanted` go so that none covers another: moved apart
+/// until any two are at least `gap` apart:
+/// sorted, pushed up from the lowest, then the whole set shifted back by the mean push, so
+/// that it stays centred where it was wanted.
+#[must_use]
+pub fn spread(wanted: &[f64], gap: f64) -> Vec<f64> {
+    let mut order: Vec<usize> = (0..wanted.len()).collect();
+    order.sort_by(|&a, &b| wanted[a].total_cmp(&wanted[b]));
+    let mut at = wanted.to_vec();
+    for k in 1..order.len() {
+        let (below, this) = (order[k - 1], order[k]);
+        at[this] = at[this].max(at[below] + gap);
+    }
+    let shift = at.iter().zip(wanted).map(|(a, w)| a - w).sum::<f64>() / at.len().max(1) as f64;
+    at.iter().map(|a| a - shift).collect()
+}
+
 /// The walls of a `w`×`h` box, in the view's coordinates, grey.
 fn walls_strip(w: f32, h: f32) -> rerun::LineStrips2D {
     rerun::LineStrips2D::new([[[0.0, 0.0], [w, 0.0], [w, h], [0.0, h], [0.0, 0.0]]])
         .with_colors([rerun::Color::from_rgb(200, 200, 200)])
 }
 
+/// How far above its box a box's name sits, as a fraction of the box's height.
+const NAME_ABOVE: f32 = 0.12;
+
 /// One tile of a grid of boxes, rooted at `tile`: its static translation by `offset`, its
-/// walls ([`Entities::tile_box`]) and `name` centred above it in `rgb`
-/// ([`Entities::tile_name`]), so that each box says whose it is.
+/// walls ([`Entities::tile_box`]) and, when given, its name in `rgb` centred above it
+/// ([`Entities::tile_name`]), so that each box (or each column of a sweep) says whose it is.
 ///
 /// # Errors
 /// When the stream rejects the data.
 pub fn log_tile(
     rec: &RecordingStream,
     tile: &str,
-    name: &str,
+    name: Option<&str>,
     rgb: Option<[u8; 3]>,
     [x, y]: [f32; 2],
     (w, h): (f32, f32),
@@ -650,13 +691,15 @@ pub fn log_tile(
     rec.log_static(tile, &rerun::Transform3D::from_translation([x, y, 0.0]))?;
     rec.log_static(Entities::tile_box(tile), &walls_strip(w, h))?;
     let [r, g, b] = rgb.unwrap_or([200; 3]);
-    rec.log_static(
-        Entities::tile_name(tile),
-        &rerun::Points2D::new([[0.5 * w, -0.04 * h]])
-            .with_labels([name])
-            .with_colors([rerun::Color::from_rgb(r, g, b)])
-            .with_radii([0.02 * h.min(w)]),
-    )?;
+    if let Some(name) = name {
+        rec.log_static(
+            Entities::tile_name(tile),
+            &rerun::Points2D::new([[0.5 * w, -NAME_ABOVE * h]])
+                .with_labels([name])
+                .with_colors([rerun::Color::from_rgb(r, g, b)])
+                .with_radii([0.0]),
+        )?;
+    }
     Ok(())
 }
 
@@ -671,8 +714,6 @@ pub fn view_positions(d: &crate::store::Discs, height_m: f64) -> Vec<[f32; 2]> {
     )
 }
 
-/// The measured speeds' bars (orange).
-const MEASURED_RGBA: [u8; 4] = [230, 159, 0, 255];
 /// The measured heights' bars (sky blue).
 const HEIGHTS_RGBA: [u8; 4] = [86, 180, 233, 255];
 /// A law's bars, grey and half transparent over the measured ones.
@@ -685,6 +726,24 @@ pub const MB_MASSES: usize = 1000;
 pub const SPEEDS_EVERY_S: f64 = 0.05;
 /// The relative change of kT that logs the Maxwell–Boltzmann histogram again.
 pub const LAW_KT_TOLERANCE: f64 = 1e-3;
+
+/// A run's colour in the plots: its discs' colour when they all share one (the lanes of a
+/// viscosity sweep, the integrators of `discs compare`), so curve and discs match, else
+/// white ([`EnergyPart::Total`]'s), the one colour the plots' names give a lone run.
+#[must_use]
+pub fn run_color(world: &World) -> [u8; 3] {
+    let colors = &world.discs.color_rgb;
+    match colors.first() {
+        Some(&c) if colors.iter().all(|&o| o == c) => c,
+        _ => EnergyPart::Total.color(),
+    }
+}
+
+/// The brightness of a view's second series, as a fraction of the run's colour.
+pub const SECOND_SERIES_BRIGHTNESS: f64 = 0.55;
+
+/// The contact correction's grey in the drift plot.
+const CORRECTION_RGB: [u8; 3] = [150, 150, 150];
 
 /// Whether `world`'s discs may sleep ([`crate::collide::sleep`]).
 fn sleeps(world: &World) -> bool {
@@ -709,9 +768,10 @@ impl Recorder {
     fn draw_discs(
         &mut self,
         run: &str,
-        d: &crate::store::Discs,
+        world: &World,
         positions: &[[f32; 2]],
     ) -> anyhow::Result<()> {
+        let d = &world.discs;
         let asleep = d.by_id(d.asleep.iter().copied());
         let Some(drawn) = self.drawn_asleep.get_mut(run) else {
             return Ok(());
@@ -755,6 +815,15 @@ impl Recorder {
             }
             self.rec.log(entity, &points)?;
         }
+        let (w, h) = (world.walls.width_m as f32, world.walls.height_m as f32);
+        let count = asleep.iter().filter(|&&s| s).count();
+        self.rec.log(
+            Entities::asleep_count(run),
+            &rerun::Points2D::new([[0.5 * w, (1.0 + 0.5 * NAME_ABOVE) * h]])
+                .with_labels([format!("dim: asleep ({count} of {})", asleep.len())])
+                .with_colors([rerun::Color::from_rgb(200, 200, 200)])
+                .with_radii([0.0]),
+        )?;
         *drawn = Some(asleep);
         Ok(())
     }

@@ -1,7 +1,7 @@
 //! The work-precision views of a dt sweep ([`crate::sweep`]), drawn as 2D charts with their
 //! own labelled grid: log₁₀ |drift| up, against log₁₀ dt (`sweep/dt/…`) and against log₁₀
-//! force evaluations (`sweep/cost/…`), one colour per integrator; and the force evaluations
-//! of every run as a bar chart (`sweep/force_evaluations`). A time-series view plots against
+//! force evaluations (`sweep/cost/…`), one colour per integrator, a dot per run, each
+//! integrator named beside its line. A time-series view plots against
 //! the viewer's one active timeline, so these are charts in the 2D view instead, which need
 //! no timeline and show the whole sweep at once.
 
@@ -19,6 +19,9 @@ const GRID_RGB: [u8; 3] = [90, 90, 90];
 const LABEL_GAP: f64 = 0.06;
 /// The labels' grey.
 const LABEL_RGB: [u8; 3] = [200, 200, 200];
+
+/// The most decades an axis labels each of; over more, every other one.
+const MAX_LABELLED_DECADES: f64 = 6.0;
 
 /// One axis of a chart, in log₁₀ of its quantity: its range and where its grid lines go.
 struct Axis {
@@ -46,8 +49,14 @@ impl Axis {
         } else {
             &[1.0]
         };
+        // Over many decades, a grid line every other decade, so that the labels do not
+        // crowd each other.
+        let every = if hi - lo > MAX_LABELLED_DECADES { 2 } else { 1 };
         let mut ticks = Vec::new();
         for decade in (lo.floor() as i32)..=(hi.ceil() as i32) {
+            if decade.rem_euclid(every) != 0 {
+                continue;
+            }
             for &m in steps {
                 let t = f64::from(decade) + m.log10();
                 if (lo..=hi).contains(&t) {
@@ -66,6 +75,12 @@ fn place(x: &Axis, y: &Axis, (px, py): (f64, f64)) -> [f32; 2] {
     let sy = HEIGHT / (y.hi - y.lo);
     [((px - x.lo) * sx) as f32, ((y.hi - py) * sy) as f32]
 }
+
+/// How far right of the grid the families' names sit, as a fraction of the x axis's span.
+const NAME_RIGHT: f64 = 0.45;
+/// The least vertical distance between two families' names, as a fraction of the y axis's
+/// span: a label's height, so that none covers another.
+const NAME_GAP: f64 = 0.16;
 
 /// `1e-6`, or `2e-3` for 2·10⁻³: a tick's label.
 fn tick_label(t: f64) -> String {
@@ -105,9 +120,12 @@ fn chart(
     let (below, left) = (LABEL_GAP * (y.hi - y.lo), 2.0 * LABEL_GAP * (x.hi - x.lo));
     for &t in &x.ticks {
         grid.push(vec![place(&x, &y, (t, y.lo)), place(&x, &y, (t, y.hi))]);
-        labels.push(format!("{x_name} {}", tick_label(t)));
+        labels.push(tick_label(t));
         at.push(place(&x, &y, (t, y.lo - below)));
     }
+    // The axis's name once, below its ticks' labels.
+    labels.push(x_name.to_owned());
+    at.push(place(&x, &y, (0.5 * (x.lo + x.hi), y.lo - 3.5 * below)));
     for &t in &y.ticks {
         grid.push(vec![place(&x, &y, (x.lo, t)), place(&x, &y, (x.hi, t))]);
         labels.push(tick_label(t));
@@ -128,6 +146,34 @@ fn chart(
             .with_colors([rerun::Color::from_rgb(r, g, b)])
             .with_radii([0.4]),
     )?;
+    // Each family's name right of the grid, level with its final |drift| at the right end,
+    // moved apart where two would overlap; an empty point past them keeps them in view.
+    let ends: Vec<f64> = families
+        .iter()
+        .map(|f| {
+            f.points
+                .iter()
+                .max_by(|a, b| x_of(a).total_cmp(&x_of(b)))
+                .map_or(y.lo, |p| drift(p, false))
+        })
+        .collect();
+    let name_at = super::spread(&ends, NAME_GAP * (y.hi - y.lo));
+    let name_x = x.hi + NAME_RIGHT * (x.hi - x.lo);
+    let edge = place(&x, &y, (x.hi + 2.0 * NAME_RIGHT * (x.hi - x.lo), y.lo));
+    rec.log_static(
+        format!("{root}/grid/edge"),
+        &rerun::Points2D::new([edge]).with_radii([0.0]),
+    )?;
+    for ((f, shades), &name_y) in families.iter().zip(colours).zip(&name_at) {
+        let [r, g, b] = shades[0];
+        rec.log_static(
+            format!("{root}/{}/name", f.integrator),
+            &rerun::Points2D::new([place(&x, &y, (name_x, name_y))])
+                .with_labels([f.integrator.name()])
+                .with_colors([rerun::Color::from_rgb(r, g, b)])
+                .with_radii([0.0]),
+        )?;
+    }
     for (f, shades) in families.iter().zip(colours) {
         let base = format!("{root}/{}", f.integrator);
         let line = |largest: bool| -> Vec<[f32; 2]> {
@@ -149,8 +195,7 @@ fn chart(
             format!("{base}/final"),
             &rerun::LineStrips2D::new([finals.clone()])
                 .with_colors([colour])
-                .with_radii([0.7])
-                .with_labels([f.integrator.name()]),
+                .with_radii([0.7]),
         )?;
         rec.log_static(
             format!("{base}/final/runs"),
@@ -166,8 +211,8 @@ fn chart(
     Ok(())
 }
 
-/// Log the sweep's views: the two charts and the bar chart of force evaluations, each run's
-/// bar in run order. `colours` holds each family's runs' colours, in the family's order.
+/// Log the sweep's two charts. `colours` holds each family's runs' colours, in the family's
+/// order.
 ///
 /// # Errors
 /// When the stream rejects the data.
@@ -175,23 +220,17 @@ pub fn log(
     rec: &RecordingStream,
     families: &[Family],
     colours: &[Vec<[u8; 3]>],
-    evaluations_in_run_order: &[u64],
 ) -> anyhow::Result<()> {
-    chart(rec, Entities::SWEEP_DT, families, colours, "dt", |p| {
+    chart(rec, Entities::SWEEP_DT, families, colours, "dt (s)", |p| {
         p.dt_s.log10()
     })?;
-    chart(rec, Entities::SWEEP_COST, families, colours, "evals", |p| {
-        (p.force_evaluations.max(1) as f64).log10()
-    })?;
-    rec.log_static(
-        Entities::SWEEP_EVALUATIONS,
-        &rerun::BarChart::new(
-            evaluations_in_run_order
-                .iter()
-                .map(|&e| e as f64)
-                .collect::<Vec<f64>>(),
-        )
-        .with_color(rerun::Color::from_rgb(150, 150, 150)),
+    chart(
+        rec,
+        Entities::SWEEP_COST,
+        families,
+        colours,
+        "force evaluations",
+        |p| (p.force_evaluations.max(1) as f64).log10(),
     )?;
     Ok(())
 }

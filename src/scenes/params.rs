@@ -8,9 +8,9 @@ use crate::param::{Kind, Param, PARAMS};
 pub use crate::param::{MAX_AREA_FRACTION, MAX_BOX_SIDE_M, MAX_DISCS, MAX_STEPS, MAX_VISCOSITIES};
 use crate::walls::WallModel;
 
-/// Above this many discs no velocity arrows are recorded: they would hide the discs and double
-/// the recording.
-pub const MAX_ARROW_DISCS: usize = 10_000;
+/// Above this many discs no velocity arrows are recorded: they would bury the discs and double
+/// the recording. The box view's name says so.
+pub const MAX_ARROW_DISCS: usize = 2_000;
 /// Bytes of `.rrd` per disc per recorded frame, measured on `gas`: 17 with velocity arrows
 /// (N = 1000), 8.2 without (N = 20,000).
 pub const BYTES_PER_DISC_FRAME: [f64; 2] = [17.0, 8.2];

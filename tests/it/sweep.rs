@@ -7,9 +7,9 @@
 //! eccentric orbits but of order 3 on near-circular ones, where its leading dt² term
 //! vanishes (per step on an oscillator, |1 + iωh − ω²h²/2|² = 1 + ω⁴h⁴/4): the scene's 20
 //! discs read 2.06, and 200 discs of the same scene, more of them near-circular, 2.49. The recording of a sweep holds the
-//! work-precision charts, with one point per dt for every integrator, and hides the legends
-//! of its crowded plots; a single-dt comparison holds neither, and lays its boxes out in its
-//! legends' order. Every recording's linear drift plot carries its least range, ±1e-12.
+//! work-precision charts, with one point per dt for every integrator; a single-dt comparison
+//! holds none, and lays its boxes out in the entity tree's order. Both hide every plot's
+//! legend, which would cover the curves. Every recording's linear drift plot carries its least range, ±1e-12.
 
 use crate::common;
 use discs::integrators::Integrator;
@@ -109,15 +109,15 @@ fn a_sweep_records_its_work_precision_and_a_single_dt_does_not() {
             );
         }
     }
-    common::has(&c, "/sweep/force_evaluations", &["BarChart:values"]);
     let legends = c
         .blueprint_components
         .keys()
         .filter(|k| k.ends_with("/PlotLegend"))
         .count();
+    // Energy, log drift, drift, speed and momentum: every plot of the orbit's recording.
     assert_eq!(
         legends,
-        3,
+        5,
         "hidden legends: {:?}",
         c.blueprint_components.keys()
     );
@@ -139,18 +139,18 @@ fn a_sweep_records_its_work_precision_and_a_single_dt_does_not() {
         .filter(|k| k.starts_with("/sweep"))
         .collect();
     assert!(swept.is_empty(), "a single dt logged {swept:?}");
-    assert!(
-        !c.blueprint_components
-            .keys()
-            .any(|k| k.ends_with("/PlotLegend")),
-        "five runs hide a legend"
-    );
+    let legends = c
+        .blueprint_components
+        .keys()
+        .filter(|k| k.ends_with("/PlotLegend"))
+        .count();
+    assert_eq!(legends, 5, "five runs hide every plot's legend too");
     common::has(&c, "/drift/least_range/upper", &["Scalars:scalars"]);
     common::has(&c, "/drift/least_range/lower", &["Scalars:scalars"]);
 }
 
 #[test]
-fn the_boxes_follow_the_legends_order() {
+fn the_boxes_follow_the_entity_trees_order() {
     let entry = discs::scenes::find("orbit").expect("the orbit scene");
     let scene = discs::scenes::compare(entry, &(entry.defaults)(), &Integrator::LECTURE, &[])
         .expect("a comparison");

@@ -617,7 +617,7 @@ impl FromStr for Integrator {
 }
 
 /// The darkest shade a sweep gives its smallest dt, as a fraction of the colour's brightness.
-pub const DARKEST_SHADE: f64 = 0.45;
+pub const DARKEST_SHADE: f64 = 0.6;
 
 /// `rgb` shaded for step `rank` of `count` time steps, ranked from the largest dt (0, the
 /// colour itself) to the smallest ([`DARKEST_SHADE`] of it): darker is finer.
