@@ -26,10 +26,8 @@ pub fn run(job: Job) -> anyhow::Result<()> {
     for note in output.remove_stale_temporaries() {
         tell!("note: {note}");
     }
-    for run in &scene.runs {
-        if let Some(warning) = run.world.stability_warning() {
-            tell!("warning: {}: {warning}", run.label);
-        }
+    for warning in stability_warnings(&scene) {
+        tell!("warning: {warning}");
     }
     if let Some(warning) = size_warning(&scene, output.records_to_a_file()) {
         tell!("warning: {warning}");
@@ -160,6 +158,9 @@ fn human_seconds(s: f64) -> String {
 }
 
 /// `ball: 1000 steps, 10.000 s simulated in 0.01 s (1.0e5 disc-steps/s), final drift …; saved …`
+///
+/// With several runs, the first line ends at the destination, and each run follows on a line
+/// of its own: `  rk4/dt_0.001: final drift … (cost), its sleepers, its Z, its warning`.
 fn summary_line(
     scene: &Scene,
     summaries: &[RunSummary],
@@ -174,29 +175,6 @@ fn summary_line(
         .sum();
     let runs = scene.runs.len();
     let steps = summaries.first().map_or(0, |s| s.steps);
-    let drift = if runs == 1 {
-        format!("{:+.3e}", summaries[0].final_drift)
-    } else {
-        let each: Vec<String> = scene
-            .runs
-            .iter()
-            .zip(summaries)
-            .enumerate()
-            .map(|(k, (r, s))| {
-                let cost = costs
-                    .and_then(|walls| walls.get(k))
-                    .map_or(String::new(), |&w| {
-                        let cost = RunCost::of(r, w);
-                        format!(
-                            " ({:.2e} force evaluations, {:.2e} disc-steps/s)",
-                            cost.force_evaluations as f64, cost.disc_steps_per_s
-                        )
-                    });
-                format!("{} {:+.2e}{cost}", r.label, s.final_drift)
-            })
-            .collect();
-        each.join(", ")
-    };
     let same_steps = summaries.iter().all(|s| s.steps == steps);
     let counted = match (runs, same_steps) {
         (1, _) => format!("{steps} steps"),
@@ -204,19 +182,50 @@ fn summary_line(
         (_, false) => format!("{runs} runs, {} steps", scene.total_steps()),
     };
     let simulated_s = scene.runs.first().map_or(0.0, |r| r.world.time_s());
-    let mut line = format!(
-        "{}: {counted}, {simulated_s:.3} s simulated in {wall_s:.2} s ({:.2e} disc-steps/s), final drift {drift}{}{}; {place}",
+    let head = format!(
+        "{}: {counted}, {simulated_s:.3} s simulated in {wall_s:.2} s ({:.2e} disc-steps/s)",
         scene.name,
         disc_steps / wall_s.max(1e-9),
-        asleep_note(scene),
-        thermo_note(scene)
     );
-    for (r, s) in scene.runs.iter().zip(summaries) {
-        if let Some(warning) = drift_warning(r, s) {
+    let mut line = if runs == 1 {
+        let (r, s) = (&scene.runs[0], &summaries[0]);
+        let mut line = format!(
+            "{head}, final drift {:+.3e}{}{}; {place}",
+            s.final_drift,
+            asleep_note(r),
+            thermo_note(r)
+        );
+        if let Some(warning) = drift_warning(r, s, Said::Alone) {
             line.push_str("; ");
             line.push_str(&warning);
         }
-    }
+        line
+    } else {
+        let mut line = format!("{head}; {place}");
+        for (k, (r, s)) in scene.runs.iter().zip(summaries).enumerate() {
+            let cost = costs
+                .and_then(|walls| walls.get(k))
+                .map_or(String::new(), |&w| {
+                    let cost = RunCost::of(r, w);
+                    format!(
+                        " ({:.2e} force evaluations, {:.2e} disc-steps/s)",
+                        cost.force_evaluations as f64, cost.disc_steps_per_s
+                    )
+                });
+            line.push_str(&format!(
+                "\n  {}: final drift {:+.2e}{cost}{}{}",
+                r.label,
+                s.final_drift,
+                asleep_note(r),
+                thermo_note(r)
+            ));
+            if let Some(warning) = drift_warning(r, s, Said::OnItsLine) {
+                line.push_str("; ");
+                line.push_str(&warning);
+            }
+        }
+        line
+    };
     // A dt sweep ends with each integrator's observed order on the scene.
     for family in discs::sweep::families(&discs::sweep::points(scene, summaries)) {
         line.push_str("\n  ");
@@ -225,83 +234,101 @@ fn summary_line(
     line
 }
 
-/// The compressibility factor of each force-free colliding run, or why it has none:
-/// `; Z = 2.063 ± 0.004, walls … (hard discs at bulk η = 0.300: …)` (each run's label first
-/// when there are several).
-fn thermo_note(scene: &Scene) -> String {
-    let several = scene.runs.len() > 1;
-    scene
-        .runs
-        .iter()
-        .filter_map(|r| {
-            let reading = r.world.thermo_reading()?;
-            let label = if several {
-                format!("{} ", r.label)
-            } else {
-                String::new()
-            };
-            // A gas that loses energy cools and is out of equilibrium: its Z is no
-            // equation of state's.
-            let cooling = if r.world.dissipates() {
-                format!(
-                    " [e < 1: a cooling gas, out of equilibrium, so the hard-disc references do not apply; granular temperature {:.4e} J]",
-                    discs::granular::granular_temperature_j(&r.world.discs.vel_m_s, &r.world.discs.mass_kg)
-                )
-            } else {
-                String::new()
-            };
-            Some(format!(
-                "; {label}{}{cooling}",
-                reading.map_or_else(|why| why, |z| z.line())
-            ))
+/// The runs' stability warnings, each said once: `euler/dt_0.002: …` for one run, and for a
+/// warning that several runs share (a sweep's dts of one integrator), `… (3 runs: euler/…,
+/// …)`.
+fn stability_warnings(scene: &Scene) -> Vec<String> {
+    let mut grouped: Vec<(String, Vec<&str>)> = Vec::new();
+    for run in &scene.runs {
+        let Some(warning) = run.world.stability_warning() else {
+            continue;
+        };
+        match grouped.iter_mut().find(|(w, _)| *w == warning) {
+            Some((_, labels)) => labels.push(&run.label),
+            None => grouped.push((warning, vec![&run.label])),
+        }
+    }
+    grouped
+        .into_iter()
+        .map(|(warning, labels)| match labels.as_slice() {
+            [one] => format!("{one}: {warning}"),
+            many => format!("{warning} ({} runs: {})", many.len(), many.join(", ")),
         })
         .collect()
 }
 
-/// How many discs are asleep at the end, for the runs that sleep: `, 1950 of 2000 discs
-/// asleep` (each run's label first when there are several); empty when none sleeps.
-fn asleep_note(scene: &Scene) -> String {
-    let several = scene.runs.len() > 1;
-    scene
-        .runs
-        .iter()
-        .filter(|r| r.world.collisions.as_ref().is_some_and(|c| c.sleeps()))
-        .map(|r| {
-            let d = &r.world.discs;
-            let label = if several {
-                format!("{} ", r.label)
-            } else {
-                String::new()
-            };
-            format!(", {label}{} of {} discs asleep", d.sleeping(), d.len())
-        })
-        .collect()
+/// The compressibility factor of run `r` when it is a force-free colliding one, or why it
+/// has none: `; Z = 2.063 ± 0.004, walls … (hard discs at bulk η = 0.300: …)`; empty
+/// otherwise.
+fn thermo_note(r: &discs::scenes::Run) -> String {
+    let Some(reading) = r.world.thermo_reading() else {
+        return String::new();
+    };
+    // A gas that loses energy cools and is out of equilibrium: its Z is no equation of
+    // state's.
+    let cooling = if r.world.dissipates() {
+        format!(
+            " [e < 1: a cooling gas, out of equilibrium, so the hard-disc references do not apply; granular temperature {:.4e} J]",
+            discs::granular::granular_temperature_j(&r.world.discs.vel_m_s, &r.world.discs.mass_kg)
+        )
+    } else {
+        String::new()
+    };
+    format!(
+        "; {}{cooling}",
+        reading.map_or_else(|why| why, |z| z.line())
+    )
+}
+
+/// How many of run `r`'s discs are asleep at the end, when they may sleep: `, 1950 of 2000
+/// discs asleep`; empty otherwise.
+fn asleep_note(r: &discs::scenes::Run) -> String {
+    if !r.world.collisions.as_ref().is_some_and(|c| c.sleeps()) {
+        return String::new();
+    }
+    let d = &r.world.discs;
+    format!(", {} of {} discs asleep", d.sleeping(), d.len())
 }
 
 /// A final |drift| above this is not an integrator's error that a user can read as small: the
 /// summary says so.
 pub const DRIFT_WARN_ABOVE: f64 = 0.1;
 
+/// Where a run's drift warning is said.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Said {
+    /// On the summary line of a scene of one run: it names the run and gives the advice.
+    Alone,
+    /// On the run's own line of a scene of several, after its label: the advice only when
+    /// its integrator has no stability warning, which was said once above the runs.
+    OnItsLine,
+}
+
 /// What the summary line adds when run `r` ended with |drift| above [`DRIFT_WARN_ABOVE`]:
 /// how far the energy moved, and the stability advice for its integrator (its warning when
 /// dt is past a known limit, else a shorter dt or a symplectic method). `None` for a run
 /// within it.
-fn drift_warning(r: &discs::scenes::Run, s: &RunSummary) -> Option<String> {
+fn drift_warning(r: &discs::scenes::Run, s: &RunSummary, said: Said) -> Option<String> {
     if s.final_drift.is_nan() || s.final_drift.abs() <= DRIFT_WARN_ABOVE {
         return None;
     }
     let w = &r.world;
-    let advice = w.stability_warning().unwrap_or_else(|| {
-        format!(
-            "a shorter {} (try {:.2e} s) or a symplectic {} such as verlet keeps it bounded",
+    let advice = match (w.stability_warning(), said) {
+        (Some(_), Said::OnItsLine) => String::new(),
+        (Some(warning), Said::Alone) => format!("; {warning}"),
+        (None, _) => format!(
+            "; a shorter {} (try {:.2e} s) or a symplectic {} such as verlet keeps it bounded",
             Param::Dt,
             w.stable_dt_s(),
             Param::Integrator
-        )
-    });
+        ),
+    };
+    let who = match said {
+        Said::Alone => format!("{} ", r.label),
+        Said::OnItsLine => String::new(),
+    };
     Some(format!(
-        "warning: {} ended {:+.0}% from its start energy ({} at dt {} s), which is the integrator failing, not a small error; {advice}",
-        r.label,
+        "warning: {who}ended {:+.0}% from its start energy ({} at dt {} s), which is the integrator failing, not a small error{advice}",
         100.0 * s.final_drift,
         w.integrator,
         w.dt_s

@@ -130,6 +130,29 @@ fn every_scene_records_its_entities_components_and_timelines() {
             "{}: {pinned} pinned views; blueprint entities: {:?}",
             entry.name, c.blueprint_components
         );
+        // No legend covers a curve: every plot with data hides its legend, and its name
+        // says which colour is which instead.
+        let plotted = discs::record::PLOTS
+            .iter()
+            .filter(|root| {
+                let root = at((**root).to_owned());
+                c.components
+                    .keys()
+                    .any(|k| k.starts_with(&format!("{root}/")))
+            })
+            .count();
+        let hidden = c
+            .blueprint_components
+            .iter()
+            .filter(|(path, components)| {
+                path.ends_with("/PlotLegend") && components.iter().any(|k| k.contains("visible"))
+            })
+            .count();
+        assert_eq!(
+            hidden, plotted,
+            "{}: {hidden} hidden legends for {plotted} plots with data",
+            entry.name
+        );
         has(
             &c,
             &at(Entities::PARAMETERS.to_owned()),
@@ -263,8 +286,9 @@ fn a_dt_sweep_records_one_labelled_run_per_time_step_with_its_cost() {
             "{label}: frames of its own schedule"
         );
         assert!(
-            stdout.contains(&format!("{label} ")) && stdout.contains("force evaluations"),
-            "the summary names {label} and its cost: {stdout}"
+            stdout.contains(&format!("{label}: final drift"))
+                && stdout.contains("force evaluations"),
+            "the summary gives {label} a line with its cost: {stdout}"
         );
     }
 }
