@@ -251,7 +251,7 @@ pub fn command() -> Command {
             Command::new("inspect")
                 .about("Print the entities, components and timelines of an .rrd recording")
                 .arg(clap::arg!(<FILE> "the .rrd file").value_parser(clap::value_parser!(PathBuf)))
-                .after_help("Exit codes: 0 for a complete recording; 1 for a damaged or truncated one (summarised as far as it reads, then one line on what is missing), or a file that is not a recording; 2 for a wrong command line."),
+                .after_help("Exit codes: 0 for a complete recording; 1 for a damaged or truncated one (summarised as far as it reads, then one line on what is missing); 2 for a missing file, a file that is not a recording, or a wrong command line."),
         );
     for scene in scenes::SCENES {
         let defaults = (scene.defaults)();

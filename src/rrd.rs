@@ -84,8 +84,34 @@ fn not_a_recording(path: &Path, e: &anyhow::Error) -> anyhow::Error {
             reason.push_str(&text);
         }
     }
-    anyhow::anyhow!("{} is not an .rrd recording: {reason}", path.display())
+    anyhow::Error::new(NotARecording {
+        path: path.to_path_buf(),
+        reason,
+    })
 }
+
+/// A file that is not a recording at all: not even its first message decodes. A caller can
+/// tell it from a damaged recording (`anyhow::Error::downcast_ref`).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct NotARecording {
+    /// The file.
+    pub path: std::path::PathBuf,
+    /// The decoder's reason, in one line.
+    pub reason: String,
+}
+
+impl std::fmt::Display for NotARecording {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{} is not an .rrd recording: {}",
+            self.path.display(),
+            self.reason
+        )
+    }
+}
+
+impl std::error::Error for NotARecording {}
 
 /// Decode the file at `path` as far as it reads: the contents of every message before the
 /// first that fails to decode, and the damage, if any (a message that fails, or the missing

@@ -1,13 +1,32 @@
 //! `discs inspect FILE`: what a recording holds, without a viewer.
 
+use super::Failure;
+use discs::error::InputError;
+
 /// Print the timelines, the blueprint, and every entity with its components and rows, as far
 /// as the file reads.
 ///
 /// # Errors
-/// When the file cannot be read or is not a recording, and, after the summary, when it is
-/// damaged or cut short (exit 1).
-pub fn inspect(path: &std::path::Path) -> anyhow::Result<()> {
-    let reading = discs::rrd::read_partial(path)?;
+/// [`Failure::Input`] (exit 2) when the file is missing or is not a recording at all;
+/// [`Failure::Run`] (exit 1) when it cannot be read, and, after the summary, when it is
+/// damaged or cut short.
+pub fn inspect(path: &std::path::Path) -> Result<(), Failure> {
+    if !path.is_file() {
+        return Err(InputError::at(
+            path.display().to_string(),
+            "no such file: give the path of an .rrd recording",
+        )
+        .into());
+    }
+    let reading = discs::rrd::read_partial(path).map_err(|e| {
+        match e.downcast_ref::<discs::rrd::NotARecording>() {
+            Some(not) => Failure::Input(InputError::at(
+                path.display().to_string(),
+                format!("not an .rrd recording: {}", not.reason),
+            )),
+            None => Failure::Run(e),
+        }
+    })?;
     let contents = reading.contents;
     say!(
         "timelines: {}",
@@ -33,6 +52,9 @@ pub fn inspect(path: &std::path::Path) -> anyhow::Result<()> {
     }
     match reading.damage {
         None => Ok(()),
-        Some(damage) => Err(anyhow::anyhow!("{}: {damage}", path.display())),
+        Some(damage) => Err(Failure::Run(anyhow::anyhow!(
+            "{}: {damage}",
+            path.display()
+        ))),
     }
 }

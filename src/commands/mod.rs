@@ -42,7 +42,7 @@ pub fn dispatch(action: Action) -> Result<(), Failure> {
             }
             Ok(())
         }
-        Action::Inspect(path) => Ok(inspect::inspect(&path)?),
+        Action::Inspect(path) => inspect::inspect(&path),
         Action::Lecture { output, chapter } => Ok(lecture::lecture(output, chapter)?),
         Action::Bench { sizes, out } => {
             discs::interrupt::exit_on_signal(Vec::new());

@@ -137,3 +137,25 @@ fn a_closed_stderr_is_not_a_panic() {
         status.code()
     );
 }
+
+#[test]
+fn inspect_refuses_a_missing_file_or_one_that_is_not_a_recording() {
+    let dir = common::scratch("bad-input-inspect");
+    std::fs::write(dir.join("README.md"), "# discs\n\nA text file.\n").expect("write text");
+    for (file, says) in [
+        ("README.md", "not an .rrd recording"),
+        ("missing.rrd", "no such file"),
+    ] {
+        let out = common::discs(&dir, &["inspect", file]);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(
+            out.status.code(),
+            Some(BAD_INPUT),
+            "inspect {file}: {stderr}"
+        );
+        assert!(
+            stderr.lines().count() == 1 && stderr.contains(file) && stderr.contains(says),
+            "inspect {file}: one line naming the file and saying {says:?}: {stderr}"
+        );
+    }
+}
