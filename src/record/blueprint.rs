@@ -120,32 +120,32 @@ const SWEEP_KEY: &str = "colour: integrator, darker: smaller dt";
 
 /// How much the phase-space view scales disc 0's velocity, so that its portrait fills the
 /// wide view rather than standing in it as a thin stroke: the view keeps one scale on both
-/// axes, and a pile's fall spans 10 m of height but ±14 m/s. The largest speed expected
-/// (the fastest disc's, plus a fall through the whole box under gravity) is drawn at
-/// 1/[`PHASE_ASPECT`] of the box's extent along the plotted coordinate, rounded down to 1, 2
-/// or 5 times a power of ten; a factor within [0.5, 2] is taken as 1.
+/// axes, and a pile's fall spans 10 m of height but ±14 m/s. Under gravity, with v_y against
+/// y, the largest speed expected (the fastest disc's, plus a fall through the whole box) is
+/// drawn at 1/[`PHASE_ASPECT`] of the box's height, rounded down to 1, 2 or 5 times a power
+/// of ten; a factor within [0.5, 2] is taken as 1, and so is every portrait without a fall.
 #[must_use]
 pub fn phase_scale(scene: &Scene) -> f64 {
     let Some(world) = scene.runs.first().map(|r| &r.world) else {
         return 1.0;
     };
-    let (w, h) = (world.walls.width_m, world.walls.height_m);
-    let extent_m = match scene.phase {
-        Phase::Vertical => h,
-        Phase::Horizontal => w,
-        Phase::Radial => 0.5 * w.min(h),
-    };
+    let g = world.gravity_m_s2();
+    if scene.phase != Phase::Vertical || g <= 0.0 {
+        // Without a fall, a trail's speeds and positions are of one size (an orbit's oval).
+        return 1.0;
+    }
+    let h = world.walls.height_m;
     let fastest = world
         .discs
         .vel_m_s
         .iter()
         .map(|v| v.length_squared())
         .fold(0.0, f64::max);
-    let v_m_s = (fastest + 2.0 * world.gravity_m_s2().max(0.0) * h).sqrt();
-    if !(v_m_s > 0.0 && extent_m > 0.0) {
+    let v_m_s = (fastest + 2.0 * g * h).sqrt();
+    if !(v_m_s > 0.0 && h > 0.0) {
         return 1.0;
     }
-    let raw = extent_m / (2.0 * PHASE_ASPECT * v_m_s);
+    let raw = h / (2.0 * PHASE_ASPECT * v_m_s);
     if (0.5..=2.0).contains(&raw) {
         return 1.0;
     }
@@ -381,7 +381,7 @@ fn layout(
                             TimeSeriesView::new(speed_name)
                                 .with_origin(Entities::origin(Entities::SPEED))
                                 .into(),
-                            TimeSeriesView::new(keyed("Momentum (kg·m/s): p_x bright, p_y dim"))
+                            TimeSeriesView::new(keyed("p (kg·m/s): x bright, y dim"))
                                 .with_origin(Entities::origin(Entities::MOMENTUM))
                                 .into(),
                         ];
@@ -439,7 +439,7 @@ fn layout(
                                     .with_origin(Entities::origin(Entities::GRANULAR_TEMPERATURE))
                                     .into();
                             let mut views: Vec<ContainerLike> = vec![if dissipates {
-                                Vertical::new([
+                                Horizontal::new([
                                     temperature,
                                     TimeSeriesView::new("Dissipation rate (W)")
                                         .with_origin(Entities::origin(Entities::DISSIPATION))
@@ -452,13 +452,14 @@ fn layout(
                             if heights {
                                 views.push(
                                     BarChartView::new(
-                                        "Heights per m; grey: barometric law",
+                                        "Heights (fraction of discs per m, floor left); grey: the barometric law while the discs move",
                                     )
                                     .with_origin(Entities::origin(Entities::HEIGHTS))
                                     .into(),
                                 );
                             }
-                            tabs.insert(0, Horizontal::new(views).with_name("Granular gas").into());
+                            // The heights below, across the column, so that their name fits.
+                            tabs.insert(0, Vertical::new(views).with_name("Granular gas").into());
                         }
                         if sweep {
                             tabs.push(

@@ -132,7 +132,23 @@ fn every_scene_records_its_entities_components_and_timelines() {
         );
         // No legend covers a curve: every plot with data hides its legend, and its name
         // says which colour is which instead.
-        let plotted = discs::record::PLOTS
+        // Every root whose series or bars a plot shows, listed here apart from the layout's
+        // own list, so that a plot left out of it is caught.
+        let plots = [
+            Entities::ENERGY,
+            Entities::LOG_DRIFT,
+            Entities::DRIFT,
+            Entities::SPEED,
+            Entities::MOMENTUM,
+            Entities::CONTACTS,
+            Entities::SLEEPING,
+            Entities::Z,
+            Entities::BOLTZMANN_H,
+            Entities::GRANULAR_TEMPERATURE,
+            Entities::DISSIPATION,
+            Entities::HEIGHTS,
+        ];
+        let plotted = plots
             .iter()
             .filter(|root| {
                 let root = at((**root).to_owned());
@@ -327,7 +343,11 @@ fn inspect_reports_a_recording_cut_short_at_any_offset() {
     std::fs::write(dir.join("noise.rrd"), noise).expect("write noise");
     let out = common::discs(&dir, &["inspect", "noise.rrd"]);
     let stderr = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "not a recording is bad input: {stderr}"
+    );
     assert!(stderr.contains("not an .rrd recording"), "{stderr}");
     // A text file: the decoder's reason, said once.
     std::fs::write(
@@ -337,7 +357,7 @@ fn inspect_reports_a_recording_cut_short_at_any_offset() {
     .expect("write text");
     let out = common::discs(&dir, &["inspect", "notes.txt"]);
     let stderr = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
     assert_eq!(
         stderr.matches("Not an RRD file").count(),
         1,
