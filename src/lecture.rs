@@ -706,7 +706,7 @@ pub const PLOTS: [&str; 5] = [
 
 /// The lecture's layout: one tab per chapter, each its views beside its text; only chapter
 /// `only` (1-based) when given. Chapter 1's plots are framed to show their axes' numbers and
-/// their curves' names; no plot shows a legend ([`PLOTS`]).
+/// their curves' names, and chapter 2's boxes whole; no plot shows a legend ([`PLOTS`]).
 #[must_use]
 pub fn layout(only: Option<usize>) -> crate::output::Layout {
     let (lo, hi) = (
@@ -715,6 +715,11 @@ pub fn layout(only: Option<usize>) -> crate::output::Layout {
     );
     let right = 3.0 * TAYLOR_X_SCALE + 2.0 * f64::from(TAYLOR_NAME_RIGHT) + 0.3;
     let bottom = 16.0 * TAYLOR_ERROR_SCALE;
+    // Chapter 2's two boxes side by side, framed whole with their names above them.
+    let ball = scenes::find("ball").map(|e| (e.defaults)());
+    let (w, h) = ball.map_or((10.0, 10.0), |p| (p.width_m, p.height_m));
+    let [x1, _] = crate::record::tile_offset_m(1, 2, w as f32, h as f32);
+    let margin = crate::record::BOX_MARGIN * w.max(h);
     crate::output::Layout {
         blueprint: blueprint(only),
         bounds: vec![
@@ -725,6 +730,10 @@ pub fn layout(only: Option<usize>) -> crate::output::Layout {
             (
                 "/taylor/errors".to_owned(),
                 [-3.9, right, -0.3, bottom * 1.12],
+            ),
+            (
+                "/step/world".to_owned(),
+                [-margin, f64::from(x1) + w + margin, -margin, h + margin],
             ),
         ],
         hidden_legends: PLOTS.iter().map(|&p| p.to_owned()).collect(),

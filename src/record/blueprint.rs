@@ -278,14 +278,15 @@ fn layout(
         n if n <= MAX_NAMED_ORDER_RUNS => format!("{name}, per run in its colour"),
         _ => format!("{name} ({SWEEP_KEY})"),
     };
-    let (contacts_shown, terminal_shown, gas_shown) = match &shown {
+    let (contacts_shown, terminal_shown, gas_shown, granular_shown) = match &shown {
         Shown::Scene {
             contacts,
             terminal,
             gas,
+            granular,
             ..
-        } => (*contacts, *terminal, *gas),
-        Shown::Plain => (false, false, false),
+        } => (*contacts, *terminal, *gas, *granular),
+        Shown::Plain => (false, false, false, false),
     };
     let drift_name = if contacts_shown {
         keyed("Relative drift (E - E0)/|E0|; grey: contact correction")
@@ -480,8 +481,9 @@ fn layout(
                         .into(),
                 },
             ])
-            .with_row_shares(if gas_shown {
-                // A gas's thermodynamics take half the column: Z and the speeds need room.
+            .with_row_shares(if gas_shown || granular_shown {
+                // A gas's thermodynamics take half the column: Z and the speeds need room, as
+                // a granular run's temperature, dissipation and heights do.
                 [0.17, 0.17, 0.16, 0.5]
             } else {
                 [0.25; 4]

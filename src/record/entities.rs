@@ -4,7 +4,7 @@
 //! `<run>` is a run's label: the integrator's name for a single run, `mu_<viscosity>` in a
 //! viscosity sweep, and in `discs compare` the integrator and, in a dt sweep, `dt_<dt>`.
 
-use super::{ARROW_TIME_S, DRIFT_FLOOR};
+use super::{ARROW_BOX_FRACTION, ARROW_TIME_S, DRIFT_FLOOR};
 use crate::scenes::{MAX_ARROW_DISCS, PHASE_TRAIL_POINTS};
 
 /// The entity paths of a scene's recording. The roots are the views' origins; the functions
@@ -378,7 +378,7 @@ pub fn markdown_table() -> String {
         [
             Entities::velocity(run),
             format!(
-                "`Arrows2D`, as long as the distance covered in {ARROW_TIME_S} s (up to {MAX_ARROW_DISCS} discs), each in its disc's colour (static)"
+                "`Arrows2D`, as long as the distance covered in {ARROW_TIME_S} s, or less where the discs are fast: at most {ARROW_BOX_FRACTION} of the box's side at their starting rms speed (up to {MAX_ARROW_DISCS} discs), each in its disc's colour (static)"
             ),
             every.to_owned(),
         ],

@@ -38,8 +38,29 @@ pub use crate::scenes::{MAX_ARROW_DISCS, PHASE_TRAIL_POINTS};
 /// round-off) is drawn as a flat line at log₁₀ of it.
 pub const DRIFT_FLOOR: f64 = 1e-17;
 
-/// Velocity arrows show the distance covered in this many seconds.
+/// Velocity arrows show the distance covered in this many seconds, at most ([`arrow_time_s`]).
 pub const ARROW_TIME_S: f64 = 0.2;
+/// The longest a velocity arrow is drawn at the discs' starting rms speed, as a fraction of
+/// the box's larger side: fast discs' arrows are shortened to it, so they do not bury the
+/// box (a 10 m/s gas drew 2 m arrows in a 10 m box).
+pub const ARROW_BOX_FRACTION: f64 = 0.04;
+
+/// The time `world`'s velocity arrows show the distance covered in: [`ARROW_TIME_S`], or
+/// less, so that an arrow at the discs' rms speed is at most [`ARROW_BOX_FRACTION`] of the
+/// box's larger side.
+#[must_use]
+pub fn arrow_time_s(world: &World) -> f64 {
+    let d = &world.discs;
+    let mean_square =
+        d.vel_m_s.iter().map(|v| v.length_squared()).sum::<f64>() / d.len().max(1) as f64;
+    let side_m = world.walls.width_m.max(world.walls.height_m);
+    let limit_s = ARROW_BOX_FRACTION * side_m / mean_square.sqrt();
+    if limit_s.is_finite() {
+        ARROW_TIME_S.min(limit_s)
+    } else {
+        ARROW_TIME_S
+    }
+}
 
 /// How often, in wall-clock time, a recorder saving to a file checks that the file writer is
 /// still writing (see [`Recorder::checking_writes`]).
@@ -73,6 +94,8 @@ pub struct Recorder {
     /// The run whose frames carry the drift plot's least range ([`DRIFT_LEAST_RANGE`]): the
     /// first, as the runs share one timeline.
     scale_run: Option<String>,
+    /// Each run's velocity arrows' time ([`arrow_time_s`]), fixed at its start.
+    arrow_s: std::collections::HashMap<String, f64>,
     /// Whether the scene has one run, whose energy plot shows every part, the total white.
     single_run: bool,
 }
@@ -95,6 +118,7 @@ impl Recorder {
             speed_charts: std::collections::HashMap::new(),
             granular_at: std::collections::HashMap::new(),
             scale_run: None,
+            arrow_s: std::collections::HashMap::new(),
             single_run: scene.runs.len() == 1,
         };
         if !recorder.rec.is_enabled() {
@@ -341,6 +365,7 @@ impl Observer for Recorder {
             )?;
         }
         self.trails.insert(run.to_owned(), Default::default());
+        self.arrow_s.insert(run.to_owned(), arrow_time_s(world));
         if d.len() <= MAX_ARROW_DISCS {
             // Each arrow in its disc's colour, so a run's arrows share its discs' colour.
             self.rec.log_static(
@@ -458,10 +483,11 @@ impl Observer for Recorder {
             )?;
         }
         if d.len() <= MAX_ARROW_DISCS {
+            let arrow_s = self.arrow_s.get(run).copied().unwrap_or(ARROW_TIME_S);
             let arrows = d.by_id(
                 d.vel_m_s
                     .iter()
-                    .map(|v| [(v.x * ARROW_TIME_S) as f32, (-v.y * ARROW_TIME_S) as f32]),
+                    .map(|v| [(v.x * arrow_s) as f32, (-v.y * arrow_s) as f32]),
             );
             self.rec.log(
                 Entities::velocity(run),
