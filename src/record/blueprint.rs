@@ -516,9 +516,8 @@ pub fn tile_ranks(scene: &Scene) -> Vec<usize> {
     ranks
 }
 
-/// Where run `k` of `n` is drawn in a tiled recording ([`Scene::tiled`]): a grid of
-/// ⌈√n⌉ columns of W×H boxes with a gap of 5% of the larger side, in the view's y-down
-/// coordinates.
+/// Where run `k` of `n` is drawn in a tiled recording ([`Scene::tiled`]): a grid of W×H
+/// boxes ([`Grid::square`]), in the view's y-down coordinates.
 #[must_use]
 pub fn tile_offset_m(k: usize, n: usize, w: f32, h: f32) -> [f32; 2] {
     Grid::square(n).offset_m(k, w, h)
@@ -542,11 +541,16 @@ const TILE_GAP: f32 = 0.05;
 const NAMED_ROW_GAP: f32 = 0.18;
 
 impl Grid {
-    /// ⌈√n⌉ columns, row-major, each box named above it.
+    /// ⌈√n⌉ columns, row-major, each box named above it; up to three boxes in one row, so
+    /// that no name sits between two rows of small boxes.
     #[must_use]
     pub fn square(n: usize) -> Self {
         Grid {
-            columns: (n as f64).sqrt().ceil().max(1.0) as usize,
+            columns: if n <= 3 {
+                n.max(1)
+            } else {
+                (n as f64).sqrt().ceil() as usize
+            },
             per_column: None,
         }
     }

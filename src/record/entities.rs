@@ -189,6 +189,16 @@ impl Entities {
         ]
     }
 
+    /// The Z plot's least range: two invisible series at ±[`super::Z_LEAST_RANGE`] of the
+    /// first run's hard-disc reference.
+    #[must_use]
+    pub fn z_least_range() -> [(String, f64); 2] {
+        [
+            (format!("{}/least_range/upper", Self::Z), 1.0),
+            (format!("{}/least_range/lower", Self::Z), -1.0),
+        ]
+    }
+
     /// A run's contact correction, drawn in the drift plot.
     #[must_use]
     pub fn correction(run: &str) -> String {
@@ -447,6 +457,11 @@ pub fn markdown_table() -> String {
             format!("{}/least_range/{{upper,lower}}", Entities::DRIFT),
             "`Scalars`: ±1e-12, drawn invisible, so that the linear drift plot never shows less than that range and round-off looks flat".to_owned(),
             "every logged frame of the first run".to_owned(),
+        ],
+        [
+            format!("{}/least_range/{{upper,lower}}", Entities::Z),
+            format!("`Scalars`: the first run's hard-disc reference ±{:.0}%, drawn invisible, so that the Z plot never zooms into a band with one tick (force-free runs with collisions)", 100.0 * super::Z_LEAST_RANGE),
+            format!("{slow}, after equilibration"),
         ],
         [
             Entities::log_drift(run),

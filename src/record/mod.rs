@@ -328,6 +328,16 @@ impl Observer for Recorder {
         if self.scale_run.is_none() {
             self.scale_run = Some(run.to_owned());
             let clear = rerun::Color::from_unmultiplied_rgba(0, 0, 0, 0);
+            if world.is_metered_gas() {
+                for (path, _) in Entities::z_least_range() {
+                    self.rec.log_static(
+                        path,
+                        &rerun::SeriesLines::new()
+                            .with_names(["least range shown"])
+                            .with_colors([clear]),
+                    )?;
+                }
+            }
             for (path, sign) in Entities::drift_least_range() {
                 self.rec.log_static(
                     path,
@@ -545,6 +555,11 @@ impl Observer for Recorder {
                 self.scalar(Entities::z(run, ZPart::Wall), z.z_wall.0)?;
                 let reference = z.kolafa_rottner().unwrap_or_else(|| z.henderson());
                 self.scalar(Entities::z(run, ZPart::Reference), reference)?;
+                if self.scale_run.as_deref() == Some(run) {
+                    for (path, sign) in Entities::z_least_range() {
+                        self.scalar(path, reference * (1.0 + sign * Z_LEAST_RANGE))?;
+                    }
+                }
             }
         }
         if world.is_granular() {
@@ -691,6 +706,11 @@ pub fn spread(wanted: &[f64], gap: f64) -> Vec<f64> {
     at.iter().map(|a| a - shift).collect()
 }
 
+/// The least range the Z plot shows, ± this fraction of the hard-disc reference: two
+/// invisible series keep its autoscale from zooming into a band of a few percent with one
+/// tick.
+pub const Z_LEAST_RANGE: f64 = 0.1;
+
 /// The walls of a `w`×`h` box, in the view's coordinates, grey.
 fn walls_strip(w: f32, h: f32) -> rerun::LineStrips2D {
     rerun::LineStrips2D::new([[[0.0, 0.0], [w, 0.0], [w, h], [0.0, h], [0.0, 0.0]]])
@@ -698,7 +718,7 @@ fn walls_strip(w: f32, h: f32) -> rerun::LineStrips2D {
 }
 
 /// How far above its box a box's name sits, as a fraction of the box's height.
-const NAME_ABOVE: f32 = 0.12;
+const NAME_ABOVE: f32 = 0.16;
 
 /// One tile of a grid of boxes, rooted at `tile`: its static translation by `offset`, its
 /// walls ([`Entities::tile_box`]) and, when given, its name in `rgb` centred above it

@@ -8,7 +8,7 @@ use crate::thermo::{maxwell_cdf, SpeedBins, SPEED_BINS};
 use rerun::RecordingStream;
 
 /// The chart's width in the view's units: about the view's own aspect, under Z.
-pub const WIDTH: f64 = 320.0;
+pub const WIDTH: f64 = 400.0;
 /// The chart's height in the view's units.
 pub const HEIGHT: f64 = 100.0;
 /// The chart's top over the law's peak: room for the measured bins that overshoot it.
@@ -82,8 +82,8 @@ impl SpeedChart {
             .collect()
     }
 
-    /// Log the grid under `root` (its lines and their labels, speeds below and densities to
-    /// the left, the axis's name once), at the stream's current time: a cooling gas's
+    /// Log the grid under `root` (its lines and their labels, speeds below with their unit
+    /// and densities to the left), at the stream's current time: a cooling gas's
     /// chart rescales as kT falls.
     ///
     /// # Errors
@@ -101,9 +101,12 @@ impl SpeedChart {
             at.push(self.place(v, -below));
             labels.push(tick(v));
         }
-        at.push(self.place(0.5 * self.x_max_m_s, -2.8 * below));
-        labels.push("speed (m/s)".to_owned());
-        for k in 0..=((self.y_max_s_m / y_step).floor() as usize) {
+        // The unit right of the last speed, level with the speeds.
+        at.push(self.place(1.06 * self.x_max_m_s, -below));
+        labels.push("m/s".to_owned());
+        // The densities from the first line up: 0 is the speeds' own.
+        lines.push(vec![self.place(0.0, 0.0), self.place(self.x_max_m_s, 0.0)]);
+        for k in 1..=((self.y_max_s_m / y_step).floor() as usize) {
             let d = k as f64 * y_step;
             lines.push(vec![self.place(0.0, d), self.place(self.x_max_m_s, d)]);
             at.push(self.place(-0.04 * self.x_max_m_s, d));
