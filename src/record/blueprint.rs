@@ -126,25 +126,11 @@ const SWEEP_KEY: &str = "colour: integrator, darker: smaller dt";
 /// of ten; a factor within [0.5, 2] is taken as 1, and so is every portrait without a fall.
 #[must_use]
 pub fn phase_scale(scene: &Scene) -> f64 {
-    let Some(world) = scene.runs.first().map(|r| &r.world) else {
-        return 1.0;
-    };
-    let g = world.gravity_m_s2();
-    if scene.phase != Phase::Vertical || g <= 0.0 {
+    let (Some(v_m_s), Some(run)) = (fall_speed_m_s(scene), scene.runs.first()) else {
         // Without a fall, a trail's speeds and positions are of one size (an orbit's oval).
         return 1.0;
-    }
-    let h = world.walls.height_m;
-    let fastest = world
-        .discs
-        .vel_m_s
-        .iter()
-        .map(|v| v.length_squared())
-        .fold(0.0, f64::max);
-    let v_m_s = (fastest + 2.0 * g * h).sqrt();
-    if !(v_m_s > 0.0 && h > 0.0) {
-        return 1.0;
-    }
+    };
+    let h = run.world.walls.height_m;
     let raw = h / (2.0 * PHASE_ASPECT * v_m_s);
     if (0.5..=2.0).contains(&raw) {
         return 1.0;
@@ -155,6 +141,24 @@ pub fn phase_scale(scene: &Scene) -> f64 {
         .find(|&m| m * decade <= raw)
         .unwrap_or(1.0);
     mantissa * decade
+}
+
+/// The fall's largest speed, m/s: the fastest disc's, plus a fall through the whole box, for
+/// a v_y against y portrait under gravity ([`phase_scale`]); `None` for any other.
+fn fall_speed_m_s(scene: &Scene) -> Option<f64> {
+    let world = &scene.runs.first()?.world;
+    let g = world.gravity_m_s2();
+    if scene.phase != Phase::Vertical || g <= 0.0 {
+        return None;
+    }
+    let fastest = world
+        .discs
+        .vel_m_s
+        .iter()
+        .map(|v| v.length_squared())
+        .fold(0.0, f64::max);
+    let v_m_s = (fastest + 2.0 * g * world.walls.height_m).sqrt();
+    (v_m_s > 0.0 && world.walls.height_m > 0.0).then_some(v_m_s)
 }
 
 /// The phase-space view's width over its height, about, at 1400×800 and 1920×1080: what

@@ -161,7 +161,7 @@ impl Recorder {
                     let [r, g, b] = run_color(&run.world);
                     recorder.rec.log_static(
                         Entities::run_name(&run.label),
-                        &rerun::Points2D::new([[x_m as f32, -NAME_ABOVE * h]])
+                        &rerun::Points2D::new([[x_m as f32, -0.5 * NAME_ABOVE * h]])
                             .with_labels([run.label.as_str()])
                             .with_colors([rerun::Color::from_rgb(r, g, b)])
                             .with_radii([0.0]),
@@ -865,7 +865,7 @@ impl Recorder {
         let count = asleep.iter().filter(|&&s| s).count();
         self.rec.log(
             Entities::asleep_count(run),
-            &rerun::Points2D::new([[0.5 * w, (1.0 + 0.5 * NAME_ABOVE) * h]])
+            &rerun::Points2D::new([[0.5 * w, (1.0 + 0.3 * NAME_ABOVE) * h]])
                 .with_labels([format!("dim: asleep ({count} of {})", asleep.len())])
                 .with_colors([rerun::Color::from_rgb(200, 200, 200)])
                 .with_radii([0.0]),
