@@ -4,7 +4,7 @@
 use super::Failure;
 use discs::error::InputError;
 use discs::integrators::Integrator;
-use discs::lab::{self, output};
+use discs::lab::{self, render};
 use discs::output::{Destination, Output};
 use std::path::Path;
 use std::time::Instant;
@@ -40,16 +40,16 @@ pub fn accuracy(out: &Path, integrators: &[Integrator]) -> Result<(), Failure> {
         std::fs::write(out.join(name), text)
             .map_err(|e| anyhow::anyhow!("cannot write {}: {e}", out.join(name).display()))
     };
-    write("accuracy.csv", output::samples_csv(&report))?;
+    write("accuracy.csv", render::samples_csv(&report))?;
     for (name, table) in &tables {
         write(name, table.csv())?;
     }
-    write("energy_growth.csv", output::growth_csv(&report))?;
+    write("energy_growth.csv", render::growth_csv(&report))?;
     write("accuracy.md", lab::doc::markdown(&report))?;
-    output::plot(&report, &out.join("accuracy.png"))?;
-    output::plot_growth(&report, &out.join("energy_growth.png"))?;
-    output::plot_eos(&report, &out.join("eos.png"))?;
-    rrd.record(output::blueprint(), |rec| output::record(&report, &rec))?;
+    render::plot(&report, &out.join("accuracy.png"))?;
+    render::plot_growth(&report, &out.join("energy_growth.png"))?;
+    render::plot_eos(&report, &out.join("eos.png"))?;
+    rrd.record(render::blueprint(), |rec| render::record(&report, &rec))?;
     say!(
         "wrote accuracy.csv, accuracy_table.csv, stability.csv, long_runs.csv, energy_growth.csv, energy_growth_table.csv, collisions.csv, eos.csv, accuracy.png, energy_growth.png, eos.png, accuracy.rrd and accuracy.md to {} in {:.1} s",
         out.display(),

@@ -3,8 +3,8 @@
 //! the figures its prose quotes. The committed `docs/accuracy.md` is what
 //! `discs accuracy --out docs` writes, byte for byte on any machine.
 
-use super::output;
 use super::problems::Problem;
+use super::render;
 use super::Report;
 use crate::integrators::Integrator;
 use crate::table::Table;
@@ -25,12 +25,12 @@ pub const TABLE_FILES: [&str; 6] = [
 pub fn tables(report: &Report) -> [(&'static str, Table); 6] {
     let [accuracy, stability, long_runs, growth, collisions, eos] = TABLE_FILES;
     [
-        (accuracy, output::convergence_table(report)),
-        (stability, output::stability_table(report)),
-        (long_runs, output::long_run_table(report)),
-        (growth, output::growth_table(report)),
-        (collisions, output::many_discs_table(report)),
-        (eos, output::eos_table(report)),
+        (accuracy, render::convergence_table(report)),
+        (stability, render::stability_table(report)),
+        (long_runs, render::long_run_table(report)),
+        (growth, render::growth_table(report)),
+        (collisions, render::many_discs_table(report)),
+        (eos, render::eos_table(report)),
     ]
 }
 

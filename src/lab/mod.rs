@@ -3,23 +3,23 @@
 //!
 //! - [`problems`]: a drag fall, a Kepler ellipse (e = 0.6) and the bouncing ball, with their
 //!   exact solutions;
-//! - [`sweep`]: error, energy error and cost over more than three decades of dt, with the
+//! - [`dt_sweep`]: error, energy error and cost over more than three decades of dt, with the
 //!   fitted convergence order;
 //! - [`limits`]: measured stability limits under stiff drag and on orbits;
 //! - [`bounce`]: bounce heights against e², and the energy of 100 Kepler orbits;
-//! - [`output`]: the printed tables, the CSV files, the work-precision PNG and the `.rrd`.
+//! - [`render`]: the printed tables, the CSV files, the work-precision PNG and the `.rrd`.
 
 pub mod bounce;
 pub mod doc;
+pub mod dt_sweep;
 pub mod limits;
-pub mod output;
 pub mod problems;
-pub mod sweep;
+pub mod render;
 
 use crate::integrators::Integrator;
 use crate::walls::WallModel;
+use dt_sweep::Sample;
 use problems::Problem;
-use sweep::Sample;
 
 /// Steps per orbit and orbits of the long Kepler run.
 pub const LONG_STEPS_PER_ORBIT: u64 = 1000;
@@ -58,7 +58,7 @@ pub struct Convergence {
     /// The integrator.
     pub integrator: Integrator,
     /// The fitted order of the state error, over the finest points of the asymptotic run
-    /// ([`sweep::fitted_order`]), when at least three lie in it.
+    /// ([`dt_sweep::fitted_order`]), when at least three lie in it.
     pub order: Option<f64>,
     /// Every sample of the sweep.
     pub samples: Vec<Sample>,
@@ -218,11 +218,11 @@ pub struct Report {
 /// One integrator on one problem, over the problem's whole dt sweep.
 #[must_use]
 pub fn convergence(problem: Problem, integrator: Integrator) -> Convergence {
-    let samples = sweep::sweep(problem, integrator);
+    let samples = dt_sweep::sweep(problem, integrator);
     Convergence {
         problem,
         integrator,
-        order: sweep::fitted_order(&samples),
+        order: dt_sweep::fitted_order(&samples),
         samples,
     }
 }
@@ -282,7 +282,7 @@ pub fn growth_exponent(growth: &[(u64, f64)]) -> Option<f64> {
         .filter(|(_, e)| *e > 0.0 && e.is_finite())
         .map(|&(n, e)| ((n as f64).ln(), e.ln()))
         .collect();
-    sweep::slope(&points)
+    dt_sweep::slope(&points)
 }
 
 /// Run the whole lab for `integrators`.

@@ -16,7 +16,7 @@ mod blueprint;
 pub mod entities;
 mod parameters;
 pub mod speeds;
-mod sweep;
+mod work_precision;
 
 pub use blueprint::{
     blueprint, box_bounds_m, scene_blueprint, tile_offset_m, tile_ranks, Grid, Playback,
@@ -230,7 +230,7 @@ impl Recorder {
             .iter()
             .map(|f| f.points.iter().map(colour_of).collect())
             .collect();
-        sweep::log(&self.rec, &families, &colours)
+        work_precision::log(&self.rec, &families, &colours)
     }
 
     /// Check, every [`WRITE_CHECK_EVERY`] of wall time, that the stream's file writer is still

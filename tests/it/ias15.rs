@@ -7,7 +7,7 @@
 //! its energy ledger at round-off.
 
 use discs::integrators::{Integrator, DEFAULT_EPSILON};
-use discs::lab::{self, bounce, problems::Problem, sweep};
+use discs::lab::{self, bounce, dt_sweep, problems::Problem};
 
 const IAS15: Integrator = Integrator::Ias15 {
     epsilon: DEFAULT_EPSILON,
@@ -90,12 +90,12 @@ fn ias15_takes_fewer_than_two_thousand_evaluations_per_orbit() {
 #[test]
 fn ias15_is_at_least_as_exact_as_dopri5_on_the_drag_fall_and_the_ball() {
     for problem in [Problem::DragFall, Problem::Ball] {
-        let steps = sweep::ADAPTIVE_STEPS;
+        let steps = dt_sweep::ADAPTIVE_STEPS;
         let (a, b) = (
-            sweep::measure(problem, IAS15, steps),
-            sweep::measure(problem, DOPRI5, steps),
+            dt_sweep::measure(problem, IAS15, steps),
+            dt_sweep::measure(problem, DOPRI5, steps),
         );
-        let error = |s: &sweep::Sample| s.position_error.max(s.velocity_error);
+        let error = |s: &dt_sweep::Sample| s.position_error.max(s.velocity_error);
         assert!(
             error(&a) <= error(&b).max(ROUND_OFF),
             "{problem:?}: ias15's state error {:.2e} against dopri5's {:.2e}",
@@ -128,12 +128,12 @@ fn on_the_drag_fall_ias15_is_as_exact_as_dopri5_for_fewer_evaluations() {
     // The work-precision comparison: dopri5 at its default tolerance against IAS15 at the
     // ε that matches its accuracy most cheaply. (At the default ε IAS15 is far more exact,
     // 4.9e-15 against 1.7e-11, and takes more: 1,151 against 778.)
-    let steps = sweep::ADAPTIVE_STEPS;
-    let error = |s: &sweep::Sample| s.position_error.max(s.velocity_error);
-    let dopri5 = sweep::measure(Problem::DragFall, DOPRI5, steps);
+    let steps = dt_sweep::ADAPTIVE_STEPS;
+    let error = |s: &dt_sweep::Sample| s.position_error.max(s.velocity_error);
+    let dopri5 = dt_sweep::measure(Problem::DragFall, DOPRI5, steps);
     let cheapest = [1e-2, 1e-4, 1e-6, 1e-8, DEFAULT_EPSILON]
         .iter()
-        .map(|&epsilon| sweep::measure(Problem::DragFall, Integrator::Ias15 { epsilon }, steps))
+        .map(|&epsilon| dt_sweep::measure(Problem::DragFall, Integrator::Ias15 { epsilon }, steps))
         .filter(|s| error(s) <= error(&dopri5))
         .min_by_key(|s| s.force_evaluations)
         .expect("some ε is as exact as dopri5");

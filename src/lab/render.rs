@@ -329,7 +329,7 @@ enum Metric {
 }
 
 impl Metric {
-    fn of(self, s: &super::sweep::Sample) -> f64 {
+    fn of(self, s: &super::dt_sweep::Sample) -> f64 {
         match self {
             Metric::State => s.state_error(),
             Metric::MaxEnergy => s.max_energy_error,
