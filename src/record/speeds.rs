@@ -133,19 +133,20 @@ impl SpeedChart {
 /// The measured outline's line, orange.
 #[must_use]
 pub fn measured_strip(points: Vec<[f32; 2]>) -> rerun::LineStrips2D {
-    let [r, g, b] = MEASURED_RGB;
-    rerun::LineStrips2D::new([points])
-        .with_colors([rerun::Color::from_rgb(r, g, b)])
-        .with_radii([0.5])
+    strip(points, MEASURED_RGB, 0.5)
 }
 
 /// The law's curve, white and a little thicker than the outline.
 #[must_use]
 pub fn law_strip(points: Vec<[f32; 2]>) -> rerun::LineStrips2D {
-    let [r, g, b] = LAW_RGB;
+    strip(points, LAW_RGB, 0.7)
+}
+
+/// One line through `points`, in `rgb`, `radius` view units thick.
+fn strip(points: Vec<[f32; 2]>, [r, g, b]: [u8; 3], radius: f32) -> rerun::LineStrips2D {
     rerun::LineStrips2D::new([points])
         .with_colors([rerun::Color::from_rgb(r, g, b)])
-        .with_radii([0.7])
+        .with_radii([radius])
 }
 
 /// A grid step of 1, 2 or 5 times a power of ten giving 3 to 6 lines over `span`.
