@@ -296,10 +296,10 @@ pub const TASKS: [(&str, &str, Option<f64>); 6] = [
     ("5", "orbit", None),
 ];
 
-/// Each task's colour in chapter 4's drift plot and on its box's name, no two alike: white,
+/// Each task's colour in chapter 4's drift plot and on its box's name, no two alike: grey,
 /// orange, the drag lanes' own (red, green, blue), yellow, pink and cyan.
 pub const TASK_COLOURS: [Option<[u8; 3]>; 6] = [
-    Some([240, 240, 240]),
+    Some(crate::record::NEUTRAL_RGB),
     Some([230, 159, 0]),
     None,
     Some([240, 228, 66]),
@@ -410,7 +410,7 @@ fn log_taylor(rec: &RecordingStream) -> anyhow::Result<()> {
     let xs: Vec<f64> = (0..=600).map(|i| PI - 3.0 + f64::from(i) / 100.0).collect();
     let px = |x: f64| ((x - PI) * TAYLOR_X_SCALE) as f32;
     let colours = [
-        [240, 240, 240],
+        crate::record::NEUTRAL_RGB,
         [80, 140, 240],
         [240, 160, 40],
         [90, 200, 90],
@@ -599,7 +599,7 @@ pub fn text(k: usize, facts: &Facts) -> String {
                 "The lecture starts from Taylor's expansion: a smooth f near x₀ is a polynomial in \
 (x − x₀), f(x₀ + h) = f(x₀) + f′(x₀)·h + f″(x₀)·h²/2 + …, and a few terms already do.\n\n\
 Here f(x) = sin(x)·e^(−x), expanded around π with 1, 2 and 5 terms past f(π). Top: f \
-(white) and the polynomials; below: their error |f − Tₙ|, log₁₀. \"The near neighbourhood \
+(grey) and the polynomials; below: their error |f − Tₙ|, log₁₀. \"The near neighbourhood \
 need not be so near\": one unit from π the errors are\n\n\
 | x | 1 term | 2 terms | 5 terms |\n|---|---|---|---|\n\
 | π − 1 | {} | {} | {} |\n| π + 1 | {} | {} | {} |\n\n\

@@ -208,7 +208,7 @@ fn box_name(scene: &Scene) -> String {
 }
 
 /// The energy plot of one run, its series named by colour ([`super::EnergyPart::color`]).
-const ENERGY_KEY: &str = "Energy (J): total white, kinetic orange, potential blue, dissipated pink";
+const ENERGY_KEY: &str = "Energy (J): total grey, kinetic orange, potential blue, dissipated pink";
 
 /// The box view's margin around the walls, as a fraction of the larger extent: room for the
 /// velocity arrows of discs at the walls, and for the names above the boxes.
@@ -293,7 +293,7 @@ fn layout(
         Shown::Plain => (false, false, false, false),
     };
     let drift_name = if contacts_shown {
-        keyed("Relative drift (E - E0)/|E0|; grey: contact correction")
+        keyed("Relative drift (E - E0)/|E0|; dim: contact correction")
     } else {
         keyed("Relative drift (E - E0)/|E0|")
     };
@@ -414,12 +414,12 @@ fn layout(
                                 0,
                                 Vertical::new([
                                     TimeSeriesView::new(
-                                        "Z = PA/(NkT): virial green, walls red, hard-disc law white",
+                                        "Z = PA/(NkT): virial green, walls red, hard-disc law grey",
                                     )
                                         .with_origin(Entities::origin(Entities::Z))
                                         .into(),
                                     Spatial2DView::new(
-                                        "Speeds (fraction of discs per m/s): measured orange, Maxwell–Boltzmann white",
+                                        "Speeds (fraction of discs per m/s): measured orange, Maxwell–Boltzmann grey",
                                     )
                                     .with_origin(Entities::origin(Entities::SPEEDS))
                                     .into(),

@@ -42,7 +42,7 @@ impl EnergyPart {
             EnergyPart::Kinetic => [230, 159, 0],
             EnergyPart::Potential => [86, 180, 233],
             EnergyPart::Dissipated => [204, 121, 167],
-            EnergyPart::Total => [240, 240, 240],
+            EnergyPart::Total => super::NEUTRAL_RGB,
         }
     }
 
@@ -323,13 +323,13 @@ impl ZPart {
     }
 
     /// Its colour, apart from the others (Okabe and Ito's bluish green and vermillion; the
-    /// reference near-white, as the energy plot's total).
+    /// reference grey, as the energy plot's total).
     #[must_use]
     pub fn color(self) -> [u8; 3] {
         match self {
             ZPart::Virial => [0, 158, 115],
             ZPart::Wall => [213, 94, 0],
-            ZPart::Reference => [240, 240, 240],
+            ZPart::Reference => super::NEUTRAL_RGB,
         }
     }
 

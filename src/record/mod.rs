@@ -96,7 +96,7 @@ pub struct Recorder {
     scale_run: Option<String>,
     /// Each run's velocity arrows' time ([`arrow_time_s`]), fixed at its start.
     arrow_s: std::collections::HashMap<String, f64>,
-    /// Whether the scene has one run, whose energy plot shows every part, the total white.
+    /// Whether the scene has one run, whose energy plot shows every part, the total grey.
     single_run: bool,
 }
 
@@ -427,10 +427,10 @@ impl Observer for Recorder {
                 format!("contacts per step ({run})"),
                 world,
             )?;
-            self.series(
+            self.dim_series(
                 Entities::correction(run),
                 format!("contact correction ΔE_pot/|E0| ({run})"),
-                Some(CORRECTION_RGB),
+                world,
             )?;
         }
         if sleeps(world) {
@@ -763,7 +763,7 @@ pub fn view_positions(d: &crate::store::Discs, height_m: f64) -> Vec<[f32; 2]> {
 /// The measured heights' bars (sky blue).
 const HEIGHTS_RGBA: [u8; 4] = [86, 180, 233, 255];
 /// A law's bars, grey and half transparent over the measured ones.
-const LAW_RGBA: [u8; 4] = [240, 240, 240, 110];
+const LAW_RGBA: [u8; 4] = [160, 160, 160, 140];
 
 /// The most masses the Maxwell–Boltzmann histogram averages over.
 pub const MB_MASSES: usize = 1000;
@@ -775,7 +775,7 @@ pub const LAW_KT_TOLERANCE: f64 = 1e-3;
 
 /// A run's colour in the plots: its discs' colour when they all share one (the lanes of a
 /// viscosity sweep, the integrators of `discs compare`), so curve and discs match, else
-/// white ([`EnergyPart::Total`]'s), the one colour the plots' names give a lone run.
+/// grey ([`NEUTRAL_RGB`]), the one colour the plots' names give a lone run.
 #[must_use]
 pub fn run_color(world: &World) -> [u8; 3] {
     let colors = &world.discs.color_rgb;
@@ -785,11 +785,13 @@ pub fn run_color(world: &World) -> [u8; 3] {
     }
 }
 
+/// The plots' neutral colour: a lone run's series, the energy total, the laws drawn beside
+/// a measurement. A mid grey, which reads on the native viewer's dark theme and on the web
+/// viewer's light one alike (white vanished on the light one).
+pub const NEUTRAL_RGB: [u8; 3] = [160, 160, 160];
+
 /// The brightness of a view's second series, as a fraction of the run's colour.
 pub const SECOND_SERIES_BRIGHTNESS: f64 = 0.55;
-
-/// The contact correction's grey in the drift plot.
-const CORRECTION_RGB: [u8; 3] = [150, 150, 150];
 
 /// Whether `world`'s discs may sleep ([`crate::collide::sleep`]).
 fn sleeps(world: &World) -> bool {

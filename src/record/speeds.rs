@@ -1,6 +1,6 @@
 //! A gas's speed histogram as a 2D chart with its own labelled grid: the measured densities
 //! as an orange step outline (`thermo/speeds/<run>/measured`), and the 2D Maxwell–Boltzmann
-//! law as a white curve over it (`…/maxwell_boltzmann`), evaluated at [`CURVE_POINTS`]
+//! law as a grey curve over it (`…/maxwell_boltzmann`), evaluated at [`CURVE_POINTS`]
 //! speeds, not per bin. A bar chart cannot draw a curve: the law showed only as grey
 //! slivers above the bars.
 
@@ -21,8 +21,8 @@ const GRID_RGB: [u8; 3] = [90, 90, 90];
 const LABEL_RGB: [u8; 3] = [200, 200, 200];
 /// The measured outline's orange.
 const MEASURED_RGB: [u8; 3] = [230, 159, 0];
-/// The law's white.
-const LAW_RGB: [u8; 3] = [240, 240, 240];
+/// The law's grey.
+const LAW_RGB: [u8; 3] = super::NEUTRAL_RGB;
 
 /// The chart's scale: the speeds from 0 to `x_max_m_s` across, the densities from 0 to
 /// `y_max_s_m` up.
@@ -136,7 +136,7 @@ pub fn measured_strip(points: Vec<[f32; 2]>) -> rerun::LineStrips2D {
     strip(points, MEASURED_RGB, 0.5)
 }
 
-/// The law's curve, white and a little thicker than the outline.
+/// The law's curve, grey and a little thicker than the outline.
 #[must_use]
 pub fn law_strip(points: Vec<[f32; 2]>) -> rerun::LineStrips2D {
     strip(points, LAW_RGB, 0.7)
