@@ -200,16 +200,12 @@ impl Observer for Chapter<'_> {
                 let colours = d.by_id(d.color_rgb.iter().copied());
                 self.rec.log(
                     format!("{}/world/{run}/discs", self.root),
-                    &rerun::Points2D::update_fields().with_colors(colours.iter().zip(&asleep).map(
-                        |(&c, &sleeping)| {
-                            let [r, g, b] = if sleeping {
-                                crate::record::dimmed(c)
-                            } else {
-                                c
-                            };
-                            rerun::Color::from_rgb(r, g, b)
-                        },
-                    )),
+                    &rerun::Points2D::update_fields().with_colors(
+                        colours
+                            .iter()
+                            .zip(&asleep)
+                            .map(|(&c, &sleeping)| crate::record::drawn_color(c, sleeping)),
+                    ),
                 )?;
                 self.drawn_asleep.insert(run.to_owned(), asleep);
             }

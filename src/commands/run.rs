@@ -189,17 +189,13 @@ fn summary_line(
     );
     let mut line = if runs == 1 {
         let (r, s) = (&scene.runs[0], &summaries[0]);
-        let mut line = format!(
-            "{head}, final drift {:+.3e}{}{}; {place}",
+        format!(
+            "{head}, final drift {:+.3e}{}{}; {place}{}",
             s.final_drift,
             asleep_note(r),
-            thermo_note(r)
-        );
-        if let Some(warning) = drift_warning(r, s, Said::Alone) {
-            line.push_str("; ");
-            line.push_str(&warning);
-        }
-        line
+            thermo_note(r),
+            drift_note(r, s, Said::Alone)
+        )
     } else {
         let mut line = format!("{head}; {place}");
         for (k, (r, s)) in scene.runs.iter().zip(summaries).enumerate() {
@@ -213,16 +209,13 @@ fn summary_line(
                     )
                 });
             line.push_str(&format!(
-                "\n  {}: final drift {:+.2e}{cost}{}{}",
+                "\n  {}: final drift {:+.2e}{cost}{}{}{}",
                 r.label,
                 s.final_drift,
                 asleep_note(r),
-                thermo_note(r)
+                thermo_note(r),
+                drift_note(r, s, Said::OnItsLine)
             ));
-            if let Some(warning) = drift_warning(r, s, Said::OnItsLine) {
-                line.push_str("; ");
-                line.push_str(&warning);
-            }
         }
         line
     };
@@ -305,12 +298,12 @@ enum Said {
 }
 
 /// What the summary line adds when run `r` ended with |drift| above [`DRIFT_WARN_ABOVE`]:
-/// how far the energy moved, and the stability advice for its integrator (its warning when
-/// dt is past a known limit, else a shorter dt or a symplectic method). `None` for a run
-/// within it.
-fn drift_warning(r: &discs::scenes::Run, s: &RunSummary, said: Said) -> Option<String> {
+/// `; warning: …`, how far the energy moved, and the stability advice for its integrator
+/// (its warning when dt is past a known limit, else a shorter dt or a symplectic method).
+/// Empty for a run within it.
+fn drift_note(r: &discs::scenes::Run, s: &RunSummary, said: Said) -> String {
     if s.final_drift.is_nan() || s.final_drift.abs() <= DRIFT_WARN_ABOVE {
-        return None;
+        return String::new();
     }
     let w = &r.world;
     let advice = match (w.stability_warning(), said) {
@@ -327,12 +320,12 @@ fn drift_warning(r: &discs::scenes::Run, s: &RunSummary, said: Said) -> Option<S
         Said::Alone => format!("{} ", r.label),
         Said::OnItsLine => String::new(),
     };
-    Some(format!(
-        "warning: {who}ended {:+.0}% from its start energy ({} at dt {} s), which is the integrator failing, not a small error{advice}",
+    format!(
+        "; warning: {who}ended {:+.0}% from its start energy ({} at dt {} s), which is the integrator failing, not a small error{advice}",
         100.0 * s.final_drift,
         w.integrator,
         w.dt_s
-    ))
+    )
 }
 
 /// A progress bar on stderr, shown only once a run has taken more than a second and only

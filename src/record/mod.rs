@@ -807,6 +807,13 @@ pub fn dimmed([r, g, b]: [u8; 3]) -> [u8; 3] {
     [r, g, b].map(|c| (f64::from(c) * ASLEEP_BRIGHTNESS).round() as u8)
 }
 
+/// A disc's colour as drawn: its own, or [`dimmed`] while it sleeps.
+#[must_use]
+pub fn drawn_color(rgb: [u8; 3], asleep: bool) -> rerun::Color {
+    let [r, g, b] = if asleep { dimmed(rgb) } else { rgb };
+    rerun::Color::from_rgb(r, g, b)
+}
+
 impl Recorder {
     /// Draw the discs of a run whose discs may sleep, `positions` in identity order: the
     /// awake ones in `discs`, every frame while any is awake, and the sleeping ones, dimmed,
@@ -848,14 +855,7 @@ impl Recorder {
             let mut points = rerun::Points2D::update_fields()
                 .with_positions(ids.iter().map(|&k| positions[k]))
                 .with_radii(ids.iter().map(|&k| radii[k]))
-                .with_colors(ids.iter().map(|&k| {
-                    let [r, g, b] = if sleeping {
-                        dimmed(colors[k])
-                    } else {
-                        colors[k]
-                    };
-                    rerun::Color::from_rgb(r, g, b)
-                }));
+                .with_colors(ids.iter().map(|&k| drawn_color(colors[k], sleeping)));
             if !d.label_by_id.is_empty() {
                 points = points
                     .with_labels(ids.iter().map(|&k| d.label_by_id[k].as_str()))
