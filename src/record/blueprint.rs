@@ -48,12 +48,7 @@ pub fn scene_blueprint(playback: Playback, scene: &Scene) -> Layout {
         .iter()
         .any(|r| r.world.collisions.as_ref().is_some_and(|c| c.sleeps()));
     let gas = scene.runs.iter().any(|r| r.world.is_metered_gas());
-    let sweep = scene.runs.iter().any(|r| {
-        scene
-            .runs
-            .first()
-            .is_some_and(|f| f.world.dt_s != r.world.dt_s)
-    });
+    let sweep = sweeps_dt(scene);
     let granular = scene.runs.iter().any(|r| r.world.is_granular());
     let heights = scene
         .runs
@@ -527,6 +522,14 @@ pub fn tile_offset_m(k: usize, n: usize, w: f32, h: f32) -> [f32; 2] {
     Grid::square(n).offset_m(k, w, h)
 }
 
+/// Whether `scene`'s runs sweep dt (`discs compare --dt A,B,…`): not all run at the first's.
+fn sweeps_dt(scene: &Scene) -> bool {
+    scene
+        .runs
+        .first()
+        .is_some_and(|first| scene.runs.iter().any(|r| r.world.dt_s != first.world.dt_s))
+}
+
 /// The grid of a tiled recording's boxes.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Grid {
@@ -568,13 +571,12 @@ impl Grid {
         let Some(first) = scene.runs.first() else {
             return Self::square(n);
         };
-        let sweeps = scene.runs.iter().any(|r| r.world.dt_s != first.world.dt_s);
         let per = scene
             .runs
             .iter()
             .take_while(|r| r.world.integrator == first.world.integrator)
             .count();
-        if sweeps && per > 1 && n.is_multiple_of(per) {
+        if sweeps_dt(scene) && per > 1 && n.is_multiple_of(per) {
             Grid {
                 columns: n / per,
                 per_column: Some(per),

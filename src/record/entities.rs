@@ -182,20 +182,23 @@ impl Entities {
     /// The drift plot's two invisible bounds, `drift/least_range/{upper,lower}`, with the
     /// sign of each ([`super::DRIFT_LEAST_RANGE`]).
     #[must_use]
-    pub fn drift_least_range() -> [(String, &'static str); 2] {
-        [
-            (format!("{}/least_range/upper", Self::DRIFT), "+"),
-            (format!("{}/least_range/lower", Self::DRIFT), "−"),
-        ]
+    pub fn drift_least_range() -> [(String, f64); 2] {
+        Self::least_range(Self::DRIFT)
     }
 
     /// The Z plot's least range: two invisible series at ±[`super::Z_LEAST_RANGE`] of the
     /// first run's hard-disc reference.
     #[must_use]
     pub fn z_least_range() -> [(String, f64); 2] {
+        Self::least_range(Self::Z)
+    }
+
+    /// A plot's two invisible bounds under `root`, `<root>/least_range/{upper,lower}`, with
+    /// the sign of each.
+    fn least_range(root: &str) -> [(String, f64); 2] {
         [
-            (format!("{}/least_range/upper", Self::Z), 1.0),
-            (format!("{}/least_range/lower", Self::Z), -1.0),
+            (format!("{root}/least_range/upper"), 1.0),
+            (format!("{root}/least_range/lower"), -1.0),
         ]
     }
 

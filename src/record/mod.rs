@@ -328,22 +328,24 @@ impl Observer for Recorder {
         if self.scale_run.is_none() {
             self.scale_run = Some(run.to_owned());
             let clear = rerun::Color::from_unmultiplied_rgba(0, 0, 0, 0);
-            if world.is_metered_gas() {
-                for (path, _) in Entities::z_least_range() {
-                    self.rec.log_static(
-                        path,
-                        &rerun::SeriesLines::new()
-                            .with_names(["least range shown"])
-                            .with_colors([clear]),
-                    )?;
-                }
-            }
-            for (path, sign) in Entities::drift_least_range() {
+            let invisible = |path: String, name: String| {
                 self.rec.log_static(
                     path,
                     &rerun::SeriesLines::new()
-                        .with_names([format!("{sign}{DRIFT_LEAST_RANGE:e}: least range shown")])
+                        .with_names([name])
                         .with_colors([clear]),
+                )
+            };
+            if world.is_metered_gas() {
+                for (path, _) in Entities::z_least_range() {
+                    invisible(path, "least range shown".to_owned())?;
+                }
+            }
+            for (path, sign) in Entities::drift_least_range() {
+                let sign = if sign > 0.0 { "+" } else { "−" };
+                invisible(
+                    path,
+                    format!("{sign}{DRIFT_LEAST_RANGE:e}: least range shown"),
                 )?;
             }
         }
@@ -518,8 +520,7 @@ impl Observer for Recorder {
         self.scalar(Entities::drift(run), f.drift)?;
         if self.scale_run.as_deref() == Some(run) {
             for (path, sign) in Entities::drift_least_range() {
-                let value = if sign == "+" { 1.0 } else { -1.0 } * DRIFT_LEAST_RANGE;
-                self.scalar(path, value)?;
+                self.scalar(path, sign * DRIFT_LEAST_RANGE)?;
             }
         }
         self.scalar(
