@@ -158,7 +158,7 @@ fn timed_run(world: &mut World, steps: u64) -> anyhow::Result<(Duration, Timed)>
     let broadphase = (c.stats.broadphase - before.1.stats.broadphase).as_secs_f64();
     let response = (c.stats.response - before.1.stats.response).as_secs_f64();
     let total = integrate + broadphase + response;
-    let builds = c.neighbours.builds - before.1.neighbours.builds;
+    let builds = c.neighbours().builds - before.1.neighbours().builds;
     let n = world.discs.len().max(1) as f64;
     Ok((
         wall,
@@ -166,7 +166,7 @@ fn timed_run(world: &mut World, steps: u64) -> anyhow::Result<(Duration, Timed)>
             split: [integrate / total, broadphase / total, response / total],
             contacts_per_step: c.stats.contacts as f64,
             steps_per_build: steps as f64 / builds.max(1) as f64,
-            pairs_per_disc: c.neighbours.len() as f64 / n,
+            pairs_per_disc: c.neighbours().len() as f64 / n,
         },
     ))
 }
@@ -328,10 +328,10 @@ pub fn measure_pile(n: usize, restitution: f64, tc_rule: TcRule) -> anyhow::Resu
         split: [integrate / total, broadphase / total, response / total],
         contacts_per_step,
         first_half_contacts: half_way.contacts as f64 / c.stats.total_contacts.max(1) as f64,
-        steps_per_build: summary.steps as f64 / c.neighbours.builds.max(1) as f64,
+        steps_per_build: summary.steps as f64 / c.neighbours().builds.max(1) as f64,
         searched_paths: c.stats.searched_paths,
         strayed_paths: c.stats.strayed_paths,
-        pairs_per_disc: c.neighbours.len() as f64 / n as f64,
+        pairs_per_disc: c.neighbours().len() as f64 / n as f64,
         ns_per_contact,
         contact_bound_disc_steps_per_s: 1e9 / (ns_per_contact * contacts_per_step / n as f64),
         final_drift: summary.final_drift,

@@ -70,10 +70,10 @@ fn a_colliding_gas_is_bit_identical_on_one_and_two_threads() {
     let mut moved = run_on(2, world);
     let c = moved.collisions.as_ref().expect("gas collides");
     assert!(
-        c.stats.total_contacts > 0 && c.neighbours.builds > 1,
+        c.stats.total_contacts > 0 && c.neighbours().builds > 1,
         "the run must exercise contacts ({}) and list rebuilds ({})",
         c.stats.total_contacts,
-        c.neighbours.builds
+        c.neighbours().builds
     );
     // The storage order changed, so the id mapping is exercised too.
     moved.discs.id.sort_unstable();

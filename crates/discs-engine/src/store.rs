@@ -113,3 +113,13 @@ impl Discs {
         }
     }
 }
+
+/// Set `slot[k]` back to `empty` for every disc k in `marked`, empty `marked`, and size `slot`
+/// for `n` discs: clearing a per-disc table in the time its few entries took to fill.
+pub(crate) fn unmark(slot: &mut Vec<u32>, marked: &mut Vec<u32>, empty: u32, n: usize) {
+    for &k in marked.iter() {
+        slot[k as usize] = empty;
+    }
+    marked.clear();
+    slot.resize(n, empty);
+}

@@ -6,13 +6,72 @@
 //! the list and finds those discs' partners in the grid, and must still find every pair; a
 //! list built without forces is built again once the world has them.
 
-use super::{brute_force_pairs, grid_pairs, listed_pairs, listed_pairs_under_forces, Collisions};
+use super::detect::Paths;
+use super::{contact, Collisions, Reason};
 use crate::forces::Body;
 use crate::store::Discs;
 use crate::walls::Rect;
 use glam::DVec2;
 use rand::{Rng, SeedableRng};
 use rand_pcg::Pcg64;
+
+/// Every contact among all pairs, O(N²): the reference the grid is tested against.
+#[must_use]
+fn brute_force_pairs(start_m: &[DVec2], d: &Discs) -> Vec<(usize, usize)> {
+    let n = d.len();
+    (0..n)
+        .flat_map(|i| (i + 1..n).map(move |j| (i, j)))
+        .filter(|&(i, j)| contact(i, j, start_m, d).is_some())
+        .collect()
+}
+
+/// Every contact a new neighbour list finds, as (lower, higher) index pairs in the list's order.
+#[must_use]
+fn grid_pairs(start_m: &[DVec2], d: &Discs, rect: Rect) -> Vec<(usize, usize)> {
+    listed_pairs(&mut Collisions::new(1.0), start_m, d, rect)
+}
+
+/// The contacts the neighbour list finds in one step of `c` from `start_m` to `d`'s
+/// positions, as (lower, higher) index pairs in the list's order. The list is kept in `c`, so
+/// calling this step after step exercises its reuse exactly as a run does.
+#[must_use]
+fn listed_pairs(
+    c: &mut Collisions,
+    start_m: &[DVec2],
+    d: &Discs,
+    rect: Rect,
+) -> Vec<(usize, usize)> {
+    c.detection.detect(start_m, d, rect);
+    c.detection.found.iter().map(|k| (k.i, k.j)).collect()
+}
+
+/// `listed_pairs` with the detection worlds under forces use: each disc's path widened
+/// for its change of velocity from `start_v`, and each disc listed with its own skin
+/// ([`SKIN_PER_OWN_MOVE`]). Only swept contacts are returned, not the pairs passed on for a
+/// closer look because a disc may have met a wall.
+#[must_use]
+fn listed_pairs_under_forces(
+    c: &mut Collisions,
+    start_m: &[DVec2],
+    start_v: &[DVec2],
+    dt_s: f64,
+    d: &Discs,
+    rect: Rect,
+) -> Vec<(usize, usize)> {
+    let stray_limit = c.settings.stray_search_limit;
+    let paths = Paths::Curved {
+        start_v,
+        dt_s,
+        stray_limit,
+    };
+    c.stats.searched_paths += c.detection.detect_curved(start_m, paths, d, rect);
+    c.detection
+        .candidates
+        .iter()
+        .filter(|k| k.reason == Reason::Swept)
+        .map(|k| (k.i, k.j))
+        .collect()
+}
 
 fn random_configuration(seed: u64, n: usize, max_move_m: f64) -> (Vec<DVec2>, Discs) {
     let mut rng = Pcg64::seed_from_u64(seed);
@@ -202,7 +261,7 @@ fn list_stays_exact(skin: Skin, stray_search_limit: f64) -> ListRun {
             Skin::Shared => listed_pairs(&mut c, &start, &d, BOX),
             Skin::Own => listed_pairs_under_forces(&mut c, &start, &start_v, LIST_DT_S, &d, BOX),
         };
-        widest = widest.max(c.neighbours.wide_discs());
+        widest = widest.max(c.neighbours().wide_discs());
         listed.sort_unstable();
         let brute = brute_force_pairs(&start, &d);
         assert_eq!(
@@ -225,7 +284,7 @@ fn list_stays_exact(skin: Skin, stray_search_limit: f64) -> ListRun {
         "only {total} contacts over the run; the test would prove little"
     );
     ListRun {
-        builds: c.neighbours.builds,
+        builds: c.neighbours().builds,
         widest,
         searched_paths: c.stats.searched_paths,
     }
@@ -261,9 +320,9 @@ fn a_stray_finds_a_wide_disc_it_was_not_listed_with() {
     let listed = listed_pairs_under_forces(&mut c, &start, &start_v, DT_S, &d, BOX);
     assert!(listed.is_empty(), "step 1 found {listed:?}");
     assert!(
-        c.neighbours.wide_discs() == 1,
+        c.neighbours().wide_discs() == 1,
         "{} wide discs, not 1: the test needs the second disc wide",
-        c.neighbours.wide_discs()
+        c.neighbours().wide_discs()
     );
     // Step 2: the stray jumps 0.93 m up, out of its half skin (0.075 m), to touch the wide
     // disc, which has moved back to where it was listed.
@@ -285,7 +344,7 @@ fn a_stray_finds_a_wide_disc_it_was_not_listed_with() {
         "the list with the grid search missed the contact"
     );
     assert_eq!(
-        (c.neighbours.builds, c.stats.searched_paths),
+        (c.neighbours().builds, c.stats.searched_paths),
         (1, 1),
         "(builds, searched paths): the list must be kept and the stray searched for"
     );
@@ -310,7 +369,8 @@ fn a_list_built_without_forces_is_built_again_under_forces() {
     let listed = listed_pairs(&mut c, &start, &d, BOX);
     assert!(listed.is_empty(), "the force-free step found {listed:?}");
     assert_eq!(
-        c.neighbours.builds, 1,
+        c.neighbours().builds,
+        1,
         "the force-free step must build the list"
     );
     // Under forces: the jump, at a constant velocity so that the path is its chord.
@@ -322,7 +382,7 @@ fn a_list_built_without_forces_is_built_again_under_forces() {
     assert_eq!(brute, vec![(0, 1)], "the scene no longer makes the contact");
     assert_eq!(listed, brute, "the kept force-free list missed the contact");
     assert_eq!(
-        (c.neighbours.builds, c.stats.searched_paths),
+        (c.neighbours().builds, c.stats.searched_paths),
         (2, 0),
         "(builds, searched paths): the list must be built again under forces"
     );

@@ -77,7 +77,8 @@ impl Grid {
         let base_skin_m = match skins {
             Skins::Shared(s) | Skins::Own(s, _) => s,
         };
-        let min_cell_m = (2.0 * r_max * (1.0 + super::CONTACT_SLOP) + base_skin_m) * (1.0 + 1e-9);
+        let min_cell_m =
+            (2.0 * r_max * (1.0 + super::settings::CONTACT_SLOP) + base_skin_m) * (1.0 + 1e-9);
         self.base_skin_m = base_skin_m;
         self.max_radius_m = r_max;
         let side = width_m.max(height_m);
@@ -136,9 +137,9 @@ impl Grid {
             for (s, slot) in self.slot.iter().enumerate() {
                 if slot.skin_m > base_skin_m {
                     self.wide.push(s as u32);
-                    self.wide_reach_m = self
-                        .wide_reach_m
-                        .max(slot.radius_m * (1.0 + super::CONTACT_SLOP) + 0.5 * slot.skin_m);
+                    self.wide_reach_m = self.wide_reach_m.max(
+                        slot.radius_m * (1.0 + super::settings::CONTACT_SLOP) + 0.5 * slot.skin_m,
+                    );
                 }
             }
         }
@@ -171,12 +172,8 @@ impl Grid {
             let sb = self.slot[b];
             let listed = (!SKIP_WIDE || sb.skin_m <= self.base_skin_m)
                 & within_skins(
-                    sa.pos_m,
-                    sa.radius_m,
-                    sa.skin_m,
-                    sb.pos_m,
-                    sb.radius_m,
-                    sb.skin_m,
+                    (sa.pos_m, sa.radius_m, sa.skin_m),
+                    (sb.pos_m, sb.radius_m, sb.skin_m),
                 );
             let j = self.index[b];
             out[kept] = [i.min(j), i.max(j)];
@@ -251,13 +248,17 @@ impl Grid {
     fn wide_pairs(&self, a: usize, out: &mut Vec<[u32; 2]>) {
         let (sa, i) = (self.slot[a], self.index[a]);
         // Every partner's skin is at most this disc's, so their mean is too.
-        let reach_m = (sa.radius_m + self.max_radius_m) * (1.0 + super::CONTACT_SLOP) + sa.skin_m;
+        let reach_m =
+            (sa.radius_m + self.max_radius_m) * (1.0 + super::settings::CONTACT_SLOP) + sa.skin_m;
         self.for_each_near(sa.pos_m, reach_m, |j, pos_m, radius_m, skin_m| {
             let wide = skin_m > self.base_skin_m;
             if j == i || (wide && (skin_m, j) > (sa.skin_m, i)) {
                 return;
             }
-            if within_skins(sa.pos_m, sa.radius_m, sa.skin_m, pos_m, radius_m, skin_m) {
+            if within_skins(
+                (sa.pos_m, sa.radius_m, sa.skin_m),
+                (pos_m, radius_m, skin_m),
+            ) {
                 out.push([i.min(j), i.max(j)]);
             }
         });
@@ -300,11 +301,12 @@ impl Grid {
         mut f: impl FnMut(u32),
     ) {
         let within = |pos_m: DVec2, r_m: f64, skin_m: f64| {
-            let reach_m = extent_m + (radius_m + r_m) * (1.0 + super::CONTACT_SLOP) + 0.5 * skin_m;
+            let reach_m =
+                extent_m + (radius_m + r_m) * (1.0 + super::settings::CONTACT_SLOP) + 0.5 * skin_m;
             (pos_m - centre_m).length_squared() <= reach_m * reach_m
         };
         let common_m = extent_m
-            + (radius_m + self.max_radius_m) * (1.0 + super::CONTACT_SLOP)
+            + (radius_m + self.max_radius_m) * (1.0 + super::settings::CONTACT_SLOP)
             + 0.5 * self.base_skin_m;
         self.for_each_near(centre_m, common_m, |j, pos_m, r_m, skin_m| {
             if skin_m <= self.base_skin_m
@@ -317,7 +319,8 @@ impl Grid {
         // Only the wide discs in the cell rows the widest of them could reach from: the wide
         // list is in slot order, so those are one run of it.
         let reach_m =
-            (extent_m + radius_m * (1.0 + super::CONTACT_SLOP) + self.wide_reach_m) * (1.0 + 1e-9);
+            (extent_m + radius_m * (1.0 + super::settings::CONTACT_SLOP) + self.wide_reach_m)
+                * (1.0 + 1e-9);
         for &s in self.wide_in_rows(centre_m.y - reach_m, centre_m.y + reach_m) {
             let (sb, j) = (self.slot[s as usize], self.index[s as usize]);
             if within(sb.pos_m, sb.radius_m, sb.skin_m)
@@ -379,19 +382,15 @@ impl Grid {
     }
 }
 
-/// Whether two discs (position, radius, listed skin) are within the mean of their skins of
+/// Whether two discs, each (position, radius, listed skin), are within the mean of their skins of
 /// touching: the listing rule.
 #[inline]
 #[must_use]
 pub fn within_skins(
-    pos_a_m: DVec2,
-    radius_a_m: f64,
-    skin_a_m: f64,
-    pos_b_m: DVec2,
-    radius_b_m: f64,
-    skin_b_m: f64,
+    (pos_a_m, radius_a_m, skin_a_m): (DVec2, f64, f64),
+    (pos_b_m, radius_b_m, skin_b_m): (DVec2, f64, f64),
 ) -> bool {
     let skin_m = (skin_a_m + skin_b_m) * 0.5;
-    let cutoff = (radius_a_m + radius_b_m) * (1.0 + super::CONTACT_SLOP) + skin_m;
+    let cutoff = (radius_a_m + radius_b_m) * (1.0 + super::settings::CONTACT_SLOP) + skin_m;
     (pos_b_m - pos_a_m).length_squared() <= cutoff * cutoff
 }

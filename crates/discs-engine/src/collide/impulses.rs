@@ -1,10 +1,12 @@
-//! The contact stage of a world without forces: every disc moves on a straight line, so
-//! contacts are resolved as impulses over the step's contacts, and crossed pairs are put back
-//! to their moment of contact.
+//! Impulses along the contact normal, J = (v_in + v_out)/(1/m₁ + 1/m₂): the contact stage of
+//! a world without forces, where every disc moves on a straight line, so contacts are resolved
+//! as impulses over the step's contacts and crossed pairs are put back to their moment of
+//! contact; and the single impact the event stage resolves at its own moment ([`impact`]).
 
 use super::stats::ContactStats;
 use super::swept::Contact;
 use crate::energy::kinetic_j;
+use crate::integrators::DiscState;
 use crate::store::Discs;
 use crate::thermo::Region;
 use crate::walls::Rect;
@@ -40,9 +42,8 @@ pub(super) fn respond(
 ) -> f64 {
     let FreeStep {
         start_m,
-        rect,
-        dt_s,
         virial_region: region,
+        ..
     } = *step;
     stats.virial_inner_j_s = 0.0;
     if found.is_empty() {
@@ -84,6 +85,20 @@ pub(super) fn respond(
         }
     }
     stats.virial_inner_j_s = virial_j_s;
+    place_after(found, step, d);
+    loss_j
+}
+
+/// The discs of `found` after their impulses: crossed pairs put back to their moment of
+/// contact and moved on with their new velocities (exact for free flight), any remaining
+/// overlap pushed apart, and each disc kept in the box.
+fn place_after(found: &[Contact], step: &FreeStep<'_>, d: &mut Discs) {
+    let FreeStep {
+        start_m,
+        rect,
+        dt_s,
+        ..
+    } = *step;
     for k in found {
         if k.at < 1.0 {
             // Crossed during the step: back to the moment of contact, then on with the
@@ -111,5 +126,59 @@ pub(super) fn respond(
             );
         }
     }
-    loss_j
+}
+
+/// One contact as the impulse sees it: both discs and their states at its moment, the
+/// normal from the first to the second, the approach and rebound speeds along it, and the
+/// sleeping disc that stays put, if any.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Impact {
+    /// Both discs, with their states at the contact.
+    pub(super) discs: [(usize, DiscState); 2],
+    /// The unit normal from the first disc to the second.
+    pub(super) normal: DVec2,
+    /// The approach speed v_in and the rebound speed v_out along the normal, in m/s.
+    pub(super) speeds_m_s: (f64, f64),
+    /// The sleeping disc that takes the impulse as a wall does, if any.
+    pub(super) obstacle: Option<usize>,
+}
+
+/// What one [`impact`] did.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Impacted {
+    /// Both discs with their states after it.
+    pub(super) after: [(usize, DiscState); 2],
+    /// The kinetic energy it removed, in joules (negative for a gain below the rest speed).
+    pub(super) loss_j: f64,
+    /// The momentum it changed, in kg·m/s: zero up to round-off, what the stats sum.
+    pub(super) momentum_kg_m_s: DVec2,
+}
+
+/// The impulse of `contact` along its normal, J = (v_in + v_out)/(1/m₁ + 1/m₂), a sleeping
+/// obstacle weighing nothing, as a wall.
+pub(super) fn impact(contact: Impact, d: &Discs) -> Impacted {
+    let Impact {
+        discs: [(i, mut a), (j, mut b)],
+        normal: n,
+        speeds_m_s: (approach, rebound),
+        obstacle,
+    } = contact;
+    let weight = |k: usize| {
+        if obstacle == Some(k) {
+            0.0
+        } else {
+            1.0 / d.mass_kg[k]
+        }
+    };
+    let (wi, wj) = (weight(i), weight(j));
+    let impulse = (approach + rebound) / (wi + wj);
+    let before = kinetic_j(d.mass_kg[i], a.vel_m_s) + kinetic_j(d.mass_kg[j], b.vel_m_s);
+    let (vi, vj) = (a.vel_m_s, b.vel_m_s);
+    a.vel_m_s -= n * (impulse * wi);
+    b.vel_m_s += n * (impulse * wj);
+    Impacted {
+        after: [(i, a), (j, b)],
+        loss_j: before - (kinetic_j(d.mass_kg[i], a.vel_m_s) + kinetic_j(d.mass_kg[j], b.vel_m_s)),
+        momentum_kg_m_s: (a.vel_m_s - vi) * d.mass_kg[i] + (b.vel_m_s - vj) * d.mass_kg[j],
+    }
 }

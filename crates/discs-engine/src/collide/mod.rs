@@ -56,6 +56,8 @@
 
 #[cfg(test)]
 mod broadphase_tests;
+mod detect;
+mod dynamics;
 pub mod events;
 pub mod grid;
 mod impulses;
@@ -66,100 +68,37 @@ pub mod sleep;
 mod stats;
 mod swept;
 
-pub use events::{Dynamics, FreePath, Resolution, StepStart, WallHit};
+use detect::Detection;
+pub use dynamics::{Dynamics, FreePath, StepStart, WallHit};
+pub use events::Resolution;
 pub use impulses::{FreeStep, FREE_FLIGHT_SWEEPS};
 pub use neighbours::Neighbours;
-pub use settings::{ContactSettings, TcRule, STRAY_SEARCH_LIMIT, TC_WINDOW_STEPS};
+pub use settings::{
+    ContactSettings, TcRule, CONTACT_SLOP, REST_SPEED_PER_G_DT, SKIN_PER_MOVE, SKIN_PER_OWN_MOVE,
+    SKIN_PER_RADIUS, STRAY_SEARCH_LIMIT, TC_WINDOW_STEPS,
+};
 pub use stats::{ContactStats, EventCounts};
+use swept::Near;
 pub use swept::{contact, swept_contact, Candidate, Contact, Reason};
-use swept::{test_pairs, PairTest};
 
-use crate::parallel::{self, CHUNK};
 use crate::store::Discs;
-use crate::walls::Rect;
-use glam::DVec2;
 
-/// Pairs within this fraction of R₁ + R₂ of touching count as in contact.
-pub const CONTACT_SLOP: f64 = 1e-9;
-
-/// The neighbour list's skin is at least this many times the largest radius R_max. A wider
-/// skin lists more pairs and is rebuilt less often. Tuned with `discs bench` on `gas`: 1, 2
-/// and 3 gave 1.7, 2.4 and 4.0 steps per build and 0.9, 1.4 and 2.4 listed pairs per disc at
-/// N = 10⁵, and 3 was fastest.
-pub const SKIN_PER_RADIUS: f64 = 3.0;
-/// …and at least this many times the largest displacement in the step that builds it, so
-/// the list is good for that step (a disc may stray skin/2 from where it was listed). Must be
-/// more than 2. Larger values keep the list longer when discs move more than R_max per step,
-/// but list many more pairs (13 per disc at 6, against 3 at 2.5, for `gas` at N = 10⁶).
-pub const SKIN_PER_MOVE: f64 = 2.5;
-/// Under forces each disc has its own skin: at least [`SKIN_PER_RADIUS`]·R_max, and this many
-/// times its own displacement in the step that builds the list, so a fast disc keeps its
-/// pairs for about half this many steps while the slow ones keep the common skin. With one
-/// skin for all, a settled pile's few fastest discs (a 10⁴-disc pile has discs at 30 m/s,
-/// a radius per step) had the list rebuilt every step. Tuned on `discs bench`'s pile rows.
-pub const SKIN_PER_OWN_MOVE: f64 = 8.0;
-
-/// What the cheap rejection of a pair reads of one disc, kept together so it is one load.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-struct Near {
-    /// Position at the end of the step, or, once the contact stage has cut the disc's path,
-    /// at the end of its current segment: exactly the position the segment's state reaches
-    /// there, which the exact contact times read instead of computing it again.
-    end_m: DVec2,
-    /// (radius + distance moved in the step)·(1 + [`CONTACT_SLOP`]): two discs whose end
-    /// positions are farther apart than the sum of their reaches cannot have touched.
-    reach_m: f64,
-}
-
-impl Near {
-    /// The cheap rejection: false when the two discs' end positions are farther apart than
-    /// the sum of their reaches, so they cannot have touched.
-    #[inline]
-    fn may_meet(self, other: Near) -> bool {
-        let bound = self.reach_m + other.reach_m;
-        (other.end_m - self.end_m).length_squared() <= bound * bound
-    }
-}
-
-/// The rest speed is this many times g·dt under gravity with e < 1 (see the module docs).
-pub const REST_SPEED_PER_G_DT: f64 = 4.0;
-
-/// Settings and scratch space of the contact stage.
+/// The contact stage, split by owner: its settings, what it counts, and the state each of
+/// its stages keeps from step to step (detection with the neighbour list, the event loop,
+/// sleeping).
 #[derive(Clone, Debug)]
 pub struct Collisions {
     /// The contact law and the limits on the stage's work.
     pub settings: ContactSettings,
     /// What the contact stage has counted and timed.
     pub stats: ContactStats,
-    /// The neighbour list and its grid.
-    pub neighbours: Neighbours,
-    near: Vec<Near>,
-    /// Without forces: the step's contacts from the swept test, with the normals and times
-    /// the impulses use.
-    found: Vec<Contact>,
-    /// Under forces: the pairs the event stage looks at closer, which finds each pair's own
-    /// contact time and normal.
-    candidates: Vec<Candidate>,
-    /// The discs cut in the current step, and their segments.
-    segments: events::Segments,
-    /// The discs whose end state the current step's contact stage changed.
-    changed: Vec<u32>,
-    /// The discs whose path in the current step left the region the list vouches for, in the
-    /// order they left it (a disc once per path that left it).
-    strays: Vec<u32>,
-    /// The pairs the current step tests that the list does not hold.
-    extra: neighbours::ExtraPartners,
-    /// The contacts resolved in the current step.
-    events_log: Vec<Contact>,
-    /// Per disc, whether it may have met a wall in the step (worlds with forces only).
-    kinked: Vec<bool>,
+    /// Which pairs may touch: the neighbour list and the room of its per-step tables
+    /// ([`detect`]).
+    detection: Detection,
+    /// What the event loop keeps ([`events`]).
+    events: events::EventState,
     /// What the sleep pass keeps ([`sleep`]).
     sleep: sleep::SleepState,
-    /// What the TC rule remembers of each disc's recent events, from step to step
-    /// ([`recent`]).
-    recent: recent::RecentEvents,
-    /// The event loop's queue, kept for its room from step to step.
-    queue: events::EventQueue,
 }
 
 impl PartialEq for Collisions {
@@ -168,7 +107,7 @@ impl PartialEq for Collisions {
         self.settings == other.settings
             && self.stats.total_contacts == other.stats.total_contacts
             && self.stats.momentum_change_kg_m_s == other.stats.momentum_change_kg_m_s
-            && self.neighbours == other.neighbours
+            && self.detection.neighbours == other.detection.neighbours
     }
 }
 
@@ -185,19 +124,9 @@ impl Collisions {
         Collisions {
             settings,
             stats: ContactStats::default(),
-            neighbours: Neighbours::default(),
-            near: Vec::new(),
-            found: Vec::new(),
-            candidates: Vec::new(),
-            segments: events::Segments::default(),
-            changed: Vec::new(),
-            strays: Vec::new(),
-            extra: neighbours::ExtraPartners::default(),
-            events_log: Vec::new(),
-            kinked: Vec::new(),
+            detection: Detection::default(),
+            events: events::EventState::default(),
             sleep: sleep::SleepState::default(),
-            recent: recent::RecentEvents::default(),
-            queue: events::EventQueue::default(),
         }
     }
 
@@ -208,7 +137,7 @@ impl Collisions {
     pub fn with_sleep(mut self, sleep_speed_m_s: f64) -> Self {
         self.settings = self.settings.with_sleep(sleep_speed_m_s);
         if self.sleeps() {
-            self.neighbours.skin_per_radius = Some(sleep::SKIN_PER_RADIUS_WHEN_SLEEPING);
+            self.detection.neighbours.skin_per_radius = Some(sleep::SKIN_PER_RADIUS_WHEN_SLEEPING);
         }
         self
     }
@@ -248,27 +177,61 @@ impl Collisions {
     /// [`Collisions::resolve_events`].
     pub fn resolve(&mut self, step: &FreeStep<'_>, d: &mut Discs) -> f64 {
         let started = std::time::Instant::now();
-        self.detect(step.start_m, d, step.rect);
+        self.detection.detect(step.start_m, d, step.rect);
         let detected = std::time::Instant::now();
         self.stats.broadphase += detected - started;
-        self.stats.contacts = self.found.len();
-        self.stats.total_contacts += self.found.len() as u64;
-        let contacts = (self.found.as_slice(), self.settings.restitution);
+        let found = self.detection.found.as_slice();
+        self.stats.contacts = found.len();
+        self.stats.total_contacts += found.len() as u64;
+        let contacts = (found, self.settings.restitution);
         let loss_j = impulses::respond(contacts, step, &mut self.stats, d);
         self.stats.response += detected.elapsed();
         loss_j
     }
 
+    /// Find and resolve the contacts of one step under forces, event by event in time order
+    /// ([`events`]). `start` is the state at the start of the step, `d` holds the
+    /// integrator's end states and is updated to the end states after every contact. Returns
+    /// what the stage did to the energy ledger; [`Collisions::cut_discs`] lists the discs
+    /// whose end state it changed.
+    pub fn resolve_events(
+        &mut self,
+        start: &StepStart<'_>,
+        d: &mut Discs,
+        dynamics: &impl Dynamics,
+    ) -> Resolution {
+        let mut stage = events::Stage {
+            settings: &self.settings,
+            stats: &mut self.stats,
+            detection: &mut self.detection,
+            sleep: &mut self.sleep,
+            state: &mut self.events,
+        };
+        stage.resolve_events(start, d, dynamics)
+    }
+
+    /// The discs whose end state the last [`Collisions::resolve_events`] changed.
+    #[must_use]
+    pub fn cut_discs(&self) -> &[u32] {
+        self.events.cut_discs()
+    }
+
     /// The disc indices in the grid's cell order, as of the last grid built.
     #[must_use]
     pub fn cell_order(&self) -> &[u32] {
-        self.neighbours.grid.order()
+        self.detection.neighbours.grid.order()
+    }
+
+    /// The neighbour list.
+    #[must_use]
+    pub fn neighbours(&self) -> &Neighbours {
+        &self.detection.neighbours
     }
 
     /// Follow a renumbering of the discs: disc `order[k]` is now disc k (see
     /// [`Discs::permute`]), so the list, its anchors and the cell order stay right.
     pub fn renumber(&mut self, order: &[u32]) {
-        let nb = &mut self.neighbours;
+        let nb = &mut self.detection.neighbours;
         let mut new_index = vec![0_u32; order.len()];
         for (k, &old) in order.iter().enumerate() {
             new_index[old as usize] = k as u32;
@@ -288,13 +251,13 @@ impl Collisions {
         nb.grid.renumber(&new_index);
         nb.partner_start.clear();
         self.sleep.forget_touching();
-        self.recent.renumber(order);
+        self.events.recent.renumber(order);
     }
 
     /// Bytes of scratch space held.
     #[must_use]
     pub fn bytes(&self) -> usize {
-        let nb = &self.neighbours;
+        let (det, nb) = (&self.detection, &self.detection.neighbours);
         nb.grid.bytes()
             + 8 * nb.pairs.capacity()
             + 4 * (nb.partner_start.capacity() + nb.partner.capacity())
@@ -303,10 +266,10 @@ impl Collisions {
                 neighbours::Skins::Own(own) => own.capacity(),
                 neighbours::Skins::Shared => 0,
             }
-            + std::mem::size_of::<Near>() * self.near.capacity()
-            + self.found.capacity() * std::mem::size_of::<Contact>()
-            + self.candidates.capacity() * std::mem::size_of::<Candidate>()
-            + self.recent.bytes()
+            + std::mem::size_of::<Near>() * det.near.capacity()
+            + det.found.capacity() * std::mem::size_of::<Contact>()
+            + det.candidates.capacity() * std::mem::size_of::<Candidate>()
+            + self.events.recent.bytes()
     }
 }
 
@@ -332,326 +295,6 @@ impl ContactMode {
             ContactMode::Events
         }
     }
-}
-
-/// How the discs moved in the step, as the broadphase sees it: the contact stage's mode.
-#[derive(Clone, Copy, Debug)]
-enum Paths<'a> {
-    /// Straight lines, without forces: each path is its chord.
-    Straight,
-    /// Curved under forces: the step's start velocities and its length bound how far each
-    /// path bows out from its chord.
-    Curved {
-        /// Velocities at the start of the step.
-        start_v: &'a [DVec2],
-        /// The step's length, in seconds.
-        dt_s: f64,
-    },
-}
-
-#[cfg(test)]
-/// Every contact among all pairs, O(N²): the reference the grid is tested against.
-#[must_use]
-pub fn brute_force_pairs(start_m: &[DVec2], d: &Discs) -> Vec<(usize, usize)> {
-    let n = d.len();
-    (0..n)
-        .flat_map(|i| (i + 1..n).map(move |j| (i, j)))
-        .filter(|&(i, j)| contact(i, j, start_m, d).is_some())
-        .collect()
-}
-
-#[cfg(test)]
-/// Every contact a new neighbour list finds, as (lower, higher) index pairs in the list's order.
-#[must_use]
-pub fn grid_pairs(start_m: &[DVec2], d: &Discs, rect: Rect) -> Vec<(usize, usize)> {
-    listed_pairs(&mut Collisions::new(1.0), start_m, d, rect)
-}
-
-#[cfg(test)]
-/// The contacts the neighbour list finds in one step of `c` from `start_m` to `d`'s
-/// positions, as (lower, higher) index pairs in the list's order. The list is kept in `c`, so
-/// calling this step after step exercises its reuse exactly as a run does.
-#[must_use]
-pub fn listed_pairs(
-    c: &mut Collisions,
-    start_m: &[DVec2],
-    d: &Discs,
-    rect: Rect,
-) -> Vec<(usize, usize)> {
-    c.detect(start_m, d, rect);
-    c.found.iter().map(|k| (k.i, k.j)).collect()
-}
-
-#[cfg(test)]
-/// `listed_pairs` with the detection worlds under forces use: each disc's path widened
-/// for its change of velocity from `start_v`, and each disc listed with its own skin
-/// ([`SKIN_PER_OWN_MOVE`]). Only swept contacts are returned, not the pairs passed on for a
-/// closer look because a disc may have met a wall.
-#[must_use]
-pub fn listed_pairs_under_forces(
-    c: &mut Collisions,
-    start_m: &[DVec2],
-    start_v: &[DVec2],
-    dt_s: f64,
-    d: &Discs,
-    rect: Rect,
-) -> Vec<(usize, usize)> {
-    c.detect_curved(start_m, Paths::Curved { start_v, dt_s }, d, rect);
-    c.candidates
-        .iter()
-        .filter(|k| k.reason == Reason::Swept)
-        .map(|k| (k.i, k.j))
-        .collect()
-}
-
-/// What the per-disc scan holds each disc against: the list's anchors, with one skin for all
-/// or each disc's own.
-#[derive(Clone, Copy, Debug)]
-enum Reach<'a> {
-    /// The anchors; every disc has the list's common skin.
-    Shared(&'a [DVec2]),
-    /// The anchors and each disc's own skin.
-    Own(&'a [DVec2], &'a [f64]),
-}
-
-impl<'a> Reach<'a> {
-    /// The discs of `range`.
-    fn part(self, range: std::ops::Range<usize>) -> Reach<'a> {
-        match self {
-            Reach::Shared(a) => Reach::Shared(&a[range]),
-            Reach::Own(a, own) => Reach::Own(&a[range.clone()], &own[range]),
-        }
-    }
-}
-
-/// Per-chunk results of the per-disc pass over the discs from `first`: largest displacement
-/// in the step, largest distance from the list's anchor (one skin for all), and (own skins)
-/// the discs whose paths left the list's reach, by the test of [`Collisions::leaves_reach`].
-fn scan_chunk(
-    first: usize,
-    start_m: &[DVec2],
-    end_m: &[DVec2],
-    radius_m: &[f64],
-    reach: Option<Reach<'_>>,
-    curve_m: impl Fn(usize) -> f64,
-    near: &mut [Near],
-) -> (f64, f64, Vec<u32>) {
-    let (mut moved2, mut drift2) = (0.0_f64, 0.0_f64);
-    let mut strays = Vec::new();
-    for k in 0..near.len() {
-        let m2 = (end_m[k] - start_m[k]).length_squared();
-        moved2 = moved2.max(m2);
-        let curve = curve_m(k);
-        near[k] = Near {
-            end_m: end_m[k],
-            reach_m: (radius_m[k] + m2.sqrt() + curve) * (1.0 + CONTACT_SLOP),
-        };
-        match reach {
-            Some(Reach::Shared(a)) => {
-                drift2 = drift2
-                    .max((end_m[k] - a[k]).length_squared())
-                    .max((start_m[k] - a[k]).length_squared());
-            }
-            // Own skins (worlds under forces): each disc against its own half skin. A curved
-            // path, or one bent by a wall bounce, strays from its chord by at most its curve
-            // term, so that is added to the farther end.
-            Some(Reach::Own(a, own)) => {
-                let far = farthest_m(a[k], end_m[k], start_m[k], curve);
-                if far > Neighbours::half_skin(own[k]) {
-                    strays.push((first + k) as u32);
-                }
-            }
-            None => {}
-        }
-    }
-    (moved2.sqrt(), drift2.sqrt(), strays)
-}
-
-/// A path whose velocity changes by Δv over a step of h strays from its chord by at most
-/// |Δv|·h/8 under constant acceleration; the reach of the cheap rejection adds twice that.
-const BULGE_PER_DV_DT: f64 = 0.25;
-
-/// The curve term of a path whose velocity changes by `dv_m_s` over `h_s`:
-/// [`BULGE_PER_DV_DT`]·|Δv|·h, what detection adds to its chord.
-pub(super) fn curve_m(dv_m_s: DVec2, h_s: f64) -> f64 {
-    dv_m_s.length() * (BULGE_PER_DV_DT * h_s)
-}
-
-/// How far from `anchor_m` a path from `a_m` to `b_m`, bowing out from that chord by at most
-/// `curve_m`, can reach: the farther end plus the curve term.
-pub(super) fn farthest_m(anchor_m: DVec2, a_m: DVec2, b_m: DVec2, curve_m: f64) -> f64 {
-    (a_m - anchor_m).length().max((b_m - anchor_m).length()) + curve_m
-}
-
-impl Collisions {
-    fn detect(&mut self, start_m: &[DVec2], d: &Discs, rect: Rect) {
-        self.detect_curved(start_m, Paths::Straight, d, rect);
-    }
-
-    /// [`Collisions::detect`], with the reach of each disc widened for the curvature of its
-    /// path when the paths are curved.
-    fn detect_curved(&mut self, start_m: &[DVec2], paths: Paths<'_>, d: &Discs, rect: Rect) {
-        let Rect { width_m, height_m } = rect;
-        let n = d.len();
-        let nb = &mut self.neighbours;
-        let anchored = nb.anchor_m.len() == n && nb.box_m == Some(rect);
-        let reach = anchored.then(|| match nb.own_skins() {
-            None => Reach::Shared(&nb.anchor_m),
-            Some(own) => Reach::Own(&nb.anchor_m, own),
-        });
-        self.near.resize(n, Near::default());
-        let parts =
-            parallel::map_ordered(n, self.near.chunks_mut(CHUNK).enumerate(), |(c, near)| {
-                let r = c * CHUNK..c * CHUNK + near.len();
-                let first = r.start;
-                let (start_k, end_k) = (&start_m[r.clone()], &d.pos_m[r.clone()]);
-                let radius_k = &d.radius_m[r.clone()];
-                let anchor_k = reach.map(|reach| reach.part(r.clone()));
-                match paths {
-                    // Straight paths (the force-free gas): nothing to add, and no branch.
-                    Paths::Straight => {
-                        scan_chunk(first, start_k, end_k, radius_k, anchor_k, |_| 0.0, near)
-                    }
-                    Paths::Curved { start_v, dt_s } => {
-                        let (v0, v1) = (&start_v[r.clone()], &d.vel_m_s[r]);
-                        let curve = |k: usize| curve_m(v1[k] - v0[k], dt_s);
-                        scan_chunk(first, start_k, end_k, radius_k, anchor_k, curve, near)
-                    }
-                }
-            });
-        let mut strays = Vec::new();
-        let (moved_m, drift_m) =
-            parts
-                .into_iter()
-                .fold((0.0_f64, 0.0_f64), |(m, r), (pm, pr, ps)| {
-                    strays.extend(ps);
-                    (m.max(pm), r.max(pr))
-                });
-        self.kinked.clear();
-        if let Paths::Curved { dt_s, .. } = paths {
-            // Which discs may have met a wall: their paths are not the swept test's chords.
-            let near = &self.near;
-            self.kinked.extend((0..n).map(|k| {
-                if d.is_asleep(k) {
-                    return false; // it stays where it is
-                }
-                let margin = near[k].reach_m + d.vel_m_s[k].length() * dt_s;
-                let p = near[k].end_m;
-                p.x < margin || p.y < margin || p.x > width_m - margin || p.y > height_m - margin
-            }));
-        }
-        let nb = &mut self.neighbours;
-        let own_skins = nb.own_skins().is_some();
-        let strayed = if own_skins {
-            !strays.is_empty()
-        } else {
-            2.0 * drift_m > nb.skin_m
-        };
-        if let Paths::Curved { start_v, dt_s } = paths {
-            self.reset_extra_partners(n);
-            // The scan collects strays only against own skins, which every list built under
-            // forces has; a list built without forces (a world given forces since) is built
-            // again.
-            if anchored
-                && strayed
-                && own_skins
-                && self.search_strays(&strays, start_m, start_v, dt_s, d)
-            {
-                self.test_listed(start_m, d, paths);
-                self.test_extra_pairs(start_m, d);
-                return;
-            }
-        }
-        if !anchored || strayed {
-            // Under forces (curved paths) each disc gets its own skin.
-            let own_moves = match paths {
-                Paths::Straight => None,
-                Paths::Curved { .. } => Some((start_m, &d.pos_m[..])),
-            };
-            self.neighbours
-                .rebuild(start_m, &d.radius_m, rect, moved_m, own_moves);
-        }
-        self.test_listed(start_m, d, paths);
-    }
-
-    /// `strays`, the discs whose paths in this step (from `start_m` with velocities
-    /// `start_v`, over `dt_s`, to `d`'s positions) left the list's reach (as the scan found
-    /// them, in disc order), when they are few enough ([`ContactSettings::stray_search_limit`]):
-    /// their partners along those paths are found in the last build's grid as extra partners
-    /// for the step. False, with nothing found, when they are too many and the list must be
-    /// built again.
-    fn search_strays(
-        &mut self,
-        strays: &[u32],
-        start_m: &[DVec2],
-        start_v: &[DVec2],
-        dt_s: f64,
-        d: &Discs,
-    ) -> bool {
-        let limit = (self.settings.stray_search_limit * d.len() as f64).ceil();
-        if strays.len() as f64 > limit {
-            return false;
-        }
-        for &k in strays {
-            let k = k as usize;
-            self.stats.searched_paths += 1;
-            let curve = curve_m(d.vel_m_s[k] - start_v[k], dt_s);
-            self.find_extra_partners(k, start_m[k], d.pos_m[k], curve, d);
-        }
-        true
-    }
-
-    /// The swept test of every pair of extra partners ([`Collisions::extra_pairs`]), after
-    /// the listed ones: what the list would have found with these discs listed.
-    fn test_extra_pairs(&mut self, start_m: &[DVec2], d: &Discs) {
-        let pairs = self.extra_pairs();
-        let mut out = std::mem::take(&mut self.candidates);
-        test_pairs(&pairs, &self.near, &self.kinked, start_m, d, &mut out);
-        self.candidates = out;
-    }
-
-    /// The swept test of every listed pair, in list order: contacts for straight paths,
-    /// candidates for curved ones.
-    fn test_listed(&mut self, start_m: &[DVec2], d: &Discs, paths: Paths<'_>) {
-        match paths {
-            Paths::Straight => {
-                let mut out = std::mem::take(&mut self.found);
-                self.test_listed_into(start_m, d, &mut out);
-                self.found = out;
-            }
-            Paths::Curved { .. } => {
-                let mut out = std::mem::take(&mut self.candidates);
-                self.test_listed_into(start_m, d, &mut out);
-                self.candidates = out;
-            }
-        }
-    }
-
-    /// The swept test of every listed pair onto `out`, in list order (parallel chunks,
-    /// concatenated in order, for large lists).
-    fn test_listed_into<T: PairTest>(&self, start_m: &[DVec2], d: &Discs, out: &mut Vec<T>) {
-        let (near, kinked) = (&self.near[..], &self.kinked[..]);
-        let parts =
-            parallel::map_ordered(near.len(), self.neighbours.pairs.chunks(CHUNK), |chunk| {
-                let mut v = Vec::new();
-                test_pairs(chunk, near, kinked, start_m, d, &mut v);
-                v
-            });
-        out.clear();
-        for v in parts {
-            out.extend(v);
-        }
-    }
-}
-
-/// Set `slot[k]` back to `empty` for every disc k in `marked`, empty `marked`, and size `slot`
-/// for `n` discs: clearing a per-disc table in the time its few entries took to fill.
-fn unmark(slot: &mut Vec<u32>, marked: &mut Vec<u32>, empty: u32, n: usize) {
-    for &k in marked.iter() {
-        slot[k as usize] = empty;
-    }
-    marked.clear();
-    slot.resize(n, empty);
 }
 
 #[cfg(test)]

@@ -2,8 +2,8 @@
 //! say how long they hold, the by-disc index of partners, and, under forces, the extra
 //! partners of a disc whose path left the list's reach within a step.
 
-use super::{grid, Collisions, SKIN_PER_MOVE, SKIN_PER_OWN_MOVE, SKIN_PER_RADIUS};
-use crate::store::Discs;
+use super::grid;
+use super::settings::{SKIN_PER_MOVE, SKIN_PER_OWN_MOVE, SKIN_PER_RADIUS};
 use crate::walls::Rect;
 use glam::DVec2;
 
@@ -197,7 +197,7 @@ pub(super) fn listed(skin_m: f64) -> f64 {
 
 /// Pairs the neighbour list does not hold that the current step must test: each disc whose
 /// path left the list's reach, with every disc it may meet there
-/// ([`Collisions::check_in_reach`]). Kept by disc as linked lists in flat arrays, newest
+/// ([`super::detect::Detection::check_in_reach`]). Kept by disc as linked lists in flat arrays, newest
 /// first, so a step without strays pays nothing and the lists clear in the time they took to
 /// fill.
 #[derive(Clone, Debug, Default)]
@@ -216,7 +216,7 @@ impl ExtraPartners {
 
     /// Drop every entry, for a step of `n` discs.
     pub(super) fn reset(&mut self, n: usize) {
-        super::unmark(&mut self.head, &mut self.touched, Self::END, n);
+        crate::store::unmark(&mut self.head, &mut self.touched, Self::END, n);
         self.link.clear();
     }
 
@@ -247,96 +247,5 @@ impl ExtraPartners {
             self.link.push((y, *head));
             *head = (self.link.len() - 1) as u32;
         }
-    }
-}
-
-impl Collisions {
-    /// When disc `k`'s new segment, from `from_m` to `to_m` and bowing out from that chord by
-    /// at most `curve_m`, leaves the region the list vouches for, find its partners along it
-    /// that the list does not hold ([`Collisions::find_extra_partners`]).
-    pub(super) fn check_in_reach(
-        &mut self,
-        k: usize,
-        from_m: DVec2,
-        to_m: DVec2,
-        curve_m: f64,
-        d: &Discs,
-    ) {
-        if self.leaves_reach(k, from_m, to_m, curve_m) {
-            self.stats.strayed_paths += 1;
-            self.find_extra_partners(k, from_m, to_m, curve_m, d);
-        }
-    }
-
-    /// Whether disc `k`'s path from `from_m` to `to_m`, bowing out from that chord by at most
-    /// `curve_m`, leaves the region the list vouches for: within half its skin of its anchor.
-    pub(super) fn leaves_reach(&self, k: usize, from_m: DVec2, to_m: DVec2, curve_m: f64) -> bool {
-        let nb = &self.neighbours;
-        nb.anchor_m.get(k).is_some_and(|&anchor_m| {
-            super::farthest_m(anchor_m, from_m, to_m, curve_m) > nb.half_skin_m(k)
-        })
-    }
-
-    /// For disc `k`'s path from `from_m` to `to_m`, bowing out from that chord by at most
-    /// `curve_m`, that leaves the list's reach ([`Collisions::leaves_reach`]): find the discs
-    /// it may meet that the list does not pair with it, and keep them as extra partners for
-    /// the rest of the step.
-    ///
-    /// A disc b that stays within half its skin of its anchor can touch the path only if
-    /// its anchor is within R_k + R_b (+ slop) + skin_b/2 of the path, which lies within
-    /// half the chord plus `curve_m` of the chord's midpoint: the grid of the last build,
-    /// which holds every anchor, gives those discs. A disc that has strayed too is paired with
-    /// k when the bounds of their current paths meet; a later stray path of either is
-    /// searched again.
-    pub(super) fn find_extra_partners(
-        &mut self,
-        k: usize,
-        from_m: DVec2,
-        to_m: DVec2,
-        curve_m: f64,
-        d: &Discs,
-    ) {
-        let nb = &self.neighbours;
-        let anchor_m = nb.anchor_m[k];
-        let radius_m = d.radius_m[k];
-        let skin_k_m = nb.listed_skin_of(k);
-        let is_listed = |pos_m: DVec2, r_m: f64, skin_m: f64| {
-            super::grid::within_skins(anchor_m, radius_m, skin_k_m, pos_m, r_m, skin_m)
-        };
-        let extra = &mut self.extra;
-        nb.grid.for_each_in_reach_of_path(
-            0.5 * (from_m + to_m),
-            0.5 * (to_m - from_m).length() + curve_m,
-            radius_m,
-            |j, pos_m, r_m, skin_m| j as usize == k || is_listed(pos_m, r_m, skin_m),
-            |j| extra.add(k as u32, j),
-        );
-        let near_k = self.near[k];
-        for &b in &self.strays {
-            let b = b as usize;
-            if b == k || is_listed(nb.anchor_m[b], d.radius_m[b], nb.listed_skin_of(b)) {
-                continue;
-            }
-            if near_k.may_meet(self.near[b]) {
-                extra.add(k as u32, b as u32);
-            }
-        }
-        self.strays.push(k as u32);
-    }
-
-    /// Every pair of the current step's extra partners, each once as (lower, higher), in
-    /// the order the strays left the list's reach.
-    pub(super) fn extra_pairs(&self) -> Vec<[u32; 2]> {
-        let mut pairs = Vec::new();
-        for &k in &self.strays {
-            let mut e = self.extra.first(k as usize);
-            while let Some((b, next)) = self.extra.entry(e) {
-                pairs.push([k.min(b), k.max(b)]);
-                e = next;
-            }
-        }
-        pairs.sort_unstable();
-        pairs.dedup();
-        pairs
     }
 }

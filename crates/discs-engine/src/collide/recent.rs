@@ -10,6 +10,17 @@
 //! its full share of inelastic events again every step, and the collapse of an e = 0.5 pile
 //! cost up to hundreds of events per disc in a step.
 
+use super::settings::TcRule;
+
+/// A disc's recent events as the TC rule weighs them: when, and how much.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Weighed {
+    /// The moment, on the stage's clock.
+    pub(crate) now_s: f64,
+    /// Their weight then.
+    pub(crate) weight: f64,
+}
+
 /// Per disc, the weight of its recent events and the time of its last one; and the stage's
 /// clock, so that an age can be told across steps.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -49,6 +60,38 @@ impl RecentEvents {
             return 0.0;
         }
         self.weight[k] * (-age_s / window_s).exp()
+    }
+
+    /// The TC rule's reading of disc `k`'s recent events at `t_s` into the step, under the
+    /// rule `tc` with steps of `dt_s`: when they are weighed and their weight; `None` unless
+    /// the rule weighs recent events.
+    pub(crate) fn weigh(&self, k: usize, t_s: f64, (tc, dt_s): (TcRule, f64)) -> Option<Weighed> {
+        let window_s = tc.window_s(dt_s)?;
+        let now_s = self.now_s(t_s);
+        Some(Weighed {
+            now_s,
+            weight: self.weight(k, now_s, window_s),
+        })
+    }
+
+    /// The weight of the busier disc's recent events in the contact of `discs` at `t_s` into
+    /// the step, and this contact counted into each disc's that is not a sleeping
+    /// `obstacle`; 0, with nothing counted, unless the rule weighs recent events.
+    pub(crate) fn weigh_contact(
+        &mut self,
+        discs: [usize; 2],
+        t_s: f64,
+        obstacle: Option<usize>,
+        tc: (TcRule, f64),
+    ) -> f64 {
+        let weighed = discs.map(|k| self.weigh(k, t_s, tc));
+        for (k, w) in discs.into_iter().zip(weighed) {
+            if let (Some(w), true) = (w, obstacle != Some(k)) {
+                self.record(k, w.now_s, w.weight);
+            }
+        }
+        let weight = |w: Option<Weighed>| w.map_or(0.0, |w| w.weight);
+        weight(weighed[0]).max(weight(weighed[1]))
     }
 
     /// Count an event of disc `k` at `now_s`, whose recent events weighed `weight` just

@@ -2,6 +2,29 @@
 //! `IntegrationParameters`): the contact law (restitution, rest speed, the TC rule), the sleep
 //! rule, and the limits on the stage's work.
 
+/// The rest speed is this many times g·dt under gravity with e < 1 (see [`crate::collide`]).
+pub const REST_SPEED_PER_G_DT: f64 = 4.0;
+
+/// Pairs within this fraction of R₁ + R₂ of touching count as in contact.
+pub const CONTACT_SLOP: f64 = 1e-9;
+
+/// The neighbour list's skin is at least this many times the largest radius R_max. A wider
+/// skin lists more pairs and is rebuilt less often. Tuned with `discs bench` on `gas`: 1, 2
+/// and 3 gave 1.7, 2.4 and 4.0 steps per build and 0.9, 1.4 and 2.4 listed pairs per disc at
+/// N = 10⁵, and 3 was fastest.
+pub const SKIN_PER_RADIUS: f64 = 3.0;
+/// …and at least this many times the largest displacement in the step that builds it, so
+/// the list is good for that step (a disc may stray skin/2 from where it was listed). Must be
+/// more than 2. Larger values keep the list longer when discs move more than R_max per step,
+/// but list many more pairs (13 per disc at 6, against 3 at 2.5, for `gas` at N = 10⁶).
+pub const SKIN_PER_MOVE: f64 = 2.5;
+/// Under forces each disc has its own skin: at least [`SKIN_PER_RADIUS`]·R_max, and this many
+/// times its own displacement in the step that builds the list, so a fast disc keeps its
+/// pairs for about half this many steps while the slow ones keep the common skin. With one
+/// skin for all, a settled pile's few fastest discs (a 10⁴-disc pile has discs at 30 m/s,
+/// a radius per step) had the list rebuilt every step. Tuned on `discs bench`'s pile rows.
+pub const SKIN_PER_OWN_MOVE: f64 = 8.0;
+
 /// Events (contacts and wall bounces) followed per disc in one step, at most, by default
 /// ([`crate::collide::ContactSettings::max_events_per_disc_step`]; [`crate::collide::sleep::MAX_EVENTS_WHEN_SLEEPING`]
 /// for a pile that sleeps). Past it the disc
@@ -11,6 +34,15 @@
 /// velocity alone. This bounds the cost of a jammed crystal, where one contact after another
 /// falls at the same instant (sequential impulses through a stack converge slowly).
 pub const MAX_EVENTS_PER_DISC_STEP: u32 = 64;
+
+/// An overlap deeper than this fraction of the smaller radius at the end of a step is counted
+/// ([`crate::collide::ContactStats::overlaps_left`]) and left to the next step's contact to part, by velocity.
+pub const OVERLAP_TOLERANCE: f64 = 1e-9;
+
+/// An overlap deeper than this fraction of the smaller radius at the end of a step would be
+/// visible, and is pushed apart; the potential energy the push changes is logged as a
+/// correction ([`crate::collide::Resolution::correction_j`]), never as dissipation.
+pub const PUSH_TOLERANCE: f64 = 1e-2;
 
 /// The default TC rule's threshold ([`TcRule::Window`]): a disc whose recent events weigh
 /// this many has its further contacts and bounces made elastic. Chosen with
@@ -162,7 +194,7 @@ pub struct ContactSettings {
     /// Restitution e of disc–disc impacts, in [0, 1]. Default 1; CLI `--restitution`.
     pub restitution: f64,
     /// Rest speed v_rest in m/s, ≥ 0: no contact or bounce of the event stage rebounds slower
-    /// than v_rest. Default 0; scenes set [`super::REST_SPEED_PER_G_DT`]·a·dt under a force
+    /// than v_rest. Default 0; scenes set [`REST_SPEED_PER_G_DT`]·a·dt under a force
     /// with e < 1.
     pub rest_speed_m_s: f64,
     /// Sleep speed v_sleep in m/s, ≥ 0: with e < 1, a supported disc whose mean speed over a
@@ -241,5 +273,18 @@ impl ContactSettings {
         } else {
             self.restitution
         }
+    }
+
+    /// The rest speed of a contact pressed together by a central pull of `pull_m_s2` (read
+    /// only when the rest speed is on): [`ContactSettings::rest_speed_m_s`], raised where the
+    /// pull is stronger than the scene's characteristic one (near the centre) to
+    /// [`REST_SPEED_PER_G_DT`]·|a|·dt. 0 when the rest speed is off.
+    #[must_use]
+    pub fn rest_speed_under_pull(&self, pull_m_s2: impl Fn() -> f64, dt_s: f64) -> f64 {
+        if self.rest_speed_m_s == 0.0 {
+            return 0.0;
+        }
+        self.rest_speed_m_s
+            .max(REST_SPEED_PER_G_DT * pull_m_s2() * dt_s)
     }
 }

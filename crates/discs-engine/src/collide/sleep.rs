@@ -35,10 +35,10 @@
 //! [`MAX_EVENTS_WHEN_SLEEPING`] events per disc and step, so that its collapse leaves no
 //! overlap that would keep its discs awake.
 
-use super::settings::ContactSettings;
+use super::settings::{ContactSettings, OVERLAP_TOLERANCE};
 pub use super::settings::{MAX_EVENTS_WHEN_SLEEPING, WAKE_PER_SLEEP};
 use super::stats::ContactStats;
-use crate::collide::events::{Dynamics, StepStart, OVERLAP_TOLERANCE};
+use crate::collide::dynamics::{Dynamics, StepStart};
 use crate::energy::kinetic_j;
 use crate::store::Discs;
 use glam::DVec2;
@@ -112,6 +112,31 @@ impl SleepState {
     /// Forget which discs touch which, after the discs were renumbered.
     pub(super) fn forget_touching(&mut self) {
         self.touching.built_for = 0;
+    }
+
+    /// A sleeping disc of `discs` struck at `approach` along the contact normal: above the
+    /// wake speed it wakes now, with its contact network (left in
+    /// [`SleepState::woken_network`], all counted in the stage's stats); slower, it is an
+    /// obstacle of infinite mass, returned.
+    pub(super) fn wake_or_obstacle(
+        &mut self,
+        (settings, stats): (&ContactSettings, &mut ContactStats),
+        discs: [usize; 2],
+        approach: f64,
+        d: &Discs,
+        dynamics: &impl Dynamics,
+    ) -> Option<usize> {
+        let k = discs.into_iter().find(|&k| self.asleep_now(k, d))?;
+        if approach <= settings.wake_speed_m_s {
+            return Some(k);
+        }
+        let network = self.wake_network(k, d, dynamics, settings.sleep_speed_m_s);
+        self.mark_woken(k, stats);
+        for &w in &network {
+            self.mark_woken(w, stats);
+        }
+        self.woken_network = network;
+        None
     }
 
     /// The sleeping discs a blow to the sleeping disc `struck` wakes with it: those in
@@ -209,8 +234,25 @@ impl SleepState {
             // support or falls asleep, and the touching discs need not be found.
             return 0.0;
         }
-        let v_sleep = rule.sleep_speed_m_s;
         self.touching.build(d, dynamics.box_m());
+        self.wake_the_unsupported(rule, stats, d, dynamics);
+        if !rule.sleeps() {
+            return 0.0;
+        }
+        self.fall_asleep(rule, stats, start, d, dynamics)
+    }
+
+    /// The discs woken in the step are awake from now on; a sleeping disc that an awake one
+    /// overlaps wakes, and so does one left unsupported, up the pile, each counted in
+    /// `stats`.
+    fn wake_the_unsupported(
+        &mut self,
+        rule: &ContactSettings,
+        stats: &mut ContactStats,
+        d: &mut Discs,
+        dynamics: &impl Dynamics,
+    ) {
+        let v_sleep = rule.sleep_speed_m_s;
         let mut woken = std::mem::take(&mut self.woken_list);
         for &k in &woken {
             d.asleep[k as usize] = false;
@@ -252,9 +294,20 @@ impl SleepState {
             }
         }
         self.woken.fill(false);
-        if !rule.sleeps() {
-            return 0.0;
-        }
+    }
+
+    /// Every awake disc that was slow over the whole step (`start` at its start, `d` at its
+    /// end) and is held up falls asleep, counted in `stats`. Returns the kinetic energy they
+    /// had.
+    fn fall_asleep(
+        &mut self,
+        rule: &ContactSettings,
+        stats: &mut ContactStats,
+        start: &StepStart<'_>,
+        d: &mut Discs,
+        dynamics: &impl Dynamics,
+    ) -> f64 {
+        let v_sleep = rule.sleep_speed_m_s;
         // The slow discs, less each that the walls, the sleeping discs and the other slow ones
         // do not hold up, until every one left is held: a cluster whose discs hold each other
         // up (an arch) falls asleep at once.

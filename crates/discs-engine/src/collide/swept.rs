@@ -2,9 +2,31 @@
 //! [`Contact`] with its normal and time without forces, a [`Candidate`] for the event stage
 //! under forces.
 
-use super::{Near, CONTACT_SLOP};
+use super::settings::CONTACT_SLOP;
 use crate::store::Discs;
 use glam::DVec2;
+
+/// What the cheap rejection of a pair reads of one disc, kept together so it is one load.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(super) struct Near {
+    /// Position at the end of the step, or, once the contact stage has cut the disc's path,
+    /// at the end of its current segment: exactly the position the segment's state reaches
+    /// there, which the exact contact times read instead of computing it again.
+    pub(super) end_m: DVec2,
+    /// (radius + distance moved in the step)·(1 + [`CONTACT_SLOP`]): two discs whose end
+    /// positions are farther apart than the sum of their reaches cannot have touched.
+    pub(super) reach_m: f64,
+}
+
+impl Near {
+    /// The cheap rejection: false when the two discs' end positions are farther apart than
+    /// the sum of their reaches, so they cannot have touched.
+    #[inline]
+    pub(super) fn may_meet(self, other: Near) -> bool {
+        let bound = self.reach_m + other.reach_m;
+        (other.end_m - self.end_m).length_squared() <= bound * bound
+    }
+}
 
 /// A pair in contact during the step.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -164,8 +186,7 @@ pub(super) fn swept_meets(d0: DVec2, d1: DVec2, reach: f64) -> bool {
 /// for none), that the event stage must look at closer ([`PairTest`]).
 pub(super) fn test_pairs<T: PairTest>(
     pairs: &[[u32; 2]],
-    near: &[Near],
-    kinked: &[bool],
+    (near, kinked): (&[Near], &[bool]),
     start_m: &[DVec2],
     d: &Discs,
     out: &mut Vec<T>,

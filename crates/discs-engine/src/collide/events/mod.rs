@@ -2,7 +2,7 @@
 //!
 //! After the integrator has taken every disc through the step, each candidate pair from the
 //! neighbour list is given its first contact time on the discs' real trajectories
-//! (`Collisions::contact_time`). A disc that may meet a wall in the step is followed
+//! (`Trajectories::contact_time` in `timing.rs`). A disc that may meet a wall in the step is followed
 //! explicitly: its path is cut into free *segments* (the integrator's own sub-steps, no walls)
 //! at each wall bounce, and the bounces are events too, located by bisection as
 //! [`crate::walls`] does. Between events every path is free flight, so under uniform gravity
@@ -27,91 +27,29 @@
 mod overlaps;
 mod queue;
 mod segments;
+mod state;
 mod timing;
 
-pub(crate) use queue::EventQueue;
-use queue::DISCS_PER_BUCKET;
-pub(super) use segments::Segments;
+use queue::{Event, EventQueue, Other, DISCS_PER_BUCKET};
 use segments::{Segment, SegmentStart, Tally};
+pub(super) use state::EventState;
+use timing::Trajectories;
+pub use timing::GAP_SAMPLES;
 
-pub use super::settings::{ELASTIC_AFTER_EVENTS, MAX_EVENTS_PER_DISC_STEP};
-use super::{Candidate, Collisions, Contact, CONTACT_SLOP};
-use crate::energy::{kinetic_j, kinetic_loss_j};
-use crate::forces::Body;
+use super::detect::{self, Detection, Near, PathBound, Paths};
+pub use super::dynamics::{Dynamics, FreePath, StepStart, WallHit};
+use super::impulses::{self, Impact};
+use super::settings::{ContactSettings, CONTACT_SLOP};
+pub use super::settings::{
+    ELASTIC_AFTER_EVENTS, MAX_EVENTS_PER_DISC_STEP, OVERLAP_TOLERANCE, PUSH_TOLERANCE,
+};
+use super::sleep::SleepState;
+use super::stats::ContactStats;
+use super::swept::{Candidate, Contact};
+use crate::energy::kinetic_loss_j;
 use crate::integrators::DiscState;
 use crate::store::Discs;
-use crate::walls::Rect;
 use glam::DVec2;
-use std::cmp::Ordering;
-
-/// Times at which the gap of a pair on curved relative motion (drag, the central pull) is
-/// sampled within a segment window, to find the first touch that follows a moment apart.
-pub const GAP_SAMPLES: u32 = 8;
-
-/// Bisection iterations for a contact time on curved relative motion: 2⁻⁵⁰ ≈ 8.9e-16 of the
-/// window.
-const BISECTIONS: u32 = 50;
-
-/// An overlap deeper than this fraction of the smaller radius at the end of a step is counted
-/// ([`super::ContactStats::overlaps_left`]) and left to the next step's contact to part, by velocity.
-pub const OVERLAP_TOLERANCE: f64 = 1e-9;
-
-/// An overlap deeper than this fraction of the smaller radius at the end of a step would be
-/// visible, and is pushed apart; the potential energy the push changes is logged as a
-/// correction ([`Resolution::correction_j`]), never as dissipation.
-pub const PUSH_TOLERANCE: f64 = 1e-2;
-
-/// A disc's first contact with a wall within a sub-step.
-#[derive(Clone, Copy, Debug)]
-pub struct WallHit {
-    /// The sub-step length at which the disc is still inside (or on) the box.
-    pub at_s: f64,
-    /// The state there.
-    pub contact: DiscState,
-    /// The position a hair later, outside: which wall was crossed.
-    pub outside_m: DVec2,
-}
-
-/// Where a free sub-step goes ([`Dynamics::free_path`]).
-#[derive(Clone, Copy, Debug)]
-pub enum FreePath {
-    /// It meets a wall first, there.
-    Wall(WallHit),
-    /// It meets none, and ends in this state ([`Dynamics::free`] over the whole sub-step).
-    End(DiscState),
-}
-
-/// How each disc moves under the scene's forces and walls, for the contact stage.
-pub trait Dynamics {
-    /// `s` advanced by `h_s` ≥ 0 seconds with the scene's integrator, ignoring the walls;
-    /// `None` when the result is not finite.
-    fn free(&self, s: DiscState, h_s: f64, body: Body) -> Option<DiscState>;
-    /// The first wall contact within the free sub-step of `h_s` from `s`, or, when it meets
-    /// none, the sub-step's end state; `None` when that end is not finite.
-    fn free_path(&self, s: DiscState, h_s: f64, body: Body) -> Option<FreePath>;
-    /// The velocity after bouncing off the wall of `hit`: with the walls' restitution, or with
-    /// e = 1 when `elastic`, and never slower than the rest speed.
-    fn bounce(&self, hit: &WallHit, body: Body, elastic: bool) -> DVec2;
-    /// `s` advanced by `h_s` with the walls' own located bounces ([`crate::walls::Walls::advance`]):
-    /// the state and the kinetic energy inelastic bounces took.
-    fn advance(&self, s: DiscState, h_s: f64, body: Body) -> Option<(DiscState, f64)>;
-    /// Whether two free discs move linearly relative to each other: true under uniform
-    /// gravity or no force, false with drag or the central pull.
-    fn uniform(&self) -> bool;
-    /// The acceleration of a disc at rest at `pos_m` (gravity and the central pull), in m/s²:
-    /// what its supports must hold for it to sleep ([`crate::collide::sleep`]).
-    fn rest_acceleration_m_s2(&self, pos_m: DVec2, body: Body) -> DVec2;
-    /// The disc's potential energy at `pos_m`, in joules.
-    fn potential_j(&self, pos_m: DVec2, body: Body) -> f64;
-    /// |a| of the position-dependent force (the central pull) at `pos_m`, in m/s²: what
-    /// presses a pile together there beyond uniform gravity, which the scene's rest speed
-    /// already holds.
-    fn pull_m_s2(&self, pos_m: DVec2, body: Body) -> f64;
-    /// The step length in seconds.
-    fn dt_s(&self) -> f64;
-    /// The box, (W, H) in metres.
-    fn box_m(&self) -> Rect;
-}
 
 /// What the contact stage did to the energy ledger in one step.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -124,102 +62,6 @@ pub struct Resolution {
     pub correction_j: f64,
 }
 
-/// A queued event: time, the disc (or pair), and the generations of the segments it was found
-/// on. Made by [`Event::wall`] or [`Event::pair`] and read by [`Event::other`]; the partner is
-/// stored as a `u32` (a wall as `u32::MAX`, which sorts after every disc) so that the heap's
-/// entries stay 24 bytes.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Event {
-    t_s: f64,
-    i: u32,
-    j: u32,
-    gen_i: u32,
-    gen_j: u32,
-}
-
-/// What disc `i` meets in an [`Event`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Other {
-    /// A wall.
-    Wall,
-    /// Disc `j`, on its segment of this generation.
-    Disc {
-        /// The disc.
-        j: usize,
-        /// The generation of its segment when the event was found.
-        generation: u32,
-    },
-}
-
-impl Event {
-    /// How a wall is stored in `j`.
-    const WALL: u32 = u32::MAX;
-
-    /// Disc `i`'s bounce off a wall at `t_s`, on its segment of generation `gen_i`.
-    fn wall(t_s: f64, i: usize, gen_i: u32) -> Event {
-        Event {
-            t_s,
-            i: i as u32,
-            j: Self::WALL,
-            gen_i,
-            gen_j: 0,
-        }
-    }
-
-    /// The contact of discs `i < j` at `t_s`, on their segments of generations `gen_i` and
-    /// `gen_j`.
-    fn pair(t_s: f64, (i, gen_i): (usize, u32), (j, gen_j): (usize, u32)) -> Event {
-        Event {
-            t_s,
-            i: i as u32,
-            j: j as u32,
-            gen_i,
-            gen_j,
-        }
-    }
-
-    /// What disc `i` meets.
-    fn other(&self) -> Other {
-        if self.j == Self::WALL {
-            Other::Wall
-        } else {
-            Other::Disc {
-                j: self.j as usize,
-                generation: self.gen_j,
-            }
-        }
-    }
-}
-
-impl Eq for Event {}
-
-impl Ord for Event {
-    /// Earliest first in a max-heap; ties broken by the discs, so the order is deterministic.
-    fn cmp(&self, other: &Self) -> Ordering {
-        other
-            .t_s
-            .total_cmp(&self.t_s)
-            .then_with(|| other.i.cmp(&self.i))
-            .then_with(|| other.j.cmp(&self.j))
-    }
-}
-
-impl PartialOrd for Event {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
-    }
-}
-
-/// The step's start state of every disc.
-pub struct StepStart<'a> {
-    /// Positions at the start of the step.
-    pub pos_m: &'a [DVec2],
-    /// Velocities at the start of the step.
-    pub vel_m_s: &'a [DVec2],
-    /// Dissipated energies at the start of the step.
-    pub dissipated_j: &'a [f64],
-}
-
 /// Everything one step's event loop reads.
 struct Ctx<'a, 'b, D: Dynamics> {
     start: &'a StepStart<'b>,
@@ -227,12 +69,28 @@ struct Ctx<'a, 'b, D: Dynamics> {
     dt_s: f64,
 }
 
-impl Collisions {
+/// The parts of the contact stage that one step's event loop works on: the law it applies,
+/// what it counts, detection's tables (the cheap rejection, the partners), the sleepers, and
+/// its own state.
+pub(super) struct Stage<'a> {
+    /// The contact law and the limits on the stage's work.
+    pub(super) settings: &'a ContactSettings,
+    /// What the stage counts.
+    pub(super) stats: &'a mut ContactStats,
+    /// Detection's pairs and per-disc tables.
+    pub(super) detection: &'a mut Detection,
+    /// The sleepers.
+    pub(super) sleep: &'a mut SleepState,
+    /// The event loop's own state.
+    pub(super) state: &'a mut EventState,
+}
+
+impl Stage<'_> {
     /// Find and resolve the contacts of one step, event by event in time order. `start` is
     /// the state at the start of the step, `d` holds the integrator's end states and is
     /// updated to the end states after every contact. Returns what the stage did to the energy
-    /// ledger; [`Collisions::cut_discs`] lists the discs whose end state it changed.
-    pub fn resolve_events(
+    /// ledger; [`EventState::cut_discs`] lists the discs whose end state it changed.
+    pub(super) fn resolve_events(
         &mut self,
         start: &StepStart<'_>,
         d: &mut Discs,
@@ -241,11 +99,12 @@ impl Collisions {
         let started = std::time::Instant::now();
         let rect = dynamics.box_m();
         let dt_s = dynamics.dt_s();
-        let paths = super::Paths::Curved {
+        let paths = Paths::Curved {
             start_v: start.vel_m_s,
             dt_s,
+            stray_limit: self.settings.stray_search_limit,
         };
-        self.detect_curved(start.pos_m, paths, d, rect);
+        self.stats.searched_paths += self.detection.detect_curved(start.pos_m, paths, d, rect);
         let detected = std::time::Instant::now();
         self.stats.broadphase += detected - started;
         let cx = Ctx {
@@ -254,15 +113,20 @@ impl Collisions {
             dt_s,
         };
         let mut res = Resolution::default();
-        let found = std::mem::take(&mut self.candidates);
-        self.recent.begin_step(d.len());
+        let found = std::mem::take(&mut self.detection.candidates);
+        self.state.recent.begin_step(d.len());
         self.run_events(&found, &cx, d, &mut res);
-        self.recent.end_step(dt_s);
-        self.finish_segments(&cx, d, &mut res);
-        self.stats.contacts = self.events_log.len();
-        self.stats.total_contacts += self.events_log.len() as u64;
-        res.correction_j += self.correct_overlaps(&found, d, dynamics);
-        self.candidates = found;
+        self.state.recent.end_step(dt_s);
+        self.state
+            .finish_segments(&cx, d, &mut res, &mut self.stats.events_per_disc_step);
+        self.stats.contacts = self.state.events_log.len();
+        self.stats.total_contacts += self.state.events_log.len() as u64;
+        let pairs = overlaps::Pairs {
+            found: &found,
+            resolved: &self.state.events_log,
+        };
+        res.correction_j += overlaps::correct_overlaps(pairs, self.stats, self.sleep, d, dynamics);
+        self.detection.candidates = found;
         self.stats.response += detected.elapsed();
         res
     }
@@ -278,15 +142,15 @@ impl Collisions {
         res: &mut Resolution,
     ) {
         self.reset_segments(d.len());
-        let mut queue = std::mem::take(&mut self.queue);
+        let mut queue = std::mem::take(&mut self.state.queue);
         queue.reset(cx.dt_s, d.len() / DISCS_PER_BUCKET);
         for k in found {
             for disc in [k.i, k.j] {
-                if self.kinked[disc] && !self.segments.is_cut(disc) {
+                if self.detection.kinked[disc] && !self.state.segments.is_cut(disc) {
                     self.follow(disc, cx, d, &mut queue);
                 }
             }
-            self.queue_pair(k.i, k.j, 0.0, cx, d, &mut queue);
+            self.queue_pair((k.i, k.j), 0.0, cx, d, &mut queue);
         }
         while let Some(ev) = queue.pop() {
             let i = ev.i as usize;
@@ -318,31 +182,18 @@ impl Collisions {
                 self.retest_partners(a, ev.t_s, cx, d, &mut queue);
             }
         }
-        self.queue = queue;
-    }
-
-    /// The discs whose end state the last [`Collisions::resolve_events`] changed.
-    #[must_use]
-    pub fn cut_discs(&self) -> &[u32] {
-        &self.changed
+        self.state.queue = queue;
     }
 
     /// Clear the per-step tables of the event loop (the extra partners and strays are
     /// cleared by the detection that starts the step, which may add some).
     fn reset_segments(&mut self, n: usize) {
-        self.segments.reset(n);
-        self.events_log.clear();
+        self.state.reset(n);
         self.sleep.reset_woken(n);
     }
 
-    /// Drop the last step's extra partners and strays, for a step of `n` discs.
-    pub(super) fn reset_extra_partners(&mut self, n: usize) {
-        self.extra.reset(n);
-        self.strays.clear();
-    }
-
     fn generation(&self, i: usize) -> u32 {
-        self.segments.get(i).map_or(0, |s| s.generation)
+        self.state.segments.get(i).map_or(0, |s| s.generation)
     }
 
     fn retest_partners<D: Dynamics>(
@@ -355,20 +206,20 @@ impl Collisions {
     ) {
         // The by-disc index is lent out of the list for the loop (following a disc and
         // queueing a pair never read it), so a's partners are read in place, not copied.
-        self.neighbours.index_partners();
-        let start = std::mem::take(&mut self.neighbours.partner_start);
-        let partner = std::mem::take(&mut self.neighbours.partner);
+        self.detection.neighbours.index_partners();
+        let start = std::mem::take(&mut self.detection.neighbours.partner_start);
+        let partner = std::mem::take(&mut self.detection.neighbours.partner);
         for &b in &partner[start[a] as usize..start[a + 1] as usize] {
-            self.retest_pair(a, b as usize, t_s, cx, d, queue);
+            self.retest_pair((a, b as usize), t_s, cx, d, queue);
         }
-        self.neighbours.partner_start = start;
-        self.neighbours.partner = partner;
+        self.detection.neighbours.partner_start = start;
+        self.detection.neighbours.partner = partner;
         self.retest_extra_partners(a, t_s, cx, d, queue);
     }
 
     /// Queue the first contact after `t_s` of `a` with each of its extra partners: the pairs
     /// the list does not hold, found when a path of either disc left its reach. Entries added
-    /// while this runs are not visited; [`Collisions::follow`], the only place that adds them
+    /// while this runs are not visited; [`Stage::follow`], the only place that adds them
     /// here, queues its own.
     fn retest_extra_partners<D: Dynamics>(
         &mut self,
@@ -378,9 +229,9 @@ impl Collisions {
         d: &mut Discs,
         queue: &mut EventQueue,
     ) {
-        let mut e = self.extra.first(a);
-        while let Some((b, next)) = self.extra.entry(e) {
-            self.retest_pair(a, b as usize, t_s, cx, d, queue);
+        let mut e = self.detection.extra.first(a);
+        while let Some((b, next)) = self.detection.extra.entry(e) {
+            self.retest_pair((a, b as usize), t_s, cx, d, queue);
             e = next;
         }
     }
@@ -389,22 +240,21 @@ impl Collisions {
     /// have met a wall.
     fn retest_pair<D: Dynamics>(
         &mut self,
-        a: usize,
-        b: usize,
+        (a, b): (usize, usize),
         t_s: f64,
         cx: &Ctx<'_, '_, D>,
         d: &mut Discs,
         queue: &mut EventQueue,
     ) {
-        if self.kinked[b] && !self.segments.is_cut(b) {
+        if self.detection.kinked[b] && !self.state.segments.is_cut(b) {
             self.follow(b, cx, d, queue);
         }
-        self.queue_pair(a.min(b), a.max(b), t_s, cx, d, queue);
+        self.queue_pair((a.min(b), a.max(b)), t_s, cx, d, queue);
     }
 
     /// Start following disc `k` explicitly from the start of the step: its first free segment
     /// and, if it meets a wall in the step, that bounce as an event. Whether the disc then
-    /// keeps this path is decided at the end of the step ([`Collisions::finish_segments`]).
+    /// keeps this path is decided at the end of the step ([`EventState::finish_segments`]).
     fn follow<D: Dynamics>(
         &mut self,
         k: usize,
@@ -417,7 +267,7 @@ impl Collisions {
         let Some(FreePath::Wall(hit)) = cx.dynamics.free_path(state, cx.dt_s, body) else {
             // No wall in the step: its end state stands and its path is free already; say so,
             // so the next pair that reaches this disc does not look again.
-            self.kinked[k] = false;
+            self.detection.kinked[k] = false;
             return;
         };
         let tally = Tally {
@@ -437,7 +287,7 @@ impl Collisions {
 
     /// Disc `k`'s segment: as stored once followed, else free from the step's start.
     fn segment(&self, k: usize, start: &StepStart<'_>) -> Segment {
-        self.segments.get(k).copied().unwrap_or(Segment {
+        self.state.segments.get(k).copied().unwrap_or(Segment {
             t_s: 0.0,
             state: start_state(start, k),
             hit: None,
@@ -447,43 +297,23 @@ impl Collisions {
         })
     }
 
-    /// Disc `k`'s state at `t_s` within its current segment.
-    fn state_at<D: Dynamics>(
-        &self,
-        k: usize,
-        t_s: f64,
-        cx: &Ctx<'_, '_, D>,
-        d: &Discs,
-    ) -> Option<DiscState> {
-        // (Read in place: this runs several times per candidate pair, and a whole segment is
-        // far larger than the two fields needed.)
-        let (seg_t_s, seg_state) = match self.segments.get(k) {
-            Some(seg) => (seg.t_s, seg.state),
-            // Asleep: it stays where it is, at rest.
-            None if self.sleep.asleep_now(k, d) => return Some(start_state(cx.start, k)),
-            None if t_s >= cx.dt_s => {
-                // Never followed: its end state is the integrate stage's (compensated) one.
-                return Some(DiscState {
-                    pos_m: d.pos_m[k],
-                    vel_m_s: d.vel_m_s[k],
-                    dissipated_j: d.dissipated_j[k],
-                });
-            }
-            None => (0.0, start_state(cx.start, k)),
-        };
-        if t_s <= seg_t_s {
-            return Some(seg_state);
-        }
-        cx.dynamics.free(seg_state, t_s - seg_t_s, d.body(k))
-    }
-
-    /// When disc `k`'s current segment starts and ends, seconds into the step; `None` once it
-    /// has given up on contacts ([`Segment::given_up`]).
-    fn span(&self, k: usize, dt_s: f64) -> Option<(f64, f64)> {
-        match self.segments.get(k) {
-            None => Some((0.0, dt_s)),
-            Some(seg) if seg.given_up => None,
-            Some(seg) => Some((seg.t_s, seg.end_s(dt_s))),
+    /// A read-only view of where every disc goes in the step, for contact times
+    /// ([`timing`]).
+    fn paths<'s, D: Dynamics>(
+        &'s self,
+        cx: &'s Ctx<'_, '_, D>,
+        d: &'s Discs,
+    ) -> Trajectories<'s, D> {
+        Trajectories {
+            cx: Ctx {
+                start: cx.start,
+                dynamics: cx.dynamics,
+                dt_s: cx.dt_s,
+            },
+            segments: &self.state.segments,
+            near: &self.detection.near,
+            sleep: self.sleep,
+            d,
         }
     }
 
@@ -524,7 +354,7 @@ impl Collisions {
             generation,
             given_up,
         };
-        self.segments.set(k, seg);
+        self.state.segments.set(k, seg);
         if let Some(h) = hit {
             queue.push(Event::wall(t_s + h.at_s, k, generation));
         }
@@ -533,13 +363,20 @@ impl Collisions {
         let end =
             free_end.unwrap_or_else(|| cx.dynamics.free(state, end_s - t_s, body).unwrap_or(state));
         let moved = (end.pos_m - state.pos_m).length();
-        let curve_m = super::curve_m(end.vel_m_s - state.vel_m_s, end_s - t_s);
-        self.near[k] = super::Near {
+        let curve_m = detect::curve_m(end.vel_m_s - state.vel_m_s, end_s - t_s);
+        self.detection.near[k] = Near {
             end_m: end.pos_m,
             reach_m: (d.radius_m[k] + moved + curve_m) * (1.0 + CONTACT_SLOP),
         };
-        self.kinked[k] = false;
-        self.check_in_reach(k, state.pos_m, end.pos_m, curve_m, d);
+        self.detection.kinked[k] = false;
+        let path = PathBound {
+            from_m: state.pos_m,
+            to_m: end.pos_m,
+            curve_m,
+        };
+        if self.detection.check_in_reach(k, path, d) {
+            self.stats.strayed_paths += 1;
+        }
     }
 
     /// Find the first contact of discs `i < j` after `t_min` on their current segments and
@@ -548,30 +385,28 @@ impl Collisions {
     #[inline(always)]
     fn queue_pair<D: Dynamics>(
         &self,
-        i: usize,
-        j: usize,
+        (i, j): (usize, usize),
         t_min: f64,
         cx: &Ctx<'_, '_, D>,
         d: &Discs,
         queue: &mut EventQueue,
     ) {
-        if self.near[i].may_meet(self.near[j]) {
-            self.queue_contact(i, j, t_min, cx, d, queue);
+        if self.detection.near[i].may_meet(self.detection.near[j]) {
+            self.queue_contact((i, j), t_min, cx, d, queue);
         }
     }
 
-    /// [`Collisions::queue_pair`] past the cheap rejection.
+    /// [`Stage::queue_pair`] past the cheap rejection.
     #[inline(never)]
     fn queue_contact<D: Dynamics>(
         &self,
-        i: usize,
-        j: usize,
+        (i, j): (usize, usize),
         t_min: f64,
         cx: &Ctx<'_, '_, D>,
         d: &Discs,
         queue: &mut EventQueue,
     ) {
-        if let Some(t_s) = self.contact_time(i, j, t_min, cx, d) {
+        if let Some(t_s) = self.paths(cx, d).contact_time(i, j, t_min) {
             let (gen_i, gen_j) = (self.generation(i), self.generation(j));
             queue.push(Event::pair(t_s, (i, gen_i), (j, gen_j)));
         }
@@ -591,8 +426,8 @@ impl Collisions {
             return false;
         };
         let (i, t) = (ev.i as usize, ev.t_s);
-        let (Some(mut a), Some(mut b)) = (self.state_at(i, t, cx, d), self.state_at(j, t, cx, d))
-        else {
+        let paths = self.paths(cx, d);
+        let (Some(a), Some(b)) = (paths.state_at(i, t), paths.state_at(j, t)) else {
             return false;
         };
         let Some(n) = (b.pos_m - a.pos_m).try_normalize() else {
@@ -606,50 +441,51 @@ impl Collisions {
             return false;
         }
         let approach = -vn;
-        // A sleeping disc struck above the wake speed wakes now, with its contact network;
-        // struck slower, it is an obstacle of infinite mass.
-        let sleeper = [i, j].into_iter().find(|&k| self.sleep.asleep_now(k, d));
-        let mut obstacle = None;
-        if let Some(k) = sleeper {
-            if approach > self.settings.wake_speed_m_s {
-                let v_sleep = self.settings.sleep_speed_m_s;
-                let network = self.sleep.wake_network(k, d, cx.dynamics, v_sleep);
-                self.sleep.mark_woken(k, &mut self.stats);
-                for &w in &network {
-                    self.sleep.mark_woken(w, &mut self.stats);
-                }
-                self.sleep.woken_network = network;
-            } else {
-                obstacle = Some(k);
-            }
-        }
-        let weight = |k: usize| {
-            if obstacle == Some(k) {
-                0.0
-            } else {
-                1.0 / d.mass_kg[k]
-            }
-        };
-        let (wi, wj) = (weight(i), weight(j));
+        let stage = (self.settings, &mut *self.stats);
+        let obstacle = self
+            .sleep
+            .wake_or_obstacle(stage, [i, j], approach, d, cx.dynamics);
         let (si, sj) = (self.segment(i, cx.start), self.segment(j, cx.start));
-        let recent = self.recent_events([i, j], t, obstacle, cx);
+        let tc = (self.settings.tc, cx.dt_s);
+        let recent = self.state.recent.weigh_contact([i, j], t, obstacle, tc);
         let e = self
             .settings
             .restitution_after(si.events().max(sj.events()), recent);
-        let rebound = (e * approach).max(self.rest_speed_at(a.pos_m, b.pos_m, i, j, cx, d));
-        let impulse = (approach + rebound) / (wi + wj);
-        let before = kinetic_j(d.mass_kg[i], a.vel_m_s) + kinetic_j(d.mass_kg[j], b.vel_m_s);
-        let (vi, vj) = (a.vel_m_s, b.vel_m_s);
-        a.vel_m_s -= n * (impulse * wi);
-        b.vel_m_s += n * (impulse * wj);
+        let rebound = (e * approach).max(self.rest_speed_at([(i, a.pos_m), (j, b.pos_m)], cx, d));
+        let contact = Impact {
+            discs: [(i, a), (j, b)],
+            normal: n,
+            speeds_m_s: (approach, rebound),
+            obstacle,
+        };
+        let outcome = impulses::impact(contact, d);
         if obstacle.is_none() {
             // (A sleeping obstacle takes its impulse as a wall does.)
-            self.stats.momentum_change_kg_m_s +=
-                (a.vel_m_s - vi) * d.mass_kg[i] + (b.vel_m_s - vj) * d.mass_kg[j];
+            self.stats.momentum_change_kg_m_s += outcome.momentum_kg_m_s;
         }
-        res.loss_j +=
-            before - (kinetic_j(d.mass_kg[i], a.vel_m_s) + kinetic_j(d.mass_kg[j], b.vel_m_s));
-        for (k, state) in [(i, a), (j, b)] {
+        res.loss_j += outcome.loss_j;
+        self.cut_after_contact(outcome.after, (t, obstacle), cx, d, queue);
+        self.state.events_log.push(Contact {
+            i,
+            j,
+            normal: n,
+            at: t / cx.dt_s,
+        });
+        true
+    }
+
+    /// Both discs of a contact at `t_s` (but a sleeping `obstacle`) go on from their states
+    /// `after` it on new segments, and so does every disc the contact woke, at rest where it
+    /// slept.
+    fn cut_after_contact<D: Dynamics>(
+        &mut self,
+        after: [(usize, DiscState); 2],
+        (t, obstacle): (f64, Option<usize>),
+        cx: &Ctx<'_, '_, D>,
+        d: &Discs,
+        queue: &mut EventQueue,
+    ) {
+        for (k, state) in after {
             if obstacle == Some(k) {
                 continue;
             }
@@ -678,62 +514,19 @@ impl Collisions {
             };
             self.set_segment(w, from, cx, d, queue);
         }
-        self.events_log.push(Contact {
-            i,
-            j,
-            normal: n,
-            at: t / cx.dt_s,
-        });
-        true
     }
 
-    /// The weight of the busier disc's recent events in the contact of `discs` at `t_s` into
-    /// the step, and this contact counted into each disc's that is not a sleeping
-    /// `obstacle`; 0, with nothing counted, unless the TC rule weighs recent events.
-    fn recent_events<D: Dynamics>(
-        &mut self,
-        discs: [usize; 2],
-        t_s: f64,
-        obstacle: Option<usize>,
-        cx: &Ctx<'_, '_, D>,
-    ) -> f64 {
-        let Some(window_s) = self.settings.tc.window_s(cx.dt_s) else {
-            return 0.0;
-        };
-        let now_s = self.recent.now_s(t_s);
-        let weights = discs.map(|k| self.recent.weight(k, now_s, window_s));
-        for (k, weight) in discs.into_iter().zip(weights) {
-            if obstacle != Some(k) {
-                self.recent.record(k, now_s, weight);
-            }
-        }
-        weights[0].max(weights[1])
-    }
-
-    /// The rest speed of a contact at these positions: [`crate::collide::ContactSettings::rest_speed_m_s`], raised
-    /// where the central pull that presses the pair together is stronger than the scene's
-    /// characteristic one (near the centre) to
-    /// [`super::REST_SPEED_PER_G_DT`]·|a|·dt for the larger |a| of the two discs. 0 when the
-    /// rest speed is off.
+    /// The rest speed of a contact of these discs at these positions, under the central pull
+    /// there ([`ContactSettings::rest_speed_under_pull`]).
     fn rest_speed_at<D: Dynamics>(
         &self,
-        pos_i_m: DVec2,
-        pos_j_m: DVec2,
-        i: usize,
-        j: usize,
+        discs: [(usize, DVec2); 2],
         cx: &Ctx<'_, '_, D>,
         d: &Discs,
     ) -> f64 {
-        if self.settings.rest_speed_m_s == 0.0 {
-            return 0.0;
-        }
-        let pull_m_s2 = cx
-            .dynamics
-            .pull_m_s2(pos_i_m, d.body(i))
-            .max(cx.dynamics.pull_m_s2(pos_j_m, d.body(j)));
+        let pull = |(k, pos_m): (usize, DVec2)| cx.dynamics.pull_m_s2(pos_m, d.body(k));
         self.settings
-            .rest_speed_m_s
-            .max(super::REST_SPEED_PER_G_DT * pull_m_s2 * cx.dt_s)
+            .rest_speed_under_pull(|| pull(discs[0]).max(pull(discs[1])), cx.dt_s)
     }
 
     /// Resolve a queued wall bounce of disc `k` at `t_s`.
@@ -750,23 +543,22 @@ impl Collisions {
             return false;
         };
         let body = d.body(k);
-        let now_s = self.recent.now_s(t_s);
-        let window_s = self.settings.tc.window_s(cx.dt_s);
-        let recent = window_s.map_or(0.0, |w| self.recent.weight(k, now_s, w));
+        let weighed = self.state.recent.weigh(k, t_s, (self.settings.tc, cx.dt_s));
+        let recent = weighed.map_or(0.0, |w| w.weight);
         let elastic = self.settings.tc.elastic(seg.events(), recent);
         let vel_m_s = cx.dynamics.bounce(&hit, body, elastic);
         if hit.at_s == 0.0 && vel_m_s == hit.contact.vel_m_s {
             // No progress possible (resting exactly on a wall, no rest speed): finish the step
             // with the walls' own fallback.
-            if let Some(s) = self.segments.get_mut(k) {
+            if let Some(s) = self.state.segments.get_mut(k) {
                 s.given_up = true;
                 s.hit = None;
                 s.generation += 1;
             }
             return false;
         }
-        if window_s.is_some() {
-            self.recent.record(k, now_s, recent);
+        if let Some(w) = weighed {
+            self.state.recent.record(k, w.now_s, w.weight);
         }
         let bounce_loss_j = kinetic_loss_j(body.mass_kg, hit.contact.vel_m_s, vel_m_s);
         let state = DiscState {
@@ -785,55 +577,6 @@ impl Collisions {
         };
         self.set_segment(k, from, cx, d, queue);
         true
-    }
-
-    /// The end state of every disc cut in the step that had a contact: its last segment taken
-    /// to the end of the step, and its bounces' losses counted, in place of the integrate
-    /// stage's (taken back for a followed disc). A disc followed for its wall bounces that met
-    /// no other disc keeps the integrate stage's end state, carry and losses, exactly as if
-    /// no pair had asked for a closer look (which pairs ask depends on how the neighbour list
-    /// was kept).
-    fn finish_segments<D: Dynamics>(
-        &mut self,
-        cx: &Ctx<'_, '_, D>,
-        d: &mut Discs,
-        res: &mut Resolution,
-    ) {
-        self.changed.clear();
-        for idx in 0..self.segments.len() {
-            let (k, &seg) = self.segments.nth(idx);
-            self.stats.events_per_disc_step.add(seg.events());
-            if seg.tally.contacts == 0 && !seg.tally.woken {
-                continue;
-            }
-            let body = d.body(k);
-            let mut loss_j = seg.tally.bounce_loss_j;
-            if seg.tally.followed {
-                let start = start_state(cx.start, k);
-                loss_j -= cx
-                    .dynamics
-                    .advance(start, cx.dt_s, body)
-                    .map_or(0.0, |(_, l)| l);
-            }
-            let h_s = cx.dt_s - seg.t_s;
-            let end = if seg.given_up || seg.hit.is_some() {
-                // Left with a bounce still ahead (the event limit) or given up: the walls'
-                // own located bounces take it to the end.
-                cx.dynamics.advance(seg.state, h_s, body).map(|(s, loss)| {
-                    loss_j += loss;
-                    s
-                })
-            } else {
-                cx.dynamics.free(seg.state, h_s, body)
-            };
-            res.loss_j += loss_j;
-            if let Some(end) = end {
-                d.pos_m[k] = end.pos_m;
-                d.vel_m_s[k] = end.vel_m_s;
-                d.dissipated_j[k] = end.dissipated_j;
-            }
-            self.changed.push(k as u32);
-        }
     }
 }
 

@@ -11,8 +11,94 @@
 //! comes after every event in the current one, and the current heap's first is the first of
 //! all.
 
-use super::Event;
+use std::cmp::Ordering;
 use std::collections::BinaryHeap;
+
+/// A queued event: time, the disc (or pair), and the generations of the segments it was found
+/// on. Made by [`Event::wall`] or [`Event::pair`] and read by [`Event::other`]; the partner is
+/// stored as a `u32` (a wall as `u32::MAX`, which sorts after every disc) so that the heap's
+/// entries stay 24 bytes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct Event {
+    pub(super) t_s: f64,
+    pub(super) i: u32,
+    pub(super) j: u32,
+    pub(super) gen_i: u32,
+    pub(super) gen_j: u32,
+}
+
+/// What disc `i` meets in an [`Event`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum Other {
+    /// A wall.
+    Wall,
+    /// Disc `j`, on its segment of this generation.
+    Disc {
+        /// The disc.
+        j: usize,
+        /// The generation of its segment when the event was found.
+        generation: u32,
+    },
+}
+
+impl Event {
+    /// How a wall is stored in `j`.
+    const WALL: u32 = u32::MAX;
+
+    /// Disc `i`'s bounce off a wall at `t_s`, on its segment of generation `gen_i`.
+    pub(super) fn wall(t_s: f64, i: usize, gen_i: u32) -> Event {
+        Event {
+            t_s,
+            i: i as u32,
+            j: Self::WALL,
+            gen_i,
+            gen_j: 0,
+        }
+    }
+
+    /// The contact of discs `i < j` at `t_s`, on their segments of generations `gen_i` and
+    /// `gen_j`.
+    pub(super) fn pair(t_s: f64, (i, gen_i): (usize, u32), (j, gen_j): (usize, u32)) -> Event {
+        Event {
+            t_s,
+            i: i as u32,
+            j: j as u32,
+            gen_i,
+            gen_j,
+        }
+    }
+
+    /// What disc `i` meets.
+    pub(super) fn other(&self) -> Other {
+        if self.j == Self::WALL {
+            Other::Wall
+        } else {
+            Other::Disc {
+                j: self.j as usize,
+                generation: self.gen_j,
+            }
+        }
+    }
+}
+
+impl Eq for Event {}
+
+impl Ord for Event {
+    /// Earliest first in a max-heap; ties broken by the discs, so the order is deterministic.
+    fn cmp(&self, other: &Self) -> Ordering {
+        other
+            .t_s
+            .total_cmp(&self.t_s)
+            .then_with(|| other.i.cmp(&self.i))
+            .then_with(|| other.j.cmp(&self.j))
+    }
+}
+
+impl PartialOrd for Event {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
 
 /// Buckets of a step per disc: about a bucket for every few events resolved in a collapse.
 pub(super) const DISCS_PER_BUCKET: usize = 8;

@@ -16,7 +16,7 @@ pub(super) struct Segment {
     pub(super) tally: Tally,
     /// Bumped each time the segment is cut, so queued events that predate it are dropped.
     pub(super) generation: u32,
-    /// Past [`crate::collide::ContactSettings::max_events_per_disc_step`] (or resting exactly on a wall): the rest of the step
+    /// Past [`crate::collide::settings::ContactSettings::max_events_per_disc_step`] (or resting exactly on a wall): the rest of the step
     /// is taken with the walls' own bounces, and no longer tested for contacts.
     pub(super) given_up: bool,
 }
@@ -40,7 +40,7 @@ pub(super) struct Tally {
     pub(super) contacts: u32,
     /// Kinetic energy its bounces as events have taken, joules.
     pub(super) bounce_loss_j: f64,
-    /// Whether it is followed from the start of the step ([`Collisions::follow`]), its
+    /// Whether it is followed from the start of the step ([`super::Stage::follow`]), its
     /// integrate stage's wall bounces replaced by events.
     pub(super) followed: bool,
     /// Whether it was asleep at the start of the step and woken at rest by a blow to a
@@ -105,7 +105,7 @@ impl Segments {
 
     /// Uncut every disc cut in the last step, for a step of `n` discs.
     pub(super) fn reset(&mut self, n: usize) {
-        crate::collide::unmark(&mut self.slot, &mut self.cut, Self::UNCUT, n);
+        crate::store::unmark(&mut self.slot, &mut self.cut, Self::UNCUT, n);
         self.live.clear();
     }
 

@@ -1,30 +1,87 @@
 //! When a pair's next contact happens: the exact root on straight relative motion, and the
 //! sampled and bisected touch on curved motion (drag, the central pull).
 
-use super::{Ctx, Dynamics, BISECTIONS, GAP_SAMPLES};
-use crate::collide::{Collisions, CONTACT_SLOP};
+use super::segments::Segments;
+use super::{start_state, Ctx, Dynamics};
+use crate::collide::settings::CONTACT_SLOP;
+use crate::collide::sleep::SleepState;
+use crate::collide::swept::Near;
+use crate::integrators::DiscState;
 use crate::store::Discs;
 use glam::DVec2;
 
-impl Collisions {
+/// Times at which the gap of a pair on curved relative motion (drag, the central pull) is
+/// sampled within a segment window, to find the first touch that follows a moment apart.
+pub const GAP_SAMPLES: u32 = 8;
+
+/// Bisection iterations for a contact time on curved relative motion: 2⁻⁵⁰ ≈ 8.9e-16 of the
+/// window.
+const BISECTIONS: u32 = 50;
+
+/// Where every disc goes in the current step, as the event loop has cut the paths so far: what
+/// a contact time reads, and nothing it may change.
+pub(super) struct Trajectories<'t, D: Dynamics> {
+    /// The step's start, its forces and its length.
+    pub(super) cx: Ctx<'t, 't, D>,
+    /// The discs cut so far, and their current segments.
+    pub(super) segments: &'t Segments,
+    /// Each disc's reach for the cheap rejection, and its current segment's end.
+    pub(super) near: &'t [Near],
+    /// The sleepers.
+    pub(super) sleep: &'t SleepState,
+    /// The discs, with the integrate stage's end states.
+    pub(super) d: &'t Discs,
+}
+
+impl<D: Dynamics> Trajectories<'_, D> {
+    /// Disc `k`'s state at `t_s` within its current segment.
+    pub(super) fn state_at(&self, k: usize, t_s: f64) -> Option<DiscState> {
+        let (cx, d) = (&self.cx, self.d);
+        // (Read in place: this runs several times per candidate pair, and a whole segment is
+        // far larger than the two fields needed.)
+        let (seg_t_s, seg_state) = match self.segments.get(k) {
+            Some(seg) => (seg.t_s, seg.state),
+            // Asleep: it stays where it is, at rest.
+            None if self.sleep.asleep_now(k, d) => return Some(start_state(cx.start, k)),
+            None if t_s >= cx.dt_s => {
+                // Never followed: its end state is the integrate stage's (compensated) one.
+                return Some(DiscState {
+                    pos_m: d.pos_m[k],
+                    vel_m_s: d.vel_m_s[k],
+                    dissipated_j: d.dissipated_j[k],
+                });
+            }
+            None => (0.0, start_state(cx.start, k)),
+        };
+        if t_s <= seg_t_s {
+            return Some(seg_state);
+        }
+        cx.dynamics.free(seg_state, t_s - seg_t_s, d.body(k))
+    }
+
+    /// When disc `k`'s current segment starts and ends, seconds into the step; `None` once it
+    /// has given up on contacts ([`super::segments::Segment::given_up`]).
+    fn span(&self, k: usize) -> Option<(f64, f64)> {
+        let dt_s = self.cx.dt_s;
+        match self.segments.get(k) {
+            None => Some((0.0, dt_s)),
+            Some(seg) if seg.given_up => None,
+            Some(seg) => Some((seg.t_s, seg.end_s(dt_s))),
+        }
+    }
+
     /// The first time in [t0, t1] at which discs i and j touch while approaching: t0 is the
     /// later of `t_min` and the two segments' starts, t1 the earlier of their ends. A contact
     /// after t1 is found when the segment that ends there is replaced.
-    pub(super) fn contact_time<D: Dynamics>(
-        &self,
-        i: usize,
-        j: usize,
-        t_min: f64,
-        cx: &Ctx<'_, '_, D>,
-        d: &Discs,
-    ) -> Option<f64> {
-        let ((start_i, end_i), (start_j, end_j)) = (self.span(i, cx.dt_s)?, self.span(j, cx.dt_s)?);
+    pub(super) fn contact_time(&self, i: usize, j: usize, t_min: f64) -> Option<f64> {
+        let (cx, d) = (&self.cx, self.d);
+        let ((start_i, end_i), (start_j, end_j)) = (self.span(i)?, self.span(j)?);
         let t0 = t_min.max(start_i).max(start_j);
         let t1 = end_i.min(end_j);
         if t0 >= t1 {
             return None;
         }
-        let (a0, b0) = (self.state_at(i, t0, cx, d)?, self.state_at(j, t0, cx, d)?);
+        let (a0, b0) = (self.state_at(i, t0)?, self.state_at(j, t0)?);
         let reach = d.radius_m[i] + d.radius_m[j];
         let d0 = b0.pos_m - a0.pos_m;
         let approaching = |sep: DVec2, rel_v: DVec2| sep.dot(rel_v) < 0.0;
@@ -40,7 +97,7 @@ impl Collisions {
             // A sleeping disc does not fall with the other: the awake one's path relative to it
             // is the integrator's parabola.
             let (awake, sleeper) = if asleep_i { (j, i) } else { (i, j) };
-            return self.parabola_contact_time(awake, sleeper, t0, t1, cx, d);
+            return self.parabola_contact_time(awake, sleeper, t0, t1);
         }
         if cx.dynamics.uniform() {
             if touching {
@@ -53,48 +110,41 @@ impl Collisions {
                 if t1 == end_k {
                     Some(self.near[k].end_m)
                 } else {
-                    self.state_at(k, t1, cx, d).map(|s| s.pos_m)
+                    self.state_at(k, t1).map(|s| s.pos_m)
                 }
             };
             let d1 = pos_at_t1(j, end_j)? - pos_at_t1(i, end_i)?;
             // Exact: the relative motion is the straight line from d0 to d1.
-            let (_, frac) = crate::collide::swept_contact(d0, d1, reach)?;
+            let (_, frac) = crate::collide::swept::swept_contact(d0, d1, reach)?;
             if frac >= 1.0 {
                 // Touching only at t1, within the slop: a contact if approaching.
-                let (a1, b1) = (self.state_at(i, t1, cx, d)?, self.state_at(j, t1, cx, d)?);
+                let (a1, b1) = (self.state_at(i, t1)?, self.state_at(j, t1)?);
                 return approaching(d1, b1.vel_m_s - a1.vel_m_s).then_some(t1);
             }
             return Some(t0 + frac * (t1 - t0));
         }
-        self.curved_contact_time(i, j, t0, t1, cx, d)
+        self.curved_contact_time(i, j, t0, t1)
     }
 
-    /// [`Collisions::contact_time`] of an awake disc and a sleeping one under uniform gravity
+    /// [`Trajectories::contact_time`] of an awake disc and a sleeping one under uniform gravity
     /// (or no force), apart or parting at `t0`: the awake disc's free path over [t0, t1] is
     /// a polynomial of degree at most 2 in time for every integrator (each stage is, under a
     /// constant acceleration), so it is fitted through its states at t0, the middle and t1,
-    /// and the gap along the fit is sampled and bisected as [`Collisions::curved_contact_time`]
+    /// and the gap along the fit is sampled and bisected as [`Trajectories::curved_contact_time`]
     /// does along the path itself, at three integrator calls instead of one per sample.
-    fn parabola_contact_time<D: Dynamics>(
-        &self,
-        awake: usize,
-        sleeper: usize,
-        t0: f64,
-        t1: f64,
-        cx: &Ctx<'_, '_, D>,
-        d: &Discs,
-    ) -> Option<f64> {
+    fn parabola_contact_time(&self, awake: usize, sleeper: usize, t0: f64, t1: f64) -> Option<f64> {
+        let d = self.d;
         let reach = d.radius_m[awake] + d.radius_m[sleeper];
-        let q = self.state_at(sleeper, t0, cx, d)?.pos_m;
+        let q = self.state_at(sleeper, t0)?.pos_m;
         let h = t1 - t0;
-        let at = |t: f64| self.state_at(awake, t, cx, d).map(|s| s.pos_m - q);
+        let at = |t: f64| self.state_at(awake, t).map(|s| s.pos_m - q);
         let (p0, pm, p1) = (at(t0)?, at(t0 + 0.5 * h)?, at(t1)?);
         // p(τ) = p0 + b·τ + c·τ² through the three points.
         let b = (4.0 * pm - 3.0 * p0 - p1) / h;
         let c = 2.0 * (p1 - 2.0 * pm + p0) / (h * h);
         if p0.length() <= reach {
             // Overlapping and parting: on a curved path the pair can turn back.
-            return self.turning_time(awake.min(sleeper), awake.max(sleeper), t0, t1, cx, d);
+            return self.turning_time(awake.min(sleeper), awake.max(sleeper), t0, t1);
         }
         let touching = |t: f64| {
             let tau = t - t0;
@@ -110,27 +160,20 @@ impl Collisions {
         bracket_first(t0, t1, touching).map(|(apart, _)| apart)
     }
 
-    /// [`Collisions::contact_time`] on curved relative motion (drag, the central pull): the
+    /// [`Trajectories::contact_time`] on curved relative motion (drag, the central pull): the
     /// gap is sampled at [`GAP_SAMPLES`] times in (t0, t1], and the first touch after a sample
     /// where the pair is apart is bracketed by bisection.
-    pub(super) fn curved_contact_time<D: Dynamics>(
-        &self,
-        i: usize,
-        j: usize,
-        t0: f64,
-        t1: f64,
-        cx: &Ctx<'_, '_, D>,
-        d: &Discs,
-    ) -> Option<f64> {
+    pub(super) fn curved_contact_time(&self, i: usize, j: usize, t0: f64, t1: f64) -> Option<f64> {
+        let d = self.d;
         let reach = d.radius_m[i] + d.radius_m[j];
         let gap_at = |t: f64| -> Option<f64> {
-            let (a, b) = (self.state_at(i, t, cx, d)?, self.state_at(j, t, cx, d)?);
+            let (a, b) = (self.state_at(i, t)?, self.state_at(j, t)?);
             Some((b.pos_m - a.pos_m).length() - reach)
         };
         if gap_at(t0)? <= 0.0 {
             // Overlapping at t0 and parting (the touching-and-closing case is an event at t0
             // already): on a curved path the pair can turn back while still overlapping.
-            return self.turning_time(i, j, t0, t1, cx, d);
+            return self.turning_time(i, j, t0, t1);
         }
         // The last moment apart before the first touch.
         let touching = |t: f64| match gap_at(t) {
@@ -145,23 +188,16 @@ impl Collisions {
     /// in (t0, t1] at which it closes again while still overlapping, bracketed by bisection on
     /// the closing speed at [`GAP_SAMPLES`] samples. A contact there keeps an overlap left by
     /// an earlier step from deepening.
-    pub(super) fn turning_time<D: Dynamics>(
-        &self,
-        i: usize,
-        j: usize,
-        t0: f64,
-        t1: f64,
-        cx: &Ctx<'_, '_, D>,
-        d: &Discs,
-    ) -> Option<f64> {
+    pub(super) fn turning_time(&self, i: usize, j: usize, t0: f64, t1: f64) -> Option<f64> {
+        let d = self.d;
         let reach = d.radius_m[i] + d.radius_m[j];
         // A hit when overlapping and closing at t; apart when the pair has come apart (a
         // later touch is then an ordinary contact, found once the segments are cut).
         let closing_at = |t: f64| {
-            let Some(a) = self.state_at(i, t, cx, d) else {
+            let Some(a) = self.state_at(i, t) else {
                 return Sample::NonFinite;
             };
-            let Some(b) = self.state_at(j, t, cx, d) else {
+            let Some(b) = self.state_at(j, t) else {
                 return Sample::NonFinite;
             };
             let sep = b.pos_m - a.pos_m;
