@@ -58,7 +58,7 @@ pub fn bounce_heights(
         ..ForceSet::default()
     };
     let start = (DVec2::new(5.0, RADIUS_M + DROP_HEIGHT_M), DVec2::ZERO);
-    let mut world = World::one_disc(forces, integrator, dt_s, 10.0, start, body);
+    let mut world = World::one_disc(forces, (integrator, dt_s), 10.0, start, body);
     world.walls.restitution = e;
     world.walls.model = model;
     let mut apexes = Apexes {

@@ -59,7 +59,7 @@ fn lone(
         mass_kg: 1.0,
         radius_m: 0.1,
     };
-    World::one_disc(forces, integrator, dt_s, 1e4, (pos_m, vel_m_s), body)
+    World::one_disc(forces, (integrator, dt_s), 1e4, (pos_m, vel_m_s), body)
 }
 
 /// Whether dt = z·τ keeps |v| decaying under drag alone (τ = 1 s).

@@ -130,7 +130,7 @@ impl Problem {
                 (forces, 10.0, DVec2::new(5.0, BALL_Y0_M), DVec2::ZERO, body)
             }
         };
-        World::one_disc(forces, integrator, dt_s, box_m, (pos_m, vel_m_s), body)
+        World::one_disc(forces, (integrator, dt_s), box_m, (pos_m, vel_m_s), body)
     }
 
     /// The velocity scale the velocity error is divided by, in m/s: the final exact speed

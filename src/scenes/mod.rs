@@ -529,7 +529,7 @@ pub fn compare(
         built_params = Some(scene.params.clone());
         // One hue per integrator, darker for a finer dt: a method's runs read as one family.
         let finer = dts.iter().filter(|&&d| d > dt_s).count();
-        let color = crate::integrators::shaded(integrator.color_rgb(), finer, dts.len());
+        let color = crate::sweep::shaded(integrator.color_rgb(), finer, dts.len());
         let sweep = scene.runs.len() > 1;
         for mut run in scene.runs {
             let mut parts = Vec::new();

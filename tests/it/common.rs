@@ -58,7 +58,13 @@ pub fn lone_disc(
     vel_m_s: DVec2,
     body: Body,
 ) -> World {
-    World::one_disc(forces, integrator, dt_s, LONE_BOX_M, (pos_m, vel_m_s), body)
+    World::one_disc(
+        forces,
+        (integrator, dt_s),
+        LONE_BOX_M,
+        (pos_m, vel_m_s),
+        body,
+    )
 }
 
 /// Run [`lone_disc`] for `t_s` seconds and return the final world.

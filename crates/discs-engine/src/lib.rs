@@ -13,7 +13,7 @@
 //! let forces = ForceSet { gravity: Some(Gravity { g_m_s2: 9.81 }), ..ForceSet::default() };
 //! let body = Body { mass_kg: 1.0, radius_m: 0.25 };
 //! let start = (DVec2::new(5.0, 5.0), DVec2::new(4.0, 3.0));
-//! let mut world = World::one_disc(forces, Integrator::Verlet, 1e-3, 10.0, start, body);
+//! let mut world = World::one_disc(forces, (Integrator::Verlet, 1e-3), 10.0, start, body);
 //! let before = world.energy();
 //! for _ in 0..10_000 {
 //!     world.step()?;

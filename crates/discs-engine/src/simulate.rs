@@ -4,7 +4,7 @@
 //! observer (the `discs` crate's `record::Recorder`); `()` is the no-op observer the tests use.
 
 use crate::energy::Energy;
-use crate::world::{BlowUp, BlowUpKind, World, RUNAWAY_FACTOR};
+use crate::world::{BlowUpKind, World, RUNAWAY_FACTOR};
 use glam::DVec2;
 
 /// One logged frame.
@@ -144,7 +144,7 @@ pub fn simulate(
             let moved = (f.energy.total_j() - initial_energy.total_j()).abs() / scale_j;
             if !world.allow_blowup && scale_j > 0.0 && moved > RUNAWAY_FACTOR {
                 let disc = world.most_energetic_disc();
-                return Err(BlowUp::new(world, disc, BlowUpKind::Runaway(moved)).into());
+                return Err(world.blow_up(disc, BlowUpKind::Runaway(moved)).into());
             }
             summary.final_energy = f.energy;
             summary.final_drift = f.drift;

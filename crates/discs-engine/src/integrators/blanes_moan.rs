@@ -128,17 +128,16 @@ pub(super) const SRKN11B: Scheme = Scheme {
 /// world's carry), seen by the forces; `last` the carried force ([`srkn`]).
 #[inline]
 pub(super) fn step(
-    s: DiscState,
+    (s, low_m): (DiscState, DVec2),
     dt_s: f64,
     rates: &impl Rates,
     scheme: &Scheme,
-    low_m: DVec2,
     last: Option<&mut Option<DVec2>>,
 ) -> Increment {
     if rates.depends_on_velocity() {
         super::exp_leapfrog::compose(s, dt_s, rates, scheme.with_drag)
     } else {
-        srkn(s, dt_s, rates, scheme.drift, scheme.kick, low_m, last)
+        srkn((s, low_m), dt_s, rates, (scheme.drift, scheme.kick), last)
     }
 }
 
@@ -153,12 +152,10 @@ pub(super) fn step(
 /// from about 10⁻¹² down: the fitted order on Kepler fell short of 6.
 #[inline]
 fn srkn(
-    s: DiscState,
+    (s, low_m): (DiscState, DVec2),
     dt_s: f64,
     rates: &impl Rates,
-    drift: &[f64],
-    kick: &[f64],
-    low_m: DVec2,
+    (drift, kick): (&[f64], &[f64]),
     mut last: Option<&mut Option<DVec2>>,
 ) -> Increment {
     debug_assert_eq!(kick.len(), drift.len() + 1);

@@ -99,9 +99,7 @@ struct Attempt {
 
 fn attempt(
     rates: &impl Rates,
-    x: DVec2,
-    v: DVec2,
-    w: f64,
+    (x, v, w): (DVec2, DVec2, f64),
     k1: Slope,
     h: f64,
     tolerance: f64,
@@ -150,7 +148,7 @@ pub(super) fn step(s: DiscState, dt_s: f64, rates: &impl Rates, tolerance: f64) 
     let mut k1 = slope(rates, x, v);
     while done_s < dt_s {
         h = h.min(dt_s - done_s);
-        let a = attempt(rates, x, v, w, k1, h, tolerance);
+        let a = attempt(rates, (x, v, w), k1, h, tolerance);
         if !a.err.is_finite() {
             // A non-finite state: hand it back for the caller to report.
             (x, v, w) = (a.pos, a.vel, a.diss);

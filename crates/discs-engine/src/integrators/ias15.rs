@@ -202,15 +202,8 @@ impl Dense {
     /// IAS15 from `s` over `span_s` seconds, recorded.
     pub(super) fn new(s: DiscState, span_s: f64, rates: &impl Rates, epsilon: f64) -> Self {
         let mut pieces = Vec::new();
-        let (inc, low) = step(
-            s,
-            span_s,
-            rates,
-            epsilon,
-            Rounding::default(),
-            None,
-            Some(&mut pieces),
-        );
+        let start = (s, Rounding::default());
+        let (inc, low) = step(start, span_s, rates, epsilon, (None, Some(&mut pieces)));
         let end = s.plus(Increment {
             pos_m: inc.pos_m + low.pos_m,
             vel_m_s: inc.vel_m_s + low.vel_m_s,
@@ -360,18 +353,17 @@ fn add_compensated(s: &mut DVec2, c: &mut DVec2, x: DVec2) {
 /// Cross one step of length `dt_s` in adaptive IAS15 sub-steps with parameter `epsilon`:
 /// the increment, and what of it lies below its last bit (the compensation of its sums).
 ///
-/// `carry` is what of the state lies below its last bit (the caller's compensation): it seeds
+/// `warm` is the disc's memory from the last step, if kept, and `record` collects the
+/// sub-steps' polynomials for a dense path. `carry` is what of the state lies below its last bit (the caller's compensation): it seeds
 /// the compensations of the sums, so the position each force sees is `s.pos_m` plus an offset
 /// kept apart from it ([`Rates::rate_near`]), exact to the offset's last bit, and the rounding
 /// returned holds the carry too.
 pub(super) fn step(
-    s: DiscState,
+    (s, carry): (DiscState, Rounding),
     dt_s: f64,
     rates: &impl Rates,
     epsilon: f64,
-    carry: Rounding,
-    mut warm: Option<&mut Warm>,
-    mut record: Option<&mut Vec<Piece>>,
+    (mut warm, mut record): (Option<&mut Warm>, Option<&mut Vec<Piece>>),
 ) -> (Increment, Rounding) {
     let t = tables();
     let mut sums = Sums {
@@ -400,7 +392,7 @@ pub(super) fn step(
         };
         poly.set_g_from_b(t);
         // The corrector.
-        let a_end = sweep(&mut poly, (s.pos_m, x0), v0, h, rates, t);
+        let a_end = sweep(&mut poly, (s.pos_m, x0, v0), h, rates, t);
         if !a_end.is_finite() || poly.b.iter().any(|b| !b.is_finite()) {
             return non_finite();
         }
@@ -545,8 +537,7 @@ fn non_finite() -> (Increment, Rounding) {
 /// the force at the last node.
 fn sweep(
     poly: &mut Poly,
-    (base_m, x0): (DVec2, [DVec2; 2]),
-    v0: DVec2,
+    (base_m, x0, v0): (DVec2, [DVec2; 2], DVec2),
     h: f64,
     rates: &impl Rates,
     t: &Tables,

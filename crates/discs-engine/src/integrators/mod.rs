@@ -31,6 +31,7 @@ mod dopri5;
 mod euler;
 mod exp_leapfrog;
 mod ias15;
+mod memory;
 mod midpoint;
 mod rk4;
 mod semi_implicit_euler;
@@ -39,57 +40,7 @@ mod yoshida4;
 
 pub use dopri5::DEFAULT_TOLERANCE;
 pub use ias15::{Dense, Warm, DEFAULT_EPSILON};
-
-/// What one disc's integrator carries from one step to the next, for the methods that keep
-/// something ([`Integrator::keeps_memory`]). A world holds one per disc and makes it
-/// [`Default`] (cold) wherever the state changes outside the integrator: a bounce, a contact.
-/// IAS15's state is boxed, so that a world of Blanes–Moan discs keeps 24 bytes a disc, not
-/// the 200 of IAS15's polynomial.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub enum Memory {
-    /// Nothing carried: the first step, or after a bounce or a contact.
-    #[default]
-    Cold,
-    /// IAS15's last force polynomial and next sub-step length.
-    Ias15(Box<Warm>),
-    /// The Blanes–Moan methods' last force, at the position the step ended at: the first kick
-    /// of the next step uses it instead of evaluating it again (first same as last).
-    LastAccel(DVec2),
-}
-
-impl Memory {
-    /// Run `step` with IAS15's state from this memory (cold if it holds none), and keep it.
-    fn with_ias15<T>(memory: Option<&mut Memory>, step: impl FnOnce(Option<&mut Warm>) -> T) -> T {
-        let Some(m) = memory else {
-            return step(None);
-        };
-        let mut warm = match std::mem::take(m) {
-            Memory::Ias15(warm) => warm,
-            _ => Box::default(),
-        };
-        let out = step(Some(&mut warm));
-        *m = Memory::Ias15(warm);
-        out
-    }
-
-    /// Run `step` with the last force from this memory (none if it holds none), and keep the
-    /// one it leaves.
-    fn with_last_accel<T>(
-        memory: Option<&mut Memory>,
-        step: impl FnOnce(Option<&mut Option<DVec2>>) -> T,
-    ) -> T {
-        let Some(m) = memory else {
-            return step(None);
-        };
-        let mut last = match *m {
-            Memory::LastAccel(a) => Some(a),
-            _ => None,
-        };
-        let out = step(Some(&mut last));
-        *m = last.map_or(Memory::Cold, Memory::LastAccel);
-        out
-    }
-}
+pub use memory::Memory;
 
 use crate::forces::{Body, Force, ForceSet};
 use glam::DVec2;
@@ -341,8 +292,8 @@ impl Integrator {
 
     /// Its colour in a recording that compares integrators (`discs compare`): one hue per
     /// integrator, apart from the others on the viewer's dark background (midpoint's green
-    /// and semi-implicit Euler's yellow included); a sweep shades it by dt
-    /// ([`shaded`]).
+    /// and semi-implicit Euler's yellow included); a sweep of `discs compare` shades it by
+    /// dt.
     #[must_use]
     pub fn color_rgb(self) -> [u8; 3] {
         match self {
@@ -460,17 +411,30 @@ impl Integrator {
             Integrator::Rk4 => rk4::step(state, dt_s, rates),
             Integrator::Verlet => verlet::step(state, dt_s, rates),
             Integrator::Yoshida4 => yoshida4::step(state, dt_s, rates, DVec2::ZERO),
-            Integrator::BlanesMoan4 => {
-                blanes_moan::step(state, dt_s, rates, &blanes_moan::SRKN6B, DVec2::ZERO, None)
-            }
-            Integrator::BlanesMoan6 => {
-                blanes_moan::step(state, dt_s, rates, &blanes_moan::SRKN11B, DVec2::ZERO, None)
-            }
+            Integrator::BlanesMoan4 => blanes_moan::step(
+                (state, DVec2::ZERO),
+                dt_s,
+                rates,
+                &blanes_moan::SRKN6B,
+                None,
+            ),
+            Integrator::BlanesMoan6 => blanes_moan::step(
+                (state, DVec2::ZERO),
+                dt_s,
+                rates,
+                &blanes_moan::SRKN11B,
+                None,
+            ),
             Integrator::ExpLeapfrog => exp_leapfrog::step(state, dt_s, rates),
             Integrator::Dopri5 { tolerance } => dopri5::step(state, dt_s, rates, tolerance),
             Integrator::Ias15 { epsilon } => {
-                let (inc, low) =
-                    ias15::step(state, dt_s, rates, epsilon, Rounding::default(), None, None);
+                let (inc, low) = ias15::step(
+                    (state, Rounding::default()),
+                    dt_s,
+                    rates,
+                    epsilon,
+                    (None, None),
+                );
                 Increment {
                     pos_m: inc.pos_m + low.pos_m,
                     vel_m_s: inc.vel_m_s + low.vel_m_s,
@@ -499,18 +463,30 @@ impl Integrator {
     ) -> (Increment, Rounding) {
         match self {
             Integrator::Ias15 { epsilon } => Memory::with_ias15(memory, |warm| {
-                ias15::step(state, dt_s, rates, epsilon, carry, warm, None)
+                ias15::step((state, carry), dt_s, rates, epsilon, (warm, None))
             }),
             Integrator::Yoshida4 => (yoshida4::step(state, dt_s, rates, carry.pos_m), carry),
             Integrator::BlanesMoan4 => (
                 Memory::with_last_accel(memory, |last| {
-                    blanes_moan::step(state, dt_s, rates, &blanes_moan::SRKN6B, carry.pos_m, last)
+                    blanes_moan::step(
+                        (state, carry.pos_m),
+                        dt_s,
+                        rates,
+                        &blanes_moan::SRKN6B,
+                        last,
+                    )
                 }),
                 carry,
             ),
             Integrator::BlanesMoan6 => (
                 Memory::with_last_accel(memory, |last| {
-                    blanes_moan::step(state, dt_s, rates, &blanes_moan::SRKN11B, carry.pos_m, last)
+                    blanes_moan::step(
+                        (state, carry.pos_m),
+                        dt_s,
+                        rates,
+                        &blanes_moan::SRKN11B,
+                        last,
+                    )
                 }),
                 carry,
             ),
@@ -614,19 +590,4 @@ impl FromStr for Integrator {
                 format!("unknown integrator '{s}' (allowed: {})", names.join(", "))
             })
     }
-}
-
-/// The darkest shade a sweep gives its smallest dt, as a fraction of the colour's brightness.
-pub const DARKEST_SHADE: f64 = 0.6;
-
-/// `rgb` shaded for step `rank` of `count` time steps, ranked from the largest dt (0, the
-/// colour itself) to the smallest ([`DARKEST_SHADE`] of it): darker is finer.
-#[must_use]
-pub fn shaded(rgb: [u8; 3], rank: usize, count: usize) -> [u8; 3] {
-    let f = if count > 1 {
-        1.0 - (1.0 - DARKEST_SHADE) * rank as f64 / (count - 1) as f64
-    } else {
-        1.0
-    };
-    rgb.map(|c| (f64::from(c) * f).round() as u8)
 }
