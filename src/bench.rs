@@ -9,8 +9,8 @@ use crate::collide::TcRule;
 use crate::record;
 use crate::scenes::{self, Scene, SceneParams};
 use crate::simulate::{Frame, Observer};
+use crate::table::Table;
 use crate::world::World;
-use std::fmt::Write as _;
 use std::path::Path;
 use std::time::{Duration, Instant};
 
@@ -390,7 +390,7 @@ impl crate::simulate::Observer for HalfWay {
 /// The pile benchmark's table, Markdown.
 #[must_use]
 pub fn pile_table(rows: &[PileRow]) -> String {
-    let mut t = record::markdown_head(&[
+    let mut t = Table::new(&[
         "TC rule",
         "e",
         "N",
@@ -412,34 +412,32 @@ pub fn pile_table(rows: &[PileRow]) -> String {
         "asleep at the end",
     ]);
     for r in rows {
-        let _ = writeln!(
-            t,
-            "| {} | {} | {} | {} | {:.2e} | {:.2e} | {:.0} | {} | {:.0} | {:.1}% | {} / {} / {} | {:.1} | {} / {} | {:.2} | {:.0} | {:.2e} | {:+.1e} | {:+.1e} | {:.1}% |",
+        t.push(vec![
             r.tc_rule.name(),
-            r.restitution,
-            r.n,
-            r.steps,
-            r.disc_steps_per_s,
-            r.second_half_disc_steps_per_s,
-            1e9 / r.disc_steps_per_s,
+            r.restitution.to_string(),
+            r.n.to_string(),
+            r.steps.to_string(),
+            format!("{:.2e}", r.disc_steps_per_s),
+            format!("{:.2e}", r.second_half_disc_steps_per_s),
+            format!("{:.0}", 1e9 / r.disc_steps_per_s),
             split_cell(r.split),
-            r.contacts_per_step,
-            100.0 * r.first_half_contacts,
-            r.events_per_disc_step[0],
-            r.events_per_disc_step[1],
-            r.events_per_disc_step[2],
-            r.steps_per_build,
-            r.searched_paths,
-            r.strayed_paths,
-            r.pairs_per_disc,
-            r.ns_per_contact,
-            r.contact_bound_disc_steps_per_s,
-            r.final_drift,
-            r.correction,
-            100.0 * r.asleep
-        );
+            format!("{:.0}", r.contacts_per_step),
+            format!("{:.1}%", 100.0 * r.first_half_contacts),
+            format!(
+                "{} / {} / {}",
+                r.events_per_disc_step[0], r.events_per_disc_step[1], r.events_per_disc_step[2]
+            ),
+            format!("{:.1}", r.steps_per_build),
+            format!("{} / {}", r.searched_paths, r.strayed_paths),
+            format!("{:.2}", r.pairs_per_disc),
+            format!("{:.0}", r.ns_per_contact),
+            format!("{:.2e}", r.contact_bound_disc_steps_per_s),
+            format!("{:+.1e}", r.final_drift),
+            format!("{:+.1e}", r.correction),
+            format!("{:.1}%", 100.0 * r.asleep),
+        ]);
     }
-    t
+    t.markdown()
 }
 
 /// The integrate / broadphase / contacts split as percentages.
@@ -583,7 +581,7 @@ pub fn large_scene_peak(
 /// The benchmark table, Markdown.
 #[must_use]
 pub fn table(rows: &[Row]) -> String {
-    let mut t = record::markdown_head(&[
+    let mut t = Table::new(&[
         "N",
         "steps timed",
         &format!("disc-steps/s ({} threads)", rayon::current_num_threads()),
@@ -597,25 +595,24 @@ pub fn table(rows: &[Row]) -> String {
         "peak memory (MiB)",
     ]);
     for r in rows {
-        let _ = writeln!(
-            t,
-            "| {} | {} | {:.2e} | {:.2e} | {} | {:.0} | {} | {:.0} | {:.1} | {:.2} | {:.0} |",
-            r.n,
-            r.steps,
-            r.disc_steps_per_s,
-            r.one_thread_disc_steps_per_s,
+        t.push(vec![
+            r.n.to_string(),
+            r.steps.to_string(),
+            format!("{:.2e}", r.disc_steps_per_s),
+            format!("{:.2e}", r.one_thread_disc_steps_per_s),
             if r.identical {
                 "bit-identical"
             } else {
                 "**differs**"
-            },
-            1e9 / r.disc_steps_per_s,
+            }
+            .to_string(),
+            format!("{:.0}", 1e9 / r.disc_steps_per_s),
             split_cell(r.split),
-            r.contacts_per_step,
-            r.steps_per_build,
-            r.pairs_per_disc,
-            r.peak_mib
-        );
+            format!("{:.0}", r.contacts_per_step),
+            format!("{:.1}", r.steps_per_build),
+            format!("{:.2}", r.pairs_per_disc),
+            format!("{:.0}", r.peak_mib),
+        ]);
     }
-    t
+    t.markdown()
 }

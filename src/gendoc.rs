@@ -42,13 +42,17 @@ pub fn wrapped(name: &str, content: &str) -> String {
 /// The name of the blocks that hold a guide's headline rows.
 pub const HEADLINE: &str = "headline";
 
-/// The heading of every headline table: the README's and each guide's.
-pub const HEADLINE_HEAD: &str = "| figure | value | made by |\n|---|---|---|\n";
+/// The heading of every headline table, the README's and each guide's: its header row and
+/// separator line, from [`crate::table::Table`].
+#[must_use]
+pub fn headline_head() -> String {
+    crate::table::Table::new(&["figure", "value", "made by"]).markdown()
+}
 
 /// A headline table of `rows` (each a whole `| … |` line), wrapped as a [`HEADLINE`] block.
 #[must_use]
 pub fn headline(rows: &[String]) -> String {
-    let mut t = HEADLINE_HEAD.to_owned();
+    let mut t = headline_head();
     for r in rows {
         t.push_str(r);
         t.push('\n');
@@ -60,6 +64,7 @@ pub fn headline(rows: &[String]) -> String {
 #[must_use]
 pub fn headline_rows(text: &str) -> Vec<String> {
     let (begin, end) = markers(HEADLINE);
+    let head = headline_head();
     let mut rows = Vec::new();
     let mut rest = text;
     while let Some(at) = rest.find(&begin) {
@@ -68,7 +73,7 @@ pub fn headline_rows(text: &str) -> Vec<String> {
         rows.extend(
             after[..stop]
                 .lines()
-                .filter(|l| l.starts_with("| ") && !HEADLINE_HEAD.contains(*l))
+                .filter(|l| l.starts_with("| ") && !head.contains(*l))
                 .map(str::to_owned),
         );
         rest = &after[stop..];

@@ -591,18 +591,22 @@ pub fn text(k: usize, facts: &Facts) -> String {
     let body = match k {
         0 => {
             let [minus, plus] = facts.taylor_errors;
+            let mut table = crate::table::Table::new(&["x", "1 term", "2 terms", "5 terms"]);
+            for (x, errors) in [("π − 1", minus), ("π + 1", plus)] {
+                let mut row = vec![x.to_owned()];
+                row.extend(errors.iter().map(|&e| figure(e)));
+                table.push(row);
+            }
+            let table = table.markdown();
             format!(
                 "The lecture starts from Taylor's expansion: a smooth f near x₀ is a polynomial in \
 (x − x₀), f(x₀ + h) = f(x₀) + f′(x₀)·h + f″(x₀)·h²/2 + …, and a few terms already do.\n\n\
 Here f(x) = sin(x)·e^(−x), expanded around π with 1, 2 and 5 terms past f(π). Top: f \
 (grey) and the polynomials; below: their error |f − Tₙ|, log₁₀. \"The near neighbourhood \
 need not be so near\": one unit from π the errors are\n\n\
-| x | 1 term | 2 terms | 5 terms |\n|---|---|---|---|\n\
-| π − 1 | {} | {} | {} |\n| π + 1 | {} | {} | {} |\n\n\
+{table}\n\
 Each term more wins a factor; the error dips to round-off only at π itself.\n\n\
-**Try next:** `cargo run --release --example taylor_series`.",
-                figure(minus[0]), figure(minus[1]), figure(minus[2]),
-                figure(plus[0]), figure(plus[1]), figure(plus[2]),
+**Try next:** `cargo run --release --example taylor_series`."
             )
         }
         1 => format!(
@@ -627,19 +631,23 @@ round-off. Watch the left ball climb higher at every bounce.\n\n\
             figure(facts.exact_drift)
         ),
         2 => {
-            let mut rows = String::from(
-                "| scene | method | largest \\|drift\\| | force evaluations |\n|---|---|---|---|\n",
-            );
+            let mut table = crate::table::Table::new(&[
+                "scene",
+                "method",
+                "largest |drift|",
+                "force evaluations",
+            ]);
             for (scene, runs) in &facts.better {
                 for r in runs {
-                    rows.push_str(&format!(
-                        "| {scene} | {} | {} | {} |\n",
-                        r.label,
+                    table.push(vec![
+                        scene.to_string(),
+                        r.label.clone(),
                         figure(r.largest_drift),
-                        r.force_evaluations
-                    ));
+                        r.force_evaluations.to_string(),
+                    ]);
                 }
             }
+            let rows = table.markdown();
             format!(
                 "More of the series per step buys accuracy. Midpoint takes a half step to \
 evaluate the force in the middle (second order), RK4 four evaluations per step (fourth \

@@ -43,7 +43,7 @@ pub fn check_block_in(file: &str, name: &str, expected: &str) {
 /// rows, in [`HEADLINES_FROM`]'s order, quoted whole.
 #[test]
 fn the_readme_headline_quotes_the_guides() {
-    let mut table = gendoc::HEADLINE_HEAD.to_owned();
+    let mut table = gendoc::headline_head();
     for guide in HEADLINES_FROM {
         let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(guide);
         let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{guide}: {e}"));

@@ -1,4 +1,5 @@
-//! One table, three renderings: the Markdown the terminal prints (every column), the Markdown
+//! The one writer of tables: every Markdown table `discs` prints or writes into a document is a
+//! [`Table`]. One table, three renderings: the Markdown the terminal prints (every column), the Markdown
 //! the generated docs hold (without the machine's timings, so that a rerun anywhere writes
 //! them byte for byte) and the CSV written beside them (every column). A committed CSV reads
 //! back with [`Table::parse_csv`], which is how a test checks that a doc's table says what
@@ -54,10 +55,7 @@ impl Table {
     /// The table as Markdown, a `|` in a cell escaped.
     #[must_use]
     pub fn markdown(&self) -> String {
-        let line = |cells: &[String]| {
-            let cells: Vec<String> = cells.iter().map(|c| c.replace('|', "\\|")).collect();
-            format!("| {} |\n", cells.join(" | "))
-        };
+        let line = |cells: &[String]| row(cells) + "\n";
         let mut md = line(&self.columns);
         let _ = writeln!(md, "|{}", "---|".repeat(self.columns.len()));
         for r in &self.rows {
@@ -105,6 +103,22 @@ impl Table {
         }
         Some(table)
     }
+}
+
+/// One Markdown table row of `cells`, without its line break, a `|` in a cell escaped and an
+/// empty cell one space wide (`| |`): the row every table of `discs` is written with, a
+/// [`Table`]'s and each headline row a guide quotes.
+#[must_use]
+pub fn row<S: AsRef<str>>(cells: &[S]) -> String {
+    let mut line = String::from("|");
+    for c in cells {
+        let c = c.as_ref();
+        if !c.is_empty() {
+            let _ = write!(line, " {}", c.replace('|', "\\|"));
+        }
+        line.push_str(" |");
+    }
+    line
 }
 
 /// One CSV line's cells; `None` on an unterminated quote.

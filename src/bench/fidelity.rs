@@ -6,10 +6,9 @@
 //! first's, within the bounds a new model must keep.
 
 use crate::collide::TcRule;
-use crate::record;
 use crate::scenes;
 use crate::simulate::{Frame, Observer};
-use std::fmt::Write as _;
+use crate::table::Table;
 
 /// The block of `physics.md` that `discs bench --fidelity --out DIR` writes.
 pub const BLOCK: &str = "fidelity";
@@ -189,7 +188,7 @@ fn means(rows: &[FidelityRow]) -> Vec<(TcRule, usize, f64, usize, Means)> {
 /// mean over its seeds with their spread (largest less smallest).
 #[must_use]
 pub fn table(rows: &[FidelityRow]) -> String {
-    let mut t = record::markdown_head(&[
+    let mut t = Table::new(&[
         "TC rule",
         "N",
         "e",
@@ -202,28 +201,32 @@ pub fn table(rows: &[FidelityRow]) -> String {
     ]);
     let at = |s: Option<f64>| s.map_or("never".to_owned(), |s| format!("{s:.2}"));
     for r in rows {
-        let _ = writeln!(
-            t,
-            "| {} | {} | {} | {} | {:.4} | {:.4} | {} | {:+.1e} | {:+.1e} |",
+        t.push(vec![
             r.tc_rule.name(),
-            r.n,
-            r.restitution,
-            r.seed,
-            r.com_height_m,
-            r.bulk_area_fraction,
+            r.n.to_string(),
+            r.restitution.to_string(),
+            r.seed.to_string(),
+            format!("{:.4}", r.com_height_m),
+            format!("{:.4}", r.bulk_area_fraction),
             at(r.asleep_at_s),
-            r.final_drift,
-            r.correction
-        );
+            format!("{:+.1e}", r.final_drift),
+            format!("{:+.1e}", r.correction),
+        ]);
     }
     for (rule, n, e, seeds, [(h, dh), (phi, dphi), (t95, dt95)]) in means(rows) {
-        let _ = writeln!(
-            t,
-            "| {} | {n} | {e} | mean of {seeds} (spread) | {h:.4} ({dh:.4}) | {phi:.4} ({dphi:.4}) | {t95:.2} ({dt95:.2}) | | |",
-            rule.name()
-        );
+        t.push(vec![
+            rule.name(),
+            format!("{n}"),
+            format!("{e}"),
+            format!("mean of {seeds} (spread)"),
+            format!("{h:.4} ({dh:.4})"),
+            format!("{phi:.4} ({dphi:.4})"),
+            format!("{t95:.2} ({dt95:.2})"),
+            String::new(),
+            String::new(),
+        ]);
     }
-    t
+    t.markdown()
 }
 
 /// With piles of exactly two TC rules in `rows`, the second against the first, Markdown: per
@@ -237,7 +240,7 @@ pub fn comparison(rows: &[FidelityRow]) -> Option<String> {
         return None;
     };
     let m = means(rows);
-    let mut t = record::markdown_head(&[
+    let mut t = Table::new(&[
         "N",
         "e",
         &format!(
@@ -258,17 +261,19 @@ pub fn comparison(rows: &[FidelityRow]) -> Option<String> {
         let dt = new[2].0 / old[2].0 - 1.0;
         let within =
             dh.abs() <= HEIGHT_TOL && dphi.abs() <= AREA_FRACTION_TOL && dt.abs() <= ASLEEP_AT_TOL;
-        let _ = writeln!(
-            t,
-            "| {n} | {e} | {:+.2}% | {dphi:+.4} | {:+.1}% | {} |",
-            100.0 * dh,
-            100.0 * dt,
-            if within { "yes" } else { "no" }
-        );
+        t.push(vec![
+            format!("{n}"),
+            format!("{e}"),
+            format!("{:+.2}%", 100.0 * dh),
+            format!("{dphi:+.4}"),
+            format!("{:+.1}%", 100.0 * dt),
+            if within { "yes" } else { "no" }.to_string(),
+        ]);
     }
     Some(format!(
-        "`{}` against `{}`, mean against mean:\n\n{t}",
+        "`{}` against `{}`, mean against mean:\n\n{}",
         after.name(),
-        before.name()
+        before.name(),
+        t.markdown()
     ))
 }

@@ -8,7 +8,7 @@
 
 use crate::record;
 use crate::scenes::{self, file::SceneFile, file::Source};
-use std::fmt::Write as _;
+use crate::table::Table;
 use std::path::Path;
 use std::time::Instant;
 
@@ -206,7 +206,7 @@ fn run_here(source: &Source, rrd: &Path, e: f64, rapier: RapierRun) -> anyhow::R
 /// The side-by-side table, Markdown.
 #[must_use]
 pub fn table(rows: &[Row]) -> String {
-    let mut t = record::markdown_head(&[
+    let mut t = Table::new(&[
         "e",
         "N",
         "steps",
@@ -224,26 +224,24 @@ pub fn table(rows: &[Row]) -> String {
     ]);
     for r in rows {
         let disc_steps = r.n as f64 * r.steps as f64;
-        let _ = writeln!(
-            t,
-            "| {} | {} | {} | {:.2} | {:.2e} | {} | {:+.3e} | {:.2} | {:.2e} | {} | {:+.3e} | {:+.1e} | {:+.1e} | {:.1}× |",
-            r.restitution,
-            r.n,
-            r.steps,
-            r.rapier.wall_s,
-            disc_steps / r.rapier.wall_s,
-            r.rapier.asleep,
-            r.rapier.mechanical_change,
-            r.wall_s,
-            disc_steps / r.wall_s,
-            r.asleep,
-            r.mechanical_change,
-            r.final_drift,
-            r.correction,
-            r.rapier.wall_s / r.wall_s
-        );
+        t.push(vec![
+            r.restitution.to_string(),
+            r.n.to_string(),
+            r.steps.to_string(),
+            format!("{:.2}", r.rapier.wall_s),
+            format!("{:.2e}", disc_steps / r.rapier.wall_s),
+            r.rapier.asleep.to_string(),
+            format!("{:+.3e}", r.rapier.mechanical_change),
+            format!("{:.2}", r.wall_s),
+            format!("{:.2e}", disc_steps / r.wall_s),
+            r.asleep.to_string(),
+            format!("{:+.3e}", r.mechanical_change),
+            format!("{:+.1e}", r.final_drift),
+            format!("{:+.1e}", r.correction),
+            format!("{:.1}×", r.rapier.wall_s / r.wall_s),
+        ]);
     }
-    t
+    t.markdown()
 }
 
 #[cfg(test)]

@@ -75,21 +75,26 @@ pub fn bench(sizes: &[usize], out: Option<&Path>) -> anyhow::Result<()> {
                     .rev()
                     .find(|r| r.n <= 100_000)
                     .unwrap_or(&rows[0]);
-                headline.push(format!(
-                    "| `discs gas --n {}`, logging off, {threads} threads | {:.2e} disc-steps/s | `{command}`, {BY} |",
-                    r.n, r.disc_steps_per_s
-                ));
+                headline.push(discs::table::row(&[
+                    format!("`discs gas --n {}`, logging off, {threads} threads", r.n),
+                    format!("{:.2e} disc-steps/s", r.disc_steps_per_s),
+                    format!("`{command}`, {BY}"),
+                ]));
             }
             bench::Layout::SameDensity => {
                 let ns: Vec<f64> = rows.iter().map(|r| 1e9 / r.disc_steps_per_s).collect();
                 let (lo, hi) = ns
                     .iter()
                     .fold((f64::MAX, 0.0_f64), |(lo, hi), &t| (lo.min(t), hi.max(t)));
-                headline.push(format!(
-                    "| time per disc-step of the same gas from N = {} to {} | {lo:.0} to {hi:.0} ns | `{command}`, {BY} |",
-                    rows[0].n,
-                    rows[rows.len() - 1].n
-                ));
+                headline.push(discs::table::row(&[
+                    format!(
+                        "time per disc-step of the same gas from N = {} to {}",
+                        rows[0].n,
+                        rows[rows.len() - 1].n
+                    ),
+                    format!("{lo:.0} to {hi:.0} ns"),
+                    format!("`{command}`, {BY}"),
+                ]));
             }
         }
     }
@@ -151,10 +156,20 @@ pub fn pile(
         } else {
             String::new()
         };
-        headline.push(format!(
-            "| `discs collisions --restitution {e} --n {}`, its whole 10 s, logging off | {:.2e} disc-steps/s{rest}, drift {:+.1e}, pushes {:+.1e}, {:.0}% asleep | `{command}`, {BY} |",
-            r.n, r.disc_steps_per_s, r.final_drift, r.correction, 100.0 * r.asleep
-        ));
+        headline.push(discs::table::row(&[
+            format!(
+                "`discs collisions --restitution {e} --n {}`, its whole 10 s, logging off",
+                r.n
+            ),
+            format!(
+                "{:.2e} disc-steps/s{rest}, drift {:+.1e}, pushes {:+.1e}, {:.0}% asleep",
+                r.disc_steps_per_s,
+                r.final_drift,
+                r.correction,
+                100.0 * r.asleep
+            ),
+            format!("`{command}`, {BY}"),
+        ]));
     }
     let section = format!(
         "{}{table}\nIn short:\n\n{}",
@@ -270,15 +285,11 @@ pub fn vs_rapier(
     );
     let mut headline = Vec::new();
     for r in largest_per_restitution(&rows, restitutions, |r| (r.restitution, r.n)) {
-        headline.push(format!(
-            "| `discs collisions --restitution {} --n {}` beside rapier2d-f64 on the same discs, logging on | {:.1}× rapier's speed; E_kin + E_pot {:+.1}% here, at a drift of {:+.1e}, and {:+.1}% in rapier | `{command}`, {BY} |",
-            r.restitution,
-            r.n,
-            r.rapier.wall_s / r.wall_s,
-            100.0 * r.mechanical_change,
-            r.final_drift,
-            100.0 * r.rapier.mechanical_change
-        ));
+        headline.push(discs::table::row(&[
+    format!("`discs collisions --restitution {} --n {}` beside rapier2d-f64 on the same discs, logging on", r.restitution, r.n),
+    format!("{:.1}× rapier's speed; E_kin + E_pot {:+.1}% here, at a drift of {:+.1e}, and {:+.1}% in rapier", r.rapier.wall_s / r.wall_s, 100.0 * r.mechanical_change, r.final_drift, 100.0 * r.rapier.mechanical_change),
+    format!("`{command}`, {BY}"),
+]));
     }
     let section = format!(
         "{}{table}\nIn short:\n\n{}",
@@ -306,18 +317,23 @@ pub fn long_runs(out: Option<&Path>) -> anyhow::Result<()> {
         at[at.len() - 1],
         bytes as f64 / 1e6
     );
-    section.push_str("| steps so far | logged frames | wall time (s) | resident memory (MiB) | peak so far (MiB) |\n|---|---|---|---|---|\n");
+    let mut table = discs::table::Table::new(&[
+        "steps so far",
+        "logged frames",
+        "wall time (s)",
+        "resident memory (MiB)",
+        "peak so far (MiB)",
+    ]);
     for s in &samples {
-        let _ = writeln!(
-            section,
-            "| {} | {} | {:.1} | {:.0} | {:.0} |",
-            s.step,
-            s.step / log_every + 1,
-            s.wall_s,
-            s.resident_mib,
-            s.peak_mib
-        );
+        table.push(vec![
+            s.step.to_string(),
+            (s.step / log_every + 1).to_string(),
+            format!("{:.1}", s.wall_s),
+            format!("{:.0}", s.resident_mib),
+            format!("{:.0}", s.peak_mib),
+        ]);
     }
+    section.push_str(&table.markdown());
     let (n, steps, every) = (1_000_000, 100, 10);
     let (peak, large_bytes) = bench::large_scene_peak(n, steps, every, &folder)?;
     let _ = writeln!(
@@ -328,14 +344,19 @@ pub fn long_runs(out: Option<&Path>) -> anyhow::Result<()> {
     say!("{section}");
     let mut headline = Vec::new();
     if let (Some(first), Some(last)) = (samples.first(), samples.last()) {
-        headline.push(format!(
-            "| resident memory of one logged `bounce` run, {} to {} steps | {:.0} to {:.0} MiB ({:.1} MB of .rrd) | `discs bench --long-runs`, {BY} |",
-            first.step,
-            last.step,
-            first.resident_mib,
-            last.resident_mib,
-            bytes as f64 / 1e6
-        ));
+        headline.push(discs::table::row(&[
+            format!(
+                "resident memory of one logged `bounce` run, {} to {} steps",
+                first.step, last.step
+            ),
+            format!(
+                "{:.0} to {:.0} MiB ({:.1} MB of .rrd)",
+                first.resident_mib,
+                last.resident_mib,
+                bytes as f64 / 1e6
+            ),
+            format!("`discs bench --long-runs`, {BY}"),
+        ]));
     }
     let _ = write!(
         section,

@@ -82,29 +82,37 @@ fn lecture_gain_percent(report: &Report, integrator: Integrator) -> String {
 /// on the many-disc problem at dt = 1 ms.
 fn headline(report: &Report, miss: &str) -> String {
     let by = "`discs accuracy`, docs/accuracy.md";
-    let mut rows = vec![format!(
-        "| convergence order of the fixed-step methods, three reference problems | within ±{miss} of theory | {by} |"
-    )];
+    let mut rows = vec![crate::table::row(&[
+        "convergence order of the fixed-step methods, three reference problems".to_owned(),
+        format!("within ±{miss} of theory"),
+        by.to_owned(),
+    ])];
     if let Some(r) = report
         .long_runs
         .iter()
         .find(|r| r.integrator == Integrator::BlanesMoan6)
     {
         let worst = r.growth.iter().map(|&(_, e)| e).fold(0.0, f64::max);
-        rows.push(format!(
-            "| largest Kepler energy error over {} orbits, `blanes-moan6` | {worst:.2e} | {by} |",
-            r.growth.last().map_or(0, |&(n, _)| n)
-        ));
+        rows.push(crate::table::row(&[
+            format!(
+                "largest Kepler energy error over {} orbits, `blanes-moan6`",
+                r.growth.last().map_or(0, |&(n, _)| n)
+            ),
+            format!("{worst:.2e}"),
+            by.to_owned(),
+        ]));
     }
     if let Some(m) = report
         .many_discs
         .iter()
         .find(|m| m.integrator == Integrator::Verlet && m.dt_s == 1e-3)
     {
-        rows.push(format!(
-            "| drift of 200 colliding discs under gravity (e = 1), 2 s of Verlet at dt = 1 ms | {:+.2e} | {by} |",
-            m.final_drift
-        ));
+        rows.push(crate::table::row(&[
+            "drift of 200 colliding discs under gravity (e = 1), 2 s of Verlet at dt = 1 ms"
+                .to_owned(),
+            format!("{:+.2e}", m.final_drift),
+            by.to_owned(),
+        ]));
     }
     let worst_eos = report
         .eos
@@ -115,10 +123,12 @@ fn headline(report: &Report, miss: &str) -> String {
         })
         .reduce(f64::max);
     if let Some(worst) = worst_eos {
-        rows.push(format!(
-            "| Z of a hard-disc gas from its collision virial, equal discs at η = 0.1 … 0.6 | within {:.1}% of Kolafa–Rottner | {by} |",
-            100.0 * worst
-        ));
+        rows.push(crate::table::row(&[
+            "Z of a hard-disc gas from its collision virial, equal discs at η = 0.1 … 0.6"
+                .to_owned(),
+            format!("within {:.1}% of Kolafa–Rottner", 100.0 * worst),
+            by.to_owned(),
+        ]));
     }
     crate::gendoc::headline(&rows)
 }

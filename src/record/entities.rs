@@ -427,7 +427,7 @@ pub fn markdown_table() -> String {
         ],
         [
             Entities::granular_temperature(run),
-            "`Scalars`: the granular temperature (1/N)·Σ ½·m·\\|v − u\\|² in J, u the centre-of-mass velocity (runs with collisions under gravity or with e < 1)".to_owned(),
+            "`Scalars`: the granular temperature (1/N)·Σ ½·m·|v − u|² in J, u the centre-of-mass velocity (runs with collisions under gravity or with e < 1)".to_owned(),
             slow.clone(),
         ],
         [
@@ -442,18 +442,18 @@ pub fn markdown_table() -> String {
         ],
         [
             format!("{}/<integrator>/{{final,largest}}`, `{}/<integrator>/…", Entities::SWEEP_DT, Entities::SWEEP_COST),
-            "`LineStrips2D` and `Points2D` (in `discs compare` with several `--dt`): each integrator's final \\|drift\\| (thick, a marker per run in its shade) and largest \\|drift\\| (thin), log₁₀ up, against log₁₀ dt and against log₁₀ force evaluations, on a labelled grid (`…/grid`)".to_owned(),
+            "`LineStrips2D` and `Points2D` (in `discs compare` with several `--dt`): each integrator's final |drift| (thick, a marker per run in its shade) and largest |drift| (thin), log₁₀ up, against log₁₀ dt and against log₁₀ force evaluations, on a labelled grid (`…/grid`)".to_owned(),
             "static, once the runs are done".to_owned(),
         ],
         [
             Entities::correction(run),
-            "`Scalars`: ΔE_pot/\\|E0\\| moved by overlap pushes so far (with collisions): the share of the drift that would be the contact model's, not the integrator's".to_owned(),
+            "`Scalars`: ΔE_pot/|E0| moved by overlap pushes so far (with collisions): the share of the drift that would be the contact model's, not the integrator's".to_owned(),
             every.to_owned(),
         ],
         [energy, "`Scalars`, in J".to_owned(), every.to_owned()],
         [
             Entities::drift(run),
-            "`Scalars`: (E_kin + E_pot + E_diss − E0)/\\|E0\\|".to_owned(),
+            "`Scalars`: (E_kin + E_pot + E_diss − E0)/|E0|".to_owned(),
             every.to_owned(),
         ],
         [
@@ -469,7 +469,7 @@ pub fn markdown_table() -> String {
         [
             Entities::log_drift(run),
             format!(
-                "`Scalars`: log₁₀ max(\\|drift\\|, {DRIFT_FLOOR:e}), so 1e-8 and 1e-4 read apart at a glance and an exact run lies flat at its floor"
+                "`Scalars`: log₁₀ max(|drift|, {DRIFT_FLOOR:e}), so 1e-8 and 1e-4 read apart at a glance and an exact run lies flat at its floor"
             ),
             every.to_owned(),
         ],
@@ -496,11 +496,11 @@ pub fn markdown_table() -> String {
             "static".to_owned(),
         ],
     ];
-    let mut md = String::from("| entity | archetype | when |\n|---|---|---|\n");
+    let mut table = crate::table::Table::new(&["entity", "archetype", "when"]);
     for [path, what, when] in rows {
-        md.push_str(&format!("| `{path}` | {what} | {when} |\n"));
+        table.push(vec![format!("`{path}`"), what, when]);
     }
-    md
+    table.markdown()
 }
 
 #[cfg(test)]

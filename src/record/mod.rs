@@ -23,7 +23,7 @@ pub use blueprint::{
     BOX_MARGIN, MAX_NAMED_ORDER_RUNS, PLOTS,
 };
 pub use entities::{EnergyPart, Entities, ZPart};
-pub use parameters::{markdown_head, parameters_markdown, RunCost};
+pub use parameters::{parameters_markdown, RunCost};
 
 use crate::output::{Destination, Output};
 use crate::scenes::{Phase, Scene};

@@ -2,6 +2,7 @@
 
 use crate::param::Param;
 use crate::scenes::Scene;
+use crate::table::Table;
 
 /// What one run cost: measured by the caller's clock around the run.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -35,22 +36,19 @@ pub fn parameters_markdown(scene: &Scene, results: Option<&[(f64, RunCost)]>) ->
         .runs
         .windows(2)
         .any(|w| w[0].world.integrator != w[1].world.integrator);
-    let mut md = format!(
-        "| parameter | value |\n|---|---|\n| scene | {} |\n",
-        scene.name
-    );
+    let mut settings = Table::new(&["parameter", "value"]);
+    settings.push(vec!["scene".to_owned(), scene.name.to_string()]);
     for s in scene.params.settings() {
         if mixed && matches!(s.param, Param::Integrator | Param::Tolerance) {
             continue;
         }
-        md.push_str(&format!("| {} | {} |\n", s.param, s.value));
+        settings.push(vec![s.param.to_string(), s.value.to_string()]);
     }
     let mut columns = vec!["run", "integrator", "dt", "viscosity", "discs"];
     if results.is_some() {
         columns.extend(["final drift", "force evaluations", "disc-steps/s"]);
     }
-    md.push('\n');
-    md.push_str(&markdown_head(&columns));
+    let mut runs = Table::new(&columns);
     for (k, run) in scene.runs.iter().enumerate() {
         let w = &run.world;
         let integrator = match w.integrator {
@@ -66,29 +64,21 @@ pub fn parameters_markdown(scene: &Scene, results: Option<&[(f64, RunCost)]>) ->
             .forces
             .drag
             .map_or("none".to_owned(), |d| format!("{} Pa·s", d.viscosity_pa_s));
-        md.push_str(&format!(
-            "| {} | {integrator} | {} s | {viscosity} | {} |",
-            run.label,
-            w.dt_s,
-            w.discs.len()
-        ));
+        let mut row = vec![
+            run.label.clone(),
+            integrator,
+            format!("{} s", w.dt_s),
+            viscosity,
+            w.discs.len().to_string(),
+        ];
         if let Some((drift, cost)) = results.and_then(|r| r.get(k)) {
-            md.push_str(&format!(
-                " {drift:+.3e} | {} | {:.2e} |",
-                cost.force_evaluations, cost.disc_steps_per_s
-            ));
+            row.extend([
+                format!("{drift:+.3e}"),
+                cost.force_evaluations.to_string(),
+                format!("{:.2e}", cost.disc_steps_per_s),
+            ]);
         }
-        md.push('\n');
+        runs.push(row);
     }
-    md
-}
-
-/// A Markdown table's header row and separator line, for `columns`.
-#[must_use]
-pub fn markdown_head(columns: &[&str]) -> String {
-    format!(
-        "| {} |\n|{}\n",
-        columns.join(" | "),
-        "---|".repeat(columns.len())
-    )
+    format!("{}\n{}", settings.markdown(), runs.markdown())
 }

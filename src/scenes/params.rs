@@ -627,9 +627,13 @@ fn significant(x: f64) -> String {
 /// from the parameter table. `discs flags` prints it, and the flag table of `docs/guide.md` is this.
 #[must_use]
 pub fn flags_markdown() -> String {
-    let mut md = String::from(
-        "| flag | scene-file key | allowed | default in a scene file | meaning |\n|---|---|---|---|---|\n",
-    );
+    let mut table = crate::table::Table::new(&[
+        "flag",
+        "scene-file key",
+        "allowed",
+        "default in a scene file",
+        "meaning",
+    ]);
     let file = SceneParams::default();
     for spec in &PARAMS {
         let flag = if spec.value_name.is_empty() {
@@ -653,13 +657,9 @@ pub fn flags_markdown() -> String {
             Param::LogEvery => "one frame per 10 ms".to_owned(),
             param => file.shown(param).unwrap_or_else(|| "none".to_owned()),
         };
-        md.push_str(&format!(
-            "| {flag} | {key} | {} | {default} | {} |\n",
-            allowed.replace('|', "\\|"),
-            spec.help.replace('|', "\\|")
-        ));
+        table.push(vec![flag, key, allowed, default, spec.help.to_owned()]);
     }
-    md
+    table.markdown()
 }
 
 /// Names in backticks, comma-separated.
