@@ -27,6 +27,7 @@
 //! The pieces, in the order a step flows through them:
 //! - [`param`]: the parameter table, every scene parameter's flag, file key, unit and range
 //!   declared once, and the [`error::InputError`] that names one;
+//! - [`values`]: what values a parameter takes, and how its range is stated;
 //! - [`store`]: the discs, one array per property;
 //! - [`world`]: the discs, forces, walls and integrator of one run, and one [`world::World::step`];
 //! - [`forces`] and [`integrators`]: one file per force and per method;
@@ -53,6 +54,7 @@ pub mod simulate;
 pub mod stability;
 pub mod store;
 pub mod thermo;
+pub mod values;
 pub mod walls;
 pub mod world;
 

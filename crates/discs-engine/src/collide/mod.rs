@@ -13,7 +13,7 @@
 //! ([`Neighbours`]). Under forces a disc that leaves that reach need not cost a build: while
 //! at most [`ContactSettings::stray_search_limit`] of the discs have left it in a step, the list is
 //! kept, and each such disc's partners along its path are found in the last build's grid
-//! (`Collisions::find_extra_partners`), as they are for a disc that a contact knocks out of
+//! (`Detection::find_extra_partners`, `detect.rs`), as they are for a disc that a contact knocks out of
 //! it. Which pairs are tested never changes a result, only its cost. The tests
 //! (`broadphase_tests`) prove it against a brute-force search of every pair: the list finds
 //! exactly the same pairs, step after step.
