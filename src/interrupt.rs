@@ -5,8 +5,8 @@
 //! async-signal-safe; the simulation loop polls it between steps (see
 //! [`crate::simulate::Observer::stop_signal`]).
 
-use discs_engine::simulate::signal_name;
-pub use discs_engine::simulate::Interrupted;
+use discs_engine::pipeline::simulate::signal_name;
+pub use discs_engine::pipeline::simulate::Interrupted;
 use std::sync::atomic::{AtomicI32, AtomicU32, AtomicU8, Ordering};
 use std::time::{Duration, Instant};
 

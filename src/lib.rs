@@ -35,10 +35,12 @@
 //! - [`mod@bench`]: the speed and memory benchmark behind `discs bench`;
 //! - [`table`] and [`gendoc`]: the tables and generated blocks of the guides.
 
-pub use discs_engine::{
-    collide, energy, error, forces, granular, integrators, parallel, param, simulate, stability,
-    store, thermo, walls, world,
-};
+pub use discs_engine::config::{error, param, values};
+pub use discs_engine::contact::{collide, walls};
+pub use discs_engine::dynamics::{forces, integrators, stability, store};
+pub use discs_engine::meters::{granular, thermo};
+pub use discs_engine::pipeline::{simulate, world};
+pub use discs_engine::{energy, parallel};
 
 pub mod bench;
 pub mod fingerprint;

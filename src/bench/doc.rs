@@ -205,9 +205,9 @@ positions, as f32, are the only per-frame data, since radii and colours are stat
 Above 16,384 discs a world with collisions keeps its discs stored in the grid's cell order,
 re-sorted every 16 steps, so that building the list and testing pairs read memory nearly in
 sequence; a world with collisions under forces does so from 4,097 discs (`REORDER_ABOVE` in
-`crates/discs-engine/src/world/mod.rs`). Each disc keeps its identity (`Discs::id`), which the recorder and blow-up
-reports use (`crates/discs-engine/src/collide/broadphase_tests.rs`). The skin of the neighbour list is `SKIN_PER_RADIUS`
-in `crates/discs-engine/src/collide/settings.rs`; `bench --sizes 100000` is the run to time a change of it with.
+`crates/discs-engine/src/pipeline/world/mod.rs`). Each disc keeps its identity (`Discs::id`), which the recorder and blow-up
+reports use (`crates/discs-engine/src/contact/collide/broadphase_tests.rs`). The skin of the neighbour list is `SKIN_PER_RADIUS`
+in `crates/discs-engine/src/contact/collide/settings.rs`; `bench --sizes 100000` is the run to time a change of it with.
 
 ## A pile under gravity: `discs bench --pile`
 

@@ -1,7 +1,7 @@
 //! `discs accuracy`: the accuracy lab, written as tables, CSV, PNGs, a recording and its guide,
 //! `accuracy.md`.
 
-use super::Failure;
+use super::failure::Failure;
 use discs::error::InputError;
 use discs::integrators::Integrator;
 use discs::lab::{self, render};

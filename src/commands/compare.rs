@@ -1,7 +1,7 @@
 //! `discs compare <scene>`: one scene through several integrators, from the same start, in
 //! one recording.
 
-use super::Failure;
+use super::failure::Failure;
 use crate::cli::{Comparison, Job};
 
 /// Build the comparison from its checked parameters and run it like a scene.

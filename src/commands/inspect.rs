@@ -1,6 +1,6 @@
 //! `discs inspect FILE`: what a recording holds, without a viewer.
 
-use super::Failure;
+use super::failure::Failure;
 use discs::error::InputError;
 
 /// Print the timelines, the blueprint, and every entity with its components and rows, as far

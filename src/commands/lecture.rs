@@ -1,6 +1,6 @@
 //! `discs lecture`: the lecture in one recording ([`discs::lecture`]).
 
-use super::Failure;
+use super::failure::Failure;
 use discs::output::Output;
 use std::time::Instant;
 

@@ -213,7 +213,7 @@ Reading the table:
 
 ## Stability limits
 
-Measured by bisection on dt and compared with theory (derivations in `crates/discs-engine/src/stability.rs`):
+Measured by bisection on dt and compared with theory (derivations in `crates/discs-engine/src/dynamics/stability.rs`):
 
 {stability}
 Under drag, `yoshida4` and the Blanes–Moan methods compose exact drag flows, so no dt/τ is
@@ -269,7 +269,7 @@ A smaller dt costs more steps but fewer contacts per step.
 
 A force-free gas of {eos_discs} equal discs (`discs gas --n {eos_discs} --radius-ratio 1
 --area-fraction η --duration {eos_duration}`) at each area fraction, read by the gas's meter
-(`crates/discs-engine/src/thermo.rs`, [the physics](physics.md)): the compressibility factor Z = P·A/(N·kT) from
+(`crates/discs-engine/src/meters/thermo.rs`, [the physics](physics.md)): the compressibility factor Z = P·A/(N·kT) from
 the collision virial and from the walls' momentum, each with its standard error, in the bulk
 (the box inset by five diameters from the walls), at the bulk's own area fraction, beside
 Henderson's (1 + η²/8)/(1 − η)² and Kolafa & Rottner's values (2006) at that η:

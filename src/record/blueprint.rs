@@ -1,6 +1,6 @@
 //! The default layout of a recording: the box, the phase portrait, and the plots.
 
-use super::Entities;
+use super::entities::Entities;
 use crate::output::Layout;
 use crate::scenes::{Phase, Scene};
 use rerun::blueprint::{
@@ -38,7 +38,7 @@ pub fn scene_blueprint(playback: Playback, scene: &Scene) -> Layout {
         .runs
         .iter()
         .map(|r| {
-            let total = Entities::energy(&r.label, super::EnergyPart::Total);
+            let total = Entities::energy(&r.label, super::entities::EnergyPart::Total);
             format!("+ {}", Entities::origin(&total))
         })
         .collect();
@@ -174,7 +174,7 @@ fn phase_name(scene: &Scene) -> String {
 }
 
 /// The box view's name: `Box`; for a dt sweep, how its grid reads; and when the runs have
-/// more than [`super::MAX_ARROW_DISCS`] discs, that their velocity arrows are not drawn.
+/// more than [`crate::scenes::MAX_ARROW_DISCS`] discs, that their velocity arrows are not drawn.
 fn box_name(scene: &Scene) -> String {
     let mut name = "Box".to_owned();
     if let (true, Some(per)) = (scene.tiled, Grid::of(scene).per_column) {
@@ -192,11 +192,11 @@ fn box_name(scene: &Scene) -> String {
     if scene
         .runs
         .iter()
-        .any(|r| r.world.discs.len() > super::MAX_ARROW_DISCS)
+        .any(|r| r.world.discs.len() > crate::scenes::MAX_ARROW_DISCS)
     {
         name.push_str(&format!(
             " (no velocity arrows above {} discs)",
-            super::MAX_ARROW_DISCS
+            crate::scenes::MAX_ARROW_DISCS
         ));
     }
     name

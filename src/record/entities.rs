@@ -4,7 +4,9 @@
 //! `<run>` is a run's label: the integrator's name for a single run, `mu_<viscosity>` in a
 //! viscosity sweep, and in `discs compare` the integrator and, in a dt sweep, `dt_<dt>`.
 
-use super::{ARROW_BOX_FRACTION, ARROW_TIME_S, DRIFT_FLOOR};
+use super::style::{
+    ARROW_BOX_FRACTION, ARROW_TIME_S, DRIFT_FLOOR, NEUTRAL_RGB, SPEEDS_EVERY_S, Z_LEAST_RANGE,
+};
 use crate::scenes::{MAX_ARROW_DISCS, PHASE_TRAIL_POINTS};
 
 /// The entity paths of a scene's recording. The roots are the views' origins; the functions
@@ -42,7 +44,7 @@ impl EnergyPart {
             EnergyPart::Kinetic => [230, 159, 0],
             EnergyPart::Potential => [86, 180, 233],
             EnergyPart::Dissipated => [204, 121, 167],
-            EnergyPart::Total => super::NEUTRAL_RGB,
+            EnergyPart::Total => NEUTRAL_RGB,
         }
     }
 
@@ -186,7 +188,7 @@ impl Entities {
         Self::least_range(Self::DRIFT)
     }
 
-    /// The Z plot's least range: two invisible series at ±[`super::Z_LEAST_RANGE`] of the
+    /// The Z plot's least range: two invisible series at ±[`Z_LEAST_RANGE`] of the
     /// first run's hard-disc reference.
     #[must_use]
     pub fn z_least_range() -> [(String, f64); 2] {
@@ -332,7 +334,7 @@ impl ZPart {
         match self {
             ZPart::Virial => [0, 158, 115],
             ZPart::Wall => [213, 94, 0],
-            ZPart::Reference => super::NEUTRAL_RGB,
+            ZPart::Reference => NEUTRAL_RGB,
         }
     }
 
@@ -356,7 +358,7 @@ pub fn markdown_table() -> String {
     let parts: Vec<&str> = EnergyPart::ALL.iter().map(|p| p.name()).collect();
     let energy = format!("{}/{run}/{{{}}}", Entities::ENERGY, parts.join(","));
     let every = "every logged frame";
-    let slow = format!("every {} s of simulated time", super::SPEEDS_EVERY_S);
+    let slow = format!("every {} s of simulated time", SPEEDS_EVERY_S);
     let rows: Vec<[String; 3]> = vec![
         [
             Entities::BOX.to_owned(),
@@ -463,7 +465,7 @@ pub fn markdown_table() -> String {
         ],
         [
             format!("{}/least_range/{{upper,lower}}", Entities::Z),
-            format!("`Scalars`: the first run's hard-disc reference ±{:.0}%, drawn invisible, so that the Z plot never zooms into a band with one tick (force-free runs with collisions)", 100.0 * super::Z_LEAST_RANGE),
+            format!("`Scalars`: the first run's hard-disc reference ±{:.0}%, drawn invisible, so that the Z plot never zooms into a band with one tick (force-free runs with collisions)", 100.0 * Z_LEAST_RANGE),
             format!("{slow}, after equilibration"),
         ],
         [

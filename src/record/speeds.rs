@@ -22,7 +22,7 @@ const LABEL_RGB: [u8; 3] = [200, 200, 200];
 /// The measured outline's orange.
 const MEASURED_RGB: [u8; 3] = [230, 159, 0];
 /// The law's grey.
-const LAW_RGB: [u8; 3] = super::NEUTRAL_RGB;
+const LAW_RGB: [u8; 3] = super::style::NEUTRAL_RGB;
 
 /// The chart's scale: the speeds from 0 to `x_max_m_s` across, the densities from 0 to
 /// `y_max_s_m` up.

@@ -5,7 +5,7 @@
 //! the viewer's one active timeline, so these are charts in the 2D view instead, which need
 //! no timeline and show the whole sweep at once.
 
-use super::Entities;
+use super::entities::Entities;
 use crate::sweep::{Family, Point};
 use rerun::RecordingStream;
 
@@ -104,7 +104,7 @@ fn chart(
         } else {
             p.final_drift.abs()
         };
-        d.max(super::DRIFT_FLOOR).log10()
+        d.max(super::style::DRIFT_FLOOR).log10()
     };
     let points = || families.iter().flat_map(|f| f.points.iter());
     let (Some(x), Some(y)) = (
@@ -157,7 +157,7 @@ fn chart(
                 .map_or(y.lo, |p| drift(p, false))
         })
         .collect();
-    let name_at = super::spread(&ends, NAME_GAP * (y.hi - y.lo));
+    let name_at = super::style::spread(&ends, NAME_GAP * (y.hi - y.lo));
     let name_x = x.hi + NAME_RIGHT * (x.hi - x.lo);
     let edge = place(&x, &y, (x.hi + 2.0 * NAME_RIGHT * (x.hi - x.lo), y.lo));
     rec.log_static(

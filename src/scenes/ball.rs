@@ -2,7 +2,8 @@
 //! gravity, moving vertically only, integrated by default with the lecture's explicit Euler
 //! loop and dt = 0.01 s, so the energy it gains at every bounce is visible in the drift plot.
 
-use super::{Lane, SceneParams};
+use super::lane::Lane;
+use super::params::SceneParams;
 use crate::error::InputError;
 use crate::forces::Body;
 use crate::integrators::Integrator;

@@ -1,7 +1,8 @@
 //! `bounce`: task 1. One disc starts at (W/4, H/3) moving at `--speed` at 37° to the x axis,
 //! and bounces off all four walls without ever sticking out past them.
 
-use super::{Lane, SceneParams};
+use super::lane::Lane;
+use super::params::SceneParams;
 use crate::error::InputError;
 use crate::forces::Body;
 use crate::store::Discs;

@@ -8,7 +8,9 @@
 //! at 1 Pa·s, is at 95% of it after 3τ and 5.7 m), so the plot shows the lecture's story: faster in thinner fluids,
 //! each levelling off at its own limit.
 
-use super::{random, Lane, SceneParams};
+use super::lane::Lane;
+use super::params::SceneParams;
+use super::random;
 use crate::error::InputError;
 use crate::forces::Body;
 use crate::integrators::Integrator;

@@ -10,7 +10,7 @@
 //! Both place discs like `discs` (random, non-overlapping, from `--seed`); the largest radius
 //! follows from `--area-fraction` and N, so that any N fills the box alike.
 
-use super::SceneParams;
+use super::params::SceneParams;
 
 pub(super) fn gas_defaults() -> SceneParams {
     SceneParams {

@@ -9,11 +9,14 @@ mod bounce;
 mod drag;
 pub mod file;
 mod gas;
+mod lane;
 mod orbit;
 mod params;
 mod random;
 mod random_discs;
+mod shade;
 
+pub use lane::Lane;
 pub use params::{
     bytes_per_disc_frame, flags_markdown, whole_range, CheckedParams, SceneParams, Setting, Value,
     BYTES_PER_DISC_FRAME, DEFAULT_RECORDING_BYTES, MAX_AREA_FRACTION, MAX_ARROW_DISCS,
@@ -204,17 +207,6 @@ pub struct Estimate {
     pub bytes: f64,
     /// Seconds of wall time.
     pub seconds: f64,
-}
-
-/// Where a run's discs go when a sweep draws several runs in one box: run `index` of `count`
-/// may use the vertical strip `[index, index + 1] · W/count`. Scenes whose discs roam the
-/// whole box ignore it and overlay their runs.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Lane {
-    /// This run's position in the sweep, from 0.
-    pub index: usize,
-    /// Runs in the sweep, ≥ 1.
-    pub count: usize,
 }
 
 /// A row of the scene table.
@@ -529,7 +521,7 @@ pub fn compare(
         built_params = Some(scene.params.clone());
         // One hue per integrator, darker for a finer dt: a method's runs read as one family.
         let finer = dts.iter().filter(|&&d| d > dt_s).count();
-        let color = crate::sweep::shaded(integrator.color_rgb(), finer, dts.len());
+        let color = shade::shaded(integrator.color_rgb(), finer, dts.len());
         let sweep = scene.runs.len() > 1;
         for mut run in scene.runs {
             let mut parts = Vec::new();

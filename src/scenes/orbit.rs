@@ -3,7 +3,9 @@
 //! counter-clockwise tangent at 70–100 % of the local circular speed, so the orbits are
 //! ellipses of various eccentricities; discs far out may still touch the walls and bounce.
 
-use super::{random, Lane, SceneParams};
+use super::lane::Lane;
+use super::params::SceneParams;
+use super::random;
 use crate::error::InputError;
 use crate::store::Discs;
 use glam::DVec2;

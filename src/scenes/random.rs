@@ -8,7 +8,7 @@
 //! never end. When the discs are small, cells are enlarged to about 4n in all so positions
 //! spread over the whole box.
 
-use super::SceneParams;
+use super::params::SceneParams;
 use crate::error::InputError;
 use crate::forces::Body;
 use crate::param::Param;

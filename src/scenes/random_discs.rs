@@ -1,7 +1,9 @@
 //! `discs`: task 2. N discs (default 100) with random non-overlapping positions, random
 //! velocities, masses, radii and colours, all drawn from `--seed`.
 
-use super::{random, Lane, SceneParams};
+use super::lane::Lane;
+use super::params::SceneParams;
+use super::random;
 use crate::error::InputError;
 use crate::store::Discs;
 

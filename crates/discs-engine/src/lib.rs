@@ -7,8 +7,8 @@
 //! energy ledger read back:
 //!
 //! ```
-//! use discs_engine::forces::{Body, ForceSet, Gravity};
-//! use discs_engine::{glam::DVec2, integrators::Integrator, world::World};
+//! use discs_engine::dynamics::forces::{Body, ForceSet, Gravity};
+//! use discs_engine::{dynamics::integrators::Integrator, glam::DVec2, pipeline::world::World};
 //!
 //! let forces = ForceSet { gravity: Some(Gravity { g_m_s2: 9.81 }), ..ForceSet::default() };
 //! let body = Body { mass_kg: 1.0, radius_m: 0.25 };
@@ -21,42 +21,35 @@
 //! let after = world.energy();
 //! println!("t = {} s: E_kin {:.6} J, E_pot {:.6} J", world.time_s(), after.kinetic_j, after.potential_j);
 //! assert!(after.drift_from(&before).abs() < 1e-6, "drift {:e}", after.drift_from(&before));
-//! # Ok::<(), discs_engine::world::BlowUp>(())
+//! # Ok::<(), discs_engine::pipeline::world::BlowUp>(())
 //! ```
 //!
-//! The pieces, in the order a step flows through them:
-//! - [`param`]: the parameter table, every scene parameter's flag, file key, unit and range
-//!   declared once, and the [`error::InputError`] that names one;
-//! - [`values`]: what values a parameter takes, and how its range is stated;
-//! - [`store`]: the discs, one array per property;
-//! - [`world`]: the discs, forces, walls and integrator of one run, and one [`world::World::step`];
-//! - [`forces`] and [`integrators`]: one file per force and per method;
-//! - [`walls`]: reflection that keeps every disc inside the box;
-//! - [`collide`]: disc–disc contacts, with a neighbour-list broadphase built on a uniform grid,
-//!   and sleeping discs;
-//! - [`parallel`]: when work runs on every core, and the ordered chunk map that keeps results
-//!   bit-identical whatever the number of threads;
+//! The rooms, a folder for each layer, from the ground up:
+//! - [`config`]: the parameter table ([`config::param`]), every scene parameter's flag, file
+//!   key, unit and range declared once, the values each takes ([`config::values`]), and the
+//!   [`config::error::InputError`] that names a bad one;
 //! - [`energy`]: the energy ledger (kinetic, potential, dissipated) and the drift;
-//! - [`thermo`] and [`granular`]: a gas's temperature, pressure and Z; a dissipating or falling
-//!   gas's granular temperature and density against height;
-//! - [`simulate`]: the one loop, reporting frames to an [`simulate::Observer`];
-//! - [`stability`]: each integrator's stability limits and the warning for a dt past them.
+//!   [`parallel`]: when work runs on every core, and the ordered chunk map that keeps results
+//!   bit-identical whatever the number of threads;
+//! - [`dynamics`]: the discs, one array per property ([`dynamics::store`]), and how one moves
+//!   between contacts: [`dynamics::forces`] and [`dynamics::integrators`], one file per force
+//!   and per method, and each integrator's stability limits ([`dynamics::stability`]);
+//! - [`meters`]: a gas's temperature, pressure and Z ([`meters::thermo`]); a dissipating or
+//!   falling gas's granular temperature and density against height ([`meters::granular`]);
+//! - [`contact`]: the walls' reflection that keeps every disc inside the box
+//!   ([`contact::walls`]), and disc–disc contacts ([`contact::collide`]), with a neighbour-list
+//!   broadphase built on a uniform grid, events in time order and sleeping discs;
+//! - [`pipeline`]: the discs, forces, walls and integrator of one run and its step
+//!   ([`pipeline::world`]), and the one loop, reporting frames to an observer
+//!   ([`pipeline::simulate`]).
 
-pub mod collide;
+pub mod config;
+pub mod contact;
+pub mod dynamics;
 pub mod energy;
-pub mod error;
-pub mod forces;
-pub mod granular;
-pub mod integrators;
+pub mod meters;
 pub mod parallel;
-pub mod param;
-pub mod simulate;
-pub mod stability;
-pub mod store;
-pub mod thermo;
-pub mod values;
-pub mod walls;
-pub mod world;
+pub mod pipeline;
 
 /// The vector type of every position and velocity, re-exported so that a user of the engine
 /// names the same `glam` version it was built with.

@@ -1,0 +1,566 @@
+//! Contacts resolved event by event inside the step, in time order, on the scene's own motion.
+//!
+//! After the integrator has taken every disc through the step, each candidate pair from the
+//! neighbour list is given its first contact time on the discs' real trajectories
+//! (`Trajectories::contact_time` in `timing.rs`). A disc that may meet a wall in the step is followed
+//! explicitly: its path is cut into free *segments* (the integrator's own sub-steps, no walls)
+//! at each wall bounce, and the bounces are events too, located by bisection as
+//! [`crate::contact::walls`] does. Between events every path is free flight, so under uniform gravity
+//! (or no force) the relative motion of two discs is a straight line and the contact time is
+//! the exact root of a quadratic; under drag or the central pull the gap is sampled and the
+//! touch bisected. The earliest event is resolved at its own moment: the impulse (or the
+//! bounce) changes the velocities there, the segments are cut and continue from the new state,
+//! every listed neighbour is tested again, and the next event in time is taken, until none is
+//! left in the step (as event-driven molecular dynamics does; DynamO, Bannerman, Sargant and
+//! Lue 2011). The events wait in a bounded priority queue over the step (`events/queue.rs`), which
+//! pops them in the order one heap would.
+//!
+//! Positions therefore never need pushing: discs touch at the contact time and leave it on
+//! the integrator's trajectory. The kinetic energy an impulse changes is counted into E_diss
+//! at the contact time, and the wall losses of a disc that had a contact are counted again for
+//! the path it keeps, so E_kin + E_pot + E_diss holds to the integrator's order. A disc that
+//! was followed for a wall bounce but met no other disc keeps the integrate stage's state,
+//! rounding carry and losses, so a pair looked at closer for nothing changes no result. The
+//! rest speed and the TC rule ([`ELASTIC_AFTER_EVENTS`], [`crate::contact::collide::recent`]) keep an
+//! inelastic pile from collapsing; see [`crate::contact::collide`].
+
+mod context;
+mod overlaps;
+mod queue;
+mod segments;
+mod state;
+mod timing;
+
+pub use context::Resolution;
+use context::{start_state, Ctx};
+use queue::{Event, EventQueue, Other, DISCS_PER_BUCKET};
+use segments::{Segment, SegmentStart, Tally};
+pub(super) use state::EventState;
+use timing::Trajectories;
+pub use timing::GAP_SAMPLES;
+
+use super::detect::{self, Detection, Near, PathBound, Paths};
+pub use super::dynamics::{Dynamics, FreePath, StepStart, WallHit};
+use super::impulses::{self, Impact};
+use super::settings::{ContactSettings, CONTACT_SLOP};
+pub use super::settings::{
+    ELASTIC_AFTER_EVENTS, MAX_EVENTS_PER_DISC_STEP, OVERLAP_TOLERANCE, PUSH_TOLERANCE,
+};
+use super::sleep::SleepState;
+use super::stats::ContactStats;
+use super::swept::{Candidate, Contact};
+use crate::dynamics::integrators::DiscState;
+use crate::dynamics::store::Discs;
+use crate::energy::kinetic_loss_j;
+use glam::DVec2;
+
+/// The parts of the contact stage that one step's event loop works on: the law it applies,
+/// what it counts, detection's tables (the cheap rejection, the partners), the sleepers, and
+/// its own state.
+pub(super) struct Stage<'a> {
+    /// The contact law and the limits on the stage's work.
+    pub(super) settings: &'a ContactSettings,
+    /// What the stage counts.
+    pub(super) stats: &'a mut ContactStats,
+    /// Detection's pairs and per-disc tables.
+    pub(super) detection: &'a mut Detection,
+    /// The sleepers.
+    pub(super) sleep: &'a mut SleepState,
+    /// The event loop's own state.
+    pub(super) state: &'a mut EventState,
+}
+
+impl Stage<'_> {
+    /// Find and resolve the contacts of one step, event by event in time order. `start` is
+    /// the state at the start of the step, `d` holds the integrator's end states and is
+    /// updated to the end states after every contact. Returns what the stage did to the energy
+    /// ledger; [`EventState::cut_discs`] lists the discs whose end state it changed.
+    pub(super) fn resolve_events(
+        &mut self,
+        start: &StepStart<'_>,
+        d: &mut Discs,
+        dynamics: &impl Dynamics,
+    ) -> Resolution {
+        let started = std::time::Instant::now();
+        let rect = dynamics.box_m();
+        let dt_s = dynamics.dt_s();
+        let paths = Paths::Curved {
+            start_v: start.vel_m_s,
+            dt_s,
+            stray_limit: self.settings.stray_search_limit,
+        };
+        self.stats.searched_paths += self.detection.detect_curved(start.pos_m, paths, d, rect);
+        let detected = std::time::Instant::now();
+        self.stats.broadphase += detected - started;
+        let cx = Ctx {
+            start,
+            dynamics,
+            dt_s,
+        };
+        let mut res = Resolution::default();
+        let found = std::mem::take(&mut self.detection.candidates);
+        self.state.recent.begin_step(d.len());
+        self.run_events(&found, &cx, d, &mut res);
+        self.state.recent.end_step(dt_s);
+        self.state
+            .finish_segments(&cx, d, &mut res, &mut self.stats.events_per_disc_step);
+        self.stats.contacts = self.state.events_log.len();
+        self.stats.total_contacts += self.state.events_log.len() as u64;
+        let pairs = overlaps::Pairs {
+            found: &found,
+            resolved: &self.state.events_log,
+        };
+        res.correction_j += overlaps::correct_overlaps(pairs, self.stats, self.sleep, d, dynamics);
+        self.detection.candidates = found;
+        self.stats.response += detected.elapsed();
+        res
+    }
+
+    /// The stage: every contact and wall bounce of the step, from the pairs `found` and the
+    /// partners of every disc an event changes (listed, and extra for the discs whose paths
+    /// left the list's reach), in time order.
+    fn run_events<D: Dynamics>(
+        &mut self,
+        found: &[Candidate],
+        cx: &Ctx<'_, '_, D>,
+        d: &mut Discs,
+        res: &mut Resolution,
+    ) {
+        self.reset_segments(d.len());
+        let mut queue = std::mem::take(&mut self.state.queue);
+        queue.reset(cx.dt_s, d.len() / DISCS_PER_BUCKET);
+        for k in found {
+            for disc in [k.i, k.j] {
+                if self.detection.kinked[disc] && !self.state.segments.is_cut(disc) {
+                    self.follow(disc, cx, d, &mut queue);
+                }
+            }
+            self.queue_pair((k.i, k.j), 0.0, cx, d, &mut queue);
+        }
+        while let Some(ev) = queue.pop() {
+            let i = ev.i as usize;
+            if self.generation(i) != ev.gen_i {
+                continue;
+            }
+            let resolved = match ev.other() {
+                Other::Wall => self.resolve_wall(i, ev.t_s, cx, d, &mut queue),
+                Other::Disc { j, generation } => {
+                    if self.generation(j) != generation {
+                        continue;
+                    }
+                    self.resolve_pair(ev, cx, d, res, &mut queue)
+                }
+            };
+            if !resolved {
+                continue;
+            }
+            let discs: &[usize] = match ev.other() {
+                Other::Wall => &[i],
+                Other::Disc { j, .. } => &[i, j],
+            };
+            for &a in discs {
+                if !self.sleep.asleep_now(a, d) {
+                    self.retest_partners(a, ev.t_s, cx, d, &mut queue);
+                }
+            }
+            for a in std::mem::take(&mut self.sleep.woken_network) {
+                self.retest_partners(a, ev.t_s, cx, d, &mut queue);
+            }
+        }
+        self.state.queue = queue;
+    }
+
+    /// Clear the per-step tables of the event loop (the extra partners and strays are
+    /// cleared by the detection that starts the step, which may add some).
+    fn reset_segments(&mut self, n: usize) {
+        self.state.reset(n);
+        self.sleep.reset_woken(n);
+    }
+
+    fn generation(&self, i: usize) -> u32 {
+        self.state.segments.get(i).map_or(0, |s| s.generation)
+    }
+
+    fn retest_partners<D: Dynamics>(
+        &mut self,
+        a: usize,
+        t_s: f64,
+        cx: &Ctx<'_, '_, D>,
+        d: &mut Discs,
+        queue: &mut EventQueue,
+    ) {
+        // The by-disc index is lent out of the list for the loop (following a disc and
+        // queueing a pair never read it), so a's partners are read in place, not copied.
+        self.detection.neighbours.index_partners();
+        let start = std::mem::take(&mut self.detection.neighbours.partner_start);
+        let partner = std::mem::take(&mut self.detection.neighbours.partner);
+        for &b in &partner[start[a] as usize..start[a + 1] as usize] {
+            self.retest_pair((a, b as usize), t_s, cx, d, queue);
+        }
+        self.detection.neighbours.partner_start = start;
+        self.detection.neighbours.partner = partner;
+        self.retest_extra_partners(a, t_s, cx, d, queue);
+    }
+
+    /// Queue the first contact after `t_s` of `a` with each of its extra partners: the pairs
+    /// the list does not hold, found when a path of either disc left its reach. Entries added
+    /// while this runs are not visited; [`Stage::follow`], the only place that adds them
+    /// here, queues its own.
+    fn retest_extra_partners<D: Dynamics>(
+        &mut self,
+        a: usize,
+        t_s: f64,
+        cx: &Ctx<'_, '_, D>,
+        d: &mut Discs,
+        queue: &mut EventQueue,
+    ) {
+        let mut e = self.detection.extra.first(a);
+        while let Some((b, next)) = self.detection.extra.entry(e) {
+            self.retest_pair((a, b as usize), t_s, cx, d, queue);
+            e = next;
+        }
+    }
+
+    /// Queue the first contact of `a` and `b` after `t_s`, following `b` first if it may
+    /// have met a wall.
+    fn retest_pair<D: Dynamics>(
+        &mut self,
+        (a, b): (usize, usize),
+        t_s: f64,
+        cx: &Ctx<'_, '_, D>,
+        d: &mut Discs,
+        queue: &mut EventQueue,
+    ) {
+        if self.detection.kinked[b] && !self.state.segments.is_cut(b) {
+            self.follow(b, cx, d, queue);
+        }
+        self.queue_pair((a.min(b), a.max(b)), t_s, cx, d, queue);
+    }
+
+    /// Start following disc `k` explicitly from the start of the step: its first free segment
+    /// and, if it meets a wall in the step, that bounce as an event. Whether the disc then
+    /// keeps this path is decided at the end of the step ([`EventState::finish_segments`]).
+    fn follow<D: Dynamics>(
+        &mut self,
+        k: usize,
+        cx: &Ctx<'_, '_, D>,
+        d: &mut Discs,
+        queue: &mut EventQueue,
+    ) {
+        let state = start_state(cx.start, k);
+        let body = d.body(k);
+        let Some(FreePath::Wall(hit)) = cx.dynamics.free_path(state, cx.dt_s, body) else {
+            // No wall in the step: its end state stands and its path is free already; say so,
+            // so the next pair that reaches this disc does not look again.
+            self.detection.kinked[k] = false;
+            return;
+        };
+        let tally = Tally {
+            followed: true,
+            ..Tally::default()
+        };
+        let from = SegmentStart {
+            t_s: 0.0,
+            state,
+            hit: Some(hit),
+            tally,
+        };
+        self.set_segment(k, from, cx, d, queue);
+        // No event follows to re-test k's partners, so queue any extra partner its path found.
+        self.retest_extra_partners(k, 0.0, cx, d, queue);
+    }
+
+    /// Disc `k`'s segment: as stored once followed, else free from the step's start.
+    fn segment(&self, k: usize, start: &StepStart<'_>) -> Segment {
+        self.state.segments.get(k).copied().unwrap_or(Segment {
+            t_s: 0.0,
+            state: start_state(start, k),
+            hit: None,
+            tally: Tally::default(),
+            generation: 0,
+            given_up: false,
+        })
+    }
+
+    /// A read-only view of where every disc goes in the step, for contact times
+    /// ([`timing`]).
+    fn paths<'s, D: Dynamics>(
+        &'s self,
+        cx: &'s Ctx<'_, '_, D>,
+        d: &'s Discs,
+    ) -> Trajectories<'s, D> {
+        Trajectories {
+            cx: Ctx {
+                start: cx.start,
+                dynamics: cx.dynamics,
+                dt_s: cx.dt_s,
+            },
+            segments: &self.state.segments,
+            near: &self.detection.near,
+            sleep: self.sleep,
+            d,
+        }
+    }
+
+    /// Replace disc `k`'s segment by a free one from `state` at `t_s`, queue its wall contact
+    /// (given as `hit`, or found here), and update what the cheap rejection reads of it.
+    fn set_segment<D: Dynamics>(
+        &mut self,
+        k: usize,
+        from: SegmentStart,
+        cx: &Ctx<'_, '_, D>,
+        d: &Discs,
+        queue: &mut EventQueue,
+    ) {
+        let SegmentStart {
+            t_s,
+            state,
+            hit,
+            tally,
+        } = from;
+        let body = d.body(k);
+        let given_up = tally.bounces + tally.contacts >= self.settings.max_events_per_disc_step;
+        // The free path's end, when finding that it meets no wall computed it already.
+        let (hit, free_end) = match hit {
+            _ if given_up => (None, None),
+            Some(h) => (Some(h), None),
+            None => match cx.dynamics.free_path(state, cx.dt_s - t_s, body) {
+                Some(FreePath::Wall(h)) => (Some(h), None),
+                Some(FreePath::End(end)) => (None, Some(end)),
+                None => (None, Some(state)),
+            },
+        };
+        let generation = self.generation(k) + 1;
+        let seg = Segment {
+            t_s,
+            state,
+            hit,
+            tally,
+            generation,
+            given_up,
+        };
+        self.state.segments.set(k, seg);
+        if let Some(h) = hit {
+            queue.push(Event::wall(t_s + h.at_s, k, generation));
+        }
+        // The free path to the segment's end bounds where it can meet another disc.
+        let end_s = seg.end_s(cx.dt_s);
+        let end =
+            free_end.unwrap_or_else(|| cx.dynamics.free(state, end_s - t_s, body).unwrap_or(state));
+        let moved = (end.pos_m - state.pos_m).length();
+        let curve_m = detect::curve_m(end.vel_m_s - state.vel_m_s, end_s - t_s);
+        self.detection.near[k] = Near {
+            end_m: end.pos_m,
+            reach_m: (d.radius_m[k] + moved + curve_m) * (1.0 + CONTACT_SLOP),
+        };
+        self.detection.kinked[k] = false;
+        let path = PathBound {
+            from_m: state.pos_m,
+            to_m: end.pos_m,
+            curve_m,
+        };
+        if self.detection.check_in_reach(k, path, d) {
+            self.stats.strayed_paths += 1;
+        }
+    }
+
+    /// Find the first contact of discs `i < j` after `t_min` on their current segments and
+    /// queue it. Inlined where it is called: most pairs end at the cheap rejection, which is
+    /// then a few instructions in the caller's loop rather than a call.
+    #[inline(always)]
+    fn queue_pair<D: Dynamics>(
+        &self,
+        (i, j): (usize, usize),
+        t_min: f64,
+        cx: &Ctx<'_, '_, D>,
+        d: &Discs,
+        queue: &mut EventQueue,
+    ) {
+        if self.detection.near[i].may_meet(self.detection.near[j]) {
+            self.queue_contact((i, j), t_min, cx, d, queue);
+        }
+    }
+
+    /// [`Stage::queue_pair`] past the cheap rejection.
+    #[inline(never)]
+    fn queue_contact<D: Dynamics>(
+        &self,
+        (i, j): (usize, usize),
+        t_min: f64,
+        cx: &Ctx<'_, '_, D>,
+        d: &Discs,
+        queue: &mut EventQueue,
+    ) {
+        if let Some(t_s) = self.paths(cx, d).contact_time(i, j, t_min) {
+            let (gen_i, gen_j) = (self.generation(i), self.generation(j));
+            queue.push(Event::pair(t_s, (i, gen_i), (j, gen_j)));
+        }
+    }
+
+    /// Resolve one queued contact: both discs to its moment, the impulse, and their segments
+    /// cut there. False when the pair was no longer approaching (a graze), so nothing changed.
+    fn resolve_pair<D: Dynamics>(
+        &mut self,
+        ev: Event,
+        cx: &Ctx<'_, '_, D>,
+        d: &Discs,
+        res: &mut Resolution,
+        queue: &mut EventQueue,
+    ) -> bool {
+        let Other::Disc { j, .. } = ev.other() else {
+            return false;
+        };
+        let (i, t) = (ev.i as usize, ev.t_s);
+        let paths = self.paths(cx, d);
+        let (Some(a), Some(b)) = (paths.state_at(i, t), paths.state_at(j, t)) else {
+            return false;
+        };
+        let Some(n) = (b.pos_m - a.pos_m).try_normalize() else {
+            return false;
+        };
+        let vn = (b.vel_m_s - a.vel_m_s).dot(n);
+        // Not approaching, or approaching only by the round-off of the two velocities (a pair
+        // left exactly at rest against each other by an e = 0 contact).
+        let round_off = 4.0 * f64::EPSILON * (a.vel_m_s.length() + b.vel_m_s.length());
+        if vn >= -round_off {
+            return false;
+        }
+        let approach = -vn;
+        let stage = (self.settings, &mut *self.stats);
+        let obstacle = self
+            .sleep
+            .wake_or_obstacle(stage, [i, j], approach, d, cx.dynamics);
+        let (si, sj) = (self.segment(i, cx.start), self.segment(j, cx.start));
+        let tc = (self.settings.tc, cx.dt_s);
+        let recent = self.state.recent.weigh_contact([i, j], t, obstacle, tc);
+        let e = self
+            .settings
+            .restitution_after(si.events().max(sj.events()), recent);
+        let rebound = (e * approach).max(self.rest_speed_at([(i, a.pos_m), (j, b.pos_m)], cx, d));
+        let contact = Impact {
+            discs: [(i, a), (j, b)],
+            normal: n,
+            speeds_m_s: (approach, rebound),
+            obstacle,
+        };
+        let outcome = impulses::impact(contact, d);
+        if obstacle.is_none() {
+            // (A sleeping obstacle takes its impulse as a wall does.)
+            self.stats.momentum_change_kg_m_s += outcome.momentum_kg_m_s;
+        }
+        res.loss_j += outcome.loss_j;
+        self.cut_after_contact(outcome.after, (t, obstacle), cx, d, queue);
+        self.state.events_log.push(Contact {
+            i,
+            j,
+            normal: n,
+            at: t / cx.dt_s,
+        });
+        true
+    }
+
+    /// Both discs of a contact at `t_s` (but a sleeping `obstacle`) go on from their states
+    /// `after` it on new segments, and so does every disc the contact woke, at rest where it
+    /// slept.
+    fn cut_after_contact<D: Dynamics>(
+        &mut self,
+        after: [(usize, DiscState); 2],
+        (t, obstacle): (f64, Option<usize>),
+        cx: &Ctx<'_, '_, D>,
+        d: &Discs,
+        queue: &mut EventQueue,
+    ) {
+        for (k, state) in after {
+            if obstacle == Some(k) {
+                continue;
+            }
+            let seg = self.segment(k, cx.start);
+            let from = SegmentStart {
+                t_s: t,
+                state,
+                hit: None,
+                tally: Tally {
+                    contacts: seg.tally.contacts + 1,
+                    ..seg.tally
+                },
+            };
+            self.set_segment(k, from, cx, d, queue);
+        }
+        for w in self.sleep.woken_network.clone() {
+            // Woken at rest where it sleeps, to move on under the force from now on.
+            let from = SegmentStart {
+                t_s: t,
+                state: start_state(cx.start, w),
+                hit: None,
+                tally: Tally {
+                    woken: true,
+                    ..Tally::default()
+                },
+            };
+            self.set_segment(w, from, cx, d, queue);
+        }
+    }
+
+    /// The rest speed of a contact of these discs at these positions, under the central pull
+    /// there ([`ContactSettings::rest_speed_under_pull`]).
+    fn rest_speed_at<D: Dynamics>(
+        &self,
+        discs: [(usize, DVec2); 2],
+        cx: &Ctx<'_, '_, D>,
+        d: &Discs,
+    ) -> f64 {
+        let pull = |(k, pos_m): (usize, DVec2)| cx.dynamics.pull_m_s2(pos_m, d.body(k));
+        self.settings
+            .rest_speed_under_pull(|| pull(discs[0]).max(pull(discs[1])), cx.dt_s)
+    }
+
+    /// Resolve a queued wall bounce of disc `k` at `t_s`.
+    fn resolve_wall<D: Dynamics>(
+        &mut self,
+        k: usize,
+        t_s: f64,
+        cx: &Ctx<'_, '_, D>,
+        d: &Discs,
+        queue: &mut EventQueue,
+    ) -> bool {
+        let seg = self.segment(k, cx.start);
+        let Some(hit) = seg.hit else {
+            return false;
+        };
+        let body = d.body(k);
+        let weighed = self.state.recent.weigh(k, t_s, (self.settings.tc, cx.dt_s));
+        let recent = weighed.map_or(0.0, |w| w.weight);
+        let elastic = self.settings.tc.elastic(seg.events(), recent);
+        let vel_m_s = cx.dynamics.bounce(&hit, body, elastic);
+        if hit.at_s == 0.0 && vel_m_s == hit.contact.vel_m_s {
+            // No progress possible (resting exactly on a wall, no rest speed): finish the step
+            // with the walls' own fallback.
+            if let Some(s) = self.state.segments.get_mut(k) {
+                s.given_up = true;
+                s.hit = None;
+                s.generation += 1;
+            }
+            return false;
+        }
+        if let Some(w) = weighed {
+            self.state.recent.record(k, w.now_s, w.weight);
+        }
+        let bounce_loss_j = kinetic_loss_j(body.mass_kg, hit.contact.vel_m_s, vel_m_s);
+        let state = DiscState {
+            vel_m_s,
+            ..hit.contact
+        };
+        let from = SegmentStart {
+            t_s,
+            state,
+            hit: None,
+            tally: Tally {
+                bounces: seg.tally.bounces + 1,
+                bounce_loss_j: seg.tally.bounce_loss_j + bounce_loss_j,
+                ..seg.tally
+            },
+        };
+        self.set_segment(k, from, cx, d, queue);
+        true
+    }
+}

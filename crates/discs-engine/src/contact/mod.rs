@@ -1,0 +1,5 @@
+//! Where discs meet the box and each other: the walls' located bounces, and the contact stage
+//! after every step (detection, events in time, impulses, sleeping).
+
+pub mod collide;
+pub mod walls;

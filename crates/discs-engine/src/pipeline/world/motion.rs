@@ -1,0 +1,76 @@
+//! How a disc moves in a world with forces, as the event-driven contact stage asks it: the
+//! integrator's sub-steps with the walls' located bounces.
+
+use super::stepper::Stepper;
+use crate::contact::collide::{Dynamics, FreePath, WallHit};
+use crate::contact::walls::{Rect, Walls};
+use crate::dynamics::forces::{Body, Force, ForceSet};
+use crate::dynamics::integrators::DiscState;
+use glam::DVec2;
+
+/// How a disc moves in a world with forces, for the event-driven contact stage: the
+/// integrator's sub-steps with the walls' located bounces, exactly as
+/// [`super::integrate::ChunkContext::advance`] takes a whole step. (Force-free worlds use the straight-line
+/// contact stage and need none of this.)
+pub(super) struct Motion<'a> {
+    pub(super) stepper: Stepper<'a>,
+    pub(super) forces: &'a ForceSet,
+    pub(super) walls: &'a Walls,
+    pub(super) dt_s: f64,
+}
+
+impl Motion<'_> {
+    fn free_step(&self, s: DiscState, h_s: f64, body: Body) -> DiscState {
+        s.plus(self.stepper.increment(s, h_s, body))
+    }
+}
+
+impl Dynamics for Motion<'_> {
+    fn free(&self, s: DiscState, h_s: f64, body: Body) -> Option<DiscState> {
+        let end = self.free_step(s, h_s, body);
+        (end.pos_m.is_finite() && end.vel_m_s.is_finite()).then_some(end)
+    }
+    fn free_path(&self, s: DiscState, h_s: f64, body: Body) -> Option<FreePath> {
+        let end = self.free(s, h_s, body)?;
+        if self.walls.contains(end.pos_m, body.radius_m) {
+            return Some(FreePath::End(end));
+        }
+        let step = |s: DiscState, h: f64| self.free_step(s, h, body);
+        let Some((at_s, contact, outside)) = self.walls.first_exit(s, h_s, body.radius_m, &step)
+        else {
+            return Some(FreePath::End(end));
+        };
+        Some(FreePath::Wall(WallHit {
+            at_s,
+            contact,
+            outside_m: outside.pos_m,
+        }))
+    }
+    fn bounce(&self, hit: &WallHit, body: Body, elastic: bool) -> DVec2 {
+        let e = if elastic { 1.0 } else { self.walls.restitution };
+        self.walls
+            .bounce_with(hit.contact.vel_m_s, hit.outside_m, body.radius_m, e)
+    }
+    fn advance(&self, s: DiscState, h_s: f64, body: Body) -> Option<(DiscState, f64)> {
+        self.walls
+            .advance(s, h_s, body, |s, h| self.free_step(s, h, body))
+    }
+    fn uniform(&self) -> bool {
+        self.forces.drag.is_none() && self.forces.central.is_none()
+    }
+    fn pull_m_s2(&self, pos_m: DVec2, body: Body) -> f64 {
+        self.forces.position_acceleration_m_s2(pos_m, body).length()
+    }
+    fn rest_acceleration_m_s2(&self, pos_m: DVec2, body: Body) -> DVec2 {
+        self.forces.acceleration_m_s2(pos_m, DVec2::ZERO, body)
+    }
+    fn potential_j(&self, pos_m: DVec2, body: Body) -> f64 {
+        self.forces.potential_energy_j(pos_m, body)
+    }
+    fn dt_s(&self) -> f64 {
+        self.dt_s
+    }
+    fn box_m(&self) -> Rect {
+        self.walls.rect()
+    }
+}
