@@ -11,11 +11,18 @@ use discs::output::{Destination, Output, DEFAULT_VIEWER_URL};
 use discs::param::{compact, FileKey, Kind, Param, Spec, PARAMS};
 use discs::record::Playback;
 use discs::scenes::file::{GroupFlags, SceneFile, Source};
-use discs::scenes::{self, Scene, SceneEntry, SceneParams, Value};
+use discs::scenes::{self, Scene, SceneParams, Value};
 use discs::walls::WallModel;
 use std::path::PathBuf;
 
+mod action;
 mod bench;
+mod error;
+mod values;
+
+pub use action::{Action, Comparison, Job};
+pub use error::CliError;
+use values::{integrators, wall_models, whole};
 
 // The flags of a scene run that are not scene parameters: those come from the parameter
 // table (`param_args`). (A plain comment: a doc comment here would replace each scene's own
@@ -60,117 +67,6 @@ pub struct OutputArgs {
     /// Open the recording at its last frame, with whole curves, instead of playing it from the start
     #[arg(long)]
     pub open_at_end: bool,
-}
-
-/// What the user asked for, fully checked.
-pub enum Action {
-    /// Print the scene table.
-    List,
-    /// Write the lecture's recording.
-    Lecture {
-        /// Where it goes, checked.
-        output: Output,
-        /// The one chapter to show (1-based), or all of them.
-        chapter: Option<usize>,
-    },
-    /// Print the scene parameters as a Markdown table.
-    Flags,
-    /// Print what a recording holds.
-    Inspect(PathBuf),
-    /// Run the benchmark at these sizes.
-    Bench {
-        /// Disc counts.
-        sizes: Vec<usize>,
-        /// The folder whose `performance.md` gets the tables, if any.
-        out: Option<PathBuf>,
-    },
-    /// Run the long-run memory benchmark.
-    BenchLongRuns {
-        /// The folder whose `performance.md` gets the tables, if any.
-        out: Option<PathBuf>,
-    },
-    /// Run the collisions scene's whole default run at these sizes.
-    BenchPile {
-        /// Disc counts.
-        sizes: Vec<usize>,
-        /// Restitutions, a row per size each.
-        restitutions: Vec<f64>,
-        /// TC rules, a row per size and restitution each.
-        tc_rules: Vec<discs::collide::TcRule>,
-        /// The folder whose `performance.md` gets the tables, if any.
-        out: Option<PathBuf>,
-    },
-    /// Measure the settled collisions pile at these sizes, restitutions and seeds.
-    BenchFidelity {
-        /// Disc counts.
-        sizes: Vec<usize>,
-        /// Restitutions, a row per size each.
-        restitutions: Vec<f64>,
-        /// Seeds, a row per size and restitution each.
-        seeds: Vec<u64>,
-        /// TC rules, a row per size, restitution and seed each; with two, the second's means
-        /// are set against the first's.
-        tc_rules: Vec<discs::collide::TcRule>,
-        /// The folder whose `physics.md` gets the table, if any.
-        out: Option<PathBuf>,
-    },
-    /// Run the collisions pile here and in the rapier harness, side by side.
-    BenchVsRapier {
-        /// The harness's executable.
-        bin: PathBuf,
-        /// Disc counts.
-        sizes: Vec<usize>,
-        /// Restitutions, a row per size each.
-        restitutions: Vec<f64>,
-        /// The folder whose `performance.md` gets the table, if any.
-        out: Option<PathBuf>,
-    },
-    /// Run the accuracy lab for these integrators, writing into this folder.
-    Accuracy {
-        /// The output folder: an existing folder, or a path where nothing is yet.
-        out: PathBuf,
-        /// The integrators to include.
-        integrators: Vec<Integrator>,
-    },
-    /// Run a scene.
-    Run(Job),
-    /// Print a scene file.
-    PrintScene(String),
-    /// Run one scene through several integrators (boxed: it carries the scene's parameters).
-    Compare(Box<Comparison>),
-}
-
-/// A scene run, fully checked: its scene, where its recording goes and how it is shown.
-pub struct Job {
-    /// The scene, built from checked parameters (boxed: it is far larger than the other
-    /// actions).
-    pub scene: Box<Scene>,
-    /// Where the recording goes, checked.
-    pub output: Output,
-    /// How the viewer starts playing it.
-    pub playback: Playback,
-    /// Whether to print progress and the summary.
-    pub quiet: bool,
-    /// Whether the summary gives each run's measured cost (for comparisons).
-    pub costs: bool,
-}
-
-/// `discs compare`: the scene's checked parameters, the integrators, and the run settings.
-pub struct Comparison {
-    /// The scene to compare on.
-    pub entry: &'static SceneEntry,
-    /// Its parameters, the scene's defaults overridden by the flags.
-    pub params: SceneParams,
-    /// The integrators, in the order given.
-    pub integrators: Vec<Integrator>,
-    /// The time steps of a dt sweep, in seconds (empty: the scene's dt).
-    pub dts_s: Vec<f64>,
-    /// Where the recording goes, checked.
-    pub output: Output,
-    /// How the viewer starts playing it.
-    pub playback: Playback,
-    /// Whether to print progress and the summary.
-    pub quiet: bool,
 }
 
 /// The whole command line, with one subcommand per scene.
@@ -444,65 +340,6 @@ impl Given {
     }
 }
 
-/// A command line that was rejected.
-pub enum CliError {
-    /// Help or version was asked for (exit 0), or nothing was given (exit 2): clap prints it.
-    Shown(clap::Error),
-    /// Malformed: unknown flag or scene, unparsable number. One line, with clap's tips.
-    Usage(String),
-    /// Well-formed but out of range.
-    Input(InputError),
-}
-
-impl From<InputError> for CliError {
-    fn from(e: InputError) -> Self {
-        CliError::Input(e)
-    }
-}
-
-impl From<clap::Error> for CliError {
-    fn from(e: clap::Error) -> Self {
-        use clap::error::ErrorKind;
-        match e.kind() {
-            ErrorKind::DisplayHelp
-            | ErrorKind::DisplayVersion
-            | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => CliError::Shown(e),
-            kind => {
-                let hint = match kind {
-                    ErrorKind::InvalidSubcommand => {
-                        format!(" (scenes: {}; see `discs list`)", scenes::scene_names())
-                    }
-                    _ => " (see --help)".to_owned(),
-                };
-                CliError::Usage(format!("{}{hint}", one_line(&e.render().to_string())))
-            }
-        }
-    }
-}
-
-/// Clap's error as one line: its first line, with what follows it up to the usage (the
-/// missing arguments, the possible values, "a similar argument exists") folded in.
-fn one_line(rendered: &str) -> String {
-    let mut line = String::new();
-    for part in rendered.lines().map(str::trim) {
-        if part.starts_with("Usage:") || part.starts_with("For more information") {
-            break;
-        }
-        if part.is_empty() {
-            continue;
-        }
-        if !line.is_empty() {
-            line.push_str(if line.ends_with(':') { " " } else { "; " });
-        }
-        line.push_str(part);
-    }
-    if line.is_empty() {
-        "invalid command line".to_owned()
-    } else {
-        line
-    }
-}
-
 /// Parse and check the command line.
 ///
 /// # Errors
@@ -684,24 +521,6 @@ fn integrator_list(sub: &clap::ArgMatches, default: &[Integrator]) -> Vec<Integr
     }
 }
 
-/// A parser for a restitution, in `--restitution`'s range.
-fn restitution(text: &str) -> Result<f64, String> {
-    let spec = Param::Restitution.spec();
-    let range = spec.kind.describe(spec.unit).unwrap_or_default();
-    match (text.parse::<f64>(), spec.kind) {
-        (Ok(v), discs::param::Kind::Real(bounds)) if bounds.holds(v) => Ok(v),
-        _ => Err(format!("must be a number {range}")),
-    }
-}
-
-/// A parser for a whole number in [lo, hi], whose error states the range.
-fn whole(lo: u64, hi: u64) -> impl Fn(&str) -> Result<u64, String> + Clone + Send + Sync + 'static {
-    move |text: &str| match text.parse::<i128>() {
-        Ok(v) if (i128::from(lo)..=i128::from(hi)).contains(&v) => Ok(v as u64),
-        _ => Err(format!("must be {}", scenes::whole_range(lo, hi))),
-    }
-}
-
 impl OutputArgs {
     /// The chosen destination, checked; `<default_name>.rrd` when no flag is given.
     ///
@@ -733,33 +552,4 @@ impl OutputArgs {
             Playback::FromStart
         }
     }
-}
-
-/// The parser of a name from a closed set: `values` gives the names, aliases and help, and
-/// each one clap accepts is parsed by the type's own `FromStr`.
-fn listed<T>(
-    values: impl IntoIterator<Item = clap::builder::PossibleValue>,
-) -> impl clap::builder::TypedValueParser<Value = T>
-where
-    T: std::str::FromStr + Clone + Send + Sync + 'static,
-    T::Err: std::fmt::Debug,
-{
-    use clap::builder::TypedValueParser;
-    clap::builder::PossibleValuesParser::new(values)
-        .map(|name| name.parse::<T>().expect("a listed name parses"))
-}
-
-/// The parser of an integrator's name: the names, aliases and help come from the engine's
-/// table ([`Integrator::ALL`]).
-fn integrators() -> impl clap::builder::TypedValueParser<Value = Integrator> {
-    listed(Integrator::ALL.map(|i| {
-        clap::builder::PossibleValue::new(i.name())
-            .aliases(i.aliases().iter().copied())
-            .help(i.summary())
-    }))
-}
-
-/// The parser of `--walls`: the names and help come from the engine's [`WallModel::ALL`].
-fn wall_models() -> impl clap::builder::TypedValueParser<Value = WallModel> {
-    listed(WallModel::ALL.map(|m| clap::builder::PossibleValue::new(m.name()).help(m.summary())))
 }

@@ -1,7 +1,9 @@
 //! `discs bench`: its flags, and the checked [`Action`] they make: the gas, `--pile`,
 //! `--vs-rapier` or `--long-runs`, with each part's default sizes and restitutions.
 
-use super::{restitution, whole, Action, CliError};
+use super::action::Action;
+use super::error::CliError;
+use super::values::{restitution, whole};
 use clap::{ArgMatches, Command};
 use discs::collide::TcRule;
 use discs::error::InputError;
