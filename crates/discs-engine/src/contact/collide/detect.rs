@@ -86,14 +86,52 @@ impl<'a> Reach<'a> {
     }
 }
 
+/// The per-disc pass of detection over every disc, from `start_m` on `paths` to `d`'s
+/// positions: each disc's reach for the cheap rejection into `near_all`, and the largest
+/// displacement, the largest distance from the list's anchor (one skin for all) and the discs
+/// whose paths left the list's reach (own skins), against `reach`.
+fn scan(
+    near_all: &mut Vec<Near>,
+    (start_m, paths): (&[DVec2], Paths<'_>),
+    d: &Discs,
+    reach: Option<Reach<'_>>,
+) -> (f64, f64, Vec<u32>) {
+    let n = d.len();
+    near_all.resize(n, Near::default());
+    let parts = parallel::map_ordered(n, near_all.chunks_mut(CHUNK).enumerate(), |(c, near)| {
+        let r = c * CHUNK..c * CHUNK + near.len();
+        let first = r.start;
+        let (start_k, end_k) = (&start_m[r.clone()], &d.pos_m[r.clone()]);
+        let radius_k = &d.radius_m[r.clone()];
+        let anchor_k = reach.map(|reach| reach.part(r.clone()));
+        match paths {
+            // Straight paths (the force-free gas): nothing to add, and no branch.
+            Paths::Straight => {
+                scan_chunk(first, (start_k, end_k, radius_k), anchor_k, |_| 0.0, near)
+            }
+            Paths::Curved { start_v, dt_s, .. } => {
+                let (v0, v1) = (&start_v[r.clone()], &d.vel_m_s[r]);
+                let curve = |k: usize| curve_m(v1[k] - v0[k], dt_s);
+                scan_chunk(first, (start_k, end_k, radius_k), anchor_k, curve, near)
+            }
+        }
+    });
+    let mut strays = Vec::new();
+    let (moved_m, drift_m) = parts
+        .into_iter()
+        .fold((0.0_f64, 0.0_f64), |(m, r), (pm, pr, ps)| {
+            strays.extend(ps);
+            (m.max(pm), r.max(pr))
+        });
+    (moved_m, drift_m, strays)
+}
+
 /// Per-chunk results of the per-disc pass over the discs from `first`: largest displacement
 /// in the step, largest distance from the list's anchor (one skin for all), and (own skins)
 /// the discs whose paths left the list's reach, by the test of [`Detection::check_in_reach`].
 fn scan_chunk(
     first: usize,
-    start_m: &[DVec2],
-    end_m: &[DVec2],
-    radius_m: &[f64],
+    (start_m, end_m, radius_m): (&[DVec2], &[DVec2], &[f64]),
     reach: Option<Reach<'_>>,
     curve_m: impl Fn(usize) -> f64,
     near: &mut [Near],
@@ -162,7 +200,6 @@ impl Detection {
         d: &Discs,
         rect: Rect,
     ) -> u64 {
-        let Rect { width_m, height_m } = rect;
         let n = d.len();
         let nb = &mut self.neighbours;
         let anchored = nb.anchor_m.len() == n && nb.box_m == Some(rect);
@@ -170,46 +207,10 @@ impl Detection {
             None => Reach::Shared(&nb.anchor_m),
             Some(own) => Reach::Own(&nb.anchor_m, own),
         });
-        self.near.resize(n, Near::default());
-        let parts =
-            parallel::map_ordered(n, self.near.chunks_mut(CHUNK).enumerate(), |(c, near)| {
-                let r = c * CHUNK..c * CHUNK + near.len();
-                let first = r.start;
-                let (start_k, end_k) = (&start_m[r.clone()], &d.pos_m[r.clone()]);
-                let radius_k = &d.radius_m[r.clone()];
-                let anchor_k = reach.map(|reach| reach.part(r.clone()));
-                match paths {
-                    // Straight paths (the force-free gas): nothing to add, and no branch.
-                    Paths::Straight => {
-                        scan_chunk(first, start_k, end_k, radius_k, anchor_k, |_| 0.0, near)
-                    }
-                    Paths::Curved { start_v, dt_s, .. } => {
-                        let (v0, v1) = (&start_v[r.clone()], &d.vel_m_s[r]);
-                        let curve = |k: usize| curve_m(v1[k] - v0[k], dt_s);
-                        scan_chunk(first, start_k, end_k, radius_k, anchor_k, curve, near)
-                    }
-                }
-            });
-        let mut strays = Vec::new();
-        let (moved_m, drift_m) =
-            parts
-                .into_iter()
-                .fold((0.0_f64, 0.0_f64), |(m, r), (pm, pr, ps)| {
-                    strays.extend(ps);
-                    (m.max(pm), r.max(pr))
-                });
+        let (moved_m, drift_m, strays) = scan(&mut self.near, (start_m, paths), d, reach);
         self.kinked.clear();
         if let Paths::Curved { dt_s, .. } = paths {
-            // Which discs may have met a wall: their paths are not the swept test's chords.
-            let near = &self.near;
-            self.kinked.extend((0..n).map(|k| {
-                if d.is_asleep(k) {
-                    return false; // it stays where it is
-                }
-                let margin = near[k].reach_m + d.vel_m_s[k].length() * dt_s;
-                let p = near[k].end_m;
-                p.x < margin || p.y < margin || p.x > width_m - margin || p.y > height_m - margin
-            }));
+            self.mark_kinked(d, rect, dt_s);
         }
         let nb = &mut self.neighbours;
         let own_skins = nb.own_skins().is_some();
@@ -230,15 +231,7 @@ impl Detection {
             // again.
             let limit = (stray_limit * n as f64).ceil();
             if anchored && strayed && own_skins && strays.len() as f64 <= limit {
-                for &k in &strays {
-                    let k = k as usize;
-                    let path = PathBound {
-                        from_m: start_m[k],
-                        to_m: d.pos_m[k],
-                        curve_m: curve_m(d.vel_m_s[k] - start_v[k], dt_s),
-                    };
-                    self.find_extra_partners(k, path, d);
-                }
+                self.search_strays(&strays, (start_m, start_v, dt_s), d);
                 self.test_listed(start_m, d, paths);
                 self.test_extra_pairs(start_m, d);
                 return strays.len() as u64;
@@ -255,6 +248,41 @@ impl Detection {
         }
         self.test_listed(start_m, d, paths);
         0
+    }
+
+    /// The strayed discs' partners along their paths of this step (from `start_m` with
+    /// velocities `start_v`, over `dt_s`, to `d`'s positions), found in the last build's grid
+    /// as extra partners for the step.
+    fn search_strays(
+        &mut self,
+        strays: &[u32],
+        (start_m, start_v, dt_s): (&[DVec2], &[DVec2], f64),
+        d: &Discs,
+    ) {
+        for &k in strays {
+            let k = k as usize;
+            let path = PathBound {
+                from_m: start_m[k],
+                to_m: d.pos_m[k],
+                curve_m: curve_m(d.vel_m_s[k] - start_v[k], dt_s),
+            };
+            self.find_extra_partners(k, path, d);
+        }
+    }
+
+    /// Which discs may have met a wall in a step of `dt_s` in the box `rect`: their paths are
+    /// not the swept test's chords.
+    fn mark_kinked(&mut self, d: &Discs, rect: Rect, dt_s: f64) {
+        let Rect { width_m, height_m } = rect;
+        let near = &self.near;
+        self.kinked.extend((0..d.len()).map(|k| {
+            if d.is_asleep(k) {
+                return false; // it stays where it is
+            }
+            let margin = near[k].reach_m + d.vel_m_s[k].length() * dt_s;
+            let p = near[k].end_m;
+            p.x < margin || p.y < margin || p.x > width_m - margin || p.y > height_m - margin
+        }));
     }
 
     /// The swept test of every pair of extra partners ([`Detection::extra_pairs`]), after

@@ -49,6 +49,41 @@ pub(super) struct Integrated {
 }
 
 impl ChunkContext<'_> {
+    /// The state after a step `start` + `inc` that met no wall, added to the disc's `carry`
+    /// with compensated sums; `low` is what the integrator handed back below the increment's
+    /// last bit.
+    fn plain_step(
+        &self,
+        carry: &mut Carry,
+        start: DiscState,
+        (inc, low): (Increment, Rounding),
+    ) -> DiscState {
+        let end = start.plus(inc);
+        if self.integrator.folds_carry() {
+            // IAS15 hands back the carry with its own rounding folded in: add it apart from
+            // the increment, to the last bit of the carry.
+            return DiscState {
+                pos_m: carry.pos_m.add_split(start.pos_m, inc.pos_m, low.pos_m),
+                vel_m_s: carry
+                    .vel_m_s
+                    .add_split(start.vel_m_s, inc.vel_m_s, low.vel_m_s),
+                dissipated_j: end.dissipated_j,
+            };
+        }
+        // The others hand the carry back as it was.
+        let pos_m = carry.pos_m.add(start.pos_m, inc.pos_m);
+        if self.free_flight {
+            // Neither the velocity nor the dissipated energy changes, and the velocity's
+            // carry stays zero.
+            return DiscState { pos_m, ..start };
+        }
+        DiscState {
+            pos_m,
+            vel_m_s: carry.vel_m_s.add(start.vel_m_s, inc.vel_m_s),
+            dissipated_j: end.dissipated_j,
+        }
+    }
+
     /// Advance the discs of one chunk: integrate, bounce off the walls at the moment of
     /// impact, and add plain steps with compensated summation. Returns the wall bounces' loss
     /// and the force evaluations, or the storage index of the first disc whose state stopped
@@ -102,23 +137,8 @@ impl ChunkContext<'_> {
                 return Err(NonFinite(i));
             }
             if self.walls.contains(end.pos_m, body.radius_m) {
-                if self.integrator.folds_carry() {
-                    // IAS15 hands back the carry with its own rounding folded in: add it
-                    // apart from the increment, to the last bit of the carry.
-                    pos[k] = carry[k].pos_m.add_split(start.pos_m, inc.pos_m, low.pos_m);
-                    vel[k] = carry[k]
-                        .vel_m_s
-                        .add_split(start.vel_m_s, inc.vel_m_s, low.vel_m_s);
-                    diss[k] = end.dissipated_j;
-                    continue;
-                }
-                // The others hand the carry back as it was.
-                pos[k] = carry[k].pos_m.add(start.pos_m, inc.pos_m);
-                if !self.free_flight {
-                    // (In free flight neither changes, and the velocity's carry stays zero.)
-                    vel[k] = carry[k].vel_m_s.add(start.vel_m_s, inc.vel_m_s);
-                    diss[k] = end.dissipated_j;
-                }
+                let after = self.plain_step(&mut carry[k], start, (inc, low));
+                (pos[k], vel[k], diss[k]) = (after.pos_m, after.vel_m_s, after.dissipated_j);
                 continue;
             }
             let advanced = self
