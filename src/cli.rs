@@ -72,8 +72,6 @@ pub struct OutputArgs {
 /// The whole command line, with one subcommand per scene.
 #[must_use]
 pub fn command() -> Command {
-    let all = Integrator::ALL.len();
-    let lecture: Vec<&str> = Integrator::LECTURE.iter().map(|i| i.name()).collect();
     let mut cmd = Command::new("discs")
         .version(env!("CARGO_PKG_VERSION"))
         .about(
@@ -98,50 +96,9 @@ pub fn command() -> Command {
         .subcommand(Command::new("flags").about(
             "Print the scene parameters as a Markdown table: flag, scene-file key, allowed values, meaning",
         ))
-        .subcommand(
-            RunArgs::augment_args(param_args(
-                Command::new("run")
-                    .about("Run a scene file (TOML; - reads standard input); flags override the file")
-                    .arg(
-                        clap::arg!(<FILE> "the scene file, or - for standard input (see `discs <scene> --print-scene`)")
-                            .value_parser(clap::value_parser!(PathBuf)),
-                    ),
-                Defaults::File,
-            ))
-            .long_about(None)
-            .after_help("Defaults: the file's values; a field it leaves out takes the default shown with its flag. A flag overrides both."),
-        )
-        .subcommand(
-            Command::new("accuracy")
-                .about("Run every integrator on reference problems with known answers: convergence, cost, stability limits, bounce exactness")
-                .arg(
-                    clap::arg!(--out <DIR> "folder for accuracy.md, its CSVs (accuracy.csv, stability.csv, …), its plots and accuracy.rrd; created if missing")
-                        .value_parser(clap::value_parser!(PathBuf))
-                        .default_value("."),
-                )
-                .arg(
-                    clap::arg!(--integrators <LIST>)
-                        .help(format!("comma-separated integrators to include [default: all {all}]"))
-                        .value_parser(integrators())
-                        .value_delimiter(','),
-                ),
-        )
-        .subcommand(
-            CommonArgs::augment_args(param_args(
-                Command::new("compare")
-                    .about("Run one scene through several integrators from the same start, in one recording")
-                    .arg(clap::arg!(<SCENE> "the scene to compare on (see `discs list`)"))
-                    .arg(
-                        clap::arg!(--integrators <LIST>)
-                            .help(format!("comma-separated integrators [default: {}]", lecture.join(",")))
-                            .visible_alias("integrator")
-                            .value_parser(integrators())
-                            .value_delimiter(','),
-                    ),
-                Defaults::Scenes,
-            ))
-            .long_about(None),
-        )
+        .subcommand(run_command())
+        .subcommand(accuracy_command())
+        .subcommand(compare_command())
         .subcommand(bench::command())
         .subcommand(
             Command::new("inspect")
@@ -161,6 +118,63 @@ pub fn command() -> Command {
         cmd = cmd.subcommand(sub);
     }
     cmd
+}
+
+/// The `run` subcommand: a scene file, and every scene parameter's flag to override it.
+fn run_command() -> Command {
+    RunArgs::augment_args(param_args(
+        Command::new("run")
+            .about("Run a scene file (TOML; - reads standard input); flags override the file")
+            .arg(
+                clap::arg!(<FILE> "the scene file, or - for standard input (see `discs <scene> --print-scene`)")
+                    .value_parser(clap::value_parser!(PathBuf)),
+            ),
+        Defaults::File,
+    ))
+    .long_about(None)
+    .after_help("Defaults: the file's values; a field it leaves out takes the default shown with its flag. A flag overrides both.")
+}
+
+/// The `accuracy` subcommand.
+fn accuracy_command() -> Command {
+    let all = Integrator::ALL.len();
+    Command::new("accuracy")
+        .about("Run every integrator on reference problems with known answers: convergence, cost, stability limits, bounce exactness")
+        .arg(
+            clap::arg!(--out <DIR> "folder for accuracy.md, its CSVs (accuracy.csv, stability.csv, …), its plots and accuracy.rrd; created if missing")
+                .value_parser(clap::value_parser!(PathBuf))
+                .default_value("."),
+        )
+        .arg(
+            clap::arg!(--integrators <LIST>)
+                .help(format!("comma-separated integrators to include [default: all {all}]"))
+                .value_parser(integrators())
+                .value_delimiter(','),
+        )
+}
+
+/// The `compare` subcommand: one scene through several integrators.
+fn compare_command() -> Command {
+    let lecture: Vec<&str> = Integrator::LECTURE.iter().map(|i| i.name()).collect();
+    CommonArgs::augment_args(param_args(
+        Command::new("compare")
+            .about(
+                "Run one scene through several integrators from the same start, in one recording",
+            )
+            .arg(clap::arg!(<SCENE> "the scene to compare on (see `discs list`)"))
+            .arg(
+                clap::arg!(--integrators <LIST>)
+                    .help(format!(
+                        "comma-separated integrators [default: {}]",
+                        lecture.join(",")
+                    ))
+                    .visible_alias("integrator")
+                    .value_parser(integrators())
+                    .value_delimiter(','),
+            ),
+        Defaults::Scenes,
+    ))
+    .long_about(None)
 }
 
 /// The scene's defaults, shown under its `--help`: the same listing as a recording's

@@ -146,7 +146,7 @@ impl Observer for Chapter<'_> {
         self.run_index += 1;
         let base = format!("{}/world/{run}", self.root);
         let rgb = self.colour.or_else(|| d.color_rgb.first().copied());
-        crate::record::log_tile(self.rec, &base, Some(run), rgb, [x, y], (w, h))?;
+        crate::record::log_tile(self.rec, &base, (Some(run), rgb), [x, y], (w, h))?;
         let [r, g, b] = rgb.unwrap_or([200; 3]);
         let radii = rerun::Points2D::update_fields()
             .with_radii(d.by_id(d.radius_m.iter().map(|&r| r as f32)));

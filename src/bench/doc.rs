@@ -151,15 +151,40 @@ pub fn write(dir: &Path, part: Part, content: &str) -> anyhow::Result<()> {
 pub const RAPIER_BUILD: &str =
     "cargo build --release --locked --manifest-path comparisons/rapier/Cargo.toml";
 
-/// The whole guide around the sections' contents, in [`Part::ALL`]'s order.
+/// The whole guide around the sections' contents, in [`Part::ALL`]'s order, a section at a
+/// time.
 #[must_use]
 pub fn document(sections: &[String; 4]) -> String {
     let [gas, pile, rapier, long] = sections.each_ref().map(|s| s.as_str());
-    let commands = Part::COMMANDS.join("\n");
-    let gas = gendoc::wrapped(Part::Gas.block(), gas);
-    let pile = gendoc::wrapped(Part::Pile.block(), pile);
-    let rapier = gendoc::wrapped(Part::VsRapier.block(), rapier);
-    let long = gendoc::wrapped(Part::LongRuns.block(), long);
+    let parts = Parts {
+        commands: Part::COMMANDS.join("\n"),
+        gas: gendoc::wrapped(Part::Gas.block(), gas),
+        pile: gendoc::wrapped(Part::Pile.block(), pile),
+        rapier: gendoc::wrapped(Part::VsRapier.block(), rapier),
+        long: gendoc::wrapped(Part::LongRuns.block(), long),
+    };
+    [
+        section_intro(&parts),
+        section_gas(&parts),
+        section_pile(&parts),
+        section_rapier(&parts),
+        section_long_runs(&parts),
+    ]
+    .concat()
+}
+
+/// The guide's generated blocks, each wrapped, and the commands that write them.
+struct Parts {
+    commands: String,
+    gas: String,
+    pile: String,
+    rapier: String,
+    long: String,
+}
+
+/// The guide's intro section.
+fn section_intro(parts: &Parts) -> String {
+    let Parts { commands, .. } = parts;
     format!(
         r"# Performance
 
@@ -176,7 +201,16 @@ what these write into `docs`, the rapier harness built first:
 Every figure below is a timing of this machine, so a rerun elsewhere gives other figures; the
 columns that are not timings (contacts, list builds, drift, the bit-identical check) are the
 same anywhere.
+"
+    )
+}
 
+/// The guide's gas section.
+fn section_gas(parts: &Parts) -> String {
+    let Parts { gas, .. } = parts;
+    let max_arrow_discs = crate::scenes::MAX_ARROW_DISCS;
+    format!(
+        r"
 ## The gas at growing N: `discs bench`
 
 This runs the `gas` scene (15% area fraction, dt = 1 ms, no forces, e = 1) with logging off,
@@ -200,7 +234,7 @@ impulses and position fixes. *Steps per list build* is how long the neighbour li
 includes the warmed-up world, the copy each timed run works on and the process's baseline.
 The logging line times the same gas logged every 10 steps against the run unlogged; the
 positions, as f32, are the only per-frame data, since radii and colours are static, and above
-10,000 discs no velocity arrows are logged.
+{max_arrow_discs} discs no velocity arrows are logged.
 
 Above 16,384 discs a world with collisions keeps its discs stored in the grid's cell order,
 re-sorted every 16 steps, so that building the list and testing pairs read memory nearly in
@@ -208,7 +242,15 @@ sequence; a world with collisions under forces does so from 4,097 discs (`REORDE
 `crates/discs-engine/src/pipeline/world/mod.rs`). Each disc keeps its identity (`Discs::id`), which the recorder and blow-up
 reports use (`crates/discs-engine/src/contact/collide/broadphase_tests.rs`). The skin of the neighbour list is `SKIN_PER_RADIUS`
 in `crates/discs-engine/src/contact/collide/settings.rs`; `bench --sizes 100000` is the run to time a change of it with.
+"
+    )
+}
 
+/// The guide's pile section.
+fn section_pile(parts: &Parts) -> String {
+    let Parts { pile, .. } = parts;
+    format!(
+        r"
 ## A pile under gravity: `discs bench --pile`
 
 This times the `collisions` scene (gravity, Verlet, dt = 1 ms) over its whole default 10 s at
@@ -238,7 +280,15 @@ contacts and wall bounces it had in that step, and gives their median, 99th perc
 largest over the run. A disc caught in a collapse can have well over a hundred in one step,
 each one slower than the last; the TC rule (the first column, `--tc-rule`; see the physics
 guide) turns a busy disc's contacts elastic, and keeps the 99th percentile to a few dozen.
+"
+    )
+}
 
+/// The guide's rapier section.
+fn section_rapier(parts: &Parts) -> String {
+    let Parts { rapier, .. } = parts;
+    format!(
+        r"
 ## Beside rapier: `discs bench --vs-rapier BIN`
 
 This runs the same e = 0.5 piles in rapier2d-f64 and here. `comparisons/rapier/` is the
@@ -258,7 +308,15 @@ inelastic contacts, and any error. Rapier keeps no ledger of what it dissipates,
 cannot be split into the two; this side's *drift* is the ledger's balance, E_kin + E_pot +
 E_diss against the start, which is the integrator's error alone. *Discs against rapier* is
 rapier's wall time over this side's.
+"
+    )
+}
 
+/// The guide's long runs section.
+fn section_long_runs(parts: &Parts) -> String {
+    let Parts { long, .. } = parts;
+    format!(
+        r"
 ## Long runs: `discs bench --long-runs`
 
 This records one run of 10⁷ steps of `bounce`, logged every 100 steps, and samples the

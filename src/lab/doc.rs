@@ -133,14 +133,66 @@ fn headline(report: &Report, miss: &str) -> String {
     crate::gendoc::headline(&rows)
 }
 
-/// The guide `docs/accuracy.md` for `report`.
+/// What the guide `docs/accuracy.md` quotes, each figure and table rendered.
+struct Figures {
+    convergence: String,
+    stability: String,
+    long_runs: String,
+    growth: String,
+    collisions: String,
+    eos: String,
+    miss: String,
+    headline: String,
+    sie: String,
+    sie_drag: String,
+    y4: String,
+    bm4: String,
+    bm6: String,
+    lecture_rk4: String,
+    eos_discs: usize,
+    eos_duration: f64,
+}
+
+/// The guide `docs/accuracy.md` for `report`, a section at a time.
 #[must_use]
 pub fn markdown(report: &Report) -> String {
     let [convergence, stability, long_runs, growth, collisions, eos] =
         tables(report).map(|(_, t)| t.untimed().markdown());
     let miss = worst_order_miss(report).map_or("–".to_owned(), |m| format!("{m:.2}"));
     let kepler = |i| fitted(report, Problem::Kepler, i);
-    let headline = headline(report, &miss);
+    let f = Figures {
+        headline: headline(report, &miss),
+        convergence,
+        stability,
+        long_runs,
+        growth,
+        collisions,
+        eos,
+        miss,
+        sie: kepler(Integrator::SemiImplicitEuler),
+        sie_drag: fitted(report, Problem::DragFall, Integrator::SemiImplicitEuler),
+        y4: kepler(Integrator::Yoshida4),
+        bm4: kepler(Integrator::BlanesMoan4),
+        bm6: kepler(Integrator::BlanesMoan6),
+        lecture_rk4: lecture_gain_percent(report, Integrator::Rk4),
+        eos_discs: super::EOS_DISCS,
+        eos_duration: super::EOS_DURATION_S,
+    };
+    [
+        section_intro(&f),
+        section_problems(&f),
+        section_stability(&f),
+        section_long_runs(&f),
+        section_energy_growth(&f),
+        section_many_discs(&f),
+        section_equation_of_state(&f),
+    ]
+    .concat()
+}
+
+/// The guide's intro section.
+fn section_intro(f: &Figures) -> String {
+    let Figures { headline, .. } = f;
     format!(
         r#"# Accuracy
 
@@ -159,7 +211,24 @@ in `accuracy.csv`, `ns per disc-step` in `accuracy_table.csv`, `disc-steps/s` in
 
 In short:
 
-{headline}
+{headline}"#
+    )
+}
+
+/// The guide's problems section.
+fn section_problems(f: &Figures) -> String {
+    let Figures {
+        convergence,
+        miss,
+        sie,
+        sie_drag,
+        y4,
+        bm4,
+        bm6,
+        ..
+    } = f;
+    format!(
+        r#"
 ## The reference problems
 
 The lab runs every integrator on three problems with known answers:
@@ -210,7 +279,15 @@ Reading the table:
   checks both, and the orders with drag and the pull against a tight reference).
 - Force evaluations per step are the cost to compare; the time per disc-step of a one-disc run
   is mostly per-step overhead.
+"#
+    )
+}
 
+/// The guide's stability section.
+fn section_stability(f: &Figures) -> String {
+    let Figures { stability, .. } = f;
+    format!(
+        r#"
 ## Stability limits
 
 Measured by bisection on dt and compared with theory (derivations in `crates/discs-engine/src/dynamics/stability.rs`):
@@ -220,7 +297,19 @@ Under drag, `yoshida4` and the Blanes–Moan methods compose exact drag flows, s
 unstable. On the orbit, the Blanes–Moan methods are stable up to about π, with narrow unstable
 bands beyond it; the lab also scans the one-step map's spectral radius on a fine grid, since a
 band can be narrower than the growth scan's step.
+"#
+    )
+}
 
+/// The guide's long runs section.
+fn section_long_runs(f: &Figures) -> String {
+    let Figures {
+        long_runs,
+        lecture_rk4,
+        ..
+    } = f;
+    format!(
+        r#"
 ## Long runs and bounces
 
 The Kepler energy error is the largest value within an orbit, compared between orbit 10 and
@@ -232,7 +321,15 @@ The symplectic methods stay bounded, and explicit Euler is flagged. Every method
 keeps the drop height over 1000 elastic bounces and gives e² per inelastic bounce, to
 round-off. The lecture's end-of-step flip, kept as `--walls lecture`, changes the energy by
 {lecture_rk4} in 100 bounces even with RK4.
+"#
+    )
+}
 
+/// The guide's energy growth section.
+fn section_energy_growth(f: &Figures) -> String {
+    let Figures { growth, .. } = f;
+    format!(
+        r#"
 ## Energy growth
 
 Over 10,000 Kepler orbits (e = 0.6, 1000 steps per orbit; `dopri5` at its default tolerance;
@@ -253,7 +350,15 @@ orbits.
 The convergence table's energy errors are given both at the end time and as the largest over
 the run: a symplectic method's energy error returns near zero at each pericentre, so its value
 at the end time understates it.
+"#
+    )
+}
 
+/// The guide's many discs section.
+fn section_many_discs(f: &Figures) -> String {
+    let Figures { collisions, .. } = f;
+    format!(
+        r#"
 ## Many discs
 
 Task 4: the `collisions` scene (N = 200, e = 1, gravity) for its first 2 s at dt = 4, 2, 1 and
@@ -264,7 +369,20 @@ the disc-steps/s of each run, a run of a tenth of a second or less):
 Since the contacts are exact, the drift is the integrator's own: explicit and semi-implicit
 Euler drift at first order, and every method exact under constant gravity stays at round-off.
 A smaller dt costs more steps but fewer contacts per step.
+"#
+    )
+}
 
+/// The guide's equation of state section.
+fn section_equation_of_state(f: &Figures) -> String {
+    let Figures {
+        eos,
+        eos_discs,
+        eos_duration,
+        ..
+    } = f;
+    format!(
+        r#"
 ## The equation of state
 
 A force-free gas of {eos_discs} equal discs (`discs gas --n {eos_discs} --radius-ratio 1
@@ -279,14 +397,6 @@ Henderson's (1 + η²/8)/(1 − η)² and Kolafa & Rottner's values (2006) at th
 
 The virial reads Z to a fraction of a percent; the walls see fewer impulses and carry the
 larger error. Henderson's formula lies above Kolafa–Rottner's from η ≈ 0.4 on.
-"#,
-        sie = kepler(Integrator::SemiImplicitEuler),
-        sie_drag = fitted(report, Problem::DragFall, Integrator::SemiImplicitEuler),
-        y4 = kepler(Integrator::Yoshida4),
-        bm4 = kepler(Integrator::BlanesMoan4),
-        bm6 = kepler(Integrator::BlanesMoan6),
-        lecture_rk4 = lecture_gain_percent(report, Integrator::Rk4),
-        eos_discs = super::EOS_DISCS,
-        eos_duration = super::EOS_DURATION_S,
+"#
     )
 }

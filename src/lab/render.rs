@@ -8,6 +8,7 @@ use crate::integrators::Integrator;
 use crate::stability::{self, Limit};
 use crate::table::Table;
 use anyhow::Context as _;
+use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::fmt::Write as _;
 use std::path::Path;
@@ -497,7 +498,6 @@ pub fn plot_growth(report: &Report, path: &Path) -> anyhow::Result<()> {
 /// # Errors
 /// When the PNG cannot be written.
 pub fn plot_eos(report: &Report, path: &Path) -> anyhow::Result<()> {
-    use crate::thermo::{henderson_z, kolafa_rottner_z, KOLAFA_ROTTNER_MAX_ETA};
     static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
     let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
     let err = |e: DrawingAreaErrorKind<_>| anyhow::anyhow!("{e}");
@@ -510,12 +510,32 @@ pub fn plot_eos(report: &Report, path: &Path) -> anyhow::Result<()> {
         .filter_map(|p| p.reading.as_ref().ok())
         .collect();
     let eta_max = 0.65;
+    let green = RGBColor(0, 158, 115);
+    eos_curves(&top, &readings, eta_max)?;
+    eos_departures(&bottom, &readings, (eta_max, green))?;
+    root.present()
+        .with_context(|| format!("cannot write {}", path.display()))?;
+    Ok(())
+}
+
+/// The upper chart of [`plot_eos`]: Z against η from the virial and the walls, beside
+/// Henderson's and Kolafa–Rottner's curves, up to `eta_max`.
+fn eos_curves<DB: DrawingBackend>(
+    top: &DrawingArea<DB, Shift>,
+    readings: &[&crate::thermo::Reading],
+    eta_max: f64,
+) -> anyhow::Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    use crate::thermo::{henderson_z, kolafa_rottner_z, KOLAFA_ROTTNER_MAX_ETA};
+    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow::anyhow!("{e}");
     let z_max = readings
         .iter()
         .map(|r| r.z_virial.0.max(r.z_wall.0))
         .fold(henderson_z(KOLAFA_ROTTNER_MAX_ETA), f64::max)
         * 1.05;
-    let mut chart = ChartBuilder::on(&top)
+    let mut chart = ChartBuilder::on(top)
         .caption(
             format!(
                 "Hard-disc equation of state: {} equal discs, {} s per area fraction",
@@ -591,6 +611,21 @@ pub fn plot_eos(report: &Report, path: &Path) -> anyhow::Result<()> {
         .position(SeriesLabelPosition::UpperLeft)
         .draw()
         .map_err(err)?;
+    Ok(())
+}
+
+/// The lower chart of [`plot_eos`]: each reading's departure from Kolafa–Rottner in
+/// percent, with its standard error as a bar, against the zero line in `green`.
+fn eos_departures<DB: DrawingBackend>(
+    bottom: &DrawingArea<DB, Shift>,
+    readings: &[&crate::thermo::Reading],
+    (eta_max, green): (f64, RGBColor),
+) -> anyhow::Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow::anyhow!("{e}");
+    let (blue, orange) = (RGBColor(0, 114, 178), RGBColor(230, 159, 0));
     // Below: each reading against Kolafa–Rottner, in percent, ± its standard error.
     let departures = |pick: fn(&crate::thermo::Reading) -> (f64, f64)| -> Vec<(f64, f64, f64)> {
         readings
@@ -609,7 +644,7 @@ pub fn plot_eos(report: &Report, path: &Path) -> anyhow::Result<()> {
         .map(|&(_, d, se)| d.abs() + se)
         .fold(0.5, f64::max)
         * 1.2;
-    let mut chart = ChartBuilder::on(&bottom)
+    let mut chart = ChartBuilder::on(bottom)
         .margin(16)
         .x_label_area_size(40)
         .y_label_area_size(70)
@@ -647,8 +682,6 @@ pub fn plot_eos(report: &Report, path: &Path) -> anyhow::Result<()> {
             )
             .map_err(err)?;
     }
-    root.present()
-        .with_context(|| format!("cannot write {}", path.display()))?;
     Ok(())
 }
 

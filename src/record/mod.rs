@@ -121,8 +121,7 @@ impl Recorder {
                 log_tile(
                     &recorder.rec,
                     &Entities::run(&run.label),
-                    name,
-                    run.world.discs.color_rgb.first().copied(),
+                    (name, run.world.discs.color_rgb.first().copied()),
                     grid.offset_m(ranks[k], w, h),
                     (w, h),
                 )?;
@@ -685,8 +684,7 @@ const NAME_ABOVE: f32 = 0.16;
 pub fn log_tile(
     rec: &RecordingStream,
     tile: &str,
-    name: Option<&str>,
-    rgb: Option<[u8; 3]>,
+    (name, rgb): (Option<&str>, Option<[u8; 3]>),
     [x, y]: [f32; 2],
     (w, h): (f32, f32),
 ) -> anyhow::Result<()> {

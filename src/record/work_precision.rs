@@ -93,10 +93,8 @@ fn tick_label(t: f64) -> String {
 fn chart(
     rec: &RecordingStream,
     root: &str,
-    families: &[Family],
-    colours: &[Vec<[u8; 3]>],
-    x_name: &str,
-    x_of: fn(&Point) -> f64,
+    (families, colours): (&[Family], &[Vec<[u8; 3]>]),
+    (x_name, x_of): (&str, fn(&Point) -> f64),
 ) -> anyhow::Result<()> {
     let drift = |p: &Point, largest: bool| {
         let d = if largest {
@@ -221,16 +219,14 @@ pub fn log(
     families: &[Family],
     colours: &[Vec<[u8; 3]>],
 ) -> anyhow::Result<()> {
-    chart(rec, Entities::SWEEP_DT, families, colours, "dt (s)", |p| {
-        p.dt_s.log10()
-    })?;
+    let runs = (families, colours);
     chart(
         rec,
-        Entities::SWEEP_COST,
-        families,
-        colours,
-        "force evaluations",
-        |p| (p.force_evaluations.max(1) as f64).log10(),
+        Entities::SWEEP_DT,
+        runs,
+        ("dt (s)", |p| p.dt_s.log10()),
     )?;
+    let cost = |p: &Point| (p.force_evaluations.max(1) as f64).log10();
+    chart(rec, Entities::SWEEP_COST, runs, ("force evaluations", cost))?;
     Ok(())
 }
