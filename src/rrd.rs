@@ -156,42 +156,7 @@ pub fn read_partial(path: &Path) -> anyhow::Result<Reading> {
             }
         };
         decoded += 1;
-        if store.kind() == StoreKind::Blueprint {
-            contents.blueprint_chunks += 1;
-            contents
-                .blueprint_components
-                .entry(chunk.entity_path().to_string())
-                .or_default()
-                .extend(
-                    chunk
-                        .component_descriptors()
-                        .map(|d| d.component.to_string()),
-                );
-            continue;
-        }
-        let entity = chunk.entity_path().to_string();
-        let names = contents.components.entry(entity.clone()).or_default();
-        names.extend(
-            chunk
-                .component_descriptors()
-                .map(|d| d.component.to_string()),
-        );
-        if chunk.is_static() {
-            let components: Vec<_> = chunk.component_descriptors().map(|d| d.component).collect();
-            if let Some(unit) = chunk.clone().into_unit() {
-                for c in components {
-                    contents
-                        .static_instances
-                        .insert(format!("{entity}:{c}"), unit.num_instances(c));
-                }
-            }
-            contents.static_entities.insert(entity);
-        } else {
-            *contents.rows.entry(entity).or_default() += chunk.num_rows();
-            contents
-                .timelines
-                .extend(chunk.timelines().keys().map(|t| t.to_string()));
-        }
+        contents.add(store.kind(), &chunk);
     }
     if damage.is_none() && !is_complete(path)? {
         damage = Some(Damage {
@@ -201,6 +166,46 @@ pub fn read_partial(path: &Path) -> anyhow::Result<Reading> {
         });
     }
     Ok(Reading { contents, damage })
+}
+
+impl Contents {
+    /// Count one decoded chunk of a store of `kind`: its entity's components, and its rows
+    /// and timelines, or, static, its instances; a blueprint chunk apart.
+    fn add(&mut self, kind: StoreKind, chunk: &Chunk) {
+        if kind == StoreKind::Blueprint {
+            self.blueprint_chunks += 1;
+            self.blueprint_components
+                .entry(chunk.entity_path().to_string())
+                .or_default()
+                .extend(
+                    chunk
+                        .component_descriptors()
+                        .map(|d| d.component.to_string()),
+                );
+            return;
+        }
+        let entity = chunk.entity_path().to_string();
+        let names = self.components.entry(entity.clone()).or_default();
+        names.extend(
+            chunk
+                .component_descriptors()
+                .map(|d| d.component.to_string()),
+        );
+        if chunk.is_static() {
+            let components: Vec<_> = chunk.component_descriptors().map(|d| d.component).collect();
+            if let Some(unit) = chunk.clone().into_unit() {
+                for c in components {
+                    self.static_instances
+                        .insert(format!("{entity}:{c}"), unit.num_instances(c));
+                }
+            }
+            self.static_entities.insert(entity);
+        } else {
+            *self.rows.entry(entity).or_default() += chunk.num_rows();
+            self.timelines
+                .extend(chunk.timelines().keys().map(|t| t.to_string()));
+        }
+    }
 }
 
 /// Whether the file at `path` ends with a complete RRD stream footer: the last thing rerun's

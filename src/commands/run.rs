@@ -7,6 +7,23 @@ use discs::scenes::Scene;
 use discs::simulate::{Frame, Observer, RunSummary};
 use std::time::Instant;
 
+/// What a run says before it starts: the output's warning, stale temporary files removed,
+/// the scene's stability warnings and the size estimate of a long recording.
+fn warn_before(scene: &Scene, output: &discs::output::Output) {
+    if let Some(warning) = output.warning() {
+        tell!("warning: {warning}");
+    }
+    for note in output.remove_stale_temporaries() {
+        tell!("note: {note}");
+    }
+    for warning in stability_warnings(scene) {
+        tell!("warning: {warning}");
+    }
+    if let Some(warning) = size_warning(scene, output.records_to_a_file()) {
+        tell!("warning: {warning}");
+    }
+}
+
 /// Run the job: warnings first, then the scene into its output, then one summary line (on
 /// stderr when the recording goes to stdout).
 ///
@@ -20,18 +37,7 @@ pub fn run(job: Job) -> anyhow::Result<()> {
         quiet,
         costs,
     } = job;
-    if let Some(warning) = output.warning() {
-        tell!("warning: {warning}");
-    }
-    for note in output.remove_stale_temporaries() {
-        tell!("note: {note}");
-    }
-    for warning in stability_warnings(&scene) {
-        tell!("warning: {warning}");
-    }
-    if let Some(warning) = size_warning(&scene, output.records_to_a_file()) {
-        tell!("warning: {warning}");
-    }
+    warn_before(&scene, &output);
     let to_stderr = output.is_stdout();
     let checks_writes = output.checks_writes();
     discs::interrupt::watch_run(

@@ -8,6 +8,8 @@ use crate::integrators::Integrator;
 use crate::stability::{self, Limit};
 use crate::table::Table;
 use anyhow::Context as _;
+use plotters::coord::cartesian::Cartesian2d;
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::fmt::Write as _;
@@ -518,23 +520,16 @@ pub fn plot_eos(report: &Report, path: &Path) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// The upper chart of [`plot_eos`]: Z against η from the virial and the walls, beside
-/// Henderson's and Kolafa–Rottner's curves, up to `eta_max`.
-fn eos_curves<DB: DrawingBackend>(
+/// The upper chart's axes for η up to `eta_max` and Z up to `z_max`, captioned and meshed.
+fn eos_chart<DB: DrawingBackend>(
     top: &DrawingArea<DB, Shift>,
-    readings: &[&crate::thermo::Reading],
     eta_max: f64,
-) -> anyhow::Result<()>
+    z_max: f64,
+) -> anyhow::Result<ChartContext<'_, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>>
 where
     DB::ErrorType: 'static,
 {
-    use crate::thermo::{henderson_z, kolafa_rottner_z, KOLAFA_ROTTNER_MAX_ETA};
     let err = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow::anyhow!("{e}");
-    let z_max = readings
-        .iter()
-        .map(|r| r.z_virial.0.max(r.z_wall.0))
-        .fold(henderson_z(KOLAFA_ROTTNER_MAX_ETA), f64::max)
-        * 1.05;
     let mut chart = ChartBuilder::on(top)
         .caption(
             format!(
@@ -556,6 +551,27 @@ where
         .label_style(("sans-serif", 16))
         .draw()
         .map_err(err)?;
+    Ok(chart)
+}
+
+/// The upper chart of [`plot_eos`]: Z against η from the virial and the walls, beside
+/// Henderson's and Kolafa–Rottner's curves, up to `eta_max`.
+fn eos_curves<DB: DrawingBackend>(
+    top: &DrawingArea<DB, Shift>,
+    readings: &[&crate::thermo::Reading],
+    eta_max: f64,
+) -> anyhow::Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    use crate::thermo::{henderson_z, kolafa_rottner_z, KOLAFA_ROTTNER_MAX_ETA};
+    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow::anyhow!("{e}");
+    let z_max = readings
+        .iter()
+        .map(|r| r.z_virial.0.max(r.z_wall.0))
+        .fold(henderson_z(KOLAFA_ROTTNER_MAX_ETA), f64::max)
+        * 1.05;
+    let mut chart = eos_chart(top, eta_max, z_max)?;
     let curve = |f: &dyn Fn(f64) -> Option<f64>, to: f64| -> Vec<(f64, f64)> {
         (0..=200)
             .map(|k| to * f64::from(k) / 200.0)
