@@ -95,7 +95,7 @@ fn scan(
     (start_m, paths): (&[DVec2], Paths<'_>),
     d: &Discs,
     reach: Option<Reach<'_>>,
-) -> (f64, f64, Vec<u32>) {
+) -> Scanned {
     let n = d.len();
     near_all.resize(n, Near::default());
     let parts = parallel::map_ordered(n, near_all.chunks_mut(CHUNK).enumerate(), |(c, near)| {
@@ -116,14 +116,30 @@ fn scan(
             }
         }
     });
-    let mut strays = Vec::new();
-    let (moved_m, drift_m) = parts
-        .into_iter()
-        .fold((0.0_f64, 0.0_f64), |(m, r), (pm, pr, ps)| {
-            strays.extend(ps);
-            (m.max(pm), r.max(pr))
-        });
-    (moved_m, drift_m, strays)
+    parts.into_iter().fold(Scanned::default(), Scanned::merge)
+}
+
+/// What the per-disc pass of detection found, over some discs or all of them.
+#[derive(Clone, Debug, Default, PartialEq)]
+struct Scanned {
+    /// The largest displacement in the step, in metres.
+    moved_m: f64,
+    /// The largest distance from the list's anchor (one skin for all), in metres.
+    drift_m: f64,
+    /// The discs whose paths left the list's reach (own skins), in disc order.
+    strays: Vec<u32>,
+}
+
+impl Scanned {
+    /// This pass and the next chunk's, in disc order.
+    fn merge(mut self, next: Scanned) -> Scanned {
+        self.strays.extend(next.strays);
+        Scanned {
+            moved_m: self.moved_m.max(next.moved_m),
+            drift_m: self.drift_m.max(next.drift_m),
+            strays: self.strays,
+        }
+    }
 }
 
 /// Per-chunk results of the per-disc pass over the discs from `first`: largest displacement
@@ -135,7 +151,7 @@ fn scan_chunk(
     reach: Option<Reach<'_>>,
     curve_m: impl Fn(usize) -> f64,
     near: &mut [Near],
-) -> (f64, f64, Vec<u32>) {
+) -> Scanned {
     let (mut moved2, mut drift2) = (0.0_f64, 0.0_f64);
     let mut strays = Vec::new();
     for k in 0..near.len() {
@@ -164,7 +180,11 @@ fn scan_chunk(
             None => {}
         }
     }
-    (moved2.sqrt(), drift2.sqrt(), strays)
+    Scanned {
+        moved_m: moved2.sqrt(),
+        drift_m: drift2.sqrt(),
+        strays,
+    }
 }
 
 /// A path whose velocity changes by Δv over a step of h strays from its chord by at most
@@ -207,7 +227,11 @@ impl Detection {
             None => Reach::Shared(&nb.anchor_m),
             Some(own) => Reach::Own(&nb.anchor_m, own),
         });
-        let (moved_m, drift_m, strays) = scan(&mut self.near, (start_m, paths), d, reach);
+        let Scanned {
+            moved_m,
+            drift_m,
+            strays,
+        } = scan(&mut self.near, (start_m, paths), d, reach);
         self.kinked.clear();
         if let Paths::Curved { dt_s, .. } = paths {
             self.mark_kinked(d, rect, dt_s);
