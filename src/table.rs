@@ -1,9 +1,10 @@
-//! The one writer of tables: every Markdown table `discs` prints or writes into a document is a
-//! [`Table`]. One table, three renderings: the Markdown the terminal prints (every column), the Markdown
-//! the generated docs hold (without the machine's timings, so that a rerun anywhere writes
-//! them byte for byte) and the CSV written beside them (every column). A committed CSV reads
-//! back with [`Table::parse_csv`], which is how a test checks that a doc's table says what
-//! its CSV says.
+//! The one writer of tables: every Markdown table `discs` prints or writes into a document is
+//! a [`Table`], and every headline row a guide quotes is a [`row`]. One table, three
+//! renderings: the Markdown the terminal prints (every column), the Markdown the generated
+//! docs hold (without the machine's timings, so that a rerun anywhere writes them byte for
+//! byte) and the CSV written beside them (every column). A committed CSV reads back with
+//! [`Table::parse_csv`], which is how a test checks that a doc's table says what its CSV
+//! says.
 
 use std::fmt::Write as _;
 
@@ -153,6 +154,8 @@ mod tests {
             t.untimed().markdown(),
             "| integrator | max \\|ΔE/E\\|, orbit 1 |\n|---|---|\n| rk4 | say \"1e-8\", then |\n"
         );
+        // An empty cell is one space wide, and a cell's own pipe is escaped.
+        assert_eq!(row(&["a", "", "b|c"]), "| a | | b\\|c |");
         assert_eq!(Table::parse_csv("a,b\n1\n"), None);
         assert_eq!(Table::parse_csv("a,\"b\n"), None);
     }
