@@ -5,7 +5,7 @@ pub mod doc;
 pub mod fidelity;
 pub mod rapier;
 
-use crate::collide::TcRule;
+use crate::law::TcRule;
 use crate::record;
 use crate::scenes::{self, Scene, SceneParams};
 use crate::simulate::{Frame, Observer};
@@ -344,12 +344,10 @@ pub fn measure_pile(n: usize, restitution: f64, tc_rule: TcRule) -> anyhow::Resu
     })
 }
 
-/// Give every run of `scene` that collides the TC rule `tc_rule`.
+/// Give every run of `scene` the TC rule `tc_rule`.
 pub fn set_tc_rule(scene: &mut Scene, tc_rule: TcRule) {
     for run in &mut scene.runs {
-        if let Some(c) = run.world.collisions.as_mut() {
-            c.settings.tc = tc_rule;
-        }
+        run.world.law.tc = tc_rule;
     }
 }
 

@@ -152,7 +152,7 @@ impl Observer for Chapter<'_> {
             .with_radii(d.by_id(d.radius_m.iter().map(|&r| r as f32)));
         // Discs that may sleep take their colours per frame, dimmed while asleep: static
         // colours would hide those.
-        let styled = if world.collisions.as_ref().is_some_and(|c| c.sleeps()) {
+        let styled = if world.sleeps() {
             radii
         } else {
             radii.with_colors(
@@ -193,7 +193,7 @@ impl Observer for Chapter<'_> {
         }
         let run = f.run;
         self.rec.set_duration_secs("sim_time", world.time_s());
-        if world.collisions.as_ref().is_some_and(|c| c.sleeps()) {
+        if world.sleeps() {
             let d = &world.discs;
             let asleep = d.by_id(d.asleep.iter().copied());
             if self.drawn_asleep.get(run) != Some(&asleep) {

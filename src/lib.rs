@@ -11,6 +11,8 @@
 //! - [`parallel`]: when work runs on every core, and the ordered chunk map that keeps results
 //!   bit-identical whatever the number of threads;
 //! - [`forces`] and [`integrators`]: one file per force and per method;
+//! - [`law`]: the contact law walls and discs obey: restitution, rest speed, the TC rule and
+//!   sleeping, decided once;
 //! - [`walls`]: reflection that keeps every disc inside the box;
 //! - [`collide`]: disc–disc contacts, with a neighbour-list broadphase built on a uniform grid;
 //! - [`thermo`]: a force-free gas's temperature, pressure (virial and walls) and Z;
@@ -36,7 +38,7 @@
 //! - [`table`] and [`gendoc`]: the tables and generated blocks of the guides.
 
 pub use discs_engine::config::{error, param, values};
-pub use discs_engine::contact::{collide, walls};
+pub use discs_engine::contact::{collide, law, walls};
 pub use discs_engine::dynamics::{forces, integrators, stability, store};
 pub use discs_engine::meters::{granular, thermo};
 pub use discs_engine::pipeline::{simulate, world};

@@ -5,7 +5,7 @@
 //! rules ([`TcRule`]), it runs both on the same piles and sets the second's means against the
 //! first's, within the bounds a new model must keep.
 
-use crate::collide::TcRule;
+use crate::law::TcRule;
 use crate::scenes;
 use crate::simulate::{Frame, Observer};
 use crate::table::Table;

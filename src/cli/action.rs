@@ -40,7 +40,7 @@ pub enum Action {
         /// Restitutions, a row per size each.
         restitutions: Vec<f64>,
         /// TC rules, a row per size and restitution each.
-        tc_rules: Vec<discs::collide::TcRule>,
+        tc_rules: Vec<discs::law::TcRule>,
         /// The folder whose `performance.md` gets the tables, if any.
         out: Option<PathBuf>,
     },
@@ -54,7 +54,7 @@ pub enum Action {
         seeds: Vec<u64>,
         /// TC rules, a row per size, restitution and seed each; with two, the second's means
         /// are set against the first's.
-        tc_rules: Vec<discs::collide::TcRule>,
+        tc_rules: Vec<discs::law::TcRule>,
         /// The folder whose `physics.md` gets the table, if any.
         out: Option<PathBuf>,
     },

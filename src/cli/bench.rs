@@ -5,8 +5,8 @@ use super::action::Action;
 use super::error::CliError;
 use super::values::{restitution, whole};
 use clap::{ArgMatches, Command};
-use discs::collide::TcRule;
 use discs::error::InputError;
+use discs::law::TcRule;
 use discs::scenes::MAX_DISCS;
 use std::path::PathBuf;
 

@@ -2,7 +2,7 @@
 //! through long recorded runs.
 
 use discs::bench::{self, doc};
-use discs::collide::TcRule;
+use discs::law::TcRule;
 use std::fmt::Write as _;
 use std::path::Path;
 

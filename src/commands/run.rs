@@ -282,7 +282,7 @@ fn thermo_note(r: &discs::scenes::Run) -> String {
 /// How many of run `r`'s discs are asleep at the end, when they may sleep: `, 1950 of 2000
 /// discs asleep`; empty otherwise.
 fn asleep_note(r: &discs::scenes::Run) -> String {
-    if !r.world.collisions.as_ref().is_some_and(|c| c.sleeps()) {
+    if !r.world.sleeps() {
         return String::new();
     }
     let d = &r.world.discs;

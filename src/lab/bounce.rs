@@ -59,7 +59,7 @@ pub fn bounce_heights(
     };
     let start = (DVec2::new(5.0, RADIUS_M + DROP_HEIGHT_M), DVec2::ZERO);
     let mut world = World::one_disc(forces, (integrator, dt_s), 10.0, start, body);
-    world.walls.restitution = e;
+    world.law.restitution = e;
     world.walls.model = model;
     let mut apexes = Apexes {
         last_vy: 0.0,

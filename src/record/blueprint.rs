@@ -43,10 +43,7 @@ pub fn scene_blueprint(playback: Playback, scene: &Scene) -> Layout {
         })
         .collect();
     let contacts = scene.runs.iter().any(|r| r.world.collisions.is_some());
-    let sleeping = scene
-        .runs
-        .iter()
-        .any(|r| r.world.collisions.as_ref().is_some_and(|c| c.sleeps()));
+    let sleeping = scene.runs.iter().any(|r| r.world.sleeps());
     let gas = scene.runs.iter().any(|r| r.world.is_metered_gas());
     let sweep = sweeps_dt(scene);
     let granular = scene.runs.iter().any(|r| r.world.is_granular());

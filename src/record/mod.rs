@@ -741,7 +741,7 @@ pub const SECOND_SERIES_BRIGHTNESS: f64 = 0.55;
 
 /// Whether `world`'s discs may sleep ([`crate::collide::sleep`]).
 fn sleeps(world: &World) -> bool {
-    world.collisions.as_ref().is_some_and(|c| c.sleeps())
+    world.sleeps()
 }
 
 /// A sleeping disc's colour: its own at this fraction of its brightness.

@@ -27,6 +27,7 @@ use crate::collide::{Collisions, ContactMode};
 use crate::error::InputError;
 use crate::forces::{CentralPull, ForceSet, Gravity, StokesDrag};
 use crate::integrators::Integrator;
+use crate::law::ContactLaw;
 use crate::param::Param;
 use crate::simulate::{simulate, Observer, RunSummary, Schedule};
 use crate::store::Discs;
@@ -103,12 +104,7 @@ impl Scene {
             let k = match r.world.contact_mode() {
                 Some(ContactMode::Impulses) => 0,
                 None => 1,
-                Some(ContactMode::Events)
-                    if collapses(&r.world)
-                        && r.world.collisions.as_ref().is_some_and(Collisions::sleeps) =>
-                {
-                    3
-                }
+                Some(ContactMode::Events) if collapses(&r.world) && r.world.sleeps() => 3,
                 Some(ContactMode::Events) => 2,
             };
             ASSUMED_DISC_STEPS_PER_S[k]
@@ -180,11 +176,7 @@ pub const ASSUMED_S_PER_COLLAPSE_CONTACT: f64 = 2e-6;
 /// Whether `world` is a pile that collapses: colliding under gravity with e < 1, so that its
 /// discs fall and pile up in a burst of contacts that costs far more than its disc-steps.
 fn collapses(world: &World) -> bool {
-    world.gravity_m_s2() > 0.0
-        && world
-            .collisions
-            .as_ref()
-            .is_some_and(|c| c.settings.restitution < 1.0)
+    world.gravity_m_s2() > 0.0 && world.collisions.is_some() && world.law.restitution < 1.0
 }
 
 /// The time that a collapsing pile's contacts take over `steps` steps: the contacts of
@@ -438,10 +430,11 @@ pub(crate) fn build_runs(
     let walls = Walls {
         width_m: params.width_m,
         height_m: params.height_m,
-        restitution: params.restitution,
         model: params.walls,
-        rest_speed_m_s: params.rest_speed_m_s(),
     };
+    let law = ContactLaw::with_restitution(params.restitution)
+        .with_rest_speed(params.rest_speed_m_s())
+        .with_sleep(params.effective_sleep_speed_m_s());
     let sweep: Vec<(String, Option<f64>)> = if params.viscosities_pa_s.is_empty() {
         vec![(params.integrator.name().to_owned(), None)]
     } else {
@@ -460,11 +453,9 @@ pub(crate) fn build_runs(
             let forces = forces(params, viscosity_pa_s);
             let mut world = World::new(discs, forces, walls, params.integrator, params.dt_s);
             world.allow_blowup = params.allow_blowup;
+            world.law = law;
             if params.collide {
-                let mut c = Collisions::new(params.restitution)
-                    .with_sleep(params.effective_sleep_speed_m_s());
-                c.settings.rest_speed_m_s = params.rest_speed_m_s();
-                world.collisions = Some(c);
+                world.collisions = Some(Collisions::new());
             }
             Ok(Run { label, world })
         })

@@ -356,7 +356,7 @@ impl SceneParams {
     }
 
     /// The rest speed of contacts and wall bounces with e < 1, where a pile held together by
-    /// a force would otherwise collapse inelastically: [`crate::collide::REST_SPEED_PER_G_DT`]·a·dt,
+    /// a force would otherwise collapse inelastically: [`crate::law::REST_SPEED_PER_G_DT`]·a·dt,
     /// with a the scene's characteristic acceleration, g plus the central pull k/(L/2)² at
     /// half the box's shorter side L. 0 for e = 1 or without forces.
     #[must_use]
@@ -365,7 +365,7 @@ impl SceneParams {
         let accel_m_s2 =
             self.gravity_m_s2 + self.central_strength_m3_s2 / (half_side_m * half_side_m);
         if self.restitution < 1.0 && accel_m_s2 > 0.0 {
-            crate::collide::REST_SPEED_PER_G_DT * accel_m_s2 * self.dt_s
+            crate::law::REST_SPEED_PER_G_DT * accel_m_s2 * self.dt_s
         } else {
             0.0
         }
@@ -389,7 +389,7 @@ impl SceneParams {
     fn sleep_shown(&self) -> String {
         let v = self.effective_sleep_speed_m_s();
         if v > 0.0 {
-            let wake = crate::collide::sleep::WAKE_PER_SLEEP * v;
+            let wake = crate::law::WAKE_PER_SLEEP * v;
             let from = if self.sleep_speed_m_s.is_none() {
                 " (the rest speed)"
             } else {

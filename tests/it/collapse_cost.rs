@@ -10,7 +10,7 @@
 //! and those bounds come first.
 
 use discs::bench::measure_pile;
-use discs::collide::TcRule;
+use discs::law::TcRule;
 
 /// Discs in the pile.
 const N: usize = 600;

@@ -13,6 +13,7 @@ use crate::common;
 use discs::collide::Collisions;
 use discs::forces::{Body, ForceSet, Gravity};
 use discs::integrators::Integrator;
+use discs::law::ContactLaw;
 use discs::simulate::{simulate, Schedule};
 use discs::store::Discs;
 use discs::walls::{WallModel, Walls};
@@ -54,12 +55,11 @@ fn colliding(discs: Discs, e: f64) -> World {
     let walls = Walls {
         width_m: 100.0,
         height_m: 100.0,
-        restitution: 1.0,
         model: WallModel::Exact,
-        rest_speed_m_s: 0.0,
     };
     let mut w = World::new(discs, ForceSet::default(), walls, Integrator::Verlet, 1e-3);
-    w.collisions = Some(Collisions::new(e));
+    w.law = ContactLaw::with_restitution(e);
+    w.collisions = Some(Collisions::new());
     w
 }
 
@@ -278,18 +278,15 @@ fn a_dense_packing_settles_under_gravity_without_exploding() {
         ..ForceSet::default()
     };
     // The rest speed the scenes use under gravity with e < 1, against inelastic collapse.
-    let rest_speed_m_s = discs::collide::REST_SPEED_PER_G_DT * 9.81 * 1e-3;
+    let rest_speed_m_s = discs::law::REST_SPEED_PER_G_DT * 9.81 * 1e-3;
     let walls = Walls {
         width_m: w_m,
         height_m: h_m,
-        restitution: 0.5,
         model: WallModel::Exact,
-        rest_speed_m_s,
     };
     let mut world = World::new(discs, forces, walls, Integrator::Verlet, 1e-3);
-    let mut c = Collisions::new(0.5);
-    c.settings.rest_speed_m_s = rest_speed_m_s;
-    world.collisions = Some(c);
+    world.law = ContactLaw::with_restitution(0.5).with_rest_speed(rest_speed_m_s);
+    world.collisions = Some(Collisions::new());
     let e0 = world.energy().mechanical_j();
     let ledger0 = world.energy();
     let mut watch = common::OverlapWatch::default();

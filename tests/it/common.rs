@@ -26,12 +26,11 @@ pub fn colliding_under_gravity(
     let walls = discs::walls::Walls {
         width_m,
         height_m,
-        restitution: 1.0,
         model: discs::walls::WallModel::Exact,
-        rest_speed_m_s: 0.0,
     };
     let mut w = World::new(discs, forces, walls, Integrator::Verlet, dt_s);
-    w.collisions = Some(discs::collide::Collisions::new(restitution));
+    w.law = discs::law::ContactLaw::with_restitution(restitution);
+    w.collisions = Some(discs::collide::Collisions::new());
     w
 }
 

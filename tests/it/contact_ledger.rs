@@ -168,8 +168,7 @@ fn without_the_tc_rule_an_inelastic_pile_collapses_into_pushes() {
         p.log_every = Some(100);
         p.sleep_speed_m_s = Some(0.0);
     });
-    let c = scene.runs[0].world.collisions.as_mut().expect("collides");
-    c.settings.tc = discs::collide::TcRule::Off;
+    scene.runs[0].world.law.tc = discs::law::TcRule::Off;
     let mut watch = common::OverlapWatch::default();
     scene.simulate(&mut watch).expect("no blow-up");
     let c = scene.runs[0].world.collisions.as_ref().expect("collides");

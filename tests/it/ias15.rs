@@ -208,9 +208,7 @@ fn two_discs_from_one_state_each_bounce_on_their_own_path() {
             let walls = Walls {
                 width_m: 10.0,
                 height_m: 10.0,
-                restitution: 1.0,
                 model,
-                rest_speed_m_s: 0.0,
             };
             World::new(discs, forces.clone(), walls, IAS15, 0.1)
         };

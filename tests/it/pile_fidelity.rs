@@ -10,7 +10,7 @@
 //! the model of the TC rule over a sliding window, not the per-step one before it.
 
 use discs::bench::fidelity::{measure, FidelityRow, AREA_FRACTION_TOL, ASLEEP_AT_TOL, HEIGHT_TOL};
-use discs::collide::TcRule;
+use discs::law::TcRule;
 
 /// Discs in each pile.
 const N: usize = 600;

@@ -16,6 +16,7 @@ use crate::common;
 use discs::collide::Collisions;
 use discs::forces::{Body, ForceSet, Gravity};
 use discs::integrators::Integrator;
+use discs::law::ContactLaw;
 use discs::simulate::{Frame, Observer};
 use discs::store::Discs;
 use discs::walls::{WallModel, Walls};
@@ -102,22 +103,21 @@ fn the_settled_pile_check_fails_with_sleeping_off() {
 /// A box 2 m wide and 6 m high, walls and contacts with e = 0.5 and the rest speed the scenes
 /// use under gravity, sleeping at the rest speed: `discs` in it.
 fn inelastic_box(discs: Discs) -> World {
-    let rest_speed_m_s = discs::collide::REST_SPEED_PER_G_DT * G_M_S2 * DT_S;
+    let rest_speed_m_s = discs::law::REST_SPEED_PER_G_DT * G_M_S2 * DT_S;
     let walls = Walls {
         width_m: 2.0,
         height_m: 6.0,
-        restitution: 0.5,
         model: WallModel::Exact,
-        rest_speed_m_s,
     };
     let forces = ForceSet {
         gravity: Some(Gravity { g_m_s2: G_M_S2 }),
         ..ForceSet::default()
     };
     let mut w = World::new(discs, forces, walls, Integrator::Verlet, DT_S);
-    let mut c = Collisions::new(0.5).with_sleep(rest_speed_m_s);
-    c.settings.rest_speed_m_s = rest_speed_m_s;
-    w.collisions = Some(c);
+    w.law = ContactLaw::with_restitution(0.5)
+        .with_rest_speed(rest_speed_m_s)
+        .with_sleep(rest_speed_m_s);
+    w.collisions = Some(Collisions::new());
     w
 }
 
@@ -176,14 +176,10 @@ fn a_ball_dropped_on_a_sleeping_pile_wakes_it_and_rebounds_as_from_an_awake_one(
     // The same drop from this moment, the pile awake and sleeping off.
     let mut awake = w.clone();
     awake.discs.asleep.fill(false);
-    if let Some(c) = awake.collisions.as_mut() {
-        c.settings.sleep_speed_m_s = 0.0;
-    }
+    awake.law.sleep_speed_m_s = 0.0;
     // And the fault the test must catch: a pile that no blow wakes, struck as a wall.
     let mut unwakeable = w.clone();
-    if let Some(c) = unwakeable.collisions.as_mut() {
-        c.settings.wake_speed_m_s = f64::INFINITY;
-    }
+    unwakeable.law.wake_speed_m_s = f64::INFINITY;
     let woken_before = w.collisions.as_ref().map_or(0, |c| c.stats.woken);
     let apex_m = rebound_apex_m(&mut w);
     let apex_awake_m = rebound_apex_m(&mut awake);

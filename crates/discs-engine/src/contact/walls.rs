@@ -3,7 +3,7 @@
 //! After every step each disc is confined to R ≤ x ≤ W − R and R ≤ y ≤ H − R (the lecture's
 //! task 1: a disc never sticks out past a wall).
 //!
-//! [`Walls::advance`] locates each bounce in time. When a full step would end outside the
+//! [`Bouncing::advance`] locates each bounce in time. When a full step would end outside the
 //! box, the moment of impact inside the step is found by bisection on the sub-step length,
 //! using the scene's own integrator for the sub-steps, to a relative precision of
 //! [`IMPACT_TIME_PRECISION`] of the step. The normal velocity is reversed and multiplied by e
@@ -14,7 +14,7 @@
 //! one.
 //!
 //! Up to [`MAX_BOUNCES_PER_STEP`] bounces are located per step. Past that (a disc crossing
-//! the box many times in one step) the rest of the step is taken whole and [`Walls::confine`]
+//! the box many times in one step) the rest of the step is taken whole and [`Bouncing::confine`]
 //! mirrors the disc back: the overshoot d becomes e·d on the inside and the normal velocity
 //! −e times itself, up to [`MAX_EXACT_REFLECTIONS`] times; beyond that the position is folded
 //! back (modulo 2·(W − 2R)), the velocity is multiplied by (−e)^k for k wall crossings, and e
@@ -24,11 +24,12 @@
 //! A trajectory that leaves and re-enters the box within one step (possible only with a dt
 //! far too large for the scene) is not seen as a bounce: the step ends inside the box.
 
+use crate::contact::law::Rebound;
 use crate::dynamics::integrators::DiscState;
 use crate::energy::kinetic_loss_j;
 use glam::DVec2;
 
-/// Bounces located in time per disc per step before falling back to [`Walls::confine`].
+/// Bounces located in time per disc per step before falling back to [`Bouncing::confine`].
 pub const MAX_BOUNCES_PER_STEP: u32 = 16;
 
 /// The moment of impact is bracketed to this fraction of the remaining step.
@@ -108,24 +109,16 @@ impl Rect {
     }
 }
 
-/// A W×H box with reflecting walls.
+/// A W×H box with reflecting walls. What a bounce keeps is the contact law's
+/// ([`crate::contact::law::ContactLaw`]): [`Walls::bouncing`] applies it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Walls {
     /// Box width W in metres, > 0. CLI default 10 m.
     pub width_m: f64,
     /// Box height H in metres, > 0. CLI default 10 m.
     pub height_m: f64,
-    /// Coefficient of restitution e in [0, 1]: the fraction of the normal speed kept at a
-    /// bounce. CLI default 1 (perfectly elastic).
-    pub restitution: f64,
     /// How bounces are handled. CLI default [`WallModel::Exact`].
     pub model: WallModel,
-    /// Rest speed v_rest in m/s, ≥ 0: an exact bounce never returns slower than v_rest, so a
-    /// disc settling on the floor keeps hopping instead of coming to an exact, degenerate
-    /// rest (see [`crate::contact::collide`]); the kinetic energy a bounce changes, gain or loss, is
-    /// counted in E_diss. Default 0 (off); scenes with a force and e < 1 set
-    /// [`crate::contact::collide::REST_SPEED_PER_G_DT`]·a·dt.
-    pub rest_speed_m_s: f64,
 }
 
 impl Walls {
@@ -135,80 +128,14 @@ impl Walls {
         Rect::new(self.width_m, self.height_m)
     }
 
-    /// Mirror one disc of radius `radius_m` back off any wall it crossed during a step (the
-    /// fallback of [`Walls::advance`]). Returns the new position and velocity. The caller must
-    /// ensure 2R < W and 2R < H and a finite state.
+    /// These walls with their bounces keeping what `rebound` says: the contact law's
+    /// restitution and rest speed ([`crate::contact::law::ContactLaw::rebound`]).
     #[must_use]
-    pub fn confine(&self, pos_m: DVec2, vel_m_s: DVec2, radius_m: f64) -> (DVec2, DVec2) {
-        let (x, vx) = reflect_axis(
-            pos_m.x,
-            vel_m_s.x,
-            radius_m,
-            self.width_m - radius_m,
-            self.restitution,
-        );
-        let (y, vy) = reflect_axis(
-            pos_m.y,
-            vel_m_s.y,
-            radius_m,
-            self.height_m - radius_m,
-            self.restitution,
-        );
-        (DVec2::new(x, y), DVec2::new(vx, vy))
-    }
-
-    /// Advance one disc by `dt_s`, bouncing off the walls at the moment of impact. `step`
-    /// advances a state by a given time with the scene's integrator. Returns the new state and
-    /// the kinetic energy lost in inelastic bounces, in joules, or `None` when a sub-step
-    /// produced a non-finite state.
-    pub fn advance(
-        &self,
-        start: DiscState,
-        dt_s: f64,
-        body: crate::dynamics::forces::Body,
-        step: impl Fn(DiscState, f64) -> DiscState,
-    ) -> Option<(DiscState, f64)> {
-        if self.model == WallModel::Lecture {
-            return self.advance_lecture(start, dt_s, body, step);
+    pub fn bouncing(&self, rebound: Rebound) -> Bouncing<'_> {
+        Bouncing {
+            walls: self,
+            rebound,
         }
-        let r = body.radius_m;
-        let (mut s, mut remaining_s, mut loss_j) = (start, dt_s, 0.0);
-        for _ in 0..MAX_BOUNCES_PER_STEP {
-            let end = step(s, remaining_s);
-            if !is_finite(&end) {
-                return None;
-            }
-            if self.contains(end.pos_m, r) {
-                return Some((end, loss_j));
-            }
-            let (lo, contact, outside) = self.first_exit(s, remaining_s, r, &step)?;
-            let vel_m_s = self.bounce(contact.vel_m_s, outside.pos_m, r);
-            if lo == 0.0 && vel_m_s == contact.vel_m_s {
-                // Resting on the wall, pressed into it with no normal speed: the wall holds it.
-                return self
-                    .rest_on_wall(contact, remaining_s, r, &step)
-                    .map(|s| (s, loss_j));
-            }
-            loss_j += kinetic_loss_j(body.mass_kg, contact.vel_m_s, vel_m_s);
-            s = DiscState { vel_m_s, ..contact };
-            remaining_s -= lo;
-        }
-        // Too many bounces in one step: take the rest whole and mirror back.
-        let end = step(s, remaining_s);
-        if !is_finite(&end) {
-            return None;
-        }
-        let before = end.vel_m_s;
-        let (pos_m, vel_m_s) = self.confine(end.pos_m, end.vel_m_s, r);
-        loss_j += kinetic_loss_j(body.mass_kg, before, vel_m_s);
-        Some((
-            DiscState {
-                pos_m,
-                vel_m_s,
-                ..end
-            },
-            loss_j,
-        ))
     }
 
     /// A disc resting on a wall with no normal speed, pressed into it by the forces, over
@@ -270,6 +197,99 @@ impl Walls {
         (is_finite(&contact) && is_finite(&outside)).then_some((lo, contact, outside))
     }
 
+    /// Whether a disc of this radius lies inside the box (R ≤ x ≤ W−R, R ≤ y ≤ H−R).
+    #[must_use]
+    pub fn contains(&self, pos_m: DVec2, radius_m: f64) -> bool {
+        (radius_m..=self.width_m - radius_m).contains(&pos_m.x)
+            && (radius_m..=self.height_m - radius_m).contains(&pos_m.y)
+    }
+}
+
+/// The walls as a step meets them ([`Walls::bouncing`]): the box, and what its bounces keep.
+#[derive(Clone, Copy, Debug)]
+pub struct Bouncing<'a> {
+    walls: &'a Walls,
+    rebound: Rebound,
+}
+
+impl Bouncing<'_> {
+    /// Mirror one disc of radius `radius_m` back off any wall it crossed during a step (the
+    /// fallback of [`Bouncing::advance`]). Returns the new position and velocity. The caller must
+    /// ensure 2R < W and 2R < H and a finite state.
+    #[must_use]
+    pub fn confine(&self, pos_m: DVec2, vel_m_s: DVec2, radius_m: f64) -> (DVec2, DVec2) {
+        let (x, vx) = reflect_axis(
+            pos_m.x,
+            vel_m_s.x,
+            radius_m,
+            self.walls.width_m - radius_m,
+            self.rebound.restitution,
+        );
+        let (y, vy) = reflect_axis(
+            pos_m.y,
+            vel_m_s.y,
+            radius_m,
+            self.walls.height_m - radius_m,
+            self.rebound.restitution,
+        );
+        (DVec2::new(x, y), DVec2::new(vx, vy))
+    }
+
+    /// Advance one disc by `dt_s`, bouncing off the walls at the moment of impact. `step`
+    /// advances a state by a given time with the scene's integrator. Returns the new state and
+    /// the kinetic energy lost in inelastic bounces, in joules, or `None` when a sub-step
+    /// produced a non-finite state.
+    pub fn advance(
+        &self,
+        start: DiscState,
+        dt_s: f64,
+        body: crate::dynamics::forces::Body,
+        step: impl Fn(DiscState, f64) -> DiscState,
+    ) -> Option<(DiscState, f64)> {
+        if self.walls.model == WallModel::Lecture {
+            return self.advance_lecture(start, dt_s, body, step);
+        }
+        let r = body.radius_m;
+        let (mut s, mut remaining_s, mut loss_j) = (start, dt_s, 0.0);
+        for _ in 0..MAX_BOUNCES_PER_STEP {
+            let end = step(s, remaining_s);
+            if !is_finite(&end) {
+                return None;
+            }
+            if self.walls.contains(end.pos_m, r) {
+                return Some((end, loss_j));
+            }
+            let (lo, contact, outside) = self.walls.first_exit(s, remaining_s, r, &step)?;
+            let vel_m_s = self.bounce(contact.vel_m_s, outside.pos_m, r);
+            if lo == 0.0 && vel_m_s == contact.vel_m_s {
+                // Resting on the wall, pressed into it with no normal speed: the wall holds it.
+                return self
+                    .walls
+                    .rest_on_wall(contact, remaining_s, r, &step)
+                    .map(|s| (s, loss_j));
+            }
+            loss_j += kinetic_loss_j(body.mass_kg, contact.vel_m_s, vel_m_s);
+            s = DiscState { vel_m_s, ..contact };
+            remaining_s -= lo;
+        }
+        // Too many bounces in one step: take the rest whole and mirror back.
+        let end = step(s, remaining_s);
+        if !is_finite(&end) {
+            return None;
+        }
+        let before = end.vel_m_s;
+        let (pos_m, vel_m_s) = self.confine(end.pos_m, end.vel_m_s, r);
+        loss_j += kinetic_loss_j(body.mass_kg, before, vel_m_s);
+        Some((
+            DiscState {
+                pos_m,
+                vel_m_s,
+                ..end
+            },
+            loss_j,
+        ))
+    }
+
     /// The lecture's model: the whole step, then a velocity flip and a clamp to the wall.
     fn advance_lecture(
         &self,
@@ -286,7 +306,7 @@ impl Walls {
         let vel_m_s = self.bounce(end.vel_m_s, end.pos_m, r);
         let pos_m = end.pos_m.clamp(
             DVec2::splat(r),
-            DVec2::new(self.width_m - r, self.height_m - r),
+            DVec2::new(self.walls.width_m - r, self.walls.height_m - r),
         );
         let loss_j = kinetic_loss_j(body.mass_kg, end.vel_m_s, vel_m_s);
         Some((
@@ -299,16 +319,13 @@ impl Walls {
         ))
     }
 
-    /// Reverse, and scale by e, each velocity component that carries the disc through a wall
-    /// it has crossed at `outside_m`.
+    /// Reverse each velocity component that carries the disc through a wall it has crossed at
+    /// `outside_m`: it leaves at e·|v|, or at the rest speed if that is faster.
     pub(crate) fn bounce(&self, vel_m_s: DVec2, outside_m: DVec2, r: f64) -> DVec2 {
-        self.bounce_with(vel_m_s, outside_m, r, self.restitution)
-    }
-
-    /// [`Walls::bounce`] with restitution `e` in place of the walls' own: each reversed
-    /// component leaves at e·|v|, or at the rest speed if that is faster.
-    pub(crate) fn bounce_with(&self, vel_m_s: DVec2, outside_m: DVec2, r: f64, e: f64) -> DVec2 {
-        let rest = self.rest_speed_m_s;
+        let Rebound {
+            restitution: e,
+            rest_speed_m_s: rest,
+        } = self.rebound;
         let flip = |v: f64, x: f64, hi: f64| {
             if (x < r && v < 0.0) || (x > hi - r && v > 0.0) {
                 if rest > 0.0 {
@@ -321,16 +338,9 @@ impl Walls {
             }
         };
         DVec2::new(
-            flip(vel_m_s.x, outside_m.x, self.width_m),
-            flip(vel_m_s.y, outside_m.y, self.height_m),
+            flip(vel_m_s.x, outside_m.x, self.walls.width_m),
+            flip(vel_m_s.y, outside_m.y, self.walls.height_m),
         )
-    }
-
-    /// Whether a disc of this radius lies inside the box (R ≤ x ≤ W−R, R ≤ y ≤ H−R).
-    #[must_use]
-    pub fn contains(&self, pos_m: DVec2, radius_m: f64) -> bool {
-        (radius_m..=self.width_m - radius_m).contains(&pos_m.x)
-            && (radius_m..=self.height_m - radius_m).contains(&pos_m.y)
     }
 }
 

@@ -28,7 +28,7 @@ fn brute_force_pairs(start_m: &[DVec2], d: &Discs) -> Vec<(usize, usize)> {
 /// Every contact a new neighbour list finds, as (lower, higher) index pairs in the list's order.
 #[must_use]
 fn grid_pairs(start_m: &[DVec2], d: &Discs, rect: Rect) -> Vec<(usize, usize)> {
-    listed_pairs(&mut Collisions::new(1.0), start_m, d, rect)
+    listed_pairs(&mut Collisions::new(), start_m, d, rect)
 }
 
 /// The contacts the neighbour list finds in one step of `c` from `start_m` to `d`'s
@@ -226,7 +226,7 @@ fn list_stays_exact(skin: Skin, stray_search_limit: f64) -> ListRun {
     for v in &mut d.vel_m_s {
         *v = DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
     }
-    let mut c = Collisions::new(1.0);
+    let mut c = Collisions::new();
     c.settings.stray_search_limit = stray_search_limit;
     let mut total = 0;
     let mut widest = 0;
@@ -312,7 +312,7 @@ fn a_stray_finds_a_wide_disc_it_was_not_listed_with() {
         body,
         [0, 0, 0],
     );
-    let mut c = Collisions::new(1.0);
+    let mut c = Collisions::new();
     // Step 1 builds the list: the wide disc moves 0.1 m, so its own skin is 0.8 m, and the
     // two are 1 m apart, farther than their mean skin: not listed.
     let start = vec![DVec2::new(5.0, 4.26), DVec2::new(5.05, 5.26)];
@@ -364,7 +364,7 @@ fn a_list_built_without_forces_is_built_again_under_forces() {
     let mut d = Discs::default();
     d.push(DVec2::new(5.0, 4.0), DVec2::ZERO, body, [0, 0, 0]);
     d.push(DVec2::new(5.0, 5.0), DVec2::ZERO, body, [0, 0, 0]);
-    let mut c = Collisions::new(1.0);
+    let mut c = Collisions::new();
     let start = d.pos_m.clone();
     let listed = listed_pairs(&mut c, &start, &d, BOX);
     assert!(listed.is_empty(), "the force-free step found {listed:?}");

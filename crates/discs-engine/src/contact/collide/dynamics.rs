@@ -1,6 +1,7 @@
 //! How each disc moves, as the contact stage sees it: the scene's forces, integrator and walls
 //! behind one trait ([`Dynamics`]), which the world implements, and the step's start state.
 
+use crate::contact::law::Rebound;
 use crate::contact::walls::Rect;
 use crate::dynamics::forces::Body;
 use crate::dynamics::integrators::DiscState;
@@ -34,10 +35,10 @@ pub trait Dynamics {
     /// The first wall contact within the free sub-step of `h_s` from `s`, or, when it meets
     /// none, the sub-step's end state; `None` when that end is not finite.
     fn free_path(&self, s: DiscState, h_s: f64, body: Body) -> Option<FreePath>;
-    /// The velocity after bouncing off the wall of `hit`: with the walls' restitution, or with
-    /// e = 1 when `elastic`, and never slower than the rest speed.
-    fn bounce(&self, hit: &WallHit, body: Body, elastic: bool) -> DVec2;
-    /// `s` advanced by `h_s` with the walls' own located bounces ([`crate::contact::walls::Walls::advance`]):
+    /// The velocity after bouncing off the wall of `hit` as `rebound` says (the contact law's
+    /// restitution for this bounce, and its rest speed).
+    fn bounce(&self, hit: &WallHit, body: Body, rebound: Rebound) -> DVec2;
+    /// `s` advanced by `h_s` with the walls' own located bounces ([`crate::contact::walls::Bouncing::advance`]):
     /// the state and the kinetic energy inelastic bounces took.
     fn advance(&self, s: DiscState, h_s: f64, body: Body) -> Option<(DiscState, f64)>;
     /// Whether two free discs move linearly relative to each other: true under uniform

@@ -31,13 +31,13 @@
 //! infinitely many contacts in finite time, each one slower, and a cluster pressed into the
 //! floor would take ever more impulses at one instant. Two rules end that, both from DynamO:
 //! - *A rest speed*, as in `ElasticV`: no contact or wall bounce returns slower than v_rest
-//!   ([`ContactSettings::rest_speed_m_s`]), so discs never come to an exact, degenerate rest and a
+//!   ([`ContactLaw::rest_speed_m_s`]), so discs never come to an exact, degenerate rest and a
 //!   settled pile stays a hopping one, its gaps open. Scenes set v_rest to
-//!   [`REST_SPEED_PER_G_DT`]·a·dt under a force with e < 1 (a settled disc hops by about
+//!   [`crate::contact::law::REST_SPEED_PER_G_DT`]·a·dt under a force with e < 1 (a settled disc hops by about
 //!   8·g·dt² every few steps), and 0 otherwise.
 //! - *The TC rule*: once a disc's recent events, each weighed e^(−age/τ) over a window of
-//!   [`TC_WINDOW_STEPS`] steps, reach [`events::ELASTIC_AFTER_EVENTS`], its further contacts
-//!   and bounces are elastic until they thin out ([`TcRule::Window`],
+//!   [`crate::contact::law::TC_WINDOW_STEPS`] steps, reach [`crate::contact::law::ELASTIC_AFTER_EVENTS`], its further contacts
+//!   and bounces are elastic until they thin out ([`crate::contact::law::TcRule::Window`],
 //!   [`recent`]), so a blow passes through a touching cluster as through Newton's cradle, in a
 //!   few events.
 //!
@@ -74,13 +74,14 @@ pub use events::Resolution;
 pub use impulses::{FreeStep, FREE_FLIGHT_SWEEPS};
 pub use neighbours::Neighbours;
 pub use settings::{
-    ContactSettings, TcRule, CONTACT_SLOP, REST_SPEED_PER_G_DT, SKIN_PER_MOVE, SKIN_PER_OWN_MOVE,
-    SKIN_PER_RADIUS, STRAY_SEARCH_LIMIT, TC_WINDOW_STEPS,
+    ContactSettings, CONTACT_SLOP, SKIN_PER_MOVE, SKIN_PER_OWN_MOVE, SKIN_PER_RADIUS,
+    STRAY_SEARCH_LIMIT,
 };
 pub use stats::{ContactStats, EventCounts};
 use swept::Near;
 pub use swept::{contact, swept_contact, Candidate, Contact, Reason};
 
+use crate::contact::law::ContactLaw;
 use crate::dynamics::store::Discs;
 
 /// The contact stage, split by owner: its settings, what it counts, and the state each of
@@ -88,7 +89,7 @@ use crate::dynamics::store::Discs;
 /// sleeping).
 #[derive(Clone, Debug)]
 pub struct Collisions {
-    /// The contact law and the limits on the stage's work.
+    /// The limits on the stage's work (the law it applies is the world's).
     pub settings: ContactSettings,
     /// What the contact stage has counted and timed.
     pub stats: ContactStats,
@@ -111,11 +112,18 @@ impl PartialEq for Collisions {
     }
 }
 
+impl Default for Collisions {
+    fn default() -> Self {
+        Collisions::new()
+    }
+}
+
 impl Collisions {
-    /// Collisions with restitution `e` and the other settings at their defaults.
+    /// Collisions with the default settings. The law they apply is the world's
+    /// ([`crate::pipeline::world::World::law`]).
     #[must_use]
-    pub fn new(restitution: f64) -> Self {
-        Collisions::with_settings(ContactSettings::with_restitution(restitution))
+    pub fn new() -> Self {
+        Collisions::with_settings(ContactSettings::default())
     }
 
     /// Collisions with these settings.
@@ -130,22 +138,11 @@ impl Collisions {
         }
     }
 
-    /// These collisions with sleeping at `sleep_speed_m_s` (0: off), as scenes set it
-    /// ([`ContactSettings::with_sleep`]), and, when discs may then sleep, the neighbour list's
-    /// least skin [`sleep::SKIN_PER_RADIUS_WHEN_SLEEPING`].
-    #[must_use]
-    pub fn with_sleep(mut self, sleep_speed_m_s: f64) -> Self {
-        self.settings = self.settings.with_sleep(sleep_speed_m_s);
-        if self.sleeps() {
-            self.detection.neighbours.skin_per_radius = Some(sleep::SKIN_PER_RADIUS_WHEN_SLEEPING);
-        }
-        self
-    }
-
-    /// Whether discs may fall asleep ([`ContactSettings::sleeps`]).
-    #[must_use]
-    pub fn sleeps(&self) -> bool {
-        self.settings.sleeps()
+    /// The neighbour list's least skin under `law`: [`sleep::SKIN_PER_RADIUS_WHEN_SLEEPING`]
+    /// when its discs may sleep, the list's default otherwise. Every detection asks here.
+    fn follow(&mut self, law: &ContactLaw) {
+        self.detection.neighbours.skin_per_radius =
+            law.sleeps().then_some(sleep::SKIN_PER_RADIUS_WHEN_SLEEPING);
     }
 
     /// The end of a step's sleeping ([`sleep`]): the discs woken in it are awake from now
@@ -155,11 +152,12 @@ impl Collisions {
     /// E_diss; [`Collisions::fell_asleep`] lists them.
     pub fn settle(
         &mut self,
+        law: &ContactLaw,
         start: &StepStart<'_>,
         d: &mut Discs,
         dynamics: &impl Dynamics,
     ) -> f64 {
-        let stage = (&self.settings, &mut self.stats);
+        let stage = (law, &mut self.stats);
         self.sleep.settle(stage, start, d, dynamics)
     }
 
@@ -175,7 +173,8 @@ impl Collisions {
     /// moment of contact; `step` gives the positions at its start, the box and its length.
     /// Returns the kinetic energy lost (0 for e = 1, up to round-off). Worlds with forces use
     /// [`Collisions::resolve_events`].
-    pub fn resolve(&mut self, step: &FreeStep<'_>, d: &mut Discs) -> f64 {
+    pub fn resolve(&mut self, law: &ContactLaw, step: &FreeStep<'_>, d: &mut Discs) -> f64 {
+        self.follow(law);
         let started = std::time::Instant::now();
         self.detection.detect(step.start_m, d, step.rect);
         let detected = std::time::Instant::now();
@@ -183,7 +182,7 @@ impl Collisions {
         let found = self.detection.found.as_slice();
         self.stats.contacts = found.len();
         self.stats.total_contacts += found.len() as u64;
-        let contacts = (found, self.settings.restitution);
+        let contacts = (found, law.restitution);
         let loss_j = impulses::respond(contacts, step, &mut self.stats, d);
         self.stats.response += detected.elapsed();
         loss_j
@@ -196,11 +195,14 @@ impl Collisions {
     /// whose end state it changed.
     pub fn resolve_events(
         &mut self,
+        law: &ContactLaw,
         start: &StepStart<'_>,
         d: &mut Discs,
         dynamics: &impl Dynamics,
     ) -> Resolution {
+        self.follow(law);
         let mut stage = events::Stage {
+            law,
             settings: &self.settings,
             stats: &mut self.stats,
             detection: &mut self.detection,

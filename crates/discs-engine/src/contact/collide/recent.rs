@@ -3,14 +3,14 @@
 //! Luding and McNamara's TC model (Granular Matter 1:113, 1998) makes a collision elastic
 //! when the particle's previous one was less than a time t_c ago. Here a disc's *recent
 //! events* are its contacts and wall bounces, each weighed e^(−age/τ) with τ =
-//! [`super::TC_WINDOW_STEPS`] steps, and a contact is elastic once either disc's weight has
-//! reached [`super::events::ELASTIC_AFTER_EVENTS`] ([`super::TcRule::Window`]): t_c counted in
+//! [`crate::contact::law::TC_WINDOW_STEPS`] steps, and a contact is elastic once either disc's weight has
+//! reached [`crate::contact::law::ELASTIC_AFTER_EVENTS`] ([`TcRule::Window`]): t_c counted in
 //! events over a sliding window of time. The window slides across step boundaries. A rule that counted
 //! events per step and forgot them at each step's start let a disc caught in a collapse take
 //! its full share of inelastic events again every step, and the collapse of an e = 0.5 pile
 //! cost up to hundreds of events per disc in a step.
 
-use super::settings::TcRule;
+use crate::contact::law::TcRule;
 
 /// A disc's recent events as the TC rule weighs them: when, and how much.
 #[derive(Clone, Copy, Debug)]

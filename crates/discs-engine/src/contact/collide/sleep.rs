@@ -1,10 +1,10 @@
 //! Sleeping discs: a settled inelastic pile at rest costs next to nothing, and needs no push.
 //!
 //! Under a force with e < 1 a pile comes to rest, and with the rest speed
-//! ([`super::ContactSettings::rest_speed_m_s`]) its discs would hop on each other for ever, each
+//! ([`ContactLaw::rest_speed_m_s`]) its discs would hop on each other for ever, each
 //! hop an event. Instead, at the end of a step, an awake disc falls asleep when
 //! - it has stayed put: it moved at most v_sleep·dt over the step (its mean speed over the
-//!   step is at most the sleep speed, [`super::ContactSettings::sleep_speed_m_s`]), and it is no faster
+//!   step is at most the sleep speed, [`ContactLaw::sleep_speed_m_s`]), and it is no faster
 //!   than the wake speed at the step's start and end, so a disc rattling in a cage of
 //!   sleeping discs counts as still while one in flight does not;
 //! - it overlaps no disc by more than the contact stage's
@@ -23,7 +23,7 @@
 //! set to zero. A sleeping disc does not move and is not integrated, and the broadphase skips
 //! its pairs with other sleeping discs. To an awake disc it is an obstacle of infinite mass,
 //! struck with the contact's own rebound rule, until an awake disc strikes it with a normal
-//! speed above the wake speed ([`super::ContactSettings::wake_speed_m_s`], [`WAKE_PER_SLEEP`] times the
+//! speed above the wake speed ([`ContactLaw::wake_speed_m_s`], [`WAKE_PER_SLEEP`] times the
 //! sleep speed). It then wakes at that moment, the contact is resolved between two free
 //! discs, and the sleeping discs in contact with it out to [`WAKE_DEPTH`] contacts wake with
 //! it, at rest. At the end of the step a sleeping disc wakes too when an awake disc overlaps
@@ -35,10 +35,12 @@
 //! [`MAX_EVENTS_WHEN_SLEEPING`] events per disc and step, so that its collapse leaves no
 //! overlap that would keep its discs awake.
 
-use super::settings::{ContactSettings, OVERLAP_TOLERANCE};
-pub use super::settings::{MAX_EVENTS_WHEN_SLEEPING, WAKE_PER_SLEEP};
+pub use super::settings::MAX_EVENTS_WHEN_SLEEPING;
+use super::settings::OVERLAP_TOLERANCE;
 use super::stats::ContactStats;
 use crate::contact::collide::dynamics::{Dynamics, StepStart};
+use crate::contact::law::ContactLaw;
+pub use crate::contact::law::WAKE_PER_SLEEP;
 use crate::dynamics::store::Discs;
 use crate::energy::kinetic_j;
 use glam::DVec2;
@@ -69,7 +71,7 @@ const STRAIGHT_AGAINST: f64 = 1.0 - 1e-9;
 
 /// What the sleep pass keeps: which discs were woken in the current step, which fell asleep
 /// at the end of the last one, and which touch which. It owns no setting: the sleep and wake
-/// speeds come from the stage's [`ContactSettings`] with each call that needs them.
+/// speeds come from the world's [`ContactLaw`] with each call that needs them.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct SleepState {
     /// Per disc, whether it was asleep at the start of the step and has been woken in it.
@@ -120,17 +122,17 @@ impl SleepState {
     /// obstacle of infinite mass, returned.
     pub(super) fn wake_or_obstacle(
         &mut self,
-        (settings, stats): (&ContactSettings, &mut ContactStats),
+        (law, stats): (&ContactLaw, &mut ContactStats),
         discs: [usize; 2],
         approach: f64,
         d: &Discs,
         dynamics: &impl Dynamics,
     ) -> Option<usize> {
         let k = discs.into_iter().find(|&k| self.asleep_now(k, d))?;
-        if approach <= settings.wake_speed_m_s {
+        if approach <= law.wake_speed_m_s {
             return Some(k);
         }
-        let network = self.wake_network(k, d, dynamics, settings.sleep_speed_m_s);
+        let network = self.wake_network(k, d, dynamics, law.sleep_speed_m_s);
         self.mark_woken(k, stats);
         for &w in &network {
             self.mark_woken(w, stats);
@@ -220,7 +222,7 @@ impl SleepState {
     /// them.
     pub(super) fn settle(
         &mut self,
-        (rule, stats): (&ContactSettings, &mut ContactStats),
+        (rule, stats): (&ContactLaw, &mut ContactStats),
         start: &StepStart<'_>,
         d: &mut Discs,
         dynamics: &impl Dynamics,
@@ -247,7 +249,7 @@ impl SleepState {
     /// `stats`.
     fn wake_the_unsupported(
         &mut self,
-        rule: &ContactSettings,
+        rule: &ContactLaw,
         stats: &mut ContactStats,
         d: &mut Discs,
         dynamics: &impl Dynamics,
@@ -301,7 +303,7 @@ impl SleepState {
     /// had.
     fn fall_asleep(
         &mut self,
-        rule: &ContactSettings,
+        rule: &ContactLaw,
         stats: &mut ContactStats,
         start: &StepStart<'_>,
         d: &mut Discs,

@@ -3,6 +3,7 @@
 
 use super::blowup::NonFinite;
 use super::stepper::{Carry, Stepper};
+use crate::contact::law::Rebound;
 use crate::contact::walls::Walls;
 use crate::dynamics::forces::{Body, ForceSet};
 use crate::dynamics::integrators::{DiscState, Increment, Integrator, Memory, Rounding};
@@ -30,6 +31,8 @@ pub(super) struct ChunkContext<'a> {
     pub(super) integrator: Integrator,
     pub(super) forces: &'a ForceSet,
     pub(super) walls: &'a Walls,
+    /// What a wall bounce keeps, under the world's contact law.
+    pub(super) rebound: Rebound,
     pub(super) dt_s: f64,
     /// No forces act ([`ForceSet::is_empty`]): the step is x + v·dt for every integrator,
     /// without calling it. Bounces still go through the integrator.
@@ -141,9 +144,10 @@ impl ChunkContext<'_> {
                 (pos[k], vel[k], diss[k]) = (after.pos_m, after.vel_m_s, after.dissipated_j);
                 continue;
             }
-            let advanced = self
-                .walls
-                .advance(start, self.dt_s, body, |s, h| stepper.path_step(s, h, body));
+            let advanced =
+                self.walls
+                    .bouncing(self.rebound)
+                    .advance(start, self.dt_s, body, |s, h| stepper.path_step(s, h, body));
             let (after, loss_j) = advanced.ok_or(NonFinite(i))?;
             inelastic_loss_j += loss_j;
             if self.free_flight {

@@ -17,6 +17,7 @@ use motion::Motion;
 use stepper::{Carry, Stepper};
 
 use crate::contact::collide::{Collisions, ContactMode};
+use crate::contact::law::ContactLaw;
 use crate::contact::walls::{WallModel, Walls};
 use crate::dynamics::forces::{Body, ForceSet};
 use crate::dynamics::integrators::{Integrator, Memory};
@@ -36,6 +37,9 @@ pub struct World {
     pub forces: ForceSet,
     /// The box.
     pub walls: Walls,
+    /// The contact law of its walls and discs alike: restitution, rest speed, the TC rule and
+    /// sleeping. Default elastic, with no rest speed and no sleeping.
+    pub law: ContactLaw,
     /// The integration method.
     pub integrator: Integrator,
     /// Time step in seconds, > 0.
@@ -113,6 +117,7 @@ impl World {
             discs,
             forces,
             walls,
+            law: ContactLaw::default(),
             integrator,
             force_evaluations: 0,
             allow_blowup: false,
@@ -147,9 +152,7 @@ impl World {
         let walls = Walls {
             width_m: box_side_m,
             height_m: box_side_m,
-            restitution: 1.0,
             model: WallModel::Exact,
-            rest_speed_m_s: 0.0,
         };
         World::new(discs, forces, walls, integrator, dt_s)
     }
@@ -176,7 +179,7 @@ impl World {
     }
 
     /// Advance every disc by one step: integrate the forces, bouncing off the walls at the
-    /// moment of impact ([`Walls::advance`]).
+    /// moment of impact ([`crate::contact::walls::Bouncing::advance`]).
     ///
     /// On a step without a bounce the integrator's increment is added with compensated
     /// (TwoSum) summation: the rounding error of each addition is carried to the next step, so
@@ -234,7 +237,7 @@ impl World {
             dt_s: self.dt_s,
             virial_region: Some(meter.inner_region()),
         };
-        self.inelastic_loss_j += c.resolve(&free, &mut self.discs);
+        self.inelastic_loss_j += c.resolve(&self.law, &free, &mut self.discs);
         let report = crate::meters::thermo::StepReport {
             step: self.steps_taken,
             dt_s: self.dt_s,
@@ -266,6 +269,7 @@ impl World {
             stepper: Stepper::new(self.integrator, &self.forces),
             forces: &self.forces,
             walls: &self.walls,
+            law: &self.law,
             dt_s: self.dt_s,
         };
         let start = crate::contact::collide::StepStart {
@@ -273,11 +277,11 @@ impl World {
             vel_m_s: &self.start_v,
             dissipated_j: &self.start_diss,
         };
-        let r = c.resolve_events(&start, &mut self.discs, &motion);
+        let r = c.resolve_events(&self.law, &start, &mut self.discs, &motion);
         self.inelastic_loss_j += r.loss_j;
         self.correction_j += r.correction_j;
         // The kinetic energy of the discs that fall asleep goes into E_diss.
-        self.inelastic_loss_j += c.settle(&start, &mut self.discs, &motion);
+        self.inelastic_loss_j += c.settle(&self.law, &start, &mut self.discs, &motion);
         self.force_evaluations += motion.stepper.evaluations.get();
         for &k in c.cut_discs().iter().chain(c.fell_asleep()) {
             // A cut segment's end is a fresh state: its rounding carry and the
@@ -359,6 +363,7 @@ impl World {
             integrator: self.integrator,
             forces: &self.forces,
             walls: &self.walls,
+            rebound: self.law.rebound(),
             dt_s: self.dt_s,
             free_flight: self.forces.is_empty(),
         };
@@ -415,15 +420,18 @@ impl World {
         self.collisions.is_some() && (self.dissipates() || self.gravity_m_s2() > 0.0)
     }
 
+    /// Whether this world's discs may fall asleep: it has collisions and its law sleeps
+    /// ([`ContactLaw::sleeps`]).
+    #[must_use]
+    pub fn sleeps(&self) -> bool {
+        self.collisions.is_some() && self.law.sleeps()
+    }
+
     /// Whether anything in this world can take energy out of the discs: inelastic contacts
     /// or walls (e < 1), or drag. An elastic world's ledger books only round-off.
     #[must_use]
     pub fn dissipates(&self) -> bool {
-        self.collisions
-            .as_ref()
-            .is_some_and(|c| c.settings.restitution < 1.0)
-            || self.walls.restitution < 1.0
-            || self.forces.drag.is_some()
+        self.law.restitution < 1.0 || self.forces.drag.is_some()
     }
 
     /// What [`World::thermo`] read: `None` for a world that is not a force-free colliding

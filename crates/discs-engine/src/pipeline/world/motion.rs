@@ -3,6 +3,7 @@
 
 use super::stepper::Stepper;
 use crate::contact::collide::{Dynamics, FreePath, WallHit};
+use crate::contact::law::{ContactLaw, Rebound};
 use crate::contact::walls::{Rect, Walls};
 use crate::dynamics::forces::{Body, Force, ForceSet};
 use crate::dynamics::integrators::DiscState;
@@ -16,6 +17,7 @@ pub(super) struct Motion<'a> {
     pub(super) stepper: Stepper<'a>,
     pub(super) forces: &'a ForceSet,
     pub(super) walls: &'a Walls,
+    pub(super) law: &'a ContactLaw,
     pub(super) dt_s: f64,
 }
 
@@ -46,13 +48,14 @@ impl Dynamics for Motion<'_> {
             outside_m: outside.pos_m,
         }))
     }
-    fn bounce(&self, hit: &WallHit, body: Body, elastic: bool) -> DVec2 {
-        let e = if elastic { 1.0 } else { self.walls.restitution };
+    fn bounce(&self, hit: &WallHit, body: Body, rebound: Rebound) -> DVec2 {
         self.walls
-            .bounce_with(hit.contact.vel_m_s, hit.outside_m, body.radius_m, e)
+            .bouncing(rebound)
+            .bounce(hit.contact.vel_m_s, hit.outside_m, body.radius_m)
     }
     fn advance(&self, s: DiscState, h_s: f64, body: Body) -> Option<(DiscState, f64)> {
         self.walls
+            .bouncing(self.law.rebound())
             .advance(s, h_s, body, |s, h| self.free_step(s, h, body))
     }
     fn uniform(&self) -> bool {

@@ -21,7 +21,7 @@
 //! the path it keeps, so E_kin + E_pot + E_diss holds to the integrator's order. A disc that
 //! was followed for a wall bounce but met no other disc keeps the integrate stage's state,
 //! rounding carry and losses, so a pair looked at closer for nothing changes no result. The
-//! rest speed and the TC rule ([`ELASTIC_AFTER_EVENTS`], [`crate::contact::collide::recent`]) keep an
+//! rest speed and the TC rule ([`crate::contact::law::ELASTIC_AFTER_EVENTS`], [`crate::contact::collide::recent`]) keep an
 //! inelastic pile from collapsing; see [`crate::contact::collide`].
 
 mod context;
@@ -43,12 +43,11 @@ use super::detect::{self, Detection, Near, PathBound, Paths};
 pub use super::dynamics::{Dynamics, FreePath, StepStart, WallHit};
 use super::impulses::{self, Impact};
 use super::settings::{ContactSettings, CONTACT_SLOP};
-pub use super::settings::{
-    ELASTIC_AFTER_EVENTS, MAX_EVENTS_PER_DISC_STEP, OVERLAP_TOLERANCE, PUSH_TOLERANCE,
-};
+pub use super::settings::{MAX_EVENTS_PER_DISC_STEP, OVERLAP_TOLERANCE, PUSH_TOLERANCE};
 use super::sleep::SleepState;
 use super::stats::ContactStats;
 use super::swept::{Candidate, Contact};
+use crate::contact::law::ContactLaw;
 use crate::dynamics::integrators::DiscState;
 use crate::dynamics::store::Discs;
 use crate::energy::kinetic_loss_j;
@@ -58,7 +57,9 @@ use glam::DVec2;
 /// what it counts, detection's tables (the cheap rejection, the partners), the sleepers, and
 /// its own state.
 pub(super) struct Stage<'a> {
-    /// The contact law and the limits on the stage's work.
+    /// The world's contact law.
+    pub(super) law: &'a ContactLaw,
+    /// The limits on the stage's work.
     pub(super) settings: &'a ContactSettings,
     /// What the stage counts.
     pub(super) stats: &'a mut ContactStats,
@@ -319,7 +320,7 @@ impl Stage<'_> {
             tally,
         } = from;
         let body = d.body(k);
-        let given_up = tally.bounces + tally.contacts >= self.settings.max_events_per_disc_step;
+        let given_up = tally.bounces + tally.contacts >= self.settings.max_events(self.law);
         // The free path's end, when finding that it meets no wall computed it already.
         let (hit, free_end) = match hit {
             _ if given_up => (None, None),
@@ -426,15 +427,15 @@ impl Stage<'_> {
             return false;
         }
         let approach = -vn;
-        let stage = (self.settings, &mut *self.stats);
+        let stage = (self.law, &mut *self.stats);
         let obstacle = self
             .sleep
             .wake_or_obstacle(stage, [i, j], approach, d, cx.dynamics);
         let (si, sj) = (self.segment(i, cx.start), self.segment(j, cx.start));
-        let tc = (self.settings.tc, cx.dt_s);
+        let tc = (self.law.tc, cx.dt_s);
         let recent = self.state.recent.weigh_contact([i, j], t, obstacle, tc);
         let e = self
-            .settings
+            .law
             .restitution_after(si.events().max(sj.events()), recent);
         let rebound = (e * approach).max(self.rest_speed_at([(i, a.pos_m), (j, b.pos_m)], cx, d));
         let contact = Impact {
@@ -502,7 +503,7 @@ impl Stage<'_> {
     }
 
     /// The rest speed of a contact of these discs at these positions, under the central pull
-    /// there ([`ContactSettings::rest_speed_under_pull`]).
+    /// there ([`ContactLaw::rest_speed_under_pull`]).
     fn rest_speed_at<D: Dynamics>(
         &self,
         discs: [(usize, DVec2); 2],
@@ -510,7 +511,7 @@ impl Stage<'_> {
         d: &Discs,
     ) -> f64 {
         let pull = |(k, pos_m): (usize, DVec2)| cx.dynamics.pull_m_s2(pos_m, d.body(k));
-        self.settings
+        self.law
             .rest_speed_under_pull(|| pull(discs[0]).max(pull(discs[1])), cx.dt_s)
     }
 
@@ -528,10 +529,10 @@ impl Stage<'_> {
             return false;
         };
         let body = d.body(k);
-        let weighed = self.state.recent.weigh(k, t_s, (self.settings.tc, cx.dt_s));
+        let weighed = self.state.recent.weigh(k, t_s, (self.law.tc, cx.dt_s));
         let recent = weighed.map_or(0.0, |w| w.weight);
-        let elastic = self.settings.tc.elastic(seg.events(), recent);
-        let vel_m_s = cx.dynamics.bounce(&hit, body, elastic);
+        let e = self.law.restitution_after(seg.events(), recent);
+        let vel_m_s = cx.dynamics.bounce(&hit, body, self.law.rebound_with(e));
         if hit.at_s == 0.0 && vel_m_s == hit.contact.vel_m_s {
             // No progress possible (resting exactly on a wall, no rest speed): finish the step
             // with the walls' own fallback.

@@ -1,0 +1,316 @@
+//! The contact law, one for walls and discs alike and decided once: what a disc–disc contact
+//! or a wall bounce keeps of the normal speed (restitution e and the rest speed), the TC rule
+//! that makes a busy disc's contacts elastic, and when discs fall asleep and wake.
+//! [`crate::pipeline::world::World::law`] holds it; the walls' bounces, the contact stage's
+//! impulses and its sleep pass all read it there.
+
+/// The rest speed is this many times g·dt under gravity with e < 1 (see [`crate::contact::collide`]).
+pub const REST_SPEED_PER_G_DT: f64 = 4.0;
+
+/// The default TC rule's threshold ([`TcRule::Window`]): a disc whose recent events weigh
+/// this many has its further contacts and bounces made elastic. Chosen with
+/// `discs bench --pile` and `discs bench --fidelity` (docs/physics.md).
+pub const ELASTIC_AFTER_EVENTS: u32 = 6;
+
+/// The default TC rule's window τ, in steps ([`TcRule::Window`]).
+pub const TC_WINDOW_STEPS: f64 = 1.0;
+
+/// The events per step of the rule the sliding window replaced ([`TcRule::PerStep`]), kept
+/// so that `discs bench --tc-rule per-step` measures the model before it.
+pub const PER_STEP_ELASTIC_AFTER_EVENTS: u32 = 8;
+
+/// The TC rule against inelastic collapse (Luding and McNamara's TC model): which contacts
+/// and wall bounces are made elastic because their discs have been busy. A cluster pressed
+/// into a wall or the floor with e < 1 would otherwise take ever more impulses at one
+/// instant, each returning only the rest speed; elastic, the push passes through it as
+/// through Newton's cradle. The elastic contacts lose nothing, so the ledger stays exact.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum TcRule {
+    /// No contact is made elastic.
+    Off,
+    /// A disc's contacts and bounces after `events` events within the current step are
+    /// elastic; the count starts again each step. The rule before [`TcRule::Window`]: a disc
+    /// caught in a collapse takes its full share of inelastic events again every step.
+    PerStep {
+        /// Events per step before the rule applies.
+        events: u32,
+    },
+    /// A disc's contacts and bounces are elastic once its recent events, each weighed
+    /// e^(−age/τ), weigh at least `events` ([`crate::contact::collide::recent`]); for a contact, the
+    /// busier disc decides. The window slides across steps.
+    Window {
+        /// The weight at which the rule applies.
+        events: u32,
+        /// τ, in steps (> 0).
+        window_steps: f64,
+    },
+}
+
+impl Default for TcRule {
+    /// [`TcRule::Window`] with [`ELASTIC_AFTER_EVENTS`] and [`TC_WINDOW_STEPS`].
+    fn default() -> Self {
+        TcRule::ALL[0].1
+    }
+}
+
+impl TcRule {
+    /// Every rule, by the name `discs bench --tc-rule` takes.
+    pub const ALL: [(&'static str, TcRule); 3] = [
+        (
+            "window",
+            TcRule::Window {
+                events: ELASTIC_AFTER_EVENTS,
+                window_steps: TC_WINDOW_STEPS,
+            },
+        ),
+        (
+            "per-step",
+            TcRule::PerStep {
+                events: PER_STEP_ELASTIC_AFTER_EVENTS,
+            },
+        ),
+        ("off", TcRule::Off),
+    ];
+
+    /// The rule's name: its name in [`TcRule::ALL`], or for other parameters
+    /// `window:EVENTS:STEPS` or `per-step:EVENTS`, as [`TcRule::named`] reads them.
+    #[must_use]
+    pub fn name(&self) -> String {
+        if let Some((name, _)) = TcRule::ALL.iter().find(|(_, r)| r == self) {
+            return (*name).to_owned();
+        }
+        match *self {
+            TcRule::Window {
+                events,
+                window_steps,
+            } => format!("window:{events}:{window_steps}"),
+            TcRule::PerStep { events } => format!("per-step:{events}"),
+            TcRule::Off => "off".to_owned(),
+        }
+    }
+
+    /// The rule named `name`: a name in [`TcRule::ALL`], or `window:EVENTS:STEPS` (a whole
+    /// threshold ≥ 1 and a window > 0 steps) or `per-step:EVENTS` (≥ 1) for other parameters.
+    #[must_use]
+    pub fn named(name: &str) -> Option<TcRule> {
+        if let Some(&(_, r)) = TcRule::ALL.iter().find(|(n, _)| *n == name) {
+            return Some(r);
+        }
+        let mut parts = name.split(':');
+        let rule = match (parts.next(), parts.next(), parts.next()) {
+            (Some("window"), Some(events), Some(steps)) => TcRule::Window {
+                events: events.parse().ok().filter(|&n: &u32| n >= 1)?,
+                window_steps: steps
+                    .parse()
+                    .ok()
+                    .filter(|&w: &f64| w > 0.0 && w.is_finite())?,
+            },
+            (Some("per-step"), Some(events), None) => TcRule::PerStep {
+                events: events.parse().ok().filter(|&n: &u32| n >= 1)?,
+            },
+            _ => return None,
+        };
+        parts.next().is_none().then_some(rule)
+    }
+
+    /// Whether a contact or bounce is elastic for a disc that has had `events_in_step`
+    /// events so far in the step and whose recent events weigh `recent` (0 unless the rule
+    /// is [`TcRule::Window`]; [`TcRule::window_s`]).
+    #[must_use]
+    pub fn elastic(&self, events_in_step: u32, recent: f64) -> bool {
+        match *self {
+            TcRule::Off => false,
+            TcRule::PerStep { events } => events_in_step >= events,
+            TcRule::Window { events, .. } => recent >= f64::from(events),
+        }
+    }
+
+    /// The window τ in seconds for steps of `dt_s`, when the rule weighs recent events.
+    #[must_use]
+    pub fn window_s(&self, dt_s: f64) -> Option<f64> {
+        match *self {
+            TcRule::Window { window_steps, .. } => Some(window_steps * dt_s),
+            TcRule::Off | TcRule::PerStep { .. } => None,
+        }
+    }
+}
+
+/// The wake speed is this many times the sleep speed: a disc hopping on a sleeping one at
+/// the rest speed leaves it asleep, a faster blow wakes it.
+pub const WAKE_PER_SLEEP: f64 = 8.0;
+
+/// The contact law of a world ([`crate::pipeline::world::World::law`]): every rule that decides
+/// a contact's or a wall bounce's outcome reads it here, [`ContactLaw::restitution_after`] for
+/// the rebound and [`ContactLaw::sleeps`] for whether discs may fall asleep.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContactLaw {
+    /// Restitution e of disc–disc contacts and wall bounces, in [0, 1]: the fraction of the
+    /// normal speed kept. Default 1 (elastic); CLI `--restitution`.
+    pub restitution: f64,
+    /// Rest speed v_rest in m/s, ≥ 0: no contact or exact wall bounce rebounds slower than
+    /// v_rest, so a disc settling on a support keeps hopping instead of coming to an exact,
+    /// degenerate rest (see [`crate::contact::collide`]); the kinetic energy this changes, gain
+    /// or loss, is counted in E_diss. Default 0 (off); scenes set [`REST_SPEED_PER_G_DT`]·a·dt
+    /// under a force with e < 1.
+    pub rest_speed_m_s: f64,
+    /// The TC rule against inelastic collapse. Default [`TcRule::Window`] with
+    /// [`ELASTIC_AFTER_EVENTS`] and [`TC_WINDOW_STEPS`].
+    pub tc: TcRule,
+    /// Sleep speed v_sleep in m/s, ≥ 0: with e < 1, a supported disc whose mean speed over a
+    /// whole step is below it falls asleep ([`crate::contact::collide::sleep`]). Default 0,
+    /// which turns sleeping off; scenes set the rest speed unless `--sleep-speed` says
+    /// otherwise ([`ContactLaw::with_sleep`]).
+    pub sleep_speed_m_s: f64,
+    /// Wake speed in m/s: a sleeping disc struck faster than this along the contact normal
+    /// wakes. Default 0; [`ContactLaw::with_sleep`] sets [`WAKE_PER_SLEEP`] times the sleep
+    /// speed.
+    pub wake_speed_m_s: f64,
+}
+
+impl Default for ContactLaw {
+    fn default() -> Self {
+        ContactLaw {
+            restitution: 1.0,
+            rest_speed_m_s: 0.0,
+            tc: TcRule::default(),
+            sleep_speed_m_s: 0.0,
+            wake_speed_m_s: 0.0,
+        }
+    }
+}
+
+impl ContactLaw {
+    /// The defaults with restitution `e`.
+    #[must_use]
+    pub fn with_restitution(restitution: f64) -> Self {
+        ContactLaw {
+            restitution,
+            ..ContactLaw::default()
+        }
+    }
+
+    /// This law with the rest speed `rest_speed_m_s`.
+    #[must_use]
+    pub fn with_rest_speed(self, rest_speed_m_s: f64) -> Self {
+        ContactLaw {
+            rest_speed_m_s,
+            ..self
+        }
+    }
+
+    /// This law with sleeping at `sleep_speed_m_s` (0: off), as scenes set it: the wake speed
+    /// [`WAKE_PER_SLEEP`] times it.
+    #[must_use]
+    pub fn with_sleep(self, sleep_speed_m_s: f64) -> Self {
+        ContactLaw {
+            sleep_speed_m_s,
+            wake_speed_m_s: WAKE_PER_SLEEP * sleep_speed_m_s,
+            ..self
+        }
+    }
+
+    /// Whether discs may fall asleep: a sleep speed above zero and e < 1.
+    #[must_use]
+    pub fn sleeps(&self) -> bool {
+        self.sleep_speed_m_s > 0.0 && self.restitution < 1.0
+    }
+
+    /// The restitution of a contact or a wall bounce whose (busier) disc has had
+    /// `events_in_step` events in the step and has recent events weighing `recent`: 1 under
+    /// the TC rule, e otherwise.
+    #[must_use]
+    pub fn restitution_after(&self, events_in_step: u32, recent: f64) -> f64 {
+        if self.tc.elastic(events_in_step, recent) {
+            1.0
+        } else {
+            self.restitution
+        }
+    }
+
+    /// What a wall bounce keeps under this law: its restitution and rest speed.
+    #[must_use]
+    pub fn rebound(&self) -> Rebound {
+        self.rebound_with(self.restitution)
+    }
+
+    /// What a wall bounce that the TC rule has given restitution `restitution`
+    /// ([`ContactLaw::restitution_after`]) keeps: that e and this law's rest speed.
+    #[must_use]
+    pub fn rebound_with(&self, restitution: f64) -> Rebound {
+        Rebound {
+            restitution,
+            rest_speed_m_s: self.rest_speed_m_s,
+        }
+    }
+
+    /// The rest speed of a contact pressed together by a central pull of `pull_m_s2` (read
+    /// only when the rest speed is on): [`ContactLaw::rest_speed_m_s`], raised where the
+    /// pull is stronger than the scene's characteristic one (near the centre) to
+    /// [`REST_SPEED_PER_G_DT`]·|a|·dt. 0 when the rest speed is off.
+    #[must_use]
+    pub fn rest_speed_under_pull(&self, pull_m_s2: impl Fn() -> f64, dt_s: f64) -> f64 {
+        if self.rest_speed_m_s == 0.0 {
+            return 0.0;
+        }
+        self.rest_speed_m_s
+            .max(REST_SPEED_PER_G_DT * pull_m_s2() * dt_s)
+    }
+}
+
+/// What one wall bounce keeps of the normal speed: each reversed component leaves at e·|v|, or
+/// at the rest speed if that is faster ([`ContactLaw::rebound`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Rebound {
+    /// Restitution e in [0, 1].
+    pub restitution: f64,
+    /// Rest speed in m/s, ≥ 0 (0: off).
+    pub rest_speed_m_s: f64,
+}
+
+#[cfg(test)]
+mod tests {
+    //! The law decides once: the TC rule's elastic contacts and bounces get e = 1 and the
+    //! others the law's e, a bounce keeps the law's rest speed, and only an inelastic law with
+    //! a sleep speed sleeps.
+    use super::*;
+
+    #[test]
+    fn the_tc_rule_makes_busy_contacts_and_bounces_elastic_and_no_others() {
+        let law = ContactLaw::with_restitution(0.5).with_rest_speed(0.04);
+        let busy = f64::from(ELASTIC_AFTER_EVENTS);
+        assert_eq!(law.restitution_after(0, busy), 1.0, "a busy disc's contact");
+        assert_eq!(
+            law.restitution_after(0, busy - 0.5),
+            0.5,
+            "a quiet disc's contact"
+        );
+        let bounce = law.rebound_with(law.restitution_after(0, busy));
+        assert_eq!(
+            (bounce.restitution, bounce.rest_speed_m_s),
+            (1.0, 0.04),
+            "a busy disc's bounce: elastic, with the law's rest speed"
+        );
+        assert_eq!(law.rebound(), law.rebound_with(0.5), "the law's own bounce");
+        let off = ContactLaw {
+            tc: TcRule::Off,
+            ..law
+        };
+        assert_eq!(off.restitution_after(1000, 1e9), 0.5, "no TC rule");
+    }
+
+    #[test]
+    fn only_an_inelastic_law_with_a_sleep_speed_sleeps() {
+        let v = 0.04;
+        let law = ContactLaw::with_restitution(0.5).with_sleep(v);
+        assert!(law.sleeps(), "e = 0.5 with a sleep speed");
+        assert_eq!(law.wake_speed_m_s, WAKE_PER_SLEEP * v, "the wake speed");
+        assert!(
+            !ContactLaw::with_restitution(1.0).with_sleep(v).sleeps(),
+            "e = 1"
+        );
+        assert!(
+            !ContactLaw::with_restitution(0.5).sleeps(),
+            "no sleep speed"
+        );
+    }
+}
