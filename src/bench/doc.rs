@@ -335,6 +335,16 @@ its tools may not read it.
     )
 }
 
+/// The integrate / broadphase / contacts split as percentages.
+pub fn split_cell(split: [f64; 3]) -> String {
+    format!(
+        "{:.0}% / {:.0}% / {:.0}%",
+        100.0 * split[0],
+        100.0 * split[1],
+        100.0 * split[2]
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -355,154 +355,197 @@ impl ZPart {
 #[must_use]
 pub fn markdown_table() -> String {
     let run = "<run>";
-    let parts: Vec<&str> = EnergyPart::ALL.iter().map(|p| p.name()).collect();
-    let energy = format!("{}/{run}/{{{}}}", Entities::ENERGY, parts.join(","));
-    let every = "every logged frame";
-    let slow = format!("every {} s of simulated time", SPEEDS_EVERY_S);
-    let rows: Vec<[String; 3]> = vec![
-        [
-            Entities::BOX.to_owned(),
-            "`LineStrips2D`".to_owned(),
-            "static".to_owned(),
-        ],
-        [
+    let mut table = crate::table::Table::new(&["entity", "archetype", "when"]);
+    let rows = [
+        box_rows(run),
+        contact_rows(run),
+        meter_rows(run),
+        ledger_rows(run),
+    ];
+    for [path, what, when] in rows.into_iter().flatten() {
+        table.push(vec![format!("`{path}`"), what, when]);
+    }
+    table.markdown()
+}
+
+/// The entity table's "when" of what every logged frame carries.
+const EVERY: &str = "every logged frame";
+
+/// One row of the entity table: entity, archetype, when.
+fn row(path: impl Into<String>, what: impl Into<String>, when: impl Into<String>) -> [String; 3] {
+    [path.into(), what.into(), when.into()]
+}
+
+/// The entity table's "when" of what a gas's and a granular run's meters log.
+fn slow() -> String {
+    format!("every {} s of simulated time", SPEEDS_EVERY_S)
+}
+
+/// The box view's entities: the walls, the runs' names, the discs and the sleepers, the velocity arrows.
+fn box_rows(run: &str) -> Vec<[String; 3]> {
+    vec![
+        row(
+            Entities::BOX,
+            "`LineStrips2D`",
+            "static",
+        ),
+        row(
             Entities::run_box(run),
-            "`LineStrips2D`, each run's own walls in `discs compare`, placed by a static `Transform3D` on `world/<run>`".to_owned(),
-            "static".to_owned(),
-        ],
-        [
+            "`LineStrips2D`, each run's own walls in `discs compare`, placed by a static `Transform3D` on `world/<run>`",
+            "static",
+        ),
+        row(
             Entities::run_name(run),
-            "`Points2D`: the run's name (integrator, and dt in a sweep) above its box in `discs compare`, or above its discs where runs share one box (the lanes of `drag`), in the run's colour".to_owned(),
-            "static".to_owned(),
-        ],
-        [
+            "`Points2D`: the run's name (integrator, and dt in a sweep) above its box in `discs compare`, or above its discs where runs share one box (the lanes of `drag`), in the run's colour",
+            "static",
+        ),
+        row(
             Entities::discs(run),
-            "`Points2D`: positions per frame; radii and colours static. When discs may sleep, the awake discs only: positions per frame while any is awake, radii and colours again whenever which discs sleep changes".to_owned(),
-            every.to_owned(),
-        ],
-        [
+            "`Points2D`: positions per frame; radii and colours static. When discs may sleep, the awake discs only: positions per frame while any is awake, radii and colours again whenever which discs sleep changes",
+            EVERY,
+        ),
+        row(
             Entities::asleep(run),
-            "`Points2D`: the sleeping discs, dimmed (when discs may sleep), logged only when which discs sleep changes, so a settled pile costs nothing per frame".to_owned(),
-            "when it changes".to_owned(),
-        ],
-        [
+            "`Points2D`: the sleeping discs, dimmed (when discs may sleep), logged only when which discs sleep changes, so a settled pile costs nothing per frame",
+            "when it changes",
+        ),
+        row(
             Entities::asleep_count(run),
-            "`Points2D`: a label below the box, `dim: asleep (k of N)`, the discs asleep (when discs may sleep), logged when which discs sleep changes".to_owned(),
-            "when it changes".to_owned(),
-        ],
-        [
+            "`Points2D`: a label below the box, `dim: asleep (k of N)`, the discs asleep (when discs may sleep), logged when which discs sleep changes",
+            "when it changes",
+        ),
+        row(
             Entities::velocity(run),
             format!(
                 "`Arrows2D`, as long as the distance covered in {ARROW_TIME_S} s, or less where the discs are fast: at most {ARROW_BOX_FRACTION} of the box's side at their starting rms speed (up to {MAX_ARROW_DISCS} discs), each in its disc's colour (static)"
             ),
-            every.to_owned(),
-        ],
-        [
+            EVERY,
+        ),
+    ]
+}
+
+/// The contact counts: contacts per step and the sleepers.
+fn contact_rows(run: &str) -> Vec<[String; 3]> {
+    vec![
+        row(
             Entities::contacts(run),
-            "`Scalars`: disc–disc contacts resolved in the step (with collisions)".to_owned(),
-            every.to_owned(),
-        ],
-        [
+            "`Scalars`: disc–disc contacts resolved in the step (with collisions)",
+            EVERY,
+        ),
+        row(
             Entities::sleeping(run),
-            "`Scalars`: discs asleep at the end of the step (when discs may sleep: e < 1 under a force, with collisions); sleeping discs are drawn dimmed in `world/<run>/asleep`".to_owned(),
-            every.to_owned(),
-        ],
-        [
+            "`Scalars`: discs asleep at the end of the step (when discs may sleep: e < 1 under a force, with collisions); sleeping discs are drawn dimmed in `world/<run>/asleep`",
+            EVERY,
+        ),
+    ]
+}
+
+/// The meters' entities: a gas's kT, Z, speeds and H, a granular run's temperature, dissipation and heights, and a sweep's work-precision charts.
+fn meter_rows(run: &str) -> Vec<[String; 3]> {
+    let slow = slow();
+    vec![
+        row(
             Entities::temperature(run),
-            "`Scalars`: kT = E_kin/N in J, the 2D gas's temperature (force-free runs with collisions)".to_owned(),
-            slow.clone(),
-        ],
-        [
+            "`Scalars`: kT = E_kin/N in J, the 2D gas's temperature (force-free runs with collisions)",
+            slow.as_str(),
+        ),
+        row(
             Entities::z(run, ZPart::Virial).replace("/virial", "/{virial,wall,reference}"),
-            "`Scalars`: the compressibility factor Z = P·A/(N·kT) of the bulk, from the collision virial and from the walls' momentum, and the hard-disc reference at the bulk area fraction (Kolafa–Rottner, else Henderson), once the discs have equilibrated".to_owned(),
+            "`Scalars`: the compressibility factor Z = P·A/(N·kT) of the bulk, from the collision virial and from the walls' momentum, and the hard-disc reference at the bulk area fraction (Kolafa–Rottner, else Henderson), once the discs have equilibrated",
             format!("{slow}, after equilibration"),
-        ],
-        [
+        ),
+        row(
             format!("{}`, `{}", Entities::speeds(run), Entities::maxwell_boltzmann(run)),
-            "`LineStrips2D`, a chart on its own labelled grid (`…/grid`): the speed histogram as a step outline (fraction of discs per m/s, 30 bins to 4.5 thermal speeds), and the 2D Maxwell–Boltzmann law as a curve, at the kT it was last logged at (again when kT moves by 0.1%), each disc with its own mass (force-free runs with collisions)".to_owned(),
-            slow.clone(),
-        ],
-        [
+            "`LineStrips2D`, a chart on its own labelled grid (`…/grid`): the speed histogram as a step outline (fraction of discs per m/s, 30 bins to 4.5 thermal speeds), and the 2D Maxwell–Boltzmann law as a curve, at the kT it was last logged at (again when kT moves by 0.1%), each disc with its own mass (force-free runs with collisions)",
+            slow.as_str(),
+        ),
+        row(
             Entities::boltzmann_h(run),
-            "`Scalars`: Boltzmann's H = ∫ f ln f d²u of the velocities scaled by each disc's thermal speed, u = v·√(m/kT), which falls from the uniform start and levels off at the 2D Gaussian's −ln 2π − 1".to_owned(),
-            slow.clone(),
-        ],
-        [
+            "`Scalars`: Boltzmann's H = ∫ f ln f d²u of the velocities scaled by each disc's thermal speed, u = v·√(m/kT), which falls from the uniform start and levels off at the 2D Gaussian's −ln 2π − 1",
+            slow.as_str(),
+        ),
+        row(
             Entities::granular_temperature(run),
-            "`Scalars`: the granular temperature (1/N)·Σ ½·m·|v − u|² in J, u the centre-of-mass velocity (runs with collisions under gravity or with e < 1)".to_owned(),
-            slow.clone(),
-        ],
-        [
+            "`Scalars`: the granular temperature (1/N)·Σ ½·m·|v − u|² in J, u the centre-of-mass velocity (runs with collisions under gravity or with e < 1)",
+            slow.as_str(),
+        ),
+        row(
             Entities::dissipation(run),
-            "`Scalars`: the energy the ledger booked as dissipated per second since the last value, in W (runs with collisions under gravity or with e < 1, that can dissipate: e < 1 or drag)".to_owned(),
-            slow.clone(),
-        ],
-        [
+            "`Scalars`: the energy the ledger booked as dissipated per second since the last value, in W (runs with collisions under gravity or with e < 1, that can dissipate: e < 1 or drag)",
+            slow.as_str(),
+        ),
+        row(
             format!("{}`, `{}", Entities::heights(run), Entities::barometric(run)),
-            "`BarChart`: the discs' heights (fraction of discs per m, 30 bins from floor to ceiling) and the isothermal barometric law of a dilute gas at the granular temperature, each disc with its own mass and radius (runs with collisions under gravity)".to_owned(),
-            slow.clone(),
-        ],
-        [
+            "`BarChart`: the discs' heights (fraction of discs per m, 30 bins from floor to ceiling) and the isothermal barometric law of a dilute gas at the granular temperature, each disc with its own mass and radius (runs with collisions under gravity)",
+            slow.as_str(),
+        ),
+        row(
             format!("{}/<integrator>/{{final,largest}}`, `{}/<integrator>/…", Entities::SWEEP_DT, Entities::SWEEP_COST),
-            "`LineStrips2D` and `Points2D` (in `discs compare` with several `--dt`): each integrator's final |drift| (thick, a marker per run in its shade) and largest |drift| (thin), log₁₀ up, against log₁₀ dt and against log₁₀ force evaluations, on a labelled grid (`…/grid`)".to_owned(),
-            "static, once the runs are done".to_owned(),
-        ],
-        [
+            "`LineStrips2D` and `Points2D` (in `discs compare` with several `--dt`): each integrator's final |drift| (thick, a marker per run in its shade) and largest |drift| (thin), log₁₀ up, against log₁₀ dt and against log₁₀ force evaluations, on a labelled grid (`…/grid`)",
+            "static, once the runs are done",
+        ),
+    ]
+}
+
+/// The ledger's entities: the correction, energies, drift and its least range, momentum, speeds, the phase trail and the parameters.
+fn ledger_rows(run: &str) -> Vec<[String; 3]> {
+    let slow = slow();
+    let parts: Vec<&str> = EnergyPart::ALL.iter().map(|p| p.name()).collect();
+    let energy = format!("{}/{run}/{{{}}}", Entities::ENERGY, parts.join(","));
+    vec![
+        row(
             Entities::correction(run),
-            "`Scalars`: ΔE_pot/|E0| moved by overlap pushes so far (with collisions): the share of the drift that would be the contact model's, not the integrator's".to_owned(),
-            every.to_owned(),
-        ],
-        [energy, "`Scalars`, in J".to_owned(), every.to_owned()],
-        [
+            "`Scalars`: ΔE_pot/|E0| moved by overlap pushes so far (with collisions): the share of the drift that would be the contact model's, not the integrator's",
+            EVERY,
+        ),
+        row(
+            energy, "`Scalars`, in J", EVERY,
+        ),
+        row(
             Entities::drift(run),
-            "`Scalars`: (E_kin + E_pot + E_diss − E0)/|E0|".to_owned(),
-            every.to_owned(),
-        ],
-        [
+            "`Scalars`: (E_kin + E_pot + E_diss − E0)/|E0|",
+            EVERY,
+        ),
+        row(
             format!("{}/least_range/{{upper,lower}}", Entities::DRIFT),
-            "`Scalars`: ±1e-12, drawn invisible, so that the linear drift plot never shows less than that range and round-off looks flat".to_owned(),
-            "every logged frame of the first run".to_owned(),
-        ],
-        [
+            "`Scalars`: ±1e-12, drawn invisible, so that the linear drift plot never shows less than that range and round-off looks flat",
+            "every logged frame of the first run",
+        ),
+        row(
             format!("{}/least_range/{{upper,lower}}", Entities::Z),
             format!("`Scalars`: the first run's hard-disc reference ±{:.0}%, drawn invisible, so that the Z plot never zooms into a band with one tick (force-free runs with collisions)", 100.0 * Z_LEAST_RANGE),
             format!("{slow}, after equilibration"),
-        ],
-        [
+        ),
+        row(
             Entities::log_drift(run),
             format!(
                 "`Scalars`: log₁₀ max(|drift|, {DRIFT_FLOOR:e}), so 1e-8 and 1e-4 read apart at a glance and an exact run lies flat at its floor"
             ),
-            every.to_owned(),
-        ],
-        [
+            EVERY,
+        ),
+        row(
             format!("{}/{run}/{{x,y}}", Entities::MOMENTUM),
-            "`Scalars`, in kg·m/s".to_owned(),
-            every.to_owned(),
-        ],
-        [
+            "`Scalars`, in kg·m/s",
+            EVERY,
+        ),
+        row(
             format!("{}`, `{}", Entities::mean_speed(run), Entities::terminal_speed(run)),
-            "`Scalars`, in m/s (terminal only when all discs share m and R under gravity and drag)".to_owned(),
-            every.to_owned(),
-        ],
-        [
+            "`Scalars`, in m/s (terminal only when all discs share m and R under gravity and drag)",
+            EVERY,
+        ),
+        row(
             Entities::phase(run),
             format!(
                 "`LineStrips2D`: disc 0's phase-space trail over the last {PHASE_TRAIL_POINTS} frames, velocity upward against position (v_y against y, v_x against x, or v_r against r from the centre, as the scene's phase says), the velocity scaled by the factor the view's name gives, so that the trail fills the wide view; in the run's colour (static)"
             ),
-            format!("{every} (the whole trail, at most {PHASE_TRAIL_POINTS} points)"),
-        ],
-        [
-            Entities::PARAMETERS.to_owned(),
-            "`TextDocument`: every parameter of the run, and once the runs are done each run's final drift and cost".to_owned(),
-            "static".to_owned(),
-        ],
-    ];
-    let mut table = crate::table::Table::new(&["entity", "archetype", "when"]);
-    for [path, what, when] in rows {
-        table.push(vec![format!("`{path}`"), what, when]);
-    }
-    table.markdown()
+            format!("{EVERY} (the whole trail, at most {PHASE_TRAIL_POINTS} points)"),
+        ),
+        row(
+            Entities::PARAMETERS,
+            "`TextDocument`: every parameter of the run, and once the runs are done each run's final drift and cost",
+            "static",
+        ),
+    ]
 }
 
 #[cfg(test)]

@@ -4,8 +4,10 @@
 //! with what each holds (the entity table of `docs/guide.md` is its output). The 2D view is y-down, so
 //! y is flipped to H − y when logged.
 //!
-//! The parts: this file holds the [`Recorder`]; `blueprint` the default layout; `parameters`
-//! the parameters document and the runs' costs; [`entities`] the entity paths.
+//! The parts: this file holds the [`Recorder`], which styles each run's series once and logs
+//! its frames; `draw` the box view's walls, tiles and colours; `meters` a gas's and a granular
+//! run's views; `blueprint` the default layout and `tiles` where each run's box goes;
+//! `parameters` the parameters document and the runs' costs; [`entities`] the entity paths.
 //!
 //! Timelines: `step` (sequence) and `sim_time` (duration). The wall-clock `log_time`
 //! timeline is turned off, so the same run gives the same recording content.
@@ -13,27 +15,35 @@
 //! Where the recording goes, and how it is finished, is [`crate::output`]'s job.
 
 mod blueprint;
+mod draw;
 pub mod entities;
+mod meters;
 mod parameters;
 pub mod speeds;
 mod style;
+mod tiles;
 mod work_precision;
 
-pub use blueprint::{
-    blueprint, box_bounds_m, scene_blueprint, tile_offset_m, tile_ranks, Grid, Playback,
-    BOX_MARGIN, MAX_NAMED_ORDER_RUNS, PLOTS,
+pub use blueprint::{blueprint, scene_blueprint, Playback, PLOTS};
+pub use draw::{
+    dimmed, drawn_color, log_tile, run_color, view_positions, ASLEEP_BRIGHTNESS,
+    SECOND_SERIES_BRIGHTNESS,
 };
 pub use entities::{EnergyPart, Entities, ZPart};
+pub use meters::{LAW_KT_TOLERANCE, MB_MASSES};
 pub use parameters::{parameters_markdown, RunCost};
 pub use style::{
     arrow_time_s, spread, ARROW_BOX_FRACTION, ARROW_TIME_S, DRIFT_FLOOR, NEUTRAL_RGB,
     SPEEDS_EVERY_S, Z_LEAST_RANGE,
 };
+pub use tiles::{box_bounds_m, tile_offset_m, tile_ranks, Grid, BOX_MARGIN, MAX_NAMED_ORDER_RUNS};
 
 use crate::output::{Destination, Output};
 use crate::scenes::{Phase, Scene};
 use crate::simulate::{Frame, Observer};
 use crate::world::World;
+use draw::{push_bounded, NAME_ABOVE};
+use meters::MeterLog;
 use rerun::RecordingStream;
 use std::path::Path;
 
@@ -57,17 +67,8 @@ pub struct Recorder {
     /// Each run's sleeping discs as last drawn, in identity order (runs whose discs may
     /// sleep only): the awake and sleeping discs are logged whole again when it changes.
     drawn_asleep: std::collections::HashMap<String, Option<Vec<bool>>>,
-    /// Each metered run's kT when its Maxwell–Boltzmann histogram was last logged: it is
-    /// logged again only when kT moves (an elastic gas logs it once).
-    laws_at_kt: std::collections::HashMap<String, f64>,
-    /// Each metered run's speed chart and the bins it was drawn for, as its law was last
-    /// logged ([`speeds`]).
-    speed_charts: std::collections::HashMap<String, (speeds::SpeedChart, crate::thermo::SpeedBins)>,
-    /// Each metered run's simulated time when its speed histogram was last logged.
-    speeds_at_s: std::collections::HashMap<String, f64>,
-    /// Each granular run's simulated time and dissipated energy when its granular
-    /// thermodynamics were last logged ([`crate::granular`]).
-    granular_at: std::collections::HashMap<String, (f64, f64)>,
+    /// The metered runs' views ([`meters`]).
+    meters: MeterLog,
     /// The run whose frames carry the drift plot's least range ([`DRIFT_LEAST_RANGE`]): the
     /// first, as the runs share one timeline.
     scale_run: Option<String>,
@@ -84,16 +85,13 @@ impl Recorder {
     /// When the stream rejects the static data.
     pub fn new(rec: RecordingStream, scene: &Scene) -> anyhow::Result<Self> {
         let recorder = Recorder {
-            rec,
+            rec: rec.clone(),
             write_checked: None,
             phase: scene.phase,
             phase_scale: blueprint::phase_scale(scene),
             trails: std::collections::HashMap::new(),
             drawn_asleep: std::collections::HashMap::new(),
-            laws_at_kt: std::collections::HashMap::new(),
-            speeds_at_s: std::collections::HashMap::new(),
-            speed_charts: std::collections::HashMap::new(),
-            granular_at: std::collections::HashMap::new(),
+            meters: MeterLog::new(rec.clone()),
             scale_run: None,
             arrow_s: std::collections::HashMap::new(),
             single_run: scene.runs.len() == 1,
@@ -102,49 +100,7 @@ impl Recorder {
             return Ok(recorder);
         }
         recorder.rec.set_log_time_enabled(false);
-        // Every run of a scene shares one box; draw the walls the physics uses.
-        let walls = scene.runs.first().map(|r| r.world.walls);
-        let (w, h) = walls.map_or((0.0, 0.0), |b| (b.width_m as f32, b.height_m as f32));
-        if scene.tiled {
-            // One box per run, in a grid, so that no run hides another.
-            let grid = Grid::of(scene);
-            let ranks = tile_ranks(scene);
-            for (k, run) in scene.runs.iter().enumerate() {
-                // A sweep's column is named once, by its integrator, above its top box; the
-                // view's name gives the rows' dt.
-                let name = if grid.per_column.is_some() {
-                    run.world.integrator.name().to_owned()
-                } else {
-                    run.label.replace('/', " ").replace("dt_", "dt ")
-                };
-                let name = grid.named(ranks[k]).then_some(name.as_str());
-                log_tile(
-                    &recorder.rec,
-                    &Entities::run(&run.label),
-                    (name, run.world.discs.color_rgb.first().copied()),
-                    grid.offset_m(ranks[k], w, h),
-                    (w, h),
-                )?;
-            }
-        } else {
-            recorder.rec.log_static(Entities::BOX, &walls_strip(w, h))?;
-            if scene.runs.len() > 1 {
-                // Runs that share the box (the lanes of a viscosity sweep): each named above
-                // its discs, in its colour, as its curves are.
-                for run in &scene.runs {
-                    let d = &run.world.discs;
-                    let x_m = d.pos_m.iter().map(|p| p.x).sum::<f64>() / d.len().max(1) as f64;
-                    let [r, g, b] = run_color(&run.world);
-                    recorder.rec.log_static(
-                        Entities::run_name(&run.label),
-                        &rerun::Points2D::new([[x_m as f32, -0.5 * NAME_ABOVE * h]])
-                            .with_labels([run.label.as_str()])
-                            .with_colors([rerun::Color::from_rgb(r, g, b)])
-                            .with_radii([0.0]),
-                    )?;
-                }
-            }
-        }
+        draw::log_boxes(&recorder.rec, scene)?;
         recorder.rec.log_static(
             Entities::PARAMETERS,
             &rerun::TextDocument::from_markdown(parameters_markdown(scene, None)),
@@ -180,33 +136,10 @@ impl Recorder {
         results: &[(f64, RunCost)],
         points: &[crate::sweep::Point],
     ) -> anyhow::Result<()> {
-        let families = crate::sweep::families(points);
-        if families.is_empty() || !self.rec.is_enabled() {
+        if !self.rec.is_enabled() {
             return Ok(());
         }
-        // The parameters document ends with each integrator's observed order.
-        let mut doc = parameters_markdown(scene, Some(results));
-        doc.push_str("\n## Observed order on this scene\n\nThe slope of log₁₀ of the largest |drift| against log₁₀ dt (`src/sweep.rs`):\n\n");
-        for f in &families {
-            doc.push_str(&format!("- {}\n", f.line()));
-        }
-        self.rec.log_static(
-            Entities::PARAMETERS,
-            &rerun::TextDocument::from_markdown(doc),
-        )?;
-        let colour_of = |p: &crate::sweep::Point| {
-            scene
-                .runs
-                .iter()
-                .find(|r| r.world.integrator == p.integrator && r.world.dt_s == p.dt_s)
-                .and_then(|r| r.world.discs.color_rgb.first().copied())
-                .unwrap_or([200, 200, 200])
-        };
-        let colours: Vec<Vec<[u8; 3]>> = families
-            .iter()
-            .map(|f| f.points.iter().map(colour_of).collect())
-            .collect();
-        work_precision::log(&self.rec, &families, &colours)
+        work_precision::log_sweep(&self.rec, scene, results, points)
     }
 
     /// Check, every [`WRITE_CHECK_EVERY`] of wall time, that the stream's file writer is still
@@ -303,28 +236,69 @@ impl Observer for Recorder {
         }
         if self.scale_run.is_none() {
             self.scale_run = Some(run.to_owned());
-            let clear = rerun::Color::from_unmultiplied_rgba(0, 0, 0, 0);
-            let invisible = |path: String, name: String| {
-                self.rec.log_static(
-                    path,
-                    &rerun::SeriesLines::new()
-                        .with_names([name])
-                        .with_colors([clear]),
-                )
-            };
-            if world.is_metered_gas() {
-                for (path, _) in Entities::z_least_range() {
-                    invisible(path, "least range shown".to_owned())?;
-                }
-            }
-            for (path, sign) in Entities::drift_least_range() {
-                let sign = if sign > 0.0 { "+" } else { "−" };
-                invisible(
-                    path,
-                    format!("{sign}{DRIFT_LEAST_RANGE:e}: least range shown"),
-                )?;
+            self.style_least_ranges(world)?;
+        }
+        self.style_discs(run, world)?;
+        self.style_ledger(run, world)?;
+        self.style_meters(run, world)
+    }
+
+    fn frame(&mut self, f: &Frame<'_>) -> anyhow::Result<()> {
+        if !self.rec.is_enabled() {
+            return Ok(());
+        }
+        let (run, world) = (f.run, f.world);
+        self.check_writes(world.steps_taken)?;
+        self.rec.set_time_sequence("step", world.steps_taken as i64);
+        self.rec.set_duration_secs("sim_time", world.time_s());
+        self.log_discs(run, world)?;
+        self.log_phase(run, world)?;
+        self.log_ledger(f)?;
+        if world.is_metered_gas() {
+            // The thermodynamics move slowly: logged every SPEEDS_EVERY_S of simulated time.
+            let scaled = self.scale_run.as_deref() == Some(run);
+            self.meters
+                .log_gas(run, world, f.energy.kinetic_j, scaled)?;
+        }
+        if world.is_granular() {
+            self.meters
+                .log_granular(run, world, f.energy.dissipated_j)?;
+        }
+        Ok(())
+    }
+}
+
+impl Recorder {
+    /// The invisible series that hold the drift plot's least range ([`DRIFT_LEAST_RANGE`]) and,
+    /// for a gas, the Z plot's ([`Z_LEAST_RANGE`]).
+    fn style_least_ranges(&self, world: &World) -> anyhow::Result<()> {
+        let clear = rerun::Color::from_unmultiplied_rgba(0, 0, 0, 0);
+        let invisible = |path: String, name: String| {
+            self.rec.log_static(
+                path,
+                &rerun::SeriesLines::new()
+                    .with_names([name])
+                    .with_colors([clear]),
+            )
+        };
+        if world.is_metered_gas() {
+            for (path, _) in Entities::z_least_range() {
+                invisible(path, "least range shown".to_owned())?;
             }
         }
+        for (path, sign) in Entities::drift_least_range() {
+            let sign = if sign > 0.0 { "+" } else { "−" };
+            invisible(
+                path,
+                format!("{sign}{DRIFT_LEAST_RANGE:e}: least range shown"),
+            )?;
+        }
+        Ok(())
+    }
+
+    /// A run's discs, phase trail and velocity arrows, styled once: radii, colours and labels
+    /// (of discs that never sleep; [`Recorder::draw_discs`] styles the others).
+    fn style_discs(&mut self, run: &str, world: &World) -> anyhow::Result<()> {
         let d = &world.discs;
         // In identity order, as the positions are logged.
         let colors: Vec<rerun::Color> = d
@@ -332,7 +306,7 @@ impl Observer for Recorder {
             .into_iter()
             .map(|[r, g, b]| rerun::Color::from_rgb(r, g, b))
             .collect();
-        if !sleeps(world) {
+        if !world.sleeps() {
             // (Discs that may sleep are split between `discs` and `asleep`, each styled
             // whenever the split changes: [`Recorder::draw_discs`].)
             let mut styled = rerun::Points2D::update_fields()
@@ -361,6 +335,12 @@ impl Observer for Recorder {
                 &rerun::Arrows2D::update_fields().with_colors(colors),
             )?;
         }
+        Ok(())
+    }
+
+    /// A run's ledger series, named and coloured once: its energies, drift, momentum and
+    /// speeds, and with collisions its contacts, correction and sleepers.
+    fn style_ledger(&mut self, run: &str, world: &World) -> anyhow::Result<()> {
         for part in [
             EnergyPart::Kinetic,
             EnergyPart::Potential,
@@ -374,95 +354,61 @@ impl Observer for Recorder {
         } else {
             run_color(world)
         };
-        self.series(
-            Entities::energy(run, EnergyPart::Total),
-            format!("total ({run})"),
-            Some(total_rgb),
-        )?;
+        let total = Entities::energy(run, EnergyPart::Total);
+        self.series(total, format!("total ({run})"), Some(total_rgb))?;
         self.run_series(Entities::drift(run), format!("drift ({run})"), world)?;
-        self.run_series(
-            Entities::log_drift(run),
-            format!("log₁₀|drift| ({run})"),
-            world,
-        )?;
+        let log_drift = format!("log₁₀|drift| ({run})");
+        self.run_series(Entities::log_drift(run), log_drift, world)?;
         self.run_series(Entities::momentum(run, "x"), format!("p_x ({run})"), world)?;
         self.dim_series(Entities::momentum(run, "y"), format!("p_y ({run})"), world)?;
-        self.run_series(
-            Entities::mean_speed(run),
-            format!("mean speed ({run})"),
-            world,
-        )?;
+        let speed = format!("mean speed ({run})");
+        self.run_series(Entities::mean_speed(run), speed, world)?;
         if world.terminal_speed_m_s().is_some() {
-            self.dim_series(
-                Entities::terminal_speed(run),
-                format!("terminal speed ({run})"),
-                world,
-            )?;
+            let terminal = format!("terminal speed ({run})");
+            self.dim_series(Entities::terminal_speed(run), terminal, world)?;
         }
         if world.collisions.is_some() {
-            self.run_series(
-                Entities::contacts(run),
-                format!("contacts per step ({run})"),
-                world,
-            )?;
-            self.dim_series(
-                Entities::correction(run),
-                format!("contact correction ΔE_pot/|E0| ({run})"),
-                world,
-            )?;
+            let contacts = format!("contacts per step ({run})");
+            self.run_series(Entities::contacts(run), contacts, world)?;
+            let correction = format!("contact correction ΔE_pot/|E0| ({run})");
+            self.dim_series(Entities::correction(run), correction, world)?;
         }
-        if sleeps(world) {
-            self.run_series(
-                Entities::sleeping(run),
-                format!("sleeping discs ({run})"),
-                world,
-            )?;
+        if world.sleeps() {
+            let sleeping = format!("sleeping discs ({run})");
+            self.run_series(Entities::sleeping(run), sleeping, world)?;
             self.drawn_asleep.insert(run.to_owned(), None);
         }
+        Ok(())
+    }
+
+    /// A metered run's series, named and coloured once: a gas's kT, H and Z, a granular
+    /// run's temperature and dissipation rate.
+    fn style_meters(&self, run: &str, world: &World) -> anyhow::Result<()> {
         if world.is_metered_gas() {
-            self.series(
-                Entities::temperature(run),
-                format!("kT = E_kin/N ({run})"),
-                None,
-            )?;
-            self.run_series(
-                Entities::boltzmann_h(run),
-                format!("Boltzmann's H ({run})"),
-                world,
-            )?;
+            let kt = format!("kT = E_kin/N ({run})");
+            self.series(Entities::temperature(run), kt, None)?;
+            let h = format!("Boltzmann's H ({run})");
+            self.run_series(Entities::boltzmann_h(run), h, world)?;
             for part in ZPart::ALL {
                 self.series(Entities::z(run, part), part.legend(run), Some(part.color()))?;
             }
         }
         if world.is_granular() {
-            self.run_series(
-                Entities::granular_temperature(run),
-                format!("granular temperature ({run})"),
-                world,
-            )?;
+            let t = format!("granular temperature ({run})");
+            self.run_series(Entities::granular_temperature(run), t, world)?;
             if world.dissipates() {
-                self.run_series(
-                    Entities::dissipation(run),
-                    format!("dissipation rate ({run})"),
-                    world,
-                )?;
+                let rate = format!("dissipation rate ({run})");
+                self.run_series(Entities::dissipation(run), rate, world)?;
             }
         }
         Ok(())
     }
 
-    fn frame(&mut self, f: &Frame<'_>) -> anyhow::Result<()> {
-        if !self.rec.is_enabled() {
-            return Ok(());
-        }
-        let (run, world) = (f.run, f.world);
-        self.check_writes(world.steps_taken)?;
-        self.rec.set_time_sequence("step", world.steps_taken as i64);
-        self.rec.set_duration_secs("sim_time", world.time_s());
+    /// A frame's discs and, up to [`MAX_ARROW_DISCS`], their velocity arrows.
+    fn log_discs(&mut self, run: &str, world: &World) -> anyhow::Result<()> {
         let d = &world.discs;
-        let h = world.walls.height_m;
-        let positions = view_positions(d, h);
-        if sleeps(world) {
+        let positions = view_positions(d, world.walls.height_m);
+        if world.sleeps() {
             self.draw_discs(run, world, &positions)?;
         } else {
             self.rec.log(
@@ -484,14 +430,17 @@ impl Observer for Recorder {
                     .with_origins(positions),
             )?;
         }
-        self.log_phase(run, world)?;
-        let e = f.energy;
+        Ok(())
+    }
+
+    /// A frame's ledger: energies, drift (with the least range on the run that carries it),
+    /// log drift, momentum, speeds, and with collisions the contacts, correction and sleepers.
+    fn log_ledger(&self, f: &Frame<'_>) -> anyhow::Result<()> {
+        let (run, world, e) = (f.run, f.world, f.energy);
         self.scalar(Entities::energy(run, EnergyPart::Kinetic), e.kinetic_j)?;
         self.scalar(Entities::energy(run, EnergyPart::Potential), e.potential_j)?;
-        self.scalar(
-            Entities::energy(run, EnergyPart::Dissipated),
-            e.dissipated_j,
-        )?;
+        let dissipated = Entities::energy(run, EnergyPart::Dissipated);
+        self.scalar(dissipated, e.dissipated_j)?;
         self.scalar(Entities::energy(run, EnergyPart::Total), e.total_j())?;
         self.scalar(Entities::drift(run), f.drift)?;
         if self.scale_run.as_deref() == Some(run) {
@@ -499,10 +448,8 @@ impl Observer for Recorder {
                 self.scalar(path, sign * DRIFT_LEAST_RANGE)?;
             }
         }
-        self.scalar(
-            Entities::log_drift(run),
-            f.drift.abs().max(DRIFT_FLOOR).log10(),
-        )?;
+        let log_drift = f.drift.abs().max(DRIFT_FLOOR).log10();
+        self.scalar(Entities::log_drift(run), log_drift)?;
         self.scalar(Entities::momentum(run, "x"), f.momentum_kg_m_s.x)?;
         self.scalar(Entities::momentum(run, "y"), f.momentum_kg_m_s.y)?;
         self.scalar(Entities::mean_speed(run), world.mean_speed_m_s())?;
@@ -513,148 +460,8 @@ impl Observer for Recorder {
             self.scalar(Entities::contacts(run), c.stats.contacts as f64)?;
             self.scalar(Entities::correction(run), f.correction)?;
         }
-        if sleeps(world) {
-            self.scalar(Entities::sleeping(run), d.sleeping() as f64)?;
-        }
-        let due = world.is_metered_gas()
-            && self
-                .speeds_at_s
-                .get(run)
-                .is_none_or(|&t| world.time_s() - t >= SPEEDS_EVERY_S - 1e-12);
-        if due {
-            // The thermodynamics move slowly: logged every SPEEDS_EVERY_S of simulated time.
-            let kt_j = e.kinetic_j / d.len().max(1) as f64;
-            self.scalar(Entities::temperature(run), kt_j)?;
-            self.log_speeds(run, d, kt_j)?;
-            self.speeds_at_s.insert(run.to_owned(), world.time_s());
-            if let Some(Ok(z)) = world.thermo_reading() {
-                self.scalar(Entities::z(run, ZPart::Virial), z.z_virial.0)?;
-                self.scalar(Entities::z(run, ZPart::Wall), z.z_wall.0)?;
-                let reference = z.kolafa_rottner().unwrap_or_else(|| z.henderson());
-                self.scalar(Entities::z(run, ZPart::Reference), reference)?;
-                if self.scale_run.as_deref() == Some(run) {
-                    for (path, sign) in Entities::z_least_range() {
-                        self.scalar(path, reference * (1.0 + sign * Z_LEAST_RANGE))?;
-                    }
-                }
-            }
-        }
-        if world.is_granular() {
-            self.log_granular(run, world, e.dissipated_j)?;
-        }
-        Ok(())
-    }
-}
-
-impl Recorder {
-    /// The speed histogram, Boltzmann's H and, when kT has moved by more than
-    /// [`LAW_KT_TOLERANCE`] since it was last logged, the Maxwell–Boltzmann histogram at the
-    /// frame's kT, averaged over at most [`MB_MASSES`] of the discs' masses, evenly spaced in
-    /// storage ([`crate::thermo`]).
-    fn log_speeds(&mut self, run: &str, d: &crate::store::Discs, kt_j: f64) -> anyhow::Result<()> {
-        if kt_j.is_nan() || kt_j <= 0.0 {
-            return Ok(());
-        }
-        let bins = crate::thermo::SpeedBins::new(&d.mass_kg, kt_j);
-        let moved = self
-            .laws_at_kt
-            .get(run)
-            .is_none_or(|&kt| (kt_j / kt - 1.0).abs() > LAW_KT_TOLERANCE);
-        if moved {
-            // The law, and the chart scaled to it: logged again only when kT moves.
-            let stride = d.len().div_ceil(MB_MASSES).max(1);
-            let masses: Vec<f64> = d.mass_kg.iter().step_by(stride).copied().collect();
-            let peak = bins.law(&masses, kt_j).into_iter().fold(0.0, f64::max);
-            let chart = speeds::SpeedChart::new(bins, peak);
-            chart.log_grid(&self.rec, &format!("{}/{run}", Entities::SPEEDS))?;
-            self.rec.log(
-                Entities::maxwell_boltzmann(run),
-                &speeds::law_strip(chart.law_curve(&masses, kt_j)),
-            )?;
-            self.laws_at_kt.insert(run.to_owned(), kt_j);
-            self.speed_charts.insert(run.to_owned(), (chart, bins));
-        }
-        if let Some(&(chart, chart_bins)) = self.speed_charts.get(run) {
-            self.rec.log(
-                Entities::speeds(run),
-                &speeds::measured_strip(chart.steps(chart_bins, &chart_bins.measured(&d.vel_m_s))),
-            )?;
-        }
-        self.scalar(
-            Entities::boltzmann_h(run),
-            crate::thermo::boltzmann_h(&d.vel_m_s, &d.mass_kg, kt_j),
-        )
-    }
-}
-
-impl Recorder {
-    /// A histogram as a bar chart: `values` over bins at `centres`, each `width` wide.
-    fn histogram(
-        &self,
-        path: String,
-        values: Vec<f64>,
-        centres: &[f64],
-        width: f64,
-        [r, g, b, a]: [u8; 4],
-    ) -> anyhow::Result<()> {
-        self.rec.log(
-            path,
-            &rerun::BarChart::new(values)
-                .with_abscissa(centres.to_vec())
-                .with_widths(vec![width as f32; centres.len()])
-                .with_color(rerun::Color::from_unmultiplied_rgba(r, g, b, a)),
-        )?;
-        Ok(())
-    }
-
-    /// A granular run's temperature, dissipation rate and, under gravity, its height
-    /// histogram beside the barometric law ([`crate::granular`]), every [`SPEEDS_EVERY_S`] of
-    /// simulated time. The law averages over at most [`MB_MASSES`] of the discs, evenly
-    /// spaced in storage.
-    fn log_granular(&mut self, run: &str, world: &World, dissipated_j: f64) -> anyhow::Result<()> {
-        let now_s = world.time_s();
-        let last = self.granular_at.get(run).copied();
-        if last.is_some_and(|(t, _)| now_s - t < SPEEDS_EVERY_S - 1e-12) {
-            return Ok(());
-        }
-        self.granular_at
-            .insert(run.to_owned(), (now_s, dissipated_j));
-        let d = &world.discs;
-        let t_j = crate::granular::granular_temperature_j(&d.vel_m_s, &d.mass_kg);
-        self.scalar(Entities::granular_temperature(run), t_j)?;
-        if let Some((t, e)) = last.filter(|_| world.dissipates()) {
-            self.scalar(Entities::dissipation(run), (dissipated_j - e) / (now_s - t))?;
-        }
-        let g = world.gravity_m_s2();
-        if g <= 0.0 {
-            return Ok(());
-        }
-        let bins = crate::granular::HeightBins::new(world.walls.height_m);
-        let centres = bins.centres_m();
-        self.histogram(
-            Entities::heights(run),
-            bins.measured(&d.pos_m),
-            &centres,
-            bins.width_m,
-            HEIGHTS_RGBA,
-        )?;
-        let stride = d.len().div_ceil(MB_MASSES).max(1);
-        let masses: Vec<f64> = d.mass_kg.iter().step_by(stride).copied().collect();
-        let radii: Vec<f64> = d.radius_m.iter().step_by(stride).copied().collect();
-        match bins.law(&masses, &radii, g, t_j) {
-            Some(law) => {
-                self.histogram(
-                    Entities::barometric(run),
-                    law,
-                    &centres,
-                    bins.width_m,
-                    LAW_RGBA,
-                )?;
-            }
-            // At rest the law has no width: no stale law stays drawn.
-            None => self
-                .rec
-                .log(Entities::barometric(run), &rerun::Clear::flat())?,
+        if world.sleeps() {
+            self.scalar(Entities::sleeping(run), world.discs.sleeping() as f64)?;
         }
         Ok(())
     }
@@ -665,100 +472,6 @@ impl Recorder {
 /// exact run looks flat; larger drifts widen it as before, and the log plot carries the
 /// small numbers.
 pub const DRIFT_LEAST_RANGE: f64 = 1e-12;
-
-/// The walls of a `w`×`h` box, in the view's coordinates, grey.
-fn walls_strip(w: f32, h: f32) -> rerun::LineStrips2D {
-    rerun::LineStrips2D::new([[[0.0, 0.0], [w, 0.0], [w, h], [0.0, h], [0.0, 0.0]]])
-        .with_colors([rerun::Color::from_rgb(200, 200, 200)])
-}
-
-/// How far above its box a box's name sits, as a fraction of the box's height.
-const NAME_ABOVE: f32 = 0.16;
-
-/// One tile of a grid of boxes, rooted at `tile`: its static translation by `offset`, its
-/// walls ([`Entities::tile_box`]) and, when given, its name in `rgb` centred above it
-/// ([`Entities::tile_name`]), so that each box (or each column of a sweep) says whose it is.
-///
-/// # Errors
-/// When the stream rejects the data.
-pub fn log_tile(
-    rec: &RecordingStream,
-    tile: &str,
-    (name, rgb): (Option<&str>, Option<[u8; 3]>),
-    [x, y]: [f32; 2],
-    (w, h): (f32, f32),
-) -> anyhow::Result<()> {
-    rec.log_static(tile, &rerun::Transform3D::from_translation([x, y, 0.0]))?;
-    rec.log_static(Entities::tile_box(tile), &walls_strip(w, h))?;
-    let [r, g, b] = rgb.unwrap_or([200; 3]);
-    if let Some(name) = name {
-        rec.log_static(
-            Entities::tile_name(tile),
-            &rerun::Points2D::new([[0.5 * w, -NAME_ABOVE * h]])
-                .with_labels([name])
-                .with_colors([rerun::Color::from_rgb(r, g, b)])
-                .with_radii([0.0]),
-        )?;
-    }
-    Ok(())
-}
-
-/// The discs' centres in the 2D view's coordinates (y down from the ceiling at `height_m`),
-/// in identity order: the static radii and colours are, and storage order may change.
-#[must_use]
-pub fn view_positions(d: &crate::store::Discs, height_m: f64) -> Vec<[f32; 2]> {
-    d.by_id(
-        d.pos_m
-            .iter()
-            .map(|p| [p.x as f32, (height_m - p.y) as f32]),
-    )
-}
-
-/// The measured heights' bars (sky blue).
-const HEIGHTS_RGBA: [u8; 4] = [86, 180, 233, 255];
-/// A law's bars, grey and half transparent over the measured ones.
-const LAW_RGBA: [u8; 4] = [160, 160, 160, 140];
-
-/// The most masses the Maxwell–Boltzmann histogram averages over.
-pub const MB_MASSES: usize = 1000;
-/// The relative change of kT that logs the Maxwell–Boltzmann histogram again.
-pub const LAW_KT_TOLERANCE: f64 = 1e-3;
-
-/// A run's colour in the plots: its discs' colour when they all share one (the lanes of a
-/// viscosity sweep, the integrators of `discs compare`), so curve and discs match, else
-/// grey ([`NEUTRAL_RGB`]), the one colour the plots' names give a lone run.
-#[must_use]
-pub fn run_color(world: &World) -> [u8; 3] {
-    let colors = &world.discs.color_rgb;
-    match colors.first() {
-        Some(&c) if colors.iter().all(|&o| o == c) => c,
-        _ => EnergyPart::Total.color(),
-    }
-}
-
-/// The brightness of a view's second series, as a fraction of the run's colour.
-pub const SECOND_SERIES_BRIGHTNESS: f64 = 0.55;
-
-/// Whether `world`'s discs may sleep ([`crate::collide::sleep`]).
-fn sleeps(world: &World) -> bool {
-    world.sleeps()
-}
-
-/// A sleeping disc's colour: its own at this fraction of its brightness.
-pub const ASLEEP_BRIGHTNESS: f64 = 0.35;
-
-/// `rgb` dimmed as a sleeping disc is drawn.
-#[must_use]
-pub fn dimmed([r, g, b]: [u8; 3]) -> [u8; 3] {
-    [r, g, b].map(|c| (f64::from(c) * ASLEEP_BRIGHTNESS).round() as u8)
-}
-
-/// A disc's colour as drawn: its own, or [`dimmed`] while it sleeps.
-#[must_use]
-pub fn drawn_color(rgb: [u8; 3], asleep: bool) -> rerun::Color {
-    let [r, g, b] = if asleep { dimmed(rgb) } else { rgb };
-    rerun::Color::from_rgb(r, g, b)
-}
 
 impl Recorder {
     /// Draw the discs of a run whose discs may sleep, `positions` in identity order: the
@@ -821,14 +534,6 @@ impl Recorder {
         *drawn = Some(asleep);
         Ok(())
     }
-}
-
-/// Append `point` to `trail`, dropping the oldest points beyond `cap`.
-fn push_bounded(trail: &mut std::collections::VecDeque<[f32; 2]>, point: [f32; 2], cap: usize) {
-    while trail.len() >= cap.max(1) {
-        trail.pop_front();
-    }
-    trail.push_back(point);
 }
 
 /// Run `scene` and save it to the `.rrd` file at `path` with the default layout: written

@@ -6,6 +6,8 @@
 //! no timeline and show the whole sweep at once.
 
 use super::entities::Entities;
+use super::parameters::{parameters_markdown, RunCost};
+use crate::scenes::Scene;
 use crate::sweep::{Family, Point};
 use rerun::RecordingStream;
 
@@ -87,23 +89,28 @@ fn tick_label(t: f64) -> String {
     format!("{:.0e}", 10f64.powf(t))
 }
 
+/// How a chart reads a run: its x (`x_name`, at `x_of` a run) and its drift.
+type XAxis<'a> = (&'a str, fn(&Point) -> f64);
+
+/// log₁₀ of a run's final |drift|, or of its largest when `largest`, floored at
+/// [`super::style::DRIFT_FLOOR`].
+fn drift(p: &Point, largest: bool) -> f64 {
+    let d = if largest {
+        p.largest_drift
+    } else {
+        p.final_drift.abs()
+    };
+    d.max(super::style::DRIFT_FLOOR).log10()
+}
+
 /// Draw one chart under `root`: its grid with labels (`x_name` below the axis), then per
-/// family its final |drift| (a thick line with a marker per run, in the run's colour) and its
-/// largest |drift| (a thin line), at x = `x_of` a run.
+/// family its name and its lines ([`log_family`]), at x = `x_of` a run.
 fn chart(
     rec: &RecordingStream,
     root: &str,
     (families, colours): (&[Family], &[Vec<[u8; 3]>]),
-    (x_name, x_of): (&str, fn(&Point) -> f64),
+    (x_name, x_of): XAxis<'_>,
 ) -> anyhow::Result<()> {
-    let drift = |p: &Point, largest: bool| {
-        let d = if largest {
-            p.largest_drift
-        } else {
-            p.final_drift.abs()
-        };
-        d.max(super::style::DRIFT_FLOOR).log10()
-    };
     let points = || families.iter().flat_map(|f| f.points.iter());
     let (Some(x), Some(y)) = (
         Axis::over(points().map(x_of)),
@@ -111,39 +118,7 @@ fn chart(
     ) else {
         return Ok(());
     };
-    let mut grid = Vec::new();
-    let mut labels = Vec::new();
-    let mut at = Vec::new();
-    // Labels sit outside the grid: the x ticks' below it, the y ticks' to its left.
-    let (below, left) = (LABEL_GAP * (y.hi - y.lo), 2.0 * LABEL_GAP * (x.hi - x.lo));
-    for &t in &x.ticks {
-        grid.push(vec![place(&x, &y, (t, y.lo)), place(&x, &y, (t, y.hi))]);
-        labels.push(tick_label(t));
-        at.push(place(&x, &y, (t, y.lo - below)));
-    }
-    // The axis's name once, below its ticks' labels.
-    labels.push(x_name.to_owned());
-    at.push(place(&x, &y, (0.5 * (x.lo + x.hi), y.lo - 3.5 * below)));
-    for &t in &y.ticks {
-        grid.push(vec![place(&x, &y, (x.lo, t)), place(&x, &y, (x.hi, t))]);
-        labels.push(tick_label(t));
-        at.push(place(&x, &y, (x.lo - left, t)));
-    }
-    let [r, g, b] = GRID_RGB;
-    rec.log_static(
-        format!("{root}/grid"),
-        &rerun::LineStrips2D::new(grid)
-            .with_colors([rerun::Color::from_rgb(r, g, b)])
-            .with_radii([0.15]),
-    )?;
-    let [r, g, b] = LABEL_RGB;
-    rec.log_static(
-        format!("{root}/grid/labels"),
-        &rerun::Points2D::new(at)
-            .with_labels(labels)
-            .with_colors([rerun::Color::from_rgb(r, g, b)])
-            .with_radii([0.4]),
-    )?;
+    log_grid(rec, root, (&x, &y), x_name)?;
     // Each family's name right of the grid, level with its final |drift| at the right end,
     // moved apart where two would overlap; an empty point past them keeps them in view.
     let ends: Vec<f64> = families
@@ -173,39 +148,99 @@ fn chart(
         )?;
     }
     for (f, shades) in families.iter().zip(colours) {
-        let base = format!("{root}/{}", f.integrator);
-        let line = |largest: bool| -> Vec<[f32; 2]> {
-            f.points
-                .iter()
-                .map(|p| place(&x, &y, (x_of(p), drift(p, largest))))
-                .collect()
-        };
-        let [r, g, b] = shades[0];
-        let colour = rerun::Color::from_rgb(r, g, b);
-        rec.log_static(
-            format!("{base}/largest"),
-            &rerun::LineStrips2D::new([line(true)])
-                .with_colors([colour])
-                .with_radii([0.25]),
-        )?;
-        let finals = line(false);
-        rec.log_static(
-            format!("{base}/final"),
-            &rerun::LineStrips2D::new([finals.clone()])
-                .with_colors([colour])
-                .with_radii([0.7]),
-        )?;
-        rec.log_static(
-            format!("{base}/final/runs"),
-            &rerun::Points2D::new(finals)
-                .with_colors(
-                    shades
-                        .iter()
-                        .map(|&[r, g, b]| rerun::Color::from_rgb(r, g, b)),
-                )
-                .with_radii([1.6]),
+        log_family(
+            rec,
+            &format!("{root}/{}", f.integrator),
+            (f, shades),
+            (&x, &y),
+            x_of,
         )?;
     }
+    Ok(())
+}
+
+/// A chart's grid and its labels, which sit outside it: the x ticks' below it with the axis's
+/// name `x_name` once below them, the y ticks' to its left.
+fn log_grid(
+    rec: &RecordingStream,
+    root: &str,
+    (x, y): (&Axis, &Axis),
+    x_name: &str,
+) -> anyhow::Result<()> {
+    let mut grid = Vec::new();
+    let mut labels = Vec::new();
+    let mut at = Vec::new();
+    let (below, left) = (LABEL_GAP * (y.hi - y.lo), 2.0 * LABEL_GAP * (x.hi - x.lo));
+    for &t in &x.ticks {
+        grid.push(vec![place(x, y, (t, y.lo)), place(x, y, (t, y.hi))]);
+        labels.push(tick_label(t));
+        at.push(place(x, y, (t, y.lo - below)));
+    }
+    labels.push(x_name.to_owned());
+    at.push(place(x, y, (0.5 * (x.lo + x.hi), y.lo - 3.5 * below)));
+    for &t in &y.ticks {
+        grid.push(vec![place(x, y, (x.lo, t)), place(x, y, (x.hi, t))]);
+        labels.push(tick_label(t));
+        at.push(place(x, y, (x.lo - left, t)));
+    }
+    let [r, g, b] = GRID_RGB;
+    rec.log_static(
+        format!("{root}/grid"),
+        &rerun::LineStrips2D::new(grid)
+            .with_colors([rerun::Color::from_rgb(r, g, b)])
+            .with_radii([0.15]),
+    )?;
+    let [r, g, b] = LABEL_RGB;
+    rec.log_static(
+        format!("{root}/grid/labels"),
+        &rerun::Points2D::new(at)
+            .with_labels(labels)
+            .with_colors([rerun::Color::from_rgb(r, g, b)])
+            .with_radii([0.4]),
+    )?;
+    Ok(())
+}
+
+/// One family's lines under `base`: its final |drift| (a thick line with a marker per run, in
+/// the run's shade) and its largest |drift| (a thin line), in its first run's colour.
+fn log_family(
+    rec: &RecordingStream,
+    base: &str,
+    (f, shades): (&Family, &[[u8; 3]]),
+    (x, y): (&Axis, &Axis),
+    x_of: fn(&Point) -> f64,
+) -> anyhow::Result<()> {
+    let line = |largest: bool| -> Vec<[f32; 2]> {
+        f.points
+            .iter()
+            .map(|p| place(x, y, (x_of(p), drift(p, largest))))
+            .collect()
+    };
+    let [r, g, b] = shades[0];
+    let colour = rerun::Color::from_rgb(r, g, b);
+    rec.log_static(
+        format!("{base}/largest"),
+        &rerun::LineStrips2D::new([line(true)])
+            .with_colors([colour])
+            .with_radii([0.25]),
+    )?;
+    let finals = line(false);
+    rec.log_static(
+        format!("{base}/final"),
+        &rerun::LineStrips2D::new([finals.clone()])
+            .with_colors([colour])
+            .with_radii([0.7]),
+    )?;
+    rec.log_static(
+        format!("{base}/final/runs"),
+        &rerun::Points2D::new(finals)
+            .with_colors(
+                shades
+                    .iter()
+                    .map(|&[r, g, b]| rerun::Color::from_rgb(r, g, b)),
+            )
+            .with_radii([1.6]),
+    )?;
     Ok(())
 }
 
@@ -229,4 +264,45 @@ pub fn log(
     let cost = |p: &Point| (p.force_evaluations.max(1) as f64).log10();
     chart(rec, Entities::SWEEP_COST, runs, ("force evaluations", cost))?;
     Ok(())
+}
+
+/// A dt sweep's work-precision views, and the parameters document again with each
+/// integrator's observed order: `points` holds each run's final and largest drift and cost,
+/// in run order, and `results` each run's final drift and cost. Nothing for a single dt.
+///
+/// # Errors
+/// When the stream rejects the data.
+pub(super) fn log_sweep(
+    rec: &RecordingStream,
+    scene: &Scene,
+    results: &[(f64, RunCost)],
+    points: &[Point],
+) -> anyhow::Result<()> {
+    let families = crate::sweep::families(points);
+    if families.is_empty() {
+        return Ok(());
+    }
+    // The parameters document ends with each integrator's observed order.
+    let mut doc = parameters_markdown(scene, Some(results));
+    doc.push_str("\n## Observed order on this scene\n\nThe slope of log₁₀ of the largest |drift| against log₁₀ dt (`src/sweep.rs`):\n\n");
+    for f in &families {
+        doc.push_str(&format!("- {}\n", f.line()));
+    }
+    rec.log_static(
+        Entities::PARAMETERS,
+        &rerun::TextDocument::from_markdown(doc),
+    )?;
+    let colour_of = |p: &Point| {
+        scene
+            .runs
+            .iter()
+            .find(|r| r.world.integrator == p.integrator && r.world.dt_s == p.dt_s)
+            .and_then(|r| r.world.discs.color_rgb.first().copied())
+            .unwrap_or([200, 200, 200])
+    };
+    let colours: Vec<Vec<[u8; 3]>> = families
+        .iter()
+        .map(|f| f.points.iter().map(colour_of).collect())
+        .collect();
+    log(rec, &families, &colours)
 }

@@ -15,6 +15,7 @@ mod params;
 mod random;
 mod random_discs;
 mod shade;
+mod value;
 
 pub use lane::Lane;
 pub use params::{

@@ -2,7 +2,7 @@
 //! its listed discs placed, with every error naming the flag that set a value or the file's
 //! line and key.
 
-use super::{GroupFlags, RandomGroup, RandomLayout, SceneFile, Source};
+use super::{GroupFlags, RandomGroup, RandomLayout, SceneFile, Source, DEFAULT_RADIUS_M};
 use crate::error::InputError;
 use crate::forces::Body;
 use crate::param::{FileKey, Param, MAX_DISCS};
@@ -338,9 +338,6 @@ fn place_discs(
     }
     Ok(discs)
 }
-
-/// A listed disc's radius when the file gives none, in metres.
-pub const DEFAULT_RADIUS_M: f64 = 0.25;
 
 /// A group's generator and its checked parameters.
 struct GroupParams {

@@ -50,8 +50,6 @@ use crate::param::{FileKey, Kind, Param, Section};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
-pub use build::DEFAULT_RADIUS_M;
-
 /// A whole scene file, as TOML holds it: the scene-level tables and the groups are read
 /// against the parameter table by [`SceneFile::params`] and [`SceneFile::groups`].
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -81,6 +79,9 @@ pub struct SceneFile {
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub random: Vec<toml::Table>,
 }
+
+/// A listed disc's radius when the file gives none, in metres.
+pub const DEFAULT_RADIUS_M: f64 = 0.25;
 
 /// `[[disc]]`: one disc.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]

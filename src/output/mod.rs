@@ -35,8 +35,14 @@
 //! # }
 //! ```
 
+mod layout;
+mod pending;
+
+use layout::send_layout;
+pub use layout::Layout;
+use pending::{process_alive, temporary_writer, PendingFile};
+
 use crate::error::InputError;
-use anyhow::Context as _;
 use rerun::{RecordingStream, RecordingStreamBuilder};
 use std::path::{Path, PathBuf};
 
@@ -72,34 +78,6 @@ impl std::fmt::Display for ReaderGone {
 }
 
 impl std::error::Error for ReaderGone {}
-
-/// The temporary file that process `pid` writes a recording named `name` to, in the same
-/// folder: `.NAME.PID.partial`.
-fn temporary_name(name: &std::ffi::OsStr, pid: u32) -> String {
-    format!(".{}.{pid}.partial", name.to_string_lossy())
-}
-
-/// The process whose temporary file for a recording named `name` the file `found` is, as
-/// [`temporary_name`] names it; `None` for any other file.
-fn temporary_writer(name: &std::ffi::OsStr, found: &std::ffi::OsStr) -> Option<u32> {
-    let prefix = format!(".{}.", name.to_string_lossy());
-    found
-        .to_string_lossy()
-        .strip_prefix(&prefix)?
-        .strip_suffix(".partial")?
-        .parse()
-        .ok()
-}
-
-/// Whether process `pid` still runs (or exists but is not ours to signal).
-fn process_alive(pid: u32) -> bool {
-    let Ok(pid) = libc::pid_t::try_from(pid) else {
-        return false;
-    };
-    // SAFETY: signal 0 only checks that the process exists; nothing is sent.
-    let sent = unsafe { libc::kill(pid, 0) };
-    sent == 0 || std::io::Error::last_os_error().raw_os_error() == Some(libc::EPERM)
-}
 
 /// Whether standard output is a pipe whose reader has closed it: poll(2) reports an error on
 /// the write end then. False for a file, a terminal, or a pipe still read.
@@ -291,7 +269,7 @@ impl Output {
         work: impl FnOnce(RecordingStream) -> anyhow::Result<T>,
     ) -> anyhow::Result<Recorded<T>> {
         let rec = self.open()?;
-        send_layout(&rec, &layout.into())?;
+        send_layout(&rec, &layout.into(), APP_ID)?;
         let result = work(rec);
         let place = self.place();
         let saved = match self.target {
@@ -474,195 +452,6 @@ pub fn check_viewer(url: &str) -> Result<(), String> {
     } else {
         Err(format!("no Rerun viewer answered at {host_port}"))
     }
-}
-
-/// A regular output file being written: the stream writes `temp`, and [`PendingFile::commit`]
-/// renames it to `dest`. Dropped without commit, it deletes `temp`, so `dest` is never clobbered
-/// by a run that did not finish writing.
-#[derive(Debug)]
-struct PendingFile {
-    temp: PathBuf,
-    dest: PathBuf,
-    committed: bool,
-}
-
-impl PendingFile {
-    /// Check that `dest` can be written, by creating the temporary file beside it.
-    fn prepare(dest: &Path) -> Result<Self, InputError> {
-        let shown = dest.display();
-        let name = dest
-            .file_name()
-            .ok_or_else(|| InputError::new("--save", format!("'{shown}' has no file name")))?;
-        let folder = match dest.parent() {
-            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-            _ => PathBuf::from("."),
-        };
-        if !folder.is_dir() {
-            return Err(InputError::new(
-                "--save",
-                format!("folder '{}' does not exist", folder.display()),
-            ));
-        }
-        let temp = folder.join(temporary_name(name, std::process::id()));
-        std::fs::OpenOptions::new()
-            .write(true)
-            .create_new(true)
-            .open(&temp)
-            .map_err(|e| {
-                InputError::new(
-                    "--save",
-                    format!("cannot write in folder '{}': {e}", folder.display()),
-                )
-            })?;
-        Ok(PendingFile {
-            temp,
-            dest: dest.to_path_buf(),
-            committed: false,
-        })
-    }
-
-    /// Move the finished file into place, once every clone of the stream is dropped.
-    fn commit(mut self) -> anyhow::Result<PathBuf> {
-        if !crate::rrd::is_complete(&self.temp)? {
-            anyhow::bail!(
-                "could not write the recording {} completely (disk full or a write error); \
-                 the incomplete file was removed and {} was left as it was",
-                self.dest.display(),
-                self.dest.display()
-            );
-        }
-        std::fs::rename(&self.temp, &self.dest).with_context(|| {
-            format!(
-                "could not move {} to {}",
-                self.temp.display(),
-                self.dest.display()
-            )
-        })?;
-        self.committed = true;
-        Ok(self.dest.clone())
-    }
-}
-
-impl Drop for PendingFile {
-    fn drop(&mut self) {
-        if !self.committed {
-            let _ = std::fs::remove_file(&self.temp);
-        }
-    }
-}
-
-/// A recording's layout: a blueprint, and the visual bounds its 2D views open with.
-pub struct Layout {
-    /// The views and panels.
-    pub blueprint: rerun::blueprint::Blueprint,
-    /// Per 2D view, named by its origin (`/world`), the rectangle it shows:
-    /// [x_min, x_max, y_min, y_max] in the view's units.
-    pub bounds: Vec<(String, [f64; 4])>,
-    /// The time-series views, named by their origin (`/energy`), whose legend is hidden
-    /// (`PlotLegend` not visible): a legend of many series covers the data.
-    pub hidden_legends: Vec<String>,
-}
-
-impl From<rerun::blueprint::Blueprint> for Layout {
-    fn from(blueprint: rerun::blueprint::Blueprint) -> Self {
-        Layout {
-            blueprint,
-            bounds: Vec::new(),
-            hidden_legends: Vec::new(),
-        }
-    }
-}
-
-/// Send `layout` on `rec` as the active (and default) blueprint, so the viewer shows it on
-/// every load, never its own. rerun 0.36.3's Rust views have no setters for their properties
-/// (its Python views do), so the blueprint is rendered to messages first, each view is found
-/// by its origin, and its `VisualBounds2D` (2D views) or `PlotLegend` (time series) is
-/// logged into the same blueprint store, at the path the viewer reads it from
-/// (`view/<id>/VisualBounds2D`), before the activation.
-fn send_layout(rec: &RecordingStream, layout: &Layout) -> anyhow::Result<()> {
-    use rerun::datatypes::{Range1D, Range2D};
-    use rerun::external::re_log_types::LogMsg;
-    use rerun::external::re_sdk_types::blueprint::archetypes::{PlotLegend, VisualBounds2D};
-    let activation = rerun::blueprint::BlueprintActivation {
-        make_active: true,
-        make_default: true,
-    };
-    let (staging, storage) = RecordingStreamBuilder::new(APP_ID).memory()?;
-    layout.blueprint.send(&staging, activation)?;
-    staging.flush_blocking()?;
-    let mut msgs = storage.take();
-    let Some(LogMsg::BlueprintActivationCommand(command)) = msgs.pop() else {
-        anyhow::bail!("the layout could not be prepared (no activation)");
-    };
-    msgs.retain(|m| *m.store_id() == command.blueprint_id);
-    if !layout.bounds.is_empty() || !layout.hidden_legends.is_empty() {
-        let (props, props_storage) = RecordingStreamBuilder::new(APP_ID)
-            .recording_id(command.blueprint_id.recording_id().clone())
-            .blueprint()
-            .memory()?;
-        props.set_time_sequence("blueprint", 0);
-        let views = view_origins(&msgs);
-        for (origin, [x0, x1, y0, y1]) in &layout.bounds {
-            let Some((view, _)) = views.iter().find(|(_, o)| o == origin) else {
-                continue;
-            };
-            let range = Range2D {
-                x_range: Range1D([*x0, *x1]),
-                y_range: Range1D([*y0, *y1]),
-            };
-            props.log(
-                format!("{view}/VisualBounds2D"),
-                &VisualBounds2D::new(range),
-            )?;
-        }
-        for origin in &layout.hidden_legends {
-            for (view, _) in views.iter().filter(|(_, o)| o == origin) {
-                props.log(
-                    format!("{view}/PlotLegend"),
-                    &PlotLegend::new().with_visible(false),
-                )?;
-            }
-        }
-        props.flush_blocking()?;
-        msgs.extend(
-            props_storage
-                .take()
-                .into_iter()
-                .filter(|m| !matches!(m, LogMsg::SetStoreInfo(_))),
-        );
-    }
-    rec.send_blueprint(msgs, command);
-    Ok(())
-}
-
-/// Each view's blueprint path (`/view/<id>`) and origin, read back from rendered blueprint
-/// messages.
-fn view_origins(msgs: &[rerun::external::re_log_types::LogMsg]) -> Vec<(String, String)> {
-    use rerun::external::arrow::array::{Array as _, StringArray};
-    use rerun::external::re_log_types::LogMsg;
-    let origin = "ViewBlueprint:space_origin".into();
-    let mut views = Vec::new();
-    for msg in msgs {
-        let LogMsg::ArrowMsg(_, arrow) = msg else {
-            continue;
-        };
-        let Ok(chunk) = rerun::log::Chunk::from_arrow_msg(arrow) else {
-            continue;
-        };
-        let Some(list) = chunk.components().get_array(origin) else {
-            continue;
-        };
-        if list.is_empty() || !list.is_valid(0) {
-            continue;
-        }
-        let values = list.value(0);
-        if let Some(text) = values.as_any().downcast_ref::<StringArray>() {
-            if !text.is_empty() {
-                views.push((chunk.entity_path().to_string(), text.value(0).to_owned()));
-            }
-        }
-    }
-    views
 }
 
 #[cfg(test)]

@@ -1,286 +1,15 @@
-//! The lab's outputs: Markdown tables for the terminal and `docs/accuracy.md`, CSV files, the
-//! work-precision plot (PNG) and a Rerun recording of the same curves.
+//! The lab's plots as PNG files: the work-precision panels, the energy growth and the
+//! equation of state.
 
-use super::limits::Measured;
-use super::problems::Problem;
-use super::{Report, LECTURE_BOUNCES, LONG_ORBITS, RESTITUTIONS};
-use crate::integrators::Integrator;
-use crate::stability::{self, Limit};
-use crate::table::Table;
+use super::tables::opt;
+use crate::lab::problems::Problem;
+use crate::lab::Report;
 use anyhow::Context as _;
 use plotters::coord::cartesian::Cartesian2d;
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use std::fmt::Write as _;
 use std::path::Path;
-
-/// The theoretical order on a problem: Yoshida drops under drag; Dopri5 follows its tolerance.
-fn theory_order(problem: Problem, integrator: Integrator) -> String {
-    if !integrator.is_fixed_step() {
-        return "adaptive".to_owned();
-    }
-    match problem {
-        Problem::DragFall if integrator.is_exact_for_linear_drag() => "exact".to_owned(),
-        // Conjugate to Verlet by a half kick, whose O(h) shifts cancel over a closed orbit.
-        Problem::Kepler if integrator == Integrator::SemiImplicitEuler => {
-            "1 (2 at whole periods)".to_owned()
-        }
-        _ => integrator.order().to_string(),
-    }
-}
-
-fn measured(m: Measured) -> String {
-    match m {
-        Measured::Below(z) => format!("{z:.4}"),
-        Measured::Never => "unstable at any dt".to_owned(),
-        Measured::Unlimited => "none found up to 6".to_owned(),
-    }
-}
-
-fn theory_limit(l: Limit) -> String {
-    match l {
-        Limit::Below(z) => format!("{z:.4}"),
-        Limit::Never => "unstable at any dt".to_owned(),
-        Limit::None => "none".to_owned(),
-    }
-}
-
-fn opt(v: Option<f64>) -> String {
-    v.map_or("–".to_owned(), |o| format!("{o:.2}"))
-}
-
-/// The convergence table: one row per problem and integrator.
-#[must_use]
-pub fn convergence_table(report: &Report) -> Table {
-    let mut t = Table::new(&[
-        "problem",
-        "integrator",
-        "theory order",
-        "fitted order",
-        "state error at finest dt",
-        "energy error at finest dt: at the end",
-        "largest over the run",
-        "force evaluations per step",
-        "ns per disc-step",
-    ]);
-    for c in &report.convergence {
-        let finest = c.samples.last().expect("a sweep has samples");
-        t.push(vec![
-            c.problem.name().to_owned(),
-            c.integrator.to_string(),
-            theory_order(c.problem, c.integrator),
-            opt(c.order),
-            format!("{:.2e}", finest.state_error()),
-            format!("{:.2e}", finest.energy_error),
-            format!("{:.2e}", finest.max_energy_error),
-            format!(
-                "{:.1}",
-                finest.force_evaluations as f64 / finest.steps as f64
-            ),
-            format!("{:.0}", finest.ns_per_disc_step),
-        ]);
-    }
-    t
-}
-
-/// The stability table: measured and theoretical limits.
-#[must_use]
-pub fn stability_table(report: &Report) -> Table {
-    let mut t = Table::new(&[
-        "integrator",
-        "drag: largest stable dt/τ, measured",
-        "theory",
-        "orbit: largest stable ω·dt, measured",
-        "theory",
-    ]);
-    for s in &report.stability {
-        t.push(vec![
-            s.integrator.to_string(),
-            measured(s.drag),
-            theory_limit(stability::drag_limit(s.integrator)),
-            measured(s.orbit),
-            theory_limit(stability::orbit_limit(s.integrator)),
-        ]);
-    }
-    t
-}
-
-/// The growth study: the largest |ΔE/E| within orbit 1, 10, …, 10,000 of the Kepler ellipse,
-/// and the fitted growth exponent.
-#[must_use]
-pub fn growth_table(report: &Report) -> Table {
-    let orbits: Vec<String> = super::GROWTH_ORBITS
-        .iter()
-        .map(|n| format!("orbit {n}"))
-        .collect();
-    let mut columns = vec![
-        "integrator".to_owned(),
-        format!("max |ΔE/E| within {}", orbits[0]),
-    ];
-    columns.extend(orbits[1..].iter().cloned());
-    columns.push("growth exponent".to_owned());
-    let mut t = Table::new(&columns);
-    for r in &report.long_runs {
-        let mut row = vec![r.integrator.to_string()];
-        row.extend(super::GROWTH_ORBITS.iter().map(|&n| {
-            r.growth
-                .iter()
-                .find(|(m, _)| *m == n)
-                .map_or("blew up".to_owned(), |(_, e)| format!("{e:.2e}"))
-        }));
-        row.push(opt(r.growth_exponent));
-        t.push(row);
-    }
-    t
-}
-
-/// The many-disc problem: final drift, contacts per step and disc-steps/s per integrator and
-/// dt on the `collisions` scene.
-#[must_use]
-pub fn many_discs_table(report: &Report) -> Table {
-    let mut t = Table::new(&[
-        "integrator",
-        "dt (s)",
-        "final drift",
-        "contacts per step",
-        "disc-steps/s",
-    ]);
-    for m in &report.many_discs {
-        t.push(vec![
-            m.integrator.to_string(),
-            m.dt_s.to_string(),
-            format!("{:+.2e}", m.final_drift),
-            format!("{:.2}", m.contacts_per_step),
-            format!("{:.2e}", m.disc_steps_per_s),
-        ]);
-    }
-    t
-}
-
-/// The equation of state: Z from the virial and the walls, with their standard errors, and
-/// the hard-disc references, per area fraction.
-#[must_use]
-pub fn eos_table(report: &Report) -> Table {
-    let mut t = Table::new(&[
-        "eta",
-        "eta_bulk",
-        "Z_virial",
-        "stderr_virial",
-        "Z_wall",
-        "stderr_wall",
-        "Z_henderson",
-        "Z_kolafa_rottner",
-        "collisions_per_disc",
-    ]);
-    for p in &report.eos {
-        let row = match &p.reading {
-            Ok(r) => vec![
-                p.eta.to_string(),
-                format!("{:.4}", r.eta_bulk),
-                format!("{:.4}", r.z_virial.0),
-                format!("{:.4}", r.z_virial.1),
-                format!("{:.4}", r.z_wall.0),
-                format!("{:.4}", r.z_wall.1),
-                format!("{:.4}", r.henderson()),
-                r.kolafa_rottner()
-                    .map_or("–".to_owned(), |z| format!("{z:.4}")),
-                format!("{:.0}", r.collisions_per_disc),
-            ],
-            Err(why) => {
-                let mut row = vec![p.eta.to_string(), why.clone()];
-                row.resize(9, "–".to_owned());
-                row
-            }
-        };
-        t.push(row);
-    }
-    t
-}
-
-/// The growth study as CSV: `integrator,orbits,energy_error`.
-#[must_use]
-pub fn growth_csv(report: &Report) -> String {
-    let mut csv = String::from("integrator,orbits,energy_error\n");
-    for r in &report.long_runs {
-        for (n, e) in &r.growth {
-            let _ = writeln!(csv, "{},{n},{e:e}", r.integrator);
-        }
-    }
-    csv
-}
-
-/// The long-run table: Kepler energy over 100 orbits and the bounce checks.
-#[must_use]
-pub fn long_run_table(report: &Report) -> Table {
-    let restitutions: Vec<String> = RESTITUTIONS.iter().map(f64::to_string).collect();
-    let mut t = Table::new(&[
-        "integrator".to_owned(),
-        "Kepler energy error, max over orbit 10".to_owned(),
-        format!("over orbit {LONG_ORBITS}"),
-        "verdict".to_owned(),
-        "e = 1: worst height error (bounces)".to_owned(),
-        format!(
-            "e = {}: worst error of h'/h against e²",
-            restitutions.join(", ")
-        ),
-        format!("lecture walls: energy change after {LECTURE_BOUNCES} bounces"),
-    ]);
-    for r in &report.long_runs {
-        let at = |k: usize| {
-            r.kepler_energy
-                .get(k)
-                .map_or("blew up".to_owned(), |e| format!("{e:.2e}"))
-        };
-        let ratios: Vec<String> = r
-            .restitution_ratio_error
-            .iter()
-            .map(|e| format!("{e:.0e}"))
-            .collect();
-        t.push(vec![
-            r.integrator.to_string(),
-            at(9),
-            at(LONG_ORBITS as usize - 1),
-            if r.energy_grows { "grows" } else { "bounded" }.to_owned(),
-            format!(
-                "{:.1e} ({} bounces)",
-                r.elastic_height_error, r.elastic_bounces
-            ),
-            ratios.join(", "),
-            format!("{:+.2e}", r.lecture_energy_change),
-        ]);
-    }
-    t
-}
-
-/// Every sample as CSV.
-#[must_use]
-pub fn samples_csv(report: &Report) -> String {
-    let mut csv = String::from(
-        "problem,integrator,steps,dt_s,tolerance,position_error,velocity_error,energy_error,max_energy_error,angular_momentum_error,force_evaluations,ns_per_disc_step\n",
-    );
-    for s in report.convergence.iter().flat_map(|c| &c.samples) {
-        let l = s
-            .angular_momentum_error
-            .map_or(String::new(), |l| format!("{l:e}"));
-        let tol = s.tolerance.map_or(String::new(), |t| format!("{t:e}"));
-        let _ = writeln!(
-            csv,
-            "{},{},{},{:e},{tol},{:e},{:e},{:e},{:e},{l},{},{:.1}",
-            s.problem.name(),
-            s.integrator,
-            s.steps,
-            s.dt_s,
-            s.position_error,
-            s.velocity_error,
-            s.energy_error,
-            s.max_energy_error,
-            s.force_evaluations,
-            s.ns_per_disc_step
-        );
-    }
-    csv
-}
 
 /// One colour per integrator, in [`crate::integrators::Integrator::ALL`]'s order.
 const PALETTE: [RGBColor; 10] = [
@@ -303,7 +32,7 @@ const PALETTE: [RGBColor; 10] = [
 /// # Errors
 /// When the PNG cannot be written.
 pub fn plot(report: &Report, path: &Path) -> anyhow::Result<()> {
-    static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
+    static FONT: &[u8] = include_bytes!("../../../assets/fonts/DejaVuSans.ttf");
     let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
     let root = BitMapBackend::new(path, (2400, 640)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| anyhow::anyhow!("{e}"))?;
@@ -332,10 +61,26 @@ enum Metric {
 }
 
 impl Metric {
-    fn of(self, s: &super::dt_sweep::Sample) -> f64 {
+    fn of(self, s: &crate::lab::dt_sweep::Sample) -> f64 {
         match self {
             Metric::State => s.state_error(),
             Metric::MaxEnergy => s.max_energy_error,
+        }
+    }
+
+    /// A panel's caption for `problem`.
+    fn caption(self, problem: Problem) -> String {
+        match self {
+            Metric::State => format!("{} (t = {:.3} s)", problem.name(), problem.end_time_s()),
+            Metric::MaxEnergy => format!("{}: largest energy error", problem.name()),
+        }
+    }
+
+    /// The y axis's description.
+    fn description(self) -> &'static str {
+        match self {
+            Metric::State => "relative error of (x, v) at the end time",
+            Metric::MaxEnergy => "largest |ΔE/E| over the run",
         }
     }
 }
@@ -356,7 +101,7 @@ where
         .iter()
         .filter(|c| c.problem == problem)
         .collect();
-    let points = |c: &super::Convergence| -> Vec<(f64, f64)> {
+    let points = |c: &crate::lab::Convergence| -> Vec<(f64, f64)> {
         c.samples
             .iter()
             .filter(|s| metric.of(s).is_finite())
@@ -367,13 +112,7 @@ where
     let x_max = all.iter().map(|p| p.0).fold(10.0, f64::max) * 2.0;
     let y_max = all.iter().map(|p| p.1).fold(1e-15, f64::max).min(1e3) * 5.0;
     let mut chart = ChartBuilder::on(panel)
-        .caption(
-            match metric {
-                Metric::State => format!("{} (t = {:.3} s)", problem.name(), problem.end_time_s()),
-                Metric::MaxEnergy => format!("{}: largest energy error", problem.name()),
-            },
-            ("sans-serif", 26),
-        )
+        .caption(metric.caption(problem), ("sans-serif", 26))
         .margin(16)
         .x_label_area_size(50)
         .y_label_area_size(80)
@@ -382,10 +121,7 @@ where
     chart
         .configure_mesh()
         .x_desc("force evaluations")
-        .y_desc(match metric {
-            Metric::State => "relative error of (x, v) at the end time",
-            Metric::MaxEnergy => "largest |ΔE/E| over the run",
-        })
+        .y_desc(metric.description())
         .x_label_formatter(&|x| format!("{x:.0e}"))
         .y_label_formatter(&|y| format!("{y:.0e}"))
         .label_style(("sans-serif", 16))
@@ -426,17 +162,17 @@ where
 }
 
 /// Draw the growth study: the largest |ΔE/E| within each orbit of
-/// [`super::GROWTH_ORBITS`] against the orbit, one curve per integrator labelled with its
+/// [`crate::lab::GROWTH_ORBITS`] against the orbit, one curve per integrator labelled with its
 /// fitted exponent, log-log.
 ///
 /// # Errors
 /// When the PNG cannot be written.
 pub fn plot_growth(report: &Report, path: &Path) -> anyhow::Result<()> {
-    static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
+    static FONT: &[u8] = include_bytes!("../../../assets/fonts/DejaVuSans.ttf");
     let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
     let root = BitMapBackend::new(path, (1000, 700)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| anyhow::anyhow!("{e}"))?;
-    let last = super::GROWTH_ORBITS[super::GROWTH_ORBITS.len() - 1] as f64;
+    let last = crate::lab::GROWTH_ORBITS[crate::lab::GROWTH_ORBITS.len() - 1] as f64;
     let mut chart = ChartBuilder::on(&root)
         .caption(
             "Kepler energy error over 10,000 orbits (e = 0.6, 1000 steps per orbit)",
@@ -500,7 +236,7 @@ pub fn plot_growth(report: &Report, path: &Path) -> anyhow::Result<()> {
 /// # Errors
 /// When the PNG cannot be written.
 pub fn plot_eos(report: &Report, path: &Path) -> anyhow::Result<()> {
-    static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
+    static FONT: &[u8] = include_bytes!("../../../assets/fonts/DejaVuSans.ttf");
     let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
     let err = |e: DrawingAreaErrorKind<_>| anyhow::anyhow!("{e}");
     let root = BitMapBackend::new(path, (1000, 800)).into_drawing_area();
@@ -534,8 +270,8 @@ where
         .caption(
             format!(
                 "Hard-disc equation of state: {} equal discs, {} s per area fraction",
-                super::EOS_DISCS,
-                super::EOS_DURATION_S
+                crate::lab::EOS_DISCS,
+                crate::lab::EOS_DURATION_S
             ),
             ("sans-serif", 24),
         )
@@ -698,94 +434,5 @@ where
             )
             .map_err(err)?;
     }
-    Ok(())
-}
-
-/// Units of x per decade of force evaluations in the recording's work-precision curves (y is
-/// one unit per decade of error): evaluations span about 6 decades and errors 16, so the
-/// curves are drawn about as wide as they are tall.
-pub const WORK_PRECISION_X_PER_DECADE: f64 = 2.5;
-
-/// The viewer layout of `accuracy.rrd`: the work-precision curves of each problem on the
-/// left, one 2D view per problem, and the lab's tables on the right, the side panels
-/// collapsed. (The scenes' layout shows the box and energy plots, which the lab does not log.)
-#[must_use]
-pub fn blueprint() -> rerun::blueprint::Blueprint {
-    use rerun::blueprint::components::PanelState;
-    use rerun::blueprint::{
-        Blueprint, BlueprintPanel, ContainerLike, Horizontal, SelectionPanel, Spatial2DView,
-        TextDocumentView, TimePanel, Vertical,
-    };
-    let curves: Vec<ContainerLike> = Problem::ALL
-        .iter()
-        .map(|p| {
-            Spatial2DView::new(format!(
-                "{}: log₁₀ state error (up: more exact) against 2.5·log₁₀ force evaluations",
-                p.name()
-            ))
-            .with_origin(format!("/work_precision/{}", p.name()))
-            .into()
-        })
-        .collect();
-    Blueprint::new(
-        Horizontal::new([
-            Vertical::new(curves).into(),
-            TextDocumentView::new("Tables")
-                .with_origin("/tables")
-                .into(),
-        ])
-        .with_column_shares([0.6, 0.4]),
-    )
-    .with_blueprint_panel(BlueprintPanel::new().with_state(PanelState::Collapsed))
-    .with_selection_panel(SelectionPanel::new().with_state(PanelState::Collapsed))
-    .with_time_panel(TimePanel::new().with_state(PanelState::Collapsed))
-}
-
-/// Log the same curves to a recording: per problem and integrator, log₁₀ of the state and
-/// energy errors on a `force_evaluations` timeline, and the work-precision curve as a 2D line strip
-/// (x = [`WORK_PRECISION_X_PER_DECADE`]·log₁₀ force evaluations, y = log₁₀ error; the 2D view is y-down, so lower error is
-/// higher on screen).
-///
-/// # Errors
-/// When the stream rejects the data.
-pub fn record(report: &Report, rec: &rerun::RecordingStream) -> anyhow::Result<()> {
-    rec.set_log_time_enabled(false);
-    for c in &report.convergence {
-        let base = format!("{}/{}", c.problem.name(), c.integrator);
-        let mut strip = Vec::new();
-        for s in c
-            .samples
-            .iter()
-            .filter(|s| s.state_error().is_finite() && s.state_error() > 0.0)
-        {
-            rec.set_time_sequence("force_evaluations", s.force_evaluations as i64);
-            rec.log(
-                format!("error/{base}/log10_state"),
-                &rerun::Scalars::single(s.state_error().log10()),
-            )?;
-            if s.energy_error > 0.0 && s.energy_error.is_finite() {
-                rec.log(
-                    format!("error/{base}/log10_energy"),
-                    &rerun::Scalars::single(s.energy_error.log10()),
-                )?;
-            }
-            let x =
-                (WORK_PRECISION_X_PER_DECADE * (s.force_evaluations.max(1) as f64).log10()) as f32;
-            strip.push([x, s.state_error().log10() as f32]);
-        }
-        rec.log_static(
-            format!("work_precision/{base}"),
-            &rerun::LineStrips2D::new([strip]).with_labels([c.integrator.name()]),
-        )?;
-    }
-    rec.log_static(
-        "tables",
-        &rerun::TextDocument::from_markdown(format!(
-            "{}\n\n{}\n\n{}",
-            convergence_table(report).markdown(),
-            stability_table(report).markdown(),
-            long_run_table(report).markdown()
-        )),
-    )?;
     Ok(())
 }
