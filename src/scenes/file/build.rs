@@ -2,7 +2,7 @@
 //! its listed discs placed, with every error naming the flag that set a value or the file's
 //! line and key.
 
-use super::{GroupFlags, RandomGroup, RandomLayout, SceneFile, Source, DEFAULT_RADIUS_M};
+use super::model::{GroupFlags, RandomGroup, RandomLayout, SceneFile, Source, DEFAULT_RADIUS_M};
 use crate::error::InputError;
 use crate::forces::Body;
 use crate::param::{FileKey, Param, MAX_DISCS};
@@ -10,237 +10,235 @@ use crate::scenes::{build_runs, random, CheckedParams, Lane, Layout, Phase, Scen
 use crate::store::Discs;
 use glam::DVec2;
 
-impl SceneFile {
-    /// Build the scene from `params` (the file's [`SceneFile::params`], with the command
-    /// line's flags applied) and its discs, with `flags` replacing the groups' options.
-    /// `given(param)` tells whether a flag on the command line set `param`: an error in a
-    /// value the flag set names the flag, any other names the file's line.
-    ///
-    /// # Errors
-    /// The first value out of range, a disc outside the box, discs that overlap with
-    /// collisions on, or group flags with no `[[random]]` group to apply to.
-    pub fn build(
-        &self,
-        source: &Source,
-        default_name: &str,
-        params: SceneParams,
-        flags: &GroupFlags,
-        given: impl Fn(Param) -> bool,
-    ) -> Result<Scene, InputError> {
-        let scene_error = |e: InputError| -> InputError {
-            match e.param_named().map(|p| (p, p.spec().key)) {
-                Some((param, FileKey::Scene(..))) if !given(param) => {
-                    let param = if param == Param::Duration && self.run.contains_key("steps") {
-                        Param::Steps
-                    } else {
-                        param
-                    };
-                    source.error_at(&param.spec().key.path(), e.message)
-                }
-                _ => e,
+/// Build the scene from `params` (the file's [`SceneFile::params`], with the command
+/// line's flags applied) and its discs, with `flags` replacing the groups' options.
+/// `given(param)` tells whether a flag on the command line set `param`: an error in a
+/// value the flag set names the flag, any other names the file's line.
+///
+/// # Errors
+/// The first value out of range, a disc outside the box, discs that overlap with
+/// collisions on, or group flags with no `[[random]]` group to apply to.
+pub(super) fn build(
+    file: &SceneFile,
+    source: &Source,
+    default_name: &str,
+    params: SceneParams,
+    flags: &GroupFlags,
+    given: impl Fn(Param) -> bool,
+) -> Result<Scene, InputError> {
+    let scene_error = |e: InputError| -> InputError {
+        match e.param_named().map(|p| (p, p.spec().key)) {
+            Some((param, FileKey::Scene(..))) if !given(param) => {
+                let param = if param == Param::Duration && file.run.contains_key("steps") {
+                    Param::Steps
+                } else {
+                    param
+                };
+                source.error_at(&param.spec().key.path(), e.message)
             }
-        };
-        check_scene_level(&params).map_err(scene_error)?;
-        if self.disc.is_empty() && self.random.is_empty() {
-            return Err(source.error_at(
-                "disc",
-                "the file lists no discs; add a [[disc]] entry or a [[random]] group",
-            ));
+            _ => e,
         }
-        if self.random.is_empty() {
-            if let Some(param) = flags.first_given() {
-                return Err(InputError::param(
-                    param,
-                    format!(
-                        "applies to the [[random]] groups of a scene file, and {} has none; edit its [[disc]] entries instead",
-                        source.file
-                    ),
-                ));
-            }
-        }
-        let groups = self.group_params(source, &params, flags, &given)?;
-        self.check_listed_discs(source, &params)?;
-        let whole = self
-            .whole_scene(source, params, &groups)?
-            .check()
-            .map_err(scene_error)?;
-        let listed = self.listed_discs();
-        let runs = build_runs(&whole, |_, lane| {
-            place_discs(source, &listed, &groups, lane, whole.collide)
-        })?;
-        let phase = self.phase.unwrap_or(
-            if whole.central_strength_m3_s2 > 0.0 && whole.gravity_m_s2 == 0.0 {
-                Phase::Radial
-            } else {
-                Phase::Vertical
-            },
-        );
-        Ok(Scene {
-            name: self.name.clone().unwrap_or_else(|| default_name.to_owned()),
-            phase,
-            params: whole,
-            runs,
-            tiled: false,
-        })
+    };
+    check_scene_level(&params).map_err(scene_error)?;
+    if file.disc.is_empty() && file.random.is_empty() {
+        return Err(source.error_at(
+            "disc",
+            "the file lists no discs; add a [[disc]] entry or a [[random]] group",
+        ));
     }
-
-    /// The whole scene's parameters: `params` with the disc count of all its discs and the
-    /// largest of their radii, for the checks that concern the scene as a whole.
-    fn whole_scene(
-        &self,
-        source: &Source,
-        params: SceneParams,
-        groups: &[GroupParams],
-    ) -> Result<SceneParams, InputError> {
-        let total: usize = self.disc.len() + groups.iter().map(|g| g.n_discs).sum::<usize>();
-        if !(1..=MAX_DISCS).contains(&total) {
-            // The whole scene's count is checked as `--n` below, which this file may not use.
-            let key = if groups.is_empty() { "disc" } else { "random" };
-            return Err(source.error_at(
-                key,
+    if file.random.is_empty() {
+        if let Some(param) = flags.first_given() {
+            return Err(InputError::param(
+                param,
                 format!(
-                    "the scene holds {total} discs in all ({} [[disc]] entries and {} in [[random]] groups); it may hold 1 to {MAX_DISCS}",
-                    self.disc.len(),
-                    total - self.disc.len(),
+                    "applies to the [[random]] groups of a scene file, and {} has none; edit its [[disc]] entries instead",
+                    source.file
                 ),
             ));
         }
-        let mut whole = params;
-        whole.n_discs = total;
-        whole.radius_m = self
+    }
+    let groups = group_params(file, source, &params, flags, &given)?;
+    check_listed_discs(file, source, &params)?;
+    let whole = whole_scene(file, source, params, &groups)?
+        .check()
+        .map_err(scene_error)?;
+    let listed = listed_discs(file);
+    let runs = build_runs(&whole, |_, lane| {
+        place_discs(source, &listed, &groups, lane, whole.collide)
+    })?;
+    let phase = file.phase.unwrap_or(
+        if whole.central_strength_m3_s2 > 0.0 && whole.gravity_m_s2 == 0.0 {
+            Phase::Radial
+        } else {
+            Phase::Vertical
+        },
+    );
+    Ok(Scene {
+        name: file.name.clone().unwrap_or_else(|| default_name.to_owned()),
+        phase,
+        params: whole,
+        runs,
+        tiled: false,
+    })
+}
+
+/// The whole scene's parameters: `params` with the disc count of all its discs and the
+/// largest of their radii, for the checks that concern the scene as a whole.
+fn whole_scene(
+    file: &SceneFile,
+    source: &Source,
+    params: SceneParams,
+    groups: &[GroupParams],
+) -> Result<SceneParams, InputError> {
+    let total: usize = file.disc.len() + groups.iter().map(|g| g.n_discs).sum::<usize>();
+    if !(1..=MAX_DISCS).contains(&total) {
+        // The whole scene's count is checked as `--n` below, which this file may not use.
+        let key = if groups.is_empty() { "disc" } else { "random" };
+        return Err(source.error_at(
+            key,
+            format!(
+                "the scene holds {total} discs in all ({} [[disc]] entries and {} in [[random]] groups); it may hold 1 to {MAX_DISCS}",
+                file.disc.len(),
+                total - file.disc.len(),
+            ),
+        ));
+    }
+    let mut whole = params;
+    whole.n_discs = total;
+    whole.radius_m = file
+        .disc
+        .iter()
+        .map(|d| d.radius_m.unwrap_or(DEFAULT_RADIUS_M))
+        .chain(groups.iter().map(|g| g.radius_m))
+        .fold(0.0, f64::max);
+    whole.area_fraction = None;
+    Ok(whole)
+}
+
+/// Each `[[random]]` group's full parameters: the scene's, with the group's options and
+/// then the flags, checked.
+fn group_params(
+    file: &SceneFile,
+    source: &Source,
+    params: &SceneParams,
+    flags: &GroupFlags,
+    given: &impl Fn(Param) -> bool,
+) -> Result<Vec<GroupParams>, InputError> {
+    let groups = file.groups(source)?;
+    (groups.iter().enumerate())
+        .map(|(k, g)| {
+            let g = &flags.applied(k, g);
+            let mut p = params.clone();
+            let defaults = SceneParams {
+                seed: 1 + k as u64,
+                ..SceneParams::default()
+            };
+            for param in Param::of_group() {
+                p.set(param, defaults.get(param))?;
+            }
+            for (&param, value) in &g.options {
+                p.set(param, Some(value.clone()))?;
+            }
+            let origin_m = group_region(source, k, g, &mut p)?;
+            // A group with a region is checked as a scene whose box is the region, so
+            // its errors speak of the region.
+            let area = |message: String| match g.region_m {
+                Some(_) => message.replace(" m box", " m region"),
+                None => message,
+            };
+            let checked =
+                p.check()
+                    .map_err(|e| match e.param_named().map(|p| (p, p.spec().key)) {
+                        Some((param, FileKey::Group(key))) if !given(param) => {
+                            source.error_at(&format!("random[{k}].{key}"), area(e.message))
+                        }
+                        _ => e,
+                    })?;
+            Ok(GroupParams {
+                layout: g.layout.layout(),
+                params: checked,
+                origin_m,
+                color_rgb: g.color_rgb,
+            })
+        })
+        .collect()
+}
+
+/// Each listed disc inside the box, with a finite velocity, mass and radius in range.
+fn check_listed_discs(
+    file: &SceneFile,
+    source: &Source,
+    p: &SceneParams,
+) -> Result<(), InputError> {
+    let max_radius_m = 0.5 * p.width_m.min(p.height_m);
+    for (k, d) in file.disc.iter().enumerate() {
+        let at =
+            |field: &str, message: String| source.error_at(&format!("disc[{k}].{field}"), message);
+        let r = d.radius_m.unwrap_or(DEFAULT_RADIUS_M);
+        if !(r.is_finite() && r > 0.0 && r < max_radius_m) {
+            return Err(at(
+                "radius_m",
+                format!("must be in (0, {max_radius_m}) m so the disc fits in the {} × {} m box, got {r}", p.width_m, p.height_m),
+            ));
+        }
+        let m = d.mass_kg.unwrap_or(1.0);
+        if !(m.is_finite() && m > 0.0 && m <= 1.0e30) {
+            return Err(at(
+                "mass_kg",
+                format!("must be a finite number in (0, 1e30] kg, got {m}"),
+            ));
+        }
+        let [x, y] = d.position_m;
+        let inside = |c: f64, side: f64| c.is_finite() && c >= r && c <= side - r;
+        if !(inside(x, p.width_m) && inside(y, p.height_m)) {
+            return Err(at(
+                "position_m",
+                format!(
+                    "must keep the disc of radius {r} m inside the {} × {} m box: x in [{r}, {}] m and y in [{r}, {}] m, got [{x}, {y}]",
+                    p.width_m,
+                    p.height_m,
+                    p.width_m - r,
+                    p.height_m - r
+                ),
+            ));
+        }
+        let [vx, vy] = d.velocity_m_s.unwrap_or([0.0, 0.0]);
+        if !(vx.is_finite() && vy.is_finite() && vx.abs() <= 1.0e30 && vy.abs() <= 1.0e30) {
+            return Err(at(
+                "velocity_m_s",
+                format!("must be finite, each component in [-1e30, 1e30] m/s, got [{vx}, {vy}]"),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The listed discs, in order, with their labels.
+fn listed_discs(file: &SceneFile) -> Discs {
+    let mut discs = Discs::default();
+    let n = file.disc.len();
+    for (k, d) in file.disc.iter().enumerate() {
+        let color = d
+            .color_rgb
+            .unwrap_or_else(|| random::hsv_to_rgb(k as f64 / n as f64, 0.75, 0.95));
+        discs.push(
+            DVec2::from(d.position_m),
+            DVec2::from(d.velocity_m_s.unwrap_or([0.0, 0.0])),
+            Body {
+                mass_kg: d.mass_kg.unwrap_or(1.0),
+                radius_m: d.radius_m.unwrap_or(DEFAULT_RADIUS_M),
+            },
+            color,
+        );
+    }
+    if file.disc.iter().any(|d| d.label.is_some()) {
+        discs.label_by_id = file
             .disc
             .iter()
-            .map(|d| d.radius_m.unwrap_or(DEFAULT_RADIUS_M))
-            .chain(groups.iter().map(|g| g.radius_m))
-            .fold(0.0, f64::max);
-        whole.area_fraction = None;
-        Ok(whole)
+            .map(|d| d.label.clone().unwrap_or_default())
+            .collect();
     }
-
-    /// Each `[[random]]` group's full parameters: the scene's, with the group's options and
-    /// then the flags, checked.
-    fn group_params(
-        &self,
-        source: &Source,
-        params: &SceneParams,
-        flags: &GroupFlags,
-        given: &impl Fn(Param) -> bool,
-    ) -> Result<Vec<GroupParams>, InputError> {
-        let groups = self.groups(source)?;
-        (groups.iter().enumerate())
-            .map(|(k, g)| {
-                let g = &flags.applied(k, g);
-                let mut p = params.clone();
-                let defaults = SceneParams {
-                    seed: 1 + k as u64,
-                    ..SceneParams::default()
-                };
-                for param in Param::of_group() {
-                    p.set(param, defaults.get(param))?;
-                }
-                for (&param, value) in &g.options {
-                    p.set(param, Some(value.clone()))?;
-                }
-                let origin_m = group_region(source, k, g, &mut p)?;
-                // A group with a region is checked as a scene whose box is the region, so
-                // its errors speak of the region.
-                let area = |message: String| match g.region_m {
-                    Some(_) => message.replace(" m box", " m region"),
-                    None => message,
-                };
-                let checked =
-                    p.check()
-                        .map_err(|e| match e.param_named().map(|p| (p, p.spec().key)) {
-                            Some((param, FileKey::Group(key))) if !given(param) => {
-                                source.error_at(&format!("random[{k}].{key}"), area(e.message))
-                            }
-                            _ => e,
-                        })?;
-                Ok(GroupParams {
-                    layout: g.layout.layout(),
-                    params: checked,
-                    origin_m,
-                    color_rgb: g.color_rgb,
-                })
-            })
-            .collect()
-    }
-
-    /// Each listed disc inside the box, with a finite velocity, mass and radius in range.
-    fn check_listed_discs(&self, source: &Source, p: &SceneParams) -> Result<(), InputError> {
-        let max_radius_m = 0.5 * p.width_m.min(p.height_m);
-        for (k, d) in self.disc.iter().enumerate() {
-            let at = |field: &str, message: String| {
-                source.error_at(&format!("disc[{k}].{field}"), message)
-            };
-            let r = d.radius_m.unwrap_or(DEFAULT_RADIUS_M);
-            if !(r.is_finite() && r > 0.0 && r < max_radius_m) {
-                return Err(at(
-                    "radius_m",
-                    format!("must be in (0, {max_radius_m}) m so the disc fits in the {} × {} m box, got {r}", p.width_m, p.height_m),
-                ));
-            }
-            let m = d.mass_kg.unwrap_or(1.0);
-            if !(m.is_finite() && m > 0.0 && m <= 1.0e30) {
-                return Err(at(
-                    "mass_kg",
-                    format!("must be a finite number in (0, 1e30] kg, got {m}"),
-                ));
-            }
-            let [x, y] = d.position_m;
-            let inside = |c: f64, side: f64| c.is_finite() && c >= r && c <= side - r;
-            if !(inside(x, p.width_m) && inside(y, p.height_m)) {
-                return Err(at(
-                    "position_m",
-                    format!(
-                        "must keep the disc of radius {r} m inside the {} × {} m box: x in [{r}, {}] m and y in [{r}, {}] m, got [{x}, {y}]",
-                        p.width_m,
-                        p.height_m,
-                        p.width_m - r,
-                        p.height_m - r
-                    ),
-                ));
-            }
-            let [vx, vy] = d.velocity_m_s.unwrap_or([0.0, 0.0]);
-            if !(vx.is_finite() && vy.is_finite() && vx.abs() <= 1.0e30 && vy.abs() <= 1.0e30) {
-                return Err(at(
-                    "velocity_m_s",
-                    format!(
-                        "must be finite, each component in [-1e30, 1e30] m/s, got [{vx}, {vy}]"
-                    ),
-                ));
-            }
-        }
-        Ok(())
-    }
-
-    /// The listed discs, in order, with their labels.
-    fn listed_discs(&self) -> Discs {
-        let mut discs = Discs::default();
-        let n = self.disc.len();
-        for (k, d) in self.disc.iter().enumerate() {
-            let color = d
-                .color_rgb
-                .unwrap_or_else(|| random::hsv_to_rgb(k as f64 / n as f64, 0.75, 0.95));
-            discs.push(
-                DVec2::from(d.position_m),
-                DVec2::from(d.velocity_m_s.unwrap_or([0.0, 0.0])),
-                Body {
-                    mass_kg: d.mass_kg.unwrap_or(1.0),
-                    radius_m: d.radius_m.unwrap_or(DEFAULT_RADIUS_M),
-                },
-                color,
-            );
-        }
-        if self.disc.iter().any(|d| d.label.is_some()) {
-            discs.label_by_id = self
-                .disc
-                .iter()
-                .map(|d| d.label.clone().unwrap_or_default())
-                .collect();
-        }
-        discs
-    }
+    discs
 }
 
 /// The scene-level values alone, checked with a disc that surely fits.
