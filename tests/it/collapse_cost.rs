@@ -4,6 +4,10 @@
 //! TC rule that counted events per step and forgot them at each step's start, the rule before
 //! the sliding window, brings the per-step bursts back and misses that bound.
 //!
+//! Where those events come from is counted too: in the collapse most contacts are the two
+//! rules' against inelastic collapse, the TC rule's elastic ones and those that rebound at
+//! the rest speed; with the TC rule off none is elastic, and an elastic pile has neither.
+//!
 //! The bound is not the 16 that "Piles at every size" asks for: a window that turns discs
 //! elastic sooner meets 16 here (`--tc-rule window:4:2` gives 11), but moves the settled
 //! 10⁴-disc pile outside the fidelity bounds of `discs bench --fidelity` (docs/physics.md),
@@ -18,6 +22,9 @@ const N: usize = 600;
 const E: f64 = 0.5;
 /// The 99th percentile of events per disc and step may be at most this.
 const P99_EVENTS: u32 = 24;
+/// In the e = 0.5 collapse, the TC rule's elastic contacts and those at the rest speed make
+/// at least this share of all contacts together, with the rule on or off.
+const RULES_SHARE: f64 = 0.75;
 /// The ledger's bound.
 const DRIFT_TOL: f64 = 1e-9;
 
@@ -45,5 +52,32 @@ fn the_per_step_tc_rule_brings_the_bursts_back() {
     assert!(
         p99 > P99_EVENTS,
         "with the per-step TC rule the 99th percentile of events per disc-step is {p99} (median {median}, largest {largest}), within the goal {P99_EVENTS}: the test above would not catch it"
+    );
+}
+
+#[test]
+fn the_collapses_contacts_are_mostly_the_rules_against_inelastic_collapse() {
+    let on = measure_pile(N, E, TcRule::default()).expect("the pile runs");
+    let (tc, rest) = (on.tc_elastic_contacts, on.rest_speed_contacts);
+    assert!(
+        tc > 0.0 && tc + rest >= RULES_SHARE,
+        "TC rule on: {:.1}% of contacts elastic by the rule, {:.1}% at the rest speed (together at least {:.0}%)",
+        100.0 * tc,
+        100.0 * rest,
+        100.0 * RULES_SHARE
+    );
+    let off = measure_pile(N, E, TcRule::Off).expect("the pile runs");
+    assert!(
+        off.tc_elastic_contacts == 0.0 && off.rest_speed_contacts >= RULES_SHARE,
+        "TC rule off: {:.1}% elastic by the rule (must be none), {:.1}% at the rest speed",
+        100.0 * off.tc_elastic_contacts,
+        100.0 * off.rest_speed_contacts
+    );
+    let elastic = measure_pile(N, 1.0, TcRule::default()).expect("the pile runs");
+    assert!(
+        elastic.tc_elastic_contacts == 0.0 && elastic.rest_speed_contacts == 0.0,
+        "e = 1: {:.1}% elastic by the rule, {:.1}% at the rest speed (both must be none)",
+        100.0 * elastic.tc_elastic_contacts,
+        100.0 * elastic.rest_speed_contacts
     );
 }

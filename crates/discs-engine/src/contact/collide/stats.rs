@@ -11,6 +11,12 @@ pub struct ContactStats {
     pub contacts: usize,
     /// Contacts resolved over all steps so far.
     pub total_contacts: u64,
+    /// Contacts resolved so far that the TC rule made elastic ([`crate::contact::law::TcRule`]):
+    /// those the law's e < 1 would have made inelastic. Where a pile's contacts come from.
+    pub tc_elastic_contacts: u64,
+    /// Contacts resolved so far that rebounded at the rest speed, faster than e·v_in would
+    /// ([`crate::contact::law::ContactLaw::rest_speed_m_s`]).
+    pub rest_speed_contacts: u64,
     /// Discs pushed apart at the end of a step so far, for an overlap deeper than
     /// [`super::events::PUSH_TOLERANCE`] of a radius (their energy change is logged as a correction).
     pub overlap_pushes: u64,

@@ -445,6 +445,8 @@ impl Stage<'_> {
             obstacle,
         };
         let outcome = impulses::impact(contact, d);
+        self.stats.tc_elastic_contacts += u64::from(e > self.law.restitution);
+        self.stats.rest_speed_contacts += u64::from(rebound > e * approach);
         if obstacle.is_none() {
             // (A sleeping obstacle takes its impulse as a wall does.)
             self.stats.momentum_change_kg_m_s += outcome.momentum_kg_m_s;
