@@ -32,10 +32,10 @@ pub struct PileRow {
     pub first_half_contacts: f64,
     /// The share of the run's contacts that the TC rule made elastic
     /// ([`crate::collide::ContactStats::tc_elastic_contacts`]).
-    pub tc_elastic_contacts: f64,
+    pub tc_elastic_share: f64,
     /// The share of the run's contacts that rebounded at the rest speed
     /// ([`crate::collide::ContactStats::rest_speed_contacts`]).
-    pub rest_speed_contacts: f64,
+    pub rest_speed_share: f64,
     /// Steps per neighbour-list build.
     pub steps_per_build: f64,
     /// Paths of the integrate stage that left the neighbour list's reach in a step that kept
@@ -114,10 +114,8 @@ pub fn measure_pile(n: usize, restitution: f64, tc_rule: TcRule) -> anyhow::Resu
         split: [integrate / total, broadphase / total, response / total],
         contacts_per_step,
         first_half_contacts: half_way.contacts as f64 / c.stats.total_contacts.max(1) as f64,
-        tc_elastic_contacts: c.stats.tc_elastic_contacts as f64
-            / c.stats.total_contacts.max(1) as f64,
-        rest_speed_contacts: c.stats.rest_speed_contacts as f64
-            / c.stats.total_contacts.max(1) as f64,
+        tc_elastic_share: c.stats.tc_elastic_contacts as f64 / c.stats.total_contacts.max(1) as f64,
+        rest_speed_share: c.stats.rest_speed_contacts as f64 / c.stats.total_contacts.max(1) as f64,
         steps_per_build: summary.steps as f64 / c.neighbours().builds.max(1) as f64,
         searched_paths: c.stats.searched_paths,
         strayed_paths: c.stats.strayed_paths,
@@ -213,8 +211,8 @@ pub fn pile_table(rows: &[PileRow]) -> String {
             split_cell(r.split),
             format!("{:.0}", r.contacts_per_step),
             format!("{:.1}%", 100.0 * r.first_half_contacts),
-            format!("{:.1}%", 100.0 * r.tc_elastic_contacts),
-            format!("{:.1}%", 100.0 * r.rest_speed_contacts),
+            format!("{:.1}%", 100.0 * r.tc_elastic_share),
+            format!("{:.1}%", 100.0 * r.rest_speed_share),
             format!(
                 "{} / {} / {}",
                 r.events_per_disc_step[0], r.events_per_disc_step[1], r.events_per_disc_step[2]

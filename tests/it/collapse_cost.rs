@@ -58,7 +58,7 @@ fn the_per_step_tc_rule_brings_the_bursts_back() {
 #[test]
 fn the_collapses_contacts_are_mostly_the_rules_against_inelastic_collapse() {
     let on = measure_pile(N, E, TcRule::default()).expect("the pile runs");
-    let (tc, rest) = (on.tc_elastic_contacts, on.rest_speed_contacts);
+    let (tc, rest) = (on.tc_elastic_share, on.rest_speed_share);
     assert!(
         tc > 0.0 && tc + rest >= RULES_SHARE,
         "TC rule on: {:.1}% of contacts elastic by the rule, {:.1}% at the rest speed (together at least {:.0}%)",
@@ -68,16 +68,16 @@ fn the_collapses_contacts_are_mostly_the_rules_against_inelastic_collapse() {
     );
     let off = measure_pile(N, E, TcRule::Off).expect("the pile runs");
     assert!(
-        off.tc_elastic_contacts == 0.0 && off.rest_speed_contacts >= RULES_SHARE,
+        off.tc_elastic_share == 0.0 && off.rest_speed_share >= RULES_SHARE,
         "TC rule off: {:.1}% elastic by the rule (must be none), {:.1}% at the rest speed",
-        100.0 * off.tc_elastic_contacts,
-        100.0 * off.rest_speed_contacts
+        100.0 * off.tc_elastic_share,
+        100.0 * off.rest_speed_share
     );
     let elastic = measure_pile(N, 1.0, TcRule::default()).expect("the pile runs");
     assert!(
-        elastic.tc_elastic_contacts == 0.0 && elastic.rest_speed_contacts == 0.0,
+        elastic.tc_elastic_share == 0.0 && elastic.rest_speed_share == 0.0,
         "e = 1: {:.1}% elastic by the rule, {:.1}% at the rest speed (both must be none)",
-        100.0 * elastic.tc_elastic_contacts,
-        100.0 * elastic.rest_speed_contacts
+        100.0 * elastic.tc_elastic_share,
+        100.0 * elastic.rest_speed_share
     );
 }
