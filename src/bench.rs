@@ -14,7 +14,7 @@ use crate::world::World;
 use std::path::Path;
 use std::time::{Duration, Instant};
 
-pub use pile::{correction_share, measure_pile, pile_table, set_tc_rule, PileRow};
+pub use pile::{correction_share, measure_pile, pile_table, set_model, PileRow};
 
 /// Disc-steps timed per run (steps = this / N, at least [`MIN_STEPS`]).
 pub const DISC_STEPS_PER_SIZE: u64 = 10_000_000;

@@ -1,11 +1,12 @@
 //! `discs bench --fidelity`: what a settled `collisions` pile looks like, so that a change to
 //! the model of its collapse can be held to today's pile. For each size, restitution and seed:
 //! the pile's centre-of-mass height, its bulk area fraction, the time until 95% of its discs
-//! sleep, and its ledger (drift and pushes), over the scene's whole default run. Given two TC
-//! rules ([`TcRule`]), it runs both on the same piles and sets the second's means against the
-//! first's, within the bounds a new model must keep.
+//! sleep, and its ledger (drift and pushes), over the scene's whole default run. Given two
+//! models of the collapse ([`CollapseModel`]: the TC model and the wake speed), it runs both on
+//! the same piles and sets the second's means against the first's, within the bounds a new
+//! model must keep.
 
-use crate::law::TcRule;
+use crate::law::CollapseModel;
 use crate::scenes;
 use crate::simulate::{Frame, Observer};
 use crate::table::Table;
@@ -37,8 +38,8 @@ pub const ASLEEP_AT_TOL: f64 = 0.2;
 /// One settled pile.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FidelityRow {
-    /// The TC rule of its contacts.
-    pub tc_rule: TcRule,
+    /// The model of its collapse: its contacts' TC model and its wake speed.
+    pub model: CollapseModel,
     /// Discs.
     pub n: usize,
     /// Restitution e of its contacts and walls.
@@ -76,7 +77,7 @@ impl Observer for SleepWatch {
 }
 
 /// Run `collisions` with `n` discs, restitution `restitution` and seed `seed` over its whole
-/// default run under the TC rule `tc_rule`, and measure the pile it leaves.
+/// default run under the collapse model `model`, and measure the pile it leaves.
 ///
 /// # Errors
 /// When the scene cannot be built or the run blows up.
@@ -84,7 +85,7 @@ pub fn measure(
     n: usize,
     restitution: f64,
     seed: u64,
-    tc_rule: TcRule,
+    model: CollapseModel,
 ) -> anyhow::Result<FidelityRow> {
     let entry = scenes::find("collisions").expect("collisions is in the table");
     let mut p = (entry.defaults)();
@@ -93,7 +94,7 @@ pub fn measure(
     p.seed = seed;
     p.log_every = Some(WATCH_EVERY);
     let mut scene = entry.build(p)?;
-    super::set_tc_rule(&mut scene, tc_rule);
+    super::set_model(&mut scene, model);
     let mut watch = SleepWatch { asleep_at_s: None };
     let summary = scene.simulate(&mut watch)?.remove(0);
     let world = &scene.runs[0].world;
@@ -107,7 +108,7 @@ pub fn measure(
         .sum::<f64>()
         / mass_kg;
     Ok(FidelityRow {
-        tc_rule,
+        model,
         n,
         restitution,
         seed,
@@ -152,24 +153,22 @@ fn mean_spread(values: &[f64]) -> (f64, f64) {
     (mean, hi - lo)
 }
 
-/// The means and spreads of the rows of one TC rule, size and restitution: (height, area
+/// The means and spreads of the rows of one model, size and restitution: (height, area
 /// fraction, time until 95% sleep), each (mean, spread).
 type Means = [(f64, f64); 3];
 
-/// Per TC rule, size and restitution in `rows`, in their order: the means over the seeds and
+/// Per model, size and restitution in `rows`, in their order: the means over the seeds and
 /// their spreads.
-fn means(rows: &[FidelityRow]) -> Vec<(TcRule, usize, f64, usize, Means)> {
-    let mut groups: Vec<(TcRule, usize, f64)> = rows
-        .iter()
-        .map(|r| (r.tc_rule, r.n, r.restitution))
-        .collect();
+fn means(rows: &[FidelityRow]) -> Vec<(CollapseModel, usize, f64, usize, Means)> {
+    let mut groups: Vec<(CollapseModel, usize, f64)> =
+        rows.iter().map(|r| (r.model, r.n, r.restitution)).collect();
     groups.dedup();
     groups
         .into_iter()
-        .map(|(rule, n, e)| {
+        .map(|(model, n, e)| {
             let of: Vec<&FidelityRow> = rows
                 .iter()
-                .filter(|r| r.tc_rule == rule && r.n == n && r.restitution == e)
+                .filter(|r| r.model == model && r.n == n && r.restitution == e)
                 .collect();
             let pick = |f: &dyn Fn(&FidelityRow) -> f64| {
                 mean_spread(&of.iter().map(|r| f(r)).collect::<Vec<_>>())
@@ -179,17 +178,17 @@ fn means(rows: &[FidelityRow]) -> Vec<(TcRule, usize, f64, usize, Means)> {
                 pick(&|r| r.bulk_area_fraction),
                 pick(&|r| r.asleep_at_s.unwrap_or(f64::NAN)),
             ];
-            (rule, n, e, of.len(), m)
+            (model, n, e, of.len(), m)
         })
         .collect()
 }
 
-/// The fidelity table, Markdown: a row per pile, then per TC rule, size and restitution the
+/// The fidelity table, Markdown: a row per pile, then per model, size and restitution the
 /// mean over its seeds with their spread (largest less smallest).
 #[must_use]
 pub fn table(rows: &[FidelityRow]) -> String {
     let mut t = Table::new(&[
-        "TC rule",
+        "model",
         "N",
         "e",
         "seed",
@@ -202,7 +201,7 @@ pub fn table(rows: &[FidelityRow]) -> String {
     let at = |s: Option<f64>| s.map_or("never".to_owned(), |s| format!("{s:.2}"));
     for r in rows {
         t.push(vec![
-            r.tc_rule.name(),
+            r.model.name(),
             r.n.to_string(),
             r.restitution.to_string(),
             r.seed.to_string(),
@@ -213,9 +212,9 @@ pub fn table(rows: &[FidelityRow]) -> String {
             format!("{:+.1e}", r.correction),
         ]);
     }
-    for (rule, n, e, seeds, [(h, dh), (phi, dphi), (t95, dt95)]) in means(rows) {
+    for (model, n, e, seeds, [(h, dh), (phi, dphi), (t95, dt95)]) in means(rows) {
         t.push(vec![
-            rule.name(),
+            model.name(),
             format!("{n}"),
             format!("{e}"),
             format!("mean of {seeds} (spread)"),
@@ -229,14 +228,14 @@ pub fn table(rows: &[FidelityRow]) -> String {
     t.markdown()
 }
 
-/// With piles of exactly two TC rules in `rows`, the second against the first, Markdown: per
+/// With piles of exactly two models in `rows`, the second against the first, Markdown: per
 /// size and restitution, how far the second's means moved, against the bounds
 /// ([`HEIGHT_TOL`], [`AREA_FRACTION_TOL`], [`ASLEEP_AT_TOL`]), and whether every one is kept.
 #[must_use]
 pub fn comparison(rows: &[FidelityRow]) -> Option<String> {
-    let mut rules: Vec<TcRule> = rows.iter().map(|r| r.tc_rule).collect();
-    rules.dedup();
-    let [before, after] = rules[..] else {
+    let mut models: Vec<CollapseModel> = rows.iter().map(|r| r.model).collect();
+    models.dedup();
+    let [before, after] = models[..] else {
         return None;
     };
     let m = means(rows);

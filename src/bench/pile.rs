@@ -2,7 +2,7 @@
 //! events per disc and step, and the share of its drift that overlap pushes put there.
 
 use super::doc::split_cell;
-use crate::law::TcRule;
+use crate::law::CollapseModel;
 use crate::scenes::{self, Scene};
 use crate::table::Table;
 use std::time::Instant;
@@ -10,8 +10,8 @@ use std::time::Instant;
 /// One size of the pile benchmark: `collisions` over its whole default run.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PileRow {
-    /// The TC rule of its contacts.
-    pub tc_rule: TcRule,
+    /// The model of its collapse: its contacts' TC rule and its wake speed.
+    pub model: CollapseModel,
     /// Discs.
     pub n: usize,
     /// The restitution e of its contacts and walls.
@@ -68,12 +68,12 @@ pub struct PileRow {
 }
 
 /// Run `collisions` at `n` discs with restitution `restitution` over its whole default run
-/// under the TC rule `tc_rule`, timing every step: the cost of a pile as it forms and
+/// under the collapse model `model`, timing every step: the cost of a pile as it forms and
 /// settles, not only of its first steps.
 ///
 /// # Errors
 /// When the scene cannot be built or the run blows up.
-pub fn measure_pile(n: usize, restitution: f64, tc_rule: TcRule) -> anyhow::Result<PileRow> {
+pub fn measure_pile(n: usize, restitution: f64, model: CollapseModel) -> anyhow::Result<PileRow> {
     let entry = scenes::find("collisions").expect("collisions is in the table");
     let mut p = (entry.defaults)();
     p.n_discs = n;
@@ -82,7 +82,7 @@ pub fn measure_pile(n: usize, restitution: f64, tc_rule: TcRule) -> anyhow::Resu
     let half = (p.steps() / 2).max(1);
     p.log_every = Some(half);
     let mut scene = entry.build(p)?;
-    set_tc_rule(&mut scene, tc_rule);
+    set_model(&mut scene, model);
     let mut half_way = HalfWay {
         step: half,
         at: None,
@@ -105,7 +105,7 @@ pub fn measure_pile(n: usize, restitution: f64, tc_rule: TcRule) -> anyhow::Resu
     let ns_per_contact = 1e9 * response / c.stats.total_contacts.max(1) as f64;
     let contacts_per_step = c.stats.total_contacts as f64 / summary.steps.max(1) as f64;
     Ok(PileRow {
-        tc_rule,
+        model,
         n,
         restitution,
         steps: summary.steps,
@@ -132,10 +132,10 @@ pub fn measure_pile(n: usize, restitution: f64, tc_rule: TcRule) -> anyhow::Resu
     })
 }
 
-/// Give every run of `scene` the TC rule `tc_rule`.
-pub fn set_tc_rule(scene: &mut Scene, tc_rule: TcRule) {
+/// Give every run of `scene` the collapse model `model`.
+pub fn set_model(scene: &mut Scene, model: CollapseModel) {
     for run in &mut scene.runs {
-        run.world.law.tc = tc_rule;
+        model.apply(&mut run.world.law);
     }
 }
 
@@ -177,7 +177,7 @@ impl crate::simulate::Observer for HalfWay {
 #[must_use]
 pub fn pile_table(rows: &[PileRow]) -> String {
     let mut t = Table::new(&[
-        "TC rule",
+        "model",
         "e",
         "N",
         "steps",
@@ -201,7 +201,7 @@ pub fn pile_table(rows: &[PileRow]) -> String {
     ]);
     for r in rows {
         t.push(vec![
-            r.tc_rule.name(),
+            r.model.name(),
             r.restitution.to_string(),
             r.n.to_string(),
             r.steps.to_string(),

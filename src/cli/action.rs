@@ -39,8 +39,8 @@ pub enum Action {
         sizes: Vec<usize>,
         /// Restitutions, a row per size each.
         restitutions: Vec<f64>,
-        /// TC rules, a row per size and restitution each.
-        tc_rules: Vec<discs::law::TcRule>,
+        /// Models of the collapse, a row per size and restitution each.
+        models: Vec<discs::law::CollapseModel>,
         /// The folder whose `performance.md` gets the tables, if any.
         out: Option<PathBuf>,
     },
@@ -52,9 +52,9 @@ pub enum Action {
         restitutions: Vec<f64>,
         /// Seeds, a row per size and restitution each.
         seeds: Vec<u64>,
-        /// TC rules, a row per size, restitution and seed each; with two, the second's means
+        /// Models of the collapse, a row per size, restitution and seed each; with two, the second's means
         /// are set against the first's.
-        tc_rules: Vec<discs::law::TcRule>,
+        models: Vec<discs::law::CollapseModel>,
         /// The folder whose `physics.md` gets the table, if any.
         out: Option<PathBuf>,
     },

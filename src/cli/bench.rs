@@ -6,7 +6,7 @@ use super::error::CliError;
 use super::values::{restitution, whole};
 use clap::{ArgMatches, Command};
 use discs::error::InputError;
-use discs::law::TcRule;
+use discs::law::{CollapseModel, TcRule};
 use discs::scenes::MAX_DISCS;
 use std::path::PathBuf;
 
@@ -39,9 +39,9 @@ pub(super) fn command() -> Command {
                 .value_parser(clap::value_parser!(u64)),
         )
         .arg(
-            clap::arg!(--"tc-rule" <LIST> "with --pile or --fidelity: comma-separated TC rules against inelastic collapse, each a row per size and restitution: window (today's), per-step (the rule before it), off, or window:EVENTS:STEPS and per-step:EVENTS for other parameters; with --fidelity and two rules, the second's means are set against the first's [default: window]")
+            clap::arg!(--model <LIST> "with --pile or --fidelity: comma-separated models of the inelastic collapse, each a row per size and restitution. A model is a TC rule, window (today's), per-step (the rule before it), off, or window:EVENTS:STEPS and per-step:EVENTS for other parameters, and may end in +wake:W, the wake speed in sleep speeds (today's: 24); per-step+wake:8 is the model \"Piles at every size\" holds the settled pile to. With --fidelity and two models, the second's means are set against the first's [default: window]")
                 .value_delimiter(',')
-                .value_parser(tc_rule),
+                .value_parser(model),
         )
         .arg(
             clap::arg!(--restitution <LIST> "with --pile, --fidelity or --vs-rapier: comma-separated restitutions in [0, 1], each a row per size; an inelastic pile settles and sleeps [default: 1,0.5 with --pile]")
@@ -65,12 +65,12 @@ pub(super) fn action(sub: &ArgMatches) -> Result<Action, CliError> {
     if sub.contains_id("seeds") && !fidelity {
         return Err(InputError::new("--seeds", "is taken only with --fidelity").into());
     }
-    if sub.contains_id("tc-rule") && !fidelity && !pile {
-        return Err(InputError::new("--tc-rule", "is taken only with --pile or --fidelity").into());
+    if sub.contains_id("model") && !fidelity && !pile {
+        return Err(InputError::new("--model", "is taken only with --pile or --fidelity").into());
     }
-    let tc_rules = sub
-        .get_many::<TcRule>("tc-rule")
-        .map_or_else(|| vec![TcRule::default()], |r| r.copied().collect());
+    let models = sub
+        .get_many::<CollapseModel>("model")
+        .map_or_else(|| vec![CollapseModel::default()], |r| r.copied().collect());
     if fidelity {
         let seeds = sub
             .get_many::<u64>("seeds")
@@ -79,7 +79,7 @@ pub(super) fn action(sub: &ArgMatches) -> Result<Action, CliError> {
             sizes: sizes(sub, &[2_000, 10_000]),
             restitutions: restitutions(sub, &[0.0, 0.5, 0.8]),
             seeds,
-            tc_rules,
+            models,
             out,
         });
     }
@@ -109,7 +109,7 @@ pub(super) fn action(sub: &ArgMatches) -> Result<Action, CliError> {
         return Ok(Action::BenchPile {
             sizes: sizes(sub, &[200, 10_000]),
             restitutions: restitutions(sub, &[1.0, 0.5]),
-            tc_rules,
+            models,
             out,
         });
     }
@@ -141,12 +141,12 @@ fn bench_out(sub: &ArgMatches) -> Result<Option<PathBuf>, CliError> {
     }
 }
 
-/// A parser for a TC rule's name in `--tc-rule`.
-fn tc_rule(text: &str) -> Result<TcRule, String> {
-    TcRule::named(text).ok_or_else(|| {
+/// A parser for a collapse model's name in `--model`.
+fn model(text: &str) -> Result<CollapseModel, String> {
+    CollapseModel::named(text).ok_or_else(|| {
         let names: Vec<&str> = TcRule::ALL.iter().map(|(name, _)| *name).collect();
         format!(
-            "'{text}' is not a TC rule; the rules are {}, window:EVENTS:STEPS (EVENTS ≥ 1, STEPS > 0) and per-step:EVENTS (≥ 1)",
+            "'{text}' is not a collapse model; a model is a TC rule, {}, window:EVENTS:STEPS (EVENTS ≥ 1, STEPS > 0) or per-step:EVENTS (≥ 1), optionally followed by +wake:W, the wake speed in sleep speeds (W > 0)",
             names.join(", ")
         )
     })

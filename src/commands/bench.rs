@@ -2,7 +2,7 @@
 //! through long recorded runs.
 
 use discs::bench::{self, doc};
-use discs::law::TcRule;
+use discs::law::CollapseModel;
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -118,17 +118,17 @@ pub fn bench(sizes: &[usize], out: Option<&Path>) -> anyhow::Result<()> {
 pub fn pile(
     sizes: &[usize],
     restitutions: &[f64],
-    tc_rules: &[TcRule],
+    models: &[CollapseModel],
     out: Option<&Path>,
 ) -> anyhow::Result<()> {
     let mut rows = Vec::new();
-    for &rule in tc_rules {
+    for &model in models {
         for &e in restitutions {
             for &n in sizes {
-                let row = bench::measure_pile(n, e, rule)?;
+                let row = bench::measure_pile(n, e, model)?;
                 tell!(
-                    "TC rule {}, e = {e}, N = {n}: {:.2e} disc-steps/s",
-                    rule.name(),
+                    "model {}, e = {e}, N = {n}: {:.2e} disc-steps/s",
+                    model.name(),
                     row.disc_steps_per_s
                 );
                 rows.push(row);
@@ -143,7 +143,7 @@ pub fn pile(
         "discs bench --pile --sizes {} --restitution {}{}",
         list(sizes),
         list(restitutions),
-        tc_rule_flag(tc_rules)
+        model_flag(models)
     );
     let mut headline = Vec::new();
     for r in largest_per_restitution(&rows, restitutions, |r| (r.restitution, r.n)) {
@@ -188,18 +188,18 @@ pub fn fidelity(
     sizes: &[usize],
     restitutions: &[f64],
     seeds: &[u64],
-    tc_rules: &[TcRule],
+    models: &[CollapseModel],
     out: Option<&Path>,
 ) -> anyhow::Result<()> {
     let mut rows = Vec::new();
-    for &rule in tc_rules {
+    for &model in models {
         for &n in sizes {
             for &e in restitutions {
                 for &seed in seeds {
-                    let row = bench::fidelity::measure(n, e, seed, rule)?;
+                    let row = bench::fidelity::measure(n, e, seed, model)?;
                     tell!(
-                        "TC rule {}, N = {n}, e = {e}, seed {seed}: centre of mass at {:.4} m",
-                        rule.name(),
+                        "model {}, N = {n}, e = {e}, seed {seed}: centre of mass at {:.4} m",
+                        model.name(),
                         row.com_height_m
                     );
                     rows.push(row);
@@ -218,7 +218,7 @@ pub fn fidelity(
             list(sizes),
             list(restitutions),
             list(seeds),
-            tc_rule_flag(tc_rules)
+            model_flag(models)
         );
         let path = dir.join("physics.md");
         let text = std::fs::read_to_string(&path)
@@ -366,12 +366,12 @@ pub fn long_runs(out: Option<&Path>) -> anyhow::Result<()> {
     report(out, doc::Part::LongRuns, &section)
 }
 
-/// The `--tc-rule` flag that asks for `tc_rules`, with its leading space; empty for the
-/// default rule alone.
-fn tc_rule_flag(tc_rules: &[TcRule]) -> String {
-    if tc_rules == [TcRule::default()] {
+/// The `--model` flag that asks for `models`, with its leading space; empty for the
+/// default model alone.
+fn model_flag(models: &[CollapseModel]) -> String {
+    if models == [CollapseModel::default()] {
         return String::new();
     }
-    let names: Vec<String> = tc_rules.iter().map(TcRule::name).collect();
-    format!(" --tc-rule {}", names.join(","))
+    let names: Vec<String> = models.iter().map(CollapseModel::name).collect();
+    format!(" --model {}", names.join(","))
 }

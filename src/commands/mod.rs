@@ -37,22 +37,17 @@ pub fn dispatch(action: Action) -> Result<(), Failure> {
         Action::BenchPile {
             sizes,
             restitutions,
-            tc_rules,
+            models,
             out,
         } => {
             discs::interrupt::exit_on_signal(Vec::new());
-            Ok(bench::pile(
-                &sizes,
-                &restitutions,
-                &tc_rules,
-                out.as_deref(),
-            )?)
+            Ok(bench::pile(&sizes, &restitutions, &models, out.as_deref())?)
         }
         Action::BenchFidelity {
             sizes,
             restitutions,
             seeds,
-            tc_rules,
+            models,
             out,
         } => {
             discs::interrupt::exit_on_signal(Vec::new());
@@ -60,7 +55,7 @@ pub fn dispatch(action: Action) -> Result<(), Failure> {
                 &sizes,
                 &restitutions,
                 &seeds,
-                &tc_rules,
+                &models,
                 out.as_deref(),
             )?)
         }

@@ -1,27 +1,23 @@
 //! The collapse of an inelastic pile costs a few events per disc: over the whole 10 s of a
 //! 600-disc `collisions` pile at e = 0.5, the 99th percentile of the events (contacts and
-//! wall bounces) a disc has in one step is at most 24, with the ledger exact. The guard: the
-//! TC rule that counted events per step and forgot them at each step's start, the rule before
-//! the sliding window, brings the per-step bursts back and misses that bound.
+//! wall bounces) a disc has in one step is at most 16, the bound "Piles at every size" sets,
+//! with the ledger exact. The guard: the TC rule that counted events per step and forgot them
+//! at each step's start, the rule before the sliding window, brings the per-step bursts back
+//! and misses that bound.
 //!
 //! Where those events come from is counted too: in the collapse most contacts are the two
 //! rules' against inelastic collapse, the TC rule's elastic ones and those that rebound at
 //! the rest speed; with the TC rule off none is elastic, and an elastic pile has neither.
-//!
-//! The bound is not the 16 that "Piles at every size" asks for: a window that turns discs
-//! elastic sooner meets 16 here (`--tc-rule window:4:2` gives 11), but moves the settled
-//! 10⁴-disc pile outside the fidelity bounds of `discs bench --fidelity` (docs/physics.md),
-//! and those bounds come first.
 
 use discs::bench::measure_pile;
-use discs::law::TcRule;
+use discs::law::{CollapseModel, TcRule};
 
 /// Discs in the pile.
 const N: usize = 600;
 /// Its restitution.
 const E: f64 = 0.5;
 /// The 99th percentile of events per disc and step may be at most this.
-const P99_EVENTS: u32 = 24;
+const P99_EVENTS: u32 = 16;
 /// In the e = 0.5 collapse, the TC rule's elastic contacts and those at the rest speed make
 /// at least this share of all contacts together, with the rule on or off.
 const RULES_SHARE: f64 = 0.75;
@@ -30,7 +26,7 @@ const DRIFT_TOL: f64 = 1e-9;
 
 #[test]
 fn the_collapse_costs_a_few_events_per_disc_and_step() {
-    let r = measure_pile(N, E, TcRule::default()).expect("the pile runs");
+    let r = measure_pile(N, E, CollapseModel::default()).expect("the pile runs");
     let [median, p99, largest] = r.events_per_disc_step;
     assert!(
         p99 <= P99_EVENTS,
@@ -46,7 +42,10 @@ fn the_collapse_costs_a_few_events_per_disc_and_step() {
 
 #[test]
 fn the_per_step_tc_rule_brings_the_bursts_back() {
-    let per_step = TcRule::named("per-step").expect("the rule before the window");
+    let per_step = CollapseModel {
+        tc: TcRule::named("per-step").expect("the rule before the window"),
+        ..CollapseModel::default()
+    };
     let r = measure_pile(N, E, per_step).expect("the pile runs");
     let [median, p99, largest] = r.events_per_disc_step;
     assert!(
@@ -57,7 +56,7 @@ fn the_per_step_tc_rule_brings_the_bursts_back() {
 
 #[test]
 fn the_collapses_contacts_are_mostly_the_rules_against_inelastic_collapse() {
-    let on = measure_pile(N, E, TcRule::default()).expect("the pile runs");
+    let on = measure_pile(N, E, CollapseModel::default()).expect("the pile runs");
     let (tc, rest) = (on.tc_elastic_share, on.rest_speed_share);
     assert!(
         tc > 0.0 && tc + rest >= RULES_SHARE,
@@ -66,14 +65,18 @@ fn the_collapses_contacts_are_mostly_the_rules_against_inelastic_collapse() {
         100.0 * rest,
         100.0 * RULES_SHARE
     );
-    let off = measure_pile(N, E, TcRule::Off).expect("the pile runs");
+    let no_tc = CollapseModel {
+        tc: TcRule::Off,
+        ..CollapseModel::default()
+    };
+    let off = measure_pile(N, E, no_tc).expect("the pile runs");
     assert!(
         off.tc_elastic_share == 0.0 && off.rest_speed_share >= RULES_SHARE,
         "TC rule off: {:.1}% elastic by the rule (must be none), {:.1}% at the rest speed",
         100.0 * off.tc_elastic_share,
         100.0 * off.rest_speed_share
     );
-    let elastic = measure_pile(N, 1.0, TcRule::default()).expect("the pile runs");
+    let elastic = measure_pile(N, 1.0, CollapseModel::default()).expect("the pile runs");
     assert!(
         elastic.tc_elastic_share == 0.0 && elastic.rest_speed_share == 0.0,
         "e = 1: {:.1}% elastic by the rule, {:.1}% at the rest speed (both must be none)",

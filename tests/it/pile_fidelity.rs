@@ -4,13 +4,14 @@
 //! the same time, its drift at most 1e-9 and no push. These are the fidelity bounds a change
 //! to the model of the collapse must keep; `discs bench --fidelity` compares two models on
 //! them at full size, over three seeds (docs/physics.md). The bounds are tight enough to tell
-//! piles apart: the same piles from seed 2 miss them. At this size they are tighter than the
-//! spread between seeds (0.019 in area fraction between seeds 1–3 at e = 0.5), so a change of
-//! the model moves one seed's figures past them as a change of seed does, and the test holds
-//! the model of the TC rule over a sliding window, not the per-step one before it.
+//! piles apart: the same piles from seed 2 miss them, and so does the model before today's
+//! (the TC rule's window of one step, waking at 8 sleep speeds). At this size they are tighter
+//! than the spread between seeds (0.019 in area fraction between seeds 1–3 at e = 0.5), so a
+//! change of the model moves one seed's figures past them as a change of seed does, and the
+//! test holds today's model, not the per-step one that the full-size bounds are set against.
 
 use discs::bench::fidelity::{measure, FidelityRow, AREA_FRACTION_TOL, ASLEEP_AT_TOL, HEIGHT_TOL};
-use discs::law::TcRule;
+use discs::law::CollapseModel;
 
 /// Discs in each pile.
 const N: usize = 600;
@@ -18,10 +19,12 @@ const N: usize = 600;
 /// --seeds 1` prints them: (e, centre-of-mass height in m, bulk area fraction, 95% asleep at
 /// in s).
 const TODAY: [(f64, f64, f64, f64); 3] = [
-    (0.0, 1.4962, 0.8379, 2.25),
-    (0.5, 1.4960, 0.8285, 2.20),
-    (0.8, 1.4871, 0.8460, 3.32),
+    (0.0, 1.4992, 0.8289, 2.21),
+    (0.5, 1.5017, 0.8280, 2.20),
+    (0.8, 1.4909, 0.8343, 3.72),
 ];
+/// The model before today's, by name ([`CollapseModel::named`]).
+const BEFORE: &str = "window:6:1+wake:8";
 /// The ledger's bound.
 const DRIFT_TOL: f64 = 1e-9;
 
@@ -51,7 +54,7 @@ fn misses(r: &FidelityRow, (_, height_m, fraction, asleep_s): (f64, f64, f64, f6
 fn the_settled_pile_keeps_the_models_height_density_sleep_time_and_ledger() {
     for today in TODAY {
         let e = today.0;
-        let r = measure(N, e, 1, TcRule::default()).expect("the pile runs");
+        let r = measure(N, e, 1, CollapseModel::default()).expect("the pile runs");
         let missed = misses(&r, today);
         assert!(missed.is_empty(), "e = {e}: {}", missed.join("; "));
         assert!(
@@ -63,22 +66,38 @@ fn the_settled_pile_keeps_the_models_height_density_sleep_time_and_ledger() {
     }
 }
 
-#[test]
-fn another_seeds_pile_misses_the_bounds() {
-    // The guard: the bounds are narrower than the spread between seeds, so a pile that
-    // changed would be caught.
-    let missed: usize = TODAY
+/// How many bounds of today's seed-1 piles the piles of `seed` under `model` miss.
+fn missed(seed: u64, model: CollapseModel) -> usize {
+    TODAY
         .iter()
         .map(|&today| {
             misses(
-                &measure(N, today.0, 2, TcRule::default()).expect("the pile runs"),
+                &measure(N, today.0, seed, model).expect("the pile runs"),
                 today,
             )
             .len()
         })
-        .sum();
+        .sum()
+}
+
+#[test]
+fn another_seeds_pile_misses_the_bounds() {
+    // The guard: the bounds are narrower than the spread between seeds, so a pile that
+    // changed would be caught.
+    let missed = missed(2, CollapseModel::default());
     assert!(
         missed >= TODAY.len(),
         "seed 2's piles missed only {missed} bounds of today's seed-1 piles"
+    );
+}
+
+#[test]
+fn the_model_before_todays_misses_the_bounds() {
+    // The guard: a change of the model is caught as a change of seed is.
+    let before = CollapseModel::named(BEFORE).expect("a model");
+    let missed = missed(1, before);
+    assert!(
+        missed >= 2,
+        "the piles of {BEFORE} missed only {missed} bounds of today's (want at least 2)"
     );
 }

@@ -280,7 +280,7 @@ pub const PARAMS: [Spec; 24] = [
         unit: " m/s",
         kind: Kind::Real(Bounds::closed(0.0, 1.0e9)),
         key: FileKey::Scene(Section::Box, "sleep_speed_m_s"),
-        help: "Sleep speed in m/s: colliding discs with e < 1 under a force fall asleep once supported and slower than this over a step, and wake when struck at 8 times it; 0 turns sleeping off (by default the rest speed 4·a·dt)",
+        help: "Sleep speed in m/s: colliding discs with e < 1 under a force fall asleep once supported and slower than this over a step, and wake when struck at 24 times it; 0 turns sleeping off (by default the rest speed 4·a·dt)",
     },
     Spec {
         param: Param::Gravity,

@@ -12,8 +12,11 @@ pub const REST_SPEED_PER_G_DT: f64 = 4.0;
 /// `discs bench --pile` and `discs bench --fidelity` (docs/physics.md).
 pub const ELASTIC_AFTER_EVENTS: u32 = 6;
 
-/// The default TC rule's window τ, in steps ([`TcRule::Window`]).
-pub const TC_WINDOW_STEPS: f64 = 1.0;
+/// The default TC rule's window τ, in steps ([`TcRule::Window`]): a disc turns elastic at
+/// about 3 events a step. One step, the window before it, kept more of the collapse's
+/// bursts; with [`WAKE_PER_SLEEP`] it keeps the settled pile within the fidelity bounds of
+/// `discs bench --fidelity` (docs/physics.md).
+pub const TC_WINDOW_STEPS: f64 = 2.0;
 
 /// The events per step of the rule the sliding window replaced ([`TcRule::PerStep`]), kept
 /// so that `discs bench --tc-rule per-step` measures the model before it.
@@ -136,8 +139,87 @@ impl TcRule {
 }
 
 /// The wake speed is this many times the sleep speed: a disc hopping on a sleeping one at
-/// the rest speed leaves it asleep, a faster blow wakes it.
-pub const WAKE_PER_SLEEP: f64 = 8.0;
+/// the rest speed leaves it asleep, a blow about a metre a second fast (under gravity at the
+/// default dt) wakes it. A settling pile whose sleepers the falling discs' blows keep waking
+/// pays for every one of them again: 8, the factor before, cost the 2,000- and 10⁴-disc
+/// e = 0.5 piles about 17% and 10% more contacts (`discs bench --pile --model
+/// window,window+wake:8`); 32 packs the 10⁴-disc pile past the fidelity bounds
+/// (docs/physics.md).
+pub const WAKE_PER_SLEEP: f64 = 24.0;
+
+/// The wake speed, in sleep speeds, of the model that "Piles at every size" was measured
+/// against ([`CollapseModel::FILED`]).
+pub const FILED_WAKE_PER_SLEEP: f64 = 8.0;
+
+/// A model of the inelastic collapse, as `discs bench --pile` and `--fidelity` compare them:
+/// the TC rule, and the wake speed in sleep speeds. [`CollapseModel::apply`] gives a law
+/// its model; a scene's law has [`CollapseModel::default`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CollapseModel {
+    /// The TC rule.
+    pub tc: TcRule,
+    /// The wake speed over the sleep speed, > 0.
+    pub wake_per_sleep: f64,
+}
+
+impl Default for CollapseModel {
+    /// The default [`TcRule`] with [`WAKE_PER_SLEEP`].
+    fn default() -> Self {
+        CollapseModel {
+            tc: TcRule::default(),
+            wake_per_sleep: WAKE_PER_SLEEP,
+        }
+    }
+}
+
+impl CollapseModel {
+    /// The model the collapse's fidelity bounds are held to: the TC rule per step
+    /// ([`TcRule::PerStep`] at [`PER_STEP_ELASTIC_AFTER_EVENTS`]) with
+    /// [`FILED_WAKE_PER_SLEEP`], `per-step+wake:8` by name.
+    pub const FILED: CollapseModel = CollapseModel {
+        tc: TcRule::PerStep {
+            events: PER_STEP_ELASTIC_AFTER_EVENTS,
+        },
+        wake_per_sleep: FILED_WAKE_PER_SLEEP,
+    };
+
+    /// The model's name: its TC rule's ([`TcRule::name`]), followed by `+wake:W` unless the
+    /// wake speed is [`WAKE_PER_SLEEP`] sleep speeds.
+    #[must_use]
+    pub fn name(&self) -> String {
+        if self.wake_per_sleep == WAKE_PER_SLEEP {
+            self.tc.name()
+        } else {
+            format!("{}+wake:{}", self.tc.name(), self.wake_per_sleep)
+        }
+    }
+
+    /// The model named `name`: a TC rule's name ([`TcRule::named`]), optionally followed by
+    /// `+wake:W` with W > 0 sleep speeds ([`WAKE_PER_SLEEP`] without it).
+    #[must_use]
+    pub fn named(name: &str) -> Option<CollapseModel> {
+        let (tc, wake) = match name.split_once("+wake:") {
+            Some((tc, wake)) => (
+                tc,
+                wake.parse()
+                    .ok()
+                    .filter(|&w: &f64| w > 0.0 && w.is_finite())?,
+            ),
+            None => (name, WAKE_PER_SLEEP),
+        };
+        Some(CollapseModel {
+            tc: TcRule::named(tc)?,
+            wake_per_sleep: wake,
+        })
+    }
+
+    /// Give `law` this model: its TC rule, and its wake speed this model's factor times its
+    /// sleep speed.
+    pub fn apply(&self, law: &mut ContactLaw) {
+        law.tc = self.tc;
+        law.wake_speed_m_s = self.wake_per_sleep * law.sleep_speed_m_s;
+    }
+}
 
 /// The contact law of a world ([`crate::pipeline::world::World::law`]): every rule that decides
 /// a contact's or a wall bounce's outcome reads it here, [`ContactLaw::restitution_after`] for
@@ -296,6 +378,34 @@ mod tests {
             ..law
         };
         assert_eq!(off.restitution_after(1000, 1e9), 0.5, "no TC rule");
+    }
+
+    #[test]
+    fn a_collapse_model_is_named_by_its_tc_rule_and_a_wake_speed_apart_from_todays() {
+        let filed = CollapseModel::named("per-step+wake:8").expect("a model");
+        assert_eq!(filed, CollapseModel::FILED, "the filed model by name");
+        assert_eq!(CollapseModel::FILED.name(), "per-step+wake:8");
+        assert_eq!(
+            CollapseModel::named("window"),
+            Some(CollapseModel::default())
+        );
+        assert_eq!(CollapseModel::default().name(), "window");
+        for bad in [
+            "window+wake:0",
+            "window+wake:-1",
+            "window+wake:",
+            "nope+wake:8",
+            "window+wake:inf",
+        ] {
+            assert_eq!(CollapseModel::named(bad), None, "{bad}");
+        }
+        let mut law = ContactLaw::with_restitution(0.5).with_sleep(0.04);
+        filed.apply(&mut law);
+        assert_eq!(
+            (law.tc, law.wake_speed_m_s),
+            (filed.tc, 8.0 * 0.04),
+            "the filed model applied"
+        );
     }
 
     #[test]
