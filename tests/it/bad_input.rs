@@ -44,6 +44,9 @@ const CASES: &[(&[&str], &str)] = &[
     (&["bench", "--seeds", "1"], "--seeds"),
     (&["bench", "--fidelity", "--seeds", "x"], "--seeds"),
     (&["bench", "--fidelity", "--pile"], "--fidelity"),
+    (&["bench", "--model", "window"], "--model"),
+    (&["bench", "--pile", "--model", "nope"], "--model"),
+    (&["bench", "--pile", "--model", "window+wake:0"], "--model"),
 ];
 
 #[test]
