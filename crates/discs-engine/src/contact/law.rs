@@ -13,8 +13,8 @@ pub const REST_SPEED_PER_G_DT: f64 = 4.0;
 pub const ELASTIC_AFTER_EVENTS: u32 = 6;
 
 /// The default TC rule's window τ, in steps ([`TcRule::Window`]): a disc turns elastic at
-/// about 3 events a step. One step, the window before it, kept more of the collapse's
-/// bursts; with [`WAKE_PER_SLEEP`] it keeps the settled pile within the fidelity bounds of
+/// about 3 events a step. A window of one step keeps more of the collapse's bursts; with
+/// [`WAKE_PER_SLEEP`] this one keeps the settled pile within the fidelity bounds of
 /// `discs bench --fidelity` (docs/physics.md).
 pub const TC_WINDOW_STEPS: f64 = 2.0;
 
@@ -141,7 +141,7 @@ impl TcRule {
 /// The wake speed is this many times the sleep speed: a disc hopping on a sleeping one at
 /// the rest speed leaves it asleep, a blow about a metre a second fast (under gravity at the
 /// default dt) wakes it. A settling pile whose sleepers the falling discs' blows keep waking
-/// pays for every one of them again: 8, the factor before, cost the 2,000- and 10⁴-disc
+/// pays for every one of them again: 8 costs the 2,000- and 10⁴-disc
 /// e = 0.5 piles about 17% and 10% more contacts (`discs bench --pile --model
 /// window,window+wake:8`); 32 packs the 10⁴-disc pile past the fidelity bounds
 /// (docs/physics.md).
