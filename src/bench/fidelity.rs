@@ -2,7 +2,7 @@
 //! the model of its collapse can be held to today's pile. For each size, restitution and seed:
 //! the pile's centre-of-mass height, its bulk area fraction, the time until 95% of its discs
 //! sleep, and its ledger (drift and pushes), over the scene's whole default run. Given two
-//! models of the collapse ([`CollapseModel`]: the TC model and the wake speed), it runs both on
+//! models of the collapse ([`CollapseModel`]: the TC rule and the wake speed), it runs both on
 //! the same piles and sets the second's means against the first's, within the bounds a new
 //! model must keep.
 
@@ -38,7 +38,7 @@ pub const ASLEEP_AT_TOL: f64 = 0.2;
 /// One settled pile.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FidelityRow {
-    /// The model of its collapse: its contacts' TC model and its wake speed.
+    /// The model of its collapse: its contacts' TC rule and its wake speed.
     pub model: CollapseModel,
     /// Discs.
     pub n: usize,
