@@ -6,7 +6,7 @@ use super::error::CliError;
 use super::values::{restitution, whole};
 use clap::{ArgMatches, Command};
 use discs::error::InputError;
-use discs::law::{CollapseModel, TcRule};
+use discs::law::{CollapseModel, TcRule, WAKE_PER_SLEEP};
 use discs::scenes::MAX_DISCS;
 use std::path::PathBuf;
 
@@ -39,7 +39,11 @@ pub(super) fn command() -> Command {
                 .value_parser(clap::value_parser!(u64)),
         )
         .arg(
-            clap::arg!(--model <LIST> "with --pile or --fidelity: comma-separated models of the inelastic collapse, each a row per size and restitution. A model is a TC rule, window (today's), per-step (the rule before it), off, or window:EVENTS:STEPS and per-step:EVENTS for other parameters, and may end in +wake:W, the wake speed in sleep speeds (today's: 24); per-step+wake:8 is the model the settled pile's fidelity bounds are held to. With --fidelity and two models, the second's means are set against the first's [default: window]")
+            clap::arg!(--model <LIST>).help(format!(
+                "with --pile or --fidelity: comma-separated models of the inelastic collapse, each a row per size and restitution. A model is a TC rule, window (today's), per-step (the rule before it), off, or window:EVENTS:STEPS and per-step:EVENTS for other parameters, and may end in +wake:W, the wake speed in sleep speeds (today's: {wake}); {filed} is the model the settled pile's fidelity bounds are held to. With --fidelity and two models, the second's means are set against the first's [default: window]",
+                wake = WAKE_PER_SLEEP,
+                filed = CollapseModel::FILED.name()
+            ))
                 .value_delimiter(',')
                 .value_parser(model),
         )
