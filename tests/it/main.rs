@@ -33,6 +33,7 @@ mod output_targets;
 mod pile_fidelity;
 mod property;
 mod recording;
+mod resume;
 mod run_reporting;
 mod scene_files;
 mod sleeping;

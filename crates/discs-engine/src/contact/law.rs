@@ -27,7 +27,7 @@ pub const PER_STEP_ELASTIC_AFTER_EVENTS: u32 = 8;
 /// into a wall or the floor with e < 1 would otherwise take ever more impulses at one
 /// instant, each returning only the rest speed; elastic, the push passes through it as
 /// through Newton's cradle. The elastic contacts lose nothing, so the ledger stays exact.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum TcRule {
     /// No contact is made elastic.
     Off,
@@ -224,7 +224,7 @@ impl CollapseModel {
 /// The contact law of a world ([`crate::pipeline::world::World::law`]): every rule that decides
 /// a contact's or a wall bounce's outcome reads it here, [`ContactLaw::restitution_after`] for
 /// the rebound and [`ContactLaw::sleeps`] for whether discs may fall asleep.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ContactLaw {
     /// Restitution e of disc–disc contacts and wall bounces, in [0, 1]: the fraction of the
     /// normal speed kept. Default 1 (elastic); CLI `--restitution`.

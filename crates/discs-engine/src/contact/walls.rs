@@ -42,7 +42,7 @@ const BISECTIONS: u32 = 50;
 pub const MAX_EXACT_REFLECTIONS: u32 = 4;
 
 /// How a bounce is handled. The command line's `--walls` names and help come from here.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum WallModel {
     /// Locate the moment of impact inside the step and reflect there (the default)
     #[default]
@@ -93,7 +93,7 @@ impl std::str::FromStr for WallModel {
 }
 
 /// The box's extent: [0, W] × [0, H], y up from the floor.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Rect {
     /// Width W in metres.
     pub width_m: f64,
@@ -111,7 +111,7 @@ impl Rect {
 
 /// A W×H box with reflecting walls. What a bounce keeps is the contact law's
 /// ([`crate::contact::law::ContactLaw`]): [`Walls::bouncing`] applies it.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Walls {
     /// Box width W in metres, > 0. CLI default 10 m.
     pub width_m: f64,

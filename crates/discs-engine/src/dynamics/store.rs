@@ -4,7 +4,7 @@ use crate::dynamics::forces::Body;
 use glam::DVec2;
 
 /// N discs, stored as one array per property so a step streams through memory.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Discs {
     /// Centre positions in metres (y up).
     pub pos_m: Vec<DVec2>,

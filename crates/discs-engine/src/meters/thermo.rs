@@ -92,7 +92,7 @@ pub fn kolafa_rottner_z(eta: f64) -> Option<f64> {
 }
 
 /// An axis-aligned region of the box: the meter's bulk.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Region {
     /// The lower corner, in m.
     pub lo_m: DVec2,
@@ -116,7 +116,7 @@ impl Region {
 }
 
 /// Sums over one block of samples.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 struct Block {
     /// Time covered, in seconds.
     time_s: f64,
@@ -160,7 +160,7 @@ impl Block {
 }
 
 /// The thermodynamics meter of one force-free colliding world (see the module's notes).
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Meter {
     /// The inner region, the bulk.
     inner: Region,

@@ -14,17 +14,19 @@ use glam::DVec2;
 
 /// What detection keeps from step to step: the neighbour list, and the room of its per-step
 /// tables. The contact stage's response reads what it found.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug, Default, serde::Serialize, serde::Deserialize)]
 pub(super) struct Detection {
     /// The neighbour list and its grid.
     pub(super) neighbours: Neighbours,
     /// What the cheap rejection reads of each disc.
     pub(super) near: Vec<Near>,
     /// Without forces: the step's contacts from the swept test, with the normals and times
-    /// the impulses use.
+    /// the impulses use (found afresh every step: not in a checkpoint).
+    #[serde(skip)]
     pub(super) found: Vec<Contact>,
     /// Under forces: the pairs the event stage looks at closer, which finds each pair's own
-    /// contact time and normal.
+    /// contact time and normal (found afresh every step: not in a checkpoint).
+    #[serde(skip)]
     pub(super) candidates: Vec<Candidate>,
     /// Per disc, whether it may have met a wall in the step (worlds with forces only).
     pub(super) kinked: Vec<bool>,

@@ -8,7 +8,7 @@ use crate::dynamics::integrators::DiscState;
 use glam::DVec2;
 
 /// A disc's first contact with a wall within a sub-step.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, serde::Serialize, serde::Deserialize)]
 pub struct WallHit {
     /// The sub-step length at which the disc is still inside (or on) the box.
     pub at_s: f64,

@@ -21,7 +21,7 @@ const MAX_CELLS_PER_SIDE: f64 = 65_536.0;
 const ROWS_PER_BAND: usize = 16;
 
 /// Discs bucketed into square cells of side `cell_m`, in row-major cell order.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Grid {
     cell_m: f64,
     cols: usize,
@@ -56,7 +56,7 @@ pub enum Skins<'a> {
 }
 
 /// What a pair test reads of one disc, kept together so it is one load.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 struct Slot {
     pos_m: DVec2,
     radius_m: f64,

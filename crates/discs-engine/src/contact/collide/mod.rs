@@ -87,7 +87,7 @@ use crate::dynamics::store::Discs;
 /// The contact stage, split by owner: its settings, what it counts, and the state each of
 /// its stages keeps from step to step (detection with the neighbour list, the event loop,
 /// sleeping).
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct Collisions {
     /// The limits on the stage's work (the law it applies is the world's).
     pub settings: ContactSettings,

@@ -8,7 +8,7 @@ use crate::contact::walls::Rect;
 use glam::DVec2;
 
 /// How long a built list holds.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub(super) enum Skins {
     /// While every disc is within `skin_m / 2` of its anchor: without forces.
     #[default]
@@ -19,7 +19,7 @@ pub(super) enum Skins {
 }
 
 /// The neighbour list: candidate pairs, and where the discs were when it was built.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Neighbours {
     /// Pairs of disc indices (lower first) within `skin_m` of touching at `anchor_m`.
     pub(super) pairs: Vec<[u32; 2]>,
@@ -200,7 +200,7 @@ pub(super) fn listed(skin_m: f64) -> f64 {
 /// ([`super::detect::Detection::check_in_reach`]). Kept by disc as linked lists in flat arrays, newest
 /// first, so a step without strays pays nothing and the lists clear in the time they took to
 /// fill.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug, Default, serde::Serialize, serde::Deserialize)]
 pub(super) struct ExtraPartners {
     /// Per disc: its newest entry in `link`, or [`ExtraPartners::END`].
     head: Vec<u32>,

@@ -23,7 +23,7 @@ pub(crate) struct Weighed {
 
 /// Per disc, the weight of its recent events and the time of its last one; and the stage's
 /// clock, so that an age can be told across steps.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub(crate) struct RecentEvents {
     /// Per disc: its events' weight just after its last event.
     weight: Vec<f64>,

@@ -58,7 +58,7 @@ pub const STRAY_SEARCH_LIMIT: f64 = 0.01;
 /// ([`crate::contact::law::ContactLaw`]); these settings decide only the stage's cost and
 /// reach, and [`ContactSettings::max_events`] reads the law to pick the limit a pile that
 /// sleeps follows.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ContactSettings {
     /// Events (contacts and wall bounces) followed per disc in one step, at most; past it the
     /// disc finishes the step on its own path. Default [`MAX_EVENTS_PER_DISC_STEP`].

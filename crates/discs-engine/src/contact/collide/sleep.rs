@@ -72,7 +72,7 @@ const STRAIGHT_AGAINST: f64 = 1.0 - 1e-9;
 /// What the sleep pass keeps: which discs were woken in the current step, which fell asleep
 /// at the end of the last one, and which touch which. It owns no setting: the sleep and wake
 /// speeds come from the world's [`ContactLaw`] with each call that needs them.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug, Default, serde::Serialize, serde::Deserialize)]
 pub(crate) struct SleepState {
     /// Per disc, whether it was asleep at the start of the step and has been woken in it.
     woken: Vec<bool>,
@@ -377,7 +377,7 @@ fn support_gap_m(k: usize, d: &Discs, dynamics: &impl Dynamics, sleep_speed_m_s:
 /// disc touches, found from the positions alone, so that whether a disc sleeps never depends
 /// on how the neighbour list was kept. Sleeping discs do not move, so between two builds their
 /// entries stay right; an awake disc's may not, and the event stage asks only about sleepers.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug, Default, serde::Serialize, serde::Deserialize)]
 pub(crate) struct Touching {
     /// The cell side, in metres: at least 2·R_max·(1 + [`MAX_SUPPORT_GAP_PER_RADIUS`]), so a
     /// disc's touching discs lie in the 3 × 3 cells around its own.

@@ -5,7 +5,7 @@ use glam::DVec2;
 
 /// What the contact stage has counted and timed, which the benchmark, the recording and the
 /// tests read.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug, Default, serde::Serialize, serde::Deserialize)]
 pub struct ContactStats {
     /// Contacts resolved in the last step.
     pub contacts: usize,
@@ -52,16 +52,20 @@ pub struct ContactStats {
     /// Under forces, how many events each disc the event stage followed had in each step:
     /// the cost of a pile's collapse, disc by disc.
     pub events_per_disc_step: EventCounts,
-    /// Time spent keeping the neighbour list (scans and builds) and testing pairs, so far.
+    /// Time spent keeping the neighbour list (scans and builds) and testing pairs, so far
+    /// (wall clock: not in a checkpoint).
+    #[serde(skip)]
     pub broadphase: std::time::Duration,
-    /// Time spent on impulses and position corrections, so far.
+    /// Time spent on impulses and position corrections, so far (wall clock: not in a
+    /// checkpoint).
+    #[serde(skip)]
     pub response: std::time::Duration,
 }
 
 /// A histogram of the events (contacts and wall bounces) the event stage followed per disc in
 /// one step, over every disc-step with at least one: `counts[n]` disc-steps had n events.
 /// It reads the run and changes nothing.
-#[derive(Clone, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct EventCounts {
     counts: Vec<u64>,
 }

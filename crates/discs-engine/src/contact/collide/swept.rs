@@ -7,7 +7,7 @@ use crate::dynamics::store::Discs;
 use glam::DVec2;
 
 /// What the cheap rejection of a pair reads of one disc, kept together so it is one load.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub(super) struct Near {
     /// Position at the end of the step, or, once the contact stage has cut the disc's path,
     /// at the end of its current segment: exactly the position the segment's state reaches
@@ -29,7 +29,7 @@ impl Near {
 }
 
 /// A pair in contact during the step.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Contact {
     /// The lower disc index.
     pub i: usize,
@@ -43,7 +43,7 @@ pub struct Contact {
 }
 
 /// A pair the event stage looks at closer in one step, and why.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct Candidate {
     /// The lower disc index.
     pub i: usize,
@@ -54,7 +54,7 @@ pub struct Candidate {
 }
 
 /// Why the event stage looks at a pair.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Reason {
     /// The swept test on the chords of the discs' paths finds a contact.
     Swept,

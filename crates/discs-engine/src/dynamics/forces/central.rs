@@ -10,7 +10,7 @@ use super::force::{Body, Force};
 use glam::DVec2;
 
 /// Attraction toward `centre_m` with strength k (like G·M of a point mass).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct CentralPull {
     /// The attracting point in metres; scenes put it at the box centre (W/2, H/2).
     pub centre_m: DVec2,

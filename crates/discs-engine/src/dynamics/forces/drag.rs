@@ -10,7 +10,7 @@ use glam::DVec2;
 use std::f64::consts::PI;
 
 /// Linear (Stokes) drag.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct StokesDrag {
     /// Dynamic viscosity μ in Pa·s, ≥ 0 (water ≈ 0.001, glycerine ≈ 1.4).
     pub viscosity_pa_s: f64,

@@ -4,7 +4,7 @@ use super::force::{Body, Force};
 use glam::DVec2;
 
 /// Uniform gravity pointing down (−y).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Gravity {
     /// Magnitude g in m/s², ≥ 0. The CLI default is 9.81 in scenes that fall, 0 elsewhere.
     pub g_m_s2: f64,

@@ -20,7 +20,7 @@ pub use gravity::Gravity;
 use glam::DVec2;
 
 /// The forces of a scene. `None` means the scene does not have that force.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ForceSet {
     /// Uniform gravity, pointing down (−y). Default: none.
     pub gravity: Option<Gravity>,

@@ -5,7 +5,7 @@ use crate::dynamics::forces::{Body, Force, ForceSet};
 use glam::DVec2;
 
 /// One disc's dynamic state.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct DiscState {
     /// Position in metres (y up).
     pub pos_m: DVec2,

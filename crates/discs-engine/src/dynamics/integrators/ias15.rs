@@ -72,7 +72,7 @@ const COLD_START: f64 = 0.75;
 const MIN_FRACTION: f64 = 1e-12;
 
 /// The force (acceleration and dissipated power) as one vector of three components.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 struct F3 {
     a: DVec2,
     p: f64,
@@ -156,7 +156,7 @@ fn tables() -> &'static Tables {
 /// the length the control asks for next. Without it (cold, or after a bounce or a contact)
 /// each step starts from a guess, dt itself, with nothing predicted, and pays for the
 /// rejections that size it.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Warm {
     a0: F3,
     b: [F3; 7],

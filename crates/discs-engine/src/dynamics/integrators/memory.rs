@@ -8,7 +8,7 @@ use glam::DVec2;
 /// [`Default`] (cold) wherever the state changes outside the integrator: a bounce, a contact.
 /// IAS15's state is boxed, so that a world of Blanes–Moan discs keeps 24 bytes a disc, not
 /// the 200 of IAS15's polynomial.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum Memory {
     /// Nothing carried: the first step, or after a bounce or a contact.
     #[default]

@@ -49,7 +49,7 @@ use std::fmt;
 use std::str::FromStr;
 
 /// The integration methods, chosen by name on the command line.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum Integrator {
     /// Explicit (forward) Euler, the lecture's loop: `x += v·dt; v += a·dt`.
     Euler,

@@ -6,6 +6,7 @@
 //! the report of a run that blew up ([`blowup`]).
 
 pub mod blowup;
+pub mod checkpoint;
 mod integrate;
 mod motion;
 mod stepper;
@@ -29,7 +30,7 @@ use glam::DVec2;
 use std::time::{Duration, Instant};
 
 /// Everything needed to advance the simulation.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct World {
     /// The discs.
     pub discs: Discs,
@@ -57,12 +58,17 @@ pub struct World {
     pub allow_blowup: bool,
     /// Disc–disc collisions, when the scene has them (`None`: no grid, no pair tests).
     pub collisions: Option<Collisions>,
-    /// Time spent per phase so far.
+    /// Time spent per phase so far (wall clock: not in a checkpoint).
+    #[serde(skip)]
     pub timings: PhaseTimes,
-    /// Positions at the start of the step, kept only when there are collisions.
+    /// Positions at the start of the step, kept only when there are collisions (set at the
+    /// start of every step: not in a checkpoint).
+    #[serde(skip)]
     start_m: Vec<DVec2>,
     /// Velocities and dissipated energies at the start of the step, likewise.
+    #[serde(skip)]
     start_v: Vec<DVec2>,
+    #[serde(skip)]
     start_diss: Vec<f64>,
     /// Potential energy changed by end-of-step overlap corrections of the contact stage so
     /// far, in joules: not counted as dissipated, so the drift shows it

@@ -10,13 +10,13 @@ use glam::DVec2;
 use std::cell::{Cell, RefCell};
 
 /// The rounding error of a compensated sum, to be added to the next increment.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub(super) struct Carry {
     pub(super) pos_m: Compensation,
     pub(super) vel_m_s: Compensation,
 }
 
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub(super) struct Compensation(pub(super) DVec2);
 
 impl Compensation {

@@ -18,7 +18,7 @@ use std::collections::BinaryHeap;
 /// on. Made by [`Event::wall`] or [`Event::pair`] and read by [`Event::other`]; the partner is
 /// stored as a `u32` (a wall as `u32::MAX`, which sorts after every disc) so that the heap's
 /// entries stay 24 bytes.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub(super) struct Event {
     pub(super) t_s: f64,
     pub(super) i: u32,
@@ -107,7 +107,7 @@ pub(super) const DISCS_PER_BUCKET: usize = 8;
 const MAX_BUCKETS: usize = 1 << 16;
 
 /// The queue of one step ([`EventQueue::reset`] starts one), reused from step to step.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug, Default, serde::Serialize, serde::Deserialize)]
 pub(crate) struct EventQueue {
     /// Buckets per second of the step.
     per_s: f64,

@@ -4,7 +4,7 @@ use crate::contact::collide::dynamics::WallHit;
 use crate::dynamics::integrators::DiscState;
 
 /// A free segment of one disc's path through the current step.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, serde::Serialize, serde::Deserialize)]
 pub(super) struct Segment {
     /// When it starts, seconds into the step.
     pub(super) t_s: f64,
@@ -32,7 +32,7 @@ pub(super) struct SegmentStart {
 }
 
 /// What one disc's events have done within the step, carried from segment to segment.
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Copy, Debug, Default, serde::Serialize, serde::Deserialize)]
 pub(super) struct Tally {
     /// Wall bounces this disc has had as events in this step.
     pub(super) bounces: u32,
@@ -53,7 +53,7 @@ pub(super) struct Tally {
 /// several times per candidate pair, and most discs are never cut, so a disc holds only a
 /// 4-byte slot and the few cut discs' segments are kept together: at N = 10⁵ a whole
 /// segment per disc would be 14 MB, read at random.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug, Default, serde::Serialize, serde::Deserialize)]
 pub(crate) struct Segments {
     /// Per disc: the index of its segment in `live`, or [`Segments::UNCUT`].
     pub(super) slot: Vec<u32>,

@@ -12,15 +12,19 @@ use crate::dynamics::store::Discs;
 
 /// What the event loop keeps from step to step: the room of its per-step tables, and the TC
 /// rule's memory of each disc's recent events.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug, Default, serde::Serialize, serde::Deserialize)]
 pub(in crate::contact::collide) struct EventState {
     /// The discs cut in the current step, and their segments.
     pub(super) segments: Segments,
     /// The discs whose end state the current step's contact stage changed.
     changed: Vec<u32>,
-    /// The contacts resolved in the current step.
+    /// The contacts resolved in the current step (cleared as a step starts: not in a
+    /// checkpoint).
+    #[serde(skip)]
     pub(super) events_log: Vec<Contact>,
-    /// The event loop's queue, kept for its room from step to step.
+    /// The event loop's queue, kept for its room from step to step (emptied as a step
+    /// starts: not in a checkpoint).
+    #[serde(skip)]
     pub(super) queue: EventQueue,
     /// What the TC rule remembers of each disc's recent events, from step to step
     /// ([`crate::contact::collide::recent`]).

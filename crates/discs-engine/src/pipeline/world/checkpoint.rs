@@ -1,0 +1,126 @@
+//! A world's exact checkpoint: every f64 of its state in its own bits, so that a world
+//! restored from it and stepped on ends in the same bits as the world that was never stopped
+//! (REBOUND's Simulation Archive is the model; Rein & Tamayo 2017).
+//!
+//! The checkpoint is the whole [`World`], derived field by field with serde and written in
+//! bincode's plain form: the discs in their storage order with their identities, the carries
+//! of the compensated sums, each disc's integrator memory (IAS15's predictor), the ledger's
+//! sums, the step, and the contact stage as it stands between two steps, its neighbour list,
+//! grid, the TC rule's memory of recent events, the sleepers and the counters. Storing the
+//! contact stage, rather than building its list again on resume, is what keeps the event
+//! order, and so every bit, of the run that was never stopped; it costs the list's pairs and
+//! anchor positions, about 70 bytes a disc in a pile. Only the wall-clock phase timings are
+//! left out.
+//!
+//! A checkpoint starts with [`MAGIC`] and [`CHECKPOINT_FORMAT`]; a checkpoint of another
+//! format is refused with [`CheckpointError::Format`], never read as this one.
+
+use super::World;
+
+/// The first bytes of every checkpoint.
+pub const MAGIC: [u8; 8] = *b"discs-ck";
+
+/// The layout of the world a checkpoint holds. Raised whenever a field of the world's state
+/// is added, removed or changes type, so that a file from another build is refused rather
+/// than misread.
+pub const CHECKPOINT_FORMAT: u32 = 1;
+
+/// Why a checkpoint could not be read.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum CheckpointError {
+    /// The bytes do not start with [`MAGIC`]: not a checkpoint.
+    NotACheckpoint,
+    /// A checkpoint of another format, from another build.
+    Format {
+        /// The format the bytes carry.
+        found: u32,
+    },
+    /// The bytes end early or do not decode as a world.
+    Damaged(String),
+}
+
+impl std::fmt::Display for CheckpointError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            CheckpointError::NotACheckpoint => write!(f, "not a discs checkpoint"),
+            CheckpointError::Format { found } => write!(
+                f,
+                "a checkpoint of format {found}, written by another build of discs; this build reads format {CHECKPOINT_FORMAT}"
+            ),
+            CheckpointError::Damaged(why) => write!(f, "a damaged checkpoint ({why})"),
+        }
+    }
+}
+
+impl std::error::Error for CheckpointError {}
+
+impl World {
+    /// The world's exact checkpoint: [`MAGIC`], [`CHECKPOINT_FORMAT`] and the world.
+    ///
+    /// # Panics
+    /// Never for a world: every field it holds serializes.
+    #[must_use]
+    pub fn checkpoint(&self) -> Vec<u8> {
+        let mut bytes = Vec::with_capacity(64 + 120 * self.discs.len());
+        bytes.extend_from_slice(&MAGIC);
+        bytes.extend_from_slice(&CHECKPOINT_FORMAT.to_le_bytes());
+        bincode::serialize_into(&mut bytes, self).expect("a world serializes");
+        bytes
+    }
+
+    /// The world a [`World::checkpoint`] holds, in every bit.
+    ///
+    /// # Errors
+    /// [`CheckpointError`] for bytes that are not a checkpoint, one of another format, or a
+    /// damaged one.
+    pub fn from_checkpoint(bytes: &[u8]) -> Result<World, CheckpointError> {
+        let Some(rest) = bytes.strip_prefix(&MAGIC) else {
+            return Err(CheckpointError::NotACheckpoint);
+        };
+        let Some((format, body)) = rest.split_first_chunk::<4>() else {
+            return Err(CheckpointError::Damaged("it ends in its header".into()));
+        };
+        let found = u32::from_le_bytes(*format);
+        if found != CHECKPOINT_FORMAT {
+            return Err(CheckpointError::Format { found });
+        }
+        let mut reader = body;
+        let world: World = bincode::deserialize_from(&mut reader)
+            .map_err(|e| CheckpointError::Damaged(e.to_string()))?;
+        if !reader.is_empty() {
+            return Err(CheckpointError::Damaged(format!(
+                "{} bytes past the world",
+                reader.len()
+            )));
+        }
+        Ok(world)
+    }
+}
+
+/// A part of the state that a resume which restored only the discs would lose: what the
+/// guard tests leave out of a restored world, to show that the checkpoint needs it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Forgotten {
+    /// Each disc's integrator memory (IAS15's predictor from its last step): cold again.
+    IntegratorMemory,
+    /// The contact stage between steps (its neighbour list, the TC rule's memory, the
+    /// sleepers' tables, its counters): as a new stage with the same settings.
+    ContactStage,
+}
+
+impl World {
+    /// This world with `part` of its state as a fresh world's. For tests: a resume that
+    /// restored the discs alone would give this world.
+    #[must_use]
+    pub fn forgetting(mut self, part: Forgotten) -> World {
+        match part {
+            Forgotten::IntegratorMemory => self.memory.clear(),
+            Forgotten::ContactStage => {
+                if let Some(c) = self.collisions.as_mut() {
+                    *c = crate::contact::collide::Collisions::with_settings(c.settings);
+                }
+            }
+        }
+        self
+    }
+}
