@@ -18,6 +18,7 @@ use std::path::PathBuf;
 mod action;
 mod bench;
 mod error;
+mod resume;
 mod values;
 
 pub use action::{Action, Comparison, Job};
@@ -99,6 +100,7 @@ pub fn command() -> Command {
         .subcommand(run_command())
         .subcommand(accuracy_command())
         .subcommand(compare_command())
+        .subcommand(resume::command())
         .subcommand(bench::command())
         .subcommand(
             Command::new("inspect")
@@ -406,6 +408,7 @@ pub fn parse(args: impl IntoIterator<Item = std::ffi::OsString>) -> Result<Actio
         "bench" => bench::action(sub),
         "compare" => compare_action(sub),
         "run" => file_action(sub),
+        "resume" => resume::action(sub),
         "inspect" => Ok(Action::Inspect(
             sub.get_one::<PathBuf>("FILE").expect("required").clone(),
         )),
@@ -432,7 +435,14 @@ fn scene_action(name: &str, sub: &clap::ArgMatches) -> Result<Action, CliError> 
             file.to_toml(&format!("discs {name} {flag}"))?,
         ));
     }
-    run_job(entry.build(params)?, &args.common)
+    // The scene file the recording stores for `discs resume` (a scene that has none runs
+    // without it, and cannot be resumed).
+    let scene_file = SceneFile::of_builtin(entry, &params)
+        .and_then(|f| f.to_toml(&format!("discs {name} --print-scene")))
+        .ok();
+    let mut scene = entry.build(params)?;
+    scene.scene_file = scene_file;
+    run_job(scene, &args.common)
 }
 
 /// The run of `scene`, recorded where `args` say, to `<scene name>.rrd` by default.
@@ -444,6 +454,8 @@ fn run_job(scene: Scene, args: &CommonArgs) -> Result<Action, CliError> {
         playback: args.output.playback(),
         quiet: args.quiet,
         costs: false,
+        notes: Vec::new(),
+        resumed: None,
     }))
 }
 
@@ -464,7 +476,14 @@ fn file_action(sub: &clap::ArgMatches) -> Result<Action, CliError> {
     };
     let params = given.apply(file.params(&source)?)?;
     let flags = GroupFlags::of(&given.values);
-    let scene = file.build(&source, &stem, params.clone(), &flags, |p| given.sets(p))?;
+    let mut scene = file.build(&source, &stem, params.clone(), &flags, |p| given.sets(p))?;
+    if !(args.print_scene || args.print_discs) {
+        let shown = path.display();
+        scene.scene_file = file
+            .with_flags(&source, &params, &flags)
+            .and_then(|f| f.to_toml(&format!("discs run {shown} --print-scene")))
+            .ok();
+    }
     if args.print_scene || args.print_discs {
         let mut merged = file.with_flags(&source, &params, &flags)?;
         let flag = if args.print_discs {

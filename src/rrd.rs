@@ -121,12 +121,19 @@ impl std::error::Error for NotARecording {}
 /// When the file cannot be opened, or not even its first message decodes (it is not a
 /// recording).
 pub fn read_partial(path: &Path) -> anyhow::Result<Reading> {
+    let mut contents = Contents::default();
+    let damage = decode(path, |kind, chunk| contents.add(kind, chunk))?;
+    Ok(Reading { contents, damage })
+}
+
+/// Decode the file at `path` as far as it reads, handing each chunk to `visit` with its
+/// store's kind, and return its damage: [`read_partial`]'s reading, for any reader.
+fn decode(path: &Path, mut visit: impl FnMut(StoreKind, &Chunk)) -> anyhow::Result<Option<Damage>> {
     let file =
         std::fs::File::open(path).with_context(|| format!("cannot open {}", path.display()))?;
     let bytes = file.metadata()?.len();
     let messages = DecoderApp::decode_eager(std::io::BufReader::new(file))
         .map_err(|e| not_a_recording(path, &e.into()))?;
-    let mut contents = Contents::default();
     let mut decoded = 0;
     let mut damage = None;
     for msg in messages {
@@ -156,7 +163,7 @@ pub fn read_partial(path: &Path) -> anyhow::Result<Reading> {
             }
         };
         decoded += 1;
-        contents.add(store.kind(), &chunk);
+        visit(store.kind(), &chunk);
     }
     if damage.is_none() && !is_complete(path)? {
         damage = Some(Damage {
@@ -165,7 +172,79 @@ pub fn read_partial(path: &Path) -> anyhow::Result<Reading> {
             reason: "the footer that ends a complete recording is missing".to_owned(),
         });
     }
-    Ok(Reading { contents, damage })
+    Ok(damage)
+}
+
+/// One checkpoint a recording holds: the step and simulated time it was taken at, and its
+/// bytes (`discs_engine::pipeline::world::checkpoint`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SavedCheckpoint {
+    /// The run's step count at the checkpoint.
+    pub step: u64,
+    /// Its simulated time, in seconds.
+    pub sim_time_s: f64,
+    /// The checkpoint.
+    pub bytes: Vec<u8>,
+}
+
+/// What `discs resume` reads of a recording: the scene file it stored, and each run's
+/// checkpoints in step order, as far as the file reads.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Saved {
+    /// The scene file ([`crate::record::Entities::SCENE_FILE`]), if the recording holds one.
+    pub scene_file: Option<String>,
+    /// Run label → its checkpoints, earliest first.
+    pub checkpoints: BTreeMap<String, Vec<SavedCheckpoint>>,
+    /// How the file is damaged; `None` for a complete recording.
+    pub damage: Option<Damage>,
+}
+
+/// The scene file and checkpoints of the recording at `path` ([`Saved`]), from every message
+/// that decodes: a truncated file gives those before the cut.
+///
+/// # Errors
+/// When the file cannot be opened, or is not a recording at all.
+pub fn read_saved(path: &Path) -> anyhow::Result<Saved> {
+    use crate::record::Entities;
+    use rerun::external::re_types_core::ComponentIdentifier;
+    let mut saved = Saved::default();
+    let root = Entities::origin(Entities::CHECKPOINT);
+    let runs = format!("{root}/");
+    let scene_file = ComponentIdentifier::from(Entities::SCENE_FILE);
+    let bytes = ComponentIdentifier::from(Entities::CHECKPOINT_BYTES);
+    let step = rerun::TimelineName::from_static_str("step");
+    let sim_time = rerun::TimelineName::from_static_str("sim_time");
+    saved.damage = decode(path, |kind, chunk| {
+        if kind != StoreKind::Recording {
+            return;
+        }
+        let entity = chunk.entity_path().to_string();
+        if entity == root {
+            for text in chunk.iter_component::<rerun::components::Text>(scene_file) {
+                if let Some(t) = text.first() {
+                    saved.scene_file = Some(t.as_str().to_owned());
+                }
+            }
+        } else if let Some(run) = entity.strip_prefix(&runs) {
+            let steps = chunk.iter_component_indices(step, bytes);
+            let times = chunk.iter_component_indices(sim_time, bytes);
+            let blobs = chunk.iter_component::<rerun::components::Blob>(bytes);
+            let list = saved.checkpoints.entry(run.to_owned()).or_default();
+            for (((at, _), (t, _)), blob) in steps.zip(times).zip(blobs) {
+                if let Some(b) = blob.first() {
+                    list.push(SavedCheckpoint {
+                        step: u64::try_from(at.as_i64()).unwrap_or(0),
+                        sim_time_s: t.as_i64() as f64 * 1e-9,
+                        bytes: b.0 .0.to_vec(),
+                    });
+                }
+            }
+        }
+    })?;
+    for list in saved.checkpoints.values_mut() {
+        list.sort_by_key(|c| c.step);
+    }
+    Ok(saved)
 }
 
 impl Contents {

@@ -97,6 +97,12 @@ pub struct Job {
     pub quiet: bool,
     /// Whether the summary gives each run's measured cost (for comparisons).
     pub costs: bool,
+    /// Lines to print before the run (`discs resume`: which checkpoint each run goes on
+    /// from, and a truncated file's note).
+    pub notes: Vec<String>,
+    /// For a resumed run, what the summary line says of it: where it resumed from, and any
+    /// parameter it changed.
+    pub resumed: Option<String>,
 }
 
 /// `discs compare`: the scene's checked parameters, the integrators, and the run settings.

@@ -17,6 +17,8 @@ pub fn compare(c: Comparison) -> Result<(), Failure> {
         playback: c.playback,
         quiet: c.quiet,
         costs: true,
+        notes: Vec::new(),
+        resumed: None,
     })?;
     Ok(())
 }

@@ -36,7 +36,12 @@ pub fn run(job: Job) -> anyhow::Result<()> {
         playback,
         quiet,
         costs,
+        notes,
+        resumed,
     } = job;
+    for note in &notes {
+        tell!("{note}");
+    }
     warn_before(&scene, &output);
     let to_stderr = output.is_stdout();
     let checks_writes = output.checks_writes();
@@ -85,13 +90,16 @@ pub fn run(job: Job) -> anyhow::Result<()> {
         return Ok(());
     }
     let costs = costs.then_some(&walls_s[..]);
-    let line = summary_line(
+    let mut line = summary_line(
         &scene,
         &summaries,
         costs,
         started.elapsed().as_secs_f64(),
         &recorded.place,
     );
+    if let Some(claim) = resumed {
+        line.push_str(&format!("\n  {claim}"));
+    }
     if to_stderr {
         tell!("{line}");
     } else {
@@ -174,10 +182,12 @@ fn summary_line(
     wall_s: f64,
     place: &str,
 ) -> String {
+    // The steps this process took: a resumed run's count from its checkpoint.
     let disc_steps: f64 = scene
         .runs
         .iter()
-        .map(|r| r.world.discs.len() as f64 * r.world.steps_taken as f64)
+        .zip(summaries)
+        .map(|(r, s)| r.world.discs.len() as f64 * (s.steps - s.first_step) as f64)
         .sum();
     let runs = scene.runs.len();
     let steps = summaries.first().map_or(0, |s| s.steps);

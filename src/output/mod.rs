@@ -282,10 +282,18 @@ impl Output {
         };
         let value = match (result, &saved) {
             (Err(e), Some(path)) => {
+                let resume = if e.downcast_ref::<crate::interrupt::Interrupted>().is_some() {
+                    format!(
+                        " and a checkpoint where it stopped (`discs resume {}` goes on from it)",
+                        path.display()
+                    )
+                } else {
+                    String::new()
+                };
                 return Err(e.context(format!(
-                    "{} keeps every frame recorded before",
+                    "{} keeps every frame recorded before{resume}",
                     path.display()
-                )))
+                )));
             }
             (result, _) => result?,
         };

@@ -101,11 +101,27 @@ impl Entities {
     pub const SWEEP_COST: &'static str = "sweep/cost";
     /// The parameters document.
     pub const PARAMETERS: &'static str = "parameters";
+    /// What `discs resume` reads: the scene file, static, and below it each run's checkpoints.
+    /// No view shows it.
+    pub const CHECKPOINT: &'static str = "checkpoint";
+    /// The scene file's component in [`Entities::CHECKPOINT`]: its text, as `--print-scene`
+    /// writes it.
+    pub const SCENE_FILE: &'static str = "scene_file";
+    /// A checkpoint's component in [`Entities::checkpoint`]: its bytes
+    /// (`discs_engine::pipeline::world::checkpoint`).
+    pub const CHECKPOINT_BYTES: &'static str = "bytes";
 
     /// A root as a view's origin: `/world`.
     #[must_use]
     pub fn origin(root: &str) -> String {
         format!("/{root}")
+    }
+
+    /// A run's checkpoints: at its end, at a stop by a signal, and every
+    /// `--checkpoint-every` seconds.
+    #[must_use]
+    pub fn checkpoint(run: &str) -> String {
+        format!("{}/{run}", Self::CHECKPOINT)
     }
 
     /// A run's own corner of the box view (a static translation in `discs compare`).
@@ -361,11 +377,34 @@ pub fn markdown_table() -> String {
         contact_rows(run),
         meter_rows(run),
         ledger_rows(run),
+        checkpoint_rows(run),
     ];
     for [path, what, when] in rows.into_iter().flatten() {
         table.push(vec![format!("`{path}`"), what, when]);
     }
     table.markdown()
+}
+
+/// What `discs resume` reads: the scene file and the checkpoints.
+fn checkpoint_rows(run: &str) -> Vec<[String; 3]> {
+    vec![
+        row(
+            Entities::CHECKPOINT,
+            format!(
+                "`AnyValues`: `{}`, the scene file the run was built from, as `--print-scene` writes it (scenes and scene files; in no view)",
+                Entities::SCENE_FILE
+            ),
+            "static",
+        ),
+        row(
+            Entities::checkpoint(run),
+            format!(
+                "`AnyValues`: `{}`, a `Blob` holding the run's exact checkpoint, every f64 of its state, for `discs resume` (in no view)",
+                Entities::CHECKPOINT_BYTES
+            ),
+            "at the run's end, at a stop by SIGINT or SIGTERM, and every `--checkpoint-every` seconds",
+        ),
+    ]
 }
 
 /// The entity table's "when" of what every logged frame carries.

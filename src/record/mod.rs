@@ -40,7 +40,7 @@ pub use tiles::{box_bounds_m, tile_offset_m, tile_ranks, Grid, BOX_MARGIN, MAX_N
 
 use crate::output::{Destination, Output};
 use crate::scenes::{Phase, Scene};
-use crate::simulate::{Frame, Observer};
+use crate::simulate::{Frame, Observer, RunState};
 use crate::world::World;
 use draw::{push_bounded, NAME_ABOVE};
 use meters::MeterLog;
@@ -76,6 +76,9 @@ pub struct Recorder {
     arrow_s: std::collections::HashMap<String, f64>,
     /// Whether the scene has one run, whose energy plot shows every part, the total grey.
     single_run: bool,
+    /// Steps between the checkpoints along each run (`--checkpoint-every`); `None` for only
+    /// the one at its end (and at a stop).
+    checkpoint_every: Option<u64>,
 }
 
 impl Recorder {
@@ -95,6 +98,7 @@ impl Recorder {
             scale_run: None,
             arrow_s: std::collections::HashMap::new(),
             single_run: scene.runs.len() == 1,
+            checkpoint_every: scene.params.checkpoint_every_steps(),
         };
         if !recorder.rec.is_enabled() {
             return Ok(recorder);
@@ -105,6 +109,15 @@ impl Recorder {
             Entities::PARAMETERS,
             &rerun::TextDocument::from_markdown(parameters_markdown(scene, None)),
         )?;
+        if let Some(text) = &scene.scene_file {
+            recorder.rec.log_static(
+                Entities::CHECKPOINT,
+                &rerun::AnyValues::default().with_component::<rerun::components::Text>(
+                    Entities::SCENE_FILE,
+                    [text.as_str()],
+                ),
+            )?;
+        }
         Ok(recorder)
     }
 
@@ -264,6 +277,29 @@ impl Observer for Recorder {
             self.meters
                 .log_granular(run, world, f.energy.dissipated_j)?;
         }
+        Ok(())
+    }
+
+    fn checkpoint_every(&self) -> Option<u64> {
+        self.checkpoint_every
+    }
+
+    /// The run's checkpoint, at its step and time, as one `Blob` in
+    /// [`Entities::checkpoint`].
+    fn checkpoint(&mut self, state: &RunState<'_>) -> anyhow::Result<()> {
+        if !self.rec.is_enabled() {
+            return Ok(());
+        }
+        let world = state.world;
+        self.rec.set_time_sequence("step", world.steps_taken as i64);
+        self.rec.set_duration_secs("sim_time", world.time_s());
+        self.rec.log(
+            Entities::checkpoint(state.run),
+            &rerun::AnyValues::default().with_component::<rerun::components::Blob>(
+                Entities::CHECKPOINT_BYTES,
+                [state.bytes()],
+            ),
+        )?;
         Ok(())
     }
 }

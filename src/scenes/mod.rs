@@ -30,7 +30,7 @@ use crate::forces::{CentralPull, ForceSet, Gravity, StokesDrag};
 use crate::integrators::Integrator;
 use crate::law::ContactLaw;
 use crate::param::Param;
-use crate::simulate::{simulate, Observer, RunSummary, Schedule};
+use crate::simulate::{simulate, simulate_from, Observer, RunSummary, Schedule};
 use crate::store::Discs;
 use crate::walls::Walls;
 use crate::world::World;
@@ -44,6 +44,17 @@ pub struct Run {
     pub label: String,
     /// The world it advances.
     pub world: World,
+    /// Where it goes on from a checkpoint (`discs resume`); `None` for a run from step 0.
+    pub resumed: Option<Resumed>,
+}
+
+/// A run that goes on from a checkpoint: its drift's origin, and how many more steps it takes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Resumed {
+    /// What its drift is measured from, and its largest drift so far.
+    pub origin: crate::world::checkpoint::RunOrigin,
+    /// The steps it takes from the checkpoint.
+    pub steps: u64,
 }
 
 /// A scene ready to run.
@@ -61,6 +72,10 @@ pub struct Scene {
     /// compare`, whose runs start alike and would hide each other in one box), instead of
     /// all runs in one box (a single run, or the lanes of `drag`).
     pub tiled: bool,
+    /// The scene file that builds it, as `--print-scene` writes it: stored once in its
+    /// recording, with the checkpoints, for `discs resume`. `None` where the scene was not
+    /// built from a command line or a file (the tests' scenes).
+    pub scene_file: Option<String>,
 }
 
 impl Scene {
@@ -77,6 +92,12 @@ impl Scene {
     /// --dt …`), the same duration at that run's dt, with its own default log interval.
     #[must_use]
     pub fn schedule_of(&self, run: &Run) -> Schedule {
+        if let Some(r) = run.resumed {
+            return Schedule {
+                steps: r.steps,
+                log_every: self.params.log_every(),
+            };
+        }
         if run.world.dt_s == self.params.dt_s {
             return self.schedule();
         }
@@ -155,7 +176,10 @@ impl Scene {
         self.runs
             .iter_mut()
             .zip(schedules)
-            .map(|(run, schedule)| simulate(&run.label, &mut run.world, schedule, observer))
+            .map(|(run, schedule)| match run.resumed {
+                Some(r) => simulate_from(&run.label, &mut run.world, schedule, observer, r.origin),
+                None => simulate(&run.label, &mut run.world, schedule, observer),
+            })
             .collect()
     }
 }
@@ -406,6 +430,7 @@ impl SceneEntry {
             params,
             runs,
             tiled: false,
+            scene_file: None,
         })
     }
 
@@ -458,7 +483,11 @@ pub(crate) fn build_runs(
             if params.collide {
                 world.collisions = Some(Collisions::new());
             }
-            Ok(Run { label, world })
+            Ok(Run {
+                label,
+                world,
+                resumed: None,
+            })
         })
         .collect()
 }
@@ -538,6 +567,7 @@ pub fn compare(
         params: built_params.expect("at least one integrator"),
         runs,
         tiled,
+        scene_file: None,
     })
 }
 

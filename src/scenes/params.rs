@@ -98,6 +98,9 @@ pub struct SceneParams {
     /// fewer when the recording would pass [`DEFAULT_RECORDING_BYTES`]
     /// ([`SceneParams::log_every`]).
     pub log_every: Option<u64>,
+    /// Simulated seconds between the checkpoints stored along each run
+    /// (`--checkpoint-every`); `None` for only the one at its end.
+    pub checkpoint_every_s: Option<f64>,
 }
 
 impl Default for SceneParams {
@@ -125,6 +128,7 @@ impl Default for SceneParams {
             sleep_speed_m_s: None,
             allow_blowup: false,
             log_every: None,
+            checkpoint_every_s: None,
         }
     }
 }
@@ -254,6 +258,7 @@ impl SceneParams {
             Param::CentralStrength => Value::Real(self.central_strength_m3_s2),
             Param::Softening => Value::Real(self.softening_m),
             Param::LogEvery => Value::Whole(self.log_every?),
+            Param::CheckpointEvery => Value::Real(self.checkpoint_every_s?),
             Param::AllowBlowup => Value::Switch(self.allow_blowup),
         })
     }
@@ -271,6 +276,7 @@ impl SceneParams {
                 Param::AreaFraction => self.area_fraction = None,
                 Param::SleepSpeed => self.sleep_speed_m_s = None,
                 Param::LogEvery => self.log_every = None,
+                Param::CheckpointEvery => self.checkpoint_every_s = None,
                 _ => {}
             }
             return Ok(());
@@ -315,6 +321,7 @@ impl SceneParams {
             (Param::CentralStrength, Value::Real(v)) => self.central_strength_m3_s2 = v,
             (Param::Softening, Value::Real(v)) => self.softening_m = v,
             (Param::LogEvery, Value::Whole(v)) => self.log_every = Some(v),
+            (Param::CheckpointEvery, Value::Real(v)) => self.checkpoint_every_s = Some(v),
             (Param::AllowBlowup, Value::Switch(v)) => self.allow_blowup = v,
             (_, value) => return Err(wrong(&value)),
         }
@@ -425,6 +432,14 @@ impl SceneParams {
             let by_size = (self.steps() as f64 / max_frames).ceil() as u64;
             per_10_ms.max(by_size)
         })
+    }
+
+    /// Steps between the checkpoints along each run: `--checkpoint-every` at this dt, at
+    /// least 1; `None` when it is not given.
+    #[must_use]
+    pub fn checkpoint_every_steps(&self) -> Option<u64> {
+        self.checkpoint_every_s
+            .map(|s| ((s / self.dt_s).round() as u64).max(1))
     }
 
     /// Runs in the scene: one per viscosity, or one.

@@ -34,6 +34,7 @@ mod pile_fidelity;
 mod property;
 mod recording;
 mod resume;
+mod resume_cli;
 mod run_reporting;
 mod scene_files;
 mod sleeping;

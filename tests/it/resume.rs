@@ -15,50 +15,88 @@ use crate::common;
 
 use discs::integrators::{Integrator, DEFAULT_EPSILON};
 use discs::lab::problems::Problem;
-use discs::simulate::{simulate, Schedule};
-use discs::world::checkpoint::{CheckpointError, Forgotten, CHECKPOINT_FORMAT, MAGIC};
+use discs::simulate::{simulate, simulate_from, Observer, RunState, RunSummary, Schedule};
+use discs::world::checkpoint::{Checkpoint, CheckpointError, Forgotten, CHECKPOINT_FORMAT, MAGIC};
 use discs::world::World;
 
 /// Frames are reported every this many steps, as a recording would: they read the world and
 /// must change nothing.
 const LOG_EVERY: u64 = 10;
 
-fn run(world: &mut World, steps: u64) {
-    let schedule = Schedule {
-        steps,
-        log_every: LOG_EVERY,
-    };
-    simulate("resume", world, schedule, &mut ()).expect("no blow-up");
+/// Keeps the last checkpoint a run offers, as the recorder does.
+#[derive(Default)]
+struct Keep(Option<Vec<u8>>);
+
+impl Observer for Keep {
+    fn checkpoint(&mut self, state: &RunState<'_>) -> anyhow::Result<()> {
+        self.0 = Some(state.bytes());
+        Ok(())
+    }
 }
 
-/// The world after `steps` steps without a stop, and after `stop` steps, a checkpoint, a
-/// restore (with `forget` left out) and the rest: their checkpoints.
+fn schedule(steps: u64) -> Schedule {
+    Schedule {
+        steps,
+        log_every: LOG_EVERY,
+    }
+}
+
+/// The run never stopped and the run stopped at `stop`, checkpointed, read back (with
+/// `forget` left out) and taken on to `steps`: their end checkpoints and summaries.
 fn both_ways(
     world: &World,
     steps: u64,
     stop: u64,
     forget: Option<Forgotten>,
-) -> (Vec<u8>, Vec<u8>) {
+) -> ((Vec<u8>, RunSummary), (Vec<u8>, RunSummary)) {
     let mut whole = world.clone();
-    run(&mut whole, steps);
+    let mut kept = Keep::default();
+    let whole_summary = simulate("resume", &mut whole, schedule(steps), &mut kept).expect("runs");
+    let whole_bytes = kept.0.take().expect("a checkpoint at the end");
     let mut first = world.clone();
-    run(&mut first, stop);
-    let bytes = first.checkpoint();
-    let mut resumed = World::from_checkpoint(&bytes).expect("its own checkpoint reads back");
+    simulate("resume", &mut first, schedule(stop), &mut kept).expect("runs");
+    let bytes = kept.0.take().expect("a checkpoint at the end");
+    let Checkpoint { origin, mut world } = Checkpoint::read(&bytes).expect("it reads back");
     if let Some(part) = forget {
-        resumed = resumed.forgetting(part);
+        world = world.forgetting(part);
     }
-    run(&mut resumed, steps - stop);
-    assert_eq!(
-        resumed.steps_taken, whole.steps_taken,
-        "the step count goes on"
-    );
-    (whole.checkpoint(), resumed.checkpoint())
+    let resumed = simulate_from(
+        "resume",
+        &mut world,
+        schedule(steps - stop),
+        &mut kept,
+        origin,
+    )
+    .expect("runs");
+    let resumed_bytes = kept.0.take().expect("a checkpoint at the end");
+    ((whole_bytes, whole_summary), (resumed_bytes, resumed))
 }
 
 /// Panics unless the stopped and resumed run ends in the uninterrupted run's bits.
 fn assert_continues(what: &str, world: &World, steps: u64, stop: u64) {
-    let (whole, resumed) = both_ways(world, steps, stop, None);
+    let ((whole, whole_summary), (resumed, resumed_summary)) = both_ways(world, steps, stop, None);
+    assert_eq!(
+        (resumed_summary.steps, resumed_summary.first_step),
+        (steps, stop),
+        "{what}: the resumed run counts its steps from the run's step 0"
+    );
+    let summary = |s: &RunSummary| {
+        let e = s.final_energy;
+        [
+            s.final_drift,
+            s.max_abs_drift,
+            e.kinetic_j,
+            e.potential_j,
+            e.dissipated_j,
+            e.correction_j,
+        ]
+        .map(f64::to_bits)
+    };
+    assert_eq!(
+        summary(&resumed_summary),
+        summary(&whole_summary),
+        "{what}: the resumed run's final drift, largest drift and energies (as bits) differ from the run never stopped's: {resumed_summary:?} against {whole_summary:?}"
+    );
     assert!(
         whole == resumed,
         "{what}: stopped at step {stop} and resumed to {steps}, the state differs from the run never stopped ({} against {} bytes{})",
@@ -92,7 +130,7 @@ fn the_elastic_pile_goes_on_in_the_same_bits() {
 fn the_settling_pile_goes_on_in_the_same_bits_with_its_sleepers() {
     let world = pile(0.5, 600);
     let mut at_stop = world.clone();
-    run(&mut at_stop, 1800);
+    simulate("resume", &mut at_stop, schedule(1800), &mut ()).expect("runs");
     let asleep = at_stop.discs.sleeping();
     assert!(
         asleep > 0 && asleep < 600,
@@ -137,7 +175,7 @@ fn a_resume_that_forgets_the_integrator_memory_or_the_contact_stage_differs() {
     };
     let dt_s = Problem::Kepler.end_time_s() / discs::lab::IAS15_STEPS_PER_ORBIT as f64;
     let kepler = Problem::Kepler.world(ias15, dt_s);
-    let (whole, cold) = both_ways(&kepler, 400, 137, Some(Forgotten::IntegratorMemory));
+    let ((whole, _), (cold, _)) = both_ways(&kepler, 400, 137, Some(Forgotten::IntegratorMemory));
     assert!(
         whole != cold,
         "IAS15 resumed without its predictor ended in the same bits, so the test could not see a lost memory"
@@ -146,7 +184,8 @@ fn a_resume_that_forgets_the_integrator_memory_or_the_contact_stage_differs() {
         ("e = 0.5 pile", pile(0.5, 600), 2600, 1800),
         ("e = 1 pile", pile(1.0, 300), 1500, 700),
     ] {
-        let (whole, fresh) = both_ways(&world, steps, stop, Some(Forgotten::ContactStage));
+        let ((whole, _), (fresh, _)) =
+            both_ways(&world, steps, stop, Some(Forgotten::ContactStage));
         assert!(
             whole != fresh,
             "{what} resumed with a fresh contact stage ended in the same bits, so the test could not see a lost one"
@@ -156,30 +195,34 @@ fn a_resume_that_forgets_the_integrator_memory_or_the_contact_stage_differs() {
 
 #[test]
 fn bytes_that_are_not_this_builds_checkpoint_are_refused() {
-    let bytes = pile(0.5, 50).checkpoint();
+    let world = pile(0.5, 50);
+    let bytes = Checkpoint::write(
+        &world,
+        &discs::world::checkpoint::RunOrigin::at_start(&world),
+    );
     assert!(
         bytes.starts_with(&MAGIC),
         "a checkpoint starts with its magic"
     );
     assert_eq!(
-        World::from_checkpoint(b"not a checkpoint at all"),
+        Checkpoint::read(b"not a checkpoint at all"),
         Err(CheckpointError::NotACheckpoint)
     );
     let mut other = bytes.clone();
     other[MAGIC.len()..MAGIC.len() + 4].copy_from_slice(&(CHECKPOINT_FORMAT + 1).to_le_bytes());
     assert_eq!(
-        World::from_checkpoint(&other),
+        Checkpoint::read(&other),
         Err(CheckpointError::Format {
             found: CHECKPOINT_FORMAT + 1
         })
     );
     for cut in [MAGIC.len() + 2, bytes.len() / 2, bytes.len() - 1] {
-        let damaged = World::from_checkpoint(&bytes[..cut]);
+        let damaged = Checkpoint::read(&bytes[..cut]);
         assert!(
             matches!(damaged, Err(CheckpointError::Damaged(_))),
             "a checkpoint cut at byte {cut} of {} read as {:?}",
             bytes.len(),
-            damaged.map(|w| w.steps_taken)
+            damaged.map(|c| c.world.steps_taken)
         );
     }
 }

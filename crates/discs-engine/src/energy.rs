@@ -24,7 +24,7 @@ pub fn kinetic_loss_j(mass_kg: f64, before_m_s: DVec2, after_m_s: DVec2) -> f64 
 }
 
 /// Energies of the whole world in joules.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Energy {
     /// Σ ½·m·v².
     pub kinetic_j: f64,

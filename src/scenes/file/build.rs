@@ -79,6 +79,7 @@ pub(super) fn build(
         params: whole,
         runs,
         tiled: false,
+        scene_file: None,
     })
 }
 

@@ -31,6 +31,8 @@ pub enum Param {
     Steps,
     /// `--log-every`.
     LogEvery,
+    /// `--checkpoint-every`.
+    CheckpointEvery,
     /// `--allow-blowup`.
     AllowBlowup,
     /// `--width`.
@@ -161,7 +163,7 @@ pub const MAX_VISCOSITIES: usize = 16;
 /// list them: a scene file's `[run]`, `[box]` and `[forces]`, then the group options. A
 /// parameter that another depends on comes first (the integrator before its tolerance, dt
 /// before `--steps`, the radius before the area fraction that overrides it).
-pub const PARAMS: [Spec; 24] = [
+pub const PARAMS: [Spec; 25] = [
     Spec {
         param: Param::Integrator,
         flag: "--integrator",
@@ -218,6 +220,15 @@ pub const PARAMS: [Spec; 24] = [
         kind: Kind::Whole { lo: 1, hi: u64::MAX },
         key: FileKey::Scene(Section::Run, "log_every"),
         help: "Log one frame in K steps (by default one frame per 10 ms of simulated time, fewer when the recording would pass 250 MB)",
+    },
+    Spec {
+        param: Param::CheckpointEvery,
+        flag: "--checkpoint-every",
+        value_name: "SECONDS",
+        unit: " s",
+        kind: Kind::Real(Bounds::above(0.0)),
+        key: FileKey::Scene(Section::Run, "checkpoint_every_s"),
+        help: "Also store an exact checkpoint in the recording every SECONDS of simulated time, for `discs resume --at` (by default only at the end of each run, and where a signal stops it)",
     },
     Spec {
         param: Param::AllowBlowup,

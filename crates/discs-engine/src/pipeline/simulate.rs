@@ -4,6 +4,7 @@
 //! observer (the `discs` crate's `record::Recorder`); `()` is the no-op observer the tests use.
 
 use crate::energy::Energy;
+use crate::pipeline::world::checkpoint::{Checkpoint, RunOrigin};
 use crate::pipeline::world::{BlowUpKind, World, RUNAWAY_FACTOR};
 use glam::DVec2;
 
@@ -49,6 +50,54 @@ pub trait Observer {
     fn stop_signal(&mut self) -> Option<i32> {
         None
     }
+
+    /// Steps between the checkpoints offered along a run (`--checkpoint-every`), besides the
+    /// one at its end and the one at a stop. Default: none along the run.
+    fn checkpoint_every(&self) -> Option<u64> {
+        None
+    }
+
+    /// Offered a checkpoint of the run: along it ([`Observer::checkpoint_every`]), at its end,
+    /// and when a signal stops it. Its bytes are made only if asked for
+    /// ([`RunState::bytes`]), so an observer that keeps none pays nothing.
+    ///
+    /// # Errors
+    /// Any error stops the run and is returned by [`simulate`].
+    fn checkpoint(&mut self, _state: &RunState<'_>) -> anyhow::Result<()> {
+        Ok(())
+    }
+}
+
+/// Why a checkpoint is offered.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CheckpointWhy {
+    /// One of those every [`Observer::checkpoint_every`] steps.
+    Along,
+    /// The run has taken all its steps.
+    End,
+    /// A signal stopped the run at a step boundary.
+    Stopped,
+}
+
+/// A run at a checkpoint, as offered to [`Observer::checkpoint`].
+#[derive(Clone, Copy, Debug)]
+pub struct RunState<'a> {
+    /// The run's label.
+    pub run: &'a str,
+    /// Its world after its last step.
+    pub world: &'a World,
+    /// What its drift is measured from, and its largest drift so far.
+    pub origin: RunOrigin,
+    /// Why the checkpoint is offered.
+    pub why: CheckpointWhy,
+}
+
+impl RunState<'_> {
+    /// The checkpoint's bytes ([`Checkpoint::write`]).
+    #[must_use]
+    pub fn bytes(&self) -> Vec<u8> {
+        Checkpoint::write(self.world, &self.origin)
+    }
 }
 
 /// The no-op observer.
@@ -67,6 +116,16 @@ impl<A: Observer, B: Observer> Observer for (A, B) {
     fn stop_signal(&mut self) -> Option<i32> {
         self.0.stop_signal().or_else(|| self.1.stop_signal())
     }
+    fn checkpoint_every(&self) -> Option<u64> {
+        match (self.0.checkpoint_every(), self.1.checkpoint_every()) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        }
+    }
+    fn checkpoint(&mut self, state: &RunState<'_>) -> anyhow::Result<()> {
+        self.0.checkpoint(state)?;
+        self.1.checkpoint(state)
+    }
 }
 
 /// An observer lent for one run, so its caller can read what it gathered afterwards.
@@ -80,13 +139,22 @@ impl<T: Observer> Observer for &mut T {
     fn stop_signal(&mut self) -> Option<i32> {
         (**self).stop_signal()
     }
+    fn checkpoint_every(&self) -> Option<u64> {
+        (**self).checkpoint_every()
+    }
+    fn checkpoint(&mut self, state: &RunState<'_>) -> anyhow::Result<()> {
+        (**self).checkpoint(state)
+    }
 }
 
 /// What a finished run reports.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RunSummary {
-    /// Steps taken.
+    /// Steps taken: the world's step count at the end, counted from the run's step 0, also
+    /// for a resumed run.
     pub steps: u64,
+    /// The step the run started from in this process: 0, or a resumed checkpoint's step.
+    pub first_step: u64,
     /// Energies at step 0.
     pub initial_energy: Energy,
     /// Energies at the last step.
@@ -107,7 +175,7 @@ pub struct Schedule {
     pub log_every: u64,
 }
 
-/// Run `world` for `schedule.steps` steps, reporting frames to `observer`.
+/// Run `world` for `schedule.steps` steps from its step 0, reporting frames to `observer`.
 ///
 /// # Errors
 /// A [`crate::pipeline::world::BlowUp`] when the state becomes non-finite, or when at a reported frame
@@ -120,26 +188,55 @@ pub fn simulate(
     schedule: Schedule,
     observer: &mut impl Observer,
 ) -> anyhow::Result<RunSummary> {
+    let origin = RunOrigin::at_start(world);
+    simulate_from(run, world, schedule, observer, origin)
+}
+
+/// Run `world`, which may be a checkpoint's, for `schedule.steps` more steps, its drift
+/// measured from `origin`: frames fall on the same steps (multiples of `log_every` in the
+/// world's own step count) and the summary reads as the run's that was never stopped.
+///
+/// # Errors
+/// As [`simulate`].
+pub fn simulate_from(
+    run: &str,
+    world: &mut World,
+    schedule: Schedule,
+    observer: &mut impl Observer,
+    origin: RunOrigin,
+) -> anyhow::Result<RunSummary> {
     let log_every = schedule.log_every.max(1);
-    let initial_energy = world.energy();
+    let initial_energy = origin.initial_energy;
+    let first_step = world.steps_taken;
+    let now = if first_step == 0 {
+        initial_energy
+    } else {
+        world.energy()
+    };
+    let first = frame(run, world, now, &initial_energy);
     let mut summary = RunSummary {
-        steps: 0,
+        steps: first_step,
+        first_step,
         initial_energy,
-        final_energy: initial_energy,
-        final_drift: 0.0,
-        max_abs_drift: 0.0,
+        final_energy: now,
+        final_drift: if first_step == 0 { 0.0 } else { first.drift },
+        max_abs_drift: origin.max_abs_drift,
     };
     let scale_j = initial_energy.kinetic_j + initial_energy.potential_j.abs();
+    let every = observer.checkpoint_every().filter(|&k| k > 0);
     observer.begin_run(run, world)?;
-    observer.frame(&frame(run, world, initial_energy, &initial_energy))?;
+    observer.frame(&first)?;
     for step in 1..=schedule.steps {
         if let Some(signal) = observer.stop_signal() {
-            let done = step - 1;
+            observer.checkpoint(&state_at(run, world, &summary, CheckpointWhy::Stopped))?;
+            let done = world.steps_taken;
             return Err(Interrupted { signal, step: done }.into());
         }
         world.step()?;
-        summary.steps = step;
-        if step % log_every == 0 || step == schedule.steps {
+        let at_step = world.steps_taken;
+        summary.steps = at_step;
+        let last = step == schedule.steps;
+        if at_step.is_multiple_of(log_every) || last {
             let f = frame(run, world, world.energy(), &initial_energy);
             let moved = (f.energy.total_j() - initial_energy.total_j()).abs() / scale_j;
             if !world.allow_blowup && scale_j > 0.0 && moved > RUNAWAY_FACTOR {
@@ -151,8 +248,30 @@ pub fn simulate(
             summary.max_abs_drift = summary.max_abs_drift.max(f.drift.abs());
             observer.frame(&f)?;
         }
+        if !last && every.is_some_and(|k| at_step.is_multiple_of(k)) {
+            observer.checkpoint(&state_at(run, world, &summary, CheckpointWhy::Along))?;
+        }
     }
+    observer.checkpoint(&state_at(run, world, &summary, CheckpointWhy::End))?;
     Ok(summary)
+}
+
+/// The run at a checkpoint: its world, and its origin with its largest drift so far.
+fn state_at<'a>(
+    run: &'a str,
+    world: &'a World,
+    summary: &RunSummary,
+    why: CheckpointWhy,
+) -> RunState<'a> {
+    RunState {
+        run,
+        world,
+        origin: RunOrigin {
+            initial_energy: summary.initial_energy,
+            max_abs_drift: summary.max_abs_drift,
+        },
+        why,
+    }
 }
 
 fn frame<'a>(run: &'a str, world: &'a World, energy: Energy, initial: &Energy) -> Frame<'a> {

@@ -2,7 +2,7 @@
 //! restored from it and stepped on ends in the same bits as the world that was never stopped
 //! (REBOUND's Simulation Archive is the model; Rein & Tamayo 2017).
 //!
-//! The checkpoint is the whole [`World`], derived field by field with serde and written in
+//! A checkpoint is a run's [`RunOrigin`] and its whole [`World`], derived field by field with serde and written in
 //! bincode's plain form: the discs in their storage order with their identities, the carries
 //! of the compensated sums, each disc's integrator memory (IAS15's predictor), the ledger's
 //! sums, the step, and the contact stage as it stands between two steps, its neighbour list,
@@ -16,6 +16,7 @@
 //! format is refused with [`CheckpointError::Format`], never read as this one.
 
 use super::World;
+use crate::energy::Energy;
 
 /// The first bytes of every checkpoint.
 pub const MAGIC: [u8; 8] = *b"discs-ck";
@@ -54,26 +55,67 @@ impl std::fmt::Display for CheckpointError {
 
 impl std::error::Error for CheckpointError {}
 
-impl World {
-    /// The world's exact checkpoint: [`MAGIC`], [`CHECKPOINT_FORMAT`] and the world.
+/// Where a run stands besides its world: what its drift is measured from, and the largest
+/// drift it has shown, so that a resumed run reads the same drift and summary as the run that
+/// was never stopped.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct RunOrigin {
+    /// The run's energies at its step 0.
+    pub initial_energy: Energy,
+    /// The largest |drift| over its reported frames so far.
+    pub max_abs_drift: f64,
+}
+
+impl RunOrigin {
+    /// The origin of a run that starts at `world`: its energies now, no drift yet.
+    #[must_use]
+    pub fn at_start(world: &World) -> RunOrigin {
+        RunOrigin {
+            initial_energy: world.energy(),
+            max_abs_drift: 0.0,
+        }
+    }
+}
+
+/// A checkpoint as written: the origin and the world, borrowed (bincode writes a reference
+/// as the value, so this reads back as [`Checkpoint`]).
+#[derive(serde::Serialize)]
+struct Written<'a> {
+    origin: &'a RunOrigin,
+    world: &'a World,
+}
+
+/// A run's exact checkpoint, read back: its origin and its world.
+#[derive(Clone, Debug, PartialEq, serde::Deserialize)]
+pub struct Checkpoint {
+    /// Where the run's drift is measured from.
+    pub origin: RunOrigin,
+    /// The world, in every bit.
+    pub world: World,
+}
+
+impl Checkpoint {
+    /// The checkpoint of a run at `world` from `origin`: [`MAGIC`], [`CHECKPOINT_FORMAT`],
+    /// then both.
     ///
     /// # Panics
     /// Never for a world: every field it holds serializes.
     #[must_use]
-    pub fn checkpoint(&self) -> Vec<u8> {
-        let mut bytes = Vec::with_capacity(64 + 120 * self.discs.len());
+    pub fn write(world: &World, origin: &RunOrigin) -> Vec<u8> {
+        let mut bytes = Vec::with_capacity(64 + 120 * world.discs.len());
         bytes.extend_from_slice(&MAGIC);
         bytes.extend_from_slice(&CHECKPOINT_FORMAT.to_le_bytes());
-        bincode::serialize_into(&mut bytes, self).expect("a world serializes");
+        bincode::serialize_into(&mut bytes, &Written { origin, world })
+            .expect("a world serializes");
         bytes
     }
 
-    /// The world a [`World::checkpoint`] holds, in every bit.
+    /// The checkpoint that [`Checkpoint::write`] wrote, in every bit.
     ///
     /// # Errors
     /// [`CheckpointError`] for bytes that are not a checkpoint, one of another format, or a
     /// damaged one.
-    pub fn from_checkpoint(bytes: &[u8]) -> Result<World, CheckpointError> {
+    pub fn read(bytes: &[u8]) -> Result<Checkpoint, CheckpointError> {
         let Some(rest) = bytes.strip_prefix(&MAGIC) else {
             return Err(CheckpointError::NotACheckpoint);
         };
@@ -85,7 +127,7 @@ impl World {
             return Err(CheckpointError::Format { found });
         }
         let mut reader = body;
-        let world: World = bincode::deserialize_from(&mut reader)
+        let checkpoint: Checkpoint = bincode::deserialize_from(&mut reader)
             .map_err(|e| CheckpointError::Damaged(e.to_string()))?;
         if !reader.is_empty() {
             return Err(CheckpointError::Damaged(format!(
@@ -93,7 +135,7 @@ impl World {
                 reader.len()
             )));
         }
-        Ok(world)
+        Ok(checkpoint)
     }
 }
 
@@ -120,6 +162,32 @@ impl World {
                     *c = crate::contact::collide::Collisions::with_settings(c.settings);
                 }
             }
+        }
+        self
+    }
+}
+
+impl World {
+    /// This world, a checkpoint's, going on under `config`'s parameters: its forces, contact
+    /// law, integrator, dt and blow-up policy, and its contact stage's settings. The state
+    /// keeps its shape (the same discs, box and walls), so only those may differ. Where dt or
+    /// the integrator changes, the integrator's memory starts cold, and the simulated time
+    /// counts the new dt from here on.
+    #[must_use]
+    pub fn branch(mut self, config: &World) -> World {
+        if config.dt_s != self.dt_s {
+            self.time_origin = (self.steps_taken, self.time_s());
+        }
+        if config.dt_s != self.dt_s || config.integrator != self.integrator {
+            self.memory.clear();
+        }
+        self.forces = config.forces.clone();
+        self.law = config.law;
+        self.integrator = config.integrator;
+        self.dt_s = config.dt_s;
+        self.allow_blowup = config.allow_blowup;
+        if let (Some(c), Some(new)) = (self.collisions.as_mut(), config.collisions.as_ref()) {
+            c.settings = new.settings;
         }
         self
     }

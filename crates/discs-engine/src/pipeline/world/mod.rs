@@ -47,6 +47,9 @@ pub struct World {
     pub dt_s: f64,
     /// Steps taken so far.
     pub steps_taken: u64,
+    /// The step and simulated time from which [`World::time_s`] counts dt: (0, 0 s), or where
+    /// a branch changed dt ([`World::branch`]).
+    time_origin: (u64, f64),
     /// Kinetic energy lost so far in inelastic wall bounces and disc–disc contacts, in
     /// joules: the dissipation that no disc's own ledger holds (drag's is in
     /// [`Discs::dissipated_j`]).
@@ -135,6 +138,7 @@ impl World {
             correction_j: 0.0,
             dt_s,
             steps_taken: 0,
+            time_origin: (0, 0.0),
             inelastic_loss_j: 0.0,
             carry,
             memory: Vec::new(),
@@ -178,10 +182,12 @@ impl World {
         }
     }
 
-    /// Simulated time in seconds, step · dt (computed, not accumulated, so it does not drift).
+    /// Simulated time in seconds, step · dt (computed, not accumulated, so it does not drift),
+    /// counted from where a branch last changed dt.
     #[must_use]
     pub fn time_s(&self) -> f64 {
-        self.steps_taken as f64 * self.dt_s
+        let (step, t_s) = self.time_origin;
+        t_s + (self.steps_taken - step) as f64 * self.dt_s
     }
 
     /// Advance every disc by one step: integrate the forces, bouncing off the walls at the
