@@ -347,14 +347,32 @@ pub fn large_scene_peak(
     steps: u64,
     log_every: u64,
     folder: &Path,
-) -> anyhow::Result<(f64, u64)> {
+) -> anyhow::Result<LargeScene> {
     reset_peak();
     let mut scene = gas(n, Layout::SameBox, logged_for(steps, log_every))?;
     let path = folder.join(format!("bench-large-{}.rrd", std::process::id()));
     record::save_scene(&mut scene, &path)?;
     let bytes = std::fs::metadata(&path)?.len();
     let _ = std::fs::remove_file(&path);
-    Ok((peak_mib(), bytes))
+    let world = &scene.runs[0].world;
+    let origin = crate::world::checkpoint::RunOrigin::at_start(world);
+    let checkpoint_bytes = crate::world::checkpoint::Checkpoint::write(world, &origin).len();
+    Ok(LargeScene {
+        peak_mib: peak_mib(),
+        rrd_bytes: bytes,
+        checkpoint_bytes,
+    })
+}
+
+/// What [`large_scene_peak`] measures of its recorded gas.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LargeScene {
+    /// Peak resident memory, MiB.
+    pub peak_mib: f64,
+    /// The recording's size, bytes.
+    pub rrd_bytes: u64,
+    /// Its final checkpoint's size, before the recording's compression, bytes.
+    pub checkpoint_bytes: usize,
 }
 
 /// The benchmark table, Markdown.

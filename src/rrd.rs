@@ -195,6 +195,9 @@ pub struct Saved {
     pub scene_file: Option<String>,
     /// Run label → its checkpoints, earliest first.
     pub checkpoints: BTreeMap<String, Vec<SavedCheckpoint>>,
+    /// The runs' labels in the order their first checkpoints were recorded: the scene's run
+    /// order.
+    pub runs: Vec<String>,
     /// How the file is damaged; `None` for a complete recording.
     pub damage: Option<Damage>,
 }
@@ -208,6 +211,7 @@ pub fn read_saved(path: &Path) -> anyhow::Result<Saved> {
     use crate::record::Entities;
     use rerun::external::re_types_core::ComponentIdentifier;
     let mut saved = Saved::default();
+    let mut first_row = BTreeMap::new();
     let root = Entities::origin(Entities::CHECKPOINT);
     let runs = format!("{root}/");
     let scene_file = ComponentIdentifier::from(Entities::SCENE_FILE);
@@ -230,7 +234,11 @@ pub fn read_saved(path: &Path) -> anyhow::Result<Saved> {
             let times = chunk.iter_component_indices(sim_time, bytes);
             let blobs = chunk.iter_component::<rerun::components::Blob>(bytes);
             let list = saved.checkpoints.entry(run.to_owned()).or_default();
-            for (((at, _), (t, _)), blob) in steps.zip(times).zip(blobs) {
+            for (((at, row), (t, _)), blob) in steps.zip(times).zip(blobs) {
+                // Row ids grow in the order rows were logged: the first one of each run
+                // orders the runs as the scene ran them.
+                let first = first_row.entry(run.to_owned()).or_insert(row);
+                *first = (*first).min(row);
                 if let Some(b) = blob.first() {
                     list.push(SavedCheckpoint {
                         step: u64::try_from(at.as_i64()).unwrap_or(0),
@@ -244,6 +252,9 @@ pub fn read_saved(path: &Path) -> anyhow::Result<Saved> {
     for list in saved.checkpoints.values_mut() {
         list.sort_by_key(|c| c.step);
     }
+    let mut order: Vec<(String, _)> = first_row.into_iter().collect();
+    order.sort_by_key(|(_, row)| *row);
+    saved.runs = order.into_iter().map(|(run, _)| run).collect();
     Ok(saved)
 }
 

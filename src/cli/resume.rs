@@ -277,16 +277,34 @@ fn set_worlds(
             "note: {shown} is {damage}; resuming from its last complete checkpoint"
         ));
     }
-    for label in saved.checkpoints.keys() {
-        if !scene.runs.iter().any(|r| &r.label == label) {
+    if saved
+        .runs
+        .iter()
+        .any(|label| !scene.runs.iter().any(|r| &r.label == label))
+    {
+        // Runs its scene file does not build (`discs compare`'s, one per integrator and dt):
+        // each run is its checkpoint's world, which holds its own integrator and dt.
+        if branch {
             return Err(InputError::at(
                 shown.to_owned(),
-                format!(
-                    "has a checkpoint of run '{label}', which its scene file does not build (its runs: {})",
-                    scene.runs.iter().map(|r| r.label.as_str()).collect::<Vec<_>>().join(", ")
-                ),
+                "holds runs its scene file does not build (a `discs compare` recording), which go on only as recorded: drop the flags that change the physics",
             ));
         }
+        let template = scene.runs[0].world.clone();
+        scene.runs = saved
+            .runs
+            .iter()
+            .map(|label| discs::scenes::Run {
+                label: label.clone(),
+                world: template.clone(),
+                resumed: None,
+            })
+            .collect();
+        scene.tiled = scene.runs.len() > 1;
+        notes.push(format!(
+            "note: {shown} is a `discs compare` recording: it resumes the {} runs it holds checkpoints of",
+            scene.runs.len()
+        ));
     }
     for run in &mut scene.runs {
         let list = saved

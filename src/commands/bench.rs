@@ -335,11 +335,14 @@ pub fn long_runs(out: Option<&Path>) -> anyhow::Result<()> {
     }
     section.push_str(&table.markdown());
     let (n, steps, every) = (1_000_000, 100, 10);
-    let (peak, large_bytes) = bench::large_scene_peak(n, steps, every, &folder)?;
+    let large = bench::large_scene_peak(n, steps, every, &folder)?;
     let _ = writeln!(
         section,
-        "\n`gas` at N = {n}, {steps} steps logged every {every}: peak memory {peak:.0} MiB, {:.1} MB of .rrd.\n",
-        large_bytes as f64 / 1e6
+        "\n`gas` at N = {n}, {steps} steps logged every {every}: peak memory {:.0} MiB, {:.1} MB of .rrd. Of it, the run's exact checkpoint at its end holds {:.1} MB before the recording's compression, {:.0} bytes per disc.\n",
+        large.peak_mib,
+        large.rrd_bytes as f64 / 1e6,
+        large.checkpoint_bytes as f64 / 1e6,
+        large.checkpoint_bytes as f64 / n as f64
     );
     say!("{section}");
     let mut headline = Vec::new();

@@ -125,17 +125,27 @@ fn size_warning(scene: &Scene, to_file: bool) -> Option<String> {
         return None;
     }
     let every = scene.schedule().log_every;
-    let k = (every as f64 * e.bytes / discs::scenes::DEFAULT_RECORDING_BYTES).ceil() as u64;
+    // --log-every thins the frames, not the checkpoints.
+    let frames_bytes = e.bytes - e.checkpoint_bytes;
+    let k = (every as f64 * frames_bytes / discs::scenes::DEFAULT_RECORDING_BYTES).ceil() as u64;
+    let checkpoints = if e.checkpoint_bytes > 0.1 * e.bytes {
+        format!(", {} of it checkpoints", human_bytes(e.checkpoint_bytes))
+    } else {
+        String::new()
+    };
     let size = if big {
         format!(
-            " and write about {} of recording ({} {} would write about {})",
+            " and write about {} of recording{checkpoints} ({} {} would write about {})",
             human_bytes(e.bytes),
             Param::LogEvery,
             k.max(every + 1),
-            human_bytes(e.bytes * every as f64 / k.max(every + 1) as f64)
+            human_bytes(frames_bytes * every as f64 / k.max(every + 1) as f64 + e.checkpoint_bytes)
         )
     } else if to_file {
-        format!(" and write about {} of recording", human_bytes(e.bytes))
+        format!(
+            " and write about {} of recording{checkpoints}",
+            human_bytes(e.bytes)
+        )
     } else {
         String::new()
     };
@@ -145,6 +155,17 @@ fn size_warning(scene: &Scene, to_file: bool) -> Option<String> {
             Param::N,
             Param::Duration,
             Param::Steps
+        )
+    } else if e.checkpoint_bytes > frames_bytes {
+        format!(
+            "each checkpoint, which `discs resume` goes on from, takes about {:.0} bytes a disc",
+            e.checkpoint_bytes
+                / scene
+                    .runs
+                    .iter()
+                    .map(|r| r.world.discs.len())
+                    .sum::<usize>()
+                    .max(1) as f64
         )
     } else {
         format!("raise {} to write less", Param::LogEvery)

@@ -134,17 +134,23 @@ impl Scene {
         let mut e = Estimate {
             bytes: 0.0,
             seconds: 0.0,
+            checkpoint_bytes: 0.0,
         };
+        let every = self.params.checkpoint_every_steps();
         for r in &self.runs {
             let s = self.schedule_of(r);
             let discs = r.world.discs.len();
             let frames = (s.steps / s.log_every.max(1) + 1) as f64;
             e.bytes += frames * (discs as f64 * bytes_per_disc_frame(discs) + PHASE_TRAIL_BYTES);
+            let checkpoints = 1 + every.map_or(0, |k| s.steps.saturating_sub(1) / k);
+            let per_disc = CHECKPOINT_BYTES_PER_DISC[usize::from(r.world.collisions.is_some())];
+            e.checkpoint_bytes += checkpoints as f64 * discs as f64 * per_disc;
             e.seconds += discs as f64 * s.steps as f64 / rate(r);
             if collapses(&r.world) {
                 e.seconds += collapse_seconds(&r.world, s.steps);
             }
         }
+        e.bytes += e.checkpoint_bytes;
         e
     }
 
@@ -220,11 +226,21 @@ fn collapse_seconds(world: &World, steps: u64) -> f64 {
 /// A run's rough size and duration, for the warning before a large run.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Estimate {
-    /// Bytes of recording.
+    /// Bytes of recording, its checkpoints included.
     pub bytes: f64,
     /// Seconds of wall time.
     pub seconds: f64,
+    /// Of the bytes, those of its checkpoints ([`CHECKPOINT_BYTES_PER_DISC`]).
+    pub checkpoint_bytes: f64,
 }
+
+/// Bytes of recording per disc that one checkpoint takes, without and with collisions, after
+/// the recording's compression. A checkpoint holds every f64 of the state: the discs' own 64
+/// bytes (position, velocity, mass, radius, colour, dissipated energy, identity, sleep), the
+/// 32 of the compensated sums' carries, and with collisions the contact stage (its neighbour
+/// list, the list's anchor positions and grid, the cheap rejection's reach and the TC rule's
+/// memory), about 100 more. `discs bench --long-runs` gives a gas's size before compression.
+pub const CHECKPOINT_BYTES_PER_DISC: [f64; 2] = [100.0, 180.0];
 
 /// A row of the scene table.
 pub struct SceneEntry {

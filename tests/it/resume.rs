@@ -226,3 +226,41 @@ fn bytes_that_are_not_this_builds_checkpoint_are_refused() {
         );
     }
 }
+
+/// The layout guard: the checkpoints of three small worlds (an e = 1 pile after 20 steps, with
+/// its neighbour list, grid and tables filled; IAS15 on the Kepler ellipse after 3 steps, with
+/// its predictor; a gas after 20 steps, with its meter), as their total length and FNV-1a hash,
+/// and the format they were written under. Elastic runs never change in a bit, so these move
+/// only when a field of the state is added, removed or changes type. Then a file of the old
+/// layout would be misread, so raise `CHECKPOINT_FORMAT` and write the new figures here.
+const LAYOUT: (u32, usize, u64) = (1, 56_496, 0xdaaf_871c_be13_4edf);
+
+#[test]
+fn the_checkpoint_format_changes_with_the_layout_of_the_state() {
+    let mut pile = pile(1.0, 60);
+    let mut kepler = {
+        let ias15 = Integrator::Ias15 {
+            epsilon: DEFAULT_EPSILON,
+        };
+        let dt_s = Problem::Kepler.end_time_s() / discs::lab::IAS15_STEPS_PER_ORBIT as f64;
+        Problem::Kepler.world(ias15, dt_s)
+    };
+    let mut gas = common::scene("gas", |p| p.n_discs = 200).runs[0]
+        .world
+        .clone();
+    let mut bytes = Vec::new();
+    for (world, steps) in [(&mut pile, 20), (&mut kepler, 3), (&mut gas, 20)] {
+        simulate("layout", world, schedule(steps), &mut ()).expect("runs");
+        let origin = discs::world::checkpoint::RunOrigin::at_start(world);
+        bytes.extend(Checkpoint::write(world, &origin));
+    }
+    let hash = bytes.iter().fold(0xcbf2_9ce4_8422_2325_u64, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+    });
+    let now = (CHECKPOINT_FORMAT, bytes.len(), hash);
+    assert!(
+        now == LAYOUT,
+        "the state's layout changed: {} bytes, hash {hash:#018x} under format {CHECKPOINT_FORMAT}; LAYOUT holds {LAYOUT:?}. Raise CHECKPOINT_FORMAT and set LAYOUT to the new figures",
+        bytes.len()
+    );
+}

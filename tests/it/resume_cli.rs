@@ -4,6 +4,7 @@
 //! - a run stopped by SIGINT and resumed ends in the uninterrupted run's bits;
 //! - a truncated recording resumes from its last complete checkpoint, says so, and still
 //!   ends in the uninterrupted run's bits;
+//! - a `discs compare` recording resumes every integrator's run, each to its own bits;
 //! - `--at T` starts from the checkpoint at or before T, and a changed `--dt` is said on the
 //!   summary line, which then does not claim the recorded run;
 //! - bad input: a file that is not a recording, one without a checkpoint, one whose
@@ -189,6 +190,47 @@ fn a_truncated_recording_resumes_from_its_last_complete_checkpoint() {
         whole == resumed,
         "resumed from step {cut_step} of the truncated file, the run ends in other bits"
     );
+}
+
+#[test]
+fn a_comparison_resumes_each_integrators_run_to_its_own_bits() {
+    let dir = common::scratch("resume-compare");
+    let cmp = |duration: &str, save: &str| {
+        let args = [
+            "compare",
+            "orbit",
+            "--integrators",
+            "verlet,rk4,ias15",
+            "--duration",
+            duration,
+            "--save",
+            save,
+            "--quiet",
+        ];
+        run_ok(&dir, &args);
+    };
+    cmp("2", "whole.rrd");
+    cmp("1", "part.rrd");
+    let out = run_ok(&dir, &["resume", "part.rrd", "--until", "2"]);
+    assert!(
+        out.contains("`discs compare` recording"),
+        "it says what it resumes: {out}"
+    );
+    let whole = read_saved(&dir.join("whole.rrd")).expect("a recording");
+    let resumed = read_saved(&dir.join("part-resumed.rrd")).expect("a recording");
+    assert_eq!(
+        resumed.runs,
+        ["verlet", "rk4", "ias15"],
+        "the runs in the comparison's order"
+    );
+    for run in &whole.runs {
+        let last =
+            |s: &discs::rrd::Saved| s.checkpoints[run].last().map(|c| (c.step, c.bytes.clone()));
+        assert!(
+            last(&whole) == last(&resumed),
+            "{run}: the resumed comparison ends in other bits than the one never stopped"
+        );
+    }
 }
 
 #[test]

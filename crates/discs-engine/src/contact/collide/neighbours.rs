@@ -39,8 +39,11 @@ pub struct Neighbours {
     pub(super) grid: grid::Grid,
     /// The list by disc, built from `pairs` when first asked for after a change
     /// ([`Neighbours::partners`]): disc i's partners are `partner[partner_start[i]..
-    /// partner_start[i + 1]]`, in list order. Empty when stale.
+    /// partner_start[i + 1]]`, in list order. Empty when stale, and in a checkpoint, which
+    /// builds it again from `pairs`.
+    #[serde(skip)]
     pub(super) partner_start: Vec<u32>,
+    #[serde(skip)]
     pub(super) partner: Vec<u32>,
 }
 

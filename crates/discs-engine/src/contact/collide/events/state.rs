@@ -14,7 +14,9 @@ use crate::dynamics::store::Discs;
 /// rule's memory of each disc's recent events.
 #[derive(Clone, Debug, Default, serde::Serialize, serde::Deserialize)]
 pub(in crate::contact::collide) struct EventState {
-    /// The discs cut in the current step, and their segments.
+    /// The discs cut in the current step, and their segments (uncut as a step starts: not in
+    /// a checkpoint).
+    #[serde(skip)]
     pub(super) segments: Segments,
     /// The discs whose end state the current step's contact stage changed.
     changed: Vec<u32>,
