@@ -13,24 +13,9 @@ use discs::scenes::{Resumed, Scene};
 use discs::world::checkpoint::Checkpoint;
 use std::path::{Path, PathBuf};
 
-/// The parameters a resumed run may change: they leave the state's shape (its discs, box,
-/// walls and contact stage) as it is. `--duration` and `--steps` say how much more to run.
-pub const MAY_CHANGE: [Param; 11] = [
-    Param::Dt,
-    Param::Integrator,
-    Param::Tolerance,
-    Param::Restitution,
-    Param::SleepSpeed,
-    Param::Gravity,
-    Param::CentralStrength,
-    Param::Softening,
-    Param::LogEvery,
-    Param::CheckpointEvery,
-    Param::AllowBlowup,
-];
-
-/// The parameters among [`MAY_CHANGE`] that change a run's physics: a resumed run that
-/// changes one is a branch, not the recorded run going on.
+/// The parameters a resumed run may change that change its physics: a resumed run that
+/// changes one is a branch, not the recorded run going on. They leave the state's shape (its
+/// discs, box, walls and contact stage) as it is.
 const PHYSICS: [Param; 8] = [
     Param::Dt,
     Param::Integrator,
@@ -41,6 +26,25 @@ const PHYSICS: [Param; 8] = [
     Param::CentralStrength,
     Param::Softening,
 ];
+
+/// The recording's own parameters, which a resumed run may change too. (`--duration` and
+/// `--steps` say how much more to run.)
+const RECORDING: [Param; 3] = [Param::LogEvery, Param::CheckpointEvery, Param::AllowBlowup];
+
+/// Whether a resumed run may change `param` ([`PHYSICS`] and [`RECORDING`]).
+fn may_change(param: Param) -> bool {
+    PHYSICS.contains(&param) || RECORDING.contains(&param)
+}
+
+/// The flags of [`may_change`]'s parameters, comma-separated.
+fn changeable_flags() -> String {
+    PHYSICS
+        .iter()
+        .chain(&RECORDING)
+        .map(ToString::to_string)
+        .collect::<Vec<_>>()
+        .join(", ")
+}
 
 /// A checkpoint's time within this of `--at` counts as at it.
 const AT_TOLERANCE_S: f64 = 1e-9;
@@ -70,7 +74,7 @@ pub fn command() -> Command {
     .long_about(None)
     .after_help(format!(
         "--duration S runs S more seconds and --steps N more steps; without either, or --until, the runs go on to the end of the recorded scene's duration. Every run goes on to the same end time. The flags other than those may change only {}; the recording is saved to <FILE's name>-resumed.rrd by default. Exit codes: 0 when the runs finish; 2 for a file without a checkpoint, of another checkpoint format, or a wrong command line.",
-        MAY_CHANGE.map(|p| p.to_string()).join(", ")
+        changeable_flags()
     ))
 }
 
@@ -98,12 +102,12 @@ pub fn action(sub: &clap::ArgMatches) -> Result<Action, CliError> {
     let mut given = Given::of(sub);
     given.check_one_dt("<scene>")?;
     let until = until(sub, &mut given)?;
-    if let Some((param, _)) = given.values.iter().find(|(p, _)| !MAY_CHANGE.contains(p)) {
+    if let Some((param, _)) = given.values.iter().find(|(p, _)| !may_change(*p)) {
         return Err(InputError::param(
             *param,
             format!(
                 "cannot change when a run resumes: it changes the state's shape; a resumed run may change {}",
-                MAY_CHANGE.map(|p| p.to_string()).join(", ")
+                changeable_flags()
             ),
         )
         .into());

@@ -103,6 +103,24 @@ pub fn discs(cwd: &std::path::Path, args: &[&str]) -> Output {
         .expect("run the discs binary")
 }
 
+/// Wait until the run writing into `dir` is under way: its temporary recording has grown past
+/// `bytes`. Panics after a minute.
+pub fn wait_until_recording(dir: &std::path::Path, bytes: u64) {
+    let started = std::time::Instant::now();
+    let growing = || {
+        files_in(dir).iter().any(|f| {
+            f.ends_with(".partial") && std::fs::metadata(dir.join(f)).map_or(0, |m| m.len()) > bytes
+        })
+    };
+    while !growing() {
+        assert!(
+            started.elapsed() < std::time::Duration::from_secs(60),
+            "the run never started recording"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+}
+
 /// Exit code for rejected input.
 pub const BAD_INPUT: i32 = 2;
 

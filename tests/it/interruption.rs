@@ -37,21 +37,7 @@ fn interrupt(signal: i32, expected_code: i32) {
         .stderr(std::process::Stdio::piped())
         .spawn()
         .expect("start discs");
-    // Wait until the run is under way (the temporary recording is growing).
-    let started = Instant::now();
-    let growing = || {
-        common::files_in(&dir).iter().any(|f| {
-            f.ends_with(".partial")
-                && std::fs::metadata(dir.join(f)).map_or(0, |m| m.len()) > 100_000
-        })
-    };
-    while !growing() {
-        assert!(
-            started.elapsed() < Duration::from_secs(60),
-            "the run never started recording"
-        );
-        std::thread::sleep(Duration::from_millis(50));
-    }
+    common::wait_until_recording(&dir, 100_000);
     // SAFETY: sending a signal to our own child process.
     let sent = unsafe { libc::kill(child.id() as i32, signal) };
     assert_eq!(sent, 0, "could not signal the child");

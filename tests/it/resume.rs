@@ -113,6 +113,15 @@ fn first_difference(a: &[u8], b: &[u8]) -> String {
         .map_or(String::new(), |k| format!(", first different byte {k}"))
 }
 
+/// IAS15 on the lab's Kepler ellipse (e = 0.6) at its steps per orbit.
+fn kepler() -> World {
+    let ias15 = Integrator::Ias15 {
+        epsilon: DEFAULT_EPSILON,
+    };
+    let dt_s = Problem::Kepler.end_time_s() / discs::lab::IAS15_STEPS_PER_ORBIT as f64;
+    Problem::Kepler.world(ias15, dt_s)
+}
+
 fn pile(restitution: f64, n: usize) -> World {
     let scene = common::scene("collisions", |p| {
         p.n_discs = n;
@@ -148,11 +157,7 @@ fn the_parallel_gas_goes_on_in_the_same_bits() {
 
 #[test]
 fn ias15_on_the_kepler_ellipse_goes_on_in_the_same_bits() {
-    let ias15 = Integrator::Ias15 {
-        epsilon: DEFAULT_EPSILON,
-    };
-    let dt_s = Problem::Kepler.end_time_s() / discs::lab::IAS15_STEPS_PER_ORBIT as f64;
-    let world = Problem::Kepler.world(ias15, dt_s);
+    let world = kepler();
     assert_continues("IAS15, Kepler e = 0.6", &world, 400, 137);
 }
 
@@ -170,11 +175,7 @@ fn every_drag_run_goes_on_in_the_same_bits() {
 
 #[test]
 fn a_resume_that_forgets_the_integrator_memory_or_the_contact_stage_differs() {
-    let ias15 = Integrator::Ias15 {
-        epsilon: DEFAULT_EPSILON,
-    };
-    let dt_s = Problem::Kepler.end_time_s() / discs::lab::IAS15_STEPS_PER_ORBIT as f64;
-    let kepler = Problem::Kepler.world(ias15, dt_s);
+    let kepler = kepler();
     let ((whole, _), (cold, _)) = both_ways(&kepler, 400, 137, Some(Forgotten::IntegratorMemory));
     assert!(
         whole != cold,
@@ -238,13 +239,7 @@ const LAYOUT: (u32, usize, u64) = (1, 56_496, 0xdaaf_871c_be13_4edf);
 #[test]
 fn the_checkpoint_format_changes_with_the_layout_of_the_state() {
     let mut pile = pile(1.0, 60);
-    let mut kepler = {
-        let ias15 = Integrator::Ias15 {
-            epsilon: DEFAULT_EPSILON,
-        };
-        let dt_s = Problem::Kepler.end_time_s() / discs::lab::IAS15_STEPS_PER_ORBIT as f64;
-        Problem::Kepler.world(ias15, dt_s)
-    };
+    let mut kepler = kepler();
     let mut gas = common::scene("gas", |p| p.n_discs = 200).runs[0]
         .world
         .clone();

@@ -16,7 +16,6 @@ use crate::common;
 
 use discs::rrd::read_saved;
 use std::path::Path;
-use std::time::{Duration, Instant};
 
 /// The pile every case resumes: settling, so its checkpoints hold sleepers.
 const PILE: [&str; 6] = [
@@ -110,20 +109,7 @@ fn a_run_stopped_by_sigint_resumes_to_the_uninterrupted_bits() {
         .stderr(std::process::Stdio::piped())
         .spawn()
         .expect("start discs");
-    let started = Instant::now();
-    let growing = || {
-        common::files_in(&dir).iter().any(|f| {
-            f.ends_with(".partial")
-                && std::fs::metadata(dir.join(f)).map_or(0, |m| m.len()) > 200_000
-        })
-    };
-    while !growing() {
-        assert!(
-            started.elapsed() < Duration::from_secs(60),
-            "the run never started recording"
-        );
-        std::thread::sleep(Duration::from_millis(20));
-    }
+    common::wait_until_recording(&dir, 200_000);
     // SAFETY: sending a signal to our own child process.
     assert_eq!(unsafe { libc::kill(child.id() as i32, libc::SIGINT) }, 0);
     let out = child.wait_with_output().expect("wait for discs");
