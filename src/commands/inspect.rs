@@ -50,6 +50,18 @@ pub fn inspect(path: &std::path::Path) -> Result<(), Failure> {
             components.iter().cloned().collect::<Vec<_>>().join(", ")
         );
     }
+    if let Ok(saved) = discs::rrd::read_saved(path) {
+        for run in &saved.runs {
+            let list = &saved.checkpoints[run];
+            let steps: Vec<String> = list.iter().map(|c| c.step.to_string()).collect();
+            let last = list.last().map_or(0.0, |c| c.sim_time_s);
+            say!(
+                "checkpoints of {run}: step {}; `discs resume {}` goes on from the last, at {last:.3} s",
+                steps.join(", "),
+                path.display()
+            );
+        }
+    }
     match reading.damage {
         None => Ok(()),
         Some(damage) => Err(Failure::Run(anyhow::anyhow!(

@@ -5,8 +5,9 @@
 //! - a truncated recording resumes from its last complete checkpoint, says so, and still
 //!   ends in the uninterrupted run's bits;
 //! - a `discs compare` recording resumes every integrator's run, each to its own bits;
-//! - `--at T` starts from the checkpoint at or before T, and a changed `--dt` is said on the
-//!   summary line, which then does not claim the recorded run;
+//! - `discs inspect` lists a run's checkpoints; `--at T` starts from the one at or before T,
+//!   and a changed `--dt` is said on the summary line, which then does not claim the
+//!   recorded run;
 //! - bad input: a file that is not a recording, one without a checkpoint, one whose
 //!   checkpoint is of another format, a flag that changes the state's shape, and `--save`
 //!   onto the file itself each get one line naming the file or flag and exit 2, and the file
@@ -232,6 +233,11 @@ fn at_starts_from_the_checkpoint_before_and_a_changed_dt_is_a_branch() {
             "--save",
             "run.rrd",
         ],
+    );
+    let listed = run_ok(&dir, &["inspect", "run.rrd"]);
+    assert!(
+        listed.contains("checkpoints of verlet: step 500, 1000, 1500, 2000;"),
+        "inspect lists one checkpoint every 0.5 s and the last at the end: {listed}"
     );
     let same = run_ok(
         &dir,
