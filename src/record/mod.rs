@@ -76,9 +76,9 @@ pub struct Recorder {
     arrow_s: std::collections::HashMap<String, f64>,
     /// Whether the scene has one run, whose energy plot shows every part, the total grey.
     single_run: bool,
-    /// Steps between the checkpoints along each run (`--checkpoint-every`); `None` for only
-    /// the one at its end (and at a stop).
-    checkpoint_every: Option<u64>,
+    /// Simulated seconds between the checkpoints along each run (`--checkpoint-every`);
+    /// `None` for only the one at its end (and at a stop).
+    checkpoint_every_s: Option<f64>,
 }
 
 impl Recorder {
@@ -98,7 +98,7 @@ impl Recorder {
             scale_run: None,
             arrow_s: std::collections::HashMap::new(),
             single_run: scene.runs.len() == 1,
-            checkpoint_every: scene.params.checkpoint_every_steps(),
+            checkpoint_every_s: scene.params.checkpoint_every_s,
         };
         if !recorder.rec.is_enabled() {
             return Ok(recorder);
@@ -280,8 +280,12 @@ impl Observer for Recorder {
         Ok(())
     }
 
-    fn checkpoint_every(&self) -> Option<u64> {
-        self.checkpoint_every
+    /// `--checkpoint-every` in steps of this run's dt (a dt sweep's runs differ), at least 1.
+    fn checkpoint_every(&self, world: &World) -> Option<u64> {
+        Some(crate::scenes::steps_in(
+            self.checkpoint_every_s?,
+            world.dt_s,
+        ))
     }
 
     /// The run's checkpoint, at its step and time, as one `Blob` in

@@ -19,9 +19,10 @@ mod value;
 
 pub use lane::Lane;
 pub use params::{
-    bytes_per_disc_frame, flags_markdown, whole_range, CheckedParams, SceneParams, Setting, Value,
-    BYTES_PER_DISC_FRAME, DEFAULT_RECORDING_BYTES, MAX_AREA_FRACTION, MAX_ARROW_DISCS,
-    MAX_BOX_SIDE_M, MAX_DISCS, MAX_STEPS, MAX_VISCOSITIES, PHASE_TRAIL_BYTES, PHASE_TRAIL_POINTS,
+    bytes_per_disc_frame, flags_markdown, steps_in, whole_range, CheckedParams, SceneParams,
+    Setting, Value, BYTES_PER_DISC_FRAME, DEFAULT_RECORDING_BYTES, MAX_AREA_FRACTION,
+    MAX_ARROW_DISCS, MAX_BOX_SIDE_M, MAX_DISCS, MAX_STEPS, MAX_VISCOSITIES, PHASE_TRAIL_BYTES,
+    PHASE_TRAIL_POINTS,
 };
 
 use crate::collide::{Collisions, ContactMode};
@@ -136,8 +137,11 @@ impl Scene {
             seconds: 0.0,
             checkpoint_bytes: 0.0,
         };
-        let every = self.params.checkpoint_every_steps();
         for r in &self.runs {
+            let every = self
+                .params
+                .checkpoint_every_s
+                .map(|s| steps_in(s, r.world.dt_s));
             let s = self.schedule_of(r);
             let discs = r.world.discs.len();
             let frames = (s.steps / s.log_every.max(1) + 1) as f64;

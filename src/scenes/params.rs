@@ -434,14 +434,6 @@ impl SceneParams {
         })
     }
 
-    /// Steps between the checkpoints along each run: `--checkpoint-every` at this dt, at
-    /// least 1; `None` when it is not given.
-    #[must_use]
-    pub fn checkpoint_every_steps(&self) -> Option<u64> {
-        self.checkpoint_every_s
-            .map(|s| ((s / self.dt_s).round() as u64).max(1))
-    }
-
     /// Runs in the scene: one per viscosity, or one.
     #[must_use]
     pub fn runs(&self) -> usize {
@@ -594,6 +586,13 @@ fn names<'a>(names: impl IntoIterator<Item = &'a str>) -> String {
         .map(|n| format!("`{n}`"))
         .collect::<Vec<_>>()
         .join(", ")
+}
+
+/// The steps of `dt_s` nearest to `interval_s`, at least 1: `--checkpoint-every` in a run's
+/// steps.
+#[must_use]
+pub fn steps_in(interval_s: f64, dt_s: f64) -> u64 {
+    ((interval_s / dt_s).round() as u64).max(1)
 }
 
 #[cfg(test)]

@@ -51,9 +51,10 @@ pub trait Observer {
         None
     }
 
-    /// Steps between the checkpoints offered along a run (`--checkpoint-every`), besides the
-    /// one at its end and the one at a stop. Default: none along the run.
-    fn checkpoint_every(&self) -> Option<u64> {
+    /// Steps between the checkpoints offered along a run of `world` (`--checkpoint-every`,
+    /// at its dt), besides the one at its end and the one at a stop. Default: none along the
+    /// run.
+    fn checkpoint_every(&self, _world: &World) -> Option<u64> {
         None
     }
 
@@ -116,8 +117,11 @@ impl<A: Observer, B: Observer> Observer for (A, B) {
     fn stop_signal(&mut self) -> Option<i32> {
         self.0.stop_signal().or_else(|| self.1.stop_signal())
     }
-    fn checkpoint_every(&self) -> Option<u64> {
-        match (self.0.checkpoint_every(), self.1.checkpoint_every()) {
+    fn checkpoint_every(&self, world: &World) -> Option<u64> {
+        match (
+            self.0.checkpoint_every(world),
+            self.1.checkpoint_every(world),
+        ) {
             (Some(a), Some(b)) => Some(a.min(b)),
             (a, b) => a.or(b),
         }
@@ -139,8 +143,8 @@ impl<T: Observer> Observer for &mut T {
     fn stop_signal(&mut self) -> Option<i32> {
         (**self).stop_signal()
     }
-    fn checkpoint_every(&self) -> Option<u64> {
-        (**self).checkpoint_every()
+    fn checkpoint_every(&self, world: &World) -> Option<u64> {
+        (**self).checkpoint_every(world)
     }
     fn checkpoint(&mut self, state: &RunState<'_>) -> anyhow::Result<()> {
         (**self).checkpoint(state)
@@ -223,7 +227,7 @@ pub fn simulate_from(
         max_abs_drift: origin.max_abs_drift,
     };
     let scale_j = initial_energy.kinetic_j + initial_energy.potential_j.abs();
-    let every = observer.checkpoint_every().filter(|&k| k > 0);
+    let every = observer.checkpoint_every(world).filter(|&k| k > 0);
     observer.begin_run(run, world)?;
     observer.frame(&first)?;
     for step in 1..=schedule.steps {
