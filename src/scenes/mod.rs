@@ -241,10 +241,12 @@ pub struct Estimate {
 /// Bytes of recording per disc that one checkpoint takes, without and with collisions, after
 /// the recording's compression. A checkpoint holds every f64 of the state: the discs' own 64
 /// bytes (position, velocity, mass, radius, colour, dissipated energy, identity, sleep), the
-/// 32 of the compensated sums' carries, and with collisions the contact stage (its neighbour
-/// list, the list's anchor positions and grid, the cheap rejection's reach and the TC rule's
-/// memory), about 100 more. `discs bench --long-runs` gives a gas's size before compression.
-pub const CHECKPOINT_BYTES_PER_DISC: [f64; 2] = [100.0, 180.0];
+/// 32 of the compensated sums' carries, and with collisions the contact stage between steps
+/// (its neighbour list, the list's anchor positions and grid, and the TC rule's memory),
+/// about 80 more before compression. Measured as a recording's growth: 71 bytes a disc for
+/// `orbit`, 131 for the `collisions` pile at N = 10⁴ and 134 for the `gas` at 10⁶, whose size
+/// before compression `discs bench --long-runs` gives.
+pub const CHECKPOINT_BYTES_PER_DISC: [f64; 2] = [80.0, 140.0];
 
 /// A row of the scene table.
 pub struct SceneEntry {

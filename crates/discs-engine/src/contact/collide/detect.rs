@@ -18,7 +18,9 @@ use glam::DVec2;
 pub(super) struct Detection {
     /// The neighbour list and its grid.
     pub(super) neighbours: Neighbours,
-    /// What the cheap rejection reads of each disc.
+    /// What the cheap rejection reads of each disc (set for every disc as each step's
+    /// detection starts: not in a checkpoint).
+    #[serde(skip)]
     pub(super) near: Vec<Near>,
     /// Without forces: the step's contacts from the swept test, with the normals and times
     /// the impulses use (found afresh every step: not in a checkpoint).
@@ -28,7 +30,9 @@ pub(super) struct Detection {
     /// contact time and normal (found afresh every step: not in a checkpoint).
     #[serde(skip)]
     pub(super) candidates: Vec<Candidate>,
-    /// Per disc, whether it may have met a wall in the step (worlds with forces only).
+    /// Per disc, whether it may have met a wall in the step (worlds with forces only; marked
+    /// afresh every step: not in a checkpoint).
+    #[serde(skip)]
     pub(super) kinked: Vec<bool>,
     /// The discs whose path in the current step left the region the list vouches for, in the
     /// order they left it (a disc once per path that left it).

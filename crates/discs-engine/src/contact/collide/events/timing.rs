@@ -73,7 +73,11 @@ impl<D: Dynamics> Trajectories<'_, D> {
 
     /// The first time in [t0, t1] at which discs i and j touch while approaching: t0 is the
     /// later of `t_min` and the two segments' starts, t1 the earlier of their ends. A contact
-    /// after t1 is found when the segment that ends there is replaced.
+    /// after t1 is found when the segment that ends there is replaced. Inlined into
+    /// [`super::Stage::queue_contact`], its one caller in the event loop's inner loop: left
+    /// to the compiler, whether it is depends on how the crate's code falls into codegen
+    /// units, which moved the collapse's cost by 7% when unrelated code was added.
+    #[inline]
     pub(super) fn contact_time(&self, i: usize, j: usize, t_min: f64) -> Option<f64> {
         let (cx, d) = (&self.cx, self.d);
         let ((start_i, end_i), (start_j, end_j)) = (self.span(i)?, self.span(j)?);
