@@ -102,11 +102,15 @@ impl Checkpoint {
     /// Never for a world: every field it holds serializes.
     #[must_use]
     pub fn write(world: &World, origin: &RunOrigin) -> Vec<u8> {
-        let mut bytes = Vec::with_capacity(64 + 120 * world.discs.len());
+        let written = Written { origin, world };
+        // Sized exactly first: at N = 10⁶ a checkpoint is 177 MB, and a vector grown by
+        // doubling would hold twice that while it copies.
+        let size = bincode::serialized_size(&written).expect("a world serializes");
+        let header = MAGIC.len() + std::mem::size_of::<u32>();
+        let mut bytes = Vec::with_capacity(header + usize::try_from(size).unwrap_or(0));
         bytes.extend_from_slice(&MAGIC);
         bytes.extend_from_slice(&CHECKPOINT_FORMAT.to_le_bytes());
-        bincode::serialize_into(&mut bytes, &Written { origin, world })
-            .expect("a world serializes");
+        bincode::serialize_into(&mut bytes, &written).expect("a world serializes");
         bytes
     }
 
