@@ -2,8 +2,9 @@
 //! - a run of 1 s resumed `--until 2.5` ends in the bits of a run of 2.5 s (their last
 //!   checkpoints are the same bytes), and their summary lines agree but for the wall time;
 //! - a run stopped by SIGINT and resumed ends in the uninterrupted run's bits;
-//! - a truncated recording resumes from its last complete checkpoint, says so, and still
-//!   ends in the uninterrupted run's bits;
+//! - a truncated recording (cut where it keeps some checkpoints and loses the last) resumes
+//!   from its last complete checkpoint, says so, and still ends in the uninterrupted run's
+//!   bits;
 //! - a `discs compare` recording resumes every integrator's run, each to its own bits;
 //! - `discs inspect` lists a run's checkpoints; `--at T` starts from the one at or before T,
 //!   and a changed `--dt` is said on the summary line, which then does not claim the
@@ -160,7 +161,22 @@ fn a_truncated_recording_resumes_from_its_last_complete_checkpoint() {
         8,
         "one every 0.25 s, the last at the end"
     );
-    std::fs::write(dir.join("cut.rrd"), &bytes[..bytes.len() * 3 / 4]).expect("write");
+    // Where the checkpoints fall in the file depends on how the writer batched its chunks,
+    // so the cut is searched for: the longest tenth-of-the-file cut that keeps at least one
+    // checkpoint and loses the last.
+    let cut = (1..10)
+        .rev()
+        .map(|tenths| bytes.len() * tenths / 10)
+        .find(|&cut| {
+            std::fs::write(dir.join("cut.rrd"), &bytes[..cut]).expect("write");
+            let kept = read_saved(&dir.join("cut.rrd"))
+                .ok()
+                .and_then(|s| s.checkpoints.get("verlet").map(Vec::len))
+                .unwrap_or(0);
+            (1..8).contains(&kept)
+        })
+        .expect("a cut that keeps some checkpoints and loses the last");
+    std::fs::write(dir.join("cut.rrd"), &bytes[..cut]).expect("write");
     let out = run_ok(&dir, &["resume", "cut.rrd", "--until", "2"]);
     assert!(
         out.contains("truncated") && out.contains("last complete checkpoint"),
