@@ -40,7 +40,7 @@ pub use tiles::{box_bounds_m, tile_offset_m, tile_ranks, Grid, BOX_MARGIN, MAX_N
 
 use crate::output::{Destination, Output};
 use crate::scenes::{Phase, Scene};
-use crate::simulate::{Frame, Observer, RunState};
+use crate::simulate::{CheckpointWhy, Frame, Observer, RunState};
 use crate::world::World;
 use draw::{push_bounded, NAME_ABOVE};
 use meters::MeterLog;
@@ -304,6 +304,11 @@ impl Observer for Recorder {
                 [state.bytes()],
             ),
         )?;
+        if state.why == CheckpointWhy::Along && self.write_checked.is_some() {
+            // Into the file now, so that a run cut short later (a crash, a full disk) keeps
+            // it: the writer would otherwise hold it until its next batch.
+            self.flush()?;
+        }
         Ok(())
     }
 }
