@@ -76,7 +76,7 @@ impl<D: Dynamics> Trajectories<'_, D> {
     /// after t1 is found when the segment that ends there is replaced. Inlined into
     /// [`super::Stage::queue_contact`], its one caller in the event loop's inner loop: left
     /// to the compiler, whether it is depends on how the crate's code falls into codegen
-    /// units, which moved the collapse's cost by 7% when unrelated code was added.
+    /// units.
     #[inline]
     pub(super) fn contact_time(&self, i: usize, j: usize, t_min: f64) -> Option<f64> {
         let (cx, d) = (&self.cx, self.d);
