@@ -208,36 +208,76 @@ pub struct Saved {
 /// # Errors
 /// When the file cannot be opened, or is not a recording at all.
 pub fn read_saved(path: &Path) -> anyhow::Result<Saved> {
-    use crate::record::Entities;
-    use rerun::external::re_types_core::ComponentIdentifier;
-    let mut saved = Saved::default();
-    let mut first_row = BTreeMap::new();
-    let root = Entities::origin(Entities::CHECKPOINT);
-    let runs = format!("{root}/");
-    let scene_file = ComponentIdentifier::from(Entities::SCENE_FILE);
-    let bytes = ComponentIdentifier::from(Entities::CHECKPOINT_BYTES);
-    let step = rerun::TimelineName::from_static_str("step");
-    let sim_time = rerun::TimelineName::from_static_str("sim_time");
-    saved.damage = decode(path, |kind, chunk| {
+    let mut reader = SavedReader::new();
+    let damage = decode(path, |kind, chunk| reader.add(kind, chunk))?;
+    Ok(reader.finish(damage))
+}
+
+/// [`read_partial`] and [`read_saved`] of the same file, in one pass over it.
+///
+/// # Errors
+/// As [`read_partial`].
+pub fn read_partial_and_saved(path: &Path) -> anyhow::Result<(Reading, Saved)> {
+    let mut contents = Contents::default();
+    let mut reader = SavedReader::new();
+    let damage = decode(path, |kind, chunk| {
+        contents.add(kind, chunk);
+        reader.add(kind, chunk);
+    })?;
+    let saved = reader.finish(damage.clone());
+    Ok((Reading { contents, damage }, saved))
+}
+
+/// What [`read_saved`] gathers chunk by chunk.
+struct SavedReader {
+    saved: Saved,
+    /// Each run's first row id: row ids grow in the order rows were logged, so these order
+    /// the runs as the scene ran them.
+    first_row: BTreeMap<String, rerun::log::RowId>,
+    root: String,
+    runs: String,
+    scene_file: rerun::external::re_types_core::ComponentIdentifier,
+    bytes: rerun::external::re_types_core::ComponentIdentifier,
+    /// The timelines a checkpoint is logged at.
+    step: rerun::TimelineName,
+    sim_time: rerun::TimelineName,
+}
+
+impl SavedReader {
+    fn new() -> Self {
+        use crate::record::Entities;
+        let root = Entities::origin(Entities::CHECKPOINT);
+        SavedReader {
+            saved: Saved::default(),
+            first_row: BTreeMap::new(),
+            runs: format!("{root}/"),
+            root,
+            scene_file: Entities::SCENE_FILE.into(),
+            bytes: Entities::CHECKPOINT_BYTES.into(),
+            step: rerun::TimelineName::from_static_str("step"),
+            sim_time: rerun::TimelineName::from_static_str("sim_time"),
+        }
+    }
+
+    /// Take the scene file or the checkpoints one decoded chunk holds.
+    fn add(&mut self, kind: StoreKind, chunk: &Chunk) {
         if kind != StoreKind::Recording {
             return;
         }
         let entity = chunk.entity_path().to_string();
-        if entity == root {
-            for text in chunk.iter_component::<rerun::components::Text>(scene_file) {
+        if entity == self.root {
+            for text in chunk.iter_component::<rerun::components::Text>(self.scene_file) {
                 if let Some(t) = text.first() {
-                    saved.scene_file = Some(t.as_str().to_owned());
+                    self.saved.scene_file = Some(t.as_str().to_owned());
                 }
             }
-        } else if let Some(run) = entity.strip_prefix(&runs) {
-            let steps = chunk.iter_component_indices(step, bytes);
-            let times = chunk.iter_component_indices(sim_time, bytes);
-            let blobs = chunk.iter_component::<rerun::components::Blob>(bytes);
-            let list = saved.checkpoints.entry(run.to_owned()).or_default();
+        } else if let Some(run) = entity.strip_prefix(&self.runs) {
+            let steps = chunk.iter_component_indices(self.step, self.bytes);
+            let times = chunk.iter_component_indices(self.sim_time, self.bytes);
+            let blobs = chunk.iter_component::<rerun::components::Blob>(self.bytes);
+            let list = self.saved.checkpoints.entry(run.to_owned()).or_default();
             for (((at, row), (t, _)), blob) in steps.zip(times).zip(blobs) {
-                // Row ids grow in the order rows were logged: the first one of each run
-                // orders the runs as the scene ran them.
-                let first = first_row.entry(run.to_owned()).or_insert(row);
+                let first = self.first_row.entry(run.to_owned()).or_insert(row);
                 *first = (*first).min(row);
                 if let Some(b) = blob.first() {
                     list.push(SavedCheckpoint {
@@ -248,14 +288,20 @@ pub fn read_saved(path: &Path) -> anyhow::Result<Saved> {
                 }
             }
         }
-    })?;
-    for list in saved.checkpoints.values_mut() {
-        list.sort_by_key(|c| c.step);
     }
-    let mut order: Vec<(String, _)> = first_row.into_iter().collect();
-    order.sort_by_key(|(_, row)| *row);
-    saved.runs = order.into_iter().map(|(run, _)| run).collect();
-    Ok(saved)
+
+    /// The checkpoints in step order and the runs in the order they ran, with the file's
+    /// damage.
+    fn finish(mut self, damage: Option<Damage>) -> Saved {
+        for list in self.saved.checkpoints.values_mut() {
+            list.sort_by_key(|c| c.step);
+        }
+        let mut order: Vec<_> = self.first_row.into_iter().collect();
+        order.sort_by_key(|(_, row)| *row);
+        self.saved.runs = order.into_iter().map(|(run, _)| run).collect();
+        self.saved.damage = damage;
+        self.saved
+    }
 }
 
 impl Contents {

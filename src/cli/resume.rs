@@ -142,7 +142,7 @@ pub fn action(sub: &clap::ArgMatches) -> Result<Action, CliError> {
     let text = saved.scene_file.clone().ok_or_else(|| {
         InputError::at(
             shown.clone(),
-            "holds checkpoints but no scene file to rebuild its scene from (a `discs compare` recording); only scene and scene-file runs can be resumed",
+            "holds checkpoints but no scene file to rebuild its scene from (its scene could not be written as one when it was recorded), so it cannot be resumed",
         )
     })?;
     let source = Source {

@@ -18,7 +18,7 @@ pub fn inspect(path: &std::path::Path) -> Result<(), Failure> {
         )
         .into());
     }
-    let reading = discs::rrd::read_partial(path).map_err(|e| {
+    let (reading, saved) = discs::rrd::read_partial_and_saved(path).map_err(|e| {
         match e.downcast_ref::<discs::rrd::NotARecording>() {
             Some(not) => Failure::Input(InputError::at(
                 path.display().to_string(),
@@ -50,17 +50,15 @@ pub fn inspect(path: &std::path::Path) -> Result<(), Failure> {
             components.iter().cloned().collect::<Vec<_>>().join(", ")
         );
     }
-    if let Ok(saved) = discs::rrd::read_saved(path) {
-        for run in &saved.runs {
-            let list = &saved.checkpoints[run];
-            let steps: Vec<String> = list.iter().map(|c| c.step.to_string()).collect();
-            let last = list.last().map_or(0.0, |c| c.sim_time_s);
-            say!(
-                "checkpoints of {run}: step {}; `discs resume {}` goes on from the last, at {last:.3} s",
-                steps.join(", "),
-                path.display()
-            );
-        }
+    for run in &saved.runs {
+        let list = &saved.checkpoints[run];
+        let steps: Vec<String> = list.iter().map(|c| c.step.to_string()).collect();
+        let last = list.last().map_or(0.0, |c| c.sim_time_s);
+        say!(
+            "checkpoints of {run}: step {}; `discs resume {}` goes on from the last, at {last:.3} s",
+            steps.join(", "),
+            path.display()
+        );
     }
     match reading.damage {
         None => Ok(()),
