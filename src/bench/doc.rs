@@ -282,6 +282,12 @@ each one slower than the last; the TC rule (the first column, `--model`; see the
 guide) turns a busy disc's contacts elastic, and keeps the 99th percentile to a few dozen.
 The model's wake speed (`+wake:W`, in sleep speeds) sets how hard a falling disc must strike
 a sleeping one to wake it: each woken disc settles, and pays its events, again.
+
+*Against a sleeping disc* is the share of the contacts in which one disc slept, an obstacle
+at rest; *wall bounces per step* counts the bounces the event stage resolved (the integrate
+stage's own bounces, of discs that met no other, are not events). Together they are the
+events in which a disc strikes a support at rest, the only ones that a closed form for a disc
+settling on its support could stand for; the rest are contacts between awake discs.
 "
     )
 }

@@ -36,6 +36,12 @@ pub struct PileRow {
     /// The share of the run's contacts that rebounded at the rest speed
     /// ([`crate::collide::ContactStats::rest_speed_contacts`]).
     pub rest_speed_share: f64,
+    /// The share of the run's contacts against a sleeping disc
+    /// ([`crate::collide::ContactStats::sleeper_contacts`]).
+    pub sleeper_share: f64,
+    /// Wall bounces the event stage resolved per step, averaged over the run
+    /// ([`crate::collide::ContactStats::wall_bounces`]).
+    pub wall_bounces_per_step: f64,
     /// Steps per neighbour-list build.
     pub steps_per_build: f64,
     /// Paths of the integrate stage that left the neighbour list's reach in a step that kept
@@ -116,6 +122,8 @@ pub fn measure_pile(n: usize, restitution: f64, model: CollapseModel) -> anyhow:
         first_half_contacts: half_way.contacts as f64 / c.stats.total_contacts.max(1) as f64,
         tc_elastic_share: c.stats.tc_elastic_contacts as f64 / c.stats.total_contacts.max(1) as f64,
         rest_speed_share: c.stats.rest_speed_contacts as f64 / c.stats.total_contacts.max(1) as f64,
+        sleeper_share: c.stats.sleeper_contacts as f64 / c.stats.total_contacts.max(1) as f64,
+        wall_bounces_per_step: c.stats.wall_bounces as f64 / summary.steps.max(1) as f64,
         steps_per_build: summary.steps as f64 / c.neighbours().builds.max(1) as f64,
         searched_paths: c.stats.searched_paths,
         strayed_paths: c.stats.strayed_paths,
@@ -189,6 +197,8 @@ pub fn pile_table(rows: &[PileRow]) -> String {
         "of them, in the first half",
         "of them, elastic by the TC rule",
         "of them, at the rest speed",
+        "of them, against a sleeping disc",
+        "wall bounces per step",
         "events per disc-step (median / 99th pct / largest)",
         "steps per list build",
         "paths out of reach (integrate / contacts)",
@@ -213,6 +223,8 @@ pub fn pile_table(rows: &[PileRow]) -> String {
             format!("{:.1}%", 100.0 * r.first_half_contacts),
             format!("{:.1}%", 100.0 * r.tc_elastic_share),
             format!("{:.1}%", 100.0 * r.rest_speed_share),
+            format!("{:.1}%", 100.0 * r.sleeper_share),
+            format!("{:.1}", r.wall_bounces_per_step),
             format!(
                 "{} / {} / {}",
                 r.events_per_disc_step[0], r.events_per_disc_step[1], r.events_per_disc_step[2]

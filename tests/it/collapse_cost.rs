@@ -7,7 +7,10 @@
 //!
 //! Where those events come from is counted too: in the collapse most contacts are the two
 //! rules' against inelastic collapse, the TC rule's elastic ones and those that rebound at
-//! the rest speed; with the TC rule off none is elastic, and an elastic pile has neither.
+//! the rest speed; with the TC rule off none is elastic, and an elastic pile has neither. And
+//! most are between awake discs: the events in which a disc strikes a support at rest (a
+//! sleeping disc or a wall), the only ones a closed form for a disc settling on its support
+//! could stand for, are a small share of them.
 
 use discs::bench::measure_pile;
 use discs::law::{CollapseModel, TcRule};
@@ -23,6 +26,9 @@ const P99_EVENTS: u32 = 16;
 const RULES_SHARE: f64 = 0.75;
 /// The ledger's bound.
 const DRIFT_TOL: f64 = 1e-9;
+/// In the e = 0.5 collapse, contacts against a sleeping disc and wall bounces make at most
+/// this share of its events.
+const SUPPORT_SHARE: f64 = 0.2;
 
 #[test]
 fn the_collapse_costs_a_few_events_per_disc_and_step() {
@@ -82,5 +88,22 @@ fn the_collapses_contacts_are_mostly_the_rules_against_inelastic_collapse() {
         "e = 1: {:.1}% elastic by the rule, {:.1}% at the rest speed (both must be none)",
         100.0 * elastic.tc_elastic_share,
         100.0 * elastic.rest_speed_share
+    );
+}
+
+#[test]
+fn the_collapses_events_are_mostly_between_awake_discs() {
+    let r = measure_pile(N, E, CollapseModel::default()).expect("the pile runs");
+    let against_sleepers = r.sleeper_share * r.contacts_per_step;
+    let events = r.contacts_per_step + r.wall_bounces_per_step;
+    let support = (against_sleepers + r.wall_bounces_per_step) / events;
+    assert!(
+        r.sleeper_share > 0.0 && r.wall_bounces_per_step > 0.0 && support <= SUPPORT_SHARE,
+        "{:.1}% of the events strike a support at rest ({:.2} contacts against sleepers and {:.2} wall bounces of {:.2} events per step; at most {:.0}%)",
+        100.0 * support,
+        against_sleepers,
+        r.wall_bounces_per_step,
+        events,
+        100.0 * SUPPORT_SHARE
     );
 }

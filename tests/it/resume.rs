@@ -234,7 +234,7 @@ fn bytes_that_are_not_this_builds_checkpoint_are_refused() {
 /// and the format they were written under. Elastic runs never change in a bit, so these move
 /// only when a field of the state is added, removed or changes type. Then a file of the old
 /// layout would be misread, so raise `CHECKPOINT_FORMAT` and write the new figures here.
-const LAYOUT: (u32, usize, u64) = (3, 50_260, 0x212b_9300_4a7e_a5f8);
+const LAYOUT: (u32, usize, u64) = (4, 50_292, 0xa7f6_26c1_1aa8_bf0b);
 
 #[test]
 fn the_checkpoint_format_changes_with_the_layout_of_the_state() {

@@ -17,6 +17,12 @@ pub struct ContactStats {
     /// Contacts resolved so far that rebounded at the rest speed, faster than e·v_in would
     /// ([`crate::contact::law::ContactLaw::rest_speed_m_s`]).
     pub rest_speed_contacts: u64,
+    /// Contacts resolved so far against a sleeping disc, an obstacle at rest: with the wall
+    /// bounces ([`ContactStats::wall_bounces`]) the events a closed form for a disc settling
+    /// on a support at rest could stand for.
+    pub sleeper_contacts: u64,
+    /// Wall bounces the event stage resolved so far, as events.
+    pub wall_bounces: u64,
     /// Discs pushed apart at the end of a step so far, for an overlap deeper than
     /// [`super::events::PUSH_TOLERANCE`] of a radius (their energy change is logged as a correction).
     pub overlap_pushes: u64,

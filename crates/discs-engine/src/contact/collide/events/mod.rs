@@ -453,6 +453,7 @@ impl Stage<'_> {
         let outcome = impulses::impact(contact, d);
         self.stats.tc_elastic_contacts += u64::from(e > self.law.restitution);
         self.stats.rest_speed_contacts += u64::from(rebound > e * approach);
+        self.stats.sleeper_contacts += u64::from(obstacle.is_some());
         if obstacle.is_none() {
             // (A sleeping obstacle takes its impulse as a wall does.)
             self.stats.momentum_change_kg_m_s += outcome.momentum_kg_m_s;
@@ -562,6 +563,7 @@ impl Stage<'_> {
         if let Some(w) = weighed {
             self.state.recent.record(k, w.now_s, w.weight);
         }
+        self.stats.wall_bounces += 1;
         let bounce_loss_j =
             kinetic_loss_j(body.mass_kg, hit.contact.vel_m_s, vel_m_s) + spin_loss_j;
         let state = DiscState {
