@@ -16,20 +16,30 @@ pub enum Part {
     Pile,
     /// `discs bench --vs-rapier BIN`: the pile here and in rapier2d-f64, side by side.
     VsRapier,
+    /// `discs bench --vs-rapier BIN --duration S`: the first seconds of piles too large for
+    /// rapier's whole run.
+    VsRapierFirst,
     /// `discs bench --long-runs`: memory through long recorded runs.
     LongRuns,
 }
 
 impl Part {
     /// Every part, in the guide's order.
-    pub const ALL: [Part; 4] = [Part::Gas, Part::Pile, Part::VsRapier, Part::LongRuns];
+    pub const ALL: [Part; 5] = [
+        Part::Gas,
+        Part::Pile,
+        Part::VsRapier,
+        Part::VsRapierFirst,
+        Part::LongRuns,
+    ];
 
     /// The commands that write the committed `docs/performance.md`, one per part (the rapier
     /// harness built first: [`RAPIER_BUILD`]).
-    pub const COMMANDS: [&'static str; 4] = [
+    pub const COMMANDS: [&'static str; 5] = [
         "cargo run --release -- bench --out docs",
-        "cargo run --release -- bench --pile --sizes 1000,2000,10000 --out docs",
+        "cargo run --release -- bench --pile --sizes 1000,2000,10000,100000 --out docs",
         "cargo run --release -- bench --vs-rapier comparisons/rapier/target/release/discs-vs-rapier --out docs",
+        "cargo run --release -- bench --vs-rapier comparisons/rapier/target/release/discs-vs-rapier --sizes 10000,100000 --duration 1 --out docs",
         "cargo run --release -- bench --long-runs --out docs",
     ];
 
@@ -40,6 +50,7 @@ impl Part {
             Part::Gas => "bench-gas",
             Part::Pile => "bench-pile",
             Part::VsRapier => "bench-vs-rapier",
+            Part::VsRapierFirst => "bench-vs-rapier-first",
             Part::LongRuns => "bench-long-runs",
         }
     }
@@ -50,6 +61,7 @@ impl Part {
             Part::Gas => "discs bench --out DIR",
             Part::Pile => "discs bench --pile --out DIR",
             Part::VsRapier => "discs bench --vs-rapier BIN --out DIR",
+            Part::VsRapierFirst => "discs bench --vs-rapier BIN --sizes N --duration S --out DIR",
             Part::LongRuns => "discs bench --long-runs --out DIR",
         }
     }
@@ -154,13 +166,14 @@ pub const RAPIER_BUILD: &str =
 /// The whole guide around the sections' contents, in [`Part::ALL`]'s order, a section at a
 /// time.
 #[must_use]
-pub fn document(sections: &[String; 4]) -> String {
-    let [gas, pile, rapier, long] = sections.each_ref().map(|s| s.as_str());
+pub fn document(sections: &[String; 5]) -> String {
+    let [gas, pile, rapier, rapier_first, long] = sections.each_ref().map(|s| s.as_str());
     let parts = Parts {
         commands: Part::COMMANDS.join("\n"),
         gas: gendoc::wrapped(Part::Gas.block(), gas),
         pile: gendoc::wrapped(Part::Pile.block(), pile),
         rapier: gendoc::wrapped(Part::VsRapier.block(), rapier),
+        rapier_first: gendoc::wrapped(Part::VsRapierFirst.block(), rapier_first),
         long: gendoc::wrapped(Part::LongRuns.block(), long),
     };
     [
@@ -179,6 +192,7 @@ struct Parts {
     gas: String,
     pile: String,
     rapier: String,
+    rapier_first: String,
     long: String,
 }
 
@@ -294,7 +308,11 @@ settling on its support could stand for; the rest are contacts between awake dis
 
 /// The guide's rapier section.
 fn section_rapier(parts: &Parts) -> String {
-    let Parts { rapier, .. } = parts;
+    let Parts {
+        rapier,
+        rapier_first,
+        ..
+    } = parts;
     format!(
         r"
 ## Beside rapier: `discs bench --vs-rapier BIN`
@@ -316,7 +334,16 @@ inelastic contacts, and any error. Rapier keeps no ledger of what it dissipates,
 cannot be split into the two; this side's *drift* is the ledger's balance, E_kin + E_pot +
 E_diss against the start, which is the integrator's error alone. *Discs against rapier* is
 rapier's wall time over this side's.
-"
+
+A pile of 10⁵ discs takes rapier too long for its whole run, so `--duration S` runs only the
+first S seconds of each pile, on both sides in the same way, into the table below. At these
+sizes a run takes minutes, over which a shared machine's noise averages out, so each side
+runs once. Its last column is an extrapolation, not a measurement: rapier's wall time for
+those seconds times the whole run's length over S, as if each later second cost what the
+first ones did. A pile whose whole run is in the table above shows how far that is off: its
+later seconds, once its discs sleep, cost rapier less than its first.
+
+{rapier_first}"
     )
 }
 

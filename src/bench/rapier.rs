@@ -88,6 +88,14 @@ pub fn parse_harness(stdout: &str) -> anyhow::Result<RapierRun> {
     })
 }
 
+/// The `collisions` pile's whole default run, in simulated seconds: what `--duration` may
+/// shorten, and what a shortened rapier run is extrapolated to.
+#[must_use]
+pub fn whole_run_s() -> f64 {
+    let entry = scenes::find("collisions").expect("collisions is in the table");
+    (entry.defaults)().duration_s
+}
+
 /// The scene file and the recording [`measure`] keeps in `folder` while it runs the pile of
 /// `n` discs at restitution `e`, named for this process: what an interrupted run removes.
 #[must_use]
@@ -99,25 +107,34 @@ pub fn files(n: usize, e: f64, folder: &Path) -> [std::path::PathBuf; 2] {
     ]
 }
 
-/// The `collisions` pile of `n` discs at restitution `e`, run `repeats` times in the harness
-/// `bin` and here, in turns (harness, here, harness, here, …), its scene file and recording
-/// kept in `folder` while they run. Each side's fastest run is kept, since on a shared machine
-/// noise only ever slows a run down; this side's runs must end in the same bits.
+/// The `collisions` pile of `n` discs at restitution `e`, over its first `duration_s` seconds
+/// (`None`: its whole run), run `repeats` times in the harness `bin` and here, in turns
+/// (harness, here, harness, here, …), its scene file and recording kept in `folder` while
+/// they run. Each side's fastest run is kept, since on a shared machine noise only ever slows
+/// a run down; this side's runs must end in the same bits.
 ///
 /// # Errors
 /// When the scene cannot be built, a file cannot be written, the harness fails, a run blows
 /// up, or this side's repeats differ.
-pub fn measure(n: usize, e: f64, bin: &Path, folder: &Path, repeats: usize) -> anyhow::Result<Row> {
+pub fn measure(
+    (n, e): (usize, f64),
+    duration_s: Option<f64>,
+    (bin, folder): (&Path, &Path),
+    repeats: usize,
+) -> anyhow::Result<Row> {
     let entry = scenes::find("collisions").expect("collisions is in the table");
     let mut p = (entry.defaults)();
     p.n_discs = n;
     p.restitution = e;
+    let mut command = format!("discs collisions --n {n} --restitution {e}");
+    if let Some(s) = duration_s {
+        p.duration_s = s;
+        command.push_str(&format!(" --duration {s}"));
+    }
     let built = entry.build(p.clone())?;
     let text = SceneFile::of_builtin(entry, &p)?
         .listing(&built)
-        .to_toml(&format!(
-            "discs collisions --n {n} --restitution {e} --print-discs"
-        ))?;
+        .to_toml(&format!("{command} --print-discs"))?;
     let [path, rrd] = files(n, e, folder);
     std::fs::write(&path, &text)
         .map_err(|err| anyhow::anyhow!("cannot write '{}': {err}", path.display()))?;
@@ -201,6 +218,47 @@ fn run_here(source: &Source, rrd: &Path, e: f64, rapier: RapierRun) -> anyhow::R
         correction: super::correction_share(world, &summary),
         asleep: world.discs.sleeping(),
     })
+}
+
+/// The side-by-side table of piles run over their first `duration_s` seconds, Markdown, with
+/// rapier's whole run extrapolated: its wall time times the whole run's length over
+/// `duration_s`, as if every later second cost what the first ones did.
+#[must_use]
+pub fn first_seconds_table(rows: &[Row], duration_s: f64) -> String {
+    let whole_s = whole_run_s();
+    let mut t = Table::new(&[
+        "e",
+        "N",
+        "simulated (s)",
+        "steps",
+        "rapier: wall time (s)",
+        "rapier: disc-steps/s",
+        "discs: wall time (s)",
+        "discs: disc-steps/s",
+        "discs: drift (its error)",
+        "discs against rapier",
+        &format!("rapier: whole {whole_s} s, extrapolated (s)"),
+    ]);
+    for r in rows {
+        let disc_steps = r.n as f64 * r.steps as f64;
+        t.push(vec![
+            r.restitution.to_string(),
+            r.n.to_string(),
+            duration_s.to_string(),
+            r.steps.to_string(),
+            format!("{:.2}", r.rapier.wall_s),
+            format!("{:.2e}", disc_steps / r.rapier.wall_s),
+            format!("{:.2}", r.wall_s),
+            format!("{:.2e}", disc_steps / r.wall_s),
+            format!("{:+.1e}", r.final_drift),
+            format!("{:.1}×", r.rapier.wall_s / r.wall_s),
+            format!(
+                "about {:.0}, extrapolated",
+                r.rapier.wall_s * whole_s / duration_s
+            ),
+        ]);
+    }
+    t.markdown()
 }
 
 /// The side-by-side table, Markdown.

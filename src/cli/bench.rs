@@ -31,6 +31,10 @@ pub(super) fn command() -> Command {
                 .value_parser(clap::value_parser!(PathBuf))
                 .conflicts_with_all(["long-runs", "pile"]),
         )
+        .arg(
+            clap::arg!(--duration <SECONDS> "with --vs-rapier: both sides simulate only the first SECONDS of each pile, in (0, 10], into a section of its own, with rapier's whole 10 s extrapolated from it: for sizes whose whole run in rapier takes too long")
+                .value_parser(first_seconds),
+        )
         .arg(clap::arg!(--fidelity "instead: the settled collisions pile at --sizes [default: 2000,10000], each --restitution [default: 0,0.5,0.8] and --seeds: its centre-of-mass height, bulk area fraction, time until 95% of its discs sleep and ledger; with --out, into DIR/physics.md")
             .conflicts_with_all(["long-runs", "pile", "vs-rapier"]))
         .arg(
@@ -65,6 +69,9 @@ pub(super) fn action(sub: &ArgMatches) -> Result<Action, CliError> {
             "is taken only with --pile, --fidelity or --vs-rapier",
         )
         .into());
+    }
+    if sub.contains_id("duration") && vs_rapier.is_none() {
+        return Err(InputError::new("--duration", "is taken only with --vs-rapier").into());
     }
     if sub.contains_id("seeds") && !fidelity {
         return Err(InputError::new("--seeds", "is taken only with --fidelity").into());
@@ -106,6 +113,7 @@ pub(super) fn action(sub: &ArgMatches) -> Result<Action, CliError> {
             bin: bin.clone(),
             sizes: sizes(sub, &[1_000, 2_000, 10_000]),
             restitutions: restitutions(sub, &[0.5]),
+            duration_s: sub.get_one::<f64>("duration").copied(),
             out,
         });
     }
@@ -142,6 +150,15 @@ fn bench_out(sub: &ArgMatches) -> Result<Option<PathBuf>, CliError> {
             Err(InputError::new("--out", format!("'{}' is not a folder", out.display())).into())
         }
         out => Ok(out.cloned()),
+    }
+}
+
+/// A parser for `--duration` with `--vs-rapier`: seconds in (0, the pile's whole run].
+fn first_seconds(text: &str) -> Result<f64, String> {
+    let whole_s = discs::bench::rapier::whole_run_s();
+    match text.parse::<f64>() {
+        Ok(s) if s > 0.0 && s <= whole_s => Ok(s),
+        _ => Err(format!("must be a number of seconds in (0, {whole_s}]")),
     }
 }
 

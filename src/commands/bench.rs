@@ -274,15 +274,16 @@ pub fn fidelity(
 }
 
 /// The `collisions` pile at each of `sizes` and `restitutions`, run in the rapier harness
-/// `bin` and here on the same discs, side by side.
+/// `bin` and here on the same discs, side by side: over the whole run, or with `duration_s`
+/// over its first seconds only, into a section of its own.
 ///
 /// # Errors
 /// When a scene cannot be built, a file cannot be written, the harness fails or a run blows
 /// up.
 pub fn vs_rapier(
     bin: &Path,
-    sizes: &[usize],
-    restitutions: &[f64],
+    (sizes, restitutions): (&[usize], &[f64]),
+    duration_s: Option<f64>,
     out: Option<&Path>,
 ) -> anyhow::Result<()> {
     let folder = std::env::temp_dir();
@@ -293,10 +294,17 @@ pub fn vs_rapier(
         }
     }
     discs::interrupt::exit_on_signal(cleanup);
+    // A run of the first seconds is for piles whose runs take minutes, over which the noise
+    // of a shared machine averages out: each side runs once.
+    let repeats = if duration_s.is_some() {
+        1
+    } else {
+        bench::REPEATS
+    };
     let mut rows = Vec::new();
     for &e in restitutions {
         for &n in sizes {
-            let row = bench::rapier::measure(n, e, bin, &folder, bench::REPEATS)?;
+            let row = bench::rapier::measure((n, e), duration_s, (bin, &folder), repeats)?;
             tell!("{}", row.rapier.summary);
             tell!(
                 "discs: {n} discs, {} steps in {:.2} s, drift {:+.3e}, {} of {n} asleep at the end",
@@ -308,14 +316,21 @@ pub fn vs_rapier(
             rows.push(row);
         }
     }
-    let table = bench::rapier::table(&rows);
-    say!("{table}");
-    let command = format!(
+    let mut command = format!(
         "discs bench --vs-rapier {} --sizes {} --restitution {}",
         bin.display(),
         list(sizes),
         list(restitutions)
     );
+    if let Some(s) = duration_s {
+        let table = bench::rapier::first_seconds_table(&rows, s);
+        say!("{table}");
+        command.push_str(&format!(" --duration {s}"));
+        let section = format!("{}{table}", doc::measured_by(&command));
+        return report(out, doc::Part::VsRapierFirst, &section);
+    }
+    let table = bench::rapier::table(&rows);
+    say!("{table}");
     let mut headline = Vec::new();
     for r in largest_per_restitution(&rows, restitutions, |r| (r.restitution, r.n)) {
         headline.push(discs::table::row(&[

@@ -2,7 +2,9 @@
 //! same discs: the harness is handed a scene file listing every disc of the pile, this side
 //! runs that same file, and a harness that ran another number of discs is refused. Checked
 //! with a stand-in harness (a shell script) that counts the discs of the file it is given,
-//! so that no test builds rapier; the scene file and the recording leave no trace.
+//! so that no test builds rapier; the scene file and the recording leave no trace. With
+//! `--duration S` both sides run only the pile's first S seconds, into a section of its own
+//! whose rapier figure for the whole run is marked as an extrapolation.
 
 use crate::common;
 use std::path::Path;
@@ -27,16 +29,34 @@ fn stand_in(dir: &Path, discs_reported: &str) -> std::path::PathBuf {
 /// `discs bench --vs-rapier harness --sizes N --out out` in `dir`, its temporary files in
 /// `dir/tmp`.
 fn bench(dir: &Path, harness: &Path) -> Output {
+    bench_with(dir, harness, &[])
+}
+
+/// [`bench`] with `more` flags.
+fn bench_with(dir: &Path, harness: &Path, more: &[&str]) -> Output {
     let tmp = dir.join("tmp");
     std::fs::create_dir_all(&tmp).expect("tmp");
     Command::new(env!("CARGO_BIN_EXE_discs"))
         .args(["bench", "--vs-rapier"])
         .arg(harness)
         .args(["--sizes", &N.to_string(), "--out", "out"])
+        .args(more)
         .env("TMPDIR", &tmp)
         .current_dir(dir)
         .output()
         .expect("run discs")
+}
+
+/// The cells of the e = 0.5 row of a section's table, the first cell empty (before the
+/// first `|`).
+fn e_half_row(block: &str) -> Vec<&str> {
+    block
+        .lines()
+        .find(|l| l.starts_with("| 0.5 |"))
+        .unwrap_or_else(|| panic!("no e = 0.5 row in {block}"))
+        .split('|')
+        .map(str::trim)
+        .collect()
 }
 
 #[test]
@@ -51,13 +71,7 @@ fn both_sides_run_the_same_discs_and_the_table_says_so() {
     );
     let doc = std::fs::read_to_string(dir.join("out/performance.md")).expect("performance.md");
     let block = discs::gendoc::block(&doc, "bench-vs-rapier").expect("its section");
-    let row: Vec<&str> = block
-        .lines()
-        .find(|l| l.starts_with("| 0.5 |"))
-        .unwrap_or_else(|| panic!("no e = 0.5 row in {block}"))
-        .split('|')
-        .map(str::trim)
-        .collect();
+    let row = e_half_row(block);
     // | e | N | steps | rapier: wall, rate, asleep, ΔE | discs: wall, rate, asleep, ΔE, drift, pushes | ratio |
     assert_eq!(&row[1..4], ["0.5", &N.to_string(), "10000"], "row {row:?}");
     assert_eq!(row[4], "2.00", "the harness's own wall time: {row:?}");
@@ -104,4 +118,51 @@ fn a_harness_that_ran_other_discs_is_refused() {
         "nothing written for a refused comparison"
     );
     assert!(common::files_in(&dir.join("tmp")).is_empty());
+}
+
+#[test]
+fn the_first_second_is_run_on_both_sides_and_the_whole_run_is_marked_extrapolated() {
+    let dir = common::scratch("vs-rapier-first");
+    // The stand-in counts the discs only of a file that runs for 1 s.
+    let harness = stand_in(
+        &dir,
+        r#"$(grep -q '^duration_s = 1.0$' "$1" && grep -c '^\[\[disc\]\]' "$1")"#,
+    );
+    let out = bench_with(&dir, &harness, &["--duration", "1"]);
+    assert!(
+        out.status.success(),
+        "bench --vs-rapier --duration 1 failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let doc = std::fs::read_to_string(dir.join("out/performance.md")).expect("performance.md");
+    assert!(
+        discs::gendoc::block(&doc, "bench-vs-rapier")
+            .is_some_and(|b| b.starts_with("Not measured yet")),
+        "the whole-run section is left as it was"
+    );
+    let block = discs::gendoc::block(&doc, "bench-vs-rapier-first").expect("its section");
+    assert!(
+        block.contains("--duration 1"),
+        "the command names the duration: {block}"
+    );
+    let row = e_half_row(block);
+    // | e | N | simulated | steps | rapier: wall, rate | discs: wall, rate, drift | ratio | extrapolated |
+    assert_eq!(
+        &row[1..5],
+        ["0.5", &N.to_string(), "1", "1000"],
+        "one simulated second, 1,000 steps here: {row:?}"
+    );
+    assert_eq!(row[5], "2.00", "the harness's own wall time: {row:?}");
+    assert_eq!(
+        row[11], "about 20, extrapolated",
+        "rapier's 2 s for 1 s of 10, marked as an extrapolation: {row:?}"
+    );
+    assert!(common::files_in(&dir.join("tmp")).is_empty());
+    let refused = common::discs(&dir, &["bench", "--pile", "--duration", "1"]);
+    let stderr = String::from_utf8_lossy(&refused.stderr);
+    assert_eq!(refused.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("--duration") && stderr.contains("--vs-rapier"),
+        "one line naming the flag: {stderr}"
+    );
 }
