@@ -39,7 +39,7 @@ impl Part {
         "cargo run --release -- bench --out docs",
         "cargo run --release -- bench --pile --sizes 1000,2000,10000,100000 --out docs",
         "cargo run --release -- bench --vs-rapier comparisons/rapier/target/release/discs-vs-rapier --out docs",
-        "cargo run --release -- bench --vs-rapier comparisons/rapier/target/release/discs-vs-rapier --sizes 10000,100000 --duration 1 --out docs",
+        "cargo run --release -- bench --vs-rapier comparisons/rapier/target/release/discs-vs-rapier --sizes 10000 --duration 1 --out docs",
         "cargo run --release -- bench --long-runs --out docs",
     ];
 
