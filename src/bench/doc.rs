@@ -299,7 +299,7 @@ a sleeping one to wake it: each woken disc settles, and pays its events, again.
 
 *Against a sleeping disc* is the share of the contacts in which one disc slept, an obstacle
 at rest; *wall bounces per step* counts the bounces the event stage resolved (the integrate
-stage's own bounces, of discs that met no other, are not events). Together they are the
+stage's own bounces, of discs the event stage never followed, are not events). Together they are the
 events in which a disc strikes a support at rest, the only ones that a closed form for a disc
 settling on its support could stand for; the rest are contacts between awake discs.
 "

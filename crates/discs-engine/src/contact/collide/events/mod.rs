@@ -179,7 +179,7 @@ impl Stage<'_> {
     }
 
     fn generation(&self, i: usize) -> u32 {
-        self.state.segments.get(i).map_or(0, |s| s.generation)
+        self.state.segments.generation(i)
     }
 
     fn retest_partners<D: Dynamics>(
@@ -273,14 +273,15 @@ impl Stage<'_> {
     }
 
     /// Disc `k`'s segment: as stored once followed, else free from the step's start.
-    fn segment(&self, k: usize, start: &StepStart<'_>) -> Segment {
+    fn segment<D: Dynamics>(&self, k: usize, cx: &Ctx<'_, '_, D>) -> Segment {
+        let start = cx.start;
         self.state.segments.get(k).copied().unwrap_or(Segment {
             t_s: 0.0,
+            end_s: cx.dt_s,
             state: start_state(start, k),
             spin: start.spin_of(k),
             hit: None,
             tally: Tally::default(),
-            generation: 0,
             given_up: false,
         })
     }
@@ -334,22 +335,21 @@ impl Stage<'_> {
                 None => (None, Some(state)),
             },
         };
-        let generation = self.generation(k) + 1;
         let seg = Segment {
             t_s,
+            end_s: Segment::ends_at(t_s, hit, cx.dt_s),
             state,
             spin,
             hit,
             tally,
-            generation,
             given_up,
         };
-        self.state.segments.set(k, seg);
+        let generation = self.state.segments.set(k, seg);
         if let Some(h) = hit {
             queue.push(Event::wall(t_s + h.at_s, k, generation));
         }
         // The free path to the segment's end bounds where it can meet another disc.
-        let end_s = seg.end_s(cx.dt_s);
+        let end_s = seg.end_s;
         let end =
             free_end.unwrap_or_else(|| cx.dynamics.free(state, end_s - t_s, body).unwrap_or(state));
         let moved = (end.pos_m - state.pos_m).length();
@@ -435,7 +435,7 @@ impl Stage<'_> {
         let obstacle = self
             .sleep
             .wake_or_obstacle(stage, [i, j], approach, d, cx.dynamics);
-        let (si, sj) = (self.segment(i, cx.start), self.segment(j, cx.start));
+        let (si, sj) = (self.segment(i, cx), self.segment(j, cx));
         let tc = (self.law.tc, cx.dt_s);
         let recent = self.state.recent.weigh_contact([i, j], t, obstacle, tc);
         let e = self
@@ -484,7 +484,7 @@ impl Stage<'_> {
             if obstacle == Some(k) {
                 continue;
             }
-            let seg = self.segment(k, cx.start);
+            let seg = self.segment(k, cx);
             let from = SegmentStart {
                 t_s: t,
                 state,
@@ -535,7 +535,7 @@ impl Stage<'_> {
         d: &Discs,
         queue: &mut EventQueue,
     ) -> bool {
-        let seg = self.segment(k, cx.start);
+        let seg = self.segment(k, cx);
         let Some(hit) = seg.hit else {
             return false;
         };
@@ -556,7 +556,8 @@ impl Stage<'_> {
             if let Some(s) = self.state.segments.get_mut(k) {
                 s.given_up = true;
                 s.hit = None;
-                s.generation += 1;
+                s.end_s = cx.dt_s;
+                self.state.segments.bump(k);
             }
             return false;
         }

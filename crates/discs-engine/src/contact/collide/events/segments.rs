@@ -4,24 +4,27 @@ use crate::contact::collide::dynamics::WallHit;
 use crate::dynamics::integrators::DiscState;
 use crate::dynamics::store::Spin;
 
-/// A free segment of one disc's path through the current step.
+/// A free segment of one disc's path through the current step. What a contact time reads of
+/// it (its start, its state then, its end and whether it gave up) comes first
+/// and fills one cache line, on which a segment starts.
 #[derive(Clone, Copy, Debug, serde::Serialize, serde::Deserialize)]
+#[repr(C, align(64))]
 pub(super) struct Segment {
     /// When it starts, seconds into the step.
     pub(super) t_s: f64,
     /// The state then.
     pub(super) state: DiscState,
+    /// When it ends, seconds into the step: at its wall contact, or at the end of the step.
+    pub(super) end_s: f64,
+    /// Past [`crate::contact::collide::settings::ContactSettings::max_events_per_disc_step`] (or resting exactly on a wall): the rest of the step
+    /// is taken with the walls' own bounces, and no longer tested for contacts.
+    pub(super) given_up: bool,
     /// The disc's spin then (zero while no disc turns).
     pub(super) spin: Spin,
     /// Its first wall contact before the end of the step, if any (an event).
     pub(super) hit: Option<WallHit>,
     /// What this disc's events have done so far in the step.
     pub(super) tally: Tally,
-    /// Bumped each time the segment is cut, so queued events that predate it are dropped.
-    pub(super) generation: u32,
-    /// Past [`crate::contact::collide::settings::ContactSettings::max_events_per_disc_step`] (or resting exactly on a wall): the rest of the step
-    /// is taken with the walls' own bounces, and no longer tested for contacts.
-    pub(super) given_up: bool,
 }
 
 /// Where a new segment of a disc starts: its time in the step, its state, its wall contact
@@ -54,78 +57,109 @@ pub(super) struct Tally {
 }
 
 /// Each disc's cut segment in the current step. The pair tests ask for a disc's segment
-/// several times per candidate pair, and most discs are never cut, so a disc holds only a
-/// 4-byte slot and the few cut discs' segments are kept together: at N = 10⁵ a whole
-/// segment per disc would be 14 MB, read at random.
+/// several times per candidate pair, and the event loop checks the generations of both discs
+/// of every event it pops, most of them stale. So a disc's generation is a 4-byte slot of its
+/// own (0 while it is not cut), which at N = 10⁵ keeps those checks in a 400 kB table, and its
+/// segment is stored at its own index: a large world keeps its discs in the grid's cell order
+/// ([`crate::pipeline::world::REORDER_EVERY`]), so the segments of neighbours lie near each
+/// other in memory.
 #[derive(Clone, Debug, Default, serde::Serialize, serde::Deserialize)]
 pub(crate) struct Segments {
-    /// Per disc: the index of its segment in `live`, or [`Segments::UNCUT`].
-    pub(super) slot: Vec<u32>,
+    /// Per disc: its segment's generation, bumped each time the segment is cut, so that
+    /// queued events that predate it are dropped; 0 while it is not cut in the current step.
+    pub(super) generation: Vec<u32>,
     /// The discs cut in the current step, in the order they were first cut.
     pub(super) cut: Vec<u32>,
-    /// Their segments, in the same order: `live[s]` is disc `cut[s]`'s.
-    pub(super) live: Vec<Segment>,
+    /// Per disc: its segment, valid only while the disc is cut.
+    pub(super) by_disc: Vec<Segment>,
 }
 
 impl Segments {
-    /// The slot of a disc not cut in the current step.
-    pub(super) const UNCUT: u32 = u32::MAX;
-
     /// Disc `k`'s segment, if it has been cut in the current step.
     #[inline]
     pub(super) fn get(&self, k: usize) -> Option<&Segment> {
-        match self.slot[k] {
-            Self::UNCUT => None,
-            s => Some(&self.live[s as usize]),
-        }
+        self.is_cut(k).then(|| &self.by_disc[k])
     }
 
     /// Disc `k`'s segment to change, if it has been cut in the current step.
     #[inline]
     pub(super) fn get_mut(&mut self, k: usize) -> Option<&mut Segment> {
-        match self.slot[k] {
-            Self::UNCUT => None,
-            s => Some(&mut self.live[s as usize]),
-        }
+        self.is_cut(k).then(|| &mut self.by_disc[k])
     }
 
     /// Whether disc `k` has been cut in the current step.
     #[inline]
     pub(super) fn is_cut(&self, k: usize) -> bool {
-        self.slot[k] != Self::UNCUT
+        self.generation[k] != 0
     }
 
-    /// Make `seg` disc `k`'s segment.
-    pub(super) fn set(&mut self, k: usize, seg: Segment) {
-        match self.slot[k] {
-            Self::UNCUT => {
-                self.slot[k] = self.live.len() as u32;
-                self.cut.push(k as u32);
-                self.live.push(seg);
-            }
-            s => self.live[s as usize] = seg,
+    /// The generation of disc `k`'s segment: 0 while it is not cut.
+    #[inline]
+    pub(super) fn generation(&self, k: usize) -> u32 {
+        self.generation[k]
+    }
+
+    /// Make `seg` disc `k`'s segment; returns its generation.
+    pub(super) fn set(&mut self, k: usize, seg: Segment) -> u32 {
+        if !self.is_cut(k) {
+            self.cut.push(k as u32);
         }
+        self.by_disc[k] = seg;
+        self.bump(k)
+    }
+
+    /// A new generation for disc `k`'s segment, changed in place, so that the events queued
+    /// on it are dropped; returns it.
+    pub(super) fn bump(&mut self, k: usize) -> u32 {
+        self.generation[k] += 1;
+        self.generation[k]
     }
 
     /// Uncut every disc cut in the last step, for a step of `n` discs.
     pub(super) fn reset(&mut self, n: usize) {
-        crate::dynamics::store::unmark(&mut self.slot, &mut self.cut, Self::UNCUT, n);
-        self.live.clear();
+        crate::dynamics::store::unmark(&mut self.generation, &mut self.cut, 0, n);
+        self.by_disc.resize(n, Segment::UNSET);
     }
 
     /// How many discs have been cut in the current step.
     pub(super) fn len(&self) -> usize {
-        self.live.len()
+        self.cut.len()
     }
 
     /// The `s`-th disc cut in the current step, in the order they were first cut, and its
     /// segment.
     pub(super) fn nth(&self, s: usize) -> (usize, &Segment) {
-        (self.cut[s] as usize, &self.live[s])
+        let k = self.cut[s] as usize;
+        (k, &self.by_disc[k])
     }
 }
 
 impl Segment {
+    /// What an uncut disc's place holds: never read ([`Segments::get`] reads a disc's
+    /// segment only once it is cut).
+    const UNSET: Segment = Segment {
+        t_s: 0.0,
+        end_s: 0.0,
+        state: DiscState {
+            pos_m: glam::DVec2::ZERO,
+            vel_m_s: glam::DVec2::ZERO,
+            dissipated_j: 0.0,
+        },
+        spin: Spin {
+            angle_rad: 0.0,
+            angular_velocity_rad_s: 0.0,
+        },
+        hit: None,
+        tally: Tally {
+            bounces: 0,
+            contacts: 0,
+            bounce_loss_j: 0.0,
+            followed: false,
+            woken: false,
+        },
+        given_up: false,
+    };
+
     /// Contacts and wall bounces of this disc so far in the step.
     pub(super) fn events(&self) -> u32 {
         self.tally.contacts + self.tally.bounces
@@ -136,8 +170,9 @@ impl Segment {
         self.spin.turned(t_s - self.t_s)
     }
 
-    /// When the segment ends: at its wall contact, or at the end of the step.
-    pub(super) fn end_s(&self, dt_s: f64) -> f64 {
-        self.hit.map_or(dt_s, |h| self.t_s + h.at_s)
+    /// When a segment from `t_s` with this wall contact ends in a step of `dt_s`: at its
+    /// wall contact, or at the end of the step.
+    pub(super) fn ends_at(t_s: f64, hit: Option<WallHit>, dt_s: f64) -> f64 {
+        hit.map_or(dt_s, |h| t_s + h.at_s)
     }
 }

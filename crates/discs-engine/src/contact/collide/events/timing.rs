@@ -67,7 +67,7 @@ impl<D: Dynamics> Trajectories<'_, D> {
         match self.segments.get(k) {
             None => Some((0.0, dt_s)),
             Some(seg) if seg.given_up => None,
-            Some(seg) => Some((seg.t_s, seg.end_s(dt_s))),
+            Some(seg) => Some((seg.t_s, seg.end_s)),
         }
     }
 
