@@ -103,8 +103,10 @@ impl PartialOrd for Event {
 /// Buckets of a step per disc: about a bucket for every few events resolved in a collapse.
 pub(super) const DISCS_PER_BUCKET: usize = 8;
 
-/// At most this many buckets in a step.
-const MAX_BUCKETS: usize = 1 << 16;
+/// At most this many buckets in a step. Each push writes to the end of its bucket's list, and
+/// the ends of many more lists than this are scattered over more memory than the fastest
+/// caches hold: above N = 8,192 a bucket has more than 8 discs.
+const MAX_BUCKETS: usize = 1 << 10;
 
 /// The queue of one step ([`EventQueue::reset`] starts one), reused from step to step.
 #[derive(Clone, Debug, Default, serde::Serialize, serde::Deserialize)]
