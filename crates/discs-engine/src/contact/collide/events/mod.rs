@@ -553,12 +553,7 @@ impl Stage<'_> {
         if hit.at_s == 0.0 && vel_m_s == hit.contact.vel_m_s {
             // No progress possible (resting exactly on a wall, no rest speed): finish the step
             // with the walls' own fallback.
-            if let Some(s) = self.state.segments.get_mut(k) {
-                s.given_up = true;
-                s.hit = None;
-                s.end_s = cx.dt_s;
-                self.state.segments.bump(k);
-            }
+            self.state.segments.give_up(k, cx.dt_s);
             return false;
         }
         if let Some(w) = weighed {

@@ -81,10 +81,19 @@ impl Segments {
         self.is_cut(k).then(|| &self.by_disc[k])
     }
 
-    /// Disc `k`'s segment to change, if it has been cut in the current step.
-    #[inline]
-    pub(super) fn get_mut(&mut self, k: usize) -> Option<&mut Segment> {
-        self.is_cut(k).then(|| &mut self.by_disc[k])
+    /// Disc `k`'s segment, if it has been cut in the current step, gives up on events for
+    /// the rest of a step of `dt_s` (resting exactly on a wall, with no progress possible):
+    /// no wall contact ahead, an end at the step's, and a new generation, so that the events
+    /// queued on it are dropped.
+    pub(super) fn give_up(&mut self, k: usize, dt_s: f64) {
+        if !self.is_cut(k) {
+            return;
+        }
+        let seg = &mut self.by_disc[k];
+        seg.given_up = true;
+        seg.hit = None;
+        seg.end_s = Segment::ends_at(seg.t_s, None, dt_s);
+        self.bump(k);
     }
 
     /// Whether disc `k` has been cut in the current step.
@@ -108,9 +117,9 @@ impl Segments {
         self.bump(k)
     }
 
-    /// A new generation for disc `k`'s segment, changed in place, so that the events queued
-    /// on it are dropped; returns it.
-    pub(super) fn bump(&mut self, k: usize) -> u32 {
+    /// A new generation for disc `k`'s segment, so that the events queued on it are dropped;
+    /// returns it.
+    fn bump(&mut self, k: usize) -> u32 {
         self.generation[k] += 1;
         self.generation[k]
     }
