@@ -6,6 +6,7 @@
 
 mod ball;
 mod bounce;
+pub mod collapse;
 pub mod column;
 mod drag;
 pub mod file;
@@ -120,19 +121,18 @@ impl Scene {
 
     /// How large the recording and how long the run will be, roughly, before it starts: the
     /// frames times [`BYTES_PER_DISC_FRAME`] (plus [`PHASE_TRAIL_BYTES`] per run), and the
-    /// disc-steps at [`ASSUMED_DISC_STEPS_PER_S`], plus, for an inelastic pile under gravity,
-    /// the contacts of its collapse ([`COLLAPSE_CONTACTS_PER_DISC`] at
-    /// [`ASSUMED_S_PER_COLLAPSE_CONTACT`] each, over the time a disc takes to fall the box).
+    /// disc-steps at [`ASSUMED_DISC_STEPS_PER_S`] (for a pile that sleeps, those of its
+    /// collapse at the rate of colliding discs under forces), plus, for an inelastic pile
+    /// under gravity, the contacts of its collapse that fall in the run's span of simulated
+    /// time ([`collapse::collapse_seconds`]).
     #[must_use]
     pub fn estimate(&self) -> Estimate {
-        let rate = |r: &Run| {
-            let k = match r.world.contact_mode() {
-                Some(ContactMode::Impulses) => 0,
-                None => 1,
-                Some(ContactMode::Events) if collapses(&r.world) && r.world.sleeps() => 3,
-                Some(ContactMode::Events) => 2,
-            };
-            ASSUMED_DISC_STEPS_PER_S[k]
+        // The kind of run, as an index into ASSUMED_DISC_STEPS_PER_S.
+        let kind = |r: &Run| match r.world.contact_mode() {
+            Some(ContactMode::Impulses) => 0,
+            None => 1,
+            Some(ContactMode::Events) if collapse::collapses(&r.world) && r.world.sleeps() => 3,
+            Some(ContactMode::Events) => 2,
         };
         let mut e = Estimate {
             bytes: 0.0,
@@ -151,9 +151,19 @@ impl Scene {
             let checkpoints = 1 + every.map_or(0, |k| s.steps.saturating_sub(1) / k);
             let per_disc = CHECKPOINT_BYTES_PER_DISC[usize::from(r.world.collisions.is_some())];
             e.checkpoint_bytes += checkpoints as f64 * discs as f64 * per_disc;
-            e.seconds += discs as f64 * s.steps as f64 / rate(r);
-            if collapses(&r.world) {
-                e.seconds += collapse_seconds(&r.world, s.steps);
+            let dt_s = r.world.dt_s;
+            let from_s = r.world.steps_taken as f64 * dt_s;
+            let span_s = (from_s, from_s + s.steps as f64 * dt_s);
+            // A pile that sleeps runs at the rate of one awake until its collapse is over.
+            let awake_steps = match kind(r) {
+                3 => (collapse::collapse_end_s(&r.world).min(span_s.1) - from_s).max(0.0) / dt_s,
+                _ => 0.0,
+            };
+            let rate = ASSUMED_DISC_STEPS_PER_S;
+            e.seconds += discs as f64
+                * (awake_steps / rate[2] + (s.steps as f64 - awake_steps) / rate[kind(r)]);
+            if collapse::collapses(&r.world) {
+                e.seconds += collapse::collapse_seconds(&r.world, span_s);
             }
         }
         e.bytes += e.checkpoint_bytes;
@@ -199,35 +209,9 @@ impl Scene {
 /// Disc-steps per second that [`Scene::estimate`] assumes on 2 cores, from `discs bench` and the
 /// runs in `docs/performance.md`: a force-free colliding gas, discs without collisions,
 /// colliding discs under forces, and an inelastic pile that sleeps once its collapse is over
-/// (whose collapse [`Scene::estimate`] counts apart).
+/// (whose collapse runs at the rate before, and whose contacts [`Scene::estimate`] counts
+/// apart).
 pub const ASSUMED_DISC_STEPS_PER_S: [f64; 4] = [2e7, 1e7, 3e6, 2e7];
-
-/// The contacts per disc of an inelastic pile's collapse, c₀·(N/10³)^γ as (c₀, γ):
-/// `discs bench --pile` counts about 1,000, 1,300 and 2,200 per disc in the e = 0.5
-/// `collisions` pile at N = 10³, 2·10³ and 10⁴, nearly all in its collapse.
-pub const COLLAPSE_CONTACTS_PER_DISC: (f64, f64) = (1000.0, 0.33);
-
-/// Seconds per contact of a collapse on 2 cores (`discs bench --pile` measures 1.3 to 1.6 µs; the estimate errs long).
-pub const ASSUMED_S_PER_COLLAPSE_CONTACT: f64 = 2e-6;
-
-/// Whether `world` is a pile that collapses: colliding under gravity with e < 1, so that its
-/// discs fall and pile up in a burst of contacts that costs far more than its disc-steps.
-fn collapses(world: &World) -> bool {
-    world.gravity_m_s2() > 0.0 && world.collisions.is_some() && world.law.restitution < 1.0
-}
-
-/// The time that a collapsing pile's contacts take over `steps` steps: the contacts of
-/// [`COLLAPSE_CONTACTS_PER_DISC`] at [`ASSUMED_S_PER_COLLAPSE_CONTACT`] each, spread evenly
-/// over the time a disc takes to fall the box's height, √(2H/g), of which the run covers
-/// what its duration reaches.
-fn collapse_seconds(world: &World, steps: u64) -> f64 {
-    let n = world.discs.len() as f64;
-    let (c0, gamma) = COLLAPSE_CONTACTS_PER_DISC;
-    let contacts = n * c0 * (n / 1000.0).powf(gamma);
-    let fall_s = (2.0 * world.walls.height_m / world.gravity_m_s2()).sqrt();
-    let share = (steps as f64 * world.dt_s / fall_s).min(1.0);
-    contacts * share * ASSUMED_S_PER_COLLAPSE_CONTACT
-}
 
 /// A run's rough size and duration, for the warning before a large run.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -11,9 +11,16 @@
 //! most are between awake discs: the events in which a disc strikes a support at rest (a
 //! sleeping disc or a wall), the only ones a closed form for a disc settling on its support
 //! could stand for, are a small share of them.
+//!
+//! And the run estimate knows what a collapse costs and when: at N = 2,000 its contacts per
+//! disc are the pile's, and the share of them it puts before each moment of the run is the
+//! share the pile has resolved by then, within a few percent. A pile whose contacts the
+//! estimate spread evenly over the fall time would miss it by almost half of them.
 
 use discs::bench::measure_pile;
 use discs::law::{CollapseModel, TcRule};
+use discs::scenes::collapse::{self, COLLAPSE_ROWS};
+use discs::simulate::{Frame, Observer};
 
 /// Discs in the pile.
 const N: usize = 600;
@@ -105,5 +112,83 @@ fn the_collapses_events_are_mostly_between_awake_discs() {
         r.wall_bounces_per_step,
         events,
         100.0 * SUPPORT_SHARE
+    );
+}
+
+/// The pile whose collapse the estimate is held to: a size it has a row for.
+const ESTIMATE_N: usize = 2000;
+/// The estimate's contacts per disc against the pile's.
+const ESTIMATE_CONTACTS_TOLERANCE: f64 = 0.02;
+/// The estimate's share of the collapse resolved by a moment against the pile's.
+const ESTIMATE_SHARE_TOLERANCE: f64 = 0.05;
+/// The moments checked: every this many steps of the run.
+const ESTIMATE_EVERY_STEPS: u64 = 10;
+
+/// The contacts a run has resolved by each of its frames: (simulated seconds, contacts).
+struct ContactsByTime(Vec<(f64, u64)>);
+
+impl Observer for ContactsByTime {
+    fn frame(&mut self, f: &Frame<'_>) -> anyhow::Result<()> {
+        let contacts = f
+            .world
+            .collisions
+            .as_ref()
+            .map_or(0, |c| c.stats.total_contacts);
+        self.0
+            .push((f.world.steps_taken as f64 * f.world.dt_s, contacts));
+        Ok(())
+    }
+}
+
+#[test]
+fn the_run_estimate_puts_the_collapses_contacts_where_the_pile_has_them() {
+    let entry = discs::scenes::find("collisions").expect("collisions is in the table");
+    let mut p = (entry.defaults)();
+    p.n_discs = ESTIMATE_N;
+    p.restitution = E;
+    p.log_every = Some(ESTIMATE_EVERY_STEPS);
+    let mut scene = entry.build(p).expect("the pile builds");
+    let mut seen = ContactsByTime(Vec::new());
+    scene.simulate(&mut seen).expect("the pile runs");
+    let world = &scene.runs[0].world;
+    let n = ESTIMATE_N as f64;
+    let fall_s = (2.0 * world.walls.height_m / world.gravity_m_s2()).sqrt();
+    assert!(
+        (fall_s / collapse::MEASURED_FALL_S - 1.0).abs() < 1e-6,
+        "the default box falls in {fall_s} s, the rows' in {} s",
+        collapse::MEASURED_FALL_S
+    );
+    assert!(
+        COLLAPSE_ROWS.iter().any(|r| r.n == n),
+        "the estimate has no row for N = {n}"
+    );
+    let total = seen.0.last().expect("frames").1 as f64;
+    let off = collapse::contacts_per_disc(n) / (total / n) - 1.0;
+    assert!(
+        off.abs() <= ESTIMATE_CONTACTS_TOLERANCE,
+        "the estimate counts {:.0} contacts per disc, the pile takes {:.0} ({:+.1}%, bound ±{}%)",
+        collapse::contacts_per_disc(n),
+        total / n,
+        100.0 * off,
+        100.0 * ESTIMATE_CONTACTS_TOLERANCE
+    );
+    // The moment where the estimate's share of the collapse is furthest from the pile's.
+    let (worst_s, estimated, resolved) = seen
+        .0
+        .iter()
+        .map(|&(t_s, c)| (t_s, collapse::share_by(n, t_s / fall_s), c as f64 / total))
+        .fold((0.0, 0.0, 0.0_f64), |w, x| {
+            if (x.1 - x.2).abs() > (w.1 - w.2).abs() {
+                x
+            } else {
+                w
+            }
+        });
+    assert!(
+        (estimated - resolved).abs() <= ESTIMATE_SHARE_TOLERANCE,
+        "by {worst_s:.2} s the estimate puts {:.1}% of the collapse, the pile has resolved {:.1}% (bound ±{:.0} points)",
+        100.0 * estimated,
+        100.0 * resolved,
+        100.0 * ESTIMATE_SHARE_TOLERANCE
     );
 }

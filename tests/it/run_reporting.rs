@@ -318,8 +318,8 @@ const UNANNOUNCED: (f64, f64) = (60.0, 1e8);
 
 #[test]
 fn a_collapsing_pile_is_announced_by_its_contacts_and_no_default_scene_is() {
-    // 10⁵ discs at e = 0.5 for 1 s: 10⁸ disc-steps, half a minute at the rate of colliding
-    // discs under gravity, but a collapse of some 4·10⁸ contacts, which take minutes.
+    // 10⁵ discs at e = 0.5 for 1 s: 10⁸ disc-steps, seconds at the rate of a sleeping pile,
+    // but the first tenth of a collapse of some 7·10⁸ contacts, which takes minutes.
     let dir = common::scratch("run-reporting-collapse");
     let args = [
         "collisions",
