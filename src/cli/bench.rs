@@ -44,7 +44,7 @@ pub(super) fn command() -> Command {
         )
         .arg(
             clap::arg!(--model <LIST>).help(format!(
-                "with --pile or --fidelity: comma-separated models of the inelastic collapse, each a row per size and restitution. A model is a TC rule, window (today's), per-step (the rule before it), off, or window:EVENTS:STEPS and per-step:EVENTS for other parameters, and may end in +wake:W, the wake speed in sleep speeds (today's: {wake}); {filed} is the model the settled pile's fidelity bounds are held to. With --fidelity and two models, the second's means are set against the first's [default: window]",
+                "with --pile or --fidelity: comma-separated models of the inelastic collapse, each a row per size and restitution. A model is a TC rule, window (today's), per-step (the rule before it), off, or window:EVENTS:STEPS and per-step:EVENTS for other parameters, or lossy:EVENTS:STEPS[:ELASTIC], the window with the events the rule made elastic weighing ELASTIC (0 by default), and may end in +wake:W, the wake speed in sleep speeds (today's: {wake}); {filed} is the model the settled pile's fidelity bounds are held to. With --fidelity and two models, the second's means are set against the first's [default: window]",
                 wake = WAKE_PER_SLEEP,
                 filed = CollapseModel::FILED.name()
             ))
@@ -167,7 +167,7 @@ fn model(text: &str) -> Result<CollapseModel, String> {
     CollapseModel::named(text).ok_or_else(|| {
         let names: Vec<&str> = TcRule::ALL.iter().map(|(name, _)| *name).collect();
         format!(
-            "'{text}' is not a collapse model; a model is a TC rule, {}, window:EVENTS:STEPS (EVENTS ≥ 1, STEPS > 0) or per-step:EVENTS (≥ 1), optionally followed by +wake:W, the wake speed in sleep speeds (W > 0)",
+            "'{text}' is not a collapse model; a model is a TC rule, {}, window:EVENTS:STEPS (EVENTS ≥ 1, STEPS > 0), lossy:EVENTS:STEPS[:ELASTIC] (the same, and ELASTIC in [0, 1)) or per-step:EVENTS (≥ 1), optionally followed by +wake:W, the wake speed in sleep speeds (W > 0)",
             names.join(", ")
         )
     })

@@ -50,6 +50,19 @@ pub enum TcRule {
         /// τ, in steps (> 0).
         window_steps: f64,
     },
+    /// [`TcRule::Window`] with the events the rule made elastic weighing less: each lossy
+    /// contact or bounce counts 1 into a disc's recent events, each elastic one
+    /// `elastic_weight`. At 0 only the lossy events count, so that a disc caught in a dense
+    /// pile keeps losing energy at about `events` / `window_steps` events a step however
+    /// often it is struck, where the window turns all of a busy disc's contacts elastic.
+    Lossy {
+        /// The weight at which the rule applies.
+        events: u32,
+        /// τ, in steps (> 0).
+        window_steps: f64,
+        /// What an elastic event weighs, in [0, 1).
+        elastic_weight: f64,
+    },
 }
 
 impl Default for TcRule {
@@ -90,26 +103,49 @@ impl TcRule {
                 events,
                 window_steps,
             } => format!("window:{events}:{window_steps}"),
+            TcRule::Lossy {
+                events,
+                window_steps,
+                elastic_weight: 0.0,
+            } => format!("lossy:{events}:{window_steps}"),
+            TcRule::Lossy {
+                events,
+                window_steps,
+                elastic_weight,
+            } => format!("lossy:{events}:{window_steps}:{elastic_weight}"),
             TcRule::PerStep { events } => format!("per-step:{events}"),
             TcRule::Off => "off".to_owned(),
         }
     }
 
-    /// The rule named `name`: a name in [`TcRule::ALL`], or `window:EVENTS:STEPS` (a whole
-    /// threshold ≥ 1 and a window > 0 steps) or `per-step:EVENTS` (≥ 1) for other parameters.
+    /// The rule named `name`: a name in [`TcRule::ALL`], or `window:EVENTS:STEPS` or
+    /// `lossy:EVENTS:STEPS[:ELASTIC_WEIGHT]` (a whole threshold ≥ 1, a window > 0 steps and a
+    /// weight in [0, 1), 0 by default) or `per-step:EVENTS` (≥ 1) for other parameters.
     #[must_use]
     pub fn named(name: &str) -> Option<TcRule> {
         if let Some(&(_, r)) = TcRule::ALL.iter().find(|(n, _)| *n == name) {
             return Some(r);
         }
         let mut parts = name.split(':');
+        let threshold = |events: &str| events.parse().ok().filter(|&n: &u32| n >= 1);
+        let window = |steps: &str| {
+            steps
+                .parse()
+                .ok()
+                .filter(|&w: &f64| w > 0.0 && w.is_finite())
+        };
         let rule = match (parts.next(), parts.next(), parts.next()) {
             (Some("window"), Some(events), Some(steps)) => TcRule::Window {
-                events: events.parse().ok().filter(|&n: &u32| n >= 1)?,
-                window_steps: steps
-                    .parse()
-                    .ok()
-                    .filter(|&w: &f64| w > 0.0 && w.is_finite())?,
+                events: threshold(events)?,
+                window_steps: window(steps)?,
+            },
+            (Some("lossy"), Some(events), Some(steps)) => TcRule::Lossy {
+                events: threshold(events)?,
+                window_steps: window(steps)?,
+                elastic_weight: match parts.next() {
+                    None => 0.0,
+                    Some(w) => w.parse().ok().filter(|w: &f64| (0.0..1.0).contains(w))?,
+                },
             },
             (Some("per-step"), Some(events), None) => TcRule::PerStep {
                 events: events.parse().ok().filter(|&n: &u32| n >= 1)?,
@@ -127,7 +163,23 @@ impl TcRule {
         match *self {
             TcRule::Off => false,
             TcRule::PerStep { events } => events_in_step >= events,
-            TcRule::Window { events, .. } => recent >= f64::from(events),
+            TcRule::Window { events, .. } | TcRule::Lossy { events, .. } => {
+                recent >= f64::from(events)
+            }
+        }
+    }
+
+    /// What a disc's event weighs in its recent events, when the rule made it `elastic`
+    /// ([`TcRule::elastic`]): 1, but an elastic one's `elastic_weight` under
+    /// [`TcRule::Lossy`] (and no event is weighed under [`TcRule::Off`] and
+    /// [`TcRule::PerStep`]).
+    #[must_use]
+    pub fn event_weight(&self, elastic: bool) -> f64 {
+        match *self {
+            TcRule::Lossy { elastic_weight, .. } if elastic => elastic_weight,
+            TcRule::Lossy { .. } | TcRule::Window { .. } | TcRule::Off | TcRule::PerStep { .. } => {
+                1.0
+            }
         }
     }
 
@@ -135,7 +187,9 @@ impl TcRule {
     #[must_use]
     pub fn window_s(&self, dt_s: f64) -> Option<f64> {
         match *self {
-            TcRule::Window { window_steps, .. } => Some(window_steps * dt_s),
+            TcRule::Window { window_steps, .. } | TcRule::Lossy { window_steps, .. } => {
+                Some(window_steps * dt_s)
+            }
             TcRule::Off | TcRule::PerStep { .. } => None,
         }
     }
@@ -416,6 +470,47 @@ mod tests {
             (filed.tc, 8.0 * 0.04),
             "the filed model applied"
         );
+    }
+
+    #[test]
+    fn the_lossy_rule_weighs_elastic_events_at_its_own_weight_and_names_round_trip() {
+        let lossy = TcRule::named("lossy:6:2").expect("a rule");
+        assert_eq!(
+            lossy,
+            TcRule::Lossy {
+                events: 6,
+                window_steps: 2.0,
+                elastic_weight: 0.0
+            }
+        );
+        let mixed = TcRule::named("lossy:6:2:0.5").expect("a rule");
+        for rule in [lossy, mixed, TcRule::default(), TcRule::Off] {
+            assert_eq!(TcRule::named(&rule.name()), Some(rule), "{}", rule.name());
+        }
+        assert_eq!(
+            (lossy.event_weight(true), lossy.event_weight(false)),
+            (0.0, 1.0),
+            "lossy: only the lossy events count"
+        );
+        assert_eq!(mixed.event_weight(true), 0.5, "an elastic event at half");
+        let window = TcRule::default();
+        assert_eq!(
+            (window.event_weight(true), window.event_weight(false)),
+            (1.0, 1.0),
+            "the window counts every event"
+        );
+        assert_eq!(lossy.window_s(1e-3), Some(2e-3));
+        assert!(lossy.elastic(0, 6.0) && !lossy.elastic(0, 5.9));
+        for bad in [
+            "lossy:6",
+            "lossy:0:2",
+            "lossy:6:0",
+            "lossy:6:2:1",
+            "lossy:6:2:-0.1",
+            "lossy:6:2:0.5:1",
+        ] {
+            assert_eq!(TcRule::named(bad), None, "{bad}");
+        }
     }
 
     #[test]

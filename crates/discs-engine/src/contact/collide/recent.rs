@@ -74,31 +74,44 @@ impl RecentEvents {
         })
     }
 
-    /// The weight of the busier disc's recent events in the contact of `discs` at `t_s` into
-    /// the step, and this contact counted into each disc's that is not a sleeping
-    /// `obstacle`; 0, with nothing counted, unless the rule weighs recent events.
+    /// The TC rule's reading of both discs of a contact at `t_s` into the step
+    /// ([`RecentEvents::weigh`]), and the busier one's weight (0 unless the rule weighs recent
+    /// events).
     pub(crate) fn weigh_contact(
-        &mut self,
+        &self,
         discs: [usize; 2],
         t_s: f64,
-        obstacle: Option<usize>,
         tc: (TcRule, f64),
-    ) -> f64 {
+    ) -> ([Option<Weighed>; 2], f64) {
         let weighed = discs.map(|k| self.weigh(k, t_s, tc));
-        for (k, w) in discs.into_iter().zip(weighed) {
-            if let (Some(w), true) = (w, obstacle != Some(k)) {
-                self.record(k, w.now_s, w.weight);
-            }
-        }
         let weight = |w: Option<Weighed>| w.map_or(0.0, |w| w.weight);
-        weight(weighed[0]).max(weight(weighed[1]))
+        (weighed, weight(weighed[0]).max(weight(weighed[1])))
     }
 
-    /// Count an event of disc `k` at `now_s`, whose recent events weighed `weight` just
-    /// before it.
-    pub(crate) fn record(&mut self, k: usize, now_s: f64, weight: f64) {
-        self.weight[k] = weight + 1.0;
-        self.last_s[k] = now_s;
+    /// Count a contact of `discs` that weighs `event` ([`crate::contact::law::TcRule::event_weight`]),
+    /// weighed as `weighed` ([`RecentEvents::weigh_contact`]), into each disc's recent events
+    /// but a sleeping `obstacle`'s.
+    pub(crate) fn record_contact(
+        &mut self,
+        discs: [usize; 2],
+        (weighed, event): ([Option<Weighed>; 2], f64),
+        obstacle: Option<usize>,
+    ) {
+        for (k, w) in discs.into_iter().zip(weighed) {
+            if let (Some(w), true) = (w, obstacle != Some(k)) {
+                self.record(k, w, event);
+            }
+        }
+    }
+
+    /// Count an event of disc `k` that weighs `event`, at the moment its recent events were
+    /// `weighed`; an event that weighs nothing leaves them as they were.
+    pub(crate) fn record(&mut self, k: usize, weighed: Weighed, event: f64) {
+        if event == 0.0 {
+            return;
+        }
+        self.weight[k] = weighed.weight + event;
+        self.last_s[k] = weighed.now_s;
     }
 
     /// Follow a renumbering of the discs: disc `order[k]` is now disc k.
@@ -131,7 +144,8 @@ mod tests {
         r.begin_step(2);
         assert_eq!(r.weight(0, r.now_s(0.0), window_s), 0.0, "no event yet");
         let t0 = r.now_s(0.5 * dt_s);
-        r.record(0, t0, r.weight(0, t0, window_s));
+        let at = |now_s: f64, weight: f64| super::Weighed { now_s, weight };
+        r.record(0, at(t0, r.weight(0, t0, window_s)), 1.0);
         r.end_step(dt_s);
         r.begin_step(2);
         // One event 1.5 ms ago: weight e^(−0.75).
@@ -142,7 +156,7 @@ mod tests {
             (w - want).abs() <= WEIGHT_TOLERANCE,
             "weight {w} after 1.5 ms, want {want}"
         );
-        r.record(0, now, w);
+        r.record(0, at(now, w), 1.0);
         let w2 = r.weight(0, now, window_s);
         assert!(
             (w2 - (want + 1.0)).abs() <= WEIGHT_TOLERANCE,

@@ -437,10 +437,16 @@ impl Stage<'_> {
             .wake_or_obstacle(stage, [i, j], approach, d, cx.dynamics);
         let (si, sj) = (self.segment(i, cx), self.segment(j, cx));
         let tc = (self.law.tc, cx.dt_s);
-        let recent = self.state.recent.weigh_contact([i, j], t, obstacle, tc);
-        let e = self
+        let (weighed, recent) = self.state.recent.weigh_contact([i, j], t, tc);
+        let events = si.events().max(sj.events());
+        let event = self
             .law
-            .restitution_after(si.events().max(sj.events()), recent);
+            .tc
+            .event_weight(self.law.tc.elastic(events, recent));
+        self.state
+            .recent
+            .record_contact([i, j], (weighed, event), obstacle);
+        let e = self.law.restitution_after(events, recent);
         let rebound = (e * approach).max(self.rest_speed_at([(i, a.pos_m), (j, b.pos_m)], cx, d));
         let contact = Impact {
             discs: [(i, a), (j, b)],
@@ -557,7 +563,11 @@ impl Stage<'_> {
             return false;
         }
         if let Some(w) = weighed {
-            self.state.recent.record(k, w.now_s, w.weight);
+            let event = self
+                .law
+                .tc
+                .event_weight(self.law.tc.elastic(seg.events(), recent));
+            self.state.recent.record(k, w, event);
         }
         self.stats.wall_bounces += 1;
         let bounce_loss_j =
