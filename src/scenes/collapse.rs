@@ -34,33 +34,30 @@ pub struct CollapseRow {
 /// 10 m high, under 9.81 m/s².
 pub const MEASURED_FALL_S: f64 = 1.427_843;
 
-/// The e = 0.5 `collisions` pile at the sizes measured, smallest first.
+/// The e = 0.5 `collisions` pile at the sizes measured, smallest first: N, contacts per disc,
+/// seconds per contact and the times by share ([`CollapseRow`]).
+#[rustfmt::skip]
 pub const COLLAPSE_ROWS: [CollapseRow; 4] = [
-    CollapseRow {
-        n: 1e3,
-        contacts_per_disc: 610.0,
-        s_per_contact: 1.24e-6,
-        by_share_s: [0.0, 0.50, 0.81, 0.98, 1.15, 1.30, 1.42, 1.77, 2.37],
-    },
-    CollapseRow {
-        n: 2e3,
-        contacts_per_disc: 840.0,
-        s_per_contact: 1.30e-6,
-        by_share_s: [0.0, 0.48, 0.80, 0.97, 1.15, 1.30, 1.42, 1.71, 2.31],
-    },
-    CollapseRow {
-        n: 1e4,
-        contacts_per_disc: 1622.0,
-        s_per_contact: 1.41e-6,
-        by_share_s: [0.0, 0.46, 0.80, 0.99, 1.16, 1.35, 1.46, 1.63, 1.92],
-    },
-    CollapseRow {
-        n: 1e5,
-        contacts_per_disc: 7368.0,
-        s_per_contact: 2.57e-6,
-        by_share_s: [0.0, 0.68, 1.00, 1.36, 1.77, 2.14, 2.41, 2.77, 2.91],
-    },
+    row(1e3, 610.0, 1.24e-6, [0.0, 0.50, 0.81, 0.98, 1.15, 1.30, 1.42, 1.77, 2.37]),
+    row(2e3, 840.0, 1.30e-6, [0.0, 0.48, 0.80, 0.97, 1.15, 1.30, 1.42, 1.71, 2.31]),
+    row(1e4, 1622.0, 1.41e-6, [0.0, 0.46, 0.80, 0.99, 1.16, 1.35, 1.46, 1.63, 1.92]),
+    row(1e5, 7368.0, 2.57e-6, [0.0, 0.68, 1.00, 1.36, 1.77, 2.14, 2.41, 2.77, 2.91]),
 ];
+
+/// A [`CollapseRow`] from its fields in order.
+const fn row(
+    n: f64,
+    contacts_per_disc: f64,
+    s_per_contact: f64,
+    by_share_s: [f64; SHARES.len()],
+) -> CollapseRow {
+    CollapseRow {
+        n,
+        contacts_per_disc,
+        s_per_contact,
+        by_share_s,
+    }
+}
 
 /// Whether `world` is a pile that collapses: colliding under gravity with e < 1, so that its
 /// discs fall and pile up in a burst of contacts that costs far more than its disc-steps.
