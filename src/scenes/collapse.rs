@@ -93,8 +93,10 @@ fn by_share_s(n: f64, k: usize) -> f64 {
     (1.0 - w) * COLLAPSE_ROWS[lo].by_share_s[k] + w * COLLAPSE_ROWS[hi].by_share_s[k]
 }
 
-/// The time a disc takes to fall `world`'s box from rest, √(2H/g), seconds.
-fn fall_s(world: &World) -> f64 {
+/// The time a disc takes to fall `world`'s box from rest, √(2H/g), seconds: the unit of
+/// time in which the rows' profiles carry over to another box or gravity.
+#[must_use]
+pub fn fall_s(world: &World) -> f64 {
     (2.0 * world.walls.height_m / world.gravity_m_s2()).sqrt()
 }
 

@@ -151,17 +151,17 @@ impl Scene {
             let checkpoints = 1 + every.map_or(0, |k| s.steps.saturating_sub(1) / k);
             let per_disc = CHECKPOINT_BYTES_PER_DISC[usize::from(r.world.collisions.is_some())];
             e.checkpoint_bytes += checkpoints as f64 * discs as f64 * per_disc;
-            let dt_s = r.world.dt_s;
+            let (dt_s, k) = (r.world.dt_s, kind(r));
             let from_s = r.world.steps_taken as f64 * dt_s;
             let span_s = (from_s, from_s + s.steps as f64 * dt_s);
             // A pile that sleeps runs at the rate of one awake until its collapse is over.
-            let awake_steps = match kind(r) {
+            let awake_steps = match k {
                 3 => (collapse::collapse_end_s(&r.world).min(span_s.1) - from_s).max(0.0) / dt_s,
                 _ => 0.0,
             };
             let rate = ASSUMED_DISC_STEPS_PER_S;
-            e.seconds += discs as f64
-                * (awake_steps / rate[2] + (s.steps as f64 - awake_steps) / rate[kind(r)]);
+            e.seconds +=
+                discs as f64 * (awake_steps / rate[2] + (s.steps as f64 - awake_steps) / rate[k]);
             if collapse::collapses(&r.world) {
                 e.seconds += collapse::collapse_seconds(&r.world, span_s);
             }

@@ -152,7 +152,7 @@ fn the_run_estimate_puts_the_collapses_contacts_where_the_pile_has_them() {
     scene.simulate(&mut seen).expect("the pile runs");
     let world = &scene.runs[0].world;
     let n = ESTIMATE_N as f64;
-    let fall_s = (2.0 * world.walls.height_m / world.gravity_m_s2()).sqrt();
+    let fall_s = collapse::fall_s(world);
     assert!(
         (fall_s / collapse::MEASURED_FALL_S - 1.0).abs() < 1e-6,
         "the default box falls in {fall_s} s, the rows' in {} s",
