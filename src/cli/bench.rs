@@ -6,7 +6,10 @@ use super::error::CliError;
 use super::values::{restitution, whole};
 use clap::{ArgMatches, Command};
 use discs::error::InputError;
-use discs::law::{CollapseModel, TcRule, WAKE_PER_SLEEP};
+use discs::law::{
+    CollapseModel, TcRule, ELASTIC_AFTER_EVENTS, TC_WINDOW_STEPS, WAKE_PER_SLEEP,
+    WINDOW_ELASTIC_AFTER_EVENTS,
+};
 use discs::scenes::MAX_DISCS;
 use std::path::PathBuf;
 
@@ -44,7 +47,10 @@ pub(super) fn command() -> Command {
         )
         .arg(
             clap::arg!(--model <LIST>).help(format!(
-                "with --pile or --fidelity: comma-separated models of the inelastic collapse, each a row per size and restitution. A model is a TC rule, window (today's), per-step (the rule before it), off, or window:EVENTS:STEPS and per-step:EVENTS for other parameters, or lossy:EVENTS:STEPS[:ELASTIC], the window with the events the rule made elastic weighing ELASTIC (0 by default), and may end in +wake:W, the wake speed in sleep speeds (today's: {wake}); {filed} is the model the settled pile's fidelity bounds are held to. With --fidelity and two models, the second's means are set against the first's [default: window]",
+                "with --pile or --fidelity: comma-separated models of the inelastic collapse, each a row per size and restitution. A model is a TC rule: lossy (today's: a disc whose recent lossy events weigh {events} over {steps} steps has its further contacts made elastic), window (the rule before it, which counts the elastic events too, at {window}), per-step (the rule before that), off, or lossy:EVENTS:STEPS[:ELASTIC] (the elastic events weighing ELASTIC, 0 by default), window:EVENTS:STEPS and per-step:EVENTS for other parameters. It may end in +wake:W, the wake speed in sleep speeds (today's: {wake}); {filed} is the model the settled pile's fidelity bounds are held to. With --fidelity and two models, the second's means are set against the first's [default: lossy]",
+                events = ELASTIC_AFTER_EVENTS,
+                steps = TC_WINDOW_STEPS,
+                window = WINDOW_ELASTIC_AFTER_EVENTS,
                 wake = WAKE_PER_SLEEP,
                 filed = CollapseModel::FILED.name()
             ))

@@ -6,8 +6,7 @@
 //! sizes they are interpolated in log N: the counts and times log-linearly, extended past the
 //! ends by the end segments' slopes, and the shape of the collapse in time taken from the
 //! nearest size outside them. A larger pile has more layers to settle, so each disc takes
-//! more contacts, later in the run, and a contact costs more (a larger pile's events reach
-//! less of the cache).
+//! more contacts, and a contact costs more (a larger pile's events reach less of the cache).
 
 use crate::world::World;
 
@@ -25,7 +24,7 @@ pub struct CollapseRow {
     /// Seconds per contact on 2 cores: `discs bench --pile`'s ns per contact.
     pub s_per_contact: f64,
     /// The simulated time, seconds, by which each of [`SHARES`] of its contacts is resolved,
-    /// read from the `contacts` series of its recording (every 10th step), in the default
+    /// read from the `contacts` series of its recording (a point every 10 steps, every 33 at 10⁵, each weighed by the steps it stands for), in the default
     /// box, whose fall time is [`MEASURED_FALL_S`]; the last share is 99.9%'s time.
     pub by_share_s: [f64; SHARES.len()],
 }
@@ -38,10 +37,10 @@ pub const MEASURED_FALL_S: f64 = 1.427_843;
 /// seconds per contact and the times by share ([`CollapseRow`]).
 #[rustfmt::skip]
 pub const COLLAPSE_ROWS: [CollapseRow; 4] = [
-    row(1e3, 610.0, 1.24e-6, [0.0, 0.50, 0.81, 0.98, 1.15, 1.30, 1.42, 1.77, 2.37]),
-    row(2e3, 840.0, 1.30e-6, [0.0, 0.48, 0.80, 0.97, 1.15, 1.30, 1.42, 1.71, 2.31]),
-    row(1e4, 1622.0, 1.41e-6, [0.0, 0.46, 0.80, 0.99, 1.16, 1.35, 1.46, 1.63, 1.92]),
-    row(1e5, 7368.0, 2.57e-6, [0.0, 0.68, 1.00, 1.36, 1.77, 2.14, 2.41, 2.77, 2.91]),
+    row(1e3, 600.0, 2.13e-6, [0.0, 0.50, 0.82, 0.99, 1.14, 1.28, 1.44, 1.88, 2.27]),
+    row(2e3, 825.0, 1.84e-6, [0.0, 0.51, 0.81, 0.95, 1.08, 1.20, 1.34, 1.81, 2.40]),
+    row(1e4, 971.0, 1.75e-6, [0.0, 0.41, 0.69, 0.85, 1.02, 1.14, 1.22, 1.48, 2.24]),
+    row(1e5, 1290.0, 3.48e-6, [0.0, 0.33, 0.63, 0.79, 0.99, 1.12, 1.19, 1.29, 3.27]),
 ];
 
 /// A [`CollapseRow`] from its fields in order.

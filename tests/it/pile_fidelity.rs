@@ -4,8 +4,8 @@
 //! the same time, its drift at most 1e-9 and no push. These are the fidelity bounds a change
 //! to the model of the collapse must keep; `discs bench --fidelity` compares two models on
 //! them at full size, over three seeds (docs/physics.md). The bounds are tight enough to tell
-//! piles apart: the same piles from seed 2 miss them, and so does the model before today's
-//! (the TC rule's window of one step, waking at 8 sleep speeds). At this size they are tighter
+//! piles apart: the same piles from seed 2 miss them, and so does an earlier model (the TC
+//! rule's window of one step, counting elastic events too, waking at 8 sleep speeds). At this size they are tighter
 //! than the spread between seeds (0.019 in area fraction between seeds 1–3 at e = 0.5), so a
 //! change of the model moves one seed's figures past them as a change of seed does, and the
 //! test holds today's model, not the per-step one that the full-size bounds are set against.
@@ -19,11 +19,11 @@ const N: usize = 600;
 /// --seeds 1` prints them: (e, centre-of-mass height in m, bulk area fraction, 95% asleep at
 /// in s).
 const TODAY: [(f64, f64, f64, f64); 3] = [
-    (0.0, 1.4992, 0.8289, 2.21),
-    (0.5, 1.5017, 0.8280, 2.20),
-    (0.8, 1.4909, 0.8343, 3.72),
+    (0.0, 1.5013, 0.8360, 2.18),
+    (0.5, 1.5055, 0.8243, 2.33),
+    (0.8, 1.4943, 0.8324, 3.94),
 ];
-/// The model before today's, by name ([`CollapseModel::named`]).
+/// An earlier model, by name ([`CollapseModel::named`]).
 const BEFORE: &str = "window:6:1+wake:8";
 /// The ledger's bound.
 const DRIFT_TOL: f64 = 1e-9;
@@ -92,7 +92,7 @@ fn another_seeds_pile_misses_the_bounds() {
 }
 
 #[test]
-fn the_model_before_todays_misses_the_bounds() {
+fn an_earlier_model_misses_the_bounds() {
     // The guard: a change of the model is caught as a change of seed is.
     let before = CollapseModel::named(BEFORE).expect("a model");
     let missed = missed(1, before);

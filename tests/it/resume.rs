@@ -232,9 +232,12 @@ fn bytes_that_are_not_this_builds_checkpoint_are_refused() {
 /// its neighbour list, grid and tables filled; IAS15 on the Kepler ellipse after 3 steps, with
 /// its predictor; a gas after 20 steps, with its meter), as their total length and FNV-1a hash,
 /// and the format they were written under. Elastic runs never change in a bit, so these move
-/// only when a field of the state is added, removed or changes type. Then a file of the old
-/// layout would be misread, so raise `CHECKPOINT_FORMAT` and write the new figures here.
-const LAYOUT: (u32, usize, u64) = (4, 50_292, 0xa7f6_26c1_1aa8_bf0b);
+/// only when a field of the state is added, removed or changes type, or when a default
+/// changes what a field holds (the default TC rule is another variant of the same enum, so
+/// its law is longer). In the first case a file of the old layout would be misread, so raise
+/// `CHECKPOINT_FORMAT` and write the new figures here; in the second, write the new figures
+/// under the same format.
+const LAYOUT: (u32, usize, u64) = (4, 50_316, 0x5b8e_cd81_0903_4ba8);
 
 #[test]
 fn the_checkpoint_format_changes_with_the_layout_of_the_state() {

@@ -10,19 +10,25 @@ use crate::contact::friction::Friction;
 /// The rest speed is this many times g·dt under gravity with e < 1 (see [`crate::contact::collide`]).
 pub const REST_SPEED_PER_G_DT: f64 = 4.0;
 
-/// The default TC rule's threshold ([`TcRule::Window`]): a disc whose recent events weigh
-/// this many has its further contacts and bounces made elastic. Chosen with
+/// The default TC rule's threshold ([`TcRule::Lossy`]): a disc whose recent lossy events
+/// weigh this many has its further contacts and bounces made elastic, so that it keeps losing
+/// energy at about one event a step however often it is struck. Chosen with
 /// `discs bench --pile` and `discs bench --fidelity` (docs/physics.md).
-pub const ELASTIC_AFTER_EVENTS: u32 = 6;
+pub const ELASTIC_AFTER_EVENTS: u32 = 2;
 
-/// The default TC rule's window τ, in steps ([`TcRule::Window`]): a disc turns elastic at
-/// about 3 events a step. A window of one step keeps more of the collapse's bursts; with
-/// [`WAKE_PER_SLEEP`] this one keeps the settled pile within the fidelity bounds of
-/// `discs bench --fidelity` (docs/physics.md).
+/// The default TC rule's window τ, in steps ([`TcRule::Lossy`], and the window rule's before
+/// it). A window of one step keeps more of the collapse's bursts; with [`WAKE_PER_SLEEP`]
+/// this one keeps the settled pile within the fidelity bounds of `discs bench --fidelity`
+/// (docs/physics.md).
 pub const TC_WINDOW_STEPS: f64 = 2.0;
 
+/// The threshold of the rule before the default ([`TcRule::Window`], `window` by name): a
+/// disc whose recent events, lossy or elastic, weigh this many turns elastic, at about 3
+/// events a step.
+pub const WINDOW_ELASTIC_AFTER_EVENTS: u32 = 6;
+
 /// The events per step of the rule the sliding window replaced ([`TcRule::PerStep`]), kept
-/// so that `discs bench --tc-rule per-step` measures the model before it.
+/// so that `discs bench --model per-step` measures the model before it.
 pub const PER_STEP_ELASTIC_AFTER_EVENTS: u32 = 8;
 
 /// The TC rule against inelastic collapse (Luding and McNamara's TC model): which contacts
@@ -43,7 +49,9 @@ pub enum TcRule {
     },
     /// A disc's contacts and bounces are elastic once its recent events, each weighed
     /// e^(−age/τ), weigh at least `events` ([`crate::contact::collide::recent`]); for a contact, the
-    /// busier disc decides. The window slides across steps.
+    /// busier disc decides. The window slides across steps. The rule before
+    /// [`TcRule::Lossy`]: a disc of a deep pile, struck ever more often, turns all its
+    /// contacts elastic and stops losing energy until its neighbours sleep.
     Window {
         /// The weight at which the rule applies.
         events: u32,
@@ -55,6 +63,7 @@ pub enum TcRule {
     /// `elastic_weight`. At 0 only the lossy events count, so that a disc caught in a dense
     /// pile keeps losing energy at about `events` / `window_steps` events a step however
     /// often it is struck, where the window turns all of a busy disc's contacts elastic.
+    /// The default, with [`ELASTIC_AFTER_EVENTS`], [`TC_WINDOW_STEPS`] and weight 0.
     Lossy {
         /// The weight at which the rule applies.
         events: u32,
@@ -66,19 +75,28 @@ pub enum TcRule {
 }
 
 impl Default for TcRule {
-    /// [`TcRule::Window`] with [`ELASTIC_AFTER_EVENTS`] and [`TC_WINDOW_STEPS`].
+    /// [`TcRule::Lossy`] with [`ELASTIC_AFTER_EVENTS`], [`TC_WINDOW_STEPS`] and elastic
+    /// events weighing 0.
     fn default() -> Self {
         TcRule::ALL[0].1
     }
 }
 
 impl TcRule {
-    /// Every rule, by the name `discs bench --tc-rule` takes.
-    pub const ALL: [(&'static str, TcRule); 3] = [
+    /// Every rule, by the name `discs bench --model` takes; the first is the default.
+    pub const ALL: [(&'static str, TcRule); 4] = [
+        (
+            "lossy",
+            TcRule::Lossy {
+                events: ELASTIC_AFTER_EVENTS,
+                window_steps: TC_WINDOW_STEPS,
+                elastic_weight: 0.0,
+            },
+        ),
         (
             "window",
             TcRule::Window {
-                events: ELASTIC_AFTER_EVENTS,
+                events: WINDOW_ELASTIC_AFTER_EVENTS,
                 window_steps: TC_WINDOW_STEPS,
             },
         ),
@@ -157,7 +175,7 @@ impl TcRule {
 
     /// Whether a contact or bounce is elastic for a disc that has had `events_in_step`
     /// events so far in the step and whose recent events weigh `recent` (0 unless the rule
-    /// is [`TcRule::Window`]; [`TcRule::window_s`]).
+    /// weighs recent events; [`TcRule::window_s`]).
     #[must_use]
     pub fn elastic(&self, events_in_step: u32, recent: f64) -> bool {
         match *self {
@@ -292,7 +310,7 @@ pub struct ContactLaw {
     /// or loss, is counted in E_diss. Default 0 (off); scenes set [`REST_SPEED_PER_G_DT`]·a·dt
     /// under a force with e < 1.
     pub rest_speed_m_s: f64,
-    /// The TC rule against inelastic collapse. Default [`TcRule::Window`] with
+    /// The TC rule against inelastic collapse. Default [`TcRule::Lossy`] with
     /// [`ELASTIC_AFTER_EVENTS`] and [`TC_WINDOW_STEPS`].
     pub tc: TcRule,
     /// Sleep speed v_sleep in m/s, ≥ 0: with e < 1, a supported disc whose mean speed over a
@@ -450,10 +468,15 @@ mod tests {
         assert_eq!(filed, CollapseModel::FILED, "the filed model by name");
         assert_eq!(CollapseModel::FILED.name(), "per-step+wake:8");
         assert_eq!(
-            CollapseModel::named("window"),
+            CollapseModel::named("lossy"),
             Some(CollapseModel::default())
         );
-        assert_eq!(CollapseModel::default().name(), "window");
+        assert_eq!(
+            CollapseModel::named("lossy:2:2"),
+            Some(CollapseModel::default()),
+            "today's rule by its parameters"
+        );
+        assert_eq!(CollapseModel::default().name(), "lossy");
         for bad in [
             "window+wake:0",
             "window+wake:-1",
@@ -484,7 +507,13 @@ mod tests {
             }
         );
         let mixed = TcRule::named("lossy:6:2:0.5").expect("a rule");
-        for rule in [lossy, mixed, TcRule::default(), TcRule::Off] {
+        for rule in [
+            lossy,
+            mixed,
+            TcRule::default(),
+            TcRule::ALL[1].1,
+            TcRule::Off,
+        ] {
             assert_eq!(TcRule::named(&rule.name()), Some(rule), "{}", rule.name());
         }
         assert_eq!(
@@ -493,7 +522,7 @@ mod tests {
             "lossy: only the lossy events count"
         );
         assert_eq!(mixed.event_weight(true), 0.5, "an elastic event at half");
-        let window = TcRule::default();
+        let window = TcRule::named("window").expect("the rule before");
         assert_eq!(
             (window.event_weight(true), window.event_weight(false)),
             (1.0, 1.0),

@@ -37,9 +37,9 @@
 //!   settled pile stays a hopping one, its gaps open. Scenes set v_rest to
 //!   [`crate::contact::law::REST_SPEED_PER_G_DT`]·a·dt under a force with e < 1 (a settled disc hops by about
 //!   8·g·dt² every few steps), and 0 otherwise.
-//! - *The TC rule*: once a disc's recent events, each weighed e^(−age/τ) over a window of
+//! - *The TC rule*: once a disc's recent lossy events, each weighed e^(−age/τ) over a window of
 //!   [`crate::contact::law::TC_WINDOW_STEPS`] steps, reach [`crate::contact::law::ELASTIC_AFTER_EVENTS`], its further contacts
-//!   and bounces are elastic until they thin out ([`crate::contact::law::TcRule::Window`],
+//!   and bounces are elastic until they thin out ([`crate::contact::law::TcRule::Lossy`],
 //!   [`recent`]), so a blow passes through a touching cluster as through Newton's cradle, in a
 //!   few events.
 //!
