@@ -24,8 +24,9 @@ pub struct CollapseRow {
     /// Seconds per contact on 2 cores: `discs bench --pile`'s ns per contact.
     pub s_per_contact: f64,
     /// The simulated time, seconds, by which each of [`SHARES`] of its contacts is resolved,
-    /// read from the `contacts` series of its recording (a point every 10 steps, every 33 at 10⁵, each weighed by the steps it stands for), in the default
-    /// box, whose fall time is [`MEASURED_FALL_S`]; the last share is 99.9%'s time.
+    /// read from the `contacts` series of its recording (a point every 10 steps, every 33 at
+    /// 10⁵, each weighed by the steps it stands for), in the default box, whose fall time is
+    /// [`MEASURED_FALL_S`]; the last share is 99.9%'s time.
     pub by_share_s: [f64; SHARES.len()],
 }
 

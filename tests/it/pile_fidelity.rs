@@ -5,10 +5,11 @@
 //! to the model of the collapse must keep; `discs bench --fidelity` compares two models on
 //! them at full size, over three seeds (docs/physics.md). The bounds are tight enough to tell
 //! piles apart: the same piles from seed 2 miss them, and so does an earlier model (the TC
-//! rule's window of one step, counting elastic events too, waking at 8 sleep speeds). At this size they are tighter
-//! than the spread between seeds (0.019 in area fraction between seeds 1–3 at e = 0.5), so a
-//! change of the model moves one seed's figures past them as a change of seed does, and the
-//! test holds today's model, not the per-step one that the full-size bounds are set against.
+//! rule's window of one step, counting elastic events too, waking at 8 sleep speeds). At
+//! this size they are tighter than the spread between seeds (0.013 in area fraction between
+//! seeds 1–3 at e = 0.5), so a change of the model moves one seed's figures past them as a
+//! change of seed does, and the test holds today's model, not the per-step one that the
+//! full-size bounds are set against.
 
 use discs::bench::fidelity::{measure, FidelityRow, AREA_FRACTION_TOL, ASLEEP_AT_TOL, HEIGHT_TOL};
 use discs::law::CollapseModel;
