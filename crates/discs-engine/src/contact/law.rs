@@ -110,7 +110,8 @@ impl TcRule {
     ];
 
     /// The rule's name: its name in [`TcRule::ALL`], or for other parameters
-    /// `window:EVENTS:STEPS` or `per-step:EVENTS`, as [`TcRule::named`] reads them.
+    /// `lossy:EVENTS:STEPS[:ELASTIC_WEIGHT]`, `window:EVENTS:STEPS` or `per-step:EVENTS`, as
+    /// [`TcRule::named`] reads them.
     #[must_use]
     pub fn name(&self) -> String {
         if let Some((name, _)) = TcRule::ALL.iter().find(|(_, r)| r == self) {
