@@ -12,6 +12,11 @@
 //! sleeping disc or a wall), the only ones a closed form for a disc settling on its support
 //! could stand for, are a small share of them.
 //!
+//! The hold rule (`lossy+hold:H`, DynamO's "we sleep it instead") caps the cost of a burst:
+//! under it no disc has more than H events in a step, the ledger stays exact (each held
+//! disc's kinetic energy is booked into E_diss) and the pile still settles. The guard: the
+//! default rule, which holds no disc, lets some disc of the same pile have more.
+//!
 //! And the run estimate knows what a collapse costs and when: at N = 2,000 its contacts per
 //! disc are the pile's, and the share of them it puts before each moment of the run is the
 //! share the pile has resolved by then, within a few percent. A pile whose contacts the
@@ -50,6 +55,46 @@ fn the_collapse_costs_a_few_events_per_disc_and_step() {
         "drift {:e}, pushes {:e}",
         r.final_drift,
         r.correction
+    );
+}
+
+/// The hold rule's events per disc-step in the tests of it.
+const HOLD_AFTER: u32 = 16;
+/// A settled pile has at least this share of its discs asleep at the end of its 10 s.
+const SETTLED_ASLEEP: f64 = 0.99;
+
+fn hold_model() -> CollapseModel {
+    CollapseModel::named(&format!("lossy+hold:{HOLD_AFTER}")).expect("a model")
+}
+
+#[test]
+fn a_held_disc_has_no_more_events_in_its_step_and_the_ledger_stays_exact() {
+    let r = measure_pile(N, E, hold_model()).expect("the pile runs");
+    let [median, p99, largest] = r.events_per_disc_step;
+    assert!(
+        largest <= HOLD_AFTER,
+        "under lossy+hold:{HOLD_AFTER} a disc had {largest} events in one step (median {median}, 99th percentile {p99})"
+    );
+    assert!(
+        r.final_drift.abs() <= DRIFT_TOL && r.correction == 0.0,
+        "under the hold: drift {:e} (bound {DRIFT_TOL:e}), pushes {:e}",
+        r.final_drift,
+        r.correction
+    );
+    assert!(
+        r.asleep >= SETTLED_ASLEEP,
+        "under the hold {:.4} of the discs sleep at the end (at least {SETTLED_ASLEEP})",
+        r.asleep
+    );
+}
+
+#[test]
+fn without_the_hold_some_disc_has_more_events_in_a_step() {
+    let r = measure_pile(N, E, CollapseModel::default()).expect("the pile runs");
+    let [median, p99, largest] = r.events_per_disc_step;
+    assert!(
+        largest > HOLD_AFTER,
+        "under the default rule the most events a disc had in one step is {largest} (median {median}, 99th percentile {p99}), within {HOLD_AFTER}: the test above would not catch a hold that does nothing"
     );
 }
 

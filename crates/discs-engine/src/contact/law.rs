@@ -72,6 +72,23 @@ pub enum TcRule {
         /// What an elastic event weighs, in [0, 1).
         elastic_weight: f64,
     },
+    /// [`TcRule::Lossy`] with DynamO's remedy for a burst ("the particle will just keep having
+    /// an event, we sleep it instead"): a disc whose contact or wall bounce is its
+    /// `hold_after`-th event of the step is held at rest where that event leaves it for the
+    /// rest of the step, its kinetic energy booked into E_diss, and struck by the others as a
+    /// sleeping disc is, an obstacle of infinite mass. It moves on from rest at the next
+    /// step. No disc then has more than `hold_after` events in a step. `lossy+hold:H` by
+    /// name; not the default.
+    LossyHold {
+        /// The weight at which the TC rule applies.
+        events: u32,
+        /// τ, in steps (> 0).
+        window_steps: f64,
+        /// What an elastic event weighs, in [0, 1).
+        elastic_weight: f64,
+        /// The events in a step after which a disc is held, ≥ 1.
+        hold_after: u32,
+    },
 }
 
 impl Default for TcRule {
@@ -111,13 +128,26 @@ impl TcRule {
 
     /// The rule's name: its name in [`TcRule::ALL`], or for other parameters
     /// `lossy:EVENTS:STEPS[:ELASTIC_WEIGHT]`, `window:EVENTS:STEPS` or `per-step:EVENTS`, as
-    /// [`TcRule::named`] reads them.
+    /// [`TcRule::named`] reads them; a lossy rule with a hold ends in `+hold:H`.
     #[must_use]
     pub fn name(&self) -> String {
         if let Some((name, _)) = TcRule::ALL.iter().find(|(_, r)| r == self) {
             return (*name).to_owned();
         }
         match *self {
+            TcRule::LossyHold {
+                events,
+                window_steps,
+                elastic_weight,
+                hold_after,
+            } => {
+                let lossy = TcRule::Lossy {
+                    events,
+                    window_steps,
+                    elastic_weight,
+                };
+                format!("{}+hold:{hold_after}", lossy.name())
+            }
             TcRule::Window {
                 events,
                 window_steps,
@@ -139,9 +169,26 @@ impl TcRule {
 
     /// The rule named `name`: a name in [`TcRule::ALL`], or `window:EVENTS:STEPS` or
     /// `lossy:EVENTS:STEPS[:ELASTIC_WEIGHT]` (a whole threshold ≥ 1, a window > 0 steps and a
-    /// weight in [0, 1), 0 by default) or `per-step:EVENTS` (≥ 1) for other parameters.
+    /// weight in [0, 1), 0 by default) or `per-step:EVENTS` (≥ 1) for other parameters; a
+    /// lossy rule's name followed by `+hold:H` (H ≥ 1) is [`TcRule::LossyHold`].
     #[must_use]
     pub fn named(name: &str) -> Option<TcRule> {
+        if let Some((lossy, hold)) = name.split_once("+hold:") {
+            let hold_after = hold.parse().ok().filter(|&n: &u32| n >= 1)?;
+            return match TcRule::named(lossy)? {
+                TcRule::Lossy {
+                    events,
+                    window_steps,
+                    elastic_weight,
+                } => Some(TcRule::LossyHold {
+                    events,
+                    window_steps,
+                    elastic_weight,
+                    hold_after,
+                }),
+                _ => None,
+            };
+        }
         if let Some(&(_, r)) = TcRule::ALL.iter().find(|(n, _)| *n == name) {
             return Some(r);
         }
@@ -182,9 +229,9 @@ impl TcRule {
         match *self {
             TcRule::Off => false,
             TcRule::PerStep { events } => events_in_step >= events,
-            TcRule::Window { events, .. } | TcRule::Lossy { events, .. } => {
-                recent >= f64::from(events)
-            }
+            TcRule::Window { events, .. }
+            | TcRule::Lossy { events, .. }
+            | TcRule::LossyHold { events, .. } => recent >= f64::from(events),
         }
     }
 
@@ -195,10 +242,16 @@ impl TcRule {
     #[must_use]
     pub fn event_weight(&self, elastic: bool) -> f64 {
         match *self {
-            TcRule::Lossy { elastic_weight, .. } if elastic => elastic_weight,
-            TcRule::Lossy { .. } | TcRule::Window { .. } | TcRule::Off | TcRule::PerStep { .. } => {
-                1.0
+            TcRule::Lossy { elastic_weight, .. } | TcRule::LossyHold { elastic_weight, .. }
+                if elastic =>
+            {
+                elastic_weight
             }
+            TcRule::Lossy { .. }
+            | TcRule::LossyHold { .. }
+            | TcRule::Window { .. }
+            | TcRule::Off
+            | TcRule::PerStep { .. } => 1.0,
         }
     }
 
@@ -206,10 +259,22 @@ impl TcRule {
     #[must_use]
     pub fn window_s(&self, dt_s: f64) -> Option<f64> {
         match *self {
-            TcRule::Window { window_steps, .. } | TcRule::Lossy { window_steps, .. } => {
-                Some(window_steps * dt_s)
-            }
+            TcRule::Window { window_steps, .. }
+            | TcRule::Lossy { window_steps, .. }
+            | TcRule::LossyHold { window_steps, .. } => Some(window_steps * dt_s),
             TcRule::Off | TcRule::PerStep { .. } => None,
+        }
+    }
+
+    /// The events in a step after which a disc is held at rest for the rest of the step
+    /// ([`TcRule::LossyHold`]); `None` under every other rule.
+    #[must_use]
+    pub fn hold_after(&self) -> Option<u32> {
+        match *self {
+            TcRule::LossyHold { hold_after, .. } => Some(hold_after),
+            TcRule::Off | TcRule::PerStep { .. } | TcRule::Window { .. } | TcRule::Lossy { .. } => {
+                None
+            }
         }
     }
 }
@@ -530,6 +595,28 @@ mod tests {
             "the window counts every event"
         );
         assert_eq!(lossy.window_s(1e-3), Some(2e-3));
+        let held = TcRule::named("lossy:6:2+hold:16").expect("a rule");
+        assert_eq!(
+            (held.hold_after(), lossy.hold_after(), window.hold_after()),
+            (Some(16), None, None),
+            "only the hold rule holds"
+        );
+        assert_eq!(
+            (
+                held.window_s(1e-3),
+                held.elastic(0, 6.0),
+                held.event_weight(true)
+            ),
+            (Some(2e-3), true, 0.0),
+            "the hold rule is its lossy rule's TC rule"
+        );
+        for rule in [held, TcRule::named("lossy+hold:8").expect("a rule")] {
+            assert_eq!(TcRule::named(&rule.name()), Some(rule), "{}", rule.name());
+        }
+        assert_eq!(
+            CollapseModel::named("lossy+hold:16+wake:8").map(|m| m.name()),
+            Some("lossy+hold:16+wake:8".to_owned())
+        );
         assert!(lossy.elastic(0, 6.0) && !lossy.elastic(0, 5.9));
         for bad in [
             "lossy:6",
@@ -538,6 +625,10 @@ mod tests {
             "lossy:6:2:1",
             "lossy:6:2:-0.1",
             "lossy:6:2:0.5:1",
+            "lossy+hold:0",
+            "lossy+hold:",
+            "window+hold:16",
+            "lossy+hold:16+hold:16",
         ] {
             assert_eq!(TcRule::named(bad), None, "{bad}");
         }

@@ -17,7 +17,8 @@ pub struct ContactStats {
     /// Contacts resolved so far that rebounded at the rest speed, faster than e·v_in would
     /// ([`crate::contact::law::ContactLaw::rest_speed_m_s`]).
     pub rest_speed_contacts: u64,
-    /// Contacts resolved so far against a sleeping disc, an obstacle at rest: with the wall
+    /// Contacts resolved so far against a sleeping disc, or one held at rest
+    /// ([`crate::contact::law::TcRule::LossyHold`]), an obstacle at rest: with the wall
     /// bounces ([`ContactStats::wall_bounces`]) the events a closed form for a disc settling
     /// on a support at rest could stand for.
     pub sleeper_contacts: u64,

@@ -47,10 +47,12 @@ pub use super::settings::{MAX_EVENTS_PER_DISC_STEP, OVERLAP_TOLERANCE, PUSH_TOLE
 use super::sleep::SleepState;
 use super::stats::ContactStats;
 use super::swept::{Candidate, Contact};
+use crate::contact::friction::rotational_j;
 use crate::contact::law::ContactLaw;
 use crate::dynamics::integrators::DiscState;
 use crate::dynamics::store::Discs;
-use crate::energy::kinetic_loss_j;
+use crate::dynamics::store::Spin;
+use crate::energy::{kinetic_j, kinetic_loss_j};
 use glam::DVec2;
 
 /// The parts of the contact stage that one step's event loop works on: the law it applies,
@@ -266,6 +268,7 @@ impl Stage<'_> {
             spin: cx.start.spin_of(k),
             hit: Some(hit),
             tally,
+            held: false,
         };
         self.set_segment(k, from, cx, d, queue);
         // No event follows to re-test k's partners, so queue any extra partner its path found.
@@ -283,6 +286,7 @@ impl Stage<'_> {
             hit: None,
             tally: Tally::default(),
             given_up: false,
+            held: false,
         })
     }
 
@@ -322,11 +326,15 @@ impl Stage<'_> {
             spin,
             hit,
             tally,
+            held,
         } = from;
         let body = d.body(k);
-        let given_up = tally.bounces + tally.contacts >= self.settings.max_events(self.law);
+        let given_up =
+            !held && tally.bounces + tally.contacts >= self.settings.max_events(self.law);
         // The free path's end, when finding that it meets no wall computed it already.
         let (hit, free_end) = match hit {
+            // Held: it stays where it is, at rest.
+            _ if held => (None, Some(state)),
             _ if given_up => (None, None),
             Some(h) => (Some(h), None),
             None => match cx.dynamics.free_path(state, cx.dt_s - t_s, body) {
@@ -343,6 +351,7 @@ impl Stage<'_> {
             hit,
             tally,
             given_up,
+            held,
         };
         let generation = self.state.segments.set(k, seg);
         if let Some(h) = hit {
@@ -434,11 +443,23 @@ impl Stage<'_> {
         let stage = (self.law, &mut *self.stats);
         let obstacle = self
             .sleep
-            .wake_or_obstacle(stage, [i, j], approach, d, cx.dynamics);
+            .wake_or_obstacle(stage, [i, j], approach, d, cx.dynamics)
+            .or_else(|| [i, j].into_iter().find(|&k| self.held(k)));
         let (si, sj) = (self.segment(i, cx), self.segment(j, cx));
         let tc = (self.law.tc, cx.dt_s);
-        let (weighed, recent) = self.state.recent.weigh_contact([i, j], t, tc);
-        let events = si.events().max(sj.events());
+        let (weighed, mut recent) = self.state.recent.weigh_contact([i, j], t, tc);
+        let mut events = si.events().max(sj.events());
+        if let Some(h) = obstacle.filter(|&h| (h == i && si.held) || (h == j && sj.held)) {
+            // Struck while held: the striker's own events decide, as they would against a
+            // sleeping disc, not the held disc's burst.
+            let (striker, seg) = if h == i { (j, sj) } else { (i, si) };
+            recent = self
+                .state
+                .recent
+                .weigh(striker, t, tc)
+                .map_or(0.0, |w| w.weight);
+            events = seg.events();
+        }
         let event = self
             .law
             .tc
@@ -465,7 +486,7 @@ impl Stage<'_> {
             self.stats.momentum_change_kg_m_s += outcome.momentum_kg_m_s;
         }
         res.loss_j += outcome.loss_j;
-        self.cut_after_contact(outcome, (t, obstacle), cx, d, queue);
+        res.loss_j += self.cut_after_contact(outcome, (t, obstacle), cx, d, queue);
         self.state.events_log.push(Contact {
             i,
             j,
@@ -475,9 +496,11 @@ impl Stage<'_> {
         true
     }
 
-    /// Both discs of a contact at `t_s` (but a sleeping `obstacle`) go on from their states
-    /// `after` it on new segments, and so does every disc the contact woke, at rest where it
-    /// slept.
+    /// Both discs of a contact at `t_s` (but a sleeping or held `obstacle`) go on from their
+    /// states `after` it on new segments, and so does every disc the contact woke, at rest
+    /// where it slept. A disc whose contact this is its hold rule's last event of the step
+    /// ([`crate::contact::law::TcRule::hold_after`]) is held at rest there instead; returns
+    /// the kinetic energy the held discs had, which goes into E_diss.
     fn cut_after_contact<D: Dynamics>(
         &mut self,
         outcome: impulses::Impacted,
@@ -485,21 +508,26 @@ impl Stage<'_> {
         cx: &Ctx<'_, '_, D>,
         d: &Discs,
         queue: &mut EventQueue,
-    ) {
-        for ((k, state), spin) in outcome.after.into_iter().zip(outcome.spins_after) {
+    ) -> f64 {
+        let mut held_j = 0.0;
+        for ((k, mut state), mut spin) in outcome.after.into_iter().zip(outcome.spins_after) {
             if obstacle == Some(k) {
                 continue;
             }
             let seg = self.segment(k, cx);
+            let tally = Tally {
+                contacts: seg.tally.contacts + 1,
+                ..seg.tally
+            };
+            let held = self.hold((k, &tally), (&mut state, &mut spin), d);
+            held_j += held.unwrap_or(0.0);
             let from = SegmentStart {
                 t_s: t,
                 state,
                 spin,
                 hit: None,
-                tally: Tally {
-                    contacts: seg.tally.contacts + 1,
-                    ..seg.tally
-                },
+                tally,
+                held: held.is_some(),
             };
             self.set_segment(k, from, cx, d, queue);
         }
@@ -514,9 +542,38 @@ impl Stage<'_> {
                     woken: true,
                     ..Tally::default()
                 },
+                held: false,
             };
             self.set_segment(w, from, cx, d, queue);
         }
+        held_j
+    }
+
+    /// Whether disc `k` is held at rest for the rest of the step ([`Segment::held`]).
+    fn held(&self, k: usize) -> bool {
+        self.state.segments.get(k).is_some_and(|seg| seg.held)
+    }
+
+    /// Disc `k` leaving an event in `state` and `spin`, with `tally` its events in the step
+    /// so far: held at rest when this is its hold rule's last event of the step
+    /// ([`crate::contact::law::TcRule::hold_after`]), its velocity and angular velocity set to
+    /// zero. Returns the kinetic energy it had, translational and rotational, when held.
+    fn hold(
+        &self,
+        (k, tally): (usize, &Tally),
+        (state, spin): (&mut DiscState, &mut Spin),
+        d: &Discs,
+    ) -> Option<f64> {
+        let hold_after = self.law.tc.hold_after()?;
+        if tally.contacts + tally.bounces < hold_after {
+            return None;
+        }
+        let body = d.body(k);
+        let kinetic = kinetic_j(body.mass_kg, state.vel_m_s)
+            + rotational_j(body.mass_kg, body.radius_m, spin.angular_velocity_rad_s);
+        state.vel_m_s = DVec2::ZERO;
+        spin.angular_velocity_rad_s = 0.0;
+        Some(kinetic)
     }
 
     /// The rest speed of a contact of these discs at these positions, under the central pull
@@ -572,20 +629,25 @@ impl Stage<'_> {
         self.stats.wall_bounces += 1;
         let bounce_loss_j =
             kinetic_loss_j(body.mass_kg, hit.contact.vel_m_s, vel_m_s) + spin_loss_j;
-        let state = DiscState {
+        let mut state = DiscState {
             vel_m_s,
             ..hit.contact
         };
+        let mut tally = Tally {
+            bounces: seg.tally.bounces + 1,
+            bounce_loss_j: seg.tally.bounce_loss_j + bounce_loss_j,
+            ..seg.tally
+        };
+        // (A disc held at a bounce books what it had with its bounces' losses.)
+        let held = self.hold((k, &tally), (&mut state, &mut spin), d);
+        tally.bounce_loss_j += held.unwrap_or(0.0);
         let from = SegmentStart {
             t_s,
             state,
             spin,
             hit: None,
-            tally: Tally {
-                bounces: seg.tally.bounces + 1,
-                bounce_loss_j: seg.tally.bounce_loss_j + bounce_loss_j,
-                ..seg.tally
-            },
+            tally,
+            held: held.is_some(),
         };
         self.set_segment(k, from, cx, d, queue);
         true

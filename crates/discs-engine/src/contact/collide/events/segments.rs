@@ -5,8 +5,8 @@ use crate::dynamics::integrators::DiscState;
 use crate::dynamics::store::Spin;
 
 /// A free segment of one disc's path through the current step. What a contact time reads of
-/// it (its start, its state then, its end and whether it gave up) comes first
-/// and fills one cache line, on which a segment starts.
+/// it (its start, its state then, its end, whether it gave up and whether it is held) comes
+/// first and fills one cache line, on which a segment starts.
 #[derive(Clone, Copy, Debug, serde::Serialize, serde::Deserialize)]
 #[repr(C, align(64))]
 pub(super) struct Segment {
@@ -19,6 +19,10 @@ pub(super) struct Segment {
     /// Past [`crate::contact::collide::settings::ContactSettings::max_events_per_disc_step`] (or resting exactly on a wall): the rest of the step
     /// is taken with the walls' own bounces, and no longer tested for contacts.
     pub(super) given_up: bool,
+    /// Held at rest for the rest of the step, where it stands from `t_s`
+    /// ([`crate::contact::law::TcRule::LossyHold`]): its state does not change, and the
+    /// others strike it as an obstacle.
+    pub(super) held: bool,
     /// The disc's spin then (zero while no disc turns).
     pub(super) spin: Spin,
     /// Its first wall contact before the end of the step, if any (an event).
@@ -36,6 +40,8 @@ pub(super) struct SegmentStart {
     pub(super) spin: Spin,
     pub(super) hit: Option<WallHit>,
     pub(super) tally: Tally,
+    /// Whether the disc is held at rest from `t_s` ([`Segment::held`]); its state is at rest.
+    pub(super) held: bool,
 }
 
 /// What one disc's events have done within the step, carried from segment to segment.
@@ -167,6 +173,7 @@ impl Segment {
             woken: false,
         },
         given_up: false,
+        held: false,
     };
 
     /// Contacts and wall bounces of this disc so far in the step.

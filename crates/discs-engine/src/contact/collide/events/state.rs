@@ -62,7 +62,7 @@ impl EventState {
         for idx in 0..self.segments.len() {
             let (k, &seg) = self.segments.nth(idx);
             counts.add(seg.events());
-            if seg.tally.contacts == 0 && !seg.tally.woken {
+            if seg.tally.contacts == 0 && !seg.tally.woken && !seg.held {
                 continue;
             }
             let body = d.body(k);
@@ -78,7 +78,10 @@ impl EventState {
             }
             let h_s = cx.dt_s - seg.t_s;
             let mut spin = seg.spin;
-            let end = if seg.given_up || seg.hit.is_some() {
+            let end = if seg.held {
+                // Held at rest: it ends the step where it stands.
+                Some(seg.state)
+            } else if seg.given_up || seg.hit.is_some() {
                 // Left with a bounce still ahead (the event limit) or given up: the walls'
                 // own located bounces take it to the end.
                 cx.dynamics

@@ -41,6 +41,8 @@ impl<D: Dynamics> Trajectories<'_, D> {
         // (Read in place: this runs several times per candidate pair, and a whole segment is
         // far larger than the two fields needed.)
         let (seg_t_s, seg_state) = match self.segments.get(k) {
+            // Held: it stays where it is, at rest.
+            Some(seg) if seg.held => return Some(seg.state),
             Some(seg) => (seg.t_s, seg.state),
             // Asleep: it stays where it is, at rest.
             None if self.sleep.asleep_now(k, d) => return Some(start_state(cx.start, k)),
@@ -58,6 +60,12 @@ impl<D: Dynamics> Trajectories<'_, D> {
             return Some(seg_state);
         }
         cx.dynamics.free(seg_state, t_s - seg_t_s, d.body(k))
+    }
+
+    /// Whether disc `k` stays where it is for the rest of the step: asleep, or held
+    /// ([`super::segments::Segment::held`]).
+    pub(super) fn at_rest(&self, k: usize) -> bool {
+        self.sleep.asleep_now(k, self.d) || self.segments.get(k).is_some_and(|seg| seg.held)
     }
 
     /// When disc `k`'s current segment starts and ends, seconds into the step; `None` once it
@@ -97,10 +105,13 @@ impl<D: Dynamics> Trajectories<'_, D> {
             // elastic under the TC rule, so a touching cluster takes finitely many).
             return Some(t0);
         }
-        let (asleep_i, asleep_j) = (self.sleep.asleep_now(i, d), self.sleep.asleep_now(j, d));
+        let (asleep_i, asleep_j) = (self.at_rest(i), self.at_rest(j));
+        if asleep_i && asleep_j {
+            return None; // neither moves
+        }
         if cx.dynamics.uniform() && asleep_i != asleep_j {
-            // A sleeping disc does not fall with the other: the awake one's path relative to it
-            // is the integrator's parabola.
+            // A sleeping (or held) disc does not fall with the other: the awake one's path
+            // relative to it is the integrator's parabola.
             let (awake, sleeper) = if asleep_i { (j, i) } else { (i, j) };
             return self.parabola_contact_time(awake, sleeper, t0, t1);
         }
