@@ -195,7 +195,7 @@ pub fn pile(
                 r.n
             ),
             format!(
-                "{:.2e} disc-steps/s{rest}, drift {:+.1e}, pushes {:+.1e}, {:.0}% asleep",
+                "{:.2e} disc-steps/s{rest}, drift {:+.1e}, pushes {:+.1e}, {:.1}% asleep",
                 r.disc_steps_per_s,
                 r.final_drift,
                 r.correction,
