@@ -22,7 +22,7 @@
 //! share the pile has resolved by then, within a few percent. A pile whose contacts the
 //! estimate spread evenly over the fall time would miss it by almost half of them.
 
-use discs::bench::measure_pile;
+use discs::bench::{measure_pile, PileRow};
 use discs::law::{CollapseModel, TcRule};
 use discs::scenes::collapse::{self, COLLAPSE_ROWS};
 use discs::simulate::{Frame, Observer};
@@ -50,9 +50,15 @@ fn the_collapse_costs_a_few_events_per_disc_and_step() {
         p99 <= P99_EVENTS,
         "events per disc-step: median {median}, 99th percentile {p99} (bound ≤ {P99_EVENTS}), largest {largest}"
     );
+    assert_ledger_exact(&r);
+}
+
+/// The pile's ledger: its drift within [`DRIFT_TOL`], and no push.
+fn assert_ledger_exact(r: &PileRow) {
     assert!(
         r.final_drift.abs() <= DRIFT_TOL && r.correction == 0.0,
-        "drift {:e}, pushes {:e}",
+        "under {}: drift {:e} (bound {DRIFT_TOL:e}), pushes {:e}",
+        r.model.name(),
         r.final_drift,
         r.correction
     );
@@ -75,12 +81,7 @@ fn a_held_disc_has_no_more_events_in_its_step_and_the_ledger_stays_exact() {
         largest <= HOLD_AFTER,
         "under lossy+hold:{HOLD_AFTER} a disc had {largest} events in one step (median {median}, 99th percentile {p99})"
     );
-    assert!(
-        r.final_drift.abs() <= DRIFT_TOL && r.correction == 0.0,
-        "under the hold: drift {:e} (bound {DRIFT_TOL:e}), pushes {:e}",
-        r.final_drift,
-        r.correction
-    );
+    assert_ledger_exact(&r);
     assert!(
         r.asleep >= SETTLED_ASLEEP,
         "under the hold {:.4} of the discs sleep at the end (at least {SETTLED_ASLEEP})",
