@@ -106,6 +106,18 @@ impl Table {
     }
 }
 
+/// `v` to `decimals` places without trailing zeros: `0.412`, `1`, not `0.41200000000000003`
+/// or `1.000`.
+#[must_use]
+pub fn plain(v: f64, decimals: usize) -> String {
+    let fixed = format!("{v:.decimals$}");
+    if fixed.contains('.') {
+        fixed.trim_end_matches('0').trim_end_matches('.').to_owned()
+    } else {
+        fixed
+    }
+}
+
 /// One Markdown table row of `cells`, without its line break, a `|` in a cell escaped and an
 /// empty cell one space wide (`| |`): the row every table of `discs` is written with, a
 /// [`Table`]'s and each headline row a guide quotes.

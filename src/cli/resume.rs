@@ -420,6 +420,5 @@ fn same_file(a: &Path, b: &Path) -> bool {
 
 /// A simulated time for a note, to the microsecond: `1.394`, not `1.3940000000000001`.
 fn seconds(t_s: f64) -> String {
-    let fixed = format!("{t_s:.6}");
-    fixed.trim_end_matches('0').trim_end_matches('.').to_owned()
+    discs::table::plain(t_s, 6)
 }

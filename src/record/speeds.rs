@@ -162,8 +162,7 @@ fn nice_step(span: f64) -> f64 {
 
 /// `0.5`, `2`, `0.02`: a tick's label, without trailing zeros.
 fn tick(v: f64) -> String {
-    let s = format!("{v:.3}");
-    s.trim_end_matches('0').trim_end_matches('.').to_owned()
+    crate::table::plain(v, 3)
 }
 
 #[cfg(test)]
