@@ -56,3 +56,34 @@ fn the_readme_headline_quotes_the_guides() {
     }
     check_block_in("README.md", gendoc::HEADLINE, &table);
 }
+
+/// The committed performance guide's prose is this build's: `docs/performance.md` is
+/// [`crate::bench::doc::document`] of its own measured sections, so a change of the prose
+/// shows here, and `DISCS_BLESS=1` rewrites the prose around the sections without measuring
+/// again.
+#[test]
+fn the_performance_guide_is_this_builds_prose_around_its_sections() {
+    use crate::bench::doc::{document, Part};
+    let file = "docs/performance.md";
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(file);
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{file} reads: {e}"));
+    let sections = Part::ALL.map(|p| {
+        gendoc::block(&text, p.block())
+            .unwrap_or_else(|| panic!("{file} has no {} section", p.block()))
+            .to_owned()
+    });
+    let expected = document(&sections);
+    if text == expected {
+        return;
+    }
+    if std::env::var_os("DISCS_BLESS").is_some_and(|v| v == "1") {
+        std::fs::write(&path, expected).unwrap_or_else(|e| panic!("{file} writes: {e}"));
+        return;
+    }
+    let line = text
+        .lines()
+        .zip(expected.lines())
+        .position(|(a, b)| a != b)
+        .map_or_else(|| "its length".to_owned(), |k| format!("line {}", k + 1));
+    panic!("the prose of {file} is stale from {line}; rerun the tests with DISCS_BLESS=1 to rewrite it");
+}

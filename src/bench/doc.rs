@@ -39,7 +39,7 @@ impl Part {
         "cargo run --release -- bench --out docs",
         "cargo run --release -- bench --pile --sizes 1000,2000,10000,100000 --out docs",
         "cargo run --release -- bench --vs-rapier comparisons/rapier/target/release/discs-vs-rapier --out docs",
-        "cargo run --release -- bench --vs-rapier comparisons/rapier/target/release/discs-vs-rapier --sizes 10000 --duration 1 --out docs",
+        "cargo run --release -- bench --vs-rapier comparisons/rapier/target/release/discs-vs-rapier --sizes 10000,100000 --duration 1 --rapier-limit 1200 --out docs",
         "cargo run --release -- bench --long-runs --out docs",
     ];
 
@@ -61,7 +61,9 @@ impl Part {
             Part::Gas => "discs bench --out DIR",
             Part::Pile => "discs bench --pile --out DIR",
             Part::VsRapier => "discs bench --vs-rapier BIN --out DIR",
-            Part::VsRapierFirst => "discs bench --vs-rapier BIN --sizes N --duration S --out DIR",
+            Part::VsRapierFirst => {
+                "discs bench --vs-rapier BIN --sizes N --duration S [--rapier-limit W] --out DIR"
+            }
             Part::LongRuns => "discs bench --long-runs --out DIR",
         }
     }
@@ -336,12 +338,15 @@ E_diss against the start, which is the integrator's error alone. *Discs against 
 rapier's wall time over this side's.
 
 A pile of 10⁵ discs takes rapier too long for its whole run, so `--duration S` runs only the
-first S seconds of each pile, on both sides in the same way, into the table below. At these
+first S seconds of each pile, on both sides in the same way, into the table below. Where even
+those take rapier too long, `--rapier-limit W` stops its run after W seconds of wall time;
+both sides then cover only the steps it took, and its row says that it stopped. At these
 sizes a run takes minutes, over which a shared machine's noise averages out, so each side
-runs once. Its last column is an extrapolation, not a measurement: rapier's wall time for
-those seconds times the whole run's length over S, as if each later second cost what the
-first ones did. A pile whose whole run is in the table above shows how far that is off: its
-later seconds, once its discs sleep, cost rapier less than its first.
+runs once. Rapier's peak memory is its process's resident high-water mark (VmHWM). The last
+column is an extrapolation, not a measurement: rapier's wall time times the whole run's
+length over the seconds it simulated, as if each later second cost what the first ones did.
+A pile whose whole run is in the table above shows how far that is off: its later seconds,
+once its discs sleep, cost rapier less than its first.
 
 {rapier_first}"
     )

@@ -23,6 +23,8 @@ pub struct RapierRun {
     pub summary: String,
     /// Bodies it ran.
     pub n: usize,
+    /// Steps it took: fewer than its scene's when it stopped at its wall limit.
+    pub steps: u64,
     /// Seconds its steps took.
     pub wall_s: f64,
     /// Bodies asleep at the end.
@@ -30,6 +32,8 @@ pub struct RapierRun {
     /// E_kin + E_pot at the end against the start, relative to the start: the inelastic
     /// losses and whatever else the solver adds or takes (rapier keeps no ledger).
     pub mechanical_change: f64,
+    /// Its peak resident memory in MiB, where the harness reports it.
+    pub peak_mib: Option<f64>,
 }
 
 /// One row of the side-by-side table.
@@ -41,6 +45,8 @@ pub struct Row {
     pub restitution: f64,
     /// Steps, the same on both sides.
     pub steps: u64,
+    /// Simulated seconds: the steps times the step.
+    pub simulated_s: f64,
     /// Rapier's run.
     pub rapier: RapierRun,
     /// Seconds this crate's whole recorded run took.
@@ -82,9 +88,11 @@ pub fn parse_harness(stdout: &str) -> anyhow::Result<RapierRun> {
     Ok(RapierRun {
         summary,
         n: field("n")? as usize,
+        steps: field("steps")? as u64,
         wall_s: field("wall_s")?,
         asleep: field("asleep")? as usize,
         mechanical_change: (end_j - start_j) / start_j.abs().max(f64::MIN_POSITIVE),
+        peak_mib: field("peak_mib").ok().filter(|m| m.is_finite()),
     })
 }
 
@@ -107,18 +115,29 @@ pub fn files(n: usize, e: f64, folder: &Path) -> [std::path::PathBuf; 2] {
     ]
 }
 
-/// The `collisions` pile of `n` discs at restitution `e`, over its first `duration_s` seconds
-/// (`None`: its whole run), run `repeats` times in the harness `bin` and here, in turns
-/// (harness, here, harness, here, …), its scene file and recording kept in `folder` while
-/// they run. Each side's fastest run is kept, since on a shared machine noise only ever slows
-/// a run down; this side's runs must end in the same bits.
+/// How much of the pile [`measure`] runs: its first `duration_s` seconds (`None`: its whole
+/// run), and the wall time after which the harness stops (`None`: none), both sides then
+/// covering only the steps the harness took.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Span {
+    /// Simulated seconds from the start of the pile; `None` for its whole run.
+    pub duration_s: Option<f64>,
+    /// Seconds of wall time after which the harness stops stepping; `None` for no limit.
+    pub rapier_limit_s: Option<f64>,
+}
+
+/// The `collisions` pile of `n` discs at restitution `e`, over `span`, run `repeats` times in
+/// the harness `bin` and here, in turns (harness, here, harness, here, …), its scene file and
+/// recording kept in `folder` while they run. Each side's fastest run is kept, since on a
+/// shared machine noise only ever slows a run down; this side's runs must end in the same
+/// bits. When the harness stops at its wall limit, this side runs the same steps it took.
 ///
 /// # Errors
-/// When the scene cannot be built, a file cannot be written, the harness fails, a run blows
-/// up, or this side's repeats differ.
+/// When the scene cannot be built, a file cannot be written, the harness fails or takes no
+/// step within its limit, a run blows up, or this side's repeats differ.
 pub fn measure(
     (n, e): (usize, f64),
-    duration_s: Option<f64>,
+    span: Span,
     (bin, folder): (&Path, &Path),
     repeats: usize,
 ) -> anyhow::Result<Row> {
@@ -127,14 +146,21 @@ pub fn measure(
     p.n_discs = n;
     p.restitution = e;
     let mut command = format!("discs collisions --n {n} --restitution {e}");
-    if let Some(s) = duration_s {
+    if let Some(s) = span.duration_s {
         p.duration_s = s;
         command.push_str(&format!(" --duration {s}"));
     }
     let built = entry.build(p.clone())?;
-    let text = SceneFile::of_builtin(entry, &p)?
-        .listing(&built)
-        .to_toml(&format!("{command} --print-discs"))?;
+    // The scene file of the pile's first `duration_s` seconds, every disc listed.
+    let file_of = |duration_s: f64, command: &str| -> anyhow::Result<String> {
+        let mut q = p.clone();
+        q.duration_s = duration_s;
+        Ok(SceneFile::of_builtin(entry, &q)?
+            .listing(&built)
+            .to_toml(&format!("{command} --print-discs"))?)
+    };
+    let text = file_of(p.duration_s, &command)?;
+    let scheduled = (p.duration_s / p.dt_s).round() as u64;
     let [path, rrd] = files(n, e, folder);
     std::fs::write(&path, &text)
         .map_err(|err| anyhow::anyhow!("cannot write '{}': {err}", path.display()))?;
@@ -143,7 +169,34 @@ pub fn measure(
         text,
     };
     let fastest = fastest_of(repeats, || {
-        run_harness(bin, &path, n).and_then(|rapier| run_here(&source, &rrd, e, rapier))
+        let rapier = run_harness(bin, &path, n, span.rapier_limit_s)?;
+        if span.rapier_limit_s.is_none() || rapier.steps >= scheduled {
+            return run_here(&source, &rrd, e, rapier);
+        }
+        if rapier.steps == 0 {
+            anyhow::bail!(
+                "--rapier-limit: the harness took no step of the {n} discs within {} s",
+                span.rapier_limit_s.unwrap_or_default()
+            );
+        }
+        // The same steps here as the harness took.
+        let taken_s = rapier.steps as f64 * p.dt_s;
+        let shorter = Source {
+            file: source.file.clone(),
+            text: file_of(
+                taken_s,
+                &format!("discs collisions --n {n} --restitution {e} --duration {taken_s}"),
+            )?,
+        };
+        let row = run_here(&shorter, &rrd, e, rapier)?;
+        if row.steps != row.rapier.steps {
+            anyhow::bail!(
+                "--rapier-limit: the harness took {} steps and this side {} over the same {taken_s} s",
+                row.rapier.steps,
+                row.steps
+            );
+        }
+        Ok(row)
     });
     let _ = std::fs::remove_file(&path);
     fastest
@@ -171,10 +224,17 @@ fn fastest_of(repeats: usize, mut run: impl FnMut() -> anyhow::Result<Row>) -> a
     Ok(best)
 }
 
-/// One run of the harness `bin` on the scene file at `path`, which lists `n` discs.
-fn run_harness(bin: &Path, path: &Path, n: usize) -> anyhow::Result<RapierRun> {
+/// One run of the harness `bin` on the scene file at `path`, which lists `n` discs, stopped
+/// after `limit_s` seconds of its wall time if given.
+fn run_harness(
+    bin: &Path,
+    path: &Path,
+    n: usize,
+    limit_s: Option<f64>,
+) -> anyhow::Result<RapierRun> {
     let out = std::process::Command::new(bin)
         .arg(path)
+        .args(limit_s.map(|s| s.to_string()))
         .output()
         .map_err(|err| anyhow::anyhow!("--vs-rapier: cannot run '{}': {err}", bin.display()))?;
     if !out.status.success() {
@@ -210,6 +270,7 @@ fn run_here(source: &Source, rrd: &Path, e: f64, rapier: RapierRun) -> anyhow::R
         n: world.discs.len(),
         restitution: e,
         steps: summary.steps,
+        simulated_s: summary.steps as f64 * scene.params.dt_s,
         rapier,
         wall_s,
         mechanical_change: (summary.final_energy.mechanical_j() - m0)
@@ -221,8 +282,9 @@ fn run_here(source: &Source, rrd: &Path, e: f64, rapier: RapierRun) -> anyhow::R
 }
 
 /// The side-by-side table of piles run over their first `duration_s` seconds, Markdown, with
-/// rapier's whole run extrapolated: its wall time times the whole run's length over
-/// `duration_s`, as if every later second cost what the first ones did.
+/// rapier's whole run extrapolated: its wall time times the whole run's length over the
+/// seconds it simulated, as if every later second cost what the first ones did. A row whose
+/// harness stopped at its wall limit covers only the steps it took, on both sides, and says so.
 #[must_use]
 pub fn first_seconds_table(rows: &[Row], duration_s: f64) -> String {
     let whole_s = whole_run_s();
@@ -233,6 +295,7 @@ pub fn first_seconds_table(rows: &[Row], duration_s: f64) -> String {
         "steps",
         "rapier: wall time (s)",
         "rapier: disc-steps/s",
+        "rapier: peak memory (MiB)",
         "discs: wall time (s)",
         "discs: disc-steps/s",
         "discs: drift (its error)",
@@ -241,20 +304,33 @@ pub fn first_seconds_table(rows: &[Row], duration_s: f64) -> String {
     ]);
     for r in rows {
         let disc_steps = r.n as f64 * r.steps as f64;
+        // Stopped short of `duration_s` by more than round-off of the steps' sum.
+        let stopped = r.simulated_s < duration_s * (1.0 - 1e-9);
+        let rapier_wall = if stopped {
+            format!(
+                "{:.2}, stopped at its wall limit short of {duration_s} s",
+                r.rapier.wall_s
+            )
+        } else {
+            format!("{:.2}", r.rapier.wall_s)
+        };
         t.push(vec![
             r.restitution.to_string(),
             r.n.to_string(),
-            duration_s.to_string(),
+            crate::table::plain(r.simulated_s, 6),
             r.steps.to_string(),
-            format!("{:.2}", r.rapier.wall_s),
+            rapier_wall,
             format!("{:.2e}", disc_steps / r.rapier.wall_s),
+            r.rapier
+                .peak_mib
+                .map_or_else(|| "not reported".to_owned(), |m| format!("{m:.0}")),
             format!("{:.2}", r.wall_s),
             format!("{:.2e}", disc_steps / r.wall_s),
             format!("{:+.1e}", r.final_drift),
             format!("{:.1}×", r.rapier.wall_s / r.wall_s),
             format!(
                 "about {:.0}, extrapolated",
-                r.rapier.wall_s * whole_s / duration_s
+                r.rapier.wall_s * whole_s / r.simulated_s
             ),
         ]);
     }
@@ -305,7 +381,7 @@ pub fn table(rows: &[Row]) -> String {
 #[cfg(test)]
 mod tests {
     //! The harness's line is read field by field, and a line without its numbers is an error
-    //! that names the flag, not a zero.
+    //! that names the flag, not a zero; each side keeps its fastest run.
     use super::*;
 
     #[test]
@@ -316,6 +392,17 @@ mod tests {
         assert_eq!(run.asleep, 2);
         assert_eq!(run.mechanical_change, -0.25, "(-5 - -4) / |-4|");
         assert_eq!(run.summary, "rapier2d-f64 0.36: 2 discs");
+        assert_eq!(run.steps, 10, "the steps it took");
+        assert_eq!(run.peak_mib, None, "no peak memory reported");
+        let with_memory = |peak: &str| {
+            parse_harness(&format!(
+                "discs-vs-rapier n=2 steps=4 wall_s=1 asleep=0 start_j=1 end_j=1 peak_mib={peak}"
+            ))
+            .expect("a whole line parses")
+            .peak_mib
+        };
+        assert_eq!(with_memory("12.5"), Some(12.5));
+        assert_eq!(with_memory("NaN"), None, "a system that does not say");
         let broken = parse_harness("discs-vs-rapier n=2 wall_s=x asleep=2 start_j=1 end_j=1")
             .expect_err("wall_s is not a number");
         assert!(
@@ -330,12 +417,15 @@ mod tests {
             n: 2,
             restitution: 0.5,
             steps: 10,
+            simulated_s: 0.01,
             rapier: RapierRun {
                 summary: format!("{rapier_s}"),
                 n: 2,
+                steps: 10,
                 wall_s: rapier_s,
                 asleep: 2,
                 mechanical_change: -0.5,
+                peak_mib: None,
             },
             wall_s: here_s,
             mechanical_change: -0.5,

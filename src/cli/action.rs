@@ -66,9 +66,9 @@ pub enum Action {
         sizes: Vec<usize>,
         /// Restitutions, a row per size each.
         restitutions: Vec<f64>,
-        /// Only the first this many seconds of each pile, on both sides; `None` for the
-        /// whole run.
-        duration_s: Option<f64>,
+        /// Only the first this many seconds of each pile, on both sides (`None` for the whole
+        /// run), and rapier's wall limit.
+        span: discs::bench::rapier::Span,
         /// The folder whose `performance.md` gets the table, if any.
         out: Option<PathBuf>,
     },

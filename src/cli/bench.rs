@@ -38,6 +38,10 @@ pub(super) fn command() -> Command {
             clap::arg!(--duration <SECONDS> "with --vs-rapier: both sides simulate only the first SECONDS of each pile, in (0, 10], into a section of its own, with rapier's whole 10 s extrapolated from it: for sizes whose whole run in rapier takes too long")
                 .value_parser(first_seconds),
         )
+        .arg(
+            clap::arg!(--"rapier-limit" <SECONDS> "with --vs-rapier --duration: stop rapier's run of a pile after SECONDS of its wall time; both sides then cover only the steps it took, and its whole run is extrapolated from them; > 0 s [default: none]")
+                .value_parser(wall_limit),
+        )
         .arg(clap::arg!(--fidelity "instead: the settled collisions pile at --sizes [default: 2000,10000], each --restitution [default: 0,0.5,0.8] and --seeds: its centre-of-mass height, bulk area fraction, time until 95% of its discs sleep and ledger; with --out, into DIR/physics.md")
             .conflicts_with_all(["long-runs", "pile", "vs-rapier"]))
         .arg(
@@ -79,6 +83,13 @@ pub(super) fn action(sub: &ArgMatches) -> Result<Action, CliError> {
     if sub.contains_id("duration") && vs_rapier.is_none() {
         return Err(InputError::new("--duration", "is taken only with --vs-rapier").into());
     }
+    if sub.contains_id("rapier-limit") && !sub.contains_id("duration") {
+        return Err(InputError::new(
+            "--rapier-limit",
+            "is taken only with --vs-rapier and --duration",
+        )
+        .into());
+    }
     if sub.contains_id("seeds") && !fidelity {
         return Err(InputError::new("--seeds", "is taken only with --fidelity").into());
     }
@@ -119,7 +130,10 @@ pub(super) fn action(sub: &ArgMatches) -> Result<Action, CliError> {
             bin: bin.clone(),
             sizes: sizes(sub, &[1_000, 2_000, 10_000]),
             restitutions: restitutions(sub, &[0.5]),
-            duration_s: sub.get_one::<f64>("duration").copied(),
+            span: discs::bench::rapier::Span {
+                duration_s: sub.get_one::<f64>("duration").copied(),
+                rapier_limit_s: sub.get_one::<f64>("rapier-limit").copied(),
+            },
             out,
         });
     }
@@ -165,6 +179,14 @@ fn first_seconds(text: &str) -> Result<f64, String> {
     match text.parse::<f64>() {
         Ok(s) if s > 0.0 && s <= whole_s => Ok(s),
         _ => Err(format!("must be a number of seconds in (0, {whole_s}]")),
+    }
+}
+
+/// A parser for `--rapier-limit`: seconds of wall time, > 0 and finite.
+fn wall_limit(text: &str) -> Result<f64, String> {
+    match text.parse::<f64>() {
+        Ok(s) if s > 0.0 && s.is_finite() => Ok(s),
+        _ => Err("must be a number of seconds > 0".to_owned()),
     }
 }
 

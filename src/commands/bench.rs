@@ -274,8 +274,9 @@ pub fn fidelity(
 }
 
 /// The `collisions` pile at each of `sizes` and `restitutions`, run in the rapier harness
-/// `bin` and here on the same discs, side by side: over the whole run, or with `duration_s`
-/// over its first seconds only, into a section of its own.
+/// `bin` and here on the same discs, side by side: over the whole run, or with
+/// `span.duration_s` over its first seconds only (as far as the harness gets within
+/// `span.rapier_limit_s`), into a section of its own.
 ///
 /// # Errors
 /// When a scene cannot be built, a file cannot be written, the harness fails or a run blows
@@ -283,9 +284,10 @@ pub fn fidelity(
 pub fn vs_rapier(
     bin: &Path,
     (sizes, restitutions): (&[usize], &[f64]),
-    duration_s: Option<f64>,
+    span: bench::rapier::Span,
     out: Option<&Path>,
 ) -> anyhow::Result<()> {
+    let duration_s = span.duration_s;
     let folder = std::env::temp_dir();
     let mut cleanup = Vec::new();
     for &e in restitutions {
@@ -304,7 +306,7 @@ pub fn vs_rapier(
     let mut rows = Vec::new();
     for &e in restitutions {
         for &n in sizes {
-            let row = bench::rapier::measure((n, e), duration_s, (bin, &folder), repeats)?;
+            let row = bench::rapier::measure((n, e), span, (bin, &folder), repeats)?;
             tell!("{}", row.rapier.summary);
             tell!(
                 "discs: {n} discs, {} steps in {:.2} s, drift {:+.3e}, {} of {n} asleep at the end",
@@ -326,6 +328,9 @@ pub fn vs_rapier(
         let table = bench::rapier::first_seconds_table(&rows, s);
         say!("{table}");
         command.push_str(&format!(" --duration {s}"));
+        if let Some(limit_s) = span.rapier_limit_s {
+            command.push_str(&format!(" --rapier-limit {limit_s}"));
+        }
         let section = format!("{}{table}", doc::measured_by(&command));
         return report(out, doc::Part::VsRapierFirst, &section);
     }

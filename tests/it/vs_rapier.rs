@@ -4,7 +4,8 @@
 //! with a stand-in harness (a shell script) that counts the discs of the file it is given,
 //! so that no test builds rapier; the scene file and the recording leave no trace. With
 //! `--duration S` both sides run only the pile's first S seconds, into a section of its own
-//! whose rapier figure for the whole run is marked as an extrapolation.
+//! whose rapier figure for the whole run is marked as an extrapolation; with `--rapier-limit`
+//! a harness that stops short sets the steps both sides run, and the row says it stopped.
 
 use crate::common;
 use std::path::Path;
@@ -16,9 +17,15 @@ const N: usize = 200;
 /// A stand-in harness in `dir` that reports `discs_reported` discs (a shell expression run on
 /// the scene file `$1`), 2 s of steps, every body asleep and half its energy lost.
 fn stand_in(dir: &Path, discs_reported: &str) -> std::path::PathBuf {
+    stand_in_taking(dir, discs_reported, "10000")
+}
+
+/// [`stand_in`] reporting `steps` steps taken (a shell expression, which may read the wall
+/// limit `$2`).
+fn stand_in_taking(dir: &Path, discs_reported: &str, steps: &str) -> std::path::PathBuf {
     let path = dir.join("harness.sh");
     let script = format!(
-        "#!/bin/sh\nn={discs_reported}\necho \"rapier2d-f64 0.36: a stand-in, $n discs\"\necho \"discs-vs-rapier n=$n steps=10000 wall_s=2 asleep=$n start_j=100 end_j=50\"\n"
+        "#!/bin/sh\nn={discs_reported}\nsteps={steps}\necho \"rapier2d-f64 0.36: a stand-in, $n discs\"\necho \"discs-vs-rapier n=$n steps=$steps wall_s=2 asleep=$n start_j=100 end_j=50\"\n"
     );
     std::fs::write(&path, script).expect("write the stand-in");
     use std::os::unix::fs::PermissionsExt as _;
@@ -146,7 +153,7 @@ fn the_first_second_is_run_on_both_sides_and_the_whole_run_is_marked_extrapolate
         "the command names the duration: {block}"
     );
     let row = e_half_row(block);
-    // | e | N | simulated | steps | rapier: wall, rate | discs: wall, rate, drift | ratio | extrapolated |
+    // | e | N | simulated | steps | rapier: wall, rate, memory | discs: wall, rate, drift | ratio | extrapolated |
     assert_eq!(
         &row[1..5],
         ["0.5", &N.to_string(), "1", "1000"],
@@ -154,7 +161,11 @@ fn the_first_second_is_run_on_both_sides_and_the_whole_run_is_marked_extrapolate
     );
     assert_eq!(row[5], "2.00", "the harness's own wall time: {row:?}");
     assert_eq!(
-        row[11], "about 20, extrapolated",
+        row[7], "not reported",
+        "the stand-in gives no peak memory: {row:?}"
+    );
+    assert_eq!(
+        row[12], "about 20, extrapolated",
         "rapier's 2 s for 1 s of 10, marked as an extrapolation: {row:?}"
     );
     assert!(common::files_in(&dir.join("tmp")).is_empty());
@@ -165,4 +176,61 @@ fn the_first_second_is_run_on_both_sides_and_the_whole_run_is_marked_extrapolate
         stderr.contains("--duration") && stderr.contains("--vs-rapier"),
         "one line naming the flag: {stderr}"
     );
+}
+
+#[test]
+fn a_harness_stopped_at_its_wall_limit_sets_the_steps_both_sides_run() {
+    let dir = common::scratch("vs-rapier-limit");
+    // The stand-in takes 300 of the 1,000 steps when given the wall limit of 5 s, all of them
+    // without it.
+    let harness = stand_in_taking(
+        &dir,
+        r#"$(grep -c '^\[\[disc\]\]' "$1")"#,
+        r#"$([ "$2" = 5 ] && echo 300 || echo 1000)"#,
+    );
+    let out = bench_with(&dir, &harness, &["--duration", "1", "--rapier-limit", "5"]);
+    assert!(
+        out.status.success(),
+        "bench --vs-rapier --duration 1 --rapier-limit 5 failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let doc = std::fs::read_to_string(dir.join("out/performance.md")).expect("performance.md");
+    let block = discs::gendoc::block(&doc, "bench-vs-rapier-first").expect("its section");
+    assert!(
+        block.contains("--duration 1 --rapier-limit 5"),
+        "the command names the limit: {block}"
+    );
+    let row = e_half_row(block);
+    assert_eq!(
+        &row[1..5],
+        ["0.5", &N.to_string(), "0.3", "300"],
+        "this side ran the 300 steps the harness took, 0.3 s: {row:?}"
+    );
+    assert!(
+        row[5].starts_with("2.00, stopped at its wall limit"),
+        "the row says the harness stopped: {row:?}"
+    );
+    assert_eq!(
+        row[12], "about 67, extrapolated",
+        "rapier's 2 s for 0.3 s of 10, extrapolated: {row:?}"
+    );
+    assert!(common::files_in(&dir.join("tmp")).is_empty());
+
+    let dir = common::scratch("vs-rapier-limit-none");
+    let harness = stand_in_taking(&dir, r#"$(grep -c '^\[\[disc\]\]' "$1")"#, "0");
+    let out = bench_with(&dir, &harness, &["--duration", "1", "--rapier-limit", "5"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success(),
+        "a harness that took no step must fail"
+    );
+    assert!(
+        stderr.contains("--rapier-limit") && stderr.contains("no step"),
+        "one line naming the flag: {stderr}"
+    );
+    assert!(
+        !dir.join("out/performance.md").exists(),
+        "nothing written for a refused comparison"
+    );
+    assert!(common::files_in(&dir.join("tmp")).is_empty());
 }

@@ -3,7 +3,9 @@
 //! step and duration, frictionless, with walls as fixed boxes. It prints the run's speed in
 //! disc-steps per second, how many bodies sleep at the end, and E_kin + E_pot at the start
 //! and the end (rapier keeps no ledger of what it dissipates, so with e < 1 the two differ by
-//! the inelastic losses and whatever else the solver adds or takes).
+//! the inelastic losses and whatever else the solver adds or takes). Given a second argument,
+//! a wall time in seconds, it stops stepping once that much time has passed, and reports the
+//! steps it took; it also reports its peak resident memory.
 //!
 //! `discs bench --vs-rapier target/release/discs-vs-rapier` writes the scenes, runs this on
 //! each and the same file in discs, and writes the table. By hand, for one pile:
@@ -66,9 +68,15 @@ fn energy_j(world: &PhysicsWorld, handles: &[RigidBodyHandle], g_m_s2: f64) -> f
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let path = std::env::args()
-        .nth(1)
-        .ok_or("usage: discs-vs-rapier SCENE.toml (a scene file with [[disc]] entries)")?;
+    const USAGE: &str = "usage: discs-vs-rapier SCENE.toml [WALL_LIMIT_S] (a scene file with [[disc]] entries; stop after WALL_LIMIT_S seconds of stepping, > 0)";
+    let path = std::env::args().nth(1).ok_or(USAGE)?;
+    let wall_limit_s = match std::env::args().nth(2) {
+        None => f64::INFINITY,
+        Some(text) => match text.parse::<f64>() {
+            Ok(s) if s > 0.0 => s,
+            _ => return Err(format!("WALL_LIMIT_S '{text}': {USAGE}").into()),
+        },
+    };
     let file: SceneFile = toml::from_str(&std::fs::read_to_string(&path)?)?;
     let e = file.walls.restitution;
     let mut world = PhysicsWorld::new();
@@ -110,8 +118,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let steps = (file.run.duration_s / file.run.dt_s).round() as u64;
     let start_j = energy_j(&world, &handles, g);
     let started = Instant::now();
-    for _ in 0..steps {
+    let mut taken = 0_u64;
+    while taken < steps && started.elapsed().as_secs_f64() < wall_limit_s {
         world.step();
+        taken += 1;
     }
     let wall_s = started.elapsed().as_secs_f64();
     let end_j = energy_j(&world, &handles, g);
@@ -120,16 +130,35 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .filter(|&&h| world.bodies[h].is_sleeping())
         .count();
     let n = handles.len();
+    let peak_mib = peak_resident_mib();
+    let stopped = if taken < steps {
+        format!(", stopped at the wall limit of {wall_limit_s} s after {taken} of {steps} steps")
+    } else {
+        String::new()
+    };
     println!(
-        "rapier2d-f64 0.36: {n} discs, {steps} steps in {wall_s:.2} s ({:.3e} disc-steps/s), \
+        "rapier2d-f64 0.36: {n} discs, {taken} steps in {wall_s:.2} s ({:.3e} disc-steps/s){stopped}, \
          {asleep} of {n} asleep at the end; E_kin + E_pot {start_j:.6e} J at the start, \
-         {end_j:.6e} J at the end ({:+.3e} of it)",
-        n as f64 * steps as f64 / wall_s,
+         {end_j:.6e} J at the end ({:+.3e} of it); peak memory {peak_mib:.0} MiB",
+        n as f64 * taken as f64 / wall_s,
         (end_j - start_j) / start_j.abs()
     );
     // The same figures for `discs bench --vs-rapier`, which reads this line.
     println!(
-        "discs-vs-rapier n={n} steps={steps} wall_s={wall_s} asleep={asleep} start_j={start_j:e} end_j={end_j:e}"
+        "discs-vs-rapier n={n} steps={taken} wall_s={wall_s} asleep={asleep} start_j={start_j:e} end_j={end_j:e} peak_mib={peak_mib}"
     );
     Ok(())
+}
+
+/// The process's peak resident memory (VmHWM in `/proc/self/status`), in MiB; NaN where the
+/// system does not say.
+fn peak_resident_mib() -> f64 {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|status| {
+            let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+            let kib: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+            Some(kib / 1024.0)
+        })
+        .unwrap_or(f64::NAN)
 }
