@@ -66,6 +66,15 @@ fn e_half_row(block: &str) -> Vec<&str> {
         .collect()
 }
 
+/// The cells of the e = 0.5 row of the first-seconds section of `dir/out/performance.md`,
+/// whose command must name `flags`.
+fn first_seconds_row(dir: &Path, flags: &str) -> Vec<String> {
+    let doc = std::fs::read_to_string(dir.join("out/performance.md")).expect("performance.md");
+    let block = discs::gendoc::block(&doc, "bench-vs-rapier-first").expect("its section");
+    assert!(block.contains(flags), "the command names {flags}: {block}");
+    e_half_row(block).into_iter().map(str::to_owned).collect()
+}
+
 #[test]
 fn both_sides_run_the_same_discs_and_the_table_says_so() {
     let dir = common::scratch("vs-rapier");
@@ -147,12 +156,7 @@ fn the_first_second_is_run_on_both_sides_and_the_whole_run_is_marked_extrapolate
             .is_some_and(|b| b.starts_with("Not measured yet")),
         "the whole-run section is left as it was"
     );
-    let block = discs::gendoc::block(&doc, "bench-vs-rapier-first").expect("its section");
-    assert!(
-        block.contains("--duration 1"),
-        "the command names the duration: {block}"
-    );
-    let row = e_half_row(block);
+    let row = first_seconds_row(&dir, "--duration 1");
     // | e | N | simulated | steps | rapier: wall, rate, memory | discs: wall, rate, drift | ratio | extrapolated |
     assert_eq!(
         &row[1..5],
@@ -194,13 +198,7 @@ fn a_harness_stopped_at_its_wall_limit_sets_the_steps_both_sides_run() {
         "bench --vs-rapier --duration 1 --rapier-limit 5 failed: {}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let doc = std::fs::read_to_string(dir.join("out/performance.md")).expect("performance.md");
-    let block = discs::gendoc::block(&doc, "bench-vs-rapier-first").expect("its section");
-    assert!(
-        block.contains("--duration 1 --rapier-limit 5"),
-        "the command names the limit: {block}"
-    );
-    let row = e_half_row(block);
+    let row = first_seconds_row(&dir, "--duration 1 --rapier-limit 5");
     assert_eq!(
         &row[1..5],
         ["0.5", &N.to_string(), "0.3", "300"],
