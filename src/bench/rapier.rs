@@ -181,17 +181,18 @@ pub fn measure(
         }
         // The same steps here as the harness took.
         let taken_s = rapier.steps as f64 * p.dt_s;
+        let taken = crate::table::plain(taken_s, 6);
         let shorter = Source {
             file: source.file.clone(),
             text: file_of(
                 taken_s,
-                &format!("discs collisions --n {n} --restitution {e} --duration {taken_s}"),
+                &format!("discs collisions --n {n} --restitution {e} --duration {taken}"),
             )?,
         };
         let row = run_here(&shorter, &rrd, e, rapier)?;
         if row.steps != row.rapier.steps {
             anyhow::bail!(
-                "--rapier-limit: the harness took {} steps and this side {} over the same {taken_s} s",
+                "--rapier-limit: the harness took {} steps and this side {} over the same {taken} s",
                 row.rapier.steps,
                 row.steps
             );
