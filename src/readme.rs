@@ -11,6 +11,16 @@ pub const GENERATED_IN: &str = "docs/guide.md";
 /// The guides whose headline rows the README's headline table quotes, in its order.
 pub const HEADLINES_FROM: [&str; 2] = ["docs/accuracy.md", "docs/performance.md"];
 
+/// Held while a test reads or rewrites a committed doc, so that tests blessing in parallel
+/// never read a file another is halfway through writing.
+static DOCS: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+/// [`DOCS`], held (a test that panicked while holding it left no file half written).
+fn docs_lock() -> std::sync::MutexGuard<'static, ()> {
+    DOCS.lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner)
+}
+
 /// [`check_block_in`] on [`GENERATED_IN`].
 pub fn check_block(name: &str, expected: &str) {
     check_block_in(GENERATED_IN, name, expected);
@@ -22,6 +32,7 @@ pub fn check_block(name: &str, expected: &str) {
 /// # Panics
 /// When the block is missing or differs (and blessing is off), naming the command to fix it.
 pub fn check_block_in(file: &str, name: &str, expected: &str) {
+    let _docs = docs_lock();
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(file);
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{file} reads: {e}"));
     let block = gendoc::block(&text, name)
@@ -46,7 +57,10 @@ fn the_readme_headline_quotes_the_guides() {
     let mut table = gendoc::headline_head();
     for guide in HEADLINES_FROM {
         let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(guide);
-        let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{guide}: {e}"));
+        let text = {
+            let _docs = docs_lock();
+            std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{guide}: {e}"))
+        };
         let rows = gendoc::headline_rows(&text);
         assert!(!rows.is_empty(), "{guide} has no headline rows");
         for r in rows {
@@ -64,6 +78,7 @@ fn the_readme_headline_quotes_the_guides() {
 #[test]
 fn the_performance_guide_is_this_builds_prose_around_its_sections() {
     use crate::bench::doc::{document, Part};
+    let _docs = docs_lock();
     let file = "docs/performance.md";
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(file);
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{file} reads: {e}"));
