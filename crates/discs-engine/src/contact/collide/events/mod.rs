@@ -444,7 +444,7 @@ impl Stage<'_> {
         let obstacle = self
             .sleep
             .wake_or_obstacle(stage, [i, j], approach, d, cx.dynamics)
-            .or_else(|| [i, j].into_iter().find(|&k| self.held(k)));
+            .or_else(|| [i, j].into_iter().find(|&k| self.state.segments.held(k)));
         let (si, sj) = (self.segment(i, cx), self.segment(j, cx));
         let tc = (self.law.tc, cx.dt_s);
         let (weighed, mut recent) = self.state.recent.weigh_contact([i, j], t, tc);
@@ -547,11 +547,6 @@ impl Stage<'_> {
             self.set_segment(w, from, cx, d, queue);
         }
         held_j
-    }
-
-    /// Whether disc `k` is held at rest for the rest of the step ([`Segment::held`]).
-    fn held(&self, k: usize) -> bool {
-        self.state.segments.get(k).is_some_and(|seg| seg.held)
     }
 
     /// Disc `k` leaving an event in `state` and `spin`, with `tally` its events in the step

@@ -108,6 +108,12 @@ impl Segments {
         self.generation[k] != 0
     }
 
+    /// Whether disc `k` is held at rest for the rest of the step ([`Segment::held`]).
+    #[inline]
+    pub(super) fn held(&self, k: usize) -> bool {
+        self.get(k).is_some_and(|seg| seg.held)
+    }
+
     /// The generation of disc `k`'s segment: 0 while it is not cut.
     #[inline]
     pub(super) fn generation(&self, k: usize) -> u32 {

@@ -65,7 +65,7 @@ impl<D: Dynamics> Trajectories<'_, D> {
     /// Whether disc `k` stays where it is for the rest of the step: asleep, or held
     /// ([`super::segments::Segment::held`]).
     pub(super) fn at_rest(&self, k: usize) -> bool {
-        self.sleep.asleep_now(k, self.d) || self.segments.get(k).is_some_and(|seg| seg.held)
+        self.sleep.asleep_now(k, self.d) || self.segments.held(k)
     }
 
     /// When disc `k`'s current segment starts and ends, seconds into the step; `None` once it
