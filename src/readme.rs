@@ -21,6 +21,11 @@ fn docs_lock() -> std::sync::MutexGuard<'static, ()> {
         .unwrap_or_else(std::sync::PoisonError::into_inner)
 }
 
+/// Whether the tests rewrite stale generated docs instead of failing: `DISCS_BLESS=1`.
+fn blessing() -> bool {
+    std::env::var_os("DISCS_BLESS").is_some_and(|v| v == "1")
+}
+
 /// [`check_block_in`] on [`GENERATED_IN`].
 pub fn check_block(name: &str, expected: &str) {
     check_block_in(GENERATED_IN, name, expected);
@@ -40,7 +45,7 @@ pub fn check_block_in(file: &str, name: &str, expected: &str) {
     if block == expected {
         return;
     }
-    if std::env::var_os("DISCS_BLESS").is_some_and(|v| v == "1") {
+    if blessing() {
         let blessed = gendoc::with_block(&text, name, expected).expect("the block is there");
         std::fs::write(&path, blessed).unwrap_or_else(|e| panic!("{file} writes: {e}"));
         return;
@@ -91,7 +96,7 @@ fn the_performance_guide_is_this_builds_prose_around_its_sections() {
     if text == expected {
         return;
     }
-    if std::env::var_os("DISCS_BLESS").is_some_and(|v| v == "1") {
+    if blessing() {
         std::fs::write(&path, expected).unwrap_or_else(|e| panic!("{file} writes: {e}"));
         return;
     }
