@@ -294,8 +294,9 @@ free integration and a free broadphase would not run these piles faster than it 
 *Events per disc-step* counts, for each disc the event stage followed in a step, the
 contacts and wall bounces it had in that step, and gives their median, 99th percentile and
 largest over the run. A disc caught in a collapse can have well over a hundred in one step,
-each one slower than the last; the TC rule (the first column, `--model`; see the physics
-guide) turns a busy disc's contacts elastic, and keeps the 99th percentile to a few dozen.
+each one slower than the last. The model of the collapse (the first column, `--model`; see
+the physics guide) turns a busy disc's contacts elastic, and holds a disc at rest for the
+rest of a step once it has had 16 events in it, so that none has more.
 The model's wake speed (`+wake:W`, in sleep speeds) sets how hard a falling disc must strike
 a sleeping one to wake it: each woken disc settles, and pays its events, again.
 

@@ -7,8 +7,8 @@ use super::values::{restitution, whole};
 use clap::{ArgMatches, Command};
 use discs::error::InputError;
 use discs::law::{
-    CollapseModel, TcRule, ELASTIC_AFTER_EVENTS, TC_WINDOW_STEPS, WAKE_PER_SLEEP,
-    WINDOW_ELASTIC_AFTER_EVENTS,
+    CollapseModel, TcRule, ELASTIC_AFTER_EVENTS, HOLD_AFTER_EVENTS, TC_WINDOW_STEPS,
+    WAKE_PER_SLEEP, WINDOW_ELASTIC_AFTER_EVENTS,
 };
 use discs::scenes::MAX_DISCS;
 use std::path::PathBuf;
@@ -51,7 +51,9 @@ pub(super) fn command() -> Command {
         )
         .arg(
             clap::arg!(--model <LIST>).help(format!(
-                "with --pile or --fidelity: comma-separated models of the inelastic collapse, each a row per size and restitution. A model is a TC rule: lossy (today's: a disc whose recent lossy events weigh {events} over {steps} steps has its further contacts made elastic), window (the rule before it, which counts the elastic events too, at {window}), per-step (the rule before that), off, or lossy:EVENTS:STEPS[:ELASTIC] (the elastic events weighing ELASTIC, 0 by default), window:EVENTS:STEPS and per-step:EVENTS for other parameters. A lossy rule's name may be followed by +hold:H, which holds a disc at rest for the rest of the step once it has had H events in it (not today's model). It may end in +wake:W, the wake speed in sleep speeds (today's: {wake}); {filed} is the model the settled pile's fidelity bounds are held to. With --fidelity and two models, the second's means are set against the first's [default: lossy]",
+                "with --pile or --fidelity: comma-separated models of the inelastic collapse, each a row per size and restitution. A model is a TC rule: {today} (today's: a disc whose recent events weigh {window} over {steps} steps has its further contacts made elastic, and a disc that has had {hold} events in a step is held at rest for the rest of it), window (the same without the hold), lossy (the rule before today's: only the lossy events count, at {events}), per-step (the rule before the window), off, or lossy:EVENTS:STEPS[:ELASTIC] (the elastic events weighing ELASTIC, 0 by default), window:EVENTS:STEPS and per-step:EVENTS for other parameters. A lossy or window rule's name may be followed by +hold:H, which holds a disc at rest for the rest of the step once it has had H events in it. It may end in +wake:W, the wake speed in sleep speeds (today's: {wake}); {filed} is the model the settled pile's fidelity bounds are held to. With --fidelity and two models, the second's means are set against the first's [default: {today}]",
+                today = CollapseModel::default().name(),
+                hold = HOLD_AFTER_EVENTS,
                 events = ELASTIC_AFTER_EVENTS,
                 steps = TC_WINDOW_STEPS,
                 window = WINDOW_ELASTIC_AFTER_EVENTS,
@@ -195,7 +197,7 @@ fn model(text: &str) -> Result<CollapseModel, String> {
     CollapseModel::named(text).ok_or_else(|| {
         let names: Vec<&str> = TcRule::ALL.iter().map(|(name, _)| *name).collect();
         format!(
-            "'{text}' is not a collapse model; a model is a TC rule, {}, window:EVENTS:STEPS (EVENTS ≥ 1, STEPS > 0), lossy:EVENTS:STEPS[:ELASTIC] (the same, and ELASTIC in [0, 1)) or per-step:EVENTS (≥ 1), a lossy rule optionally followed by +hold:H (H ≥ 1), and all optionally followed by +wake:W, the wake speed in sleep speeds (W > 0)",
+            "'{text}' is not a collapse model; a model is a TC rule, {}, window:EVENTS:STEPS (EVENTS ≥ 1, STEPS > 0), lossy:EVENTS:STEPS[:ELASTIC] (the same, and ELASTIC in [0, 1)) or per-step:EVENTS (≥ 1), a lossy or window rule optionally followed by +hold:H (H ≥ 1), and all optionally followed by +wake:W, the wake speed in sleep speeds (W > 0)",
             names.join(", ")
         )
     })

@@ -2,11 +2,11 @@
 //! contacts per disc, the time each takes, and when in the fall they come.
 //!
 //! The figures are the e = 0.5 `collisions` pile's at the sizes `discs bench --pile` measures
-//! (docs/performance.md), and its recordings' `contacts` series. Between and beyond those
+//! (docs/performance.md), and its count of contacts through the run. Between and beyond those
 //! sizes they are interpolated in log N: the counts and times log-linearly, extended past the
 //! ends by the end segments' slopes, and the shape of the collapse in time taken from the
-//! nearest size outside them. A larger pile has more layers to settle, so each disc takes
-//! more contacts, and a contact costs more (a larger pile's events reach less of the cache).
+//! nearest size outside them. A contact of a larger pile costs more: its events reach less of
+//! the cache.
 
 use crate::world::World;
 
@@ -24,9 +24,10 @@ pub struct CollapseRow {
     /// Seconds per contact on 2 cores: `discs bench --pile`'s ns per contact.
     pub s_per_contact: f64,
     /// The simulated time, seconds, by which each of [`SHARES`] of its contacts is resolved,
-    /// read from the `contacts` series of its recording (a point every 10 steps, every 33 at
-    /// 10⁵, each weighed by the steps it stands for), in the default box, whose fall time is
-    /// [`MEASURED_FALL_S`]; the last share is 99.9%'s time.
+    /// read from its count of contacts every 10 steps, in the default box, whose fall time is
+    /// [`MEASURED_FALL_S`]; the last share is 99.9%'s time. The ignored test
+    /// `collapse_rows_as_measured` in `tests/it/collapse_cost.rs` prints them, with the
+    /// contacts per disc.
     pub by_share_s: [f64; SHARES.len()],
 }
 
@@ -38,10 +39,10 @@ pub const MEASURED_FALL_S: f64 = 1.427_843;
 /// seconds per contact and the times by share ([`CollapseRow`]).
 #[rustfmt::skip]
 pub const COLLAPSE_ROWS: [CollapseRow; 4] = [
-    row(1e3, 600.0, 2.13e-6, [0.0, 0.50, 0.82, 0.99, 1.14, 1.28, 1.44, 1.88, 2.27]),
-    row(2e3, 825.0, 1.84e-6, [0.0, 0.51, 0.81, 0.95, 1.08, 1.20, 1.34, 1.81, 2.40]),
-    row(1e4, 971.0, 1.75e-6, [0.0, 0.41, 0.69, 0.85, 1.02, 1.14, 1.22, 1.48, 2.24]),
-    row(1e5, 1290.0, 3.48e-6, [0.0, 0.33, 0.63, 0.79, 0.99, 1.12, 1.19, 1.29, 3.27]),
+    row(1e3, 602.5, 1.05e-6, [0.0, 0.50, 0.81, 0.98, 1.15, 1.31, 1.46, 1.92, 2.21]),
+    row(2e3, 697.0, 1.11e-6, [0.0, 0.47, 0.78, 0.95, 1.11, 1.24, 1.37, 1.77, 2.51]),
+    row(1e4, 726.9, 1.25e-6, [0.0, 0.37, 0.67, 0.83, 1.01, 1.16, 1.27, 1.48, 1.97]),
+    row(1e5, 638.6, 2.15e-6, [0.0, 0.24, 0.53, 0.72, 0.96, 1.14, 1.27, 1.48, 8.31]),
 ];
 
 /// A [`CollapseRow`] from its fields in order.

@@ -50,7 +50,10 @@ const CASES: &[(&[&str], &str)] = &[
     (&["bench", "--model", "window"], "--model"),
     (&["bench", "--pile", "--model", "nope"], "--model"),
     (&["bench", "--pile", "--model", "window+wake:0"], "--model"),
-    (&["bench", "--pile", "--model", "window+hold:16"], "--model"),
+    (
+        &["bench", "--pile", "--model", "per-step+hold:16"],
+        "--model",
+    ),
     (&["bench", "--pile", "--model", "lossy+hold:0"], "--model"),
 ];
 

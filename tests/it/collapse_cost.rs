@@ -12,10 +12,11 @@
 //! sleeping disc or a wall), the only ones a closed form for a disc settling on its support
 //! could stand for, are a small share of them.
 //!
-//! The hold rule (`lossy+hold:H`, DynamO's "we sleep it instead") caps the cost of a burst:
-//! under it no disc has more than H events in a step, the ledger stays exact (each held
-//! disc's kinetic energy is booked into E_diss) and the pile still settles. The guard: the
-//! default rule, which holds no disc, lets some disc of the same pile have more.
+//! The default model's hold (`window+hold:16`, DynamO's "we sleep it instead") caps the cost
+//! of a burst: under it no disc has more than 16 events in a step, the ledger stays exact
+//! (each held disc's kinetic energy is booked into E_diss) and the pile still settles, and a
+//! hold on another TC rule (`lossy+hold:16`) does the same. The guard: the same TC rule
+//! without the hold lets some disc of the same pile have more.
 //!
 //! And the run estimate knows what a collapse costs and when: at N = 2,000 its contacts per
 //! disc are the pile's, and the share of them it puts before each moment of the run is the
@@ -23,7 +24,7 @@
 //! estimate spread evenly over the fall time would miss it by almost half of them.
 
 use discs::bench::{measure_pile, PileRow};
-use discs::law::{CollapseModel, TcRule};
+use discs::law::{CollapseModel, TcRule, HOLD_AFTER_EVENTS};
 use discs::scenes::collapse::{self, COLLAPSE_ROWS};
 use discs::simulate::{Frame, Observer};
 
@@ -64,39 +65,51 @@ fn assert_ledger_exact(r: &PileRow) {
     );
 }
 
-/// The hold rule's events per disc-step in the tests of it.
-const HOLD_AFTER: u32 = 16;
+/// The default model's events per disc-step, after which it holds a disc.
+const HOLD_AFTER: u32 = HOLD_AFTER_EVENTS;
 /// A settled pile has at least this share of its discs asleep at the end of its 10 s.
 const SETTLED_ASLEEP: f64 = 0.99;
 
-fn hold_model() -> CollapseModel {
-    CollapseModel::named(&format!("lossy+hold:{HOLD_AFTER}")).expect("a model")
+/// The default model's TC rule with its hold, and the lossy rule with the same hold.
+fn held_models() -> [CollapseModel; 2] {
+    [
+        CollapseModel::default(),
+        CollapseModel::named(&format!("lossy+hold:{HOLD_AFTER}")).expect("a model"),
+    ]
 }
 
 #[test]
 fn a_held_disc_has_no_more_events_in_its_step_and_the_ledger_stays_exact() {
-    let r = measure_pile(N, E, hold_model()).expect("the pile runs");
-    let [median, p99, largest] = r.events_per_disc_step;
-    assert!(
-        largest <= HOLD_AFTER,
-        "under lossy+hold:{HOLD_AFTER} a disc had {largest} events in one step (median {median}, 99th percentile {p99})"
-    );
-    assert_ledger_exact(&r);
-    assert!(
-        r.asleep >= SETTLED_ASLEEP,
-        "under the hold {:.4} of the discs sleep at the end (at least {SETTLED_ASLEEP})",
-        r.asleep
-    );
+    for model in held_models() {
+        assert_eq!(model.tc.hold_after(), Some(HOLD_AFTER), "{}", model.name());
+        let r = measure_pile(N, E, model).expect("the pile runs");
+        let [median, p99, largest] = r.events_per_disc_step;
+        assert!(
+            largest <= HOLD_AFTER,
+            "under {} a disc had {largest} events in one step (median {median}, 99th percentile {p99})",
+            model.name()
+        );
+        assert_ledger_exact(&r);
+        assert!(
+            r.asleep >= SETTLED_ASLEEP,
+            "under {} {:.4} of the discs sleep at the end (at least {SETTLED_ASLEEP})",
+            model.name(),
+            r.asleep
+        );
+    }
 }
 
 #[test]
 fn without_the_hold_some_disc_has_more_events_in_a_step() {
-    let r = measure_pile(N, E, CollapseModel::default()).expect("the pile runs");
-    let [median, p99, largest] = r.events_per_disc_step;
-    assert!(
-        largest > HOLD_AFTER,
-        "under the default rule the most events a disc had in one step is {largest} (median {median}, 99th percentile {p99}), within {HOLD_AFTER}: the test above would not catch a hold that does nothing"
-    );
+    for name in ["window", "lossy"] {
+        let model = CollapseModel::named(name).expect("a model");
+        let r = measure_pile(N, E, model).expect("the pile runs");
+        let [median, p99, largest] = r.events_per_disc_step;
+        assert!(
+            largest > HOLD_AFTER,
+            "under {name}, with no hold, the most events a disc had in one step is {largest} (median {median}, 99th percentile {p99}), within {HOLD_AFTER}: the test above would not catch a hold that does nothing"
+        );
+    }
 }
 
 #[test]
@@ -237,4 +250,46 @@ fn the_run_estimate_puts_the_collapses_contacts_where_the_pile_has_them() {
         100.0 * resolved,
         100.0 * ESTIMATE_SHARE_TOLERANCE
     );
+}
+
+/// The sizes of the estimate's rows ([`COLLAPSE_ROWS`]).
+const ROW_SIZES: [usize; 4] = [1000, 2000, 10_000, 100_000];
+
+/// Prints the estimate's rows as the pile gives them today: at each of [`ROW_SIZES`], the
+/// e = 0.5 `collisions` pile's contacts per disc over its whole 10 s and the simulated time by
+/// which each share of [`collapse::SHARES`] of them is resolved (99.9% for the last),
+/// read every 10 steps. Not a check: the measurement behind [`COLLAPSE_ROWS`], whose seconds
+/// per contact come from `discs bench --pile`'s table. Run it with
+/// `cargo test --release -p discs --test it -- --ignored --nocapture collapse_rows_as_measured`.
+#[test]
+#[ignore = "a measurement of several minutes, not a check"]
+fn collapse_rows_as_measured() {
+    let entry = discs::scenes::find("collisions").expect("collisions is in the table");
+    for n in ROW_SIZES {
+        let mut p = (entry.defaults)();
+        p.n_discs = n;
+        p.restitution = E;
+        p.log_every = Some(ESTIMATE_EVERY_STEPS);
+        let mut scene = entry.build(p).expect("the pile builds");
+        let mut seen = ContactsByTime(Vec::new());
+        scene.simulate(&mut seen).expect("the pile runs");
+        let total = seen.0.last().expect("frames").1 as f64;
+        let times: Vec<String> = collapse::SHARES
+            .iter()
+            .map(|&share| {
+                let share = share.min(0.999);
+                let t_s = seen
+                    .0
+                    .iter()
+                    .find(|&&(_, c)| share > 0.0 && c as f64 >= share * total)
+                    .map_or(0.0, |&(t_s, _)| t_s);
+                format!("{t_s:.2}")
+            })
+            .collect();
+        println!(
+            "row({n:e}, {:.1}, _, [{}]),",
+            total / n as f64,
+            times.join(", ")
+        );
+    }
 }

@@ -4,9 +4,9 @@
 //! the same time, its drift at most 1e-9 and no push. These are the fidelity bounds a change
 //! to the model of the collapse must keep; `discs bench --fidelity` compares two models on
 //! them at full size, over three seeds (docs/physics.md). The bounds are tight enough to tell
-//! piles apart: the same piles from seed 2 miss them, and so does an earlier model (the TC
-//! rule's window of one step, counting elastic events too, waking at 8 sleep speeds). At
-//! this size they are tighter than the spread between seeds (0.013 in area fraction between
+//! piles apart: the same piles from seed 2 miss them, and so does the model before today's
+//! (`lossy`: the TC rule counting only the lossy events, and no hold). At
+//! this size they are tighter than the spread between seeds (0.027 in area fraction between
 //! seeds 1–3 at e = 0.5), so a change of the model moves one seed's figures past them as a
 //! change of seed does, and the test holds today's model, not the per-step one that the
 //! full-size bounds are set against.
@@ -20,12 +20,12 @@ const N: usize = 600;
 /// --seeds 1` prints them: (e, centre-of-mass height in m, bulk area fraction, 95% asleep at
 /// in s).
 const TODAY: [(f64, f64, f64, f64); 3] = [
-    (0.0, 1.5013, 0.8360, 2.18),
-    (0.5, 1.5055, 0.8243, 2.33),
-    (0.8, 1.4943, 0.8324, 3.94),
+    (0.0, 1.5034, 0.8335, 1.98),
+    (0.5, 1.4994, 0.8175, 2.20),
+    (0.8, 1.4887, 0.8417, 3.14),
 ];
-/// An earlier model, by name ([`CollapseModel::named`]).
-const BEFORE: &str = "window:6:1+wake:8";
+/// The model before today's, by name ([`CollapseModel::named`]).
+const BEFORE: &str = "lossy";
 /// The ledger's bound.
 const DRIFT_TOL: f64 = 1e-9;
 

@@ -10,22 +10,29 @@ use crate::contact::friction::Friction;
 /// The rest speed is this many times g·dt under gravity with e < 1 (see [`crate::contact::collide`]).
 pub const REST_SPEED_PER_G_DT: f64 = 4.0;
 
-/// The default TC rule's threshold ([`TcRule::Lossy`]): a disc whose recent lossy events
-/// weigh this many has its further contacts and bounces made elastic, so that it keeps losing
-/// energy at about one event a step however often it is struck. Chosen with
-/// `discs bench --pile` and `discs bench --fidelity` (docs/physics.md).
+/// The threshold of [`TcRule::Lossy`] (`lossy` by name, the default rule before the hold):
+/// a disc whose recent lossy events weigh this many has its further contacts and bounces made
+/// elastic, so that it keeps losing energy at about one event a step however often it is
+/// struck.
 pub const ELASTIC_AFTER_EVENTS: u32 = 2;
 
-/// The default TC rule's window τ, in steps ([`TcRule::Lossy`], and the window rule's before
-/// it). A window of one step keeps more of the collapse's bursts; with [`WAKE_PER_SLEEP`]
-/// this one keeps the settled pile within the fidelity bounds of `discs bench --fidelity`
-/// (docs/physics.md).
+/// The TC rules' window τ, in steps ([`TcRule::Held`], [`TcRule::Lossy`] and
+/// [`TcRule::Window`]). A window of one step keeps more of the collapse's bursts; with
+/// [`WAKE_PER_SLEEP`] this one keeps the settled pile within the fidelity bounds of
+/// `discs bench --fidelity` (docs/physics.md).
 pub const TC_WINDOW_STEPS: f64 = 2.0;
 
-/// The threshold of the rule before the default ([`TcRule::Window`], `window` by name): a
-/// disc whose recent events, lossy or elastic, weigh this many turns elastic, at about 3
-/// events a step.
+/// The threshold of the window rule ([`TcRule::Window`], `window` by name, and the default
+/// [`TcRule::Held`] on it): a disc whose recent events, lossy or elastic, weigh this many
+/// turns elastic, at about 3 events a step. Chosen with `discs bench --pile` and
+/// `discs bench --fidelity` (docs/physics.md).
 pub const WINDOW_ELASTIC_AFTER_EVENTS: u32 = 6;
+
+/// The default rule's hold ([`TcRule::Held`]): a disc's events in one step after which it is
+/// held at rest for the rest of the step, the bound "Piles at every size" sets on the 99th
+/// percentile of events per disc-step. Chosen with `discs bench --pile` and
+/// `discs bench --fidelity` (docs/physics.md).
+pub const HOLD_AFTER_EVENTS: u32 = 16;
 
 /// The events per step of the rule the sliding window replaced ([`TcRule::PerStep`]), kept
 /// so that `discs bench --model per-step` measures the model before it.
@@ -49,9 +56,9 @@ pub enum TcRule {
     },
     /// A disc's contacts and bounces are elastic once its recent events, each weighed
     /// e^(−age/τ), weigh at least `events` ([`crate::contact::collide::recent`]); for a contact, the
-    /// busier disc decides. The window slides across steps. The rule before
-    /// [`TcRule::Lossy`]: a disc of a deep pile, struck ever more often, turns all its
-    /// contacts elastic and stops losing energy until its neighbours sleep.
+    /// busier disc decides. The window slides across steps. Alone, a disc of a deep pile,
+    /// struck ever more often, turns all its contacts elastic and rattles on until its
+    /// neighbours sleep; the default holds such a disc ([`TcRule::Held`]).
     Window {
         /// The weight at which the rule applies.
         events: u32,
@@ -63,7 +70,8 @@ pub enum TcRule {
     /// `elastic_weight`. At 0 only the lossy events count, so that a disc caught in a dense
     /// pile keeps losing energy at about `events` / `window_steps` events a step however
     /// often it is struck, where the window turns all of a busy disc's contacts elastic.
-    /// The default, with [`ELASTIC_AFTER_EVENTS`], [`TC_WINDOW_STEPS`] and weight 0.
+    /// At weight 1 it is [`TcRule::Window`]. `lossy` by name, with [`ELASTIC_AFTER_EVENTS`],
+    /// [`TC_WINDOW_STEPS`] and weight 0: the default before the hold.
     Lossy {
         /// The weight at which the rule applies.
         events: u32,
@@ -72,19 +80,21 @@ pub enum TcRule {
         /// What an elastic event weighs, in [0, 1).
         elastic_weight: f64,
     },
-    /// [`TcRule::Lossy`] with DynamO's remedy for a burst ("the particle will just keep having
-    /// an event, we sleep it instead"): a disc whose contact or wall bounce is its
-    /// `hold_after`-th event of the step is held at rest where that event leaves it for the
-    /// rest of the step, its kinetic energy booked into E_diss, and struck by the others as a
-    /// sleeping disc is, an obstacle of infinite mass. It moves on from rest at the next
-    /// step. No disc then has more than `hold_after` events in a step. `lossy+hold:H` by
-    /// name; not the default.
-    LossyHold {
+    /// A weighed rule ([`TcRule::Lossy`], or at `elastic_weight` 1 [`TcRule::Window`]) with
+    /// DynamO's remedy for a burst ("the particle will just keep having an event, we sleep it
+    /// instead"): a disc whose contact or wall bounce is its `hold_after`-th event of the
+    /// step is held at rest where that event leaves it for the rest of the step, its kinetic
+    /// energy booked into E_diss, and struck by the others as a sleeping disc is, an
+    /// obstacle of infinite mass. It moves on from rest at the next step. No disc then has
+    /// more than `hold_after` events in a step. The weighed rule's name followed by
+    /// `+hold:H`. The default is the window rule with [`WINDOW_ELASTIC_AFTER_EVENTS`],
+    /// [`TC_WINDOW_STEPS`] and [`HOLD_AFTER_EVENTS`], `window+hold:16`.
+    Held {
         /// The weight at which the TC rule applies.
         events: u32,
         /// τ, in steps (> 0).
         window_steps: f64,
-        /// What an elastic event weighs, in [0, 1).
+        /// What an elastic event weighs, in [0, 1]: 1 holds on the window rule.
         elastic_weight: f64,
         /// The events in a step after which a disc is held, ≥ 1.
         hold_after: u32,
@@ -92,8 +102,8 @@ pub enum TcRule {
 }
 
 impl Default for TcRule {
-    /// [`TcRule::Lossy`] with [`ELASTIC_AFTER_EVENTS`], [`TC_WINDOW_STEPS`] and elastic
-    /// events weighing 0.
+    /// [`TcRule::Held`] on the window rule: [`WINDOW_ELASTIC_AFTER_EVENTS`],
+    /// [`TC_WINDOW_STEPS`], every event weighing 1, and [`HOLD_AFTER_EVENTS`].
     fn default() -> Self {
         TcRule::ALL[0].1
     }
@@ -101,7 +111,16 @@ impl Default for TcRule {
 
 impl TcRule {
     /// Every rule, by the name `discs bench --model` takes; the first is the default.
-    pub const ALL: [(&'static str, TcRule); 4] = [
+    pub const ALL: [(&'static str, TcRule); 5] = [
+        (
+            "window+hold:16",
+            TcRule::Held {
+                events: WINDOW_ELASTIC_AFTER_EVENTS,
+                window_steps: TC_WINDOW_STEPS,
+                elastic_weight: 1.0,
+                hold_after: HOLD_AFTER_EVENTS,
+            },
+        ),
         (
             "lossy",
             TcRule::Lossy {
@@ -128,25 +147,32 @@ impl TcRule {
 
     /// The rule's name: its name in [`TcRule::ALL`], or for other parameters
     /// `lossy:EVENTS:STEPS[:ELASTIC_WEIGHT]`, `window:EVENTS:STEPS` or `per-step:EVENTS`, as
-    /// [`TcRule::named`] reads them; a lossy rule with a hold ends in `+hold:H`.
+    /// [`TcRule::named`] reads them; a lossy or window rule with a hold ends in `+hold:H`.
     #[must_use]
     pub fn name(&self) -> String {
         if let Some((name, _)) = TcRule::ALL.iter().find(|(_, r)| r == self) {
             return (*name).to_owned();
         }
         match *self {
-            TcRule::LossyHold {
+            TcRule::Held {
                 events,
                 window_steps,
                 elastic_weight,
                 hold_after,
             } => {
-                let lossy = TcRule::Lossy {
-                    events,
-                    window_steps,
-                    elastic_weight,
+                let weighed = if elastic_weight == 1.0 {
+                    TcRule::Window {
+                        events,
+                        window_steps,
+                    }
+                } else {
+                    TcRule::Lossy {
+                        events,
+                        window_steps,
+                        elastic_weight,
+                    }
                 };
-                format!("{}+hold:{hold_after}", lossy.name())
+                format!("{}+hold:{hold_after}", weighed.name())
             }
             TcRule::Window {
                 events,
@@ -170,24 +196,29 @@ impl TcRule {
     /// The rule named `name`: a name in [`TcRule::ALL`], or `window:EVENTS:STEPS` or
     /// `lossy:EVENTS:STEPS[:ELASTIC_WEIGHT]` (a whole threshold ≥ 1, a window > 0 steps and a
     /// weight in [0, 1), 0 by default) or `per-step:EVENTS` (≥ 1) for other parameters; a
-    /// lossy rule's name followed by `+hold:H` (H ≥ 1) is [`TcRule::LossyHold`].
+    /// lossy or window rule's name followed by `+hold:H` (H ≥ 1) is [`TcRule::Held`].
     #[must_use]
     pub fn named(name: &str) -> Option<TcRule> {
-        if let Some((lossy, hold)) = name.split_once("+hold:") {
+        if let Some((weighed, hold)) = name.split_once("+hold:") {
             let hold_after = hold.parse().ok().filter(|&n: &u32| n >= 1)?;
-            return match TcRule::named(lossy)? {
+            let (events, window_steps, elastic_weight) = match TcRule::named(weighed)? {
                 TcRule::Lossy {
                     events,
                     window_steps,
                     elastic_weight,
-                } => Some(TcRule::LossyHold {
+                } => (events, window_steps, elastic_weight),
+                TcRule::Window {
                     events,
                     window_steps,
-                    elastic_weight,
-                    hold_after,
-                }),
-                _ => None,
+                } => (events, window_steps, 1.0),
+                TcRule::Held { .. } | TcRule::PerStep { .. } | TcRule::Off => return None,
             };
+            return Some(TcRule::Held {
+                events,
+                window_steps,
+                elastic_weight,
+                hold_after,
+            });
         }
         if let Some(&(_, r)) = TcRule::ALL.iter().find(|(n, _)| *n == name) {
             return Some(r);
@@ -231,7 +262,7 @@ impl TcRule {
             TcRule::PerStep { events } => events_in_step >= events,
             TcRule::Window { events, .. }
             | TcRule::Lossy { events, .. }
-            | TcRule::LossyHold { events, .. } => recent >= f64::from(events),
+            | TcRule::Held { events, .. } => recent >= f64::from(events),
         }
     }
 
@@ -242,13 +273,13 @@ impl TcRule {
     #[must_use]
     pub fn event_weight(&self, elastic: bool) -> f64 {
         match *self {
-            TcRule::Lossy { elastic_weight, .. } | TcRule::LossyHold { elastic_weight, .. }
+            TcRule::Lossy { elastic_weight, .. } | TcRule::Held { elastic_weight, .. }
                 if elastic =>
             {
                 elastic_weight
             }
             TcRule::Lossy { .. }
-            | TcRule::LossyHold { .. }
+            | TcRule::Held { .. }
             | TcRule::Window { .. }
             | TcRule::Off
             | TcRule::PerStep { .. } => 1.0,
@@ -261,17 +292,17 @@ impl TcRule {
         match *self {
             TcRule::Window { window_steps, .. }
             | TcRule::Lossy { window_steps, .. }
-            | TcRule::LossyHold { window_steps, .. } => Some(window_steps * dt_s),
+            | TcRule::Held { window_steps, .. } => Some(window_steps * dt_s),
             TcRule::Off | TcRule::PerStep { .. } => None,
         }
     }
 
     /// The events in a step after which a disc is held at rest for the rest of the step
-    /// ([`TcRule::LossyHold`]); `None` under every other rule.
+    /// ([`TcRule::Held`]); `None` under every other rule.
     #[must_use]
     pub fn hold_after(&self) -> Option<u32> {
         match *self {
-            TcRule::LossyHold { hold_after, .. } => Some(hold_after),
+            TcRule::Held { hold_after, .. } => Some(hold_after),
             TcRule::Off | TcRule::PerStep { .. } | TcRule::Window { .. } | TcRule::Lossy { .. } => {
                 None
             }
@@ -442,6 +473,17 @@ impl ContactLaw {
         self.sleep_speed_m_s > 0.0 && self.restitution < 1.0
     }
 
+    /// The events in a step after which a disc is held at rest for the rest of it: its TC
+    /// rule's hold ([`TcRule::hold_after`]), where the rules against inelastic collapse
+    /// apply, e < 1 with a rest speed (a pile under a force). `None` elsewhere, so that an
+    /// elastic run, or one with no force, is never held.
+    #[must_use]
+    pub fn hold_after(&self) -> Option<u32> {
+        (self.restitution < 1.0 && self.rest_speed_m_s > 0.0)
+            .then(|| self.tc.hold_after())
+            .flatten()
+    }
+
     /// The restitution of a contact or a wall bounce whose (busier) disc has had
     /// `events_in_step` events in the step and has recent events weighing `recent`: 1 under
     /// the TC rule, e otherwise.
@@ -507,7 +549,7 @@ mod tests {
     #[test]
     fn the_tc_rule_makes_busy_contacts_and_bounces_elastic_and_no_others() {
         let law = ContactLaw::with_restitution(0.5).with_rest_speed(0.04);
-        let busy = f64::from(ELASTIC_AFTER_EVENTS);
+        let busy = f64::from(WINDOW_ELASTIC_AFTER_EVENTS);
         assert_eq!(law.restitution_after(0, busy), 1.0, "a busy disc's contact");
         assert_eq!(
             law.restitution_after(0, busy - 0.5),
@@ -534,15 +576,15 @@ mod tests {
         assert_eq!(filed, CollapseModel::FILED, "the filed model by name");
         assert_eq!(CollapseModel::FILED.name(), "per-step+wake:8");
         assert_eq!(
-            CollapseModel::named("lossy"),
+            CollapseModel::named("window+hold:16"),
             Some(CollapseModel::default())
         );
         assert_eq!(
-            CollapseModel::named("lossy:2:2"),
+            CollapseModel::named("window:6:2+hold:16"),
             Some(CollapseModel::default()),
             "today's rule by its parameters"
         );
-        assert_eq!(CollapseModel::default().name(), "lossy");
+        assert_eq!(CollapseModel::default().name(), "window+hold:16");
         for bad in [
             "window+wake:0",
             "window+wake:-1",
@@ -601,6 +643,18 @@ mod tests {
             (Some(16), None, None),
             "only the hold rule holds"
         );
+        let window_held = TcRule::named("window+hold:16").expect("a rule");
+        assert_eq!(
+            (
+                window_held.elastic(0, 6.0),
+                window_held.elastic(0, 5.9),
+                window_held.event_weight(true),
+                window_held.event_weight(false),
+                window_held.window_s(1e-3),
+            ),
+            (true, false, 1.0, 1.0, Some(2e-3)),
+            "the window's hold is the window's TC rule, every event weighing 1"
+        );
         assert_eq!(
             (
                 held.window_s(1e-3),
@@ -610,7 +664,12 @@ mod tests {
             (Some(2e-3), true, 0.0),
             "the hold rule is its lossy rule's TC rule"
         );
-        for rule in [held, TcRule::named("lossy+hold:8").expect("a rule")] {
+        for rule in [
+            held,
+            window_held,
+            TcRule::named("lossy+hold:8").expect("a rule"),
+            TcRule::named("window:4:1+hold:8").expect("a rule"),
+        ] {
             assert_eq!(TcRule::named(&rule.name()), Some(rule), "{}", rule.name());
         }
         assert_eq!(
@@ -627,11 +686,39 @@ mod tests {
             "lossy:6:2:0.5:1",
             "lossy+hold:0",
             "lossy+hold:",
-            "window+hold:16",
+            "per-step+hold:16",
+            "off+hold:16",
             "lossy+hold:16+hold:16",
         ] {
             assert_eq!(TcRule::named(bad), None, "{bad}");
         }
+    }
+
+    #[test]
+    fn only_an_inelastic_law_with_a_rest_speed_holds() {
+        let pile = ContactLaw::with_restitution(0.5).with_rest_speed(0.04);
+        assert_eq!(
+            pile.hold_after(),
+            Some(HOLD_AFTER_EVENTS),
+            "an e = 0.5 pile"
+        );
+        assert_eq!(
+            ContactLaw::with_restitution(1.0)
+                .with_rest_speed(0.04)
+                .hold_after(),
+            None,
+            "e = 1"
+        );
+        assert_eq!(
+            ContactLaw::with_restitution(0.5).hold_after(),
+            None,
+            "no rest speed: no force"
+        );
+        let lossy = ContactLaw {
+            tc: TcRule::named("lossy").expect("a rule"),
+            ..pile
+        };
+        assert_eq!(lossy.hold_after(), None, "a rule without a hold");
     }
 
     #[test]

@@ -37,11 +37,13 @@
 //!   settled pile stays a hopping one, its gaps open. Scenes set v_rest to
 //!   [`crate::contact::law::REST_SPEED_PER_G_DT`]·a·dt under a force with e < 1 (a settled disc hops by about
 //!   8·g·dt² every few steps), and 0 otherwise.
-//! - *The TC rule*: once a disc's recent lossy events, each weighed e^(−age/τ) over a window of
-//!   [`crate::contact::law::TC_WINDOW_STEPS`] steps, reach [`crate::contact::law::ELASTIC_AFTER_EVENTS`], its further contacts
-//!   and bounces are elastic until they thin out ([`crate::contact::law::TcRule::Lossy`],
+//! - *The TC rule*: once a disc's recent events, each weighed e^(−age/τ) over a window of
+//!   [`crate::contact::law::TC_WINDOW_STEPS`] steps, reach [`crate::contact::law::WINDOW_ELASTIC_AFTER_EVENTS`], its further contacts
+//!   and bounces are elastic until they thin out ([`crate::contact::law::TcRule::Window`],
 //!   [`recent`]), so a blow passes through a touching cluster as through Newton's cradle, in a
-//!   few events.
+//!   few events; and a disc that has had [`crate::contact::law::HOLD_AFTER_EVENTS`] events in
+//!   a step is held at rest for the rest of it, its kinetic energy counted into E_diss
+//!   ([`crate::contact::law::TcRule::Held`]).
 //!
 //! A pile that has come to rest then *sleeps* ([`sleep`]): a still, supported disc stops
 //! moving and costs nothing per step, its last kinetic energy counted into E_diss, until a

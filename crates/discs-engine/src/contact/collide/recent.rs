@@ -4,11 +4,11 @@
 //! when the particle's previous one was less than a time t_c ago. Here a disc's *recent
 //! events* are its contacts and wall bounces, each weighed e^(−age/τ) with τ =
 //! [`crate::contact::law::TC_WINDOW_STEPS`] steps, and a contact is elastic once either disc's weight has
-//! reached [`crate::contact::law::ELASTIC_AFTER_EVENTS`]: t_c counted in
-//! events over a sliding window of time. The window slides across step boundaries. Under
-//! the default rule ([`TcRule::Lossy`]) only the lossy events count, so a disc struck ever
-//! more often still loses energy at about one event a step; under the rule before it
-//! ([`TcRule::Window`]) the elastic ones count too. A rule that counted
+//! reached the rule's threshold ([`crate::contact::law::WINDOW_ELASTIC_AFTER_EVENTS`] by
+//! default): t_c counted in events over a sliding window of time. The window slides across
+//! step boundaries. Under the window rule ([`TcRule::Window`], and the default
+//! [`TcRule::Held`] on it) every event counts; under [`TcRule::Lossy`] only the lossy ones,
+//! so a disc struck ever more often still loses energy at about one event a step. A rule that counted
 //! events per step and forgot them at each step's start let a disc caught in a collapse take
 //! its full share of inelastic events again every step, and the collapse of an e = 0.5 pile
 //! cost up to hundreds of events per disc in a step.

@@ -18,7 +18,7 @@ pub struct ContactStats {
     /// ([`crate::contact::law::ContactLaw::rest_speed_m_s`]).
     pub rest_speed_contacts: u64,
     /// Contacts resolved so far against a sleeping disc, or one held at rest
-    /// ([`crate::contact::law::TcRule::LossyHold`]), an obstacle at rest: with the wall
+    /// ([`crate::contact::law::TcRule::Held`]), an obstacle at rest: with the wall
     /// bounces ([`ContactStats::wall_bounces`]) the events a closed form for a disc settling
     /// on a support at rest could stand for.
     pub sleeper_contacts: u64,

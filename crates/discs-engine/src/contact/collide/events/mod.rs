@@ -499,7 +499,7 @@ impl Stage<'_> {
     /// Both discs of a contact at `t_s` (but a sleeping or held `obstacle`) go on from their
     /// states `after` it on new segments, and so does every disc the contact woke, at rest
     /// where it slept. A disc whose contact this is its hold rule's last event of the step
-    /// ([`crate::contact::law::TcRule::hold_after`]) is held at rest there instead; returns
+    /// ([`crate::contact::law::ContactLaw::hold_after`]) is held at rest there instead; returns
     /// the kinetic energy the held discs had, which goes into E_diss.
     fn cut_after_contact<D: Dynamics>(
         &mut self,
@@ -551,7 +551,7 @@ impl Stage<'_> {
 
     /// Disc `k` leaving an event in `state` and `spin`, with `tally` its events in the step
     /// so far: held at rest when this is its hold rule's last event of the step
-    /// ([`crate::contact::law::TcRule::hold_after`]), its velocity and angular velocity set to
+    /// ([`crate::contact::law::ContactLaw::hold_after`]), its velocity and angular velocity set to
     /// zero. Returns the kinetic energy it had, translational and rotational, when held.
     fn hold(
         &self,
@@ -559,7 +559,7 @@ impl Stage<'_> {
         (state, spin): (&mut DiscState, &mut Spin),
         d: &Discs,
     ) -> Option<f64> {
-        let hold_after = self.law.tc.hold_after()?;
+        let hold_after = self.law.hold_after()?;
         if tally.contacts + tally.bounces < hold_after {
             return None;
         }

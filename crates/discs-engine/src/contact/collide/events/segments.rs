@@ -20,7 +20,7 @@ pub(super) struct Segment {
     /// is taken with the walls' own bounces, and no longer tested for contacts.
     pub(super) given_up: bool,
     /// Held at rest for the rest of the step, where it stands from `t_s`
-    /// ([`crate::contact::law::TcRule::LossyHold`]): its state does not change, and the
+    /// ([`crate::contact::law::TcRule::Held`]): its state does not change, and the
     /// others strike it as an obstacle.
     pub(super) held: bool,
     /// The disc's spin then (zero while no disc turns).
