@@ -18,7 +18,8 @@ use discs::law::CollapseModel;
 const N: usize = 600;
 /// The piles from seed 1, as `discs bench --fidelity --sizes 600 --restitution 0,0.5,0.8
 /// --seeds 1` prints them: (e, centre-of-mass height in m, bulk area fraction, 95% asleep at
-/// in s).
+/// in s). (3.14 is a time in seconds, not π.)
+#[allow(clippy::approx_constant)]
 const TODAY: [(f64, f64, f64, f64); 3] = [
     (0.0, 1.5034, 0.8335, 1.98),
     (0.5, 1.4994, 0.8175, 2.20),
