@@ -199,16 +199,23 @@ impl Observer for ContactsByTime {
     }
 }
 
-#[test]
-fn the_run_estimate_puts_the_collapses_contacts_where_the_pile_has_them() {
+/// The e = 0.5 `collisions` pile of `n` discs run through its whole 10 s, with its contacts
+/// counted every [`ESTIMATE_EVERY_STEPS`] steps.
+fn pile_contacts_by_time(n: usize) -> (discs::scenes::Scene, ContactsByTime) {
     let entry = discs::scenes::find("collisions").expect("collisions is in the table");
     let mut p = (entry.defaults)();
-    p.n_discs = ESTIMATE_N;
+    p.n_discs = n;
     p.restitution = E;
     p.log_every = Some(ESTIMATE_EVERY_STEPS);
     let mut scene = entry.build(p).expect("the pile builds");
     let mut seen = ContactsByTime(Vec::new());
     scene.simulate(&mut seen).expect("the pile runs");
+    (scene, seen)
+}
+
+#[test]
+fn the_run_estimate_puts_the_collapses_contacts_where_the_pile_has_them() {
+    let (scene, seen) = pile_contacts_by_time(ESTIMATE_N);
     let world = &scene.runs[0].world;
     let n = ESTIMATE_N as f64;
     let fall_s = collapse::fall_s(world);
@@ -264,15 +271,8 @@ const ROW_SIZES: [usize; 4] = [1000, 2000, 10_000, 100_000];
 #[test]
 #[ignore = "a measurement of several minutes, not a check"]
 fn collapse_rows_as_measured() {
-    let entry = discs::scenes::find("collisions").expect("collisions is in the table");
     for n in ROW_SIZES {
-        let mut p = (entry.defaults)();
-        p.n_discs = n;
-        p.restitution = E;
-        p.log_every = Some(ESTIMATE_EVERY_STEPS);
-        let mut scene = entry.build(p).expect("the pile builds");
-        let mut seen = ContactsByTime(Vec::new());
-        scene.simulate(&mut seen).expect("the pile runs");
+        let (_, seen) = pile_contacts_by_time(n);
         let total = seen.0.last().expect("frames").1 as f64;
         let times: Vec<String> = collapse::SHARES
             .iter()
