@@ -19,6 +19,7 @@ mod disk_full;
 mod docs_tables;
 mod energy_drift;
 mod extremes;
+mod followed_paths;
 mod free_fall;
 mod gas_thermo;
 mod golden;

@@ -6,8 +6,8 @@
 //! them at full size, over three seeds (docs/physics.md). The bounds are tight enough to tell
 //! piles apart: the same piles from seed 2 miss them, and so does the model before today's
 //! (`lossy`: the TC rule counting only the lossy events, and no hold). At
-//! this size they are tighter than the spread between seeds (0.027 in area fraction between
-//! seeds 1–3 at e = 0.5), so a change of the model moves one seed's figures past them as a
+//! this size they are tighter than the spread between seeds (0.014 in area fraction between
+//! seeds 1–3 at e = 0.8), so a change of the model moves one seed's figures past them as a
 //! change of seed does, and the test holds today's model, not the per-step one that the
 //! full-size bounds are set against.
 
@@ -18,12 +18,11 @@ use discs::law::CollapseModel;
 const N: usize = 600;
 /// The piles from seed 1, as `discs bench --fidelity --sizes 600 --restitution 0,0.5,0.8
 /// --seeds 1` prints them: (e, centre-of-mass height in m, bulk area fraction, 95% asleep at
-/// in s). (3.14 is a time in seconds, not π.)
-#[allow(clippy::approx_constant)]
+/// in s).
 const TODAY: [(f64, f64, f64, f64); 3] = [
-    (0.0, 1.5034, 0.8335, 1.98),
-    (0.5, 1.4994, 0.8175, 2.20),
-    (0.8, 1.4887, 0.8417, 3.14),
+    (0.0, 1.5020, 0.8305, 2.04),
+    (0.5, 1.5024, 0.8384, 2.47),
+    (0.8, 1.4911, 0.8275, 3.63),
 ];
 /// The model before today's, by name ([`CollapseModel::named`]).
 const BEFORE: &str = "lossy";

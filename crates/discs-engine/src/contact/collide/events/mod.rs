@@ -20,7 +20,9 @@
 //! at the contact time, and the wall losses of a disc that had a contact are counted again for
 //! the path it keeps, so E_kin + E_pot + E_diss holds to the integrator's order. A disc that
 //! was followed for a wall bounce but met no other disc keeps the integrate stage's state,
-//! rounding carry and losses, so a pair looked at closer for nothing changes no result. The
+//! rounding carry and losses, so a pair looked at closer for nothing changes no result,
+//! unless the TC rule gave a bounce of its path another restitution than the integrate
+//! stage's: it then ends on the path its contacts were tested against. The
 //! rest speed and the TC rule ([`crate::contact::law::ELASTIC_AFTER_EVENTS`], [`crate::contact::collide::recent`]) keep an
 //! inelastic pile from collapsing; see [`crate::contact::collide`].
 
@@ -631,6 +633,7 @@ impl Stage<'_> {
         let mut tally = Tally {
             bounces: seg.tally.bounces + 1,
             bounce_loss_j: seg.tally.bounce_loss_j + bounce_loss_j,
+            tc_bounce: seg.tally.tc_bounce || e != self.law.restitution,
             ..seg.tally
         };
         // (A disc held at a bounce books what it had with its bounces' losses.)

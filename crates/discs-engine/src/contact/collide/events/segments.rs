@@ -60,6 +60,12 @@ pub(super) struct Tally {
     /// disc in contact with it: its path from then on replaces the integrate stage's, which
     /// left it where it slept.
     pub(super) woken: bool,
+    /// Whether the TC rule gave one of its bounces as events a restitution other than the
+    /// law's, which the integrate stage's own bounce has: its path then is not the
+    /// integrate stage's even without a contact, and the step ends it on its own. Not in a
+    /// checkpoint, which is taken between steps, when no tally is live.
+    #[serde(skip)]
+    pub(super) tc_bounce: bool,
 }
 
 /// Each disc's cut segment in the current step. The pair tests ask for a disc's segment
@@ -177,6 +183,7 @@ impl Segment {
             bounce_loss_j: 0.0,
             followed: false,
             woken: false,
+            tc_bounce: false,
         },
         given_up: false,
         held: false,

@@ -50,7 +50,9 @@ impl EventState {
     /// stage's (taken back for a followed disc). A disc followed for its wall bounces that met
     /// no other disc keeps the integrate stage's end state, carry and losses, exactly as if
     /// no pair had asked for a closer look (which pairs ask depends on how the neighbour list
-    /// was kept).
+    /// was kept), unless the TC rule made one of those bounces other than the integrate
+    /// stage's ([`super::segments::Tally::tc_bounce`]): its contacts were tested against its
+    /// own path, so it ends the step there.
     pub(super) fn finish_segments<D: Dynamics>(
         &mut self,
         cx: &Ctx<'_, '_, D>,
@@ -62,7 +64,7 @@ impl EventState {
         for idx in 0..self.segments.len() {
             let (k, &seg) = self.segments.nth(idx);
             counts.add(seg.events());
-            if seg.tally.contacts == 0 && !seg.tally.woken && !seg.held {
+            if seg.tally.contacts == 0 && !seg.tally.woken && !seg.held && !seg.tally.tc_bounce {
                 continue;
             }
             let body = d.body(k);
