@@ -3,9 +3,9 @@
 //! and `cargo run --release --example fingerprint` prints it.
 //!
 //! For each scene of the table at its defaults (durations shortened to keep it quick), for
-//! a `gas` large enough to run in parallel and one just below that, for the contact stage's
-//! piles at each restitution and force, for a 10⁴-disc pile stored in cell order, and for
-//! every integrator on `orbit`, one line per run: the final energies and a hash of every
+//! a `gas` large enough to run in parallel and one just below that, for a dense inelastic
+//! gas, for the contact stage's piles at each restitution and force, for a 10⁴-disc pile
+//! stored in cell order, and for every integrator on `orbit`, one line per run: the final energies and a hash of every
 //! position, velocity and dissipated-energy bit, disc by disc in identity order. (The
 //! energies are summed in storage order, so a change of storage order alone can move them at
 //! round-off and not the hash.)
@@ -89,6 +89,14 @@ pub fn lines() -> anyhow::Result<Vec<String>> {
     p.n_discs = 10_000;
     p.duration_s = 200.0 * p.dt_s;
     of_scene("gas-10000", &mut gas.build(p)?, &mut out)?;
+    // A dense inelastic gas with no force, cooling: its contacts are impulses at the law's
+    // e, which no model of a pile's collapse (the TC rule, the hold) reaches.
+    let mut p = (gas.defaults)();
+    p.restitution = 0.5;
+    p.n_discs = 2_000;
+    p.area_fraction = Some(0.45);
+    p.duration_s = 1_000.0 * p.dt_s;
+    of_scene("gas-e0.5", &mut gas.build(p)?, &mut out)?;
     // The contact stage under each force and restitution: inelastic piles, drag (curved
     // relative motion) and the central pull; each with its discs sleeping (the default) and
     // awake (`-awake`: sleeping off, the contact stage as it is without sleep).
