@@ -265,6 +265,7 @@ in `crates/discs-engine/src/contact/collide/settings.rs`; `bench --sizes 100000`
 /// The guide's pile section.
 fn section_pile(parts: &Parts) -> String {
     let Parts { pile, .. } = parts;
+    let hold = crate::law::HOLD_AFTER_EVENTS;
     format!(
         r"
 ## A pile under gravity: `discs bench --pile`
@@ -296,7 +297,7 @@ contacts and wall bounces it had in that step, and gives their median, 99th perc
 largest over the run. A disc caught in a collapse can have well over a hundred in one step,
 each one slower than the last. The model of the collapse (the first column, `--model`; see
 the physics guide) turns a busy disc's contacts elastic, and holds a disc at rest for the
-rest of a step once it has had 16 events in it, so that none has more.
+rest of a step once it has had {hold} events in it, so that none has more.
 The model's wake speed (`+wake:W`, in sleep speeds) sets how hard a falling disc must strike
 a sleeping one to wake it: each woken disc settles, and pays its events, again.
 
