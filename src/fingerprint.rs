@@ -5,10 +5,10 @@
 //! For each scene of the table at its defaults (durations shortened to keep it quick), for
 //! a `gas` large enough to run in parallel and one just below that, for a dense inelastic
 //! gas, for the contact stage's piles at each restitution and force, for a 10⁴-disc pile
-//! stored in cell order, and for every integrator on `orbit`, one line per run: the final energies and a hash of every
-//! position, velocity and dissipated-energy bit, disc by disc in identity order. (The
-//! energies are summed in storage order, so a change of storage order alone can move them at
-//! round-off and not the hash.)
+//! stored in cell order, and for every integrator on `orbit`, one line per run: the final
+//! energies and a hash of every position, velocity and dissipated-energy bit, disc by disc
+//! in identity order. (The energies are summed in storage order, so a change of storage
+//! order alone can move them at round-off and not the hash.)
 
 use crate::scenes::Scene;
 
