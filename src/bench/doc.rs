@@ -306,6 +306,9 @@ at rest; *wall bounces per step* counts the bounces the event stage resolved (th
 stage's own bounces, of discs the event stage never followed, are not events). Together they are the
 events in which a disc strikes a support at rest, the only ones that a closed form for a disc
 settling on its support could stand for; the rest are contacts between awake discs.
+*Settling on it* is the share of the contacts in which the striker settled on the sleeping
+disc, held at rest at the impact in place of its bounce series (the physics guide's
+*settle*); those are counted neither as elastic nor at the rest speed.
 "
     )
 }

@@ -39,6 +39,9 @@ pub struct PileRow {
     /// The share of the run's contacts against a sleeping disc
     /// ([`crate::collide::ContactStats::sleeper_contacts`]).
     pub sleeper_share: f64,
+    /// The share of the run's contacts in which a disc settled on a sleeping one
+    /// ([`crate::collide::ContactStats::settled_contacts`]).
+    pub settled_share: f64,
     /// Wall bounces the event stage resolved per step, averaged over the run
     /// ([`crate::collide::ContactStats::wall_bounces`]).
     pub wall_bounces_per_step: f64,
@@ -123,6 +126,7 @@ pub fn measure_pile(n: usize, restitution: f64, model: CollapseModel) -> anyhow:
         tc_elastic_share: c.stats.tc_elastic_contacts as f64 / c.stats.total_contacts.max(1) as f64,
         rest_speed_share: c.stats.rest_speed_contacts as f64 / c.stats.total_contacts.max(1) as f64,
         sleeper_share: c.stats.sleeper_contacts as f64 / c.stats.total_contacts.max(1) as f64,
+        settled_share: c.stats.settled_contacts as f64 / c.stats.total_contacts.max(1) as f64,
         wall_bounces_per_step: c.stats.wall_bounces as f64 / summary.steps.max(1) as f64,
         steps_per_build: summary.steps as f64 / c.neighbours().builds.max(1) as f64,
         searched_paths: c.stats.searched_paths,
@@ -198,6 +202,7 @@ pub fn pile_table(rows: &[PileRow]) -> String {
         "of them, elastic by the TC rule",
         "of them, at the rest speed",
         "of them, against a sleeping disc",
+        "of them, settling on it",
         "wall bounces per step",
         "events per disc-step (median / 99th pct / largest)",
         "steps per list build",
@@ -224,6 +229,7 @@ pub fn pile_table(rows: &[PileRow]) -> String {
             format!("{:.1}%", 100.0 * r.tc_elastic_share),
             format!("{:.1}%", 100.0 * r.rest_speed_share),
             format!("{:.1}%", 100.0 * r.sleeper_share),
+            format!("{:.1}%", 100.0 * r.settled_share),
             format!("{:.1}", r.wall_bounces_per_step),
             format!(
                 "{} / {} / {}",

@@ -40,6 +40,7 @@ mod resume_cli;
 mod rough;
 mod run_reporting;
 mod scene_files;
+mod settling;
 mod sleeping;
 mod stability_limits;
 mod stokes_drag;

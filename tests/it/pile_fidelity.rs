@@ -4,10 +4,10 @@
 //! the same time, its drift at most 1e-9 and no push. These are the fidelity bounds a change
 //! to the model of the collapse must keep; `discs bench --fidelity` compares two models on
 //! them at full size, over three seeds (docs/physics.md). The bounds are tight enough to tell
-//! piles apart: the same piles from seed 2 miss them, and so does the model before today's
-//! (`lossy`: the TC rule counting only the lossy events, and no hold). At
-//! this size they are tighter than the spread between seeds (0.014 in area fraction between
-//! seeds 1–3 at e = 0.8), so a change of the model moves one seed's figures past them as a
+//! piles apart: the same piles from seed 2 miss them, and so does an earlier model of the
+//! collapse (`lossy`: the TC rule counting only the lossy events, with no hold and no
+//! settle). At this size they are tighter than the spread between seeds (0.014 in area
+//! fraction between seeds 1–3 at e = 0), so a change of the model moves one seed's figures past them as a
 //! change of seed does, and the test holds today's model, not the per-step one that the
 //! full-size bounds are set against.
 
@@ -20,11 +20,11 @@ const N: usize = 600;
 /// --seeds 1` prints them: (e, centre-of-mass height in m, bulk area fraction, 95% asleep at
 /// in s).
 const TODAY: [(f64, f64, f64, f64); 3] = [
-    (0.0, 1.5020, 0.8305, 2.04),
-    (0.5, 1.5024, 0.8384, 2.47),
-    (0.8, 1.4911, 0.8275, 3.63),
+    (0.0, 1.4958, 0.8335, 2.10),
+    (0.5, 1.5039, 0.8260, 2.29),
+    (0.8, 1.4914, 0.8265, 3.43),
 ];
-/// The model before today's, by name ([`CollapseModel::named`]).
+/// An earlier model, by name ([`CollapseModel::named`]).
 const BEFORE: &str = "lossy";
 /// The ledger's bound.
 const DRIFT_TOL: f64 = 1e-9;

@@ -237,7 +237,7 @@ fn bytes_that_are_not_this_builds_checkpoint_are_refused() {
 /// its law is longer). In the first case a file of the old layout would be misread, so raise
 /// `CHECKPOINT_FORMAT` and write the new figures here; in the second, write the new figures
 /// under the same format.
-const LAYOUT: (u32, usize, u64) = (4, 50_328, 0x98ae_5f3d_a2fb_818e);
+const LAYOUT: (u32, usize, u64) = (5, 50_347, 0x3bb6_4e26_2dad_e930);
 
 #[test]
 fn the_checkpoint_format_changes_with_the_layout_of_the_state() {

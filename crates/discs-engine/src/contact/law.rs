@@ -324,21 +324,25 @@ pub const WAKE_PER_SLEEP: f64 = 24.0;
 pub const FILED_WAKE_PER_SLEEP: f64 = 8.0;
 
 /// A model of the inelastic collapse, as `discs bench --pile` and `--fidelity` compare them:
-/// the TC rule, and the wake speed in sleep speeds. [`CollapseModel::apply`] gives a law
-/// its model; a scene's law has [`CollapseModel::default`].
+/// the TC rule, whether a disc settles on sleeping discs, and the wake speed in sleep speeds.
+/// [`CollapseModel::apply`] gives a law its model; a scene's law has
+/// [`CollapseModel::default`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CollapseModel {
     /// The TC rule.
     pub tc: TcRule,
+    /// Whether a disc settles on the sleeping discs it strikes ([`ContactLaw::settle`]).
+    pub settle: bool,
     /// The wake speed over the sleep speed, > 0.
     pub wake_per_sleep: f64,
 }
 
 impl Default for CollapseModel {
-    /// The default [`TcRule`] with [`WAKE_PER_SLEEP`].
+    /// The default [`TcRule`], settling on, and [`WAKE_PER_SLEEP`].
     fn default() -> Self {
         CollapseModel {
             tc: TcRule::default(),
+            settle: true,
             wake_per_sleep: WAKE_PER_SLEEP,
         }
     }
@@ -352,43 +356,53 @@ impl CollapseModel {
         tc: TcRule::PerStep {
             events: PER_STEP_ELASTIC_AFTER_EVENTS,
         },
+        settle: false,
         wake_per_sleep: FILED_WAKE_PER_SLEEP,
     };
 
-    /// The model's name: its TC rule's ([`TcRule::name`]), followed by `+wake:W` unless the
-    /// wake speed is [`WAKE_PER_SLEEP`] sleep speeds.
+    /// The model's name: its TC rule's ([`TcRule::name`]), then `+settle` when discs settle
+    /// on sleeping ones, then `+wake:W` unless the wake speed is [`WAKE_PER_SLEEP`] sleep
+    /// speeds.
     #[must_use]
     pub fn name(&self) -> String {
+        let settle = if self.settle { "+settle" } else { "" };
         if self.wake_per_sleep == WAKE_PER_SLEEP {
-            self.tc.name()
+            format!("{}{settle}", self.tc.name())
         } else {
-            format!("{}+wake:{}", self.tc.name(), self.wake_per_sleep)
+            format!("{}{settle}+wake:{}", self.tc.name(), self.wake_per_sleep)
         }
     }
 
     /// The model named `name`: a TC rule's name ([`TcRule::named`]), optionally followed by
-    /// `+wake:W` with W > 0 sleep speeds ([`WAKE_PER_SLEEP`] without it).
+    /// `+settle` (settling on; off without it) and then by `+wake:W` with W > 0 sleep speeds
+    /// ([`WAKE_PER_SLEEP`] without it).
     #[must_use]
     pub fn named(name: &str) -> Option<CollapseModel> {
-        let (tc, wake) = match name.split_once("+wake:") {
-            Some((tc, wake)) => (
-                tc,
+        let (rest, wake) = match name.split_once("+wake:") {
+            Some((rest, wake)) => (
+                rest,
                 wake.parse()
                     .ok()
                     .filter(|&w: &f64| w > 0.0 && w.is_finite())?,
             ),
             None => (name, WAKE_PER_SLEEP),
         };
+        let (tc, settle) = match rest.strip_suffix("+settle") {
+            Some(tc) => (tc, true),
+            None => (rest, false),
+        };
         Some(CollapseModel {
             tc: TcRule::named(tc)?,
+            settle,
             wake_per_sleep: wake,
         })
     }
 
-    /// Give `law` this model: its TC rule, and its wake speed this model's factor times its
-    /// sleep speed.
+    /// Give `law` this model: its TC rule, its settling, and its wake speed this model's
+    /// factor times its sleep speed.
     pub fn apply(&self, law: &mut ContactLaw) {
         law.tc = self.tc;
+        law.settle = self.settle;
         law.wake_speed_m_s = self.wake_per_sleep * law.sleep_speed_m_s;
     }
 }
@@ -419,6 +433,14 @@ pub struct ContactLaw {
     /// wakes. Default 0; [`ContactLaw::with_sleep`] sets [`WAKE_PER_SLEEP`] times the sleep
     /// speed.
     pub wake_speed_m_s: f64,
+    /// Whether a disc settles on the sleeping discs it strikes, where discs sleep
+    /// ([`ContactLaw::settles`]): struck no faster than the wake speed, barely moving along
+    /// it, and resting there on walls and sleeping discs, the striker comes to rest at the
+    /// impact. A disc bouncing on a support at rest with e < 1 would come to rest on it
+    /// after a series of ever smaller bounces, losing exactly the kinetic energy it struck
+    /// with; the settle is that series in one event, and books that energy into E_diss.
+    /// Default true.
+    pub settle: bool,
     /// The tangential part of every contact and wall bounce: Coulomb's μ and the tangential
     /// restitution β₀ ([`crate::contact::friction`]). Default smooth.
     pub friction: Friction,
@@ -432,6 +454,7 @@ impl Default for ContactLaw {
             tc: TcRule::default(),
             sleep_speed_m_s: 0.0,
             wake_speed_m_s: 0.0,
+            settle: true,
             friction: Friction::SMOOTH,
         }
     }
@@ -471,6 +494,13 @@ impl ContactLaw {
     #[must_use]
     pub fn sleeps(&self) -> bool {
         self.sleep_speed_m_s > 0.0 && self.restitution < 1.0
+    }
+
+    /// Whether a disc that strikes a sleeping disc may settle on it ([`ContactLaw::settle`]):
+    /// settling on, where discs sleep ([`ContactLaw::sleeps`]) under a force (a rest speed).
+    #[must_use]
+    pub fn settles(&self) -> bool {
+        self.settle && self.sleeps() && self.rest_speed_m_s > 0.0
     }
 
     /// The events in a step after which a disc is held at rest for the rest of it: its TC
@@ -571,21 +601,38 @@ mod tests {
     }
 
     #[test]
-    fn a_collapse_model_is_named_by_its_tc_rule_and_a_wake_speed_apart_from_todays() {
+    fn a_collapse_model_is_named_by_its_tc_rule_its_settling_and_a_wake_speed_apart_from_todays() {
         let filed = CollapseModel::named("per-step+wake:8").expect("a model");
         assert_eq!(filed, CollapseModel::FILED, "the filed model by name");
         assert_eq!(CollapseModel::FILED.name(), "per-step+wake:8");
         assert_eq!(
-            CollapseModel::named("window+hold:16"),
+            CollapseModel::named("window+hold:16+settle"),
             Some(CollapseModel::default())
         );
         assert_eq!(
-            CollapseModel::named("window:6:2+hold:16"),
+            CollapseModel::named("window:6:2+hold:16+settle"),
             Some(CollapseModel::default()),
             "today's rule by its parameters"
         );
-        assert_eq!(CollapseModel::default().name(), "window+hold:16");
+        assert_eq!(CollapseModel::default().name(), "window+hold:16+settle");
+        let unsettled = CollapseModel::named("window+hold:16").expect("a model");
+        assert_eq!(
+            unsettled,
+            CollapseModel {
+                settle: false,
+                ..CollapseModel::default()
+            },
+            "no settling without +settle"
+        );
+        assert_eq!(unsettled.name(), "window+hold:16");
+        assert_eq!(
+            CollapseModel::named("per-step+settle+wake:8").map(|m| m.name()),
+            Some("per-step+settle+wake:8".to_owned()),
+            "settling before the wake speed"
+        );
         for bad in [
+            "window+settle+settle",
+            "window+wake:8+settle",
             "window+wake:0",
             "window+wake:-1",
             "window+wake:",
@@ -597,8 +644,8 @@ mod tests {
         let mut law = ContactLaw::with_restitution(0.5).with_sleep(0.04);
         filed.apply(&mut law);
         assert_eq!(
-            (law.tc, law.wake_speed_m_s),
-            (filed.tc, 8.0 * 0.04),
+            (law.tc, law.settle, law.wake_speed_m_s),
+            (filed.tc, false, 8.0 * 0.04),
             "the filed model applied"
         );
     }

@@ -47,7 +47,8 @@
 //!
 //! A pile that has come to rest then *sleeps* ([`sleep`]): a still, supported disc stops
 //! moving and costs nothing per step, its last kinetic energy counted into E_diss, until a
-//! blow wakes it.
+//! blow wakes it. A disc that strikes a sleeping one slowly and rests there settles at the
+//! impact, its whole bounce series in one event ([`ContactLaw::settle`]).
 //!
 //! **Limits.** Detection assumes the chord between the start and end of a segment bounds it,
 //! which holds exactly for linear relative motion and to O(a·dt²) otherwise. A disc is

@@ -23,8 +23,10 @@
 //! Its kinetic energy, with its rotation's, then goes into E_diss, so the ledger stays exact,
 //! and its velocity and angular velocity are set to zero. A sleeping disc does not move and is not integrated, and the broadphase skips
 //! its pairs with other sleeping discs. To an awake disc it is an obstacle of infinite mass,
-//! struck with the contact's own rebound rule, until an awake disc strikes it with a normal
-//! speed above the wake speed ([`ContactLaw::wake_speed_m_s`], [`WAKE_PER_SLEEP`] times the
+//! struck with the contact's own rebound rule, or settled on
+//! ([`ContactLaw::settle`]: a slow, barely sliding disc that the walls and sleepers it
+//! touches hold up is held at rest at the impact, its bounce series on a support at rest in
+//! one event), until an awake disc strikes it with a normal speed above the wake speed ([`ContactLaw::wake_speed_m_s`], [`WAKE_PER_SLEEP`] times the
 //! sleep speed). It then wakes at that moment, the contact is resolved between two free
 //! discs, and the sleeping discs in contact with it out to [`WAKE_DEPTH`] contacts wake with
 //! it, at rest. At the end of the step a sleeping disc wakes too when an awake disc overlaps
@@ -161,7 +163,7 @@ impl SleepState {
         for _ in 0..WAKE_DEPTH {
             let mut next = Vec::new();
             for &a in &layer {
-                let gap_m = support_gap_m(a, d, dynamics, sleep_speed_m_s);
+                let gap_m = support_gap_m((a, d.pos_m[a]), d, dynamics, sleep_speed_m_s);
                 for b in self.touching.near(a, d) {
                     if self.asleep_now(b, d) && !found.contains(&b) && gap(a, b, d) <= gap_m {
                         found.push(b);
@@ -186,12 +188,23 @@ impl SleepState {
         sleep_speed_m_s: f64,
         holds_up: impl Fn(usize) -> bool,
     ) -> bool {
+        self.supported_at((k, d.pos_m[k]), d, dynamics, sleep_speed_m_s, holds_up)
+    }
+
+    /// Whether disc `k` at `p` is supported (see [`SleepState::supported`]).
+    fn supported_at(
+        &self,
+        (k, p): (usize, DVec2),
+        d: &Discs,
+        dynamics: &impl Dynamics,
+        sleep_speed_m_s: f64,
+        holds_up: impl Fn(usize) -> bool,
+    ) -> bool {
         let body = d.body(k);
-        let p = d.pos_m[k];
         let Some(against) = (-dynamics.rest_acceleration_m_s2(p, body)).try_normalize() else {
             return true;
         };
-        let gap_m = support_gap_m(k, d, dynamics, sleep_speed_m_s);
+        let gap_m = support_gap_m((k, p), d, dynamics, sleep_speed_m_s);
         let rect = dynamics.box_m();
         let r = body.radius_m;
         let mut normals: Vec<DVec2> = Vec::new();
@@ -205,14 +218,35 @@ impl SleepState {
                 normals.push(normal);
             }
         }
-        for b in self.touching.near(k, d) {
-            if holds_up(b) && gap(k, b, d) <= gap_m {
+        for b in self.touching.near_at(k, p) {
+            let gap_to_b = (d.pos_m[b] - p).length() - (r + d.radius_m[b]);
+            if holds_up(b) && gap_to_b <= gap_m {
                 if let Some(n) = (p - d.pos_m[b]).try_normalize() {
                     normals.push(n);
                 }
             }
         }
         holds(against, &normals)
+    }
+
+    /// Whether disc `k`, at `p` in the middle of a step, rests on supports at rest there: the
+    /// walls and the discs asleep now hold the force on it (see [`SleepState::supported`]).
+    /// The event stage asks it of a disc that strikes a sleeping one, to settle it
+    /// ([`ContactLaw::settles`]).
+    pub(super) fn rests_on_sleepers(
+        &mut self,
+        (k, p): (usize, DVec2),
+        law: &ContactLaw,
+        d: &Discs,
+        dynamics: &impl Dynamics,
+    ) -> bool {
+        if self.touching.built_for != d.len() {
+            // (Sleeping discs stay where the last build saw them, and only they are asked.)
+            self.touching.build(d, dynamics.box_m());
+        }
+        self.supported_at((k, p), d, dynamics, law.sleep_speed_m_s, |b| {
+            self.asleep_now(b, d)
+        })
     }
 
     /// The end of a step's sleeping: the discs woken in it are awake from now on; a sleeping
@@ -371,10 +405,13 @@ impl SleepState {
 /// How close to touching a support must be for disc `k`: [`SUPPORT_GAP_PER_HOP`] hop
 /// heights at the sleep speed under the force at rest there, at most
 /// [`MAX_SUPPORT_GAP_PER_RADIUS`] of its radius.
-fn support_gap_m(k: usize, d: &Discs, dynamics: &impl Dynamics, sleep_speed_m_s: f64) -> f64 {
-    let a = dynamics
-        .rest_acceleration_m_s2(d.pos_m[k], d.body(k))
-        .length();
+fn support_gap_m(
+    (k, p): (usize, DVec2),
+    d: &Discs,
+    dynamics: &impl Dynamics,
+    sleep_speed_m_s: f64,
+) -> f64 {
+    let a = dynamics.rest_acceleration_m_s2(p, d.body(k)).length();
     let cap = MAX_SUPPORT_GAP_PER_RADIUS * d.radius_m[k];
     if a > 0.0 {
         (SUPPORT_GAP_PER_HOP * sleep_speed_m_s.powi(2) / (2.0 * a)).min(cap)
@@ -453,7 +490,12 @@ impl Touching {
     /// Every disc other than `k` in the 3 × 3 cells around disc `k`'s: a superset of the discs
     /// within [`MAX_SUPPORT_GAP_PER_RADIUS`] of its radius of touching it.
     fn near<'a>(&'a self, k: usize, d: &Discs) -> impl Iterator<Item = usize> + 'a {
-        let (cx, cy) = self.col_row(d.pos_m[k]);
+        self.near_at(k, d.pos_m[k])
+    }
+
+    /// Every disc other than `k` in the 3 × 3 cells around position `p_m`.
+    fn near_at(&self, k: usize, p_m: DVec2) -> impl Iterator<Item = usize> + '_ {
+        let (cx, cy) = self.col_row(p_m);
         let (x0, x1) = (cx.saturating_sub(1), (cx + 1).min(self.cols - 1));
         let (y0, y1) = (cy.saturating_sub(1), (cy + 1).min(self.rows - 1));
         (y0..=y1)

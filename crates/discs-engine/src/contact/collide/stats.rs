@@ -12,16 +12,21 @@ pub struct ContactStats {
     /// Contacts resolved over all steps so far.
     pub total_contacts: u64,
     /// Contacts resolved so far that the TC rule made elastic ([`crate::contact::law::TcRule`]):
-    /// those the law's e < 1 would have made inelastic. Where a pile's contacts come from.
+    /// those the law's e < 1 would have made inelastic, and that did not settle. Where a
+    /// pile's contacts come from.
     pub tc_elastic_contacts: u64,
     /// Contacts resolved so far that rebounded at the rest speed, faster than e·v_in would
-    /// ([`crate::contact::law::ContactLaw::rest_speed_m_s`]).
+    /// ([`crate::contact::law::ContactLaw::rest_speed_m_s`]), and did not settle.
     pub rest_speed_contacts: u64,
     /// Contacts resolved so far against a sleeping disc, or one held at rest
     /// ([`crate::contact::law::TcRule::Held`]), an obstacle at rest: with the wall
     /// bounces ([`ContactStats::wall_bounces`]) the events a closed form for a disc settling
     /// on a support at rest could stand for.
     pub sleeper_contacts: u64,
+    /// Contacts so far in which a disc settled on a sleeping one, held at rest at the impact
+    /// ([`crate::contact::law::ContactLaw::settle`]): of the
+    /// [`ContactStats::sleeper_contacts`].
+    pub settled_contacts: u64,
     /// Wall bounces the event stage resolved so far, as events.
     pub wall_bounces: u64,
     /// Discs pushed apart at the end of a step so far, for an overlap deeper than

@@ -24,7 +24,7 @@ pub const MAGIC: [u8; 8] = *b"discs-ck";
 /// The layout of the world a checkpoint holds. Raised whenever a field of the world's state
 /// is added, removed or changes type, so that a file from another build is refused rather
 /// than misread.
-pub const CHECKPOINT_FORMAT: u32 = 4;
+pub const CHECKPOINT_FORMAT: u32 = 5;
 
 /// Why a checkpoint could not be read.
 #[derive(Clone, Debug, PartialEq, Eq)]

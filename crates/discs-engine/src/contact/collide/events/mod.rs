@@ -471,6 +471,11 @@ impl Stage<'_> {
             .record_contact([i, j], (weighed, event), obstacle);
         let e = self.law.restitution_after(events, recent);
         let rebound = (e * approach).max(self.rest_speed_at([(i, a.pos_m), (j, b.pos_m)], cx, d));
+        let settled = obstacle
+            .filter(|&h| self.law.settles() && self.sleep.asleep_now(h, d))
+            .map(|h| if h == i { (j, b, sj) } else { (i, a, si) })
+            .filter(|&(s, state, seg)| self.settles((s, state, seg.spin_at(t)), n, cx, d))
+            .map(|(s, _, _)| s);
         let contact = Impact {
             discs: [(i, a), (j, b)],
             normal: n,
@@ -480,15 +485,18 @@ impl Stage<'_> {
             friction: self.law.friction,
         };
         let outcome = impulses::impact(contact, d);
-        self.stats.tc_elastic_contacts += u64::from(e > self.law.restitution);
-        self.stats.rest_speed_contacts += u64::from(rebound > e * approach);
+        // (A disc that settled does not rebound, elastic or at the rest speed.)
+        let rebounds = settled.is_none();
+        self.stats.tc_elastic_contacts += u64::from(rebounds && e > self.law.restitution);
+        self.stats.rest_speed_contacts += u64::from(rebounds && rebound > e * approach);
         self.stats.sleeper_contacts += u64::from(obstacle.is_some());
+        self.stats.settled_contacts += u64::from(settled.is_some());
         if obstacle.is_none() {
             // (A sleeping obstacle takes its impulse as a wall does.)
             self.stats.momentum_change_kg_m_s += outcome.momentum_kg_m_s;
         }
         res.loss_j += outcome.loss_j;
-        res.loss_j += self.cut_after_contact(outcome, (t, obstacle), cx, d, queue);
+        res.loss_j += self.cut_after_contact(outcome, (t, obstacle, settled), cx, d, queue);
         self.state.events_log.push(Contact {
             i,
             j,
@@ -501,12 +509,13 @@ impl Stage<'_> {
     /// Both discs of a contact at `t_s` (but a sleeping or held `obstacle`) go on from their
     /// states `after` it on new segments, and so does every disc the contact woke, at rest
     /// where it slept. A disc whose contact this is its hold rule's last event of the step
-    /// ([`crate::contact::law::ContactLaw::hold_after`]) is held at rest there instead; returns
-    /// the kinetic energy the held discs had, which goes into E_diss.
+    /// ([`crate::contact::law::ContactLaw::hold_after`]), or the disc `settled` on the
+    /// obstacle ([`Stage::settles`]), is held at rest there instead; returns the kinetic
+    /// energy the held discs had, which goes into E_diss.
     fn cut_after_contact<D: Dynamics>(
         &mut self,
         outcome: impulses::Impacted,
-        (t, obstacle): (f64, Option<usize>),
+        (t, obstacle, settled): (f64, Option<usize>, Option<usize>),
         cx: &Ctx<'_, '_, D>,
         d: &Discs,
         queue: &mut EventQueue,
@@ -521,7 +530,7 @@ impl Stage<'_> {
                 contacts: seg.tally.contacts + 1,
                 ..seg.tally
             };
-            let held = self.hold((k, &tally), (&mut state, &mut spin), d);
+            let held = self.hold((k, &tally, settled == Some(k)), (&mut state, &mut spin), d);
             held_j += held.unwrap_or(0.0);
             let from = SegmentStart {
                 t_s: t,
@@ -553,16 +562,20 @@ impl Stage<'_> {
 
     /// Disc `k` leaving an event in `state` and `spin`, with `tally` its events in the step
     /// so far: held at rest when this is its hold rule's last event of the step
-    /// ([`crate::contact::law::ContactLaw::hold_after`]), its velocity and angular velocity set to
-    /// zero. Returns the kinetic energy it had, translational and rotational, when held.
+    /// ([`crate::contact::law::ContactLaw::hold_after`]), or when it `settled`, its velocity
+    /// and angular velocity set to zero. Returns the kinetic energy it had, translational and
+    /// rotational, when held.
     fn hold(
         &self,
-        (k, tally): (usize, &Tally),
+        (k, tally, settled): (usize, &Tally, bool),
         (state, spin): (&mut DiscState, &mut Spin),
         d: &Discs,
     ) -> Option<f64> {
-        let hold_after = self.law.hold_after()?;
-        if tally.contacts + tally.bounces < hold_after {
+        let busy = self
+            .law
+            .hold_after()
+            .is_some_and(|hold_after| tally.contacts + tally.bounces >= hold_after);
+        if !busy && !settled {
             return None;
         }
         let body = d.body(k);
@@ -571,6 +584,30 @@ impl Stage<'_> {
         state.vel_m_s = DVec2::ZERO;
         spin.angular_velocity_rad_s = 0.0;
         Some(kinetic)
+    }
+
+    /// Whether disc `s`, in `state` and `spin` as it strikes a sleeping disc along the unit
+    /// normal `n`, settles there ([`crate::contact::law::ContactLaw::settle`]): it slides and
+    /// turns no faster than the sleep speed, so that all it has is its bounce, and the walls
+    /// and sleeping discs hold it up where it struck. Its bounces on a support at rest, each
+    /// e times the last, would then end in a finite time with it at rest there, having lost
+    /// exactly the kinetic energy it struck with; the settle is that series in one event.
+    /// (It is struck no faster than the wake speed, or its obstacle would have woken.)
+    fn settles<D: Dynamics>(
+        &mut self,
+        (s, state, spin): (usize, DiscState, Spin),
+        n: DVec2,
+        cx: &Ctx<'_, '_, D>,
+        d: &Discs,
+    ) -> bool {
+        let v_sleep = self.law.sleep_speed_m_s;
+        let v = state.vel_m_s;
+        let sliding = v - v.dot(n) * n;
+        sliding.length() <= v_sleep
+            && (spin.angular_velocity_rad_s * d.radius_m[s]).abs() <= v_sleep
+            && self
+                .sleep
+                .rests_on_sleepers((s, state.pos_m), self.law, d, cx.dynamics)
     }
 
     /// The rest speed of a contact of these discs at these positions, under the central pull
@@ -637,7 +674,7 @@ impl Stage<'_> {
             ..seg.tally
         };
         // (A disc held at a bounce books what it had with its bounces' losses.)
-        let held = self.hold((k, &tally), (&mut state, &mut spin), d);
+        let held = self.hold((k, &tally, false), (&mut state, &mut spin), d);
         tally.bounce_loss_j += held.unwrap_or(0.0);
         let from = SegmentStart {
             t_s,
