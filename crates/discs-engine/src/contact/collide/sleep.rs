@@ -26,8 +26,8 @@
 //! struck with the contact's own rebound rule, or settled on
 //! ([`ContactLaw::settle`]: a slow, barely sliding disc that the walls and sleepers it
 //! touches hold up is held at rest at the impact, its bounce series on a support at rest in
-//! one event), until an awake disc strikes it with a normal speed above the wake speed ([`ContactLaw::wake_speed_m_s`], [`WAKE_PER_SLEEP`] times the
-//! sleep speed). It then wakes at that moment, the contact is resolved between two free
+//! one event), until an awake disc strikes it with a normal speed above the wake speed
+//! ([`ContactLaw::wake_speed_m_s`], [`WAKE_PER_SLEEP`] times the sleep speed). It then wakes at that moment, the contact is resolved between two free
 //! discs, and the sleeping discs in contact with it out to [`WAKE_DEPTH`] contacts wake with
 //! it, at rest. At the end of the step a sleeping disc wakes too when an awake disc overlaps
 //! it, or when the discs it rested on have woken and it is no longer supported, and so on up
@@ -154,10 +154,7 @@ impl SleepState {
         dynamics: &impl Dynamics,
         sleep_speed_m_s: f64,
     ) -> Vec<usize> {
-        if self.touching.built_for != d.len() {
-            // (Sleeping discs stay where the last build saw them; an awake disc is never taken.)
-            self.touching.build(d, dynamics.box_m());
-        }
+        self.place_if_renumbered(d, dynamics);
         let mut found = vec![struck];
         let mut layer = vec![struck];
         for _ in 0..WAKE_DEPTH {
@@ -219,14 +216,22 @@ impl SleepState {
             }
         }
         for b in self.touching.near_at(k, p) {
-            let gap_to_b = (d.pos_m[b] - p).length() - (r + d.radius_m[b]);
-            if holds_up(b) && gap_to_b <= gap_m {
+            if holds_up(b) && gap_from((p, r), b, d) <= gap_m {
                 if let Some(n) = (p - d.pos_m[b]).try_normalize() {
                     normals.push(n);
                 }
             }
         }
         holds(against, &normals)
+    }
+
+    /// Place the discs in [`Touching`] again if they were renumbered since it was built, for
+    /// the event stage's questions in the middle of a step. Sleeping discs stay where the last
+    /// build saw them, and only sleepers are asked about.
+    fn place_if_renumbered(&mut self, d: &Discs, dynamics: &impl Dynamics) {
+        if self.touching.built_for != d.len() {
+            self.touching.build(d, dynamics.box_m());
+        }
     }
 
     /// Whether disc `k`, at `p` in the middle of a step, rests on supports at rest there: the
@@ -240,10 +245,7 @@ impl SleepState {
         d: &Discs,
         dynamics: &impl Dynamics,
     ) -> bool {
-        if self.touching.built_for != d.len() {
-            // (Sleeping discs stay where the last build saw them, and only they are asked.)
-            self.touching.build(d, dynamics.box_m());
-        }
+        self.place_if_renumbered(d, dynamics);
         self.supported_at((k, p), d, dynamics, law.sleep_speed_m_s, |b| {
             self.asleep_now(b, d)
         })
@@ -518,7 +520,12 @@ fn overlaps(a: usize, b: usize, d: &Discs) -> bool {
 
 /// The gap between discs `a` and `b`, in metres (negative when they overlap).
 fn gap(a: usize, b: usize, d: &Discs) -> f64 {
-    (d.pos_m[b] - d.pos_m[a]).length() - (d.radius_m[a] + d.radius_m[b])
+    gap_from((d.pos_m[a], d.radius_m[a]), b, d)
+}
+
+/// The gap between a disc of radius `r` at `p` and disc `b`, in metres.
+fn gap_from((p, r): (DVec2, f64), b: usize, d: &Discs) -> f64 {
+    (d.pos_m[b] - p).length() - (r + d.radius_m[b])
 }
 
 /// Whether contacts with these unit normals (each pointing from the support into the disc)
